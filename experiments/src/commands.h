@@ -1,0 +1,13 @@
+#pragma once
+/// @file
+/// The `grasp` program's subcommands. Each lives in its own `<name>_command.cc` and registers
+/// itself on the CLI11 app; main.cc only dispatches and turns errors into exit codes.
+
+#include <CLI/CLI.hpp>
+
+namespace grasp::cli {
+
+/// `grasp trial`: one simulated grasp, one JSON line on stdout.
+void RegisterTrialCommand(CLI::App& app);
+
+}  // namespace grasp::cli

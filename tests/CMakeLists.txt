@@ -1,0 +1,39 @@
+# Tests mirror the source tree: tests/grasp/<area>/*_test.cc (label unit, libgrasp only) and
+# tests/sim/<area>/*_test.cc (label sim). One executable per area. Benchmarks in benchmarks/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(grasp_test_utilities INTERFACE)
+target_include_directories(grasp_test_utilities INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grasp_test_utilities INTERFACE GTest::gtest)
+
+function(_grasp_add_area_tests root label libs)
+  file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${root}
+    ${CMAKE_CURRENT_SOURCE_DIR}/${root}/*)
+  foreach(area ${_areas})
+    file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${root}/${area}/*_test.cc)
+    if(_sources)
+      grasp_add_test(NAME ${root}_${area}_tests SOURCES ${_sources} LIBS ${libs} LABEL ${label})
+    endif()
+  endforeach()
+endfunction()
+
+_grasp_add_area_tests(grasp unit grasp::grasp)
+if(GRASP_BUILD_SIM)
+  _grasp_add_area_tests(sim sim "grasp::sim;grasp::grasp")
+endif()
+
+if(GRASP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB _benchmarks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*_benchmark.cc)
+  foreach(src ${_benchmarks})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE grasp::grasp benchmark::benchmark_main)
+    if(GRASP_BUILD_SIM)
+      target_link_libraries(${name} PRIVATE grasp::sim)
+    endif()
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+    grasp_set_warnings(${name})
+  endforeach()
+endif()
