@@ -1,5 +1,5 @@
 # Tests mirror the source tree: tests/grasp/<area>/*_test.cc (label unit, libgrasp only) and
-# tests/sim/<area>/*_test.cc (label sim). One executable per area. Benchmarks in benchmarks/.
+# tests/sim/<area>/*_test.cc (label sim), tests/experiments/*_test.cc (label unit). One executable per area. Benchmarks in benchmarks/.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -21,6 +21,12 @@ endfunction()
 _grasp_add_area_tests(grasp unit grasp::grasp)
 if(GRASP_BUILD_SIM)
   _grasp_add_area_tests(sim sim "grasp::sim;grasp::grasp")
+  # tests/experiments/*_test.cc: the program's building blocks (batch runner, report, ...).
+  file(GLOB _experiment_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*_test.cc)
+  if(_experiment_tests)
+    grasp_add_test(NAME experiments_tests SOURCES ${_experiment_tests} LIBS grasp_experiments
+                   LABEL unit)
+  endif()
 endif()
 
 if(GRASP_BUILD_BENCHMARKS)
