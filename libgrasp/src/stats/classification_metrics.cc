@@ -1,0 +1,191 @@
+#include "grasp/stats/classification_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace grasp::stats {
+namespace {
+
+void Check(const std::vector<double>& p, const std::vector<bool>& stable, const char* where) {
+  const std::string fn(where);
+  if (p.empty()) throw std::invalid_argument(fn + ": no predictions (p is empty)");
+  if (p.size() != stable.size()) {
+    throw std::invalid_argument(fn + ": p has " + std::to_string(p.size()) +
+                                " entries but stable has " + std::to_string(stable.size()));
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p[i] >= 0.0 && p[i] <= 1.0)) {
+      throw std::invalid_argument(fn + ": p[" + std::to_string(i) + "] = " + std::to_string(p[i]) +
+                                  " is not a probability in [0, 1]");
+    }
+  }
+}
+
+void CheckBins(int num_bins, const char* where) {
+  if (num_bins < 1) {
+    throw std::invalid_argument(std::string(where) + ": num_bins = " + std::to_string(num_bins) +
+                                " must be >= 1");
+  }
+}
+
+std::vector<ReliabilityBin> Table(const std::vector<double>& p, const std::vector<bool>& stable,
+                                  int num_bins) {
+  std::vector<ReliabilityBin> bins(static_cast<std::size_t>(num_bins));
+  std::vector<double> sum_p(bins.size(), 0.0), sum_y(bins.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int b = std::min(num_bins - 1, static_cast<int>(std::floor(p[i] * num_bins)));
+    const auto k = static_cast<std::size_t>(b);
+    ++bins[k].count;
+    sum_p[k] += p[i];
+    sum_y[k] += stable[i] ? 1.0 : 0.0;
+  }
+  for (std::size_t k = 0; k < bins.size(); ++k) {
+    bins[k].lower = static_cast<double>(k) / num_bins;
+    bins[k].upper = static_cast<double>(k + 1) / num_bins;
+    if (bins[k].count > 0) {
+      bins[k].mean_predicted = sum_p[k] / bins[k].count;
+      bins[k].observed_rate = sum_y[k] / bins[k].count;
+    }
+  }
+  return bins;
+}
+
+double Ece(const std::vector<ReliabilityBin>& bins, std::size_t n) {
+  double ece = 0.0;
+  for (const auto& b : bins) {
+    ece += static_cast<double>(b.count) / static_cast<double>(n) *
+           std::abs(b.mean_predicted - b.observed_rate);
+  }
+  return ece;
+}
+
+}  // namespace
+
+double Accuracy(const std::vector<double>& p, const std::vector<bool>& stable, double threshold) {
+  Check(p, stable, "Accuracy");
+  std::size_t correct = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) correct += ((p[i] >= threshold) == stable[i]) ? 1 : 0;
+  return static_cast<double>(correct) / static_cast<double>(p.size());
+}
+
+std::optional<double> RocAuc(const std::vector<double>& p, const std::vector<bool>& stable) {
+  Check(p, stable, "RocAuc");
+  const std::size_t n = p.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return p[a] < p[b]; });
+  // Average 1-based ranks over runs of equal p, then the Mann-Whitney U of the stable class.
+  double rank_sum_stable = 0.0;
+  std::size_t num_stable = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && p[order[j]] == p[order[i]]) ++j;
+    const double mean_rank = 0.5 * static_cast<double>(i + 1 + j);
+    for (std::size_t k = i; k < j; ++k) {
+      if (stable[order[k]]) {
+        rank_sum_stable += mean_rank;
+        ++num_stable;
+      }
+    }
+    i = j;
+  }
+  const std::size_t num_unstable = n - num_stable;
+  if (num_stable == 0 || num_unstable == 0) return std::nullopt;
+  const double ns = static_cast<double>(num_stable);
+  const double u = rank_sum_stable - ns * (ns + 1.0) / 2.0;
+  return u / (ns * static_cast<double>(num_unstable));
+}
+
+double BrierScore(const std::vector<double>& p, const std::vector<bool>& stable) {
+  Check(p, stable, "BrierScore");
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double d = p[i] - (stable[i] ? 1.0 : 0.0);
+    sum += d * d;
+  }
+  return sum / static_cast<double>(p.size());
+}
+
+double LogLoss(const std::vector<double>& p, const std::vector<bool>& stable) {
+  Check(p, stable, "LogLoss");
+  constexpr double kClip = 1e-15;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double q = std::clamp(p[i], kClip, 1.0 - kClip);
+    sum -= stable[i] ? std::log(q) : std::log1p(-q);
+  }
+  return sum / static_cast<double>(p.size());
+}
+
+std::vector<ReliabilityBin> ReliabilityTable(const std::vector<double>& p,
+                                             const std::vector<bool>& stable, int num_bins) {
+  Check(p, stable, "ReliabilityTable");
+  CheckBins(num_bins, "ReliabilityTable");
+  return Table(p, stable, num_bins);
+}
+
+double ExpectedCalibrationError(const std::vector<double>& p, const std::vector<bool>& stable,
+                                int num_bins) {
+  Check(p, stable, "ExpectedCalibrationError");
+  CheckBins(num_bins, "ExpectedCalibrationError");
+  return Ece(Table(p, stable, num_bins), p.size());
+}
+
+ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<bool>& stable,
+                                int num_bins) {
+  Check(p, stable, "Summarize");
+  CheckBins(num_bins, "Summarize");
+  ClassificationSummary s;
+  s.num_examples = static_cast<int>(p.size());
+  s.num_stable = static_cast<int>(std::count(stable.begin(), stable.end(), true));
+  s.accuracy = Accuracy(p, stable);
+  s.roc_auc = RocAuc(p, stable);
+  s.brier_score = BrierScore(p, stable);
+  s.log_loss = LogLoss(p, stable);
+  s.reliability = Table(p, stable, num_bins);
+  s.expected_calibration_error = Ece(s.reliability, p.size());
+  return s;
+}
+
+std::string ClassificationSummary::ToString(const std::string& title) const {
+  std::ostringstream out;
+  char line[160];
+  std::snprintf(line, sizeof line, "%s: n = %d (%d stable)\n", title.c_str(), num_examples,
+                num_stable);
+  out << line;
+  std::snprintf(line, sizeof line, "  accuracy %.4f  ROC AUC %s  Brier %.4f  log loss %.4f  ECE %.4f\n",
+                accuracy, roc_auc ? std::to_string(*roc_auc).c_str() : "n/a", brier_score,
+                log_loss, expected_calibration_error);
+  out << line;
+  out << "  bin            count  mean p  observed\n";
+  for (const auto& b : reliability) {
+    std::snprintf(line, sizeof line, "  [%.2f, %.2f%c  %6d  %6.3f  %8.3f\n", b.lower, b.upper,
+                  b.upper >= 1.0 ? ']' : ')', b.count, b.mean_predicted, b.observed_rate);
+    out << line;
+  }
+  return out.str();
+}
+
+void to_json(nlohmann::json& j, const ClassificationSummary& s) {
+  j = nlohmann::json{{"num_examples", s.num_examples},
+                     {"num_stable", s.num_stable},
+                     {"accuracy", s.accuracy},
+                     {"roc_auc", s.roc_auc ? nlohmann::json(*s.roc_auc) : nlohmann::json(nullptr)},
+                     {"brier_score", s.brier_score},
+                     {"log_loss", s.log_loss},
+                     {"expected_calibration_error", s.expected_calibration_error}};
+  nlohmann::json bins = nlohmann::json::array();
+  for (const auto& b : s.reliability) {
+    bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"count", b.count},
+                    {"mean_predicted", b.mean_predicted}, {"observed_rate", b.observed_rate}});
+  }
+  j["reliability"] = std::move(bins);
+}
+
+}  // namespace grasp::stats
