@@ -1,0 +1,252 @@
+#include "grasp/stability/klr_classifier.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "grasp/common/error.h"
+#include "test_utilities/klr_synthetic.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp {
+namespace {
+
+using testing::CircleData;
+using testing::LabelledData;
+using testing::Row;
+
+double HeldOutAccuracy(const KlrClassifier& c, const LabelledData& test) {
+  int correct = 0;
+  for (Eigen::Index i = 0; i < test.X.rows(); ++i) {
+    correct += (c.ProbabilityStable(Row(test.X, i)) >= 0.5) == test.stable[static_cast<std::size_t>(i)];
+  }
+  return static_cast<double>(correct) / static_cast<double>(test.X.rows());
+}
+
+KlrTrainingSettings SmallGrid() {
+  KlrTrainingSettings s;
+  s.kernel_widths = {0.1, 0.3, 1.0};  // 3 x 2 grid keeps the test fast
+  s.regularizations = {1e-4, 1e-2};
+  s.folds = 3;
+  return s;
+}
+
+TEST(KlrClassifier, LearnsCircleBoundary) {
+  const LabelledData train = CircleData(200, 11), test = CircleData(2000, 12);
+  const KlrClassifier c = KlrClassifier::Train(train.X, train.stable, SmallGrid());
+  EXPECT_FALSE(c.is_constant());
+  EXPECT_EQ(c.training_report().num_import_points, 200);  // exact: n <= max_import_points
+  const double accuracy = HeldOutAccuracy(c, test);
+  std::printf("circle: held-out accuracy %.4f (kernel_width %g, lambda %g)\n", accuracy,
+              c.hyper_parameters().kernel_width, c.hyper_parameters().regularization);
+  EXPECT_GE(accuracy, 0.95);  // the bar
+}
+
+// The reference: standardise by hand, build the RBF kernel with explicit loops, and minimise J
+// (see klr_classifier.h) by undamped Newton on theta = [b, alpha] with gradient and Hessian written
+// out element by element and solved by full-pivot LU, for a fixed 60 iterations.
+struct Reference {
+  double bias;
+  Eigen::VectorXd alpha;
+};
+
+Reference ReferenceIrls(const Eigen::MatrixXd& X, const std::vector<bool>& stable, double width,
+                        double lambda) {
+  const int n = static_cast<int>(X.rows()), d = static_cast<int>(X.cols());
+  Eigen::MatrixXd Z(n, d);
+  for (int k = 0; k < d; ++k) {
+    double mean = 0, var = 0;
+    for (int i = 0; i < n; ++i) mean += X(i, k) / n;
+    for (int i = 0; i < n; ++i) var += (X(i, k) - mean) * (X(i, k) - mean) / n;
+    for (int i = 0; i < n; ++i) Z(i, k) = (X(i, k) - mean) / std::sqrt(var);
+  }
+  const double sigma = width * std::sqrt(static_cast<double>(d));
+  Eigen::MatrixXd K(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) K(i, j) = std::exp(-(Z.row(i) - Z.row(j)).squaredNorm() / (2 * sigma * sigma));
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(n + 1);
+  for (int it = 0; it < 60; ++it) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n + 1);
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    for (int i = 0; i < n; ++i) {
+      double f = theta[0];
+      for (int j = 0; j < n; ++j) f += K(i, j) * theta[j + 1];
+      const double p = 1 / (1 + std::exp(-f)), y = stable[static_cast<std::size_t>(i)] ? 1 : 0;
+      Eigen::VectorXd phi(n + 1);
+      phi[0] = 1;
+      phi.tail(n) = K.row(i).transpose();
+      g += (p - y) / n * phi;
+      H += p * (1 - p) / n * phi * phi.transpose();
+    }
+    g.tail(n) += lambda * K * theta.tail(n);
+    H.bottomRightCorner(n, n) += lambda * K;
+    theta -= H.fullPivLu().solve(g);
+  }
+  return {theta[0], theta.tail(n)};
+}
+
+TEST(KlrClassifier, MatchesReferenceIrlsOnTinyProblem) {
+  Eigen::MatrixXd X(8, 2);
+  X << 0.0, 0.1, 0.3, 0.9, 0.5, 0.4, 0.9, 0.2, 0.2, 0.7, 0.8, 0.8, 0.6, 0.1, 0.1, 0.5;
+  const std::vector<bool> stable = {true, false, true, false, true, false, false, true};
+  KlrFitOptions o;
+  o.hyper = {0.8, 0.05};
+  o.tolerance = 1e-14;
+  const KlrClassifier c = KlrClassifier::Fit(X, stable, o);
+  const Reference ref = ReferenceIrls(X, stable, 0.8, 0.05);
+  constexpr double kCoefficientTolerance = 1e-6;  // the bar; Newton reaches ~1e-12 here
+  EXPECT_NEAR(c.bias(), ref.bias, kCoefficientTolerance);
+  GRASP_EXPECT_MATRIX_NEAR(c.alpha(), ref.alpha, kCoefficientTolerance);
+  EXPECT_TRUE(c.training_report().converged);
+}
+
+TEST(KlrClassifier, ImportPointApproximationCostsLittleAccuracy) {
+  const LabelledData train = CircleData(250, 21), test = CircleData(2000, 22);
+  KlrFitOptions exact;
+  exact.hyper = {0.3, 1e-3};
+  exact.max_import_points = 250;
+  KlrFitOptions approx = exact;
+  approx.max_import_points = 40;
+  const KlrClassifier e = KlrClassifier::Fit(train.X, train.stable, exact);
+  const KlrClassifier a = KlrClassifier::Fit(train.X, train.stable, approx);
+  EXPECT_EQ(a.training_report().num_import_points, 40);
+  double max_dp = 0;
+  for (Eigen::Index i = 0; i < test.X.rows(); ++i) {
+    max_dp = std::max(max_dp, std::abs(e.ProbabilityStable(Row(test.X, i)) -
+                                       a.ProbabilityStable(Row(test.X, i))));
+  }
+  const double acc_e = HeldOutAccuracy(e, test), acc_a = HeldOutAccuracy(a, test);
+  std::printf("approximation: exact m=250 accuracy %.4f, m=40 accuracy %.4f, max |dp| %.4f\n",
+              acc_e, acc_a, max_dp);
+  constexpr double kAllowedAccuracyLoss = 0.02;  // 6x fewer import points on a smooth boundary
+  EXPECT_GE(acc_a, acc_e - kAllowedAccuracyLoss);
+}
+
+TEST(KlrClassifier, CrossValidationRejectsAbsurdHyperParameters) {
+  const LabelledData train = CircleData(150, 31);
+  KlrTrainingSettings s;
+  s.kernel_widths = {0.005, 0.3, 50.0};   // one spike per point / sensible / near-linear
+  s.regularizations = {1e-3, 100.0};      // sensible / crushes every coefficient
+  s.folds = 3;
+  const KlrClassifier c = KlrClassifier::Train(train.X, train.stable, s);
+  EXPECT_EQ(c.hyper_parameters().kernel_width, 0.3);
+  EXPECT_EQ(c.hyper_parameters().regularization, 1e-3);
+  EXPECT_EQ(c.training_report().folds_used, 3);
+  EXPECT_EQ(c.training_report().cross_validation.size(), 6u);
+}
+
+TEST(KlrClassifier, RejectsWrongFeatureDim) {
+  const LabelledData train = CircleData(30, 41);
+  const KlrClassifier c = KlrClassifier::Fit(train.X, train.stable, KlrFitOptions{});
+  GRASP_EXPECT_THROW_MESSAGE(c.ProbabilityStable(Eigen::VectorXd::Zero(3)), std::invalid_argument,
+                             "feature vector has size 3, expected 2");
+  Eigen::VectorXd bad(2);
+  bad << 0.0, std::nan("");
+  GRASP_EXPECT_THROW_MESSAGE(c.ProbabilityStable(bad), std::invalid_argument, "non-finite");
+}
+
+TEST(KlrClassifier, RejectsBadTrainingInput) {
+  const LabelledData d = CircleData(10, 42);
+  KlrFitOptions o;
+  o.hyper.kernel_width = 0.0;
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Fit(d.X, d.stable, o), std::invalid_argument,
+                             "hyper.kernel_width");
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Fit(d.X, std::vector<bool>(3), KlrFitOptions{}),
+                             std::invalid_argument, "10 rows but stable has 3");
+  KlrTrainingSettings s;
+  s.regularizations.clear();
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Train(d.X, d.stable, s), std::invalid_argument, "grid");
+}
+
+TEST(KlrClassifier, SingleClassGivesLaplacePrior) {
+  Eigen::MatrixXd X(4, 2);
+  X << 0, 0, 1, 0, 0, 1, 1, 1;
+  const KlrClassifier c = KlrClassifier::Train(X, {true, true, true, true}, KlrTrainingSettings{});
+  EXPECT_TRUE(c.is_constant());
+  EXPECT_DOUBLE_EQ(c.ProbabilityStable(Eigen::Vector2d(5, 5)), 5.0 / 6.0);
+  const KlrClassifier one = KlrClassifier::Train(X.topRows(1), {false}, KlrTrainingSettings{});
+  EXPECT_DOUBLE_EQ(one.ProbabilityStable(Eigen::Vector2d(0, 0)), 1.0 / 3.0);
+}
+
+TEST(KlrClassifier, TinyTwoClassProblemSkipsCrossValidation) {
+  Eigen::MatrixXd X(3, 1);
+  X << 0.0, 1.0, 2.0;
+  const KlrClassifier c = KlrClassifier::Train(X, {false, true, true}, KlrTrainingSettings{});
+  EXPECT_FALSE(c.is_constant());
+  EXPECT_EQ(c.training_report().folds_used, 0);  // one unstable example: no stratified folds
+  EXPECT_LT(c.ProbabilityStable(Eigen::VectorXd::Constant(1, 0.0)),
+            c.ProbabilityStable(Eigen::VectorXd::Constant(1, 2.0)));
+}
+
+TEST(KlrClassifier, IgnoresConstantFeatures) {
+  LabelledData d = CircleData(60, 51);
+  Eigen::MatrixXd X(60, 3);
+  X << d.X, Eigen::VectorXd::Constant(60, 0.25);
+  const KlrClassifier c = KlrClassifier::Fit(X, d.stable, KlrFitOptions{});
+  EXPECT_EQ(c.feature_inverse_scale()[2], 0.0);
+  const Eigen::Vector3d a(0.1, 0.2, 0.25), b(0.1, 0.2, 0.9);
+  EXPECT_EQ(c.ProbabilityStable(a), c.ProbabilityStable(b));  // exact: the feature is unused
+}
+
+TEST(KlrClassifier, JsonRoundTripIsBitIdentical) {
+  const LabelledData train = CircleData(80, 61), test = CircleData(200, 62);
+  KlrFitOptions o;
+  o.max_import_points = 40;
+  const KlrClassifier c = KlrClassifier::Fit(train.X, train.stable, o);
+  const nlohmann::json j = nlohmann::json::parse(c.ToJson().dump());
+  const KlrClassifier back = KlrClassifier::FromJson(j, "test");
+  for (Eigen::Index i = 0; i < test.X.rows(); ++i) {
+    ASSERT_EQ(c.ProbabilityStable(Row(test.X, i)), back.ProbabilityStable(Row(test.X, i)));
+  }
+  EXPECT_EQ(back.ToJson().dump(), c.ToJson().dump());
+}
+
+TEST(KlrClassifier, FromJsonNamesTheBadField) {
+  const LabelledData train = CircleData(30, 71);
+  nlohmann::json j = KlrClassifier::Fit(train.X, train.stable, KlrFitOptions{}).ToJson();
+  nlohmann::json short_mean = j;
+  short_mean["feature_mean"].erase(0);
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::FromJson(short_mean, "m.json"), InputError,
+                             "m.json: field 'feature_mean': expected 2 numbers, got 1");
+  nlohmann::json no_bias = j;
+  no_bias.erase("bias");
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::FromJson(no_bias, "m.json"), InputError,
+                             "field 'bias': missing");
+  nlohmann::json bad_point = j;
+  bad_point["import_points"][3][1] = "x";
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::FromJson(bad_point, "m.json"), InputError,
+                             "import_points[3]");
+}
+
+TEST(KlrClassifier, SameSeedSameModel) {
+  const LabelledData train = CircleData(120, 81);
+  KlrTrainingSettings s = SmallGrid();
+  s.fit.max_import_points = 30;
+  const std::string a = KlrClassifier::Train(train.X, train.stable, s).ToJson().dump();
+  const std::string b = KlrClassifier::Train(train.X, train.stable, s).ToJson().dump();
+  EXPECT_EQ(a, b);
+  s.fit.seed = 2;
+  EXPECT_NE(KlrClassifier::Train(train.X, train.stable, s).ToJson().dump(), a);
+}
+
+TEST(KlrClassifier, ConcurrentEvaluationAgrees) {
+  const LabelledData train = CircleData(60, 91), test = CircleData(100, 92);
+  const KlrClassifier c = KlrClassifier::Fit(train.X, train.stable, KlrFitOptions{});
+  std::vector<double> serial(100), parallel(100);
+  for (int i = 0; i < 100; ++i) serial[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = t; i < 100; i += 4) parallel[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(serial, parallel);
+}
+
+}  // namespace
+}  // namespace grasp
