@@ -52,7 +52,7 @@ void ValidateOptions(const KlrFitOptions& o, const char* fn) {
     fail("hyper.kernel_width", o.hyper.kernel_width);
   if (!(o.hyper.regularization > 0.0) || !std::isfinite(o.hyper.regularization))
     fail("hyper.regularization", o.hyper.regularization);
-  if (o.max_import_points < 1) fail("max_import_points", o.max_import_points);
+  if (o.max_import_points < 2) fail("max_import_points", o.max_import_points);
   if (o.max_iterations < 1) fail("max_iterations", o.max_iterations);
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) fail("tolerance", o.tolerance);
 }
@@ -98,7 +98,9 @@ std::vector<int> ChooseImportPoints(const std::vector<bool>& stable, int max_poi
   const auto classes = ShuffledClasses(stable, rng);
   const int n1 = static_cast<int>(classes[1].size());
   int q1 = static_cast<int>(std::lround(static_cast<double>(max_points) * n1 / n));
-  q1 = std::clamp(q1, std::min(1, n1), std::min(n1, max_points - std::min(1, n - n1)));
+  // Both classes are present (a single class gives the constant model) and n > m >= 2, so the
+  // bounds are ordered: each class keeps at least one point and neither exceeds its size.
+  q1 = std::clamp(q1, std::max(1, max_points - (n - n1)), std::min(n1, max_points - 1));
   const int q0 = max_points - q1;
   chosen.assign(classes[0].begin(), classes[0].begin() + q0);
   chosen.insert(chosen.end(), classes[1].begin(), classes[1].begin() + q1);

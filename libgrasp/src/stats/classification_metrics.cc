@@ -156,12 +156,11 @@ ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<
 std::string ClassificationSummary::ToString(const std::string& title) const {
   std::ostringstream out;
   char line[160];
-  std::snprintf(line, sizeof line, "%s: n = %d (%d stable)\n", title.c_str(), num_examples,
-                num_stable);
-  out << line;
+  out << title << ": n = " << num_examples << " (" << num_stable << " stable)\n";
+  char auc[32] = "n/a";
+  if (roc_auc) std::snprintf(auc, sizeof auc, "%.4f", *roc_auc);
   std::snprintf(line, sizeof line, "  accuracy %.4f  ROC AUC %s  Brier %.4f  log loss %.4f  ECE %.4f\n",
-                accuracy, roc_auc ? std::to_string(*roc_auc).c_str() : "n/a", brier_score,
-                log_loss, expected_calibration_error);
+                accuracy, auc, brier_score, log_loss, expected_calibration_error);
   out << line;
   out << "  bin            count  mean p  observed\n";
   for (const auto& b : reliability) {

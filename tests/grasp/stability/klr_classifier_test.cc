@@ -162,6 +162,18 @@ TEST(KlrClassifier, RejectsBadTrainingInput) {
   GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Train(d.X, d.stable, s), std::invalid_argument, "grid");
 }
 
+TEST(KlrClassifier, ImportPointsKeepBothClassesOfImbalancedData) {
+  LabelledData d = CircleData(100, 43, 0.15);  // only a few stable points near the origin
+  KlrFitOptions o;
+  o.max_import_points = 10;
+  const KlrClassifier c = KlrClassifier::Fit(d.X, d.stable, o);
+  EXPECT_EQ(c.training_report().num_import_points, 10);
+  EXPECT_GT(c.ProbabilityStable(Eigen::Vector2d(0, 0)), c.ProbabilityStable(Eigen::Vector2d(0.9, 0.9)));
+  o.max_import_points = 1;
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Fit(d.X, d.stable, o), std::invalid_argument,
+                             "max_import_points = 1");
+}
+
 TEST(KlrClassifier, SingleClassGivesLaplacePrior) {
   Eigen::MatrixXd X(4, 2);
   X << 0, 0, 1, 0, 0, 1, 1, 1;

@@ -88,6 +88,13 @@ TEST(PrototypeStabilityModel, SaveLoadRoundTripsExactly) {
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));  // no temporaries left behind
 }
 
+TEST(PrototypeStabilityModel, SaveIntoMissingDirectoryNamesTheFile) {
+  const TempDir dir;
+  const auto model = PrototypeStabilityModel::Train(Samples(), FastSettings());
+  GRASP_EXPECT_THROW_MESSAGE(model.Save(dir.path() / "no_such_dir" / "m.json"), InputError,
+                             "m.json: cannot create temporary file");
+}
+
 TEST(PrototypeStabilityModel, SameSeedSameBytes) {
   const auto a = PrototypeStabilityModel::Train(Samples(), FastSettings()).ToJson().dump();
   EXPECT_EQ(a, PrototypeStabilityModel::Train(Samples(), FastSettings()).ToJson().dump());

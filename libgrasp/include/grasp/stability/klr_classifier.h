@@ -56,7 +56,7 @@ struct KlrHyperParameters {
 /// How one fit is done (hyper-parameters fixed).
 struct KlrFitOptions {
   KlrHyperParameters hyper;    ///< the hyper-parameters of this fit
-  int max_import_points = 300; ///< m; n <= m means exact KLR
+  int max_import_points = 300; ///< m >= 2; n <= m means exact KLR
   int max_iterations = 50;     ///< Newton iterations at most
   double tolerance = 1e-10;    ///< relative change of J at which Newton stops
   std::uint64_t seed = 1;      ///< seeds the import-point subset (m < n) and the CV folds
