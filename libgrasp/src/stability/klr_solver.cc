@@ -1,5 +1,6 @@
 #include "klr_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -11,6 +12,8 @@ namespace {
 // factorisation defined when K_mm is numerically singular (duplicate import points, wide
 // kernels); it changes the step, not the minimiser (the gradient is unchanged).
 constexpr double kRelativeJitter = 1e-12;
+// Absolute floor of that jitter, for the (theoretical) all-zero Newton matrix.
+constexpr double kMinimumJitter = 1e-300;
 // Armijo sufficient-decrease constant and the most halvings tried in one line search.
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxHalvings = 40;
@@ -45,7 +48,7 @@ void GradientAndHessian(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& K_mm,
   H.selfadjointView<Eigen::Lower>().rankUpdate(Phi_w.transpose(), inv_n);
   H.bottomRightCorner(m, m) += lambda * K_mm;
   const double jitter = kRelativeJitter * (H.diagonal().sum() / static_cast<double>(m + 1));
-  H.diagonal().array() += jitter + 1e-300;
+  H.diagonal().array() += std::max(jitter, kMinimumJitter);
 }
 
 }  // namespace
