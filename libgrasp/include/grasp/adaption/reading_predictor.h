@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The predictive distribution f(x_{n+1}) = g(x_n, alpha) of the paper's eq. 3 and the interface
+/// the adapter uses to obtain it. Two implementations: TactilePredictor (the shift model of
+/// docs/prediction.md) and NaivePredictor (the next reading equals the current one).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp/adaption/action_set.h"
+#include "grasp/common/random.h"
+#include "grasp/tactile/tactile_reading.h"
+
+namespace grasp {
+
+/// One piece of experience: a reading, the action executed from it, and the reading the
+/// executed action produced (collected on training objects).
+struct Transition {
+  TactileReading before;
+  Action action;
+  TactileReading after;
+};
+
+/// A diagonal Gaussian over the feature vector x (TactileReading::ToFeatureVector order: pad 0
+/// row-major, pad 1, ..., proprioception).
+struct ReadingPrediction {
+  TactileLayout layout;                ///< shape of the predicted reading
+  Eigen::VectorXd mean;                ///< E[x_{n+1}], taxels in [0, 1]
+  Eigen::VectorXd variance;            ///< Var[x_{n+1}] per feature, > 0
+  std::vector<Eigen::Isometry3d> X_HP;  ///< pad poses of the prediction (those of x_n)
+
+  /// The mean as a reading (pad poses X_HP).
+  TactileReading MeanReading() const;
+  /// m draws of x as the columns of a feature_dim x m matrix; taxels clamped to [0, 1],
+  /// proprioception unclamped. Throws std::invalid_argument if m < 1.
+  Eigen::MatrixXd SampleFeatures(int m, Rng& rng) const;
+  /// The same draws as SampleFeatures(m, rng), as readings with pad poses X_HP.
+  std::vector<TactileReading> Sample(int m, Rng& rng) const;
+  /// Column i of SampleFeatures for given standard normal draws z (feature_dim x m): lets
+  /// callers share draws between predictions (common random numbers).
+  Eigen::MatrixXd SampleFeatures(const Eigen::MatrixXd& z) const;
+};
+
+/// g(x_n, alpha): the distribution of the next reading. Implementations are immutable after
+/// training and safe to share across threads.
+class ReadingPredictor {
+ public:
+  virtual ~ReadingPredictor() = default;
+  /// Predicts the reading after executing `action` from `current`.
+  /// Throws std::invalid_argument if `current` does not have layout().
+  virtual ReadingPrediction Predict(const TactileReading& current, const Action& action) const = 0;
+  /// The layout of the readings this predictor was trained on.
+  virtual const TactileLayout& layout() const = 0;
+  /// Short name for reports: "shift" or "naive".
+  virtual std::string name() const = 0;
+};
+
+/// Throws std::invalid_argument unless `reading` has `layout` (pads, rows, cols,
+/// proprioception, one pad pose per pad) and finite values. `what` names the reading in the
+/// message, e.g. "transition 3: after".
+void CheckReadingLayout(const TactileReading& reading, const TactileLayout& layout,
+                        const std::string& what);
+
+}  // namespace grasp

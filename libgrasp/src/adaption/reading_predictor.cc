@@ -1,0 +1,79 @@
+#include "grasp/adaption/reading_predictor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace grasp {
+
+void CheckReadingLayout(const TactileReading& reading, const TactileLayout& layout,
+                        const std::string& what) {
+  const auto fail = [&what](const std::string& problem) {
+    throw std::invalid_argument(what + ": " + problem);
+  };
+  if (static_cast<int>(reading.pads.size()) != layout.num_pads) {
+    fail("has " + std::to_string(reading.pads.size()) + " pads, the layout needs " +
+         std::to_string(layout.num_pads));
+  }
+  if (reading.X_HP.size() != reading.pads.size()) {
+    fail("has " + std::to_string(reading.X_HP.size()) + " pad poses for " +
+         std::to_string(reading.pads.size()) + " pads");
+  }
+  for (std::size_t k = 0; k < reading.pads.size(); ++k) {
+    const auto& pad = reading.pads[k];
+    if (pad.rows() != layout.rows || pad.cols() != layout.cols) {
+      fail("pad " + std::to_string(k) + " is " + std::to_string(pad.rows()) + " x " +
+           std::to_string(pad.cols()) + ", the layout needs " + std::to_string(layout.rows) +
+           " x " + std::to_string(layout.cols));
+    }
+    if (!pad.allFinite()) fail("pad " + std::to_string(k) + " has a non-finite taxel");
+    if (!reading.X_HP[k].matrix().allFinite()) fail("pad pose " + std::to_string(k) + " is not finite");
+  }
+  if (reading.proprioception.size() != layout.num_proprioception) {
+    fail("has " + std::to_string(reading.proprioception.size()) +
+         " proprioception values, the layout needs " + std::to_string(layout.num_proprioception));
+  }
+  if (!reading.proprioception.allFinite()) fail("proprioception is not finite");
+}
+
+TactileReading ReadingPrediction::MeanReading() const {
+  TactileReading reading = TactileReading::FromFeatureVector(mean, layout);
+  reading.X_HP = X_HP;
+  return reading;
+}
+
+Eigen::MatrixXd ReadingPrediction::SampleFeatures(const Eigen::MatrixXd& z) const {
+  if (z.rows() != mean.size()) {
+    throw std::invalid_argument("ReadingPrediction::SampleFeatures: draws have " +
+                                std::to_string(z.rows()) + " rows, the prediction " +
+                                std::to_string(mean.size()));
+  }
+  const Eigen::VectorXd stddev = variance.cwiseSqrt();
+  Eigen::MatrixXd x = (z.array().colwise() * stddev.array()).colwise() + mean.array();
+  const Eigen::Index num_taxels = layout.num_pads * layout.taxels_per_pad();
+  x.topRows(num_taxels) = x.topRows(num_taxels).cwiseMax(0.0).cwiseMin(1.0);
+  return x;
+}
+
+Eigen::MatrixXd ReadingPrediction::SampleFeatures(int m, Rng& rng) const {
+  if (m < 1) {
+    throw std::invalid_argument("ReadingPrediction::Sample: m = " + std::to_string(m) +
+                                " must be >= 1");
+  }
+  Eigen::MatrixXd z(mean.size(), m);
+  for (int i = 0; i < m; ++i) z.col(i) = rng.NormalVector(static_cast<int>(mean.size()));
+  return SampleFeatures(z);
+}
+
+std::vector<TactileReading> ReadingPrediction::Sample(int m, Rng& rng) const {
+  const Eigen::MatrixXd x = SampleFeatures(m, rng);
+  std::vector<TactileReading> readings;
+  readings.reserve(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    readings.push_back(TactileReading::FromFeatureVector(x.col(i), layout));
+    readings.back().X_HP = X_HP;
+  }
+  return readings;
+}
+
+}  // namespace grasp
