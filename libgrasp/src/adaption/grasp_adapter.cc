@@ -58,8 +58,7 @@ GraspAdapter::GraspAdapter(const ActionSet& actions, const ReadingPredictor& pre
 AdaptionDecision GraspAdapter::Decide(const TactileReading& current, Rng& rng) const {
   const int dim = predictor_.layout().feature_dim();
   const int m = settings_.num_samples;
-  Eigen::MatrixXd z(dim, m);
-  for (int i = 0; i < m; ++i) z.col(i) = rng.NormalVector(dim);
+  const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(dim, m, rng);
   AdaptionDecision decision;
   decision.predicted_p.reserve(static_cast<std::size_t>(actions_.size()));
   for (const Action& action : actions_.actions()) {
@@ -177,10 +176,9 @@ void from_json(const nlohmann::json& j, GraspAdapterSettings& s) {
     if (!value.is_number()) throw InputError("adapter settings: " + key + " must be a number");
     if (key == "stable_threshold") {
       s.stable_threshold = value.get<double>();
-    } else if (key == "num_samples") {
-      s.num_samples = value.get<int>();
-    } else if (key == "max_iterations") {
-      s.max_iterations = value.get<int>();
+    } else if (key == "num_samples" || key == "max_iterations") {
+      if (!value.is_number_integer()) throw InputError("adapter settings: " + key + " must be an integer");
+      (key == "num_samples" ? s.num_samples : s.max_iterations) = value.get<int>();
     } else if (key == "contact_threshold") {
       s.contact_threshold = value.get<double>();
     } else if (key == "seed") {

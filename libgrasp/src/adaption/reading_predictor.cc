@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace grasp {
@@ -60,9 +61,20 @@ Eigen::MatrixXd ReadingPrediction::SampleFeatures(int m, Rng& rng) const {
     throw std::invalid_argument("ReadingPrediction::Sample: m = " + std::to_string(m) +
                                 " must be >= 1");
   }
-  Eigen::MatrixXd z(mean.size(), m);
-  for (int i = 0; i < m; ++i) z.col(i) = rng.NormalVector(static_cast<int>(mean.size()));
-  return SampleFeatures(z);
+  return SampleFeatures(StandardNormals(static_cast<int>(mean.size()), m, rng));
+}
+
+Eigen::MatrixXd ReadingPrediction::StandardNormals(int rows, int cols, Rng& rng) {
+  Eigen::MatrixXd z(rows, cols);
+  double* data = z.data();
+  const Eigen::Index n = z.size();
+  for (Eigen::Index i = 0; i < n; i += 2) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - rng.Uniform()));  // 1 - U in (0, 1]
+    const double angle = 2.0 * std::numbers::pi * rng.Uniform();
+    data[i] = radius * std::cos(angle);
+    if (i + 1 < n) data[i + 1] = radius * std::sin(angle);
+  }
+  return z;
 }
 
 std::vector<TactileReading> ReadingPrediction::Sample(int m, Rng& rng) const {

@@ -278,6 +278,10 @@ void from_json(const nlohmann::json& j, PredictorSettings& s) {
   s = PredictorSettings{};
   for (const auto& [key, value] : j.items()) {
     if (!value.is_number()) throw InputError("predictor settings: " + key + " must be a number");
+    const bool integer = key == "num_variance_bins" || key == "min_entering_cells";
+    if (integer && !value.is_number_integer()) {
+      throw InputError("predictor settings: " + key + " must be an integer");
+    }
     if (key == "num_variance_bins") {
       s.num_variance_bins = value.get<int>();
     } else if (key == "prior_samples") {

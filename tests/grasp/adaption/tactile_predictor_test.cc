@@ -184,6 +184,36 @@ TEST(TactilePredictor, SampleIsClampedAndSeeded) {
   GRASP_EXPECT_THROW_MESSAGE(prediction.Sample(0, a), std::invalid_argument, "m = 0");
 }
 
+TEST(ReadingPrediction, StandardNormalsHaveUnitMoments) {
+  Rng rng(12);
+  const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(101, 99, rng);  // odd size
+  const double n = static_cast<double>(z.size());
+  const double mean = z.mean();
+  const double var = (z.array() - mean).square().sum() / (n - 1);
+  // 9999 draws: standard errors 0.01 (mean) and 0.014 (variance); 5 SE.
+  EXPECT_NEAR(mean, 0.0, 0.05);
+  EXPECT_NEAR(var, 1.0, 0.07);
+  // Neighbouring entries (a Box-Muller pair) are uncorrelated.
+  double pair_sum = 0.0;
+  for (Eigen::Index i = 0; i + 1 < z.size(); i += 2) pair_sum += z.data()[i] * z.data()[i + 1];
+  EXPECT_NEAR(pair_sum / (n / 2), 0.0, 0.07);  // SE of the mean product: 1 / sqrt(5000)
+}
+
+TEST(PredictorSettings, JsonIsChecked) {
+  const auto s = nlohmann::json::parse(R"({"num_variance_bins": 4, "min_variance": 1e-5})")
+                     .get<PredictorSettings>();
+  EXPECT_EQ(s.num_variance_bins, 4);
+  EXPECT_EQ(s.min_variance, 1e-5);
+  GRASP_EXPECT_THROW_MESSAGE(nlohmann::json::parse(R"({"bins": 4})").get<PredictorSettings>(),
+                             InputError, "unknown key 'bins'");
+  GRASP_EXPECT_THROW_MESSAGE(
+      nlohmann::json::parse(R"({"num_variance_bins": 0})").get<PredictorSettings>(), InputError,
+      "num_variance_bins = 0");
+  GRASP_EXPECT_THROW_MESSAGE(
+      nlohmann::json::parse(R"({"min_entering_cells": 1.5})").get<PredictorSettings>(),
+      InputError, "must be an integer");
+}
+
 TEST(TactilePredictor, SaveLoadRoundTripIsExact) {
   const TactilePredictor& predictor = BlobPredictor();
   const auto path = std::filesystem::temp_directory_path() /

@@ -39,9 +39,13 @@ struct ReadingPrediction {
   Eigen::MatrixXd SampleFeatures(int m, Rng& rng) const;
   /// The same draws as SampleFeatures(m, rng), as readings with pad poses X_HP.
   std::vector<TactileReading> Sample(int m, Rng& rng) const;
-  /// Column i of SampleFeatures for given standard normal draws z (feature_dim x m): lets
+  /// The draws for given standard normals z (feature_dim x m, e.g. from StandardNormals): lets
   /// callers share draws between predictions (common random numbers).
+  /// Throws std::invalid_argument if z.rows() != feature_dim.
   Eigen::MatrixXd SampleFeatures(const Eigen::MatrixXd& z) const;
+  /// A rows x cols matrix of independent standard normals from `rng` (Box-Muller using both
+  /// values of each pair, filled column by column).
+  static Eigen::MatrixXd StandardNormals(int rows, int cols, Rng& rng);
 };
 
 /// g(x_n, alpha): the distribution of the next reading. Implementations are immutable after
