@@ -79,6 +79,22 @@ TEST(TactilePredictor, IntegerShiftWithoutEnteringCellsIsExact) {
   EXPECT_EQ(lateral.pads[1].bottomRows(5), current.pads[1].topRows(5));
 }
 
+TEST(TactilePredictor, DisplacementIsExpressedInEachPadsFrame) {
+  const TactilePredictor& predictor = BlobPredictor();
+  TactileReading current = RandomReading(3);
+  // Pad 0 turned about its normal: x_P = y_H, z_P = -x_H, so y_P = z_P x x_P = -z_H.
+  current.X_HP[0].linear() << 0, 0, -1,  //
+      1, 0, 0,                           //
+      0, -1, 0;
+  const double pitch = WorldLayout().pitch_m;
+  // Approaching 2 pitches is d_P = (0, -2 pitch, 0) on pad 0: next(r, c) = current(r - 2, c);
+  // on pad 1 (x_P = z_H) it is still next(r, c) = current(r, c + 2).
+  const TactileReading mean =
+      predictor.Predict(current, {"approach", Eigen::Vector3d(0, 0, 2 * pitch)}).MeanReading();
+  EXPECT_EQ(mean.pads[0].bottomRows(4), current.pads[0].topRows(4));
+  EXPECT_EQ(mean.pads[1].leftCols(12), current.pads[1].rightCols(12));
+}
+
 TEST(TactilePredictor, HalfTaxelShiftInterpolatesBilinearly) {
   const TactilePredictor& predictor = BlobPredictor();
   const TactileReading current = RandomReading(2);
