@@ -1,7 +1,10 @@
 #include "grasp/adaption/prediction_metrics.h"
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
+
+#include <nlohmann/json.hpp>
 
 #include "grasp/adaption/naive_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
@@ -62,15 +65,17 @@ TEST(PredictionMetrics, MatchesTheClosedFormOnASmallCase) {
 TEST(PredictionMetrics, ShiftPredictorBeatsNaiveInTheBlobWorld) {
   const ActionSet actions;
   const auto train = testing::BlobTransitions(actions, 150, 7);
-  const auto test = testing::BlobTransitions(actions, 60, 99);
+  const auto test = testing::BlobTransitions(actions, 200, 99);
   const TactilePredictor shift = TactilePredictor::Train(testing::WorldLayout(), train);
   const NaivePredictor naive = NaivePredictor::Train(testing::WorldLayout(), train);
   const testing::CentredContactClassifier classifier;
-  const PredictionSummary s = EvaluatePredictor(shift, test, classifier, 20, 3);
-  const PredictionSummary n = EvaluatePredictor(naive, test, classifier, 20, 3);
+  const PredictionSummary s = EvaluatePredictor(shift, test, classifier, 50, 1);
+  const PredictionSummary n = EvaluatePredictor(naive, test, classifier, 50, 1);
+  // The figures of docs/prediction.md's table.
+  std::cout << nlohmann::json(s).dump() << "\n" << nlohmann::json(n).dump() << "\n";
   EXPECT_EQ(s.predictor, "shift");
   EXPECT_EQ(n.predictor, "naive");
-  EXPECT_EQ(s.count, 60);
+  EXPECT_EQ(s.count, 200);
   EXPECT_DOUBLE_EQ(s.mean_p_truth, n.mean_p_truth);  // the same truths
   // The world is exactly a moving blob: the shift model's error is noise-level (0.01-0.02),
   // the naive one's is the blob's displacement (0.2); margins of 2x are far from both.
