@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// The objects of the testbed by id: YCB objects from a mirror directory, built-in stand-ins when
+/// there is none, and procedural shapes ("proc_box_0003") in either case.
+///
+/// YCB objects: the visual mesh (textured.obj) and the convex parts (textured_coacd_*.stl) are read
+/// in the scan frame M. The solid is the union of the convex hulls of the parts (what the simulator
+/// collides with); its volume, centroid and unit-density inertia are exact polyhedral integrals
+/// (mass_properties.h). The centroid becomes p_MOcm and all geometry is shifted into O. The mass
+/// is the manifest's unless its implied density (mass / volume) lies outside the plausible range
+/// of the object's material (materials.yaml); then it is volume x the material's density, and the
+/// load report says so (docs/objects.md lists the corrections). Inertia = mass / volume x the
+/// unit-density inertia. Friction and material name come from materials.yaml.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grasp_sim/material_table.h"
+#include "grasp_sim/object_model.h"
+#include "grasp_sim/procedural_objects.h"
+#include "grasp_sim/stand_ins.h"
+#include "grasp_sim/ycb_manifest.h"
+
+namespace grasp::sim {
+
+/// The outcome of checking a manifest mass against the object's volume and material.
+struct MassCheck {
+  double manifest_mass_kg = 0.0;       ///< as published [kg]
+  double volume_m3 = 0.0;              ///< union of the convex hulls [m^3]
+  double implied_density_kg_m3 = 0.0;  ///< manifest_mass_kg / volume_m3
+  std::string material;                ///< material whose plausible range was used
+  double min_density_kg_m3 = 0.0;      ///< that range
+  double max_density_kg_m3 = 0.0;
+  bool corrected = false;              ///< true if mass_kg != manifest_mass_kg
+  double mass_kg = 0.0;                ///< the mass used [kg]
+};
+
+/// An object and what was found while loading it.
+struct ObjectLoadReport {
+  ObjectModel model;
+  std::optional<MassCheck> mass_check;  ///< YCB objects only
+  double mesh_volume_m3 = 0.0;  ///< YCB: volume of the parts' own (dented) meshes, for comparison
+};
+
+/// Where the object assets are: $GRASP_ASSETS_DIR/objects if GRASP_ASSETS_DIR is set, else the
+/// first `assets/objects` holding materials.yaml found walking up from the working directory, then
+/// from the running program's folder.
+/// @throws InputError when none is found.
+std::filesystem::path DefaultObjectAssetsDir();
+
+/// Loads objects by id. Immutable after construction; Load may be called from several threads.
+class ObjectLibrary {
+ public:
+  /// @param ycb_dir  the YCB mirror (see ResolveYcbDir), or nullopt for stand-ins
+  /// @param assets_dir  folder with materials.yaml and stand_ins.tsv
+  /// @param procedural  ranges of procedural shapes
+  /// @throws InputError for a bad YCB directory (YcbManifest::Load) or a bad asset file.
+  explicit ObjectLibrary(std::optional<std::filesystem::path> ycb_dir,
+                         const std::filesystem::path& assets_dir = DefaultObjectAssetsDir(),
+                         ProceduralParams procedural = {});
+
+  /// The object `id`: a YCB id, a stand-in id (without a mirror) or a procedural id.
+  /// @throws InputError for an unknown id (naming it and the manifest), for a YCB id without a
+  ///   mirror that has no stand-in (stand-ins exist only for the test set), or for a broken mesh.
+  ObjectModel Load(std::string_view id) const { return LoadWithReport(id).model; }
+  /// As Load, with the mass check of YCB objects.
+  ObjectLoadReport LoadWithReport(std::string_view id) const;
+
+  /// True when there is no YCB mirror and YCB ids load as primitive stand-ins.
+  bool using_stand_ins() const { return !manifest_.has_value(); }
+  /// The loadable non-procedural ids: the manifest's, or the stand-ins'.
+  std::vector<std::string> ids() const;
+  /// One line for logs and reports: the mirror's path, or a loud note that stand-ins are used.
+  std::string SourceDescription() const;
+
+  const MaterialTable& materials() const { return materials_; }
+  const std::optional<YcbManifest>& manifest() const { return manifest_; }
+  const StandInTable& stand_ins() const { return stand_ins_; }
+  const ProceduralParams& procedural_params() const { return procedural_; }
+
+ private:
+  ObjectLoadReport LoadYcb(const YcbManifestEntry& entry) const;
+
+  std::optional<YcbManifest> manifest_;
+  MaterialTable materials_;
+  StandInTable stand_ins_;
+  ProceduralParams procedural_;
+};
+
+/// The mass check rule on its own: `manifest_mass_kg` over `volume_m3` against `material`.
+MassCheck CheckMass(double manifest_mass_kg, double volume_m3, const Material& material);
+
+}  // namespace grasp::sim
