@@ -27,9 +27,9 @@ materials:
     density_kg_m3: 900
     plausible_density_kg_m3: [150, 1500]
   plastic:               # moulded plastic items and bottles, solid or hollow, full or empty
-    friction: 0.5
+    friction: 0.5        # (up to 2000: dense tools like the drill, whose hulls are tight)
     density_kg_m3: 400
-    plausible_density_kg_m3: [40, 1500]
+    plausible_density_kg_m3: [40, 2000]
   hollow_toy_plastic:    # thin-walled toy parts (duplo bricks, toy-airplane parts): mostly air
     friction: 0.5
     density_kg_m3: 250
@@ -54,10 +54,10 @@ materials:
     friction: 0.35
     density_kg_m3: 1500
     plausible_density_kg_m3: [900, 2700]
-  rubber:                # balls and rubber-coated items
-    friction: 0.9
+  rubber:                # balls and rubber-coated items (up to 2000: the golf ball's hulls are
+    friction: 0.9        # 37% smaller than the ball, which pushes its implied density to 1790)
     density_kg_m3: 300
-    plausible_density_kg_m3: [50, 1500]
+    plausible_density_kg_m3: [50, 2000]
   leather_ball:          # stitched balls with a cork/yarn core
     friction: 0.7
     density_kg_m3: 700

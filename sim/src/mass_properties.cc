@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <LinearMath/btConvexHullComputer.h>
 
 namespace grasp::sim {
@@ -61,9 +63,14 @@ HullMesh ConvexHullMesh(const Eigen::Matrix3Xd& points) {
   hull.compute(copy.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(copy.cols()),
                0.0, 0.0);
   if (hull.vertices.size() < 4 || hull.faces.size() < 4) return mesh;
+  // btConvexHullComputer works on quantised coordinates (its output vertices are off by ~1e-4 of
+  // the extent): keep its faces but snap every hull vertex back onto the nearest input point.
   mesh.vertices.resize(3, hull.vertices.size());
   for (int i = 0; i < hull.vertices.size(); ++i) {
-    mesh.vertices.col(i) << hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z();
+    const Eigen::Vector3d v(hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z());
+    Eigen::Index nearest = 0;
+    (points.colwise() - v).colwise().squaredNorm().minCoeff(&nearest);
+    mesh.vertices.col(i) = points.col(nearest);
   }
   const Eigen::Vector3d centre = mesh.vertices.rowwise().mean();  // inside a convex hull
   std::vector<Eigen::Vector3i> triangles;

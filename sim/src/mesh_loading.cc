@@ -15,8 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_SortByPType | aiProcess_FindDegenerates;
+// No aiProcess_FindDegenerates: the visual mesh keeps every triangle of the file.
+constexpr unsigned kImportFlags =
+    aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
 
 const aiScene* Import(Assimp::Importer& importer, const fs::path& file) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": mesh file not found");

@@ -1,0 +1,93 @@
+#include "grasp_sim/object_set.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "grasp/common/error.h"
+#include "grasp_sim/ycb_manifest.h"
+#include "test_utilities/object_test_utilities.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using grasp::testing::ScopedTempDir;
+using grasp::testing::WriteTextFile;
+
+fs::path SetFile(const char* name) {
+  return grasp::testing::SourceDir() / "assets" / "objects" / name;
+}
+
+std::vector<std::string> BriefTestIds() {
+  // BRIEF.md, "Test set (42, fixed)", as YCB number prefixes.
+  std::istringstream in(
+      "002 003 004 005 006 007 008 009 010 011 013 014 015 016 017 018 019 021 022 024 025 033 "
+      "035 036 037 038 040 042 043 044 048 050 051 052 053 054 055 056 057 058 061 077");
+  std::vector<std::string> out;
+  for (std::string n; in >> n;) out.push_back(n);
+  return out;
+}
+
+TEST(ObjectSet, TestSetIsTheBriefsFortyTwo) {
+  const ObjectSet set = LoadObjectSet(SetFile("test_set.yaml"));
+  const std::vector<std::string> ids = set.ids();
+  const std::vector<std::string> numbers = BriefTestIds();
+  ASSERT_EQ(ids.size(), 42u);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_EQ(ids[i].substr(0, 4), numbers[i] + "_");
+    EXPECT_FALSE(set.entries[i].why.empty());
+  }
+}
+
+TEST(ObjectSet, TrainingSetIsDisjointAndHasProceduralShapes) {
+  const ObjectSet test = LoadObjectSet(SetFile("test_set.yaml"));
+  const ObjectSet training = LoadObjectSet(SetFile("training_set.yaml"));
+  EXPECT_NO_THROW(CheckDisjoint(training, test));
+  const std::size_t listed = static_cast<std::size_t>(
+      std::count_if(training.entries.begin(), training.entries.end(),
+                    [](const ObjectSetEntry& e) { return !e.procedural; }));
+  EXPECT_EQ(listed, 33u);  // the mirror's 75 objects minus the 42 test objects
+  EXPECT_EQ(LoadObjectSet(SetFile("training_set.yaml"), 5).entries.size(), listed + 5);
+  const ObjectSet none = LoadObjectSet(SetFile("training_set.yaml"), 0);
+  EXPECT_EQ(none.entries.size(), listed);
+  EXPECT_EQ(training.entries[listed].id, "proc_box_0000");
+  EXPECT_EQ(training.entries[listed + 1].id, "proc_cylinder_0001");
+  EXPECT_THROW(CheckDisjoint(test, test), InputError);
+}
+
+TEST(ObjectSet, TrainingSetListsEveryOtherMirrorObject) {
+  const auto dir = grasp::testing::YcbDir();
+  if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
+  const YcbManifest manifest = YcbManifest::Load(*dir);
+  const ObjectSet test = LoadObjectSet(SetFile("test_set.yaml"));
+  const ObjectSet training = LoadObjectSet(SetFile("training_set.yaml"), 0);
+  std::vector<std::string> listed;
+  for (const ObjectSetEntry& e : test.entries) listed.push_back(e.id);
+  for (const ObjectSetEntry& e : training.entries) listed.push_back(e.id);
+  std::vector<std::string> mirror = manifest.ids();
+  std::sort(listed.begin(), listed.end());
+  std::sort(mirror.begin(), mirror.end());
+  EXPECT_EQ(listed, mirror);
+}
+
+TEST(ObjectSet, BadFilesNameTheProblem) {
+  ScopedTempDir tmp;
+  const fs::path file = tmp.path() / "set.yaml";
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "not found");
+  WriteTextFile(file, "name: x\nobjects:\n  - id: a\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "objects[0] (id 'a').why");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, use: maybe}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "'maybe' is not true/false");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w}\n  - {id: a, why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "id 'a' listed twice");
+  WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [box, torus], why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "procedural.kinds[1]");
+  WriteTextFile(file, "name: [unclosed\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "YAML error");
+}
+
+}  // namespace
+}  // namespace grasp::sim
