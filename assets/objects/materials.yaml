@@ -34,6 +34,10 @@ materials:
     friction: 0.5
     density_kg_m3: 250
     plausible_density_kg_m3: [80, 500]
+  toy_assembly:          # an assembled toy whose few convex hulls enclose much air (072-a airplane)
+    friction: 0.5
+    density_kg_m3: 100
+    plausible_density_kg_m3: [20, 500]
   wood:                  # solid hardwood blocks
     friction: 0.6
     density_kg_m3: 650
@@ -132,6 +136,7 @@ objects:
   065-: plastic
   070-a_colored_wood_blocks: wood_set
   070-b_colored_wood_blocks: wood
+  072-a_toy_airplane: toy_assembly
   072-: hollow_toy_plastic
   073-: hollow_toy_plastic
   077_rubiks_cube: plastic

@@ -1,6 +1,8 @@
 #include "grasp_sim/object_library.h"
 #include "grasp_sim/object_set.h"
 
+#include <set>
+
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -84,15 +86,26 @@ TEST(ObjectLibrary, DoubtfulMassesAreCorrectedAndTrustedOnesKept) {
   const auto dir = YcbDir();
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
   const ObjectLibrary library(*dir, AssetsDir());
-  const ObjectLoadReport marbles = library.LoadWithReport("063-a_marbles");
-  ASSERT_TRUE(marbles.mass_check.has_value());
-  EXPECT_TRUE(marbles.mass_check->corrected);  // 1 g for a 9 cm heap of glass
-  EXPECT_GT(marbles.model.mass_kg, 0.1);
-  for (const std::string& id : TestIds()) {
+  // The corrections that docs/objects.md lists: all in the doubtful families, none a test object.
+  const std::set<std::string> expected = {
+      "063-a_marbles",      "063-b_marbles",      "070-a_colored_wood_blocks",
+      "072-c_toy_airplane", "072-d_toy_airplane", "072-e_toy_airplane",
+      "073-a_lego_duplo",   "073-b_lego_duplo",   "073-c_lego_duplo",
+      "073-f_lego_duplo"};
+  std::set<std::string> corrected;
+  for (const std::string& id : library.ids()) {
     const ObjectLoadReport report = library.LoadWithReport(id);
-    EXPECT_FALSE(report.mass_check->corrected)
-        << id << ": implied density " << report.mass_check->implied_density_kg_m3;
+    ASSERT_TRUE(report.mass_check.has_value());
+    const MassCheck& check = *report.mass_check;
+    if (check.corrected) {
+      corrected.insert(id);
+      EXPECT_GE(check.mass_kg / check.volume_m3, check.min_density_kg_m3) << id;
+      EXPECT_LE(check.mass_kg / check.volume_m3, check.max_density_kg_m3) << id;
+    } else {
+      EXPECT_EQ(report.model.mass_kg, check.manifest_mass_kg) << id;
+    }
   }
+  EXPECT_EQ(corrected, expected);
 }
 
 TEST(ObjectLibrary, StandInsForAllTestObjects) {
