@@ -1,5 +1,6 @@
 #include "grasp_sim/procedural_objects.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <stdexcept>
@@ -19,6 +20,9 @@ void CheckParams(const ProceduralParams& p) {
   }
   if (!(p.min_density_kg_m3 > 0.0 && p.min_density_kg_m3 <= p.max_density_kg_m3)) {
     throw std::invalid_argument("ProceduralParams: need 0 < min_density_kg_m3 <= max_density_kg_m3");
+  }
+  if (!(p.max_mass_kg > 0.0)) {
+    throw std::invalid_argument("ProceduralParams: max_mass_kg must be > 0");
   }
   if (!(p.friction > 0.0)) throw std::invalid_argument("ProceduralParams: friction must be > 0");
 }
@@ -106,7 +110,7 @@ ObjectModel MakeProceduralObject(ProceduralKind kind, Rng& rng, const Procedural
   model.friction = params.friction;
   model.visual.rgb << 0.55, 0.6, 0.7;
   const MassProperties props = BuildShape(kind, size, params, &model);
-  model.mass_kg = density * props.volume_m3;
+  model.mass_kg = std::min(density * props.volume_m3, params.max_mass_kg);
   model.I_O = props.InertiaForMass(model.mass_kg);
   return model;
 }

@@ -7,7 +7,8 @@
 /// Sizes: the dimensions a grasp closes across (box x and y, cylinder diameter, sphere diameter,
 /// ellipsoid x and y) are drawn uniformly in [min_size_m, max_grasp_width_m]; the remaining one
 /// (box z, cylinder height, ellipsoid z) in [min_size_m, max_length_m]. The density is drawn
-/// uniformly in [min_density_kg_m3, max_density_kg_m3] and mass = density x volume.
+/// uniformly in [min_density_kg_m3, max_density_kg_m3] and mass = density x volume, capped at
+/// max_mass_kg (a capped shape is lighter than its drawn density says).
 
 #include <cstdint>
 #include <string>
@@ -33,7 +34,9 @@ struct ProceduralParams {
   double max_length_m = 0.200;       ///< largest non-closing dimension [m]
   double min_density_kg_m3 = 150.0;  ///< lightest: a packed cardboard box [kg/m^3]
   double max_density_kg_m3 = 1000.0; ///< heaviest: a full drink bottle [kg/m^3]
-  double friction = 0.6;             ///< Coulomb friction of every procedural shape
+  double max_mass_kg = 1.2;          ///< cap: just above the heaviest test object (1.131 kg) [kg]
+  double friction = 0.6;             ///< Coulomb friction (ObjectLibrary uses materials.yaml's
+                                     ///< "procedural" entry instead)
   int ellipsoid_rings = 8;           ///< hull tessellation of ellipsoids (pole-to-pole bands)
   int ellipsoid_segments = 16;       ///< hull tessellation of ellipsoids (around)
   std::uint64_t seed = 20240611;     ///< base seed of id-determined shapes (see below)

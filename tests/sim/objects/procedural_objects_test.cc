@@ -55,6 +55,7 @@ TEST(ProceduralObjects, SizesAndDensitiesStayInRange) {
       props = CylinderMassProperties(part.radius_m, part.half_height_m);
     }
     if (part.kind == ConvexPart::Kind::kHull) props = HullMassProperties(part.points_P);
+    EXPECT_LE(model.mass_kg, params.max_mass_kg) << model.id;
     const double density = model.mass_kg / props.volume_m3;
     EXPECT_GE(density, params.min_density_kg_m3 * (1 - kRoundingTol)) << model.id;
     EXPECT_LE(density, params.max_density_kg_m3 * (1 + kRoundingTol)) << model.id;
