@@ -214,4 +214,14 @@ void AppendMesh(const TriangleMesh& part, const Eigen::Isometry3d& X_MP, Triangl
       part.triangles.array() + static_cast<int>(n0);
 }
 
+TriangleMesh MakeEllipsoidMesh(const Eigen::Vector3d& semi_axes_m, int rings, int segments,
+                               const Eigen::Vector3d& rgb) {
+  if (!(semi_axes_m.minCoeff() > 0.0)) {
+    throw std::invalid_argument("MakeEllipsoidMesh: semi-axes must be positive");
+  }
+  TriangleMesh mesh = MakeSphereMesh(1.0, rings, segments, rgb);
+  mesh.vertices_O = semi_axes_m.asDiagonal() * mesh.vertices_O;
+  return mesh;
+}
+
 }  // namespace grasp::sim
