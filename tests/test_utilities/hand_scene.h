@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// Helpers for sim tests of the hand: the project's hand, a top-down hand pose, a box on the table.
+
+#include <filesystem>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp_sim/builtin_shapes.h"
+#include "grasp_sim/urdf_hand_loader.h"
+#include "grasp_sim/world.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp::testing {
+
+/// The project's hand description file.
+inline std::filesystem::path HandYaml() { return SourceDir() / "assets/hands/two_finger_adaptive.yaml"; }
+/// The project's simulation config file.
+inline std::filesystem::path SimYaml() { return SourceDir() / "assets/configs/sim.yaml"; }
+
+/// A hand pose looking straight down (z_H = -z_W, x_H = x_W) with the palm centre at p_WH.
+inline Eigen::Isometry3d TopDownPose(const Eigen::Vector3d& p_WH) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.translation() = p_WH;
+  return X;
+}
+
+/// Pose of an object standing on the table at (x, y) with its lowest point at z_W = 0.
+inline Eigen::Isometry3d RestingPose(const sim::ObjectModel& model, double x, double y) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, sim::LowestPointBelowOrigin(model));
+  return X;
+}
+
+}  // namespace grasp::testing
