@@ -4,7 +4,9 @@ physics:
   solver_iterations: 100              # sequential-impulse iterations per step [-]
   gravity_m_s2: -9.81                 # along z_W [m/s^2]
   erp: 0.2                            # contact/joint error reduction per step [-]
-  mimic_erp: 1.0                      # extra position feedback of the <mimic> gear constraints [-]
+  mimic_erp: 2.0                      # position feedback gain of the <mimic> gear constraints [-]:
+                                      # the gear row corrects mimic_erp * erp of its angle error per
+                                      # step; 1.0 left 0.8 deg under a 40 N grip, 2.0 leaves 0.4 deg
   table_half_extents_m: [0.5, 0.5, 0.05]  # static table box; its top face is z_W = 0 [m]
   table_friction: 0.8                 # table Coulomb friction coefficient [-]
   fault_max_speed_m_s: 20.0           # an object or hand faster than this is a simulation fault [m/s]
@@ -14,7 +16,6 @@ executor:
   pregrasp_distance_m: 0.08     # pre-grasp pose = grasp pose backed off along -z_H by this [m]
   approach_speed_m_s: 0.10      # hand speed while approaching along z_H [m/s]
   hand_max_force_n: 2000.0      # force bound of the constraint that moves the hand [N]
-  hand_max_torque_n_m: 200.0    # torque bound of that constraint [N m]
   preshape_time_s: 0.6          # time given to open the fingers to the preshape [s]
   close_timeout_s: 3.0          # closing stops here if the fingers never stall [s]
   settle_time_s: 0.3            # hold still after the stall before the reading [s]

@@ -60,24 +60,24 @@ ObjectModel BuiltInObject(const std::string& name) {
   throw InputError("unknown object '" + name + "' (built-in objects: " + known + ")");
 }
 
-double LowestPointBelowOrigin(const ObjectModel& model) {
-  double lowest = std::numeric_limits<double>::infinity();
+double ExtentAlongAxis(const ObjectModel& model, const Eigen::Vector3d& u_O) {
+  double extent = -std::numeric_limits<double>::infinity();
   for (const ConvexPart& part : model.parts) {
-    const Eigen::Vector3d z_P = part.X_OP.linear().transpose() * Eigen::Vector3d::UnitZ();  // z_O in P
-    double reach = 0.0;  // support of the part along -z_O, measured from the part origin
+    const Eigen::Vector3d u_P = part.X_OP.linear().transpose() * u_O;
+    double reach = 0.0;  // support of the part along u, measured from the part origin
     switch (part.kind) {
-      case ConvexPart::Kind::kBox: reach = part.half_extents_m.dot(z_P.cwiseAbs()); break;
+      case ConvexPart::Kind::kBox: reach = part.half_extents_m.dot(u_P.cwiseAbs()); break;
       case ConvexPart::Kind::kSphere: reach = part.radius_m; break;
       case ConvexPart::Kind::kCylinder:
-        reach = part.half_height_m * std::abs(z_P.z()) + part.radius_m * z_P.head<2>().norm();
+        reach = part.half_height_m * std::abs(u_P.z()) + part.radius_m * u_P.head<2>().norm();
         break;
       case ConvexPart::Kind::kHull:
-        reach = part.points_P.cols() > 0 ? (-(z_P.transpose() * part.points_P)).maxCoeff() : 0.0;
+        reach = part.points_P.cols() > 0 ? (u_P.transpose() * part.points_P).maxCoeff() : 0.0;
         break;
     }
-    lowest = std::min(lowest, part.X_OP.translation().z() - reach);
+    extent = std::max(extent, part.X_OP.translation().dot(u_O) + reach);
   }
-  return -lowest;
+  return extent;
 }
 
 }  // namespace grasp::sim

@@ -133,12 +133,22 @@ void Hand::BuildConstraints() {
     const int link = static_cast<int>(k);
     add(std::make_unique<btMultiBodyJointLimitConstraint>(mb, link, j.lower_rad, j.upper_rad));
     if (j.mimic_leader < 0) continue;
-    // Gear row: q_A + ratio q_B = target, with A the follower and B the leader.
-    auto gear = std::make_unique<btMultiBodyGearConstraint>(mb, link, mb, j.mimic_leader, btVector3(0, 0, 0),
+    // Chains of mimics (d1 -> d0 -> p0) are resolved to their root so that every follower is tied
+    // directly to the driven joint: a chain of gear rows converges much more slowly in PGS.
+    int root = j.mimic_leader;
+    double multiplier = j.mimic_multiplier, offset = j.mimic_offset_rad;
+    while (description_.joints[static_cast<size_t>(root)].mimic_leader >= 0) {
+      const HandJoint& leader = description_.joints[static_cast<size_t>(root)];
+      offset += multiplier * leader.mimic_offset_rad;
+      multiplier *= leader.mimic_multiplier;
+      root = leader.mimic_leader;
+    }
+    // Gear row: q_A + ratio q_B = target, with A the follower and B the root leader.
+    auto gear = std::make_unique<btMultiBodyGearConstraint>(mb, link, mb, root, btVector3(0, 0, 0),
                                                             btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
                                                             btMatrix3x3::getIdentity());
-    gear->setGearRatio(-j.mimic_multiplier);
-    gear->setRelativePositionTarget(j.mimic_offset_rad);
+    gear->setGearRatio(-multiplier);
+    gear->setRelativePositionTarget(offset);
     gear->setErp(world_.config().mimic_erp);
     gear->setMaxAppliedImpulse(j.effort_n_m * dt);
     add(std::move(gear));

@@ -1,6 +1,7 @@
 #pragma once
 // Private helpers for reading YAML files with errors that name the file and the field.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>

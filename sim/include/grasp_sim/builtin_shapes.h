@@ -27,7 +27,12 @@ std::vector<std::string> BuiltInObjectNames();
 /// The built-in object `name`; throws InputError listing the known names when it is unknown.
 ObjectModel BuiltInObject(const std::string& name);
 
+/// Support of the collision parts along the unit direction `u_O`: max over points of p_O . u_O [m].
+double ExtentAlongAxis(const ObjectModel& model, const Eigen::Vector3d& u_O);
+
 /// Height of the object's lowest collision point below O along z_O [m] (to rest it on the table).
-double LowestPointBelowOrigin(const ObjectModel& model);
+inline double LowestPointBelowOrigin(const ObjectModel& model) {
+  return ExtentAlongAxis(model, -Eigen::Vector3d::UnitZ());
+}
 
 }  // namespace grasp::sim

@@ -28,7 +28,7 @@ struct PhysicsConfig {
   int solver_iterations = 100;        ///< sequential-impulse iterations per step
   double gravity_m_s2 = -9.81;        ///< gravity along z_W [m/s^2]
   double erp = 0.2;                   ///< contact/joint error reduction per step [-]
-  double mimic_erp = 1.0;             ///< position feedback of the mimic gear constraints [-]
+  double mimic_erp = 2.0;             ///< position feedback of the mimic gear constraints [-]
   Eigen::Vector3d table_half_extents_m{0.5, 0.5, 0.05};  ///< table box; top at z_W = 0 [m]
   double table_friction = 0.8;        ///< table Coulomb friction [-]
   double fault_max_speed_m_s = 20.0;  ///< faster than this is a simulation fault [m/s]
