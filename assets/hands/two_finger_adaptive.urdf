@@ -6,8 +6,10 @@
      (finger 0) / +y_H (finger 1), so a positive angle always closes. One actuator drives
      finger_0_proximal_joint; every other joint follows it through <mimic>:
        finger_1_proximal_joint = finger_0_proximal_joint        (symmetric closing)
-       finger_0_distal_joint   = -0.8 * finger_0_proximal_joint (pad stays nearly parallel and
-                                                                 tilts inward by 0.2 q: tips first)
+       finger_0_distal_joint   = -1.0 * finger_0_proximal_joint (parallel pinch: the pads stay
+                                                                 parallel to the closing plane, as
+                                                                 a 2F-140 does until the proximal
+                                                                 phalanx meets the object)
        finger_1_distal_joint   = finger_0_distal_joint
      Collision geometry is boxes only; the distal boxes stand 3 mm proud of the
      proximal ones on the inner side so that the pads make the contact. Units: m, kg, kg m^2, rad, N m, rad/s. -->
@@ -79,8 +81,8 @@
     <child link="finger_0_distal"/>
     <origin xyz="0 0 0.08" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.85" upper="0.05" effort="20.0" velocity="2.0"/>
-    <mimic joint="finger_0_proximal_joint" multiplier="-0.8" offset="0"/>
+    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
+    <mimic joint="finger_0_proximal_joint" multiplier="-1.0" offset="0"/>
   </joint>
   <joint name="finger_1_proximal_joint" type="revolute">
     <parent link="palm"/>
@@ -95,7 +97,7 @@
     <child link="finger_1_distal"/>
     <origin xyz="0 0 0.08" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.85" upper="0.05" effort="20.0" velocity="2.0"/>
+    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
     <mimic joint="finger_0_distal_joint" multiplier="1.0" offset="0"/>
   </joint>
 </robot>

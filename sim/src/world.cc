@@ -20,6 +20,9 @@ namespace {
 // Collision margin of every object shape [m]. Bullet's default (4 cm) would inflate hulls visibly;
 // 1 mm keeps the GJK/EPA contact generation robust while staying below the tactile layer depth.
 constexpr double kShapeMargin = 0.001;
+// Perturbation iterations / minimum manifold size of Bullet's multi-point contact generation.
+constexpr int kMultipointIterations = 3;
+constexpr int kMultipointThreshold = 3;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
@@ -101,6 +104,11 @@ struct World::Impl {
 
 World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
   config_.Validate();
+  // Convex-convex pairs (hulls, cylinders) otherwise add one contact point per step; perturbed
+  // multi-point generation fills the manifold at once so that a pad-object contact has a patch and
+  // resists torsion. Box-box pairs use Bullet's box-box detector (up to 4 points) anyway.
+  impl_->collision_config.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
+  impl_->collision_config.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
   impl_->world = std::make_unique<btMultiBodyDynamicsWorld>(&impl_->dispatcher, &impl_->broadphase,
                                                             &impl_->solver, &impl_->collision_config);
   auto* w = impl_->world.get();

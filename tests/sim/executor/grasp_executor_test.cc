@@ -56,11 +56,14 @@ TEST(GraspExecutor, CentredGraspLiftsABox) {
 
 TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeFails) {
   // The fingers are 30 mm wide along y_H; shifting the hand by 25 + 15 - 5 mm along y_H leaves
-  // 5 mm of the 50 mm box face between the pads.
-  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, 0));
+  // 5 mm of the 50 mm box face between the pads. Backing the hand off along -z_H by kBackOffM
+  // leaves only the top 5 mm of the box between the fingertips: the pads hold a 5 x 5 mm patch at
+  // the box's top edge.
+  constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, -kBackOffM));
   const GraspOutcome out = scene.Run();
-  EXPECT_NE(out.status, GraspStatus::kStable) << ToString(out.status);
-  EXPECT_NE(out.status, GraspStatus::kSimFault);
+  EXPECT_TRUE(out.status == GraspStatus::kDropped || out.status == GraspStatus::kSlipped) << ToString(out.status);
+  EXPECT_FALSE(out.contact_links_at_reading.empty());  // it did catch the edge
 }
 
 TEST(GraspExecutor, GraspOnEmptyAirReportsNoContact) {
@@ -69,6 +72,42 @@ TEST(GraspExecutor, GraspOnEmptyAirReportsNoContact) {
   EXPECT_EQ(out.status, GraspStatus::kNoContact);
   EXPECT_TRUE(out.contact_links_at_reading.empty());
   EXPECT_EQ(out.phases.size(), 4u);  // stops at the reading point
+}
+
+// Object pose and hand joints every step of a whole trial plus an adaption action.
+std::vector<double> Trajectory() {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
+  std::vector<double> samples;
+  scene.world.AddPreStepCallback([&] {
+    const Eigen::Isometry3d X = scene.world.object_pose(scene.object);
+    samples.insert(samples.end(), X.data(), X.data() + 16);
+    const Eigen::VectorXd q = scene.hand->joint_positions();
+    samples.insert(samples.end(), q.data(), q.data() + q.size());
+  });
+  scene.executor->Grasp(scene.X_WH_grasp, 0.0);
+  scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
+  scene.executor->LiftAndEvaluate();
+  return samples;
+}
+
+TEST(GraspExecutor, SameCommandsGiveABitIdenticalTrajectory) {
+  const std::vector<double> a = Trajectory();
+  const std::vector<double> b = Trajectory();
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b);  // exact: determinism
+}
+
+TEST(GraspExecutor, AdaptionTranslatesTheHandInItsOwnFrame) {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
+  ASSERT_EQ(scene.executor->Grasp(scene.X_WH_grasp, 0.0).status, GraspStatus::kStable);
+  const Eigen::Isometry3d X_HO_before = scene.executor->ObjectInHand();
+  const GraspOutcome out = scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
+  EXPECT_EQ(out.status, GraspStatus::kStable);
+  EXPECT_TRUE(out.stalled);
+  const Eigen::Vector3d moved = out.X_HO_reading.translation() - X_HO_before.translation();
+  constexpr double kRegraspSlopM = 0.002;  // the object shifts a little when released and regrasped
+  EXPECT_NEAR(moved.y(), -0.008, kRegraspSlopM);  // the hand moved +8 mm along y_H
+  EXPECT_EQ(out.phases.front().name, "open");
 }
 
 }  // namespace

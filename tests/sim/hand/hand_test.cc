@@ -34,7 +34,7 @@ TEST(Hand, LoadsJointsLimitsAndCoupling) {
   EXPECT_EQ(hand.joints[static_cast<size_t>(p1)].mimic_leader, p0);
   EXPECT_EQ(hand.joints[static_cast<size_t>(d0)].mimic_leader, p0);
   EXPECT_EQ(hand.joints[static_cast<size_t>(d1)].mimic_leader, d0);
-  EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(d0)].mimic_multiplier, -0.8);
+  EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(d0)].mimic_multiplier, -1.0);
   EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].lower_rad, 0.0);
   EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].upper_rad, 1.0);
   EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].effort_n_m, 10.0);
