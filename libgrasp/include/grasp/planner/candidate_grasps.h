@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// A geometric grasp generator: hand poses and preshapes placed directly on a segmented cloud,
+/// without any learned prototype. The experiments use it to explore grasps on training objects
+/// before a dictionary exists; the planner uses it to seed its pose search.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp/common/random.h"
+#include "grasp/perception/plane_segmentation.h"
+#include "grasp/perception/point_cloud.h"
+#include "grasp/planner/hand_geometry.h"
+
+namespace grasp {
+
+/// One hand pose with its preshape.
+struct CandidateGrasp {
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();  ///< hand in W (frame H: hand_geometry.h)
+  double opening_m = 0.0;      ///< preshape opening between the pads [m]
+  int num_points_between = 0;  ///< cloud points in the closing region at this pose
+};
+
+/// Parameters of the generator.
+struct CandidateGraspSettings {
+  int num_seed_points = 30;         ///< cloud points (drawn with the rng) the grasps centre on
+  int num_yaw_angles = 4;           ///< closing axes per approach: the local minor axis + k*pi/n
+  bool approach_from_above = true;  ///< z_H = -up_W
+  bool approach_from_camera = true; ///< z_H = horizontal direction from the camera to the seed
+  double pca_radius_m = 0.04;       ///< neighbourhood whose spread picks the closing axis [m]
+  int min_points_between = 8;       ///< fewer cloud points between the pads: rejected
+  int max_collision_points = 0;     ///< more cloud points inside palm/fingers: rejected
+  double table_clearance_m = 0.005; ///< every hand corner stays this high above the table [m]
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  ///< gravity-up in W
+  /// Throws std::invalid_argument naming the bad field.
+  void Validate() const;
+};
+
+/// Places hands on a cloud. Immutable; thread-safe.
+class CandidateGraspGenerator {
+ public:
+  /// Throws std::invalid_argument for a bad hand or settings.
+  CandidateGraspGenerator(HandGeometry hand, CandidateGraspSettings settings = {});
+
+  /// Candidates around `num_seed_points` seeds drawn from `objects_W` with `rng`, for each
+  /// enabled approach and yaw; infeasible ones (too wide, too few points, collision, table) are
+  /// left out. `camera_position_W` is the viewpoint, `table` the support plane if known.
+  std::vector<CandidateGrasp> Generate(const PointCloud& objects_W,
+                                       const Eigen::Vector3d& camera_position_W,
+                                       const std::optional<Plane>& table, Rng& rng) const;
+
+  /// Places the hand with orientation R_WH on the part around `seed_W`: the palm stops
+  /// palm_clearance_m before the first cloud point in its footprint, the pads are centred on
+  /// the points between them and open by their width plus 2 preshape_margin_m. nullopt when the
+  /// part is wider than the hand, too few points lie between the pads, the hand would touch the
+  /// cloud or the table.
+  std::optional<CandidateGrasp> Place(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
+                                      const Eigen::Matrix3d& R_WH,
+                                      const std::optional<Plane>& table) const;
+
+  /// Number of cloud points inside the palm or finger boxes at (X_WH, opening_m).
+  int CountCollisions(const PointCloud& objects_W, const Eigen::Isometry3d& X_WH,
+                      double opening_m) const;
+  /// Lowest height [m] of the hand's outline corners above `table`.
+  double MinHeightAboveTable(const Eigen::Isometry3d& X_WH, double opening_m,
+                             const Plane& table) const;
+
+  const HandGeometry& hand() const { return hand_; }
+  const CandidateGraspSettings& settings() const { return settings_; }
+
+ private:
+  // Closing axis (in W, orthogonal to approach) along which the seed's neighbourhood is thinnest.
+  Eigen::Vector3d MinorAxis(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
+                            const Eigen::Vector3d& approach_W) const;
+
+  HandGeometry hand_;
+  CandidateGraspSettings settings_;
+};
+
+}  // namespace grasp

@@ -1,0 +1,241 @@
+#include "grasp/planner/prototype_learner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "grasp/planner/shape_matching.h"
+
+namespace grasp {
+namespace {
+
+void Require(bool ok, const char* field, double value) {
+  if (!ok) {
+    std::ostringstream msg;
+    msg << "PrototypeLearnerSettings: bad " << field << " = " << value;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+std::vector<Eigen::Vector3d> Downsample(const std::vector<Eigen::Vector3d>& points, double voxel) {
+  PointCloud cloud;
+  for (const auto& p : points) cloud.Append(p, Eigen::Vector3d::UnitZ());
+  return VoxelDownsample(cloud, voxel).points_W;
+}
+
+Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : points) c += p;
+  return c / static_cast<double>(points.size());
+}
+
+using Matrix = std::vector<std::vector<double>>;
+
+// k-means++ style start: first medoid uniform, then each next with probability ~ d^2.
+std::vector<int> SeedMedoids(const Matrix& D, int k, Rng& rng) {
+  const int n = static_cast<int>(D.size());
+  std::vector<int> medoids{static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(n)))};
+  std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  while (static_cast<int>(medoids.size()) < k) {
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      nearest[i] = std::min(nearest[i], D[i][medoids.back()]);
+      total += nearest[i] * nearest[i];
+    }
+    int pick = -1;
+    if (total > 0) {
+      double u = rng.Uniform() * total;
+      for (int i = 0; i < n && pick < 0; ++i) {
+        u -= nearest[i] * nearest[i];
+        if (u < 0 && nearest[i] > 0) pick = i;
+      }
+    }
+    // Duplicates only (or rounding at the end): the lowest-index example not yet chosen.
+    for (int i = 0; i < n && pick < 0; ++i) {
+      if (std::find(medoids.begin(), medoids.end(), i) == medoids.end()) pick = i;
+    }
+    medoids.push_back(pick);
+  }
+  return medoids;
+}
+
+// Alternating k-medoids from `medoids`; returns the cost and fills `assign` (cluster index).
+double RunKMedoids(const Matrix& D, std::vector<int>& medoids, std::vector<int>& assign,
+                   int max_iterations) {
+  const int n = static_cast<int>(D.size());
+  const int k = static_cast<int>(medoids.size());
+  assign.assign(static_cast<std::size_t>(n), 0);
+  double cost = 0.0;
+  for (int it = 0; it < max_iterations; ++it) {
+    cost = 0.0;
+    for (int i = 0; i < n; ++i) {
+      assign[i] = 0;
+      for (int c = 1; c < k; ++c) {
+        if (D[i][medoids[c]] < D[i][medoids[assign[i]]]) assign[i] = c;
+      }
+      // A medoid always belongs to its own cluster (matters for duplicate examples).
+      for (int c = 0; c < k; ++c) {
+        if (medoids[c] == i) assign[i] = c;
+      }
+      cost += D[i][medoids[assign[i]]];
+    }
+    bool changed = false;
+    for (int c = 0; c < k; ++c) {
+      int best = medoids[c];
+      double best_sum = std::numeric_limits<double>::infinity();
+      for (int m = 0; m < n; ++m) {
+        if (assign[m] != c) continue;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) sum += assign[i] == c ? D[i][m] : 0.0;
+        if (sum < best_sum) {
+          best_sum = sum;
+          best = m;
+        }
+      }
+      changed |= best != medoids[c];
+      medoids[c] = best;
+    }
+    if (!changed) break;
+  }
+  return cost;
+}
+
+}  // namespace
+
+void PrototypeLearnerSettings::Validate() const {
+  Require(shape_margin_x_m >= 0, "shape_margin_x_m", shape_margin_x_m);
+  Require(shape_half_width_y_m > 0, "shape_half_width_y_m", shape_half_width_y_m);
+  Require(shape_margin_z_m >= 0, "shape_margin_z_m", shape_margin_z_m);
+  Require(shape_voxel_m > 0, "shape_voxel_m", shape_voxel_m);
+  Require(min_shape_points >= 3, "min_shape_points", min_shape_points);
+  Require(chamfer_cap_m > 0, "chamfer_cap_m", chamfer_cap_m);
+  Require(grasp_weight >= 0, "grasp_weight", grasp_weight);
+  Require(restarts >= 1, "restarts", restarts);
+  Require(max_iterations >= 1, "max_iterations", max_iterations);
+  Require(merge_icp_iterations >= 0, "merge_icp_iterations", merge_icp_iterations);
+  Require(merge_icp_max_distance_m > 0, "merge_icp_max_distance_m", merge_icp_max_distance_m);
+}
+
+PrototypeLearner::PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings)
+    : hand_(hand), settings_(settings) {
+  hand_.Validate();
+  settings_.Validate();
+}
+
+bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WH,
+                                  double opening_m) {
+  objects_W.Validate();
+  if (!(opening_m > 0) || opening_m > hand_.max_opening_m) {
+    std::ostringstream msg;
+    msg << "PrototypeLearner::AddExample: opening_m = " << opening_m << " is outside (0, "
+        << hand_.max_opening_m << "]";
+    throw std::invalid_argument(msg.str());
+  }
+  const Eigen::Matrix3d R = X_WH.linear();
+  if (!X_WH.matrix().allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6) {
+    throw std::invalid_argument("PrototypeLearner::AddExample: X_WH is not a rigid transform");
+  }
+  const Eigen::Isometry3d X_HW = X_WH.inverse();
+  const double half_x = opening_m / 2 + hand_.finger_thickness_m + settings_.shape_margin_x_m;
+  std::vector<Eigen::Vector3d> local_H;
+  for (const auto& p_W : objects_W.points_W) {
+    const Eigen::Vector3d p_H = X_HW * p_W;
+    if (std::abs(p_H.x()) <= half_x && std::abs(p_H.y()) <= settings_.shape_half_width_y_m &&
+        p_H.z() >= -settings_.shape_margin_z_m &&
+        p_H.z() <= hand_.finger_reach_m + settings_.shape_margin_z_m) {
+      local_H.push_back(p_H);
+    }
+  }
+  if (static_cast<int>(local_H.size()) < settings_.min_shape_points) return false;
+  local_H = Downsample(local_H, settings_.shape_voxel_m);
+  const Eigen::Vector3d c_H = Centroid(local_H);
+  PrototypeExample example;
+  for (const auto& p_H : local_H) example.shape_P.push_back(p_H - c_H);
+  example.X_PH = Eigen::Translation3d(-c_H) * Eigen::Isometry3d::Identity();
+  example.opening_m = opening_m;
+  grids_.emplace_back(example.shape_P, settings_.chamfer_cap_m);
+  examples_.push_back(std::move(example));
+  return true;
+}
+
+double PrototypeLearner::ExampleDistance(int i, int j) const {
+  const auto& a = examples_.at(static_cast<std::size_t>(i));
+  const auto& b = examples_.at(static_cast<std::size_t>(j));
+  const double cap = settings_.chamfer_cap_m;
+  const double shape = 0.5 * (MeanCappedDistance(a.shape_P, grids_[static_cast<std::size_t>(j)], cap) +
+                              MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
+  const double grasp = (a.X_PH.translation() - b.X_PH.translation()).norm() +
+                       std::abs(a.opening_m - b.opening_m);
+  return shape + settings_.grasp_weight * grasp;
+}
+
+Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& members,
+                                         int id) const {
+  const PrototypeExample& m = examples_[static_cast<std::size_t>(medoid)];
+  const PointGrid medoid_grid(m.shape_P, settings_.merge_icp_max_distance_m);
+  std::vector<Eigen::Vector3d> merged = m.shape_P;
+  for (const int i : members) {
+    if (i == medoid) continue;
+    const auto& shape = examples_[static_cast<std::size_t>(i)].shape_P;
+    const Eigen::Isometry3d X = AlignIcp(shape, medoid_grid, Eigen::Isometry3d::Identity(),
+                                         settings_.merge_icp_iterations,
+                                         settings_.merge_icp_max_distance_m);
+    for (const auto& p : shape) merged.push_back(X * p);
+  }
+  merged = Downsample(merged, settings_.shape_voxel_m);
+  const Eigen::Vector3d c = Centroid(merged);
+  Prototype prototype;
+  prototype.id = id;
+  for (const auto& p : merged) prototype.shape_P.push_back(p - c);
+  prototype.X_PH = Eigen::Translation3d(-c) * m.X_PH;
+  prototype.preshape_opening_m = m.opening_m;
+  prototype.num_members = static_cast<int>(members.size());
+  return prototype;
+}
+
+LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
+  const int n = num_examples();
+  if (num_prototypes < 1 || num_prototypes > n) {
+    throw std::invalid_argument("PrototypeLearner::Learn: num_prototypes = " +
+                                std::to_string(num_prototypes) + " must be in [1, " +
+                                std::to_string(n) + "] (the number of examples)");
+  }
+  Matrix D(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) D[i][j] = D[j][i] = ExampleDistance(i, j);
+  }
+  std::vector<int> best_medoids;
+  std::vector<int> best_assign;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < settings_.restarts; ++r) {
+    std::vector<int> medoids = SeedMedoids(D, num_prototypes, rng);
+    std::vector<int> assign;
+    const double cost = RunKMedoids(D, medoids, assign, settings_.max_iterations);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_medoids = medoids;
+      best_assign = assign;
+    }
+  }
+  // Prototype ids in the order of their medoids' example index.
+  std::vector<int> order(static_cast<std::size_t>(num_prototypes));
+  for (int c = 0; c < num_prototypes; ++c) order[c] = c;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return best_medoids[a] < best_medoids[b]; });
+  std::vector<int> id_of_cluster(static_cast<std::size_t>(num_prototypes));
+  for (int id = 0; id < num_prototypes; ++id) id_of_cluster[order[id]] = id;
+  std::vector<Prototype> prototypes;
+  for (int id = 0; id < num_prototypes; ++id) {
+    std::vector<int> members;
+    for (int i = 0; i < n; ++i) if (best_assign[i] == order[id]) members.push_back(i);
+    prototypes.push_back(MergeCluster(best_medoids[order[id]], members, id));
+  }
+  std::vector<int> example_prototype;
+  for (int i = 0; i < n; ++i) example_prototype.push_back(id_of_cluster[best_assign[i]]);
+  return LearnedPrototypes{PrototypeDictionary(std::move(prototypes), hand_),
+                           std::move(example_prototype), best_cost};
+}
+
+}  // namespace grasp
