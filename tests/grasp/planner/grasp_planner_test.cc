@@ -1,0 +1,128 @@
+#include "grasp/planner/grasp_planner.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "grasp/planner/candidate_grasps.h"
+#include "grasp/planner/prototype_learner.h"
+#include "test_utilities/planner_training.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp {
+namespace {
+
+using testing::ClosingLineToAxis;
+using testing::PerceiveSynthetic;
+using testing::RenderDepth;
+using testing::SceneCylinder;
+using testing::StandardCamera;
+using testing::SyntheticScene;
+
+// The test cylinder (not among the training shapes): r = 32 mm, 14 cm tall, off-centre.
+const Eigen::Vector2d kAxis(0.03, -0.02);
+SyntheticScene TestCylinder() {
+  SyntheticScene s;
+  s.cylinders.push_back(SceneCylinder{kAxis, 0.032, 0.14});
+  return s;
+}
+
+const PrototypeDictionary& Dictionary() {
+  static const PrototypeDictionary dictionary = [] {
+    PrototypeLearner learner{HandGeometry{}};
+    testing::AddSyntheticExperience(learner, 3, 40);
+    Rng rng(3);
+    return learner.Learn(4, rng).dictionary;
+  }();
+  return dictionary;
+}
+
+DepthImage TestImage(const SyntheticScene& s, std::uint64_t seed) {
+  Rng noise(seed);
+  return RenderDepth(s, StandardCamera(0.8), {}, 0.001, &noise);
+}
+
+TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 21);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  Rng rng1(4);
+  Rng rng2(4);
+  const auto a = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng1);
+  const auto b = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng2);
+  ASSERT_GT(a.size(), 20u);
+  ASSERT_EQ(a.size(), b.size());
+  constexpr double kRotationTolerance = 1e-9;  // HandRotation builds an orthonormal frame
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].X_WH.matrix(), b[i].X_WH.matrix());
+    const Eigen::Matrix3d R = a[i].X_WH.linear();
+    GRASP_EXPECT_MATRIX_NEAR(R.transpose() * R, Eigen::Matrix3d::Identity(), kRotationTolerance);
+    EXPECT_NEAR(R.determinant(), 1.0, kRotationTolerance);
+    EXPECT_LE(a[i].opening_m, generator.hand().max_opening_m);
+    EXPECT_EQ(generator.CountCollisions(scene.objects_W, a[i].X_WH, a[i].opening_m), 0);
+    EXPECT_GE(generator.MinHeightAboveTable(a[i].X_WH, a[i].opening_m, *scene.table),
+              generator.settings().table_clearance_m - 1e-9);
+    EXPECT_GE(a[i].num_points_between, generator.settings().min_points_between);
+  }
+}
+
+TEST(GraspPlanner, GraspOnACylinderIsCentredAndClosesAcrossIt) {
+  const GraspPlanner planner(Dictionary());
+  Rng rng(8);
+  const GraspPlan plan = planner.Plan(TestImage(TestCylinder(), 31), rng);
+  ASSERT_EQ(plan.status, GraspPlanStatus::kOk) << ToString(plan.status);
+  EXPECT_GE(plan.prototype_id, 0);
+  EXPECT_GT(plan.score, planner.settings().min_score);
+  // The closing line must pass the axis well inside the radius (32 mm) for the pads to squeeze
+  // the cylinder rather than its rim; 12 mm is the training label's 8 mm plus fitting error.
+  constexpr double kCentringTolerance = 0.012;
+  EXPECT_LT(ClosingLineToAxis(plan.X_WH, planner.dictionary().hand(), kAxis), kCentringTolerance);
+  // Across the vertical axis: closing axis within 25 degrees of horizontal.
+  EXPECT_LT(std::abs(plan.X_WH.linear().col(0).z()), std::sin(25.0 * std::numbers::pi / 180));
+  EXPECT_GT(plan.preshape_opening_m, 2 * 0.032);  // opens wider than the cylinder
+}
+
+TEST(GraspPlanner, SameSeedSamePlan) {
+  const GraspPlanner planner(Dictionary());
+  const DepthImage image = TestImage(TestCylinder(), 32);
+  Rng rng1(77);
+  Rng rng2(77);
+  const GraspPlan a = planner.Plan(image, rng1);
+  const GraspPlan b = planner.Plan(image, rng2);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.prototype_id, b.prototype_id);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.X_WH.matrix(), b.X_WH.matrix());
+}
+
+TEST(GraspPlanner, EmptyTableGivesNoCandidate) {
+  const GraspPlanner planner(Dictionary());
+  Rng rng(1);
+  const GraspPlan plan = planner.Plan(TestImage(SyntheticScene{}, 33), rng);
+  EXPECT_EQ(plan.status, GraspPlanStatus::kNoCandidate);
+  EXPECT_EQ(plan.prototype_id, -1);
+}
+
+TEST(GraspPlanner, BlankImageGivesEmptyCloud) {
+  const GraspPlanner planner(Dictionary());
+  DepthImage image;
+  image.depth_m = Eigen::MatrixXf::Zero(image.intrinsics.height, image.intrinsics.width);
+  Rng rng(1);
+  EXPECT_EQ(planner.Plan(image, rng).status, GraspPlanStatus::kEmptyCloud);
+}
+
+TEST(GraspPlanner, FreeSpacePenaltyPrefersTheRightSize) {
+  // A prototype shape placed where the camera sees empty table scores below one on the object.
+  const GraspPlanner planner(Dictionary());
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 34);
+  const PointGrid objects(scene.objects_W.points_W, planner.settings().match_radius_m);
+  const Prototype& p = planner.dictionary().prototype(0);
+  Eigen::Isometry3d X_WP_on = Eigen::Isometry3d::Identity();
+  X_WP_on.translation() << kAxis.x(), kAxis.y(), 0.12;
+  Eigen::Isometry3d X_WP_off = X_WP_on;
+  X_WP_off.translation() << -0.25, 0.2, 0.06;  // floating above empty table, in view
+  EXPECT_LT(planner.Score(scene, objects, p.id, X_WP_off), 0.0);
+  EXPECT_GT(planner.Score(scene, objects, p.id, X_WP_on),
+            planner.Score(scene, objects, p.id, X_WP_off));
+}
+
+}  // namespace
+}  // namespace grasp
