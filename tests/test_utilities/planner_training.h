@@ -48,7 +48,7 @@ inline void AddSyntheticExperience(PrototypeLearner& learner, int per_scene, std
     s.cylinders.push_back(SceneCylinder{{0.0, 0.0}, r, 0.14});
     scenes.push_back(s);
   }
-  for (const Eigen::Vector3d size : {Eigen::Vector3d(0.05, 0.07, 0.12), Eigen::Vector3d(0.04, 0.09, 0.1)}) {
+  for (const Eigen::Vector3d& size : {Eigen::Vector3d(0.05, 0.07, 0.12), Eigen::Vector3d(0.04, 0.09, 0.1)}) {
     SyntheticScene s;
     s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.4, size});
     scenes.push_back(s);

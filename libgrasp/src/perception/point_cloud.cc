@@ -82,6 +82,9 @@ PointCloud PointCloudFromDepthImage(const DepthImage& image, const PointCloudSet
   const Eigen::Matrix3d R_WC = image.X_WC.linear();
   const int s = settings.normal_step_px;
   PointCloud cloud;
+  const auto max_points = static_cast<std::size_t>(image.depth_m.size());
+  cloud.points_W.reserve(max_points);
+  cloud.normals_W.reserve(max_points);
   for (int v = 0; v < image.intrinsics.height; v += settings.pixel_stride) {
     for (int u = 0; u < image.intrinsics.width; u += settings.pixel_stride) {
       const double z = image.depth_m(v, u);

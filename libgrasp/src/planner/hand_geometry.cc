@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "grasp/common/error.h"
