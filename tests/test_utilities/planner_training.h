@@ -13,7 +13,7 @@
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/candidate_grasps.h"
 #include "grasp/planner/prototype_learner.h"
-#include "test_utilities/synthetic_scene.h"
+#include "synthetic_scene.h"  // same folder: also found by the benchmarks
 
 namespace grasp::testing {
 
@@ -29,11 +29,11 @@ inline double ClosingLineToAxis(const Eigen::Isometry3d& X_WH, const HandGeometr
   return std::abs((o - c).dot(n.normalized()));
 }
 
-/// Perceives `scene` from `X_WC` with 1 mm depth noise.
+/// Perceives `scene` from `X_WC` (TestIntrinsics) with 1 mm depth noise.
 inline PerceivedScene PerceiveSynthetic(const SyntheticScene& scene, const Eigen::Isometry3d& X_WC,
                                         std::uint64_t seed) {
   Rng noise(seed);
-  const DepthImage image = RenderDepth(scene, X_WC, {}, 0.001, &noise);
+  const DepthImage image = RenderDepth(scene, X_WC, TestIntrinsics(), 0.001, &noise);
   Rng rng(seed ^ 0x5eedULL);
   return PerceiveScene(image, PerceptionSettings{}, rng);
 }

@@ -140,6 +140,18 @@ inline DepthImage RenderDepth(const SyntheticScene& scene, const Eigen::Isometry
   return image;
 }
 
+/// Half-VGA intrinsics (320 x 240, same field of view as the 640 x 480 default): a quarter of
+/// the rays, which keeps unit tests fast; at 0.7 m a pixel still spans under the 4 mm voxel.
+inline CameraIntrinsics TestIntrinsics() {
+  CameraIntrinsics k;
+  k.width = 320;
+  k.height = 240;
+  k.fx = k.fy = 262.5;
+  k.cx = 159.5;
+  k.cy = 119.5;
+  return k;
+}
+
 /// A standard viewpoint: 0.7 m from the origin, 45 degrees above the table, looking at
 /// (0, 0, 0.05) from direction `azimuth_rad` about z_W.
 inline Eigen::Isometry3d StandardCamera(double azimuth_rad = 0.0) {

@@ -6,35 +6,49 @@
 #include <stdexcept>
 #include <string>
 
-#include "voxel_key.h"
-
 namespace grasp {
 
 PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m)
     : points_(std::move(points)), cell_m_(cell_m) {
-  if (!(cell_m_ > 0)) {
+  if (!(cell_m_ > 0) || !std::isfinite(cell_m_)) {
     throw std::invalid_argument("PointGrid: cell_m must be > 0, got " + std::to_string(cell_m_));
   }
-  std::vector<std::pair<std::uint64_t, int>> keyed;
-  keyed.reserve(points_.size());
+  if (points_.empty()) return;
+  Eigen::Vector3d lo = points_[0];
+  Eigen::Vector3d hi = points_[0];
+  for (const auto& p : points_) {
+    if (!p.allFinite()) throw std::invalid_argument("PointGrid: non-finite point");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  origin_ = lo;
+  // Grow the cell edge until the dense grid fits the cell budget.
+  for (;;) {
+    double cells = 1.0;
+    for (int a = 0; a < 3; ++a) cells *= std::floor((hi[a] - lo[a]) / cell_m_) + 1;
+    if (cells <= static_cast<double>(kMaxCells)) break;
+    cell_m_ *= 1.5;
+  }
+  for (int a = 0; a < 3; ++a) {
+    dims_[a] = static_cast<std::int64_t>(std::floor((hi[a] - lo[a]) / cell_m_)) + 1;
+  }
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    std::int64_t id = 0;
+    for (int a = 0; a < 3; ++a) {
+      const auto i = std::min<std::int64_t>(
+          static_cast<std::int64_t>((p[a] - origin_[a]) / cell_m_), dims_[a] - 1);
+      id = id * dims_[a] + i;
+    }
+    return static_cast<std::size_t>(id);
+  };
+  cell_start_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]) + 1, 0);
+  for (const auto& p : points_) ++cell_start_[cell_of(p) + 1];
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  order_.assign(points_.size(), 0);
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    keyed.emplace_back(internal::VoxelKeyOf(points_[i], cell_m_), static_cast<int>(i));
+    order_[static_cast<std::size_t>(fill[cell_of(points_[i])]++)] = static_cast<int>(i);
   }
-  std::sort(keyed.begin(), keyed.end());
-  order_.reserve(keyed.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    order_.push_back(keyed[i].second);
-    auto [it, inserted] = cells_.try_emplace(keyed[i].first, static_cast<int>(i),
-                                             static_cast<int>(i) + 1);
-    if (!inserted) it->second.second = static_cast<int>(i) + 1;
-  }
-}
-
-std::int64_t PointGrid::CellIndex(double x) const {
-  const double f = std::floor(x / cell_m_);
-  // Queries far outside the key range simply find nothing there; clamp to stay representable.
-  const double limit = static_cast<double>(internal::kMaxVoxelIndex);
-  return static_cast<std::int64_t>(std::clamp(f, -limit, limit));
 }
 
 template <typename Visit>
@@ -44,26 +58,24 @@ void PointGrid::ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& v
   std::int64_t lo[3];
   std::int64_t hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = CellIndex(p[a] - radius_m);
-    hi[a] = CellIndex(p[a] + radius_m);
+    const double l = std::floor((p[a] - radius_m - origin_[a]) / cell_m_);
+    const double h = std::floor((p[a] + radius_m - origin_[a]) / cell_m_);
+    if (h < 0 || l > static_cast<double>(dims_[a] - 1)) return;  // the ball misses the grid
+    lo[a] = static_cast<std::int64_t>(std::max(l, 0.0));
+    hi[a] = static_cast<std::int64_t>(std::min(h, static_cast<double>(dims_[a] - 1)));
   }
   for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix) {
     for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy) {
-      for (std::int64_t iz = lo[2]; iz <= hi[2]; ++iz) {
-        const auto it = cells_.find(Key(ix, iy, iz));
-        if (it == cells_.end()) continue;
-        for (int k = it->second.first; k < it->second.second; ++k) {
-          const int i = order_[static_cast<std::size_t>(k)];
-          const double d2 = (points_[static_cast<std::size_t>(i)] - p).squaredNorm();
-          if (d2 <= r2 && visit(i, d2)) return;
-        }
+      const std::int64_t row = (ix * dims_[1] + iy) * dims_[2];
+      const auto begin = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + lo[2])]);
+      const auto end = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + hi[2] + 1)]);
+      for (std::size_t k = begin; k < end; ++k) {
+        const int i = order_[k];
+        const double d2 = (points_[static_cast<std::size_t>(i)] - p).squaredNorm();
+        if (d2 <= r2 && visit(i, d2)) return;
       }
     }
   }
-}
-
-std::uint64_t PointGrid::Key(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
-  return internal::VoxelKey(ix, iy, iz);
 }
 
 bool PointGrid::AnyWithin(const Eigen::Vector3d& p, double radius_m) const {

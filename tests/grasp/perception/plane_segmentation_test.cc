@@ -26,7 +26,7 @@ SyntheticScene OneCylinder() {
 
 PerceivedScene Perceive(const SyntheticScene& scene, std::uint64_t seed) {
   Rng noise(seed);
-  const DepthImage image = RenderDepth(scene, StandardCamera(0.3), {}, kNoise, &noise);
+  const DepthImage image = RenderDepth(scene, StandardCamera(0.3), testing::TestIntrinsics(), kNoise, &noise);
   Rng rng(seed + 1);
   return PerceiveScene(image, PerceptionSettings{}, rng);
 }
@@ -71,7 +71,7 @@ TEST(SegmentSupportPlane, SameSeedSameResult) {
 
 TEST(DepthFreeSpace, SeesEmptySpaceOnlyInFrontOfMeasuredSurfaces) {
   const SyntheticScene s = OneCylinder();
-  const DepthImage image = RenderDepth(s, StandardCamera(0.3));
+  const DepthImage image = RenderDepth(s, StandardCamera(0.3), testing::TestIntrinsics());
   const DepthFreeSpace free_space(image);
   const Eigen::Vector3d eye = image.X_WC.translation();
   // Above the empty table, between camera and table: empty.

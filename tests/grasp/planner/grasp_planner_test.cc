@@ -38,7 +38,7 @@ const PrototypeDictionary& Dictionary() {
 
 DepthImage TestImage(const SyntheticScene& s, std::uint64_t seed) {
   Rng noise(seed);
-  return RenderDepth(s, StandardCamera(0.8), {}, 0.001, &noise);
+  return RenderDepth(s, StandardCamera(0.8), testing::TestIntrinsics(), 0.001, &noise);
 }
 
 TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
@@ -104,6 +104,7 @@ TEST(GraspPlanner, EmptyTableGivesNoCandidate) {
 TEST(GraspPlanner, BlankImageGivesEmptyCloud) {
   const GraspPlanner planner(Dictionary());
   DepthImage image;
+  image.intrinsics = testing::TestIntrinsics();
   image.depth_m = Eigen::MatrixXf::Zero(image.intrinsics.height, image.intrinsics.width);
   Rng rng(1);
   EXPECT_EQ(planner.Plan(image, rng).status, GraspPlanStatus::kEmptyCloud);

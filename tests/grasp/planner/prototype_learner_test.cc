@@ -36,7 +36,8 @@ SyntheticScene Cylinder(double r) {
 }
 
 // Examples 0-2: cylinder r = 30 mm, 3-5: r = 33 mm, 6-8: a 110 x 25 mm slab across its thin side.
-PrototypeLearner ThreeParts() {
+// Built once (nine perceptions) and shared by the tests that only read it.
+PrototypeLearner BuildThreeParts() {
   PrototypeLearner learner{HandGeometry{}};
   SyntheticScene slab;
   slab.boxes.push_back(SceneBox{{0.0, 0.0}, 0.0, {0.025, 0.11, 0.12}});
@@ -52,9 +53,13 @@ PrototypeLearner ThreeParts() {
   }
   return learner;
 }
+const PrototypeLearner& ThreeParts() {
+  static const PrototypeLearner learner = BuildThreeParts();
+  return learner;
+}
 
 TEST(PrototypeLearner, SimilarPartsShareAPrototypeADifferentPartGetsAnother) {
-  const PrototypeLearner learner = ThreeParts();
+  const PrototypeLearner& learner = ThreeParts();
   Rng rng(5);
   const LearnedPrototypes learned = learner.Learn(2, rng);
   const std::vector<int>& a = learned.example_prototype;
@@ -67,7 +72,7 @@ TEST(PrototypeLearner, SimilarPartsShareAPrototypeADifferentPartGetsAnother) {
 }
 
 TEST(PrototypeLearner, SameSeedSameDictionary) {
-  const PrototypeLearner learner = ThreeParts();
+  const PrototypeLearner& learner = ThreeParts();
   Rng rng1(9);
   Rng rng2(9);
   EXPECT_EQ(learner.Learn(3, rng1).dictionary.ToJson().dump(),

@@ -3,8 +3,6 @@
 /// A uniform hash grid over a fixed point set for radius and nearest-neighbour queries.
 
 #include <cstdint>
-#include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,10 +13,14 @@ namespace grasp {
 /// construction and safe to query from several threads.
 class PointGrid {
  public:
-  /// Indexes `points` in cubic cells of edge `cell_m` [m]. Queries are fastest when their radius
-  /// is at most `cell_m`. Throws std::invalid_argument if cell_m <= 0 or a point is non-finite or
-  /// farther than about 1e6 cells from the origin.
+  /// Indexes `points` in a dense grid of cubic cells of edge `cell_m` [m] over their bounding
+  /// box (the edge grows when the box would need more than kMaxCells cells). Queries are fastest
+  /// when their radius is at most the edge. Throws std::invalid_argument if cell_m <= 0 or a
+  /// point is non-finite.
   PointGrid(std::vector<Eigen::Vector3d> points, double cell_m);
+
+  /// Largest number of cells the dense grid allocates.
+  static constexpr std::int64_t kMaxCells = std::int64_t{1} << 21;
 
   /// Number of indexed points.
   int size() const { return static_cast<int>(points_.size()); }
@@ -35,13 +37,13 @@ class PointGrid {
  private:
   template <typename Visit>
   void ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& visit) const;
-  std::int64_t CellIndex(double x) const;
-  static std::uint64_t Key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
 
   std::vector<Eigen::Vector3d> points_;
   double cell_m_;
-  std::vector<int> order_;  // point indices sorted by cell key
-  std::unordered_map<std::uint64_t, std::pair<int, int>> cells_;  // key -> [begin, end) in order_
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // corner of cell (0, 0, 0)
+  std::int64_t dims_[3] = {0, 0, 0};
+  std::vector<int> order_;       // point indices grouped by cell
+  std::vector<int> cell_start_;  // CSR offsets into order_, one per cell plus one
 };
 
 }  // namespace grasp
