@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "grasp/planner/candidate_grasps.h"
 #include "grasp/planner/prototype_learner.h"
 #include "test_utilities/planner_training.h"
 #include "test_utilities/test_utilities.h"
@@ -39,29 +38,6 @@ const PrototypeDictionary& Dictionary() {
 DepthImage TestImage(const SyntheticScene& s, std::uint64_t seed) {
   Rng noise(seed);
   return RenderDepth(s, StandardCamera(0.8), testing::TestIntrinsics(), 0.001, &noise);
-}
-
-TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
-  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 21);
-  const CandidateGraspGenerator generator{HandGeometry{}};
-  Rng rng1(4);
-  Rng rng2(4);
-  const auto a = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng1);
-  const auto b = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng2);
-  ASSERT_GT(a.size(), 20u);
-  ASSERT_EQ(a.size(), b.size());
-  constexpr double kRotationTolerance = 1e-9;  // HandRotation builds an orthonormal frame
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].X_WH.matrix(), b[i].X_WH.matrix());
-    const Eigen::Matrix3d R = a[i].X_WH.linear();
-    GRASP_EXPECT_MATRIX_NEAR(R.transpose() * R, Eigen::Matrix3d::Identity(), kRotationTolerance);
-    EXPECT_NEAR(R.determinant(), 1.0, kRotationTolerance);
-    EXPECT_LE(a[i].opening_m, generator.hand().max_opening_m);
-    EXPECT_EQ(generator.CountCollisions(scene.objects_W, a[i].X_WH, a[i].opening_m), 0);
-    EXPECT_GE(generator.MinHeightAboveTable(a[i].X_WH, a[i].opening_m, *scene.table),
-              generator.settings().table_clearance_m - 1e-9);
-    EXPECT_GE(a[i].num_points_between, generator.settings().min_points_between);
-  }
 }
 
 TEST(GraspPlanner, GraspOnACylinderIsCentredAndClosesAcrossIt) {

@@ -1,0 +1,94 @@
+#include "grasp/planner/candidate_grasps.h"
+
+#include <cmath>
+
+#include "test_utilities/planner_training.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp {
+namespace {
+
+using testing::PerceiveSynthetic;
+using testing::SceneBox;
+using testing::SceneCylinder;
+using testing::StandardCamera;
+using testing::SyntheticScene;
+
+SyntheticScene TestCylinder() {
+  SyntheticScene s;
+  s.cylinders.push_back(SceneCylinder{{0.03, -0.02}, 0.032, 0.14});
+  return s;
+}
+
+TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 21);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  Rng rng1(4);
+  Rng rng2(4);
+  const auto a = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng1);
+  const auto b = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng2);
+  ASSERT_GT(a.size(), 20u);
+  ASSERT_EQ(a.size(), b.size());
+  constexpr double kRotationTolerance = 1e-9;  // HandRotation builds an orthonormal frame
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].X_WH.matrix(), b[i].X_WH.matrix());
+    const Eigen::Matrix3d R = a[i].X_WH.linear();
+    GRASP_EXPECT_MATRIX_NEAR(R.transpose() * R, Eigen::Matrix3d::Identity(), kRotationTolerance);
+    EXPECT_NEAR(R.determinant(), 1.0, kRotationTolerance);
+    EXPECT_LE(a[i].opening_m, generator.hand().max_opening_m);
+    EXPECT_EQ(generator.CountCollisions(scene.objects_W, a[i].X_WH, a[i].opening_m), 0);
+    EXPECT_GE(generator.MinHeightAboveTable(a[i].X_WH, a[i].opening_m, *scene.table),
+              generator.settings().table_clearance_m - 1e-9);
+    EXPECT_GE(a[i].num_points_between, generator.settings().min_points_between);
+  }
+}
+
+TEST(CandidateGraspGenerator, PartWiderThanTheHandIsRejected) {
+  // A 20 x 20 cm box top: no closing axis spans it within the 14 cm opening.
+  SyntheticScene s;
+  s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.0, {0.2, 0.2, 0.08}});
+  const PerceivedScene scene = PerceiveSynthetic(s, StandardCamera(0.0), 22);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  for (const Eigen::Vector3d& x : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0)}) {
+    EXPECT_FALSE(generator
+                     .Place(scene.objects_W, {0, 0, 0.08},
+                            HandRotation(-Eigen::Vector3d::UnitZ(), x), scene.table)
+                     .has_value());
+  }
+}
+
+TEST(CandidateGraspGenerator, TopGraspOnACylinderFitsItsDiameter) {
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 23);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  const auto grasp = generator.Place(scene.objects_W, {0.03, -0.02, 0.14},
+                                     HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()),
+                                     scene.table);
+  ASSERT_TRUE(grasp.has_value());
+  // Opening = seen width + 2 x 10 mm margin; the seen width of the 64 mm top is within a voxel
+  // (4 mm) plus noise of the diameter, and the palm stops 10 mm above the 14 cm top.
+  constexpr double kVoxelAndNoise = 0.006;
+  EXPECT_NEAR(grasp->opening_m, 0.064 + 0.02, kVoxelAndNoise);
+  EXPECT_NEAR(grasp->X_WH.translation().z(), 0.14 + 0.01, kVoxelAndNoise);
+  EXPECT_LT((grasp->X_WH.translation().head<2>() - Eigen::Vector2d(0.03, -0.02)).norm(),
+            kVoxelAndNoise);
+}
+
+TEST(HandGeometry, FrameAndVolumes) {
+  const HandGeometry hand;
+  const Eigen::Matrix3d R = HandRotation({0, 0, -1}, {1, 0, 0.3});
+  constexpr double kExact = 1e-12;  // orthonormalisation of exact inputs
+  GRASP_EXPECT_MATRIX_NEAR(R.col(1), R.col(2).cross(R.col(0)), kExact);  // y_H = z_H x x_H
+  GRASP_EXPECT_MATRIX_NEAR(R.col(0), Eigen::Vector3d(1, 0, 0), kExact);
+  EXPECT_THROW(HandRotation({0, 0, 1}, {0, 0, 2}), std::invalid_argument);
+  EXPECT_TRUE(hand.InClosingRegion({0.03, 0.0, 0.02}, 0.08));
+  EXPECT_FALSE(hand.InClosingRegion({0.05, 0.0, 0.02}, 0.08));
+  EXPECT_TRUE(hand.InFingers({0.05, 0.0, 0.02}, 0.08));
+  EXPECT_FALSE(hand.InFingers({0.05, 0.0, 0.06}, 0.08));  // beyond the fingertips
+  EXPECT_TRUE(hand.InPalm({0.0, 0.0, -0.01}));
+  HandGeometry bad;
+  bad.finger_reach_m = -0.01;
+  GRASP_EXPECT_THROW_MESSAGE(bad.Validate(), std::invalid_argument, "finger_reach_m");
+}
+
+}  // namespace
+}  // namespace grasp
