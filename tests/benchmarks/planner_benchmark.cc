@@ -48,6 +48,11 @@ void BM_PlanOneGrasp(benchmark::State& state) {
     benchmark::DoNotOptimize(plan);
     state.counters["candidates"] = plan.num_candidates;
     state.counters["object_points"] = plan.num_object_points;
+    state.counters["prototype"] = plan.prototype_id;
+    state.counters["score"] = plan.score;
+    // Quality of the plan on this scene: closing line to cylinder axis [mm].
+    state.counters["axis_offset_mm"] =
+        1e3 * testing::ClosingLineToAxis(plan.X_WH, planner.dictionary().hand(), {0.03, -0.02});
   }
 }
 BENCHMARK(BM_PlanOneGrasp)->Unit(benchmark::kMillisecond);
