@@ -86,7 +86,7 @@ TEST(GraspPlanner, BlankImageGivesEmptyCloud) {
   EXPECT_EQ(planner.Plan(image, rng).status, GraspPlanStatus::kEmptyCloud);
 }
 
-TEST(GraspPlanner, FreeSpacePenaltyPrefersTheRightSize) {
+TEST(GraspPlanner, ShapeInSeenEmptySpaceScoresBelowOneOnTheObject) {
   // A prototype shape placed where the camera sees empty table scores below one on the object.
   const GraspPlanner planner(Dictionary());
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 34);
