@@ -129,7 +129,7 @@ std::string FormatTactileText(const grasp::TactileReading& reading, int max_coun
   if (reading.proprioception.size() > 0) {
     out << "proprioception:";
     for (Eigen::Index i = 0; i < reading.proprioception.size(); ++i) {
-      out << ' ' << std::setprecision(6) << reading.proprioception[i];
+      out << ' ' << std::defaultfloat << std::setprecision(6) << reading.proprioception[i];
     }
     out << '\n';
   }
