@@ -241,6 +241,64 @@ TEST(TactileSensor, SaturatesAtFullScale) {
   EXPECT_LT(SensedNormalForce(res.image, TactilePadConfig()), res.solver_force_n);
 }
 
+TEST(TactileSensor, NoiseStatisticsMatchTheConfiguration) {
+  TactilePadConfig pad = TactileScene::PadConfig();
+  pad.noise_stddev_counts = 8.0;
+  pad.deadband_counts = 0.0;
+  TactileScene scene;
+  const auto finger = scene.AddFinger(Eigen::Isometry3d::Identity(), 1.0, 0.0);
+  const TactileSensor sensor(pad, scene.world(), finger.collider, TactileScene::kTimeStep);
+  // 40% of full scale everywhere, so no draw is clipped.
+  const double level = 0.4 * pad.max_count();
+  const Eigen::MatrixXd pressure =
+      Eigen::MatrixXd::Constant(6, 14, 0.4 * pad.saturation_pressure_pa);
+  Rng rng(21);
+  constexpr int kDraws = 200;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < kDraws; ++i) {
+    const Eigen::ArrayXXd counts = sensor.Digitise(pressure, rng).array() * pad.max_count();
+    sum += (counts - level).sum();
+    sum2 += (counts - level).square().sum();
+  }
+  const double n = kDraws * 84.0;
+  const double mean = sum / n, stddev = std::sqrt(sum2 / n - mean * mean);
+  // Rounding adds a uniform error of variance 1/12 count^2.
+  const double expected = std::sqrt(8.0 * 8.0 + 1.0 / 12.0);
+  // 16800 draws: standard errors 8 / sqrt(n) = 0.06 on the mean, 8 / sqrt(2 n) = 0.04 on the
+  // standard deviation; allow 4 of them.
+  EXPECT_NEAR(mean, 0.0, 4 * 8.0 / std::sqrt(n));
+  EXPECT_NEAR(stddev, expected, 4 * 8.0 / std::sqrt(2 * n));
+}
+
+TEST(TactileSensor, NoiseOnARealContactHasTheConfiguredSpread) {
+  // The default pad (2 counts of noise), pressed by the flat box and read 300 times.
+  TactileScene scene;
+  const auto finger = scene.AddFinger(Eigen::Isometry3d::Identity(), kPressForce, 0.02);
+  const TactilePadConfig pad = TactileScene::PadConfig();
+  const btRigidBody* box = scene.AddBody(
+      SmallBox(), 0.0, Eigen::Translation3d(0, 0, kApproachGap) * pad.X_LP * SmallBoxPose());
+  TactileSensor sensor(pad, scene.world(), finger.collider, TactileScene::kTimeStep);
+  sensor.SetObject(box);
+  scene.Step(kSettleSteps);
+  const Eigen::MatrixXd truth = sensor.ComputePressure() * (pad.max_count() /
+                                                            pad.saturation_pressure_pa);
+  Rng rng(8);
+  constexpr int kReads = 300;
+  double sum2 = 0;
+  int n = 0;
+  for (int i = 0; i < kReads; ++i) {
+    const Eigen::MatrixXd counts = sensor.Sense(rng) * pad.max_count();
+    for (int k = 0; k < counts.size(); ++k) {
+      if (truth(k) == 0.0) continue;
+      sum2 += std::pow(counts(k) - truth(k), 2);
+      ++n;
+    }
+  }
+  const double rms = std::sqrt(sum2 / n);
+  // Noise plus rounding; 9600 draws give a standard error of 2 / sqrt(2 n) = 0.015 count.
+  EXPECT_NEAR(rms, std::sqrt(4.0 + 1.0 / 12.0), 4 * 2.0 / std::sqrt(2.0 * n));
+}
+
 TEST(TactileSensor, SameSeedSameImage) {
   auto sphere = [] { return std::make_unique<btSphereShape>(kSphereRadius); };
   const Eigen::MatrixXd a = Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 11).image;
