@@ -4,12 +4,16 @@
 #include "grasp_sim/tactile_sensor.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <memory>
 #include <numbers>
 #include <queue>
 
 #include <gtest/gtest.h>
 
+#include "grasp_sim/tactile_image_io.h"
 #include "test_utilities/tactile_scene.h"
 #include "test_utilities/test_utilities.h"
 
@@ -47,6 +51,19 @@ PressResult Press(std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry
   scene.Step(kSettleSteps);
   Rng rng(seed);
   return {sensor.Sense(rng), sensor.ComputeCompression(), sensor.MeasureNormalForce()};
+}
+
+// Prints a result (text grid and forces) for the record; with GRASP_TACTILE_DUMP_DIR set, also
+// writes <dir>/<name>.png.
+void Show(const std::string& name, const PressResult& res) {
+  grasp::TactileReading reading;
+  reading.pads = {res.image};
+  std::cout << "[" << name << "] sensed " << SensedNormalForce(res.image, TactilePadConfig())
+            << " N, solver " << res.solver_force_n << " N\n"
+            << FormatTactileText(reading);
+  if (const char* dir = std::getenv("GRASP_TACTILE_DUMP_DIR"); dir != nullptr && *dir != '\0') {
+    WriteTactilePng(reading, std::filesystem::path(dir) / (name + ".png"));
+  }
 }
 
 Eigen::Vector3d TaxelCentre(int r, int c) { return TactilePadConfig().p_PT(r, c); }
@@ -110,6 +127,7 @@ Eigen::Isometry3d SphereOver(const Eigen::Vector3d& p_P) {
 
 TEST(TactileSensor, FlatBoxFaceGivesUniformPatch) {
   const PressResult res = Press(SmallBox(), SmallBoxPose());
+  Show("flat_box", res);
   double sum = 0, sum2 = 0;
   int n = 0;
   for (int r = 0; r < 6; ++r) {
@@ -131,6 +149,7 @@ TEST(TactileSensor, FlatBoxFaceGivesUniformPatch) {
 
 TEST(TactileSensor, BoxEdgeAlongLongAxisGivesLine) {
   const PressResult res = Press(Bar(), BarPose());
+  Show("box_edge", res);
   const Eigen::VectorXd row_sums = res.image.rowwise().sum();
   // The faces rise at 45 deg, so the neighbouring rows (3.4 mm off the edge) lie beyond the 2 mm
   // layer: the whole image is in row 2, and the bar (longer than the pad) covers every column.
@@ -149,6 +168,7 @@ TEST(TactileSensor, BoxEdgeAlongLongAxisGivesLine) {
 TEST(TactileSensor, SphereGivesOneBlobAtTheRightTaxel) {
   const PressResult res = Press(std::make_unique<btSphereShape>(kSphereRadius),
                                 SphereOver(TaxelCentre(2, 9)));
+  Show("sphere", res);
   Eigen::Index r_max = 0, c_max = 0;
   res.image.maxCoeff(&r_max, &c_max);
   EXPECT_EQ(r_max, 2);
@@ -175,6 +195,8 @@ TEST(TactileSensor, SummedPadForceAgreesWithSolverAndMotor) {
       Press(std::make_unique<btSphereShape>(kSphereRadius), SphereOver(TaxelCentre(2, 9)))};
   for (const PressResult& res : results) {
     const double sensed = SensedNormalForce(res.image, pad);
+    std::cout << "sensed " << sensed << " N, solver " << res.solver_force_n << " N, motor "
+              << kPressForce << " N\n";
     EXPECT_NEAR(sensed, res.solver_force_n, kForceRelTol * res.solver_force_n);
     // The solver's force itself is the motor's (no gravity): an independent check.
     EXPECT_NEAR(sensed, kPressForce, kForceRelTol * kPressForce);
@@ -194,7 +216,10 @@ TEST(TactileSensor, BoxRestingOnPadWeighsItsWeight) {
   scene.Step(240);  // 0.5 s: the box drops 0.5 mm and comes to rest
   Rng rng(3);
   const double weight = kMass * kGravity;
-  EXPECT_NEAR(SensedNormalForce(sensor.Sense(rng), pad), weight, kForceRelTol * weight);
+  const double sensed = SensedNormalForce(sensor.Sense(rng), pad);
+  std::cout << "resting box: sensed " << sensed << " N, solver " << sensor.MeasureNormalForce()
+            << " N, weight " << weight << " N\n";
+  EXPECT_NEAR(sensed, weight, kForceRelTol * weight);
 }
 
 TEST(TactileSensor, NoContactGivesAllZeros) {
@@ -225,6 +250,10 @@ TEST(TactileSensor, MovingThePadOnePitchShiftsTheImageOneTaxel) {
   const Eigen::MatrixXd bx = press(Eigen::Vector3d(kPitch, 0, 0));  // pad +x: image one column -x
   const Eigen::MatrixXd by = press(Eigen::Vector3d(0, kPitch, 0));  // pad +y: image one row -y
   constexpr double kMinShiftNcc = 0.9;  // the bar
+  std::cout << "shift x: NCC " << Ncc(a.rightCols(13), bx.leftCols(13)) << " (unshifted "
+            << Ncc(a.rightCols(13), bx.rightCols(13)) << "); shift y: NCC "
+            << Ncc(a.bottomRows(5), by.topRows(5)) << " (unshifted "
+            << Ncc(a.bottomRows(5), by.bottomRows(5)) << ")\n";
   EXPECT_GE(Ncc(a.rightCols(13), bx.leftCols(13)), kMinShiftNcc);
   EXPECT_GE(Ncc(a.bottomRows(5), by.topRows(5)), kMinShiftNcc);
   // Without undoing the shift the images do not match that well: the check has power.
