@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <btBulletCollisionCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include "grasp_sim/tactile_sensor.h"
@@ -109,20 +110,62 @@ void TactileRayTarget::AddShape(const btCollisionShape* shape, const Eigen::Isom
       }
       return;
     }
-    case BOX_SHAPE_PROXYTYPE:
-      piece.planes_S = BoxPlanes(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin());
+    case BOX_SHAPE_PROXYTYPE: {
+      const btVector3 half = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+      piece.planes_S = BoxPlanes(half);
+      piece.bound_radius_m = half.length();
       break;
+    }
     case SPHERE_SHAPE_PROXYTYPE:
       piece.kind = Piece::Kind::kSphere;
       piece.radius_m = static_cast<const btSphereShape*>(shape)->getRadius();
+      piece.bound_radius_m = piece.radius_m;
       break;
-    case CONVEX_HULL_SHAPE_PROXYTYPE:
-      piece.planes_S = HullPlanes(*static_cast<const btConvexHullShape*>(shape));
+    case CYLINDER_SHAPE_PROXYTYPE: {
+      const auto* cylinder = static_cast<const btCylinderShape*>(shape);
+      piece.kind = Piece::Kind::kCylinder;
+      piece.axis = cylinder->getUpAxis();
+      piece.radius_m = cylinder->getRadius();
+      piece.half_height_m = cylinder->getHalfExtentsWithMargin()[piece.axis];
+      piece.bound_radius_m = std::hypot(piece.radius_m, piece.half_height_m);
       break;
-    default:
+    }
+    case CAPSULE_SHAPE_PROXYTYPE: {  // a cylinder and two end spheres
+      const auto* capsule = static_cast<const btCapsuleShape*>(shape);
+      piece.kind = Piece::Kind::kCylinder;
+      piece.axis = capsule->getUpAxis();
+      piece.radius_m = capsule->getRadius();
+      piece.half_height_m = capsule->getHalfHeight();
+      piece.bound_radius_m = std::hypot(piece.radius_m, piece.half_height_m);
+      for (double side : {-1.0, 1.0}) {
+        Piece cap;
+        cap.kind = Piece::Kind::kSphere;
+        cap.radius_m = piece.radius_m;
+        cap.bound_radius_m = piece.radius_m;
+        Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+        offset[piece.axis] = side * piece.half_height_m;
+        cap.X_OS = X_OS * Eigen::Translation3d(offset);
+        pieces_.push_back(std::move(cap));
+      }
+      break;
+    }
+    case CONVEX_HULL_SHAPE_PROXYTYPE: {
+      const auto* hull = static_cast<const btConvexHullShape*>(shape);
+      piece.planes_S = HullPlanes(*hull);
+      double r = 0.0;
+      for (int i = 0; i < hull->getNumPoints(); ++i) r = std::max(r, hull->getScaledPoint(i).length());
+      piece.bound_radius_m = r + hull->getMargin();
+      break;
+    }
+    default: {
       piece.kind = Piece::Kind::kRayTest;
       piece.shape = shape;
+      btVector3 centre;
+      btScalar radius = 0;
+      shape->getBoundingSphere(centre, radius);
+      piece.bound_radius_m = centre.length() + radius;
       break;
+    }
   }
   pieces_.push_back(std::move(piece));
 }
@@ -143,41 +186,102 @@ Eigen::ArrayXd TactileRayTarget::FirstEntry(const Eigen::Isometry3d& X_WF, const
   if (x.size() != y.size()) throw std::invalid_argument("TactileRayTarget: x and y differ in size");
   const Eigen::Index n = x.size();
   Eigen::ArrayXd entry = Eigen::ArrayXd::Constant(n, kInf);
+  if (n == 0 || !(z_begin <= z_end)) return entry;
+  RayBox box;
+  box.centre << 0.5 * (x.minCoeff() + x.maxCoeff()), 0.5 * (y.minCoeff() + y.maxCoeff()),
+      0.5 * (z_begin + z_end);
+  box.half << 0.5 * (x.maxCoeff() - x.minCoeff()), 0.5 * (y.maxCoeff() - y.minCoeff()),
+      0.5 * (z_end - z_begin);
   const Eigen::Isometry3d X_FO = X_WF.inverse() * ToEigen(object_->getWorldTransform());
+  Eigen::ArrayXd lower(n), upper(n);
   for (const Piece& piece : pieces_) {
     const Eigen::Isometry3d X_FS = X_FO * piece.X_OS;
-    Eigen::ArrayXd lower = Eigen::ArrayXd::Constant(n, z_begin);
-    Eigen::ArrayXd upper = Eigen::ArrayXd::Constant(n, z_end);
+    // Skip a piece whose bounding sphere misses the rays' box.
+    const Eigen::Vector3d gap =
+        ((X_FS.translation() - box.centre).cwiseAbs() - box.half).cwiseMax(0.0);
+    if (gap.norm() > piece.bound_radius_m) continue;
     if (piece.kind == Piece::Kind::kRayTest) {
       CastRayTest(piece, X_WF, x, y, z_begin, z_end, &entry);
       continue;
     }
+    lower.setConstant(z_begin);
+    upper.setConstant(z_end);
     if (piece.kind == Piece::Kind::kSphere) {
       const Eigen::Vector3d c = X_FS.translation();
-      const Eigen::ArrayXd h2 = piece.radius_m * piece.radius_m - (x - c.x()).square() -
-                                (y - c.y()).square();
-      const Eigen::ArrayXd h = h2.max(0.0).sqrt();
-      lower = lower.max(c.z() - h);
-      upper = (h2 >= 0.0).select(upper.min(c.z() + h), -kInf);
+      const double r2 = piece.radius_m * piece.radius_m;
+      // h2 = r^2 - rho^2 >= 0 on the sphere's shadow; outside it the interval is emptied.
+      const auto h2 = r2 - (x - c.x()).square() - (y - c.y()).square();
+      lower = lower.max(c.z() - h2.max(0.0).sqrt());
+      upper = (h2 >= 0.0).select(upper.min(c.z() + h2.max(0.0).sqrt()), -kInf);
+    } else if (piece.kind == Piece::Kind::kCylinder) {
+      CastCylinder(piece, X_FS, x, y, &lower, &upper);
     } else {
-      const Eigen::Matrix3Xd n_F = X_FS.linear() * piece.planes_S.topRows<3>();
-      const Eigen::RowVectorXd d_F =
-          piece.planes_S.row(3) + X_FS.translation().transpose() * n_F;
-      for (Eigen::Index j = 0; j < n_F.cols(); ++j) {
-        const double nz = n_F(2, j);
-        const Eigen::ArrayXd r = d_F[j] - n_F(0, j) * x - n_F(1, j) * y;
-        if (nz < -kParallelEps) {
-          lower = lower.max(r / nz);
-        } else if (nz > kParallelEps) {
-          upper = upper.min(r / nz);
-        } else {
-          upper = (r < 0.0).select(-kInf, upper);
-        }
-      }
+      CastPlanes(piece, X_FS, box, x, y, &lower, &upper);
     }
     entry = (lower <= upper).select(entry.min(lower), entry);
   }
   return entry;
+}
+
+void TactileRayTarget::CastPlanes(const Piece& piece, const Eigen::Isometry3d& X_FS,
+                                  const RayBox& box, const Eigen::ArrayXd& x,
+                                  const Eigen::ArrayXd& y, Eigen::ArrayXd* lower,
+                                  Eigen::ArrayXd* upper) {
+  for (Eigen::Index j = 0; j < piece.planes_S.cols(); ++j) {
+    const Eigen::Vector3d nrm = X_FS.linear() * piece.planes_S.col(j).head<3>();
+    const double d = piece.planes_S(3, j) + nrm.dot(X_FS.translation());
+    // The plane's half-space contains the whole box: it cannot bound any ray segment.
+    const double centre_side = nrm.dot(box.centre) - d;
+    const double reach = nrm.cwiseAbs().dot(box.half);
+    if (centre_side + reach <= 0.0) continue;
+    if (centre_side - reach > 0.0) {  // the box is wholly outside: the piece is missed
+      upper->setConstant(-kInf);
+      return;
+    }
+    // Inside where nx x + ny y + nz z <= d.
+    if (nrm.z() < -kParallelEps) {
+      *lower = lower->max((d - nrm.x() * x - nrm.y() * y) / nrm.z());
+    } else if (nrm.z() > kParallelEps) {
+      *upper = upper->min((d - nrm.x() * x - nrm.y() * y) / nrm.z());
+    } else {
+      *upper = (nrm.x() * x + nrm.y() * y > d).select(-kInf, *upper);
+    }
+  }
+}
+
+void TactileRayTarget::CastCylinder(const Piece& piece, const Eigen::Isometry3d& X_FS,
+                                    const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                                    Eigen::ArrayXd* lower, Eigen::ArrayXd* upper) {
+  // Ray p(z) = (x, y, 0) + z e_z; w = p(0) - c. Inside the infinite cylinder where
+  // |perp(w + z e_z)|^2 <= R^2 (a quadratic a z^2 + 2 b z + k <= 0), between the caps where
+  // |u . (w + z e_z)| <= h.
+  const Eigen::Vector3d u = X_FS.linear().col(piece.axis);
+  const Eigen::Vector3d c = X_FS.translation();
+  const Eigen::Vector3d e_perp = Eigen::Vector3d::UnitZ() - u.z() * u;
+  const double a = e_perp.squaredNorm();
+  const Eigen::ArrayXd wx = x - c.x(), wy = y - c.y();
+  const double wz = -c.z();
+  const Eigen::ArrayXd wu = u.x() * wx + u.y() * wy + u.z() * wz;
+  const Eigen::ArrayXd px = wx - wu * u.x(), py = wy - wu * u.y(), pz = wz - wu * u.z();
+  const Eigen::ArrayXd b = e_perp.x() * px + e_perp.y() * py + e_perp.z() * pz;
+  const Eigen::ArrayXd k = px.square() + py.square() + pz.square() -
+                           piece.radius_m * piece.radius_m;
+  if (a > kParallelEps) {
+    const Eigen::ArrayXd disc = b.square() - a * k;
+    const Eigen::ArrayXd root = disc.max(0.0).sqrt();
+    *lower = lower->max((-b - root) / a);
+    *upper = (disc >= 0.0).select(upper->min((-b + root) / a), -kInf);
+  } else {
+    *upper = (k > 0.0).select(-kInf, *upper);
+  }
+  const double h = piece.half_height_m;
+  if (std::abs(u.z()) > kParallelEps) {
+    const Eigen::ArrayXd z0 = (-h - wu) / u.z(), z1 = (h - wu) / u.z();
+    *lower = lower->max(z0.min(z1));
+    *upper = upper->min(z0.max(z1));
+  } else {
+    *upper = (wu.abs() > h).select(-kInf, *upper);
+  }
 }
 
 void TactileRayTarget::CastRayTest(const Piece& piece, const Eigen::Isometry3d& X_WF,
@@ -192,6 +296,9 @@ void TactileRayTarget::CastRayTest(const Piece& piece, const Eigen::Isometry3d& 
     const btVector3 from_bt(from.x(), from.y(), from.z());
     const btVector3 to_bt(to.x(), to.y(), to.z());
     btCollisionWorld::ClosestRayResultCallback hit(from_bt, to_bt);
+    // Bullet's default sub-simplex convex ray cast misplaces hits (seen here: a ray entering a
+    // capsule at z = 3 mm reported at 23 mm, or missed when it ends inside); GJK is closer.
+    hit.m_flags = btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
     btCollisionWorld::rayTestSingle(btTransform(btMatrix3x3::getIdentity(), from_bt),
                                     btTransform(btMatrix3x3::getIdentity(), to_bt), object,
                                     piece.shape, X_WS, hit);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <btBulletCollisionCommon.h>
@@ -112,15 +113,23 @@ Eigen::MatrixXd TactileSensor::Digitise(const Eigen::MatrixXd& pressure_pa, Rng&
   }
   const double max_count = config_.max_count();
   const double counts_per_pa = max_count / config_.saturation_pressure_pa;
+  const double sigma = config_.noise_stddev_counts;
   Eigen::MatrixXd image(config_.rows, config_.cols);
-  for (int r = 0; r < config_.rows; ++r) {
-    for (int c = 0; c < config_.cols; ++c) {
-      const double noise = config_.noise_stddev_counts * rng.Normal();
-      double counts = std::round(pressure_pa(r, c) * counts_per_pa + noise);
-      counts = std::clamp(counts, 0.0, max_count);
-      if (counts <= config_.deadband_counts) counts = 0.0;
-      image(r, c) = counts / max_count;
+  const int n = config_.rows * config_.cols;
+  double spare = 0.0;  // the sine branch of the last Box-Muller pair
+  for (int i = 0; i < n; ++i) {
+    double z = spare;
+    if (i % 2 == 0) {  // a fresh pair: cos for this taxel, sin for the next
+      const double radius = std::sqrt(-2.0 * std::log(1.0 - rng.Uniform()));
+      const double angle = 2.0 * std::numbers::pi * rng.Uniform();
+      z = radius * std::cos(angle);
+      spare = radius * std::sin(angle);
     }
+    const int r = i / config_.cols, c = i % config_.cols;
+    double counts = std::round(pressure_pa(r, c) * counts_per_pa + sigma * z);
+    counts = std::clamp(counts, 0.0, max_count);
+    if (counts <= config_.deadband_counts) counts = 0.0;
+    image(r, c) = counts / max_count;
   }
   return image;
 }

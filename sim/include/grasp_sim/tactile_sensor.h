@@ -19,6 +19,7 @@
 /// No force (F_n = 0) gives zero pressure, even when the object is within t of the pad; force with
 /// no taxel compressed (contact outside the sensed area) gives zero pressure too.
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -36,10 +37,12 @@ namespace grasp::sim {
 
 /// An object's collision geometry prepared for casting many parallel rays cheaply.
 ///
-/// Boxes, spheres and convex hulls (alone or in compounds) are cast analytically (a hull as the
-/// intersection of its face half-spaces, grown by the shape's collision margin, so its edges are
-/// sharp rather than rounded by the margin); any other shape falls back to Bullet's single-object
-/// ray test, which is exact but slower.
+/// Boxes, spheres, cylinders and convex hulls (alone or in compounds) are cast analytically: a
+/// box or hull as the intersection of its face half-spaces (a hull's grown by its collision
+/// margin), so edges are sharp rather than rounded by the margin; a cylinder with its margin-
+/// inclusive extents; a capsule as a cylinder and two spheres. Any other shape falls back to Bullet's single-object ray test (slower, and
+/// it misses a ray that starts inside the shape). Pieces whose bounding sphere misses the box
+/// spanned by the rays are skipped, and so are the face planes that do not cut that box.
 class TactileRayTarget {
  public:
   /// Prepares `object` (kept by pointer: it must outlive this). Throws std::invalid_argument if
@@ -59,16 +62,29 @@ class TactileRayTarget {
 
   /// A convex piece in the object frame O.
   struct Piece {
-    enum class Kind { kPlanes, kSphere, kRayTest };
+    enum class Kind { kPlanes, kSphere, kCylinder, kRayTest };
     Kind kind = Kind::kPlanes;
     Eigen::Isometry3d X_OS = Eigen::Isometry3d::Identity();  ///< piece frame S in O
     Eigen::Matrix4Xd planes_S;  ///< kPlanes: columns (n, d), inside where n . p_S <= d
-    double radius_m = 0.0;      ///< kSphere
+    double radius_m = 0.0;      ///< kSphere, kCylinder
+    double half_height_m = 0.0; ///< kCylinder, along axis `axis` of S
+    int axis = 2;               ///< kCylinder
+    double bound_radius_m = std::numeric_limits<double>::infinity();  ///< about S's origin
     const btCollisionShape* shape = nullptr;  ///< kRayTest
   };
 
  private:
   void AddShape(const btCollisionShape* shape, const Eigen::Isometry3d& X_OS);
+  /// The rays' bounding box in F: centre and half sizes.
+  struct RayBox {
+    Eigen::Vector3d centre, half;
+  };
+  static void CastPlanes(const Piece& piece, const Eigen::Isometry3d& X_FS, const RayBox& box,
+                         const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd* lower,
+                         Eigen::ArrayXd* upper);
+  static void CastCylinder(const Piece& piece, const Eigen::Isometry3d& X_FS,
+                           const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd* lower,
+                           Eigen::ArrayXd* upper);
   void CastRayTest(const Piece& piece, const Eigen::Isometry3d& X_WF, const Eigen::ArrayXd& x,
                    const Eigen::ArrayXd& y, double z_begin, double z_end,
                    Eigen::ArrayXd* entry) const;
@@ -107,9 +123,11 @@ class TactileSensor {
   /// Noise-free pressure per taxel [Pa], scaled so that sum * pitch^2 = MeasureNormalForce().
   Eigen::MatrixXd ComputePressure() const;
   /// One reading: rows x cols in [0, 1] (counts / (2^bits - 1)), with noise from `rng`.
-  /// Draws exactly rows * cols normals from `rng` whatever the contact state.
+  /// Draws the same number of values from `rng` whatever the contact state (see Digitise).
   Eigen::MatrixXd Sense(Rng& rng) const;
-  /// Step 4 of the model alone: pressure [Pa] to normalised counts. Draws rows * cols normals.
+  /// Step 4 of the model alone: pressure [Pa] to normalised counts. The noise is Box-Muller
+  /// pairs (both the cosine and the sine branch) in row-major taxel order: it draws
+  /// 2 ceil(rows cols / 2) uniforms from `rng`. Throws std::invalid_argument on a size mismatch.
   Eigen::MatrixXd Digitise(const Eigen::MatrixXd& pressure_pa, Rng& rng) const;
 
  private:

@@ -103,22 +103,77 @@ TEST(TactileRayTarget, CompoundTakesTheNearestChild) {
 }
 
 TEST(TactileRayTarget, OtherShapesFallBackToBulletsRayTest) {
-  btCylinderShapeZ cylinder(btVector3(0.008, 0.008, 0.01));
+  // A concave triangle mesh: a 12 mm square at z = 4 mm, facing the rays.
+  btTriangleMesh mesh;
+  const btVector3 a(-0.006, -0.006, 0), b(0.006, -0.006, 0), c(0.006, 0.006, 0), d(-0.006, 0.006, 0);
+  mesh.addTriangle(a, b, c);
+  mesh.addTriangle(a, c, d);
+  btBvhTriangleMeshShape square(&mesh, true);
   const btCollisionObject object =
-      MakeObject(&cylinder, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.013)));
+      MakeObject(&square, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.004)));
   const TactileRayTarget target(&object);
   EXPECT_EQ(target.num_ray_test_pieces(), 1);
   Eigen::ArrayXd x, y;
   Grid(&x, &y);
   const Eigen::ArrayXd entry = target.FirstEntry(Eigen::Isometry3d::Identity(), x, y, -0.01, 0.01);
-  // Bullet's GJK-based convex ray cast converges to about 1e-4 m.
-  constexpr double kRayTestTol = 1e-4;
+  // Ray-triangle intersection is closed-form up to single-digit ulps of the hit fraction.
+  constexpr double kTriangleTol = 1e-9;
   for (int i = 0; i < 25; ++i) {
-    if (std::hypot(x[i], y[i]) < 0.0075) {
-      EXPECT_NEAR(entry[i], 0.003, kRayTestTol) << "ray " << i;
-    } else if (std::hypot(x[i], y[i]) > 0.0085) {
+    if (std::abs(x[i]) < 0.006 && std::abs(y[i]) < 0.006) {
+      EXPECT_NEAR(entry[i], 0.004, kTriangleTol) << "ray " << i;
+    } else {
       EXPECT_EQ(entry[i], kInf) << "ray " << i;
     }
+  }
+}
+
+// Brute force: the first z on a fine grid where (x, y, z) is inside the cylinder.
+double MarchIntoCylinder(const Eigen::Isometry3d& X_FS, int axis, double radius, double half,
+                         double x, double y, double z_begin, double z_end, double step) {
+  for (double z = z_begin; z <= z_end; z += step) {
+    const Eigen::Vector3d p_S = X_FS.inverse() * Eigen::Vector3d(x, y, z);
+    Eigen::Vector3d radial = p_S;
+    radial[axis] = 0.0;
+    if (radial.norm() <= radius && std::abs(p_S[axis]) <= half) return z;
+  }
+  return kInf;
+}
+
+TEST(TactileRayTarget, CylinderMatchesABruteForceMarch) {
+  constexpr double kStep = 1e-6;  // march step [m]; the analytic entry is exact
+  for (int axis = 0; axis < 3; ++axis) {
+    btVector3 half(0.007, 0.007, 0.007);
+    half[axis] = 0.012;
+    std::unique_ptr<btCylinderShape> cylinder;
+    if (axis == 0) cylinder = std::make_unique<btCylinderShapeX>(half);
+    if (axis == 1) cylinder = std::make_unique<btCylinderShape>(half);
+    if (axis == 2) cylinder = std::make_unique<btCylinderShapeZ>(half);
+    const btCollisionObject object = MakeObject(cylinder.get(), TiltedPose());
+    const TactileRayTarget target(&object);
+    EXPECT_EQ(target.num_analytic_pieces(), 1);
+    Eigen::ArrayXd x, y;
+    Grid(&x, &y);
+    const Eigen::ArrayXd entry =
+        target.FirstEntry(Eigen::Isometry3d::Identity(), x, y, -0.01, 0.02);
+    int hits = 0;
+    for (int i = 0; i < 25; ++i) {
+      const double expected =
+          MarchIntoCylinder(TiltedPose(), axis, 0.007, 0.012, x[i], y[i], -0.01, 0.02, kStep);
+      if (std::isinf(expected)) {
+        // A ray the march misses may still graze the surface (in this grid some are tangent to
+        // it): then the entry point must lie on the mantle.
+        if (!std::isinf(entry[i])) {
+          Eigen::Vector3d p_S = TiltedPose().inverse() * Eigen::Vector3d(x[i], y[i], entry[i]);
+          p_S[axis] = 0.0;
+          constexpr double kTangentTol = 1e-9;  // [m] rounding of the quadratic's double root
+          EXPECT_NEAR(p_S.norm(), 0.007, kTangentTol) << "axis " << axis << " ray " << i;
+        }
+        continue;
+      }
+      ++hits;
+      EXPECT_NEAR(entry[i], expected, kStep) << "axis " << axis << " ray " << i;
+    }
+    EXPECT_GT(hits, 5);
   }
 }
 
