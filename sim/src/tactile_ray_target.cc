@@ -130,25 +130,9 @@ void TactileRayTarget::AddShape(const btCollisionShape* shape, const Eigen::Isom
       piece.bound_radius_m = std::hypot(piece.radius_m, piece.half_height_m);
       break;
     }
-    case CAPSULE_SHAPE_PROXYTYPE: {  // a cylinder and two end spheres
-      const auto* capsule = static_cast<const btCapsuleShape*>(shape);
-      piece.kind = Piece::Kind::kCylinder;
-      piece.axis = capsule->getUpAxis();
-      piece.radius_m = capsule->getRadius();
-      piece.half_height_m = capsule->getHalfHeight();
-      piece.bound_radius_m = std::hypot(piece.radius_m, piece.half_height_m);
-      for (double side : {-1.0, 1.0}) {
-        Piece cap;
-        cap.kind = Piece::Kind::kSphere;
-        cap.radius_m = piece.radius_m;
-        cap.bound_radius_m = piece.radius_m;
-        Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-        offset[piece.axis] = side * piece.half_height_m;
-        cap.X_OS = X_OS * Eigen::Translation3d(offset);
-        pieces_.push_back(std::move(cap));
-      }
-      break;
-    }
+    case CAPSULE_SHAPE_PROXYTYPE:
+      AddCapsule(shape, X_OS);
+      return;
     case CONVEX_HULL_SHAPE_PROXYTYPE: {
       const auto* hull = static_cast<const btConvexHullShape*>(shape);
       piece.planes_S = HullPlanes(*hull);
@@ -168,6 +152,28 @@ void TactileRayTarget::AddShape(const btCollisionShape* shape, const Eigen::Isom
     }
   }
   pieces_.push_back(std::move(piece));
+}
+
+void TactileRayTarget::AddCapsule(const btCollisionShape* shape, const Eigen::Isometry3d& X_OS) {
+  const auto* capsule = static_cast<const btCapsuleShape*>(shape);
+  Piece cylinder;  // the capsule is a cylinder and two end spheres
+  cylinder.kind = Piece::Kind::kCylinder;
+  cylinder.X_OS = X_OS;
+  cylinder.axis = capsule->getUpAxis();
+  cylinder.radius_m = capsule->getRadius();
+  cylinder.half_height_m = capsule->getHalfHeight();
+  cylinder.bound_radius_m = std::hypot(cylinder.radius_m, cylinder.half_height_m);
+  for (double side : {-1.0, 1.0}) {
+    Piece cap;
+    cap.kind = Piece::Kind::kSphere;
+    cap.radius_m = cylinder.radius_m;
+    cap.bound_radius_m = cylinder.radius_m;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    offset[cylinder.axis] = side * cylinder.half_height_m;
+    cap.X_OS = X_OS * Eigen::Translation3d(offset);
+    pieces_.push_back(std::move(cap));
+  }
+  pieces_.push_back(std::move(cylinder));
 }
 
 int TactileRayTarget::num_ray_test_pieces() const {

@@ -37,12 +37,13 @@ namespace grasp::sim {
 
 /// An object's collision geometry prepared for casting many parallel rays cheaply.
 ///
-/// Boxes, spheres, cylinders and convex hulls (alone or in compounds) are cast analytically: a
-/// box or hull as the intersection of its face half-spaces (a hull's grown by its collision
-/// margin), so edges are sharp rather than rounded by the margin; a cylinder with its margin-
-/// inclusive extents; a capsule as a cylinder and two spheres. Any other shape falls back to Bullet's single-object ray test (slower, and
-/// it misses a ray that starts inside the shape). Pieces whose bounding sphere misses the box
-/// spanned by the rays are skipped, and so are the face planes that do not cut that box.
+/// Boxes, spheres, cylinders, capsules and convex hulls (alone or in compounds) are cast in closed
+/// form: a box or hull as the intersection of its face half-spaces (a hull's grown by its
+/// collision margin), so edges are sharp rather than rounded by the margin; a cylinder with its
+/// margin-inclusive extents; a capsule as a cylinder and two spheres. Any other shape (e.g. a
+/// triangle mesh) falls back to Bullet's single-object GJK ray test (slower; a convex shape is
+/// missed by a ray that starts inside it). Pieces whose bounding sphere misses the box spanned by
+/// the rays are skipped, and so are the face planes that do not cut that box.
 class TactileRayTarget {
  public:
   /// Prepares `object` (kept by pointer: it must outlive this). Throws std::invalid_argument if
@@ -75,6 +76,7 @@ class TactileRayTarget {
 
  private:
   void AddShape(const btCollisionShape* shape, const Eigen::Isometry3d& X_OS);
+  void AddCapsule(const btCollisionShape* shape, const Eigen::Isometry3d& X_OS);
   /// The rays' bounding box in F: centre and half sizes.
   struct RayBox {
     Eigen::Vector3d centre, half;

@@ -177,6 +177,27 @@ TEST(TactileRayTarget, CylinderMatchesABruteForceMarch) {
   }
 }
 
+TEST(TactileRayTarget, CapsuleIsACylinderWithSphericalEnds) {
+  btCapsuleShapeZ capsule(0.008, 0.02);  // radius, length of the cylindrical part
+  const double centre_z = 0.021;         // lowest point at z = 3 mm
+  const btCollisionObject object =
+      MakeObject(&capsule, Eigen::Isometry3d(Eigen::Translation3d(0, 0, centre_z)));
+  const TactileRayTarget target(&object);
+  EXPECT_EQ(target.num_ray_test_pieces(), 0);
+  Eigen::ArrayXd x, y;
+  Grid(&x, &y);
+  const Eigen::ArrayXd entry = target.FirstEntry(Eigen::Isometry3d::Identity(), x, y, -0.01, 0.01);
+  for (int i = 0; i < 25; ++i) {
+    const double rho = std::hypot(x[i], y[i]);
+    if (rho < 0.008) {
+      const double expected = centre_z - 0.01 - std::sqrt(0.008 * 0.008 - rho * rho);
+      EXPECT_NEAR(entry[i], expected, kAnalyticTol) << "ray " << i;
+    } else {
+      EXPECT_EQ(entry[i], kInf) << "ray " << i;
+    }
+  }
+}
+
 TEST(TactileRayTarget, RejectsNullObject) {
   EXPECT_THROW(TactileRayTarget{nullptr}, std::invalid_argument);
   btCollisionObject no_shape;
