@@ -10,4 +10,7 @@ namespace grasp::cli {
 /// `grasp trial`: one simulated grasp, one JSON line on stdout.
 void RegisterTrialCommand(CLI::App& app);
 
+/// `grasp merge`: merge shard trial files into one canonical results file (docs/batch.md).
+void RegisterMergeCommand(CLI::App& app);
+
 }  // namespace grasp::cli
