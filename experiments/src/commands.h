@@ -13,4 +13,7 @@ void RegisterTrialCommand(CLI::App& app);
 /// `grasp merge`: merge shard trial files into one canonical results file (docs/batch.md).
 void RegisterMergeCommand(CLI::App& app);
 
+/// `grasp summarize`: the summary JSON of a trials file (docs/batch.md).
+void RegisterSummarizeCommand(CLI::App& app);
+
 }  // namespace grasp::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   grasp::cli::RegisterTrialCommand(app);
   grasp::cli::RegisterMergeCommand(app);
+  grasp::cli::RegisterSummarizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

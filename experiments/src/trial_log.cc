@@ -111,6 +111,10 @@ void WriteCanonicalFile(const std::filesystem::path& path,
                         const std::map<std::string, nlohmann::json>& trials) {
   std::string data;
   for (const auto& [key, line] : trials) data += CanonicalTrial(line).dump() + "\n";
+  WriteFileAtomically(path, data);
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& data) {
   const std::filesystem::path temporary = path.string() + ".tmp";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(temporary.string() + ": cannot create: " + ErrnoText());
@@ -121,8 +125,9 @@ void WriteCanonicalFile(const std::filesystem::path& path,
     throw;
   }
   const bool synced = ::fsync(fd) == 0;
+  const std::string sync_error = synced ? std::string() : ErrnoText();
   ::close(fd);
-  if (!synced) throw InputError(temporary.string() + ": fsync failed: " + ErrnoText());
+  if (!synced) throw InputError(temporary.string() + ": fsync failed: " + sync_error);
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     throw InputError(path.string() + ": cannot rename the temporary file: " + ErrnoText());
   }

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The experiment summary: Table 1 (stable/unstable with and without corrections, split by the
+/// initial grasp's prediction), the exact McNemar test on the paired outcomes, the adaption
+/// statistics of Figs. 4-6 (iterations, initial/final estimates, a/b1/b2 per step), the
+/// calibration of predicted-stable grasps and the baseline rows, each rate with Wilson and
+/// Clopper-Pearson intervals. docs/batch.md defines the input line schema and the output schema.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace grasp::cli {
+
+/// Version tag written into every summary ("schema" field).
+inline constexpr const char* kSummarySchema = "grasp-summary/1";
+
+/// A grasp is predicted stable when its estimate p(stable | x) exceeds this (the paper: > 50%).
+inline constexpr double kPredictedStableThreshold = 0.5;
+
+/// Computes the summary from trial lines (any order; the result does not depend on it).
+/// Lines whose "status" is not "ok", and pairs where either branch ended in "sim_fault", are
+/// excluded from every count and tallied under "excluded".
+/// @throws InputError naming the trial key and the field when a counted line lacks a required
+///         field or has one of the wrong type or range (e.g. "initial.p" outside [0, 1]).
+nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& trials,
+                              double confidence = 0.95);
+
+/// Reads a trials JSONL file (a log or a canonical file) into lines sorted by key.
+/// @throws InputError for a missing or malformed file (see ReadTrialLog).
+std::vector<nlohmann::json> ReadTrialLines(const std::filesystem::path& path);
+
+}  // namespace grasp::cli
