@@ -1,0 +1,329 @@
+#!/usr/bin/env python3
+"""Writes the reproduction report: report.html with Table 1 beside the paper's numbers, and the
+PNG figures (Fig. 4 iterations, Fig. 5 initial vs final estimate, Fig. 6 a/b1/b2, calibration).
+
+    make_report.py --summary summary.json --trials trials.jsonl --out-dir report/
+
+The summary is `grasp summarize`'s output (schema "grasp-summary/1", docs/batch.md); the trials
+file is the canonical JSONL of the run. Needs python3 and matplotlib (Debian: python3-matplotlib).
+Exit status 2 on bad input, with one "make_report: error: ..." line; 3 without matplotlib.
+"""
+
+import argparse
+import html
+import json
+import os
+import sys
+
+SCHEMA = "grasp-summary/1"
+
+# The paper's numbers (Hyttinen, Kragic, Detry: Table 1 and section IV).
+PAPER = {
+    "with": {"total": (37, 5), "predicted_stable": (22, 2), "predicted_unstable": (15, 3)},
+    "without": {"total": (30, 12), "predicted_stable": (22, 2), "predicted_unstable": (8, 10)},
+    "a": 0.294, "b1": 0.628, "b2": 0.558, "initial_p": 0.267, "final_p": 0.701,
+    "calibration": {"n": 40, "mean_p": 0.811, "failures": 3},
+}
+
+
+class InputError(Exception):
+    pass
+
+
+def load_summary(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            summary = json.load(f)
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror}")
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}:{e.lineno}: not valid JSON: {e.msg}")
+    if not isinstance(summary, dict) or summary.get("schema") != SCHEMA:
+        raise InputError(f"{path}: field 'schema' must be \"{SCHEMA}\"")
+    for field in ("table1", "mcnemar", "adaption", "calibration", "baselines"):
+        if field not in summary:
+            raise InputError(f"{path}: missing field '{field}'")
+    return summary
+
+
+def load_trials(path):
+    trials = []
+    try:
+        with open(path, encoding="utf-8") as f:
+            for number, text in enumerate(f, start=1):
+                if not text.strip():
+                    continue
+                try:
+                    line = json.loads(text)
+                except json.JSONDecodeError as e:
+                    raise InputError(f"{path}:{number}: not valid JSON: {e.msg}")
+                if not isinstance(line, dict) or not isinstance(line.get("key"), str):
+                    raise InputError(f"{path}:{number}: a trial line must be an object with a 'key'")
+                trials.append(line)
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror}")
+    return sorted(trials, key=lambda t: t["key"])
+
+
+def pct(x):
+    return "n/a" if x is None else f"{100.0 * x:.1f}%"
+
+
+def interval(ci):
+    return "" if not ci else f"[{100.0 * ci[0]:.1f}, {100.0 * ci[1]:.1f}]"
+
+
+def mean_of(entry):
+    return None if entry is None else entry.get("mean")
+
+
+def save(fig, path):
+    # No software/version metadata, so that the same data gives the same bytes.
+    fig.savefig(path, dpi=100, metadata={"Software": None})
+
+
+def figure_iterations(summary, path, plt):
+    histogram = summary["adaption"].get("iterations_histogram", [])
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    ax.bar(range(len(histogram)), histogram, color="#4477aa")
+    ax.set_xlabel("adaption iterations (executed actions)")
+    ax.set_ylabel("trials")
+    ax.set_title("Fig. 4: iterations needed (predicted-unstable initial grasps)")
+    ax.set_xticks(range(len(histogram)))
+    fig.tight_layout()
+    save(fig, path)
+    plt.close(fig)
+
+
+def bars_with_paper(ax, labels, ours, paper, errors):
+    xs = range(len(labels))
+    ours_plot = [0.0 if v is None else v for v in ours]
+    yerr = [[max(0.0, o - e[0]) if e else 0.0 for o, e in zip(ours_plot, errors)],
+            [max(0.0, e[1] - o) if e else 0.0 for o, e in zip(ours_plot, errors)]]
+    ax.bar([x - 0.2 for x in xs], ours_plot, width=0.4, yerr=yerr, capsize=4,
+           label="this run (95% t-interval)", color="#4477aa")
+    ax.bar([x + 0.2 for x in xs], paper, width=0.4, label="paper", color="#bbbbbb")
+    ax.set_xticks(list(xs))
+    ax.set_xticklabels(labels)
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("mean estimated stability")
+    ax.legend(loc="upper left", fontsize=8)
+
+
+def figure_estimates(summary, path, plt):
+    adaption = summary["adaption"]
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    entries = [adaption["initial_p"], adaption["final_p"]]
+    bars_with_paper(ax, ["initial", "final"], [mean_of(e) for e in entries],
+                    [PAPER["initial_p"], PAPER["final_p"]], [e.get("t_interval") for e in entries])
+    ax.set_title("Fig. 5: estimate before and after adaption")
+    fig.tight_layout()
+    save(fig, path)
+    plt.close(fig)
+
+
+def figure_steps(summary, path, plt):
+    steps = summary["adaption"]["steps"]
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    names = ["a", "b1", "b2"]
+    bars_with_paper(ax, names, [mean_of(steps[n]) for n in names], [PAPER[n] for n in names],
+                    [steps[n].get("t_interval") for n in names])
+    ax.set_title("Fig. 6: a (before), b1 (predicted), b2 (after)")
+    fig.tight_layout()
+    save(fig, path)
+    plt.close(fig)
+
+
+def figure_calibration(summary, path, plt):
+    calibration = summary["calibration"]
+    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+    ax.plot([0, 1], [0, 1], "--", color="#999999", label="perfect calibration")
+    for name, style, label in (("bins_all_initial", "o-", "all initial grasps (lift at once)"),
+                               ("bins_predicted_stable", "s-", "predicted-stable grasps")):
+        bins = [b for b in calibration.get(name, []) if b.get("n")]
+        ax.plot([b["mean_p"] for b in bins], [b["success_rate"] for b in bins], style, label=label)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("estimated p(stable)")
+    ax.set_ylabel("observed success rate")
+    ax.set_title("Calibration of the stability estimate")
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    save(fig, path)
+    plt.close(fig)
+
+
+def cell_counts(row):
+    if not row or not row.get("n"):
+        return "<td>0</td><td>0</td>"
+    return (f"<td>{row['stable']} ({pct(row['rate'])})<br><small>Wilson {interval(row['wilson'])}"
+            f"</small></td><td>{row['unstable']}</td>")
+
+
+def paper_counts(counts):
+    stable, unstable = counts
+    return f"<td>{stable} ({pct(stable / (stable + unstable))})</td><td>{unstable}</td>"
+
+
+def table1_html(summary):
+    table = summary["table1"]
+    rows = []
+    for split, title in (("total", "Total"), ("predicted_stable", "Initial grasp predicted stable"),
+                         ("predicted_unstable", "Initial grasp predicted unstable")):
+        rows.append(f"<tr><th>{title}</th>{cell_counts(table['with'][split])}"
+                    f"{cell_counts(table['without'][split])}"
+                    f"{paper_counts(PAPER['with'][split])}{paper_counts(PAPER['without'][split])}</tr>")
+    head = ("<tr><th rowspan=2></th><th colspan=2>This run: with corrections</th>"
+            "<th colspan=2>This run: without</th><th colspan=2>Paper: with</th>"
+            "<th colspan=2>Paper: without</th></tr>"
+            "<tr>" + "<th>stable</th><th>unstable</th>" * 4 + "</tr>")
+    return "<table>" + head + "".join(rows) + "</table>"
+
+
+def verdict_html(summary):
+    difference = summary.get("difference")
+    p_value = summary["mcnemar"]["p_value"]
+    if difference is None:
+        return "<p class=warn>No counted trials: nothing to compare.</p>"
+    reproduced = difference >= 0.10 and p_value < 0.05
+    text = (f"Corrections change the success rate by {100 * difference:+.1f} percentage points "
+            f"(paper: +16.7); exact McNemar p = {p_value:.3g} over {summary['mcnemar']['n']} pairs "
+            f"({summary['mcnemar']['only_a']} rescued, {summary['mcnemar']['only_b']} lost). ")
+    text += ("The paper's effect (>= +10 points, p < 0.05) is reproduced." if reproduced else
+             "The paper's effect (>= +10 points, p < 0.05) is NOT reproduced by this run.")
+    return f"<p class={'ok' if reproduced else 'warn'}>{html.escape(text)}</p>"
+
+
+def adaption_html(summary):
+    adaption = summary["adaption"]
+    steps = adaption["steps"]
+    rows = [("initial estimate of adapted grasps", adaption["initial_p"], PAPER["initial_p"]),
+            ("final estimate after adaption", adaption["final_p"], PAPER["final_p"]),
+            ("a: estimate before an action", steps["a"], PAPER["a"]),
+            ("b1: predicted estimate of the action", steps["b1"], PAPER["b1"]),
+            ("b2: estimate after the action", steps["b2"], PAPER["b2"])]
+    body = "".join(f"<tr><td>{name}</td><td>{pct(mean_of(entry))} "
+                   f"<small>{interval(entry.get('t_interval'))}</small></td><td>{entry['n']}</td>"
+                   f"<td>{pct(paper)}</td></tr>" for name, entry, paper in rows)
+    stops = ", ".join(f"{html.escape(k)}: {v}" for k, v in sorted(adaption["stop_reasons"].items()))
+    return ("<table><tr><th></th><th>this run (95% t-interval)</th><th>n</th><th>paper</th></tr>"
+            + body + f"</table><p>{adaption['num_adapted']} adapted trials, {steps['n']} executed "
+            f"actions; stop reasons: {stops or 'none'}.</p>")
+
+
+def calibration_html(summary):
+    stable = summary["calibration"]["predicted_stable"]
+    paper = PAPER["calibration"]
+    if not stable.get("n"):
+        return "<p>No grasp was predicted stable.</p>"
+    return (f"<p>{stable['n']} grasps were predicted stable (initial ones, and final ones after "
+            f"adaption); their mean estimate was {pct(stable['mean_p'])}, so "
+            f"{stable['expected_failures']:.1f} failures were expected; {stable['failures']} failed "
+            f"(success {pct(stable['rate'])}, Wilson {interval(stable['wilson'])}). Paper: "
+            f"{paper['n']} grasps, mean estimate {pct(paper['mean_p'])}, "
+            f"{paper['n'] * (1 - paper['mean_p']):.1f} expected failures, {paper['failures']} "
+            f"failed.</p>")
+
+
+def baselines_html(summary):
+    rows = []
+    for name, label in (("with", "method (predicted best action)"), ("without", "no corrections")):
+        rows.append(f"<tr><td>{label}</td>{cell_counts(summary['table1'][name]['total'])}"
+                    f"{cell_counts(summary['table1'][name]['predicted_unstable'])}<td></td><td></td></tr>")
+    for name, row in sorted(summary["baselines"].items()):
+        rows.append(f"<tr><td>baseline: {html.escape(name)}</td>{cell_counts(row['total'])}"
+                    f"{cell_counts(row['predicted_unstable'])}"
+                    f"<td>{row['mcnemar_vs_without']['p_value']:.3g}</td>"
+                    f"<td>{row['mcnemar_vs_with']['p_value']:.3g}</td></tr>")
+    return ("<table><tr><th></th><th colspan=2>all trials</th><th colspan=2>predicted unstable</th>"
+            "<th>McNemar p vs without</th><th>vs method</th></tr>" + "".join(rows) + "</table>")
+
+
+def trials_html(trials):
+    rows = []
+    for t in trials:
+        with_branch = t.get("with", {}) or {}
+        p = (t.get("initial") or {}).get("p")
+        rows.append("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in (
+            t["key"], t.get("status", ""), t.get("prototype", ""),
+            "" if p is None else f"{p:.3f}", (t.get("without") or {}).get("outcome", ""),
+            with_branch.get("outcome", ""), len(with_branch.get("iterations", []) or []),
+            with_branch.get("stop", ""))) + "</tr>")
+    return ("<table class=small><tr><th>key</th><th>status</th><th>prototype</th><th>initial p</th>"
+            "<th>without</th><th>with</th><th>iterations</th><th>stop</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+STYLE = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
+table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px 8px;text-align:center}
+table.small{font-size:80%}.warn{background:#fee;padding:6px;border-left:4px solid #c33}
+.ok{background:#efe;padding:6px;border-left:4px solid #3a3}.figs img{max-width:48%;margin:1%}"""
+
+
+def report_html(summary, trials, figures):
+    notes = "".join(f"<p class=warn>{html.escape(str(n))}</p>" for n in summary.get("notes", []))
+    excluded = summary["excluded"]
+    reasons = ", ".join(f"{html.escape(k)}: {v}" for k, v in sorted(excluded["by_reason"].items()))
+    images = "".join(f"<img src='{name}' alt='{name}'>" for name in figures)
+    return f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>Tactile grasp adaption: reproduction report</title>
+<style>{STYLE}</style></head><body>
+<h1>Estimating tactile data for adaptive grasping: reproduction report</h1>
+{notes}
+<p>{summary['num_counted']} paired trials on {summary['num_objects']} objects counted;
+{excluded['count']} excluded ({reasons or 'none'}). Intervals are {100 * summary['confidence']:.0f}%
+two-sided; a grasp is predicted stable when p &gt; {summary['predicted_stable_threshold']}.</p>
+<h2>Table 1: with and without corrections</h2>
+{table1_html(summary)}
+{verdict_html(summary)}
+<h2>Adaption (Figs. 5 and 6)</h2>
+{adaption_html(summary)}
+<h2>Calibration of predicted-stable grasps</h2>
+{calibration_html(summary)}
+<h2>Baselines (same paired design)</h2>
+{baselines_html(summary)}
+<h2>Figures</h2><div class=figs>{images}</div>
+<h2>Trials</h2>
+{trials_html(trials)}
+</body></html>
+"""
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--summary", required=True, help="summary JSON (grasp summarize)")
+    parser.add_argument("--trials", required=True, help="canonical trials JSONL")
+    parser.add_argument("--out-dir", required=True, help="folder for report.html and the PNGs")
+    args = parser.parse_args(argv)
+    try:
+        summary = load_summary(args.summary)
+        trials = load_trials(args.trials)
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            print("make_report: error: matplotlib is not installed (Debian: python3-matplotlib)",
+                  file=sys.stderr)
+            return 3
+        os.makedirs(args.out_dir, exist_ok=True)
+        figures = {"fig4_iterations.png": figure_iterations, "fig5_estimates.png": figure_estimates,
+                   "fig6_a_b1_b2.png": figure_steps, "calibration.png": figure_calibration}
+        for name, draw in figures.items():
+            draw(summary, os.path.join(args.out_dir, name), plt)
+        path = os.path.join(args.out_dir, "report.html")
+        with open(path + ".tmp", "w", encoding="utf-8") as f:
+            f.write(report_html(summary, trials, list(figures)))
+        os.replace(path + ".tmp", path)
+    except InputError as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
+        return 2
+    except (KeyError, TypeError) as e:
+        print(f"make_report: error: {args.summary}: unexpected summary layout ({e!r})", file=sys.stderr)
+        return 2
+    print(f"make_report: wrote {path}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,88 @@
+// Runs experiments/report/make_report.py on the summary of the hand-made trial lines. Skips when
+// no python3 with matplotlib is found.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "experiments/batch_test_utilities.h"
+#include "experiments/summary_fixture.h"
+#include "summary.h"
+#include "test_utilities/test_utilities.h"
+#include "trial_log.h"
+
+namespace grasp::cli {
+namespace {
+
+using grasp::testing::ReadBytes;
+using grasp::testing::ScratchDir;
+
+std::string Quote(const std::string& text) { return "'" + text + "'"; }
+
+// Interpreters to try: GRASP_PYTHON, python3, then Debian's own (where python3-matplotlib lives
+// even when another python3 comes first on PATH).
+std::vector<std::string> PythonCandidates() {
+  std::vector<std::string> candidates;
+  if (const char* python = std::getenv("GRASP_PYTHON"); python != nullptr && *python != '\0') {
+    candidates.push_back(python);
+  }
+  candidates.push_back("python3");
+  candidates.push_back("/usr/bin/python3");
+  return candidates;
+}
+
+int RunScript(const std::string& python, const std::filesystem::path& summary,
+              const std::filesystem::path& trials, const std::filesystem::path& out) {
+  const std::filesystem::path script =
+      grasp::testing::SourceDir() / "experiments" / "report" / "make_report.py";
+  const std::string command = Quote(python) + " " + Quote(script.string()) + " --summary " +
+                              Quote(summary.string()) + " --trials " + Quote(trials.string()) +
+                              " --out-dir " + Quote(out.string()) + " 2>" +
+                              Quote((out.parent_path() / "stderr.txt").string());
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
+  ScratchDir dir;
+  const auto lines = grasp::testing::HandMadeTrialLines();
+  std::map<std::string, nlohmann::json> by_key;
+  for (const auto& line : lines) by_key[line["key"].get<std::string>()] = line;
+  const auto trials = dir.path() / "trials.jsonl";
+  const auto summary = dir.path() / "summary.json";
+  WriteCanonicalFile(trials, by_key);
+  WriteFileAtomically(summary, ComputeSummary(lines).dump(2));
+  const auto out = dir.path() / "report";
+  // The script exits 3 without matplotlib (127: no such interpreter): try the next one.
+  std::optional<std::string> python;
+  for (const std::string& candidate : PythonCandidates()) {
+    const int status = RunScript(candidate, summary, trials, out);
+    if (status == 3 || status == 127) continue;
+    ASSERT_EQ(status, 0) << ReadBytes(dir.path() / "stderr.txt");
+    python = candidate;
+    break;
+  }
+  if (!python) GTEST_SKIP() << "no python3 with matplotlib found (set GRASP_PYTHON)";
+  for (const char* figure : {"fig4_iterations.png", "fig5_estimates.png", "fig6_a_b1_b2.png",
+                             "calibration.png"}) {
+    EXPECT_EQ(ReadBytes(out / figure).substr(1, 3), "PNG") << figure;
+  }
+  const std::string html = ReadBytes(out / "report.html");
+  EXPECT_NE(html.find("<td>37 (88.1%)</td><td>5</td>"), std::string::npos);  // Paper, with.
+  EXPECT_NE(html.find("<td>8 (44.4%)</td><td>10</td>"), std::string::npos);  // Paper, without.
+  EXPECT_NE(html.find("<td>3 (50.0%)"), std::string::npos);  // Ours, with, total.
+  EXPECT_NE(html.find("NOT reproduced"), std::string::npos);  // +16.7 points but p = 1.
+  EXPECT_NE(html.find("baseline: oracle"), std::string::npos);
+  EXPECT_NE(html.find("C#001"), std::string::npos);  // The per-trial table.
+
+  std::ofstream(summary) << "{\"schema\": \"something-else\"}";
+  EXPECT_EQ(RunScript(*python, summary, trials, out), 2);
+  EXPECT_NE(ReadBytes(dir.path() / "stderr.txt").find("field 'schema' must be"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace grasp::cli
