@@ -355,8 +355,12 @@ nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& lines, double c
 
 std::vector<nlohmann::json> ReadTrialLines(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such trials file");
+  TrialLogContents contents = ReadTrialLog(path);
+  if (contents.dropped_partial_line) {
+    throw InputError(path.string() + ": ends in a partial line (an interrupted run?); resume it first");
+  }
   std::vector<nlohmann::json> lines;
-  for (auto& entry : ReadTrialLog(path).trials) lines.push_back(std::move(entry.second));
+  for (auto& entry : contents.trials) lines.push_back(std::move(entry.second));
   return lines;
 }
 

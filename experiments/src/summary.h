@@ -29,7 +29,8 @@ nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& trials,
                               double confidence = 0.95);
 
 /// Reads a trials JSONL file (a log or a canonical file) into lines sorted by key.
-/// @throws InputError for a missing or malformed file (see ReadTrialLog).
+/// @throws InputError for a missing or malformed file (see ReadTrialLog) or one that ends in a
+///         partial line (an unfinished run).
 std::vector<nlohmann::json> ReadTrialLines(const std::filesystem::path& path);
 
 }  // namespace grasp::cli

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Runs the paper reproduction as a Slurm job array: one shard per array task, then a merge job
+# that builds the canonical results file, the summary and the report. See docs/batch.md.
+#
+#   experiments/slurm/reproduce_array.sh [shards] [output dir] [extra `grasp reproduce` flags...]
+#
+# Run it on the login node from the repository root (it submits the jobs and returns). Each task
+# appends to its own log, so a task that is preempted or killed can simply be resubmitted
+# (`sbatch --array=<i> ...`, or rerun this script): it resumes where it stopped. The merge job
+# runs only if every task succeeded (afterok).
+#
+# Environment: GRASP_BIN (default build/bin/grasp), GRASP_YCB_DIR (the YCB mirror),
+# GRASP_PYTHON (a python3 with matplotlib, default python3),
+# SLURM_PARTITION / SLURM_ACCOUNT (optional), GRASP_CPUS_PER_TASK (default 8),
+# GRASP_TIME_LIMIT (default 02:00:00).
+set -euo pipefail
+
+shards=${1:-8}
+out=${2:-results/array}
+shift $(( $# > 2 ? 2 : $# ))
+extra=("$@")
+
+bin=${GRASP_BIN:-build/bin/grasp}
+python=${GRASP_PYTHON:-python3}
+cpus=${GRASP_CPUS_PER_TASK:-8}
+time_limit=${GRASP_TIME_LIMIT:-02:00:00}
+[ -x "$bin" ] || { echo "reproduce_array.sh: error: $bin not found; build first (./dev build)" >&2; exit 2; }
+[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce_array.sh: error: shards must be a positive integer, got '$shards'" >&2; exit 2; }
+[ -n "${GRASP_YCB_DIR:-}" ] || echo "reproduce_array.sh: warning: GRASP_YCB_DIR is unset: the run uses the built-in stand-in objects" >&2
+mkdir -p "$out/shards" "$out/slurm"
+
+common=(--parsable --export=ALL)
+[ -n "${SLURM_PARTITION:-}" ] && common+=(--partition "$SLURM_PARTITION")
+[ -n "${SLURM_ACCOUNT:-}" ] && common+=(--account "$SLURM_ACCOUNT")
+
+# printf %q keeps the extra flags intact inside the --wrap command lines.
+extra_quoted=$(printf ' %q' "${extra[@]+"${extra[@]}"}")
+
+# Shard i of N writes $out/shards/<i>/ (its trial log and canonical trials file); `grasp
+# reproduce --shard` runs only the keys of that shard (stable hash rule, docs/batch.md).
+array_job=$(sbatch "${common[@]}" \
+  --job-name grasp-reproduce --array "0-$((shards - 1))" \
+  --cpus-per-task "$cpus" --time "$time_limit" \
+  --output "$out/slurm/shard-%a.out" \
+  --wrap "$(printf '%q' "$bin") reproduce --shard \${SLURM_ARRAY_TASK_ID}/$shards --jobs $cpus \
+--progress log --out $(printf '%q' "$out")/shards/\${SLURM_ARRAY_TASK_ID}$extra_quoted")
+
+# The merge job: canonical trials (rejects disagreeing duplicates), summary, report.
+merge_job=$(sbatch "${common[@]}" \
+  --job-name grasp-merge --dependency "afterok:$array_job" \
+  --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/merge.out" \
+  --wrap "set -e; $(printf '%q' "$bin") merge --out $(printf '%q' "$out")/trials.jsonl $(printf '%q' "$out")/shards/*/trials.jsonl \
+&& $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
+&& $(printf '%q' "$python") experiments/report/make_report.py --summary $(printf '%q' "$out")/summary.json \
+--trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")
+
+echo "submitted array job $array_job ($shards shards) and merge job $merge_job; results in $out/"
