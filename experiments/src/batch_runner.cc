@@ -18,7 +18,8 @@ namespace grasp::cli {
 namespace {
 
 int ResolveJobs(int jobs) {
-  if (jobs < 0) throw InputError("--jobs: must be >= 0 (0 = all cores), got " + std::to_string(jobs));
+  if (jobs < 0)
+    throw InputError("--jobs: must be >= 0 (0 = all cores), got " + std::to_string(jobs));
   if (jobs > 0) return jobs;
   return std::max(1u, std::thread::hardware_concurrency());
 }
@@ -26,8 +27,10 @@ int ResolveJobs(int jobs) {
 void CheckUniqueKeys(const std::vector<TrialKey>& keys) {
   std::set<std::string> seen;
   for (const TrialKey& key : keys) {
-    if (key.key.empty()) throw InputError("batch: trial key for object '" + key.object + "' is empty");
-    if (!seen.insert(key.key).second) throw InputError("batch: duplicate trial key '" + key.key + "'");
+    if (key.key.empty())
+      throw InputError("batch: trial key for object '" + key.object + "' is empty");
+    if (!seen.insert(key.key).second)
+      throw InputError("batch: duplicate trial key '" + key.key + "'");
   }
 }
 
@@ -45,19 +48,24 @@ void CheckConfigHash(const TrialLogContents& log, const BatchOptions& options) {
 }
 
 // Runs one trial and completes its line: key, config hash, wall time.
-nlohmann::json RunOne(const TrialKey& key, const TrialFunction& trial, const BatchOptions& options) {
+nlohmann::json RunOne(const TrialKey& key, const TrialFunction& trial,
+                      const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json line = trial(key);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!line.is_object()) throw InputError("batch: trial '" + key.key + "' did not return a JSON object");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!line.is_object())
+    throw InputError("batch: trial '" + key.key + "' did not return a JSON object");
   if (line.contains(kKeyField)) {
     const nlohmann::json& existing = line.at(kKeyField);
     if (!existing.is_string() || existing.get_ref<const std::string&>() != key.key) {
-      throw InputError("batch: trial '" + key.key + "' returned a line with key " + existing.dump());
+      throw InputError("batch: trial '" + key.key + "' returned a line with key " +
+                       existing.dump());
     }
   }
   line[kKeyField] = key.key;
-  if (!options.config_hash.empty() && !line.contains("config_hash")) line["config_hash"] = options.config_hash;
+  if (!options.config_hash.empty() && !line.contains("config_hash"))
+    line["config_hash"] = options.config_hash;
   if (!line.contains(kTimingField)) line[kTimingField] = nlohmann::json::object();
   line[kTimingField]["wall_s"] = wall_s;
   return line;
@@ -111,7 +119,8 @@ std::vector<TrialKey> MakeTrialKeys(const std::vector<std::string>& objects, int
     if (object.empty()) throw InputError("batch: empty object id in the object list");
     for (int s = 0; s < num_seeds; ++s) keys.push_back({object, s, MakeTrialKey(object, s)});
   }
-  std::sort(keys.begin(), keys.end(), [](const TrialKey& a, const TrialKey& b) { return a.key < b.key; });
+  std::sort(keys.begin(), keys.end(),
+            [](const TrialKey& a, const TrialKey& b) { return a.key < b.key; });
   CheckUniqueKeys(keys);
   return keys;
 }
@@ -119,11 +128,13 @@ std::vector<TrialKey> MakeTrialKeys(const std::vector<std::string>& objects, int
 ShardSpec ParseShard(const std::string& text) {
   const std::string message = "--shard: expected i/N with 0 <= i < N, got '" + text + "'";
   const std::size_t slash = text.find('/');
-  if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size()) throw InputError(message);
+  if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size())
+    throw InputError(message);
   const std::string index_text = text.substr(0, slash);
   const std::string count_text = text.substr(slash + 1);
   auto all_digits = [](const std::string& s) {
-    return s.size() <= 9 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+    return s.size() <= 9 &&
+           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
   if (!all_digits(index_text) || !all_digits(count_text)) throw InputError(message);
   const ShardSpec shard{std::stoi(index_text), std::stoi(count_text)};
@@ -143,8 +154,10 @@ BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& tri
   ResolveJobs(options.jobs);
   TrialLogContents log = ReadTrialLog(options.log_path);
   if (log.dropped_partial_line) {
-    std::fprintf(stderr, "batch: %s: dropped a partial last line (an interrupted write); that trial reruns\n",
-                 options.log_path.string().c_str());
+    std::fprintf(
+        stderr,
+        "batch: %s: dropped a partial last line (an interrupted write); that trial reruns\n",
+        options.log_path.string().c_str());
   }
   CheckConfigHash(log, options);
   BatchReport report;
@@ -153,11 +166,14 @@ BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& tri
   for (const TrialKey& key : keys) {
     if (!InShard(key.key, options.shard)) continue;
     selected.insert(key.key);
-    if (log.trials.count(key.key) != 0) ++report.already_done;
-    else pending.push_back(key);
+    if (log.trials.count(key.key) != 0)
+      ++report.already_done;
+    else
+      pending.push_back(key);
   }
   report.selected = static_cast<int>(selected.size());
-  for (const auto& entry : log.trials) report.foreign_lines += selected.count(entry.first) == 0 ? 1 : 0;
+  for (const auto& entry : log.trials)
+    report.foreign_lines += selected.count(entry.first) == 0 ? 1 : 0;
   ProgressReporter progress(report.selected, report.already_done, options.progress);
   std::exception_ptr error;
   {

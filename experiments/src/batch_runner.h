@@ -5,13 +5,12 @@
 /// into shards for a cluster, and writes a canonical results file that does not depend on the
 /// number of threads or on interruptions. docs/batch.md describes the files and the rules.
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "progress.h"
 
@@ -56,11 +55,11 @@ using TrialFunction = std::function<nlohmann::json(const TrialKey&)>;
 
 /// Options of a batch.
 struct BatchOptions {
-  int jobs{0};                              ///< Worker threads; 0 = all cores.
-  ShardSpec shard;                          ///< Which shard of the keys to run.
-  std::filesystem::path log_path;           ///< The append-only JSONL log (required).
-  std::filesystem::path canonical_path;     ///< Canonical results file; empty = none.
-  std::string config_hash;                  ///< If set, stamped on lines; resume checks it.
+  int jobs{0};                                   ///< Worker threads; 0 = all cores.
+  ShardSpec shard;                               ///< Which shard of the keys to run.
+  std::filesystem::path log_path;                ///< The append-only JSONL log (required).
+  std::filesystem::path canonical_path;          ///< Canonical results file; empty = none.
+  std::string config_hash;                       ///< If set, stamped on lines; resume checks it.
   ProgressStyle progress{ProgressStyle::kAuto};  ///< Progress display on stderr.
   /// fsync the log after every line (survives power loss, costs a few ms a trial). A killed
   /// process loses no written line either way.

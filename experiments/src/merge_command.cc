@@ -12,8 +12,9 @@ namespace grasp::cli {
 
 void RegisterMergeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "merge", "Merge trial JSONL files (e.g. one per shard) into one canonical results file; "
-               "duplicate keys must agree (timings aside)");
+      "merge",
+      "Merge trial JSONL files (e.g. one per shard) into one canonical results file; "
+      "duplicate keys must agree (timings aside)");
   auto inputs = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
   cmd->add_option("inputs", *inputs, "Trial JSONL files (logs or canonical files)")

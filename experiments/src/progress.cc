@@ -57,10 +57,14 @@ std::string FormatProgressLine(int done, int total, int skipped, double elapsed_
   return line;
 }
 
-ProgressReporter::ProgressReporter(int total, int skipped, ProgressStyle style,
-                                   std::FILE* stream)
-    : total_(total), skipped_(skipped), done_(skipped), style_(style), stream_(stream),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {
+ProgressReporter::ProgressReporter(int total, int skipped, ProgressStyle style, std::FILE* stream)
+    : total_(total),
+      skipped_(skipped),
+      done_(skipped),
+      style_(style),
+      stream_(stream),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {
   if (style_ == ProgressStyle::kAuto) {
     style_ = ::isatty(::fileno(stream_)) ? ProgressStyle::kBar : ProgressStyle::kLog;
   }
@@ -89,14 +93,16 @@ void ProgressReporter::Print(bool final_line) {
   if (style_ == ProgressStyle::kBar) {
     // Redraw at most 10 times a second (plus the last line) to keep the terminal cheap.
     if (!final_line && now - last_print_ < std::chrono::milliseconds(100)) return;
-    std::fprintf(stream_, "\r%s\033[K%s", FormatProgressLine(done_, total_, skipped_, elapsed_s, 30).c_str(),
+    std::fprintf(stream_, "\r%s\033[K%s",
+                 FormatProgressLine(done_, total_, skipped_, elapsed_s, 30).c_str(),
                  final_line ? "\n" : "");
   } else {
     const int decile = total_ > 0 ? 10 * done_ / total_ : 10;
     const bool due = decile > last_logged_decile_ || now - last_print_ > std::chrono::seconds(60);
     if (!final_line && !due) return;
     last_logged_decile_ = decile;
-    std::fprintf(stream_, "batch: %s\n", FormatProgressLine(done_, total_, skipped_, elapsed_s, 0).c_str());
+    std::fprintf(stream_, "batch: %s\n",
+                 FormatProgressLine(done_, total_, skipped_, elapsed_s, 0).c_str());
   }
   last_print_ = now;
   std::fflush(stream_);

@@ -11,9 +11,10 @@
 namespace grasp::cli {
 
 void RegisterSummarizeCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "summarize", "Compute the summary JSON (Table 1, McNemar, Figs. 4-6 data, calibration, "
-                   "baselines) from a trials JSONL file");
+  auto* cmd =
+      app.add_subcommand("summarize",
+                         "Compute the summary JSON (Table 1, McNemar, Figs. 4-6 data, calibration, "
+                         "baselines) from a trials JSONL file");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto confidence = std::make_shared<double>(0.95);

@@ -38,7 +38,9 @@ struct PairedTrial {
   std::map<std::string, std::string> baselines;  // Baseline name -> outcome.
 };
 
-std::string TrialName(const json& line) { return "trial '" + line.at(kKeyField).get<std::string>() + "'"; }
+std::string TrialName(const json& line) {
+  return "trial '" + line.at(kKeyField).get<std::string>() + "'";
+}
 
 const json& Member(const json& object, const std::string& name, const std::string& where) {
   if (!object.is_object() || !object.contains(name)) {
@@ -91,7 +93,8 @@ PairedTrial ParsePaired(const json& line) {
   if (with.contains("final_p") && !with.at("final_p").is_null()) {
     trial.final_p = Probability(with.at("final_p"), where + ".with.final_p");
   }
-  if (with.contains("stop") && with.at("stop").is_string()) trial.stop = with.at("stop").get<std::string>();
+  if (with.contains("stop") && with.at("stop").is_string())
+    trial.stop = with.at("stop").get<std::string>();
   if (line.contains("baselines")) {
     const json& baselines = line.at("baselines");
     if (!baselines.is_object()) throw InputError(where + ".baselines: must be an object");
@@ -128,9 +131,13 @@ json MeanJson(const std::vector<double>& values, double confidence) {
 json McNemarJson(const std::vector<bool>& a, const std::vector<bool>& b, const std::string& name_a,
                  const std::string& name_b) {
   const stats::McNemarResult result = stats::ExactMcNemarTest(a, b);
-  return {{"a", name_a}, {"b", name_b}, {"n", result.num_pairs()},
-          {"both_stable", result.both_success}, {"only_a", result.only_a},
-          {"only_b", result.only_b}, {"both_unstable", result.both_failure},
+  return {{"a", name_a},
+          {"b", name_b},
+          {"n", result.num_pairs()},
+          {"both_stable", result.both_success},
+          {"only_a", result.only_a},
+          {"only_b", result.only_b},
+          {"both_unstable", result.both_failure},
           {"p_value", result.p_value}};
 }
 
@@ -145,8 +152,10 @@ json Table1Column(const std::vector<PairedTrial>& trials, bool with, double conf
     const std::string& outcome = with ? trial.with : trial.without;
     const int split = trial.predicted_stable ? 1 : 0;
     ++n[split];
-    if (IsStable(outcome)) ++stable[split];
-    else failures[outcome] = failures.value(outcome, 0) + 1;
+    if (IsStable(outcome))
+      ++stable[split];
+    else
+      failures[outcome] = failures.value(outcome, 0) + 1;
   }
   return {{"total", RateJson(stable[0] + stable[1], n[0] + n[1], confidence)},
           {"predicted_stable", RateJson(stable[1], n[1], confidence)},
@@ -190,22 +199,32 @@ json AdaptionJson(const std::vector<PairedTrial>& trials, double confidence) {
     }
     const std::string stop = trial.stop.empty() ? "unknown" : trial.stop;
     stops[stop] = stops.value(stop, 0) + 1;
-    per_trial.push_back({{"key", trial.key}, {"object", trial.object}, {"iterations", iterations},
-                         {"initial_p", trial.initial_p}, {"final_p", FinalP(trial)}, {"stop", stop},
-                         {"with", trial.with}, {"without", trial.without}});
+    per_trial.push_back({{"key", trial.key},
+                         {"object", trial.object},
+                         {"iterations", iterations},
+                         {"initial_p", trial.initial_p},
+                         {"final_p", FinalP(trial)},
+                         {"stop", stop},
+                         {"with", trial.with},
+                         {"without", trial.without}});
   }
   return {{"num_adapted", initial.size()},
           {"iterations_histogram", histogram},
           {"initial_p", MeanJson(initial, confidence)},
           {"final_p", MeanJson(final, confidence)},
-          {"steps", {{"n", a.size()}, {"a", MeanJson(a, confidence)}, {"b1", MeanJson(b1, confidence)},
-                     {"b2", MeanJson(b2, confidence)}, {"gain_b2_minus_a", MeanJson(gain, confidence)}}},
+          {"steps",
+           {{"n", a.size()},
+            {"a", MeanJson(a, confidence)},
+            {"b1", MeanJson(b1, confidence)},
+            {"b2", MeanJson(b2, confidence)},
+            {"gain_b2_minus_a", MeanJson(gain, confidence)}}},
           {"stop_reasons", stops},
           {"per_trial", per_trial}};
 }
 
 // Reliability bins of width (hi - lo) / num_bins over (estimate, stable?) pairs.
-json CalibrationBins(const std::vector<std::pair<double, bool>>& grasps, double lo, double hi, int num_bins) {
+json CalibrationBins(const std::vector<std::pair<double, bool>>& grasps, double lo, double hi,
+                     int num_bins) {
   json bins = json::array();
   for (int b = 0; b < num_bins; ++b) {
     const double lower = lo + (hi - lo) * b / num_bins;
@@ -213,15 +232,19 @@ json CalibrationBins(const std::vector<std::pair<double, bool>>& grasps, double 
     std::vector<double> p;
     int stable = 0;
     for (const auto& [estimate, is_stable] : grasps) {
-      const bool inside = estimate >= lower && (estimate < upper || (b == num_bins - 1 && estimate <= upper));
+      const bool inside =
+          estimate >= lower && (estimate < upper || (b == num_bins - 1 && estimate <= upper));
       if (!inside) continue;
       p.push_back(estimate);
       stable += is_stable ? 1 : 0;
     }
     const int n = static_cast<int>(p.size());
-    bins.push_back({{"lower", lower}, {"upper", upper}, {"n", n},
-                    {"mean_p", n > 0 ? json(stats::Mean(p)) : json(nullptr)},
-                    {"success_rate", n > 0 ? json(static_cast<double>(stable) / n) : json(nullptr)}});
+    bins.push_back(
+        {{"lower", lower},
+         {"upper", upper},
+         {"n", n},
+         {"mean_p", n > 0 ? json(stats::Mean(p)) : json(nullptr)},
+         {"success_rate", n > 0 ? json(static_cast<double>(stable) / n) : json(nullptr)}});
   }
   return bins;
 }
@@ -262,7 +285,8 @@ namespace {
 
 // One baseline's row: its outcome where given; for predicted-stable initial grasps, where no
 // method adapts, a missing baseline outcome is the "without" outcome.
-json BaselineJson(const std::vector<PairedTrial>& trials, const std::string& name, double confidence) {
+json BaselineJson(const std::vector<PairedTrial>& trials, const std::string& name,
+                  double confidence) {
   std::vector<PairedTrial> rows;
   std::vector<bool> baseline, with, without;
   int missing = 0, faults = 0;
@@ -303,7 +327,8 @@ std::vector<PairedTrial> CountedTrials(const std::vector<json>& lines, json& exc
     const std::string where = TrialName(line);
     const json& status = Member(line, "status", where);
     std::string reason;
-    if (!status.is_string()) throw InputError(where + ".status: must be a string, got " + status.dump());
+    if (!status.is_string())
+      throw InputError(where + ".status: must be a string, got " + status.dump());
     if (status != "ok") reason = "status:" + status.get<std::string>();
     std::optional<PairedTrial> trial;
     if (reason.empty()) {
@@ -317,7 +342,8 @@ std::vector<PairedTrial> CountedTrials(const std::vector<json>& lines, json& exc
       by_reason[reason] = by_reason.value(reason, 0) + 1;
     }
   }
-  std::sort(trials.begin(), trials.end(), [](const PairedTrial& a, const PairedTrial& b) { return a.key < b.key; });
+  std::sort(trials.begin(), trials.end(),
+            [](const PairedTrial& a, const PairedTrial& b) { return a.key < b.key; });
   excluded = {{"count", count}, {"by_reason", by_reason}};
   return trials;
 }
@@ -333,31 +359,38 @@ nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& lines, double c
     ++objects[trial.object];
     for (const auto& entry : trial.baselines) baseline_names[entry.first] = true;
   }
-  json summary = {{"schema", kSummarySchema}, {"confidence", confidence},
+  json summary = {{"schema", kSummarySchema},
+                  {"confidence", confidence},
                   {"predicted_stable_threshold", kPredictedStableThreshold},
-                  {"num_lines", lines.size()}, {"num_counted", trials.size()},
-                  {"num_objects", objects.size()}, {"excluded", excluded}};
+                  {"num_lines", lines.size()},
+                  {"num_counted", trials.size()},
+                  {"num_objects", objects.size()},
+                  {"excluded", excluded}};
   summary["table1"] = {{"with", Table1Column(trials, true, confidence)},
                        {"without", Table1Column(trials, false, confidence)}};
   const json& with_rate = summary["table1"]["with"]["total"]["rate"];
   const json& without_rate = summary["table1"]["without"]["total"]["rate"];
-  summary["difference"] = with_rate.is_null() ? json(nullptr)
-                                              : json(with_rate.get<double>() - without_rate.get<double>());
+  summary["difference"] = with_rate.is_null()
+                              ? json(nullptr)
+                              : json(with_rate.get<double>() - without_rate.get<double>());
   summary["mcnemar"] = McNemarWithWithout(trials, false);
   summary["mcnemar_predicted_unstable"] = McNemarWithWithout(trials, true);
   summary["adaption"] = AdaptionJson(trials, confidence);
   summary["calibration"] = CalibrationJson(trials, confidence);
   json baselines = json::object();
-  for (const auto& entry : baseline_names) baselines[entry.first] = BaselineJson(trials, entry.first, confidence);
+  for (const auto& entry : baseline_names)
+    baselines[entry.first] = BaselineJson(trials, entry.first, confidence);
   summary["baselines"] = baselines;
   return summary;
 }
 
 std::vector<nlohmann::json> ReadTrialLines(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such trials file");
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path.string() + ": no such trials file");
   TrialLogContents contents = ReadTrialLog(path);
   if (contents.dropped_partial_line) {
-    throw InputError(path.string() + ": ends in a partial line (an interrupted run?); resume it first");
+    throw InputError(path.string() +
+                     ": ends in a partial line (an interrupted run?); resume it first");
   }
   std::vector<nlohmann::json> lines;
   for (auto& entry : contents.trials) lines.push_back(std::move(entry.second));

@@ -7,10 +7,9 @@
 /// Clopper-Pearson intervals. docs/batch.md defines the input line schema and the output schema.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace grasp::cli {
 
@@ -25,8 +24,7 @@ inline constexpr double kPredictedStableThreshold = 0.5;
 /// excluded from every count and tallied under "excluded".
 /// @throws InputError naming the trial key and the field when a counted line lacks a required
 ///         field or has one of the wrong type or range (e.g. "initial.p" outside [0, 1]).
-nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& trials,
-                              double confidence = 0.95);
+nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& trials, double confidence = 0.95);
 
 /// Reads a trials JSONL file (a log or a canonical file) into lines sorted by key.
 /// @throws InputError for a missing or malformed file (see ReadTrialLog) or one that ends in a

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <sstream>
 
 #include "grasp/common/error.h"
 
@@ -144,7 +143,8 @@ std::map<std::string, nlohmann::json> MergeTrialFiles(
     }
     TrialLogContents contents = ReadTrialLog(path);
     if (contents.dropped_partial_line) {
-      throw InputError(path.string() + ": ends in a partial line (an interrupted shard?); "
+      throw InputError(path.string() +
+                       ": ends in a partial line (an interrupted shard?); "
                        "resume that shard before merging");
     }
     for (auto& [key, line] : contents.trials) {
@@ -178,7 +178,8 @@ void TrialLogWriter::Append(const nlohmann::json& line) {
   const std::string data = line.dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   WriteAll(fd_, data, path_);
-  if (sync_ && ::fsync(fd_) != 0) throw InputError(path_.string() + ": fsync failed: " + ErrnoText());
+  if (sync_ && ::fsync(fd_) != 0)
+    throw InputError(path_.string() + ": fsync failed: " + ErrnoText());
 }
 
 }  // namespace grasp::cli

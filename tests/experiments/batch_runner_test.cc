@@ -1,5 +1,6 @@
 #include "batch_runner.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,8 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "experiments/batch_test_utilities.h"
 #include "grasp/common/error.h"
@@ -24,7 +23,8 @@ using grasp::testing::ReadBytes;
 using grasp::testing::ScratchDir;
 
 std::vector<TrialKey> TestKeys() {
-  return MakeTrialKeys({"002_master_chef_can", "035_power_drill", "077_rubiks_cube", "011_banana"}, 5);
+  return MakeTrialKeys({"002_master_chef_can", "035_power_drill", "077_rubiks_cube", "011_banana"},
+                       5);
 }
 
 BatchOptions Options(const std::filesystem::path& dir, const std::string& name, int jobs) {
@@ -46,7 +46,8 @@ TEST(BatchRunner, MakesSortedZeroPaddedKeys) {
   EXPECT_EQ(keys[3].key, "b#001");
   EXPECT_EQ(keys[3].object, "b");
   EXPECT_EQ(keys[3].seed_index, 1);
-  GRASP_EXPECT_THROW_MESSAGE(MakeTrialKeys({"a", "a"}, 1), InputError, "duplicate trial key 'a#000'");
+  GRASP_EXPECT_THROW_MESSAGE(MakeTrialKeys({"a", "a"}, 1), InputError,
+                             "duplicate trial key 'a#000'");
 }
 
 TEST(BatchRunner, JobsOneAndTwoGiveIdenticalCanonicalFiles) {
@@ -60,9 +61,10 @@ TEST(BatchRunner, JobsOneAndTwoGiveIdenticalCanonicalFiles) {
   const std::string bytes = ReadBytes(one.canonical_path);
   EXPECT_EQ(bytes, ReadBytes(two.canonical_path));
   EXPECT_EQ(std::count(bytes.begin(), bytes.end(), '\n'), 20);
-  EXPECT_EQ(bytes.find("timing"), std::string::npos);       // Timings are dropped...
+  EXPECT_EQ(bytes.find("timing"), std::string::npos);                    // Timings are dropped...
   EXPECT_NE(ReadBytes(one.log_path).find("wall_s"), std::string::npos);  // ...but logged.
-  EXPECT_EQ(bytes.substr(0, 18), "{\"initial\":{\"p\":0.");  // Sorted fields; first key sorts first.
+  EXPECT_EQ(bytes.substr(0, 18),
+            "{\"initial\":{\"p\":0.");  // Sorted fields; first key sorts first.
   EXPECT_NE(bytes.find("\"key\":\"002_master_chef_can#000\""), std::string::npos);
 }
 
@@ -72,7 +74,13 @@ TEST(BatchRunner, RerunSkipsEverythingDone) {
   RunBatch(TestKeys(), FakeTrial, options);
   const std::string first = ReadBytes(options.canonical_path);
   std::atomic<int> calls{0};
-  const BatchReport again = RunBatch(TestKeys(), [&](const TrialKey& key) { ++calls; return FakeTrial(key); }, options);
+  const BatchReport again = RunBatch(
+      TestKeys(),
+      [&](const TrialKey& key) {
+        ++calls;
+        return FakeTrial(key);
+      },
+      options);
   EXPECT_EQ(calls.load(), 0);
   EXPECT_EQ(again.already_done, 20);
   EXPECT_EQ(ReadBytes(options.canonical_path), first);
@@ -90,8 +98,13 @@ TEST(BatchRunner, ResumeAfterACutLineEqualsAnUninterruptedRun) {
   const auto resumed = Options(dir.path(), "resumed", 2);
   std::ofstream(resumed.log_path, std::ios::binary) << log.substr(0, half);
   std::atomic<int> calls{0};
-  const BatchReport report =
-      RunBatch(TestKeys(), [&](const TrialKey& key) { ++calls; return FakeTrial(key); }, resumed);
+  const BatchReport report = RunBatch(
+      TestKeys(),
+      [&](const TrialKey& key) {
+        ++calls;
+        return FakeTrial(key);
+      },
+      resumed);
   EXPECT_EQ(report.already_done, 7);
   EXPECT_EQ(calls.load(), 13);  // Nothing finished is repeated, the cut trial reruns.
   EXPECT_EQ(ReadBytes(resumed.canonical_path), ReadBytes(reference.canonical_path));
@@ -112,10 +125,13 @@ TEST(BatchRunner, ResumeAfterAKilledProcessEqualsAnUninterruptedRun) {
     // The child dies abruptly (no unwinding, no flushing) in the middle of its 9th trial while
     // the other worker may be writing.
     std::atomic<int> started{0};
-    RunBatch(TestKeys(), [&](const TrialKey& key) {
-      if (++started == 9) std::_Exit(9);
-      return FakeTrial(key);
-    }, killed);
+    RunBatch(
+        TestKeys(),
+        [&](const TrialKey& key) {
+          if (++started == 9) std::_Exit(9);
+          return FakeTrial(key);
+        },
+        killed);
     std::_Exit(0);
   }
   int status = 0;
@@ -127,7 +143,13 @@ TEST(BatchRunner, ResumeAfterAKilledProcessEqualsAnUninterruptedRun) {
   EXPECT_GE(finished, 7u);  // 8 trials started before the kill; one may have been in flight.
   EXPECT_LE(finished, 8u);
   std::atomic<int> calls{0};
-  RunBatch(TestKeys(), [&](const TrialKey& key) { ++calls; return FakeTrial(key); }, killed);
+  RunBatch(
+      TestKeys(),
+      [&](const TrialKey& key) {
+        ++calls;
+        return FakeTrial(key);
+      },
+      killed);
   EXPECT_EQ(static_cast<std::size_t>(calls.load()), 20u - finished);
   EXPECT_EQ(ReadBytes(killed.canonical_path), ReadBytes(reference.canonical_path));
 }
@@ -212,11 +234,16 @@ TEST(BatchRunner, RejectsBadTrialResults) {
   ScratchDir dir;
   const auto options = Options(dir.path(), "run", 1);
   GRASP_EXPECT_THROW_MESSAGE(
-      RunBatch(TestKeys(), [](const TrialKey&) { return nlohmann::json(3); }, options), InputError,
-      "did not return a JSON object");
-  GRASP_EXPECT_THROW_MESSAGE(
-      RunBatch(TestKeys(), [](const TrialKey&) { return nlohmann::json{{"key", "other"}}; }, options),
-      InputError, "returned a line with key \"other\"");
+      RunBatch(
+          TestKeys(), [](const TrialKey&) { return nlohmann::json(3); }, options),
+      InputError, "did not return a JSON object");
+  GRASP_EXPECT_THROW_MESSAGE(RunBatch(
+                                 TestKeys(),
+                                 [](const TrialKey&) {
+                                   return nlohmann::json{{"key", "other"}};
+                                 },
+                                 options),
+                             InputError, "returned a line with key \"other\"");
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 /// @file
 /// Helpers for the batch-runner tests: a scratch directory and a deterministic trial function.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "batch_runner.h"
 #include "grasp/common/random.h"

@@ -1,9 +1,9 @@
 #include "progress.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"

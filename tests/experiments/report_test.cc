@@ -1,13 +1,13 @@
 // Runs experiments/report/make_report.py on the summary of the hand-made trial lines. Skips when
 // no python3 with matplotlib is found.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
@@ -67,14 +67,14 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
     break;
   }
   if (!python) GTEST_SKIP() << "no python3 with matplotlib found (set GRASP_PYTHON)";
-  for (const char* figure : {"fig4_iterations.png", "fig5_estimates.png", "fig6_a_b1_b2.png",
-                             "calibration.png"}) {
+  for (const char* figure :
+       {"fig4_iterations.png", "fig5_estimates.png", "fig6_a_b1_b2.png", "calibration.png"}) {
     EXPECT_EQ(ReadBytes(out / figure).substr(1, 3), "PNG") << figure;
   }
   const std::string html = ReadBytes(out / "report.html");
   EXPECT_NE(html.find("<td>37 (88.1%)</td><td>5</td>"), std::string::npos);  // Paper, with.
   EXPECT_NE(html.find("<td>8 (44.4%)</td><td>10</td>"), std::string::npos);  // Paper, without.
-  EXPECT_NE(html.find("<td>3 (50.0%)"), std::string::npos);  // Ours, with, total.
+  EXPECT_NE(html.find("<td>3 (50.0%)"), std::string::npos);                  // Ours, with, total.
   EXPECT_NE(html.find("NOT reproduced"), std::string::npos);  // +16.7 points but p = 1.
   EXPECT_NE(html.find("baseline: oracle"), std::string::npos);
   EXPECT_NE(html.find("C#001"), std::string::npos);  // The per-trial table.

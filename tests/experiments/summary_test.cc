@@ -1,8 +1,8 @@
 #include "summary.h"
 
-#include <algorithm>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "experiments/summary_fixture.h"
 #include "grasp/common/error.h"
@@ -44,10 +44,10 @@ TEST(Summary, CountsTable1ByHand) {
 TEST(Summary, PairsOutcomesForMcNemar) {
   const json summary = ComputeSummary(grasp::testing::HandMadeTrialLines());
   const json& mcnemar = summary["mcnemar"];
-  EXPECT_EQ(mcnemar["both_stable"], 1);    // A#000
-  EXPECT_EQ(mcnemar["only_a"], 2);         // B#000, B#001 rescued
-  EXPECT_EQ(mcnemar["only_b"], 1);         // C#000 lost by adapting
-  EXPECT_EQ(mcnemar["both_unstable"], 2);  // A#001, C#001
+  EXPECT_EQ(mcnemar["both_stable"], 1);                               // A#000
+  EXPECT_EQ(mcnemar["only_a"], 2);                                    // B#000, B#001 rescued
+  EXPECT_EQ(mcnemar["only_b"], 1);                                    // C#000 lost by adapting
+  EXPECT_EQ(mcnemar["both_unstable"], 2);                             // A#001, C#001
   EXPECT_NEAR(mcnemar["p_value"].get<double>(), 1.0, kSumTolerance);  // 2 * (1 + 3) / 8.
   EXPECT_EQ(summary["mcnemar_predicted_unstable"]["n"], 4);
 }
@@ -113,7 +113,8 @@ TEST(Summary, RejectsBadLinesNamingKeyAndField) {
                              "trial 'B#000'.with.iterations[0]: missing field 'b2'");
   lines = grasp::testing::HandMadeTrialLines();
   lines[0].erase("without");
-  GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError, "trial 'A#000': missing field 'without'");
+  GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError,
+                             "trial 'A#000': missing field 'without'");
   lines[0].erase("status");
   GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError, "missing field 'status'");
 }

@@ -76,14 +76,14 @@ double NormalQuantile(double probability) {
 
 double RegularizedIncompleteBeta(double a, double b, double x) {
   if (!(a > 0.0) || !(b > 0.0) || !(x >= 0.0 && x <= 1.0)) {
-    throw std::invalid_argument("RegularizedIncompleteBeta: need a > 0, b > 0, 0 <= x <= 1; got a=" +
-                                std::to_string(a) + " b=" + std::to_string(b) +
-                                " x=" + std::to_string(x));
+    throw std::invalid_argument(
+        "RegularizedIncompleteBeta: need a > 0, b > 0, 0 <= x <= 1; got a=" + std::to_string(a) +
+        " b=" + std::to_string(b) + " x=" + std::to_string(x));
   }
   if (x == 0.0) return 0.0;
   if (x == 1.0) return 1.0;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   // The continued fraction converges fast for x < (a + 1) / (a + b + 2); use symmetry otherwise.
   if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(a, b, x) / a;
@@ -92,9 +92,9 @@ double RegularizedIncompleteBeta(double a, double b, double x) {
 
 double BetaQuantile(double probability, double a, double b) {
   if (!(a > 0.0) || !(b > 0.0) || !(probability >= 0.0 && probability <= 1.0)) {
-    throw std::invalid_argument("BetaQuantile: need a > 0, b > 0, 0 <= probability <= 1; got a=" +
-                                std::to_string(a) + " b=" + std::to_string(b) +
-                                " probability=" + std::to_string(probability));
+    throw std::invalid_argument(
+        "BetaQuantile: need a > 0, b > 0, 0 <= probability <= 1; got a=" + std::to_string(a) +
+        " b=" + std::to_string(b) + " probability=" + std::to_string(probability));
   }
   if (probability == 0.0) return 0.0;
   if (probability == 1.0) return 1.0;

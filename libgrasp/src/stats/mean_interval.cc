@@ -84,8 +84,8 @@ ConfidenceInterval MeanBootstrapInterval(const std::vector<double>& values, Rng&
   }
   std::sort(means.begin(), means.end());
   const double alpha = 1.0 - confidence;
-  return {Mean(values), SortedQuantile(means, 0.5 * alpha), SortedQuantile(means, 1.0 - 0.5 * alpha),
-          confidence};
+  return {Mean(values), SortedQuantile(means, 0.5 * alpha),
+          SortedQuantile(means, 1.0 - 0.5 * alpha), confidence};
 }
 
 }  // namespace grasp::stats

@@ -1,10 +1,10 @@
 #include "grasp/stats/binomial.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "grasp/stats/distributions.h"
 #include "test_utilities/test_utilities.h"
@@ -107,8 +107,7 @@ TEST(BinomialInterval, ClopperPearsonIsWiderThanWilson) {
 TEST(BinomialInterval, RejectsBadCounts) {
   GRASP_EXPECT_THROW_MESSAGE(WilsonInterval(5, 0), std::invalid_argument, "trials=0");
   GRASP_EXPECT_THROW_MESSAGE(WilsonInterval(11, 10), std::invalid_argument, "successes=11");
-  GRASP_EXPECT_THROW_MESSAGE(ClopperPearsonInterval(-1, 10), std::invalid_argument,
-                             "successes=-1");
+  GRASP_EXPECT_THROW_MESSAGE(ClopperPearsonInterval(-1, 10), std::invalid_argument, "successes=-1");
   GRASP_EXPECT_THROW_MESSAGE(ClopperPearsonInterval(1, 10, 1.0), std::invalid_argument,
                              "confidence");
 }

@@ -1,9 +1,9 @@
 #include "grasp/stats/mcnemar.h"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_utilities/test_utilities.h"
 

@@ -1,10 +1,10 @@
 #include "grasp/stats/mean_interval.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_utilities/test_utilities.h"
 

@@ -15,10 +15,10 @@ namespace grasp::stats {
 
 /// A two-sided confidence interval [lower, upper] for a quantity, with its point estimate.
 struct ConfidenceInterval {
-  double estimate{0.0};    ///< Point estimate (k/n for a proportion, the mean for a mean).
-  double lower{0.0};       ///< Lower bound.
-  double upper{0.0};       ///< Upper bound.
-  double confidence{0.95}; ///< Nominal two-sided confidence level, e.g. 0.95.
+  double estimate{0.0};     ///< Point estimate (k/n for a proportion, the mean for a mean).
+  double lower{0.0};        ///< Lower bound.
+  double upper{0.0};        ///< Upper bound.
+  double confidence{0.95};  ///< Nominal two-sided confidence level, e.g. 0.95.
 };
 
 /// Wilson score interval for `successes` out of `trials`.
