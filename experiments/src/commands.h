@@ -10,4 +10,10 @@ namespace grasp::cli {
 /// `grasp trial`: one simulated grasp, one JSON line on stdout.
 void RegisterTrialCommand(CLI::App& app);
 
+/// `grasp merge`: merge shard trial files into one canonical results file (docs/batch.md).
+void RegisterMergeCommand(CLI::App& app);
+
+/// `grasp summarize`: the summary JSON of a trials file (docs/batch.md).
+void RegisterSummarizeCommand(CLI::App& app);
+
 }  // namespace grasp::cli
