@@ -13,6 +13,9 @@ void RegisterTrialCommand(CLI::App& app);
 /// `grasp merge`: merge shard trial files into one canonical results file (docs/batch.md).
 void RegisterMergeCommand(CLI::App& app);
 
+/// `grasp reproduce`, `grasp learn-prototypes`, `grasp train`: the paper reproduction's stages.
+void RegisterReproduceCommands(CLI::App& app);
+
 /// `grasp summarize`: the summary JSON of a trials file (docs/batch.md).
 void RegisterSummarizeCommand(CLI::App& app);
 

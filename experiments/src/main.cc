@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"grasp: a physics-simulated testbed for tactile grasp adaption"};
   app.require_subcommand(1);
   grasp::cli::RegisterTrialCommand(app);
+  grasp::cli::RegisterReproduceCommands(app);
   grasp::cli::RegisterMergeCommand(app);
   grasp::cli::RegisterSummarizeCommand(app);
   try {

@@ -1,0 +1,174 @@
+// Stage 5 of the reproduction: one paired test trial with its baselines (trial_functions.h).
+#include <algorithm>
+#include <functional>
+
+#include "grasp/adaption/grasp_adapter.h"
+#include "grasp/adaption/prediction_metrics.h"
+#include "grasp/common/random.h"
+#include "trial_functions.h"
+
+namespace grasp::cli {
+namespace {
+
+bool ClosedOnObject(const sim::GraspOutcome& outcome) {
+  return outcome.status == sim::GraspStatus::kStable;
+}
+
+double Estimate(const StabilityEstimator& classifier, const TactileReading& reading) {
+  return classifier.ProbabilityStable(reading.ToFeatureVector());
+}
+
+// The planned grasp replayed on a fresh scene: the identical state every branch starts from.
+struct Start {
+  Eigen::Isometry3d X_WH;
+  double opening_m = 0.0;
+  TactileReading reading;  ///< branch A's reading: every replay must reproduce it bit for bit
+};
+
+// Ground truth of one executed action: the predictors' error against the true next reading.
+nlohmann::json PredictionCheck(const TestMethod& method, const StabilityEstimator& classifier,
+                               const TactileReading& before, const Action& action,
+                               const TactileReading& after, std::uint64_t seed, int m) {
+  nlohmann::json j;
+  for (const ReadingPredictor* p :
+       std::initializer_list<const ReadingPredictor*>{&method.predictor, &method.naive}) {
+    Rng rng(DeriveSeed(seed, "prediction-check/" + p->name(), 0));
+    const PredictionMetrics metrics =
+        EvaluatePrediction(p->Predict(before, action), after, classifier, m, rng);
+    j[p->name()] = {{"rmse_taxels", metrics.rmse_taxels},
+                    {"log_likelihood_per_feature", metrics.log_likelihood_per_feature},
+                    {"p_predicted", metrics.p_predicted},
+                    {"p_truth", metrics.p_truth}};
+  }
+  return j;
+}
+
+// The adaption loop (eq. 4, 5) with `predictor`, then the lift. Records a, b1, b2 per step and,
+// for the method's own predictor, the prediction error against the truth.
+nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
+                           const StabilityEstimator& classifier, const ReadingPredictor& predictor,
+                           bool check_predictions, const sim::ObjectModel& model,
+                           std::uint64_t seed, const Start& start) {
+  sim::GraspScene scene(ctx.assets, model, seed);
+  const sim::GraspAttempt initial = scene.Grasp(start.X_WH, start.opening_m);
+  GraspAdapterSettings settings = ctx.config.adaption;
+  settings.seed = DeriveSeed(seed, "adaption/" + predictor.name(), 0);
+  const GraspAdapter adapter(ctx.actions, predictor, classifier, settings);
+  nlohmann::json checks = nlohmann::json::array();
+  TactileReading current = initial.reading;
+  const AdaptionResult result = adapter.Run(initial.reading, [&](const Action& action) {
+    const TactileReading next = scene.ExecuteAction(action.p_H).reading;
+    if (check_predictions) {
+      checks.push_back(PredictionCheck(method, classifier, current, action, next, seed,
+                                       settings.num_samples));
+    }
+    current = next;
+    return next;
+  });
+  nlohmann::json steps = nlohmann::json::array();
+  for (const AdaptionStep& s : result.steps) {
+    steps.push_back({{"a", s.a}, {"b1", s.b1}, {"b2", s.b2}, {"action", s.action.name},
+                     {"predicted_p", s.predicted_p}});
+  }
+  nlohmann::json branch = {{"outcome", OutcomeName(scene.Lift())},
+                           {"iterations", std::move(steps)},
+                           {"final_p", result.final_p},
+                           {"stop", ToString(result.stop)},
+                           {"replay_identical", initial.reading.ToFeatureVector() ==
+                                                    start.reading.ToFeatureVector()}};
+  if (check_predictions) branch["prediction_checks"] = std::move(checks);
+  return branch;
+}
+
+// Baseline: a uniformly random action each iteration, with the same stop rules on the estimate.
+nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator& classifier,
+                            const sim::ObjectModel& model, std::uint64_t seed, const Start& start) {
+  sim::GraspScene scene(ctx.assets, model, seed);
+  TactileReading x = scene.Grasp(start.X_WH, start.opening_m).reading;
+  Rng rng(DeriveSeed(seed, "random-actions", 0));
+  const auto& s = ctx.config.adaption;
+  int iterations = 0;
+  double p = Estimate(classifier, x);
+  while (p <= s.stable_threshold && x.AllPadsInContact(s.contact_threshold) &&
+         iterations < s.max_iterations) {
+    x = scene.ExecuteAction(ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))].p_H)
+            .reading;
+    p = Estimate(classifier, x);
+    ++iterations;
+  }
+  return {{"outcome", OutcomeName(scene.Lift())}, {"num_iterations", iterations}, {"final_p", p}};
+}
+
+// Upper bound that costs real grasps: try every action physically from the identical state.
+nlohmann::json OracleBranch(const PipelineContext& ctx, const sim::ObjectModel& model,
+                            std::uint64_t seed, const Start& start, bool without_stable) {
+  nlohmann::json tried = nlohmann::json::object();
+  bool any = without_stable;
+  for (const Action& action : ctx.actions.actions()) {
+    sim::GraspScene scene(ctx.assets, model, seed);
+    scene.Grasp(start.X_WH, start.opening_m);
+    const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
+    const std::string outcome =
+        OutcomeName(ClosedOnObject(moved.outcome) ? scene.Lift() : moved.outcome);
+    any = any || outcome == "stable";
+    tried[action.name] = outcome;
+  }
+  return {{"outcome", any ? "stable" : "unstable"}, {"tried", std::move(tried)}};
+}
+
+nlohmann::json NoPlanLine(nlohmann::json line, const GraspPlan& plan) {
+  // Failing to plan fails both branches: the trial counts, it is not excluded.
+  line["plan_status"] = std::string(ToString(plan.status));
+  line["prototype"] = -1;
+  line["initial"] = {{"p", 0.0}, {"closed", false}};
+  line["without"] = {{"outcome", "no_grasp_planned"}};
+  line["with"] = {{"outcome", "no_grasp_planned"}, {"iterations", nlohmann::json::array()},
+                  {"final_p", 0.0}, {"stop", "no_grasp_planned"}};
+  return line;
+}
+
+}  // namespace
+
+nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
+                           const TrialKey& key) {
+  const std::uint64_t seed = StageSeed(ctx, "test", key);
+  const sim::ObjectModel model = ctx.library->Load(key.object);
+  nlohmann::json line = {{"key", key.key}, {"object", key.object}, {"seed_index", key.seed_index},
+                         {"seed", seed}, {"status", "ok"}};
+  sim::GraspScene scene(ctx.assets, model, seed);
+  Rng plan_rng(DeriveSeed(seed, "plan", 0));
+  const GraspPlan plan = method.planner.PlanInScene(ObserveScene(ctx, scene), plan_rng);
+  if (plan.status != GraspPlanStatus::kOk) return NoPlanLine(std::move(line), plan);
+  const Eigen::Isometry3d X_WH = PlannerToHandFrame(plan.X_WH, ctx.palm_face_m);
+
+  // Branch A, "without corrections": estimate, then lift at once.
+  const sim::GraspAttempt initial = scene.Grasp(X_WH, plan.preshape_opening_m);
+  const Start start{X_WH, plan.preshape_opening_m, initial.reading};
+  const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
+  const double p0 = Estimate(classifier, initial.reading);
+  const std::string without = OutcomeName(
+      ClosedOnObject(initial.outcome) ? scene.Lift() : initial.outcome);
+  line["prototype"] = plan.prototype_id;
+  line["plan"] = {{"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)},
+                  {"opening_m", plan.preshape_opening_m}};
+  line["initial"] = {{"p", p0}, {"closed", ClosedOnObject(initial.outcome)},
+                     {"pad_sums", {initial.reading.PadSum(0), initial.reading.PadSum(1)}}};
+  line["without"] = {{"outcome", without}};
+  if (p0 > ctx.config.adaption.stable_threshold) {
+    // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
+    line["with"] = {{"outcome", without}, {"iterations", nlohmann::json::array()},
+                    {"final_p", p0}, {"stop", "stable"}};
+    return line;
+  }
+  // Branch B, "with corrections", from the identical state.
+  line["with"] = AdaptBranch(ctx, method, classifier, method.predictor, true, model, seed, start);
+  if (ctx.config.baselines) {
+    line["baselines"] = {
+        {"random", RandomBranch(ctx, classifier, model, seed, start)},
+        {"naive", AdaptBranch(ctx, method, classifier, method.naive, false, model, seed, start)},
+        {"oracle", OracleBranch(ctx, model, seed, start, without == "stable")}};
+  }
+  return line;
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,166 @@
+// Stages 3-5 of the reproduction: experience, training with held-out evaluation, test trials.
+#include <cstdio>
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "grasp/adaption/prediction_metrics.h"
+#include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "grasp/stats/classification_metrics.h"
+#include "pipeline.h"
+#include "summary.h"
+#include "trial_functions.h"
+
+namespace grasp::cli {
+namespace {
+
+// The classifier and predictor data of the experience lines.
+struct Experience {
+  std::vector<StabilitySample> samples;
+  std::vector<std::string> sample_objects;  // object of each sample (for the held-out split)
+  std::vector<Transition> transitions;
+  std::vector<std::string> transition_objects;
+};
+
+void AddSample(Experience& e, const nlohmann::json& line, const char* x, const char* label) {
+  if (!line.contains(x) || !line.contains(label) || line[label] == "sim_fault") return;
+  e.samples.push_back({line.at("prototype").get<int>(),
+                       line.at(x).get<TactileReading>().ToFeatureVector(),
+                       line.at(label) == "stable"});
+  e.sample_objects.push_back(line.at("object").get<std::string>());
+}
+
+Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
+  Experience e;
+  for (const nlohmann::json& line : lines) {
+    if (line.at("status") != "ok") continue;
+    AddSample(e, line, "x0", "label0");
+    AddSample(e, line, "x1", "label1");
+    if (line.contains("x1") && line.value("closed0", false)) {
+      const int a = ctx.actions.IndexOf(line.at("action").get<std::string>());
+      e.transitions.push_back({line.at("x0").get<TactileReading>(), ctx.actions[a],
+                               line.at("x1").get<TactileReading>()});
+      e.transition_objects.push_back(line.at("object").get<std::string>());
+    }
+  }
+  return e;
+}
+
+// Every holdout_every-th training object (in sorted order) is held out.
+std::set<std::string> HeldOutObjects(const PipelineContext& ctx) {
+  std::vector<std::string> sorted = ctx.training_objects;
+  std::sort(sorted.begin(), sorted.end());
+  std::set<std::string> held;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (static_cast<int>(i % ctx.config.holdout_every) == ctx.config.holdout_every - 1) {
+      held.insert(sorted[i]);
+    }
+  }
+  return held;
+}
+
+PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx) {
+  PrototypeStabilitySettings s;
+  s.seed = DeriveSeed(ctx.config.base_seed, "klr", 0);
+  return s;
+}
+
+// Trains on the objects not held out and reports metrics on the held-out ones.
+nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e) {
+  const std::set<std::string> held = HeldOutObjects(ctx);
+  std::vector<StabilitySample> train;
+  std::vector<const StabilitySample*> test;
+  for (std::size_t i = 0; i < e.samples.size(); ++i) {
+    (held.count(e.sample_objects[i]) ? test.push_back(&e.samples[i]), void()
+                                     : train.push_back(e.samples[i]));
+  }
+  nlohmann::json report = {{"held_out_objects", held}, {"train_samples", train.size()},
+                           {"test_samples", test.size()}};
+  if (train.empty() || test.empty()) return report;
+  const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx));
+  std::vector<double> p;
+  std::vector<bool> y;
+  std::map<int, std::pair<std::vector<double>, std::vector<bool>>> per_prototype;
+  for (const StabilitySample* s : test) {
+    p.push_back(model.ForPrototype(s->prototype_id).ProbabilityStable(s->x));
+    y.push_back(s->stable);
+    per_prototype[s->prototype_id].first.push_back(p.back());
+    per_prototype[s->prototype_id].second.push_back(s->stable);
+  }
+  const stats::ClassificationSummary overall = stats::Summarize(p, y);
+  std::fprintf(stderr, "%s\n", overall.ToString("held-out classifier (objects not trained on)").c_str());
+  report["classifier"] = overall;
+  for (const auto& [id, py] : per_prototype) {
+    report["per_prototype"][std::to_string(id)] = stats::Summarize(py.first, py.second);
+  }
+  // The predictors against the truth on held-out transitions.
+  std::vector<Transition> train_t, test_t;
+  for (std::size_t i = 0; i < e.transitions.size(); ++i) {
+    (held.count(e.transition_objects[i]) ? test_t : train_t).push_back(e.transitions[i]);
+  }
+  report["train_transitions"] = train_t.size();
+  report["test_transitions"] = test_t.size();
+  if (!train_t.empty() && !test_t.empty()) {
+    const TactileLayout layout = ctx.assets.tactile_layout();
+    const auto shift = TactilePredictor::Train(layout, train_t);
+    const auto naive = NaivePredictor::Train(layout, train_t);
+    const StabilityEstimator& pooled = model.ForPrototype(-1);
+    const std::uint64_t seed = DeriveSeed(ctx.config.base_seed, "predictor-eval", 0);
+    report["predictor"] = {
+        {"shift", EvaluatePredictor(shift, test_t, pooled, ctx.config.adaption.num_samples, seed)},
+        {"naive", EvaluatePredictor(naive, test_t, pooled, ctx.config.adaption.num_samples, seed)}};
+  }
+  return report;
+}
+
+}  // namespace
+
+MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& dictionary) {
+  const auto stability_path = ctx.out_dir / "stability_model.json";
+  const auto predictor_path = ctx.out_dir / "predictor.json";
+  const auto naive_path = ctx.out_dir / "naive_predictor.json";
+  MethodModels models;
+  models.dictionary = dictionary;
+  if (std::filesystem::exists(stability_path) && std::filesystem::exists(predictor_path) &&
+      std::filesystem::exists(naive_path)) {
+    models.stability = PrototypeStabilityModel::Load(stability_path);
+    models.predictor = TactilePredictor::Load(predictor_path);
+    models.naive = NaivePredictor::Load(naive_path);
+    return models;
+  }
+  const GraspPlanner planner(dictionary);
+  const auto lines = RunStage(
+      ctx, "experience", MakeTrialKeys(ctx.training_objects, ctx.config.experience_placements),
+      [&](const TrialKey& key) { return ExperienceTrial(ctx, planner, key); }, false);
+  const Experience e = CollectExperience(ctx, lines);
+  std::fprintf(stderr, "grasp: experience: %zu classifier samples, %zu transitions\n",
+               e.samples.size(), e.transitions.size());
+  if (e.samples.empty() || e.transitions.empty()) {
+    throw InputError("the experience stage produced no usable samples or transitions; "
+                     "raise training.experience_placements or the number of training objects");
+  }
+  nlohmann::json report = HeldOutEvaluation(ctx, e);
+  models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx));
+  const TactileLayout layout = ctx.assets.tactile_layout();
+  models.predictor = TactilePredictor::Train(layout, e.transitions);
+  models.naive = NaivePredictor::Train(layout, e.transitions);
+  report["final_samples"] = e.samples.size();
+  report["final_transitions"] = e.transitions.size();
+  WriteFileAtomically(ctx.out_dir / "training_report.json", report.dump(2) + "\n");
+  models.stability->Save(stability_path);
+  models.predictor->Save(predictor_path);
+  models.naive->Save(naive_path);
+  return models;
+}
+
+std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models) {
+  GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
+               "TestStage needs every model");
+  const GraspPlanner planner(*models.dictionary);
+  const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
+  return RunStage(ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
+                  [&](const TrialKey& key) { return PairedTrial(ctx, method, key); }, true);
+}
+
+}  // namespace grasp::cli

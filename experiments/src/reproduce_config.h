@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// The settings of `grasp reproduce` (assets/configs/reproduce.yaml documents every value).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "grasp/adaption/action_set.h"
+#include "grasp/adaption/grasp_adapter.h"
+
+namespace grasp::cli {
+
+struct ReproduceConfig {
+  std::uint64_t base_seed = 2016;
+  // test
+  int test_seeds = 5;
+  bool baselines = true;
+  // training
+  int training_ycb_objects = -1;  ///< -1: all
+  int procedural_objects = 40;
+  int exploration_placements = 2;
+  int exploration_grasps = 6;
+  int experience_placements = 4;
+  int holdout_every = 5;
+  // method
+  int num_prototypes = 8;
+  GraspAdapterSettings adaption;
+  ActionSetSettings actions;
+
+  std::string source;        ///< the file it came from (and "+quick")
+  std::string text_hash;     ///< hash of the file's text and the quick flag (config hash)
+};
+
+/// Reads `file`; with `quick`, applies its `quick:` block on top. Throws InputError naming the
+/// file and key for a missing file, bad YAML, an unknown key or a value out of range.
+ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick);
+
+}  // namespace grasp::cli

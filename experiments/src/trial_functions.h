@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// One trial of each batch stage (pipeline.h). Each is deterministic per key and thread-safe:
+/// it builds its own GraspScenes from the key's seed and touches only immutable shared state.
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "batch_runner.h"
+#include "grasp/adaption/naive_predictor.h"
+#include "grasp/adaption/tactile_predictor.h"
+#include "grasp/perception/scene_perception.h"
+#include "grasp/planner/grasp_planner.h"
+#include "grasp/stability/prototype_stability_model.h"
+#include "pipeline.h"
+
+namespace grasp::cli {
+
+/// Seed of a trial of `stage` ("explore", "experience", "test") on `key`.
+std::uint64_t StageSeed(const PipelineContext& ctx, const std::string& stage, const TrialKey& key);
+
+/// The segmented view of a scene: render with the seed's camera stream, then PerceiveScene with
+/// Rng(DeriveSeed(seed, "perception", 0)). Deterministic per seed.
+PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene);
+
+/// Stage 1: candidate grasps from the single view, each executed from the identical state (a
+/// fresh scene of the same seed) and lifted. Line: {"grasps": [{"X_WH", "opening_m", "outcome"}]}
+/// with X_WH in the planner's frame (what the robot believes it commanded).
+nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key);
+
+/// Stage 3: a planned grasp, its reading and lift label; from the identical state again, the
+/// same grasp plus one random action of A, that reading and its lift label.
+nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& planner,
+                               const TrialKey& key);
+
+/// The trained models a test trial uses.
+struct TestMethod {
+  const GraspPlanner& planner;
+  const PrototypeStabilityModel& stability;
+  const TactilePredictor& predictor;
+  const NaivePredictor& naive;
+};
+
+/// Stage 5: plan, grasp, estimate; branch "without" lifts at once; branch "with" adapts then
+/// lifts, from the identical state; the baselines likewise (trial line schema: docs/batch.md).
+nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
+                           const TrialKey& key);
+
+/// "stable", "slipped", ... of a grasp outcome in the summary's vocabulary.
+std::string OutcomeName(const sim::GraspOutcome& outcome);
+
+}  // namespace grasp::cli
