@@ -1,11 +1,17 @@
-// `grasp trial`: one simulated grasp of a built-in object, one JSON line on stdout.
+// `grasp trial`: one simulated grasp trial in a GraspScene, one JSON line on stdout.
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -13,25 +19,32 @@
 #include "commands.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
+#include "grasp/planner/grasp_planner.h"
+#include "grasp/planner/prototype_dictionary.h"
 #include "grasp_sim/builtin_shapes.h"
-#include "grasp_sim/grasp_executor.h"
-#include "grasp_sim/hand.h"
-#include "grasp_sim/sim_config.h"
+#include "grasp_sim/grasp_scene.h"
+#include "grasp_sim/object_library.h"
+#include "grasp_sim/png_io.h"
+#include "grasp_sim/snapshot.h"
+#include "grasp_sim/tactile_image_io.h"
 
 namespace grasp::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The object's yaw on the table is drawn uniformly in +-kMaxYawRad from the trial's seed [rad].
-constexpr double kMaxYawRad = 15.0 * M_PI / 180.0;
-
 struct TrialOptions {
-  std::string object = "box";
+  std::string object = "006_mustard_bottle";
   std::uint64_t seed = 0;
-  std::string grasp_pose;  // "x,y,z,roll,pitch,yaw" of H in W, or empty for the default
-  std::string config;      // sim config file, or empty for <assets>/configs/sim.yaml
-  std::string hand;        // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
+  std::string ycb_dir;       // YCB mirror, or empty for GRASP_YCB_DIR / stand-ins
+  std::string grasp_pose;    // "x,y,z,roll,pitch,yaw" of H in W, or empty
+  std::string plan;          // prototype dictionary JSON, or empty
+  std::string dump_tactile;  // directory for the reading's PNG + text, or empty
+  std::string snapshots;     // directory for the snapshot PNGs, or empty
+  std::string config;        // sim config, or empty for <assets>/configs/sim.yaml
+  std::string hand;          // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
+  std::string camera;        // camera config, or empty for <assets>/configs/camera.yaml
+  std::string scene;         // scene config, or empty for <assets>/configs/scene.yaml
 };
 
 // The assets directory: GRASP_ASSETS_DIR, else the first "assets" found walking up from the
@@ -59,55 +72,200 @@ Eigen::Isometry3d ParsePose(const std::string& text) {
     }
     v.push_back(value);
   }
-  if (v.size() != 6) throw InputError("--grasp-pose '" + text + "': needs 6 numbers x,y,z,roll,pitch,yaw [m, rad]");
+  if (v.size() != 6) {
+    throw InputError("--grasp-pose '" + text + "': needs 6 numbers x,y,z,roll,pitch,yaw [m, rad]");
+  }
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
+  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   return X;
 }
 
-nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  return {{"p", {X.translation().x(), X.translation().y(), X.translation().z()}}, {"q", {q.w(), q.x(), q.y(), q.z()}}};
+bool IsBuiltIn(const std::string& id) {
+  for (const std::string& name : sim::BuiltInObjectNames()) {
+    if (name == id) return true;
+  }
+  return false;
 }
 
-void RunTrial(const TrialOptions& options) {
-  const fs::path assets = AssetsDir();
-  const sim::SimConfig config = sim::LoadSimConfig(options.config.empty() ? assets / "configs/sim.yaml" : fs::path(options.config));
-  const sim::HandDescription hand_description =
-      sim::LoadHandDescription(options.hand.empty() ? assets / "hands/two_finger_adaptive.yaml" : fs::path(options.hand));
-  const sim::ObjectModel model = sim::BuiltInObject(options.object);
-  const std::uint64_t trial_seed = DeriveSeed(options.seed, options.object, 0);
-  Rng rng(trial_seed);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.rotate(Eigen::AngleAxisd(rng.Uniform(-kMaxYawRad, kMaxYawRad), Eigen::Vector3d::UnitZ()));
-  X_WO.translation().z() = sim::LowestPointBelowOrigin(model);
+// The object and where it came from: "ycb", "stand-ins" or "built-in".
+struct LoadedObject {
+  sim::ObjectModel model;
+  std::string source;
+};
 
-  sim::World world(config.physics);
-  const sim::ObjectHandle object = world.AddObject(model, X_WO);
-  const Eigen::Isometry3d X_WH_grasp = options.grasp_pose.empty()
-                                           ? sim::TopDownGraspPose(model, X_WO, hand_description)
-                                           : ParsePose(options.grasp_pose);
-  const double preshape = hand_description.actuator.open_position_rad;
-  const Eigen::Isometry3d X_WH_pre = X_WH_grasp * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
-  sim::Hand hand(world, hand_description, X_WH_pre, preshape);
-  sim::GraspExecutor executor(world, hand, object, config.executor);
-  const sim::GraspOutcome out = executor.Run(X_WH_grasp, preshape);
-
-  nlohmann::json phases = nlohmann::json::array();
-  for (const sim::PhaseTiming& p : out.phases) {
-    phases.push_back({{"name", p.name}, {"sim_time_s", p.sim_time_s}, {"wall_time_s", p.wall_time_s}});
+LoadedObject LoadObject(const TrialOptions& o, const fs::path& assets) {
+  if (IsBuiltIn(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
+  const auto ycb = sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt
+                                                         : std::optional<std::string>(o.ycb_dir));
+  const sim::ObjectLibrary library(ycb, assets / "objects");
+  if (library.using_stand_ins()) {
+    std::cerr << "grasp trial: WARNING: no YCB directory (--ycb-dir or GRASP_YCB_DIR): '"
+              << o.object << "' is a built-in primitive STAND-IN, not the YCB mesh\n";
   }
-  const nlohmann::json line = {
-      {"object", options.object},     {"stand_in", true},
-      {"seed", options.seed},         {"trial_seed", trial_seed},
-      {"status", sim::ToString(out.status)}, {"sim_status", sim::ToString(out.sim_status)},
-      {"stalled", out.stalled},       {"contact_links", out.contact_links_at_reading},
-      {"X_WH_grasp", PoseJson(X_WH_grasp)}, {"displacement_in_hand_m", out.displacement_m},
-      {"rotation_in_hand_rad", out.rotation_rad}, {"phases", phases},
-      {"time_step_s", config.physics.time_step_s}, {"config_hash", config.hash}};
+  return {library.Load(o.object), library.using_stand_ins() ? "stand-ins" : "ycb"};
+}
+
+fs::path OrDefault(const std::string& flag, const fs::path& fallback) {
+  return flag.empty() ? fallback : fs::path(flag);
+}
+
+// Wall time of `f` [s].
+double Seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json PhasesJson(const std::vector<sim::PhaseTiming>& phases) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const sim::PhaseTiming& p : phases) {
+    out.push_back({{"name", p.name}, {"sim_time_s", p.sim_time_s}, {"wall_time_s", p.wall_time_s}});
+  }
+  return out;
+}
+
+// The grasp to execute: its pose, opening and where it came from (fills the line's fields).
+struct ChosenGrasp {
+  std::optional<Eigen::Isometry3d> X_WH;  // nullopt when the planner found nothing
+  double opening_m = 1.0;                 // clamped to fully open by ActuatorForOpening
+};
+
+ChosenGrasp ChooseGrasp(const TrialOptions& o, const sim::SceneAssets& assets,
+                        sim::GraspScene& scene, const sim::ObjectModel& model,
+                        nlohmann::json& line) {
+  ChosenGrasp chosen;
+  if (!o.grasp_pose.empty()) {
+    line["grasp_source"] = "pose";
+    chosen.X_WH = ParsePose(o.grasp_pose);
+    return chosen;
+  }
+  if (o.plan.empty()) {
+    // A scripted test grasp on the TRUE pose: not the method, which only sees the image.
+    line["grasp_source"] = "scripted_top_down";
+    chosen.X_WH = sim::TopDownGraspPose(model, scene.X_WO_true(), assets.hand);
+    return chosen;
+  }
+  line["grasp_source"] = "planner";
+  const GraspPlanner planner(PrototypeDictionary::Load(o.plan));
+  DepthImage image;
+  line["timing"]["observe_s"] = Seconds([&] { image = scene.Observe(); });
+  Rng rng(DeriveSeed(scene.seed(), "planner", 0));
+  GraspPlan plan;
+  line["timing"]["plan_s"] = Seconds([&] { plan = planner.Plan(image, rng); });
+  line["plan"] = {{"status", std::string(ToString(plan.status))},
+                  {"prototype_id", plan.prototype_id},
+                  {"score", plan.score},
+                  {"num_candidates", plan.num_candidates},
+                  {"num_object_points", plan.num_object_points}};
+  if (plan.status == GraspPlanStatus::kOk) {
+    chosen.X_WH = plan.X_WH;
+    chosen.opening_m = plan.preshape_opening_m;
+    line["prototype_id"] = plan.prototype_id;
+  }
+  return chosen;
+}
+
+nlohmann::json ReadingSummary(const TactileReading& r) {
+  nlohmann::json sums = nlohmann::json::array();
+  for (int k = 0; k < static_cast<int>(r.pads.size()); ++k) sums.push_back(r.PadSum(k));
+  const double opening = r.proprioception.size() > 0
+                             ? r.proprioception[r.proprioception.size() - 1]
+                             : 0.0;
+  return {{"pad_sums", sums}, {"opening_m", opening}};
+}
+
+void DumpTactile(const fs::path& dir, const TactileReading& reading) {
+  fs::create_directories(dir);
+  sim::WriteTactilePng(reading, dir / "tactile.png");
+  std::ofstream text(dir / "tactile.txt");
+  text << sim::FormatTactileText(reading);
+  if (!text) throw InputError((dir / "tactile.txt").string() + ": cannot be written");
+}
+
+// Snapshots of the trial's phases, written as <dir>/<index>_<name>.png, then the sheet.
+class Snapshots {
+ public:
+  Snapshots(std::string dir, std::string object_id) : dir_(std::move(dir)), object_(std::move(object_id)) {
+    if (!dir_.empty()) fs::create_directories(dir_);
+  }
+  void Take(sim::GraspScene& scene, const std::string& name, const std::string& phase,
+            const TactileReading* reading) {
+    if (dir_.empty()) return;
+    const sim::RgbImage image =
+        sim::ComposeSnapshot(scene.RenderColour(), {object_, phase, std::nullopt}, reading);
+    sim::WritePng(fs::path(dir_) / (std::to_string(panels_.size()) + "_" + name + ".png"), image);
+    panels_.push_back(image);
+  }
+  void WriteSheet() const {
+    if (dir_.empty() || panels_.empty()) return;
+    sim::WritePng(fs::path(dir_) / "sheet.png",
+                  sim::ComposeSheet(panels_, static_cast<int>(panels_.size())));
+  }
+
+ private:
+  std::string dir_;
+  std::string object_;
+  std::vector<sim::RgbImage> panels_;
+};
+
+// Grasp, read, lift; fills the line's outcome fields.
+void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const TrialOptions& o,
+                     const sim::SceneAssets& assets, Snapshots& snapshots, nlohmann::json& line) {
+  sim::GraspAttempt attempt;
+  line["timing"]["grasp_s"] = Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m); });
+  line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
+  line["X_WH_commanded"] = PoseToJson(attempt.X_WH_commanded);
+  line["preshape_rad"] = assets.ActuatorForOpening(grasp.opening_m);
+  line["reading"] = ReadingSummary(attempt.reading);
+  line["stalled"] = attempt.outcome.stalled;
+  line["contact_links"] = attempt.outcome.contact_links_at_reading;
+  if (!o.dump_tactile.empty()) DumpTactile(o.dump_tactile, attempt.reading);
+  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.outcome.status), &attempt.reading);
+  nlohmann::json phases = PhasesJson(attempt.outcome.phases);
+  sim::GraspOutcome outcome = attempt.outcome;
+  if (attempt.outcome.status == sim::GraspStatus::kStable) {
+    line["timing"]["lift_s"] = Seconds([&] { outcome = scene.Lift(); });
+    for (const auto& p : PhasesJson(outcome.phases)) phases.push_back(p);
+    snapshots.Take(scene, "lift", "lift: " + sim::ToString(outcome.status), nullptr);
+  }
+  line["status"] = sim::ToString(outcome.status);
+  line["sim_status"] = sim::ToString(outcome.sim_status);
+  line["displacement_in_hand_m"] = outcome.displacement_m;
+  line["rotation_in_hand_rad"] = outcome.rotation_rad;
+  line["timing"]["phases"] = phases;
+}
+
+void RunTrial(const TrialOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path assets_dir = AssetsDir();
+  const sim::SceneAssets assets = sim::SceneAssets::Load(
+      OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
+      OrDefault(o.config, assets_dir / "configs/sim.yaml"),
+      OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
+      OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
+  const LoadedObject object = LoadObject(o, assets_dir);
+  nlohmann::json line = {{"object", o.object}, {"seed", o.seed}, {"objects", object.source},
+                         {"config_hash", assets.sim.hash}};
+  std::unique_ptr<sim::GraspScene> scene;
+  line["timing"]["setup_s"] = Seconds([&] {
+    scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed);
+  });
+  line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
+  Snapshots snapshots(o.snapshots, o.object);
+  snapshots.Take(*scene, "placed", "placed", nullptr);
+  const ChosenGrasp grasp = ChooseGrasp(o, assets, *scene, object.model, line);
+  if (grasp.X_WH.has_value()) {
+    RunGraspAndLift(*scene, grasp, o, assets, snapshots, line);
+  } else {
+    line["status"] = "no_plan";
+  }
+  snapshots.WriteSheet();
+  line["timing"]["total_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << line.dump() << "\n";
 }
 
@@ -115,16 +273,38 @@ void RunTrial(const TrialOptions& options) {
 
 void RegisterTrialCommand(CLI::App& app) {
   auto options = std::make_shared<TrialOptions>();
-  auto* cmd = app.add_subcommand("trial", "Run one simulated grasp (place, approach, close, lift, hold, shake) "
-                                          "and print one JSON line");
+  auto* cmd = app.add_subcommand(
+      "trial",
+      "Run one simulated grasp trial (place the object at a seeded random pose, grasp, read the "
+      "pads, lift 15 cm, hold, shake) and print one JSON line. The grasp comes from --grasp-pose, "
+      "else from the prototype planner on the depth image if --plan is given, else from a "
+      "SCRIPTED top-down grasp computed on the object's TRUE pose: a test grasp, not the method.");
   std::string names;
   for (const std::string& n : sim::BuiltInObjectNames()) names += (names.empty() ? "" : ", ") + n;
-  cmd->add_option("--object", options->object, "Object to grasp (built-in: " + names + ")")->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the trial (draws the object's yaw)")->capture_default_str();
+  cmd->add_option("--object", options->object,
+                  "Object id: a YCB id (e.g. 006_mustard_bottle), a procedural id "
+                  "(proc_box_0003) or a built-in test shape (" + names + ")")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed,
+                  "Trial seed: draws the placement, depth noise, calibration error and tactile "
+                  "noise (docs/protocol.md)")
+      ->capture_default_str();
+  cmd->add_option("--ycb-dir", options->ycb_dir,
+                  "YCB mirror (manifest.tsv + meshes); default $GRASP_YCB_DIR, else built-in "
+                  "stand-ins (announced on stderr and as \"objects\": \"stand-ins\")");
   cmd->add_option("--grasp-pose", options->grasp_pose,
-                  "Hand pose x,y,z,roll,pitch,yaw of H in W [m, rad]; default: top down, centred on the object");
+                  "Planned hand pose x,y,z,roll,pitch,yaw of H in W [m, rad] (the calibration "
+                  "error is still applied), opened fully");
+  cmd->add_option("--plan", options->plan,
+                  "Prototype dictionary JSON (grasp learn-prototypes): plan on the depth image");
+  cmd->add_option("--dump-tactile", options->dump_tactile,
+                  "Directory to write the grasp's reading to (tactile.png heatmap, tactile.txt)");
+  cmd->add_option("--snapshots", options->snapshots,
+                  "Directory to write PNG snapshots of the phases and sheet.png to");
   cmd->add_option("--config", options->config, "Simulation config YAML (default: assets/configs/sim.yaml)");
   cmd->add_option("--hand", options->hand, "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
+  cmd->add_option("--camera", options->camera, "Camera config YAML (default: assets/configs/camera.yaml)");
+  cmd->add_option("--scene", options->scene, "Scene config YAML (default: assets/configs/scene.yaml)");
   cmd->callback([options] { RunTrial(*options); });
 }
 

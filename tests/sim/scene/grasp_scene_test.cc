@@ -1,0 +1,197 @@
+#include "grasp_sim/grasp_scene.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "grasp/perception/point_cloud.h"
+#include "grasp_sim/builtin_shapes.h"
+#include "grasp_sim/object_library.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp::sim {
+namespace {
+
+using grasp::testing::SourceDir;
+
+// The assets are loaded once: they are immutable and shared, as in a batch run.
+const SceneAssets& Assets() {
+  static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
+  return assets;
+}
+
+// The built-in 5 x 5 x 10 cm, 0.3 kg box: no visual mesh, so the views draw its collision box.
+const ObjectModel& Box() {
+  static const ObjectModel box = BuiltInObject("box");
+  return box;
+}
+
+// Pad opening for the box: its 5 cm width plus 1 cm on each side [m].
+constexpr double kBoxOpeningM = 0.07;
+
+GraspAttempt TopDownGrasp(GraspScene& scene, const ObjectModel& model, double opening_m) {
+  return scene.Grasp(TopDownGraspPose(model, scene.X_WO_true(), Assets().hand), opening_m);
+}
+
+TEST(GraspScene, ObjectStandsOnTheTableInsideThePlacementBox) {
+  GraspScene scene(Assets(), Box(), 3);
+  const Eigen::Isometry3d& X_WO = scene.X_WO_initial();
+  // Settled: resting on its 5 x 5 cm face, centre 5 cm up. 1 mm covers Bullet's contact
+  // penetration and the collision margin.
+  constexpr double kRestToleranceM = 0.001;
+  EXPECT_NEAR(X_WO.translation().z(), 0.05, kRestToleranceM);
+  EXPECT_GT(X_WO.linear()(2, 2), std::cos(0.02));  // upright within 0.02 rad
+  const PlacementConfig& p = Assets().placement;
+  EXPECT_LE(std::abs(X_WO.translation().x()), p.x_range_m + kRestToleranceM);
+  EXPECT_LE(std::abs(X_WO.translation().y()), p.y_range_m + kRestToleranceM);
+}
+
+TEST(GraspScene, ObserveSeesTheObjectAndTheTable) {
+  GraspScene scene(Assets(), Box(), 3);
+  const DepthImage image = scene.Observe();
+  const PointCloud cloud = PointCloudFromDepthImage(image);
+  const Eigen::Isometry3d X_OW = scene.X_WO_true().inverse();
+  // A point is on the object when it lies within the box grown by kSurfaceBandM, on the table
+  // when |z_W| < kSurfaceBandM: 5 mm is over 3 sigma of the depth noise at 0.7 m (1.4 mm).
+  constexpr double kSurfaceBandM = 0.005;
+  int on_object = 0, on_table = 0, elsewhere = 0;
+  for (const Eigen::Vector3d& p_W : cloud.points_W) {
+    const Eigen::Vector3d p_O = X_OW * p_W;
+    if ((p_O.cwiseAbs() - Eigen::Vector3d(0.025, 0.025, 0.05)).maxCoeff() < kSurfaceBandM) {
+      ++on_object;
+    } else if (std::abs(p_W.z()) < kSurfaceBandM) {
+      ++on_table;
+    } else {
+      ++elsewhere;
+    }
+  }
+  // The box covers thousands of pixels at 0.7 m; the table fills most of the image.
+  EXPECT_GT(on_object, 1000);
+  EXPECT_GT(on_table, 50000);
+  // Outliers: grazing and silhouette pixels, well under 1% of the cloud.
+  EXPECT_LT(elsewhere, static_cast<int>(cloud.size() / 100));
+}
+
+TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
+  GraspScene scene(Assets(), Box(), 5);
+  const GraspAttempt attempt = TopDownGrasp(scene, Box(), kBoxOpeningM);
+  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable) << ToString(attempt.outcome.status);
+  const TactileReading& r = attempt.reading;
+  const TactileLayout layout = Assets().tactile_layout();
+  ASSERT_EQ(r.pads.size(), 2u);
+  EXPECT_EQ(r.layout(layout.pitch_m), layout);
+  EXPECT_EQ(r.proprioception.size(), layout.num_proprioception);
+  // Contact on both pads: a flat face presses a patch of many taxels.
+  constexpr double kContactTaxel = 0.01;  // above the noise floor (deadband 10 of 4095 counts)
+  EXPECT_TRUE(r.AllPadsInContact(kContactTaxel));
+  EXPECT_GT(r.PadSum(0), 1.0);
+  EXPECT_GT(r.PadSum(1), 1.0);
+  // Pad poses from forward kinematics: the normals face each other (closed on a box the distal
+  // phalanges stay within a few degrees of parallel) and the opening is the box's width.
+  ASSERT_EQ(r.X_HP.size(), 2u);
+  const Eigen::Vector3d n0 = r.X_HP[0].linear().col(2), n1 = r.X_HP[1].linear().col(2);
+  EXPECT_LT(n0.dot(n1), -std::cos(0.1));
+  EXPECT_GT((r.X_HP[1].translation() - r.X_HP[0].translation()).dot(n0), 0.0);
+  constexpr double kOpeningToleranceM = 0.004;  // layer compression + margins of the colliders
+  EXPECT_NEAR(r.proprioception[r.proprioception.size() - 1], 0.05, kOpeningToleranceM);
+}
+
+TEST(GraspScene, LiftOfACentredTopDownGraspIsStable) {
+  GraspScene scene(Assets(), Box(), 5);
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
+  const GraspOutcome lift = scene.Lift();
+  EXPECT_EQ(ToString(lift.status), "stable");
+  // The object went up with the hand: 15 cm, less the 2 cm slip the success rule allows.
+  EXPECT_GT(scene.X_WO_true().translation().z() - scene.X_WO_initial().translation().z(),
+            Assets().sim.executor.lift_height_m - Assets().sim.executor.success_max_displacement_m);
+}
+
+TEST(GraspScene, ExecuteActionMovesTheHandByTheOffset) {
+  GraspScene scene(Assets(), Box(), 5);
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
+  const Eigen::Isometry3d X_WH_before = scene.X_WH();
+  const Eigen::Vector3d p_H(0.0, 0.008, -0.011);  // 8 mm along y_H, 11 mm back along z_H
+  const GraspAttempt action = scene.ExecuteAction(p_H);
+  EXPECT_EQ(action.outcome.status, GraspStatus::kStable);
+  const Eigen::Vector3d moved_H = X_WH_before.inverse() * scene.X_WH().translation();
+  // The palm follows its force-limited motion constraint; contact forces on the closed fingers
+  // leave it within about a millimetre of the target.
+  constexpr double kHandTrackingM = 0.0015;
+  EXPECT_LT((moved_H - p_H).norm(), kHandTrackingM) << moved_H.transpose();
+  EXPECT_TRUE(action.reading.AllPadsInContact(0.01));
+}
+
+TEST(GraspScene, SameSeedGivesIdenticalReadingsAndOutcomes) {
+  GraspScene a(Assets(), Box(), 11), b(Assets(), Box(), 11);
+  EXPECT_TRUE(a.X_WO_initial().matrix() == b.X_WO_initial().matrix());
+  EXPECT_TRUE(a.Observe().depth_m == b.Observe().depth_m);
+  const GraspAttempt ga = TopDownGrasp(a, Box(), kBoxOpeningM);
+  const GraspAttempt gb = TopDownGrasp(b, Box(), kBoxOpeningM);
+  EXPECT_TRUE(ga.X_WH_commanded.matrix() == gb.X_WH_commanded.matrix());
+  ASSERT_EQ(ga.reading.pads.size(), gb.reading.pads.size());
+  for (std::size_t k = 0; k < ga.reading.pads.size(); ++k) {
+    EXPECT_TRUE(ga.reading.pads[k] == gb.reading.pads[k]);
+    EXPECT_TRUE(ga.reading.X_HP[k].matrix() == gb.reading.X_HP[k].matrix());
+  }
+  EXPECT_TRUE(ga.reading.proprioception == gb.reading.proprioception);
+  const GraspOutcome la = a.Lift(), lb = b.Lift();
+  EXPECT_EQ(la.status, lb.status);
+  EXPECT_EQ(la.displacement_m, lb.displacement_m);
+  EXPECT_TRUE(la.X_HO_final.matrix() == lb.X_HO_final.matrix());
+}
+
+TEST(GraspScene, DifferentSeedsGiveDifferentPlacementsAndCalibrationErrors) {
+  GraspScene a(Assets(), Box(), 11), b(Assets(), Box(), 12);
+  EXPECT_FALSE(a.X_WO_initial().matrix() == b.X_WO_initial().matrix());
+  const Eigen::Isometry3d X_WH = TopDownGraspPose(Box(), a.X_WO_true(), Assets().hand);
+  const Eigen::Isometry3d commanded = a.Grasp(X_WH, kBoxOpeningM).X_WH_commanded;
+  // The calibration error is there and of the configured size (4 mm per axis: under 5 sigma).
+  const double error_m = (commanded.translation() - X_WH.translation()).norm();
+  EXPECT_GT(error_m, 0.0);
+  EXPECT_LT(error_m, 5.0 * std::sqrt(3.0) * Assets().calibration.translation_stddev_m);
+}
+
+TEST(GraspScene, ColourRenderShowsTheObject) {
+  GraspScene scene(Assets(), Box(), 3);
+  const RgbImage image = scene.RenderColour();
+  const ColorCameraConfig& camera = Assets().camera.colour;
+  ASSERT_EQ(image.width, camera.intrinsics.width);
+  ASSERT_EQ(image.height, camera.intrinsics.height);
+  auto pixel_at = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector3d p_C = camera.X_WC.inverse() * p_W;
+    const int u = static_cast<int>(std::lround(camera.intrinsics.fx * p_C.x() / p_C.z() + camera.intrinsics.cx));
+    const int v = static_cast<int>(std::lround(camera.intrinsics.fy * p_C.y() / p_C.z() + camera.intrinsics.cy));
+    return image.Get(u, v);
+  };
+  // The box is untextured grey (r = g = b), the table brown (r well above b).
+  constexpr double kGreyTolerance = 0.03;  // 8-bit rounding and supersampling
+  const Eigen::Vector3d object = pixel_at(scene.X_WO_true().translation());
+  EXPECT_NEAR(object.x(), object.z(), kGreyTolerance) << object.transpose();
+  EXPECT_LT(object.x(), 0.9) << "background colour where the object should be";
+  const Eigen::Vector3d table = pixel_at(scene.X_WO_true().translation() + Eigen::Vector3d(0, 0.12, -0.05));
+  EXPECT_GT(table.x() - table.z(), 0.1) << table.transpose();
+}
+
+TEST(GraspScene, ActionBeforeGraspIsRejected) {
+  GraspScene scene(Assets(), Box(), 3);
+  EXPECT_THROW(scene.ExecuteAction(Eigen::Vector3d(0, 0.008, 0)), std::invalid_argument);
+  EXPECT_THROW(scene.Lift(), std::invalid_argument);
+  // A reading of the parked hand touches nothing.
+  const TactileReading r = scene.Read();
+  EXPECT_EQ(r.PadSum(0) + r.PadSum(1), 0.0);
+}
+
+TEST(GraspScene, YcbSoupCanStandsUprightAndIsGraspedOnBothPads) {
+  const auto ycb = grasp::testing::YcbDir();
+  if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set";
+  const ObjectLibrary library(*ycb, SourceDir() / "assets/objects");
+  const ObjectModel can = library.Load("005_tomato_soup_can");
+  GraspScene scene(Assets(), can, 2);
+  EXPECT_GT(scene.X_WO_initial().linear()(2, 2), std::cos(0.05));  // upright within 3 degrees
+  const GraspAttempt attempt = TopDownGrasp(scene, can, 0.1);
+  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable);
+  EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
+}
+
+}  // namespace
+}  // namespace grasp::sim

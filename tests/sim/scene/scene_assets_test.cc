@@ -1,0 +1,92 @@
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "grasp/common/error.h"
+#include "grasp_sim/grasp_scene.h"
+#include "grasp_sim/hand.h"
+#include "test_utilities/test_utilities.h"
+
+namespace grasp::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using grasp::testing::SourceDir;
+
+fs::path Assets() { return SourceDir() / "assets"; }
+
+// Writes `text` as a scene config in a fresh temporary directory and returns its path.
+fs::path WriteSceneYaml(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("grasp_scene_assets_test_" + name);
+  fs::create_directories(dir);
+  const fs::path file = dir / "scene.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+SceneAssets LoadWithScene(const fs::path& scene_yaml) {
+  return SceneAssets::Load(Assets() / "hands/two_finger_adaptive.yaml",
+                           Assets() / "configs/sim.yaml", Assets() / "configs/camera.yaml",
+                           scene_yaml);
+}
+
+const std::string kCalibration =
+    "calibration_error:\n  translation_stddev_m: 0.004\n  rotation_stddev_deg: 1.0\n";
+
+TEST(SceneAssets, LoadsTheProjectDefaults) {
+  const SceneAssets a = SceneAssets::LoadDefaults(Assets());
+  EXPECT_EQ(a.pads.size(), a.hand.pads.size());
+  EXPECT_GT(a.placement.yaw_range_rad, 0.0);
+  EXPECT_GT(a.calibration.translation_stddev_m, 0.0);
+  const TactileLayout layout = a.tactile_layout();
+  EXPECT_EQ(layout.num_pads, 2);
+  EXPECT_EQ(layout.rows, 6);
+  EXPECT_EQ(layout.cols, 14);
+  EXPECT_EQ(layout.num_proprioception, static_cast<int>(HandProprioceptionNames(a.hand).size()));
+}
+
+TEST(SceneAssets, ActuatorForOpeningInvertsTheKinematics) {
+  const SceneAssets a = SceneAssets::LoadDefaults(Assets());
+  for (const double opening : {0.04, 0.07, 0.12}) {
+    const double actuator = a.ActuatorForOpening(opening);
+    const auto X_HP = a.hand.PadPosesInHand(a.hand.JointPositionsForActuator(actuator));
+    // Bisection to 2^-60 of the actuator range: the opening matches to far below a micrometre.
+    constexpr double kOpeningToleranceM = 1e-9;
+    EXPECT_NEAR(X_HP[0].translation().x() - X_HP[1].translation().x(), opening, kOpeningToleranceM);
+  }
+  // Out of range: clamped to fully open / the closing limit.
+  EXPECT_EQ(a.ActuatorForOpening(1.0), a.hand.actuator.open_position_rad);
+  EXPECT_EQ(a.ActuatorForOpening(0.0), a.hand.actuator.closed_position_rad);
+  EXPECT_THROW(a.ActuatorForOpening(std::nan("")), std::invalid_argument);
+}
+
+TEST(SceneAssets, RejectsAMissingField) {
+  const fs::path file = WriteSceneYaml(
+      "missing", "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                 "  drop_height_m: 0.002\n" + kCalibration);
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.settle_time_s");
+}
+
+TEST(SceneAssets, RejectsANegativeValueNamingIt) {
+  const fs::path file = WriteSceneYaml(
+      "negative", "placement:\n  x_range_m: -0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                  "  drop_height_m: 0.002\n  settle_time_s: 0.5\n" + kCalibration);
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.x_range_m");
+}
+
+TEST(SceneAssets, RejectsAnUnknownField) {
+  const fs::path file = WriteSceneYaml(
+      "unknown", "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                 "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" + kCalibration);
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "unknown field 'placement.z_range_m'");
+}
+
+TEST(SceneAssets, RejectsAMissingFileNamingIt) {
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(Assets() / "configs/no_such_scene.yaml"), InputError,
+                             "no_such_scene.yaml");
+}
+
+}  // namespace
+}  // namespace grasp::sim
