@@ -102,11 +102,12 @@ LoadedObject LoadObject(const TrialOptions& o, const fs::path& assets) {
   const auto ycb = sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt
                                                          : std::optional<std::string>(o.ycb_dir));
   const sim::ObjectLibrary library(ycb, assets / "objects");
+  LoadedObject loaded{library.Load(o.object), library.using_stand_ins() ? "stand-ins" : "ycb"};
   if (library.using_stand_ins()) {
     std::cerr << "grasp trial: WARNING: no YCB directory (--ycb-dir or GRASP_YCB_DIR): '"
               << o.object << "' is a built-in primitive STAND-IN, not the YCB mesh\n";
   }
-  return {library.Load(o.object), library.using_stand_ins() ? "stand-ins" : "ycb"};
+  return loaded;
 }
 
 fs::path OrDefault(const std::string& flag, const fs::path& fallback) {
@@ -134,28 +135,27 @@ struct ChosenGrasp {
   double opening_m = 1.0;                 // clamped to fully open by ActuatorForOpening
 };
 
-ChosenGrasp ChooseGrasp(const TrialOptions& o, const sim::SceneAssets& assets,
-                        sim::GraspScene& scene, const sim::ObjectModel& model,
-                        nlohmann::json& line) {
+ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>& planner,
+                        const sim::SceneAssets& assets, sim::GraspScene& scene,
+                        const sim::ObjectModel& model, nlohmann::json& line) {
   ChosenGrasp chosen;
   if (!o.grasp_pose.empty()) {
     line["grasp_source"] = "pose";
     chosen.X_WH = ParsePose(o.grasp_pose);
     return chosen;
   }
-  if (o.plan.empty()) {
+  if (!planner.has_value()) {
     // A scripted test grasp on the TRUE pose: not the method, which only sees the image.
     line["grasp_source"] = "scripted_top_down";
     chosen.X_WH = sim::TopDownGraspPose(model, scene.X_WO_true(), assets.hand);
     return chosen;
   }
   line["grasp_source"] = "planner";
-  const GraspPlanner planner(PrototypeDictionary::Load(o.plan));
   DepthImage image;
   line["timing"]["observe_s"] = Seconds([&] { image = scene.Observe(); });
   Rng rng(DeriveSeed(scene.seed(), "planner", 0));
   GraspPlan plan;
-  line["timing"]["plan_s"] = Seconds([&] { plan = planner.Plan(image, rng); });
+  line["timing"]["plan_s"] = Seconds([&] { plan = planner->Plan(image, rng); });
   line["plan"] = {{"status", std::string(ToString(plan.status))},
                   {"prototype_id", plan.prototype_id},
                   {"score", plan.score},
@@ -248,6 +248,8 @@ void RunTrial(const TrialOptions& o) {
       OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
       OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
   const LoadedObject object = LoadObject(o, assets_dir);
+  std::optional<GraspPlanner> planner;
+  if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan));
   nlohmann::json line = {{"object", o.object}, {"seed", o.seed}, {"objects", object.source},
                          {"config_hash", assets.sim.hash}};
   std::unique_ptr<sim::GraspScene> scene;
@@ -257,7 +259,7 @@ void RunTrial(const TrialOptions& o) {
   line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
   Snapshots snapshots(o.snapshots, o.object);
   snapshots.Take(*scene, "placed", "placed", nullptr);
-  const ChosenGrasp grasp = ChooseGrasp(o, assets, *scene, object.model, line);
+  const ChosenGrasp grasp = ChooseGrasp(o, planner, assets, *scene, object.model, line);
   if (grasp.X_WH.has_value()) {
     RunGraspAndLift(*scene, grasp, o, assets, snapshots, line);
   } else {

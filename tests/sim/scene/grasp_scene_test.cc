@@ -181,14 +181,19 @@ TEST(GraspScene, ActionBeforeGraspIsRejected) {
   EXPECT_EQ(r.PadSum(0) + r.PadSum(1), 0.0);
 }
 
-TEST(GraspScene, YcbSoupCanStandsUprightAndIsGraspedOnBothPads) {
+TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   const auto ycb = grasp::testing::YcbDir();
   if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set";
   const ObjectLibrary library(*ycb, SourceDir() / "assets/objects");
+  // Loaded in the scan frame (z up) and only yawed: upright after settling, within 3 degrees.
+  const double kUprightCos = std::cos(0.05);
   const ObjectModel can = library.Load("005_tomato_soup_can");
-  GraspScene scene(Assets(), can, 2);
-  EXPECT_GT(scene.X_WO_initial().linear()(2, 2), std::cos(0.05));  // upright within 3 degrees
-  const GraspAttempt attempt = TopDownGrasp(scene, can, 0.1);
+  EXPECT_GT(GraspScene(Assets(), can, 2).X_WO_initial().linear()(2, 2), kUprightCos);
+  const ObjectModel box = library.Load("003_cracker_box");
+  GraspScene scene(Assets(), box, 2);
+  EXPECT_GT(scene.X_WO_initial().linear()(2, 2), kUprightCos);
+  // The scripted top-down grasp closes across the box's 6 cm depth, opened to 10 cm.
+  const GraspAttempt attempt = TopDownGrasp(scene, box, 0.1);
   ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable);
   EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
 }
