@@ -27,6 +27,15 @@ if(GRASP_BUILD_SIM)
     grasp_add_test(NAME experiments_tests SOURCES ${_experiment_tests} LIBS grasp_experiments
                    LABEL unit)
   endif()
+  # tests/cli/*.sh: shell-driven tests of the `grasp` program (label sim). Each script gets the
+  # program's path as its only argument and runs from the source tree; exit 77 means skipped.
+  file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  foreach(script ${_cli_tests})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:grasp_cli>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli_${name} PROPERTIES LABELS sim TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 if(GRASP_BUILD_BENCHMARKS)

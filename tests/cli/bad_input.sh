@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Bad input to the `grasp` program (issue 2, docs/acceptance.md): a missing mesh, a malformed
+# URDF, an unknown object id and a YCB directory without a manifest must each give exactly one
+# error line on stderr naming the file or id, exit status 2, no crash (status < 128), and no
+# result on stdout. `grasp --help` and `grasp trial --help` must exit 0.
+#
+# Usage: bash tests/cli/bad_input.sh path/to/grasp   (from the source tree; ctest does this)
+# The missing-mesh case copies an object of the mirror in GRASP_YCB_DIR when it is set; without
+# it, it builds a minimal object folder (empty collision files) that is just as valid up to the
+# missing textured.obj.
+set -u
+
+GRASP=${1:?usage: bad_input.sh path/to/grasp}
+SOURCE_DIR=$(pwd)
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_bad_input.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+FAILURES=0
+
+fail() { echo "FAIL $CASE: $*"; FAILURES=$((FAILURES + 1)); }
+
+# How the trial command takes a YCB directory: its flag if it has one, else the environment.
+if "$GRASP" trial --help 2>/dev/null | grep -q -- '--ycb-dir'; then YCB_BY_FLAG=1; else YCB_BY_FLAG=0; fi
+
+# run_trial YCB_DIR ARGS...: runs `grasp trial ARGS` with YCB_DIR ("" = none) and records
+# STATUS, OUT (stdout) and ERR (stderr).
+run_trial() {
+  local ycb=$1; shift
+  local -a cmd=(env -u GRASP_YCB_DIR "$GRASP" trial "$@")
+  if [[ -n $ycb && $YCB_BY_FLAG == 1 ]]; then cmd+=(--ycb-dir "$ycb"); fi
+  if [[ -n $ycb && $YCB_BY_FLAG == 0 ]]; then cmd=(env GRASP_YCB_DIR="$ycb" "$GRASP" trial "$@"); fi
+  "${cmd[@]}" >"$TMP/out" 2>"$TMP/err"
+  STATUS=$?
+  OUT=$(cat "$TMP/out")
+  ERR=$(cat "$TMP/err")
+}
+
+# expect_one_error NEEDLE: the last run failed cleanly with one error line containing NEEDLE.
+# Other stderr lines (e.g. the loud stand-in notice) are allowed if they are not errors.
+expect_one_error() {
+  local needle=$1
+  if (( STATUS >= 128 )); then fail "crashed: exit status $STATUS (signal $((STATUS - 128)))"; fi
+  if (( STATUS != 2 )); then fail "exit status $STATUS, want 2"; fi
+  local errors
+  errors=$(grep -ci 'error\|terminate\|abort\|exception' <<<"$ERR")
+  if (( errors != 1 )); then fail "$errors error lines on stderr, want 1"; fi
+  local last
+  last=$(tail -n 1 <<<"$ERR")
+  [[ $last == "grasp: error: "* ]] || fail "last stderr line is not 'grasp: error: ...'"
+  [[ $last == *"$needle"* ]] || fail "error line does not name '$needle'"
+  [[ -z $OUT ]] || fail "stdout not empty: $OUT"
+  if (( FAILURES == FAILURES_BEFORE )); then echo "ok   $CASE: $last"; else echo "     stderr: $ERR"; fi
+}
+
+begin() { CASE=$1; FAILURES_BEFORE=$FAILURES; }
+
+# --- help -------------------------------------------------------------------------------------
+begin help
+"$GRASP" --help >"$TMP/out" 2>&1; STATUS=$?
+(( STATUS == 0 )) || fail "grasp --help: exit status $STATUS"
+grep -q trial "$TMP/out" || fail "grasp --help does not list 'trial'"
+"$GRASP" trial --help >"$TMP/out" 2>&1; STATUS=$?
+(( STATUS == 0 )) || fail "grasp trial --help: exit status $STATUS"
+grep -q -- '--object' "$TMP/out" || fail "grasp trial --help does not list --object"
+(( FAILURES == FAILURES_BEFORE )) && echo "ok   help: grasp --help and grasp trial --help exit 0"
+
+# --- a missing mesh ---------------------------------------------------------------------------
+begin missing_mesh
+OBJ=002_master_chef_can
+mkdir -p "$TMP/ycb_missing_mesh/$OBJ"
+if [[ -n ${GRASP_YCB_DIR:-} && -f $GRASP_YCB_DIR/manifest.tsv && -d $GRASP_YCB_DIR/$OBJ ]]; then
+  cp -r "$GRASP_YCB_DIR/$OBJ/." "$TMP/ycb_missing_mesh/$OBJ/"
+  { head -n 1 "$GRASP_YCB_DIR/manifest.tsv"; grep "^$OBJ	" "$GRASP_YCB_DIR/manifest.tsv"; } \
+    >"$TMP/ycb_missing_mesh/manifest.tsv"
+else
+  printf 'id\tmass_kg\tbbox_x_m\tbbox_y_m\tbbox_z_m\ttriangles\tvisual_file\tcollision_file\tsource_repo\tsource_commit\n' \
+    >"$TMP/ycb_missing_mesh/manifest.tsv"
+  printf '%s\t0.414\t0.1025\t0.1024\t0.1402\t16384\t%s/textured.obj\t%s/textured_coacd_0.stl\tnone\tnone\n' \
+    "$OBJ" "$OBJ" "$OBJ" >>"$TMP/ycb_missing_mesh/manifest.tsv"
+  : >"$TMP/ycb_missing_mesh/$OBJ/textured_coacd_0.stl"
+fi
+rm -f "$TMP/ycb_missing_mesh/$OBJ/textured.obj"
+run_trial "$TMP/ycb_missing_mesh" --object "$OBJ" --seed 1
+expect_one_error "textured.obj"
+
+# --- a malformed URDF -------------------------------------------------------------------------
+begin malformed_urdf
+mkdir -p "$TMP/hand"
+sed 's/^urdf:.*/urdf: broken.urdf/' "$SOURCE_DIR/assets/hands/two_finger_adaptive.yaml" >"$TMP/hand/hand.yaml"
+# The real URDF cut off in the middle of an element: not well-formed XML.
+head -c 1500 "$SOURCE_DIR/assets/hands/two_finger_adaptive.urdf" >"$TMP/hand/broken.urdf"
+run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/hand.yaml"
+expect_one_error "broken.urdf"
+
+# --- an unknown object id ---------------------------------------------------------------------
+begin unknown_object_stand_ins
+run_trial "" --object 999_no_such_object --seed 1
+expect_one_error "999_no_such_object"
+if [[ -n ${GRASP_YCB_DIR:-} && -f $GRASP_YCB_DIR/manifest.tsv ]]; then
+  begin unknown_object_ycb
+  run_trial "$GRASP_YCB_DIR" --object 999_no_such_object --seed 1
+  expect_one_error "999_no_such_object"
+else
+  echo "skip unknown_object_ycb: GRASP_YCB_DIR is not set"
+fi
+
+# --- a YCB directory without a manifest -------------------------------------------------------
+begin ycb_without_manifest
+mkdir -p "$TMP/ycb_empty"
+run_trial "$TMP/ycb_empty" --object 006_mustard_bottle --seed 1
+expect_one_error "manifest.tsv"
+
+if (( FAILURES > 0 )); then
+  echo "$FAILURES check(s) failed (ycb dir passed by $([[ $YCB_BY_FLAG == 1 ]] && echo --ycb-dir || echo GRASP_YCB_DIR))"
+  exit 1
+fi
+echo "all bad-input checks passed"

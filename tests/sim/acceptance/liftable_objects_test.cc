@@ -1,0 +1,182 @@
+// Acceptance of the hand and the objects (issue 2, docs/acceptance.md): at least 30 of the 42 test
+// objects can each be lifted by at least one hand pose from a small fixed set built from the
+// object's true pose and geometry (candidate_grasps.h). Run alone with
+//   ctest --test-dir build -R Acceptance --output-on-failure
+// or build/tests/sim_acceptance_tests (from the source tree, GRASP_YCB_DIR set).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "grasp/common/error.h"
+#include "grasp_sim/grasp_executor.h"
+#include "grasp_sim/hand.h"
+#include "grasp_sim/object_library.h"
+#include "grasp_sim/object_set.h"
+#include "grasp_sim/sim_config.h"
+#include "candidate_grasps.h"
+#include "test_utilities/hand_scene.h"
+
+namespace grasp::sim {
+namespace {
+
+using grasp::testing::CandidateGrasp;
+using grasp::testing::CandidateGrasps;
+
+// The object is dropped from its lowest point touching the table and left to settle this long
+// before the hand is added: the poses are built from where it really rests [s].
+constexpr double kSettleTimeS = 0.5;
+// Free space wanted between each open pad and the object: narrower gaps make the approach brush
+// the object [m].
+constexpr double kFingerMarginM = 0.005;
+// Gap between the hand and the object's top or near side, and between fingertips and table: small,
+// so that flat objects (screwdrivers, scissors) are reached low on the pads [m].
+constexpr double kClearanceM = 0.005;
+// The issue's bar: this many of the 42 test objects must lift.
+constexpr int kRequiredLiftable = 30;
+
+// The object resting on the table at the origin, after kSettleTimeS.
+Eigen::Isometry3d SettledPose(World& world, ObjectHandle object) {
+  world.StepN(std::lround(kSettleTimeS / world.time_step_s()));
+  return world.object_pose(object);
+}
+
+// One whole trial (place, approach, close, settle, lift, hold, shake) of `grasp` on a fresh world.
+GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
+                          const HandDescription& description, const CandidateGrasp& grasp) {
+  World world(config.physics);
+  const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
+  SettledPose(world, object);
+  const double open = description.actuator.open_position_rad;
+  const Eigen::Isometry3d X_WH_pre = grasp.X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
+  Hand hand(world, description, X_WH_pre, open);
+  GraspExecutor executor(world, hand, object, config.executor);
+  return executor.Run(grasp.X_WH, open);
+}
+
+// The candidates of `model` from the pose it settles in (the same settling as RunCandidate's, so
+// the same bits: the world is deterministic).
+std::vector<CandidateGrasp> CandidatesFor(const ObjectModel& model, const SimConfig& config,
+                                          const HandDescription& description) {
+  World world(config.physics);
+  const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
+  return CandidateGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM);
+}
+
+// What the search found for one object.
+struct ObjectResult {
+  std::string id;
+  double mass_kg = 0.0;
+  double friction = 0.0;
+  int num_candidates = 0;
+  std::vector<std::string> tried;  // "name:status"
+  std::string first_stable;        // empty if none
+  double wall_s = 0.0;
+  std::string error;               // load error, if any
+};
+
+ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id, const SimConfig& config,
+                          const HandDescription& description) {
+  ObjectResult r;
+  r.id = id;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const ObjectModel model = library.Load(id);
+    r.mass_kg = model.mass_kg;
+    r.friction = model.friction;
+    const std::vector<CandidateGrasp> candidates = CandidatesFor(model, config, description);
+    r.num_candidates = static_cast<int>(candidates.size());
+    for (const CandidateGrasp& c : candidates) {
+      const GraspOutcome out = RunCandidate(model, config, description, c);
+      r.tried.push_back(c.name + ":" + ToString(out.status));
+      if (out.status == GraspStatus::kStable) {
+        r.first_stable = c.name;
+        break;
+      }
+    }
+  } catch (const InputError& e) {
+    r.error = e.what();
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+void PrintTable(const std::vector<ObjectResult>& results) {
+  std::printf("%-28s %7s %5s %5s %-10s %6s  %s\n", "object", "mass_kg", "mu", "poses", "stable_at",
+              "wall_s", "tried (pose:status)");
+  for (const ObjectResult& r : results) {
+    std::ostringstream tried;
+    for (const std::string& t : r.tried) tried << t << ' ';
+    if (!r.error.empty()) tried << "LOAD ERROR: " << r.error;
+    std::printf("%-28s %7.3f %5.2f %2zu/%-2d %-10s %6.1f  %s\n", r.id.c_str(), r.mass_kg, r.friction,
+                r.tried.size(), r.num_candidates, r.first_stable.empty() ? "-" : r.first_stable.c_str(),
+                r.wall_s, tried.str().c_str());
+  }
+  std::fflush(stdout);
+}
+
+TEST(Acceptance, AtLeast30Of42TestObjectsCanBeLifted) {
+  const auto ycb = grasp::testing::YcbDir();
+  if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set (or has no manifest.tsv)";
+  const ObjectSet set = LoadObjectSet(grasp::testing::SourceDir() / "assets/objects/test_set.yaml");
+  const std::vector<std::string> ids = set.ids();
+  ASSERT_EQ(ids.size(), 42u);
+  const ObjectLibrary library(*ycb, grasp::testing::SourceDir() / "assets/objects");
+  const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
+  const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
+
+  std::vector<ObjectResult> results;
+  int liftable = 0;
+  for (const std::string& id : ids) {
+    results.push_back(SearchObject(library, id, config, description));
+    EXPECT_TRUE(results.back().error.empty()) << id << ": " << results.back().error;
+    if (!results.back().first_stable.empty()) ++liftable;
+  }
+  PrintTable(results);
+  std::printf("liftable: %d of %zu test objects\n", liftable, ids.size());
+  EXPECT_GE(liftable, kRequiredLiftable);
+}
+
+// Without the mirror: the pose builder on a box, and one real trial of each pose kind.
+TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
+  const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
+  const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
+  const Eigen::Isometry3d X_WO = grasp::testing::RestingPose(box, 0, 0);
+  const std::vector<CandidateGrasp> c = CandidateGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
+  ASSERT_EQ(c.size(), 12u);  // all four axes fit: 50 mm and 71 mm (diagonal) < 146 - 10 mm
+  EXPECT_EQ(c[0].name, "top@0");
+  EXPECT_EQ(c[1].name, "side@0+");
+  EXPECT_EQ(c[2].name, "side@0-");
+  EXPECT_EQ(c[3].name, "top@90");
+  EXPECT_EQ(c[6].name, "top@45");  // the diagonals (71 mm) come last
+  constexpr double kGeometryTolM = 1e-9;  // exact arithmetic on a box centred on O
+  EXPECT_NEAR(c[0].width_m, 0.05, kGeometryTolM);
+  EXPECT_NEAR(c[6].width_m, 0.05 * std::sqrt(2.0), kGeometryTolM);
+  EXPECT_NEAR(c[0].X_WH.linear().col(2).z(), -1.0, kGeometryTolM);  // top: z_H = -z_W
+  EXPECT_NEAR(c[1].X_WH.linear().col(2).z(), 0.0, kGeometryTolM);   // side: z_H horizontal
+  EXPECT_GT(c[0].X_WH.translation().z(), 0.10);  // palm above the box top
+  // Too wide for the open hand along every axis: no candidate.
+  const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
+  EXPECT_TRUE(CandidateGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
+                              kClearanceM).empty());
+}
+
+TEST(Acceptance, TopAndSideCandidatesLiftABox) {
+  const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
+  const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
+  const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
+  const std::vector<CandidateGrasp> c = CandidatesFor(box, config, description);
+  ASSERT_GE(c.size(), 2u);
+  for (int i : {0, 1}) {  // top@0, side@0+
+    const GraspOutcome out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
+    EXPECT_EQ(ToString(out.status), "stable") << c[static_cast<size_t>(i)].name;
+  }
+}
+
+}  // namespace
+}  // namespace grasp::sim
