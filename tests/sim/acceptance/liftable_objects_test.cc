@@ -1,6 +1,6 @@
 // Acceptance of the hand and the objects (issue 2, docs/acceptance.md): at least 30 of the 42 test
 // objects can each be lifted by at least one hand pose from a small fixed set built from the
-// object's true pose and geometry (candidate_grasps.h). Run alone with
+// object's true pose and geometry (scripted_grasps.h). Run alone with
 //   ctest --test-dir build -R Acceptance --output-on-failure
 // or build/tests/sim_acceptance_tests (from the source tree, GRASP_YCB_DIR set).
 #include <chrono>
@@ -19,14 +19,14 @@
 #include "grasp_sim/object_library.h"
 #include "grasp_sim/object_set.h"
 #include "grasp_sim/sim_config.h"
-#include "candidate_grasps.h"
+#include "scripted_grasps.h"
 #include "test_utilities/hand_scene.h"
 
 namespace grasp::sim {
 namespace {
 
-using grasp::testing::CandidateGrasp;
-using grasp::testing::CandidateGrasps;
+using grasp::testing::ScriptedGrasp;
+using grasp::testing::ScriptedGrasps;
 
 // The object is dropped from its lowest point touching the table and left to settle this long
 // before the hand is added: the poses are built from where it really rests [s].
@@ -48,7 +48,7 @@ Eigen::Isometry3d SettledPose(World& world, ObjectHandle object) {
 
 // One whole trial (place, approach, close, settle, lift, hold, shake) of `grasp` on a fresh world.
 GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
-                          const HandDescription& description, const CandidateGrasp& grasp) {
+                          const HandDescription& description, const ScriptedGrasp& grasp) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   SettledPose(world, object);
@@ -61,11 +61,11 @@ GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
 
 // The candidates of `model` from the pose it settles in (the same settling as RunCandidate's, so
 // the same bits: the world is deterministic).
-std::vector<CandidateGrasp> CandidatesFor(const ObjectModel& model, const SimConfig& config,
+std::vector<ScriptedGrasp> ScriptedGraspsFor(const ObjectModel& model, const SimConfig& config,
                                           const HandDescription& description) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  return CandidateGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM);
+  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM);
 }
 
 // What the search found for one object.
@@ -89,9 +89,9 @@ ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id, c
     const ObjectModel model = library.Load(id);
     r.mass_kg = model.mass_kg;
     r.friction = model.friction;
-    const std::vector<CandidateGrasp> candidates = CandidatesFor(model, config, description);
+    const std::vector<ScriptedGrasp> candidates = ScriptedGraspsFor(model, config, description);
     r.num_candidates = static_cast<int>(candidates.size());
-    for (const CandidateGrasp& c : candidates) {
+    for (const ScriptedGrasp& c : candidates) {
       const GraspOutcome out = RunCandidate(model, config, description, c);
       r.tried.push_back(c.name + ":" + ToString(out.status));
       if (out.status == GraspStatus::kStable) {
@@ -106,17 +106,19 @@ ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id, c
   return r;
 }
 
-void PrintTable(const std::vector<ObjectResult>& results) {
-  std::printf("%-28s %7s %5s %5s %-10s %6s  %s\n", "object", "mass_kg", "mu", "poses", "stable_at",
-              "wall_s", "tried (pose:status)");
-  for (const ObjectResult& r : results) {
-    std::ostringstream tried;
-    for (const std::string& t : r.tried) tried << t << ' ';
-    if (!r.error.empty()) tried << "LOAD ERROR: " << r.error;
-    std::printf("%-28s %7.3f %5.2f %2zu/%-2d %-10s %6.1f  %s\n", r.id.c_str(), r.mass_kg, r.friction,
-                r.tried.size(), r.num_candidates, r.first_stable.empty() ? "-" : r.first_stable.c_str(),
-                r.wall_s, tried.str().c_str());
-  }
+void PrintHeader() {
+  std::printf("%-26s %7s %4s %5s %-9s %6s  %s\n", "object", "mass_kg", "mu", "poses", "stable_at", "wall_s",
+              "tried (pose:status)");
+}
+
+// One row of the table, printed as soon as the object is done (a slow run shows its progress).
+void PrintRow(const ObjectResult& r) {
+  std::ostringstream tried;
+  for (const std::string& t : r.tried) tried << t << ' ';
+  if (!r.error.empty()) tried << "LOAD ERROR: " << r.error;
+  std::printf("%-26s %7.3f %4.2f %2zu/%-2d %-9s %6.1f  %s\n", r.id.c_str(), r.mass_kg, r.friction, r.tried.size(),
+              r.num_candidates, r.first_stable.empty() ? "-" : r.first_stable.c_str(), r.wall_s,
+              tried.str().c_str());
   std::fflush(stdout);
 }
 
@@ -130,14 +132,14 @@ TEST(Acceptance, AtLeast30Of42TestObjectsCanBeLifted) {
   const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
   const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
 
-  std::vector<ObjectResult> results;
+  PrintHeader();
   int liftable = 0;
   for (const std::string& id : ids) {
-    results.push_back(SearchObject(library, id, config, description));
-    EXPECT_TRUE(results.back().error.empty()) << id << ": " << results.back().error;
-    if (!results.back().first_stable.empty()) ++liftable;
+    const ObjectResult r = SearchObject(library, id, config, description);
+    PrintRow(r);
+    EXPECT_TRUE(r.error.empty()) << id << ": " << r.error;
+    if (!r.first_stable.empty()) ++liftable;
   }
-  PrintTable(results);
   std::printf("liftable: %d of %zu test objects\n", liftable, ids.size());
   EXPECT_GE(liftable, kRequiredLiftable);
 }
@@ -147,7 +149,7 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
   const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
   const Eigen::Isometry3d X_WO = grasp::testing::RestingPose(box, 0, 0);
-  const std::vector<CandidateGrasp> c = CandidateGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
+  const std::vector<ScriptedGrasp> c = ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
   ASSERT_EQ(c.size(), 12u);  // all four axes fit: 50 mm and 71 mm (diagonal) < 146 - 10 mm
   EXPECT_EQ(c[0].name, "top@0");
   EXPECT_EQ(c[1].name, "side@0+");
@@ -162,7 +164,7 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   EXPECT_GT(c[0].X_WH.translation().z(), 0.10);  // palm above the box top
   // Too wide for the open hand along every axis: no candidate.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
-  EXPECT_TRUE(CandidateGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
+  EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
                               kClearanceM).empty());
 }
 
@@ -170,7 +172,7 @@ TEST(Acceptance, TopAndSideCandidatesLiftABox) {
   const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
   const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
   const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
-  const std::vector<CandidateGrasp> c = CandidatesFor(box, config, description);
+  const std::vector<ScriptedGrasp> c = ScriptedGraspsFor(box, config, description);
   ASSERT_GE(c.size(), 2u);
   for (int i : {0, 1}) {  // top@0, side@0+
     const GraspOutcome out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
