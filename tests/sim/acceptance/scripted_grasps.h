@@ -16,8 +16,9 @@
 ///   top   z_H = -z_W, x_H = u; height from sim::TopDownGraspPose (palm face above the object's
 ///         top, fingertips above the table, by `clearance_m`).
 ///   side  z_H = d = +-(z_W x u) (two approach directions), x_H = u, at the object's mid height
-///         (raised so the hand clears the table); pads level with the centre of mass along d
-///         unless the palm would then hit the object's near side.
+///         (raised so the hand clears the table); the pads, once closed to the object's width,
+///         level with the centre of mass along d (else gravity twists the object about the
+///         closing axis), unless the palm would then hit the object's near side.
 ///
 /// At most 4 x 3 poses, ordered from most to least likely to hold.
 
@@ -76,6 +77,22 @@ inline OpenHandGeometry MeasureOpenHand(const sim::HandDescription& hand) {
     g.opening_m = std::abs(X_HP[0].translation().x() - X_HP[1].translation().x());
   }
   return g;
+}
+
+/// z_H of the pad centres once the hand has closed to a pad distance of `width_m` (bisection on
+/// the actuator position; the distal joints swing back toward the palm while closing) [m].
+inline double PadDepthAtWidth(const sim::HandDescription& hand, double width_m) {
+  const auto pads_at = [&](double actuator_rad) {
+    return hand.PadPosesInHand(hand.JointPositionsForActuator(actuator_rad));
+  };
+  double lo = hand.actuator.open_position_rad, hi = hand.actuator.closed_position_rad;
+  for (int i = 0; i < 50; ++i) {  // 2^-50 of the actuator range: far below a micrometre
+    const double mid = 0.5 * (lo + hi);
+    const auto X_HP = pads_at(mid);
+    (std::abs(X_HP[0].translation().x() - X_HP[1].translation().x()) > width_m ? lo : hi) = mid;
+  }
+  const auto X_HP = pads_at(lo);
+  return 0.5 * (X_HP[0].translation().z() + X_HP[1].translation().z());
 }
 
 /// Support of the object at X_WO along the world direction `u_W` from its centre of mass [m].
@@ -186,7 +203,7 @@ inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model, 
     if (!std::isfinite(a.side_width) || a.side_width > max_width) continue;
     for (double sign : {1.0, -1.0}) {
       const Eigen::Vector3d d = sign * z_W.cross(a.u);  // approach direction
-      const double back = std::max(g.pad_depth_m, SupportAlong(model, X_WO, -d) + g.palm_face_m + clearance_m);
+      const double back = std::max(PadDepthAtWidth(hand, a.side_width), SupportAlong(model, X_WO, -d) + g.palm_face_m + clearance_m);
       out.push_back({"side@" + yaw + (sign > 0 ? "+" : "-"), HandFrame(a.u, d, p_side + a.side_mid * a.u - back * d),
                      a.side_width});
     }
