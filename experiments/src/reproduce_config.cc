@@ -15,6 +15,7 @@ namespace {
 // Reads scalar `key` of `node` into `value` if present; `where` names file and block.
 template <typename T>
 void Read(const YAML::Node& node, const char* key, const std::string& where, T& value) {
+  if (!node) return;  // the block is absent: keep the defaults
   const YAML::Node v = node[key];
   if (!v) return;
   try {
