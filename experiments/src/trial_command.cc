@@ -27,6 +27,7 @@
 #include "grasp_sim/png_io.h"
 #include "grasp_sim/snapshot.h"
 #include "grasp_sim/tactile_image_io.h"
+#include "pipeline.h"
 
 namespace grasp::cli {
 namespace {
@@ -162,7 +163,8 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
                   {"num_candidates", plan.num_candidates},
                   {"num_object_points", plan.num_object_points}};
   if (plan.status == GraspPlanStatus::kOk) {
-    chosen.X_WH = plan.X_WH;
+    // The planner's hand frame sits on the palm face, the simulator's on the palm centre.
+    chosen.X_WH = PlannerToHandFrame(plan.X_WH, PalmFaceOffset(assets.hand));
     chosen.opening_m = plan.preshape_opening_m;
     line["prototype_id"] = plan.prototype_id;
   }
