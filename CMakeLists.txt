@@ -15,10 +15,12 @@ option(GRASP_BUILD_SIM "Build the Bullet simulator (grasp::sim) and the grasp pr
 option(GRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRASP_WERROR "Treat compiler warnings as errors" OFF)
+option(GRASP_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GraspHelpers)
+include(GraspSanitizers)
 
 add_subdirectory(libgrasp)
 if(GRASP_BUILD_SIM)
@@ -28,6 +30,9 @@ endif()
 if(GRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRASP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(GraspInstall)

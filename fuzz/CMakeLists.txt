@@ -1,0 +1,33 @@
+# libFuzzer harnesses (clang only; GRASP_BUILD_FUZZERS=ON, see fuzz/README.md).
+# cmake/GraspSanitizers.cmake compiles the whole project with -fsanitize=fuzzer-no-link and
+# address,undefined; here each harness is linked with -fsanitize=fuzzer (libFuzzer's main).
+add_custom_target(grasp_fuzzers)
+
+# grasp_add_fuzzer(<name> LIBS <targets...>): fuzz/<name>.cc -> <build>/fuzz/<name>.
+function(grasp_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+  grasp_set_warnings(${name})
+  add_dependencies(grasp_fuzzers ${name})
+endfunction()
+
+grasp_add_fuzzer(stability_model_fuzzer LIBS grasp::grasp)
+grasp_add_fuzzer(tactile_predictor_fuzzer LIBS grasp::grasp)
+grasp_add_fuzzer(tactile_reading_fuzzer LIBS grasp::grasp)
+grasp_add_fuzzer(action_set_fuzzer LIBS grasp::grasp)
+if(GRASP_BUILD_SIM)
+  grasp_add_fuzzer(camera_config_fuzzer LIBS grasp::sim)
+  grasp_add_fuzzer(png_fuzzer LIBS grasp::sim)
+
+  # Regenerates fuzz/corpus/ from the project's own writers (not a fuzzer: a plain program).
+  add_executable(grasp_write_seed_corpus write_seed_corpus.cc)
+  target_link_libraries(grasp_write_seed_corpus PRIVATE grasp::sim)
+  target_include_directories(grasp_write_seed_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  set_target_properties(grasp_write_seed_corpus PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+  grasp_set_warnings(grasp_write_seed_corpus)
+endif()

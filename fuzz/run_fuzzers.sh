@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (clang, -fsanitize=fuzzer,address,undefined) in their own build
+# directory and runs each for a bounded time on a copy of its seed corpus.
+#
+#   fuzz/run_fuzzers.sh [seconds per fuzzer, default 30] [fuzzer names...]
+#
+# Environment: GRASP_FUZZ_BUILD_DIR (default build-fuzz), GRASP_FUZZ_JOBS (build jobs, default 2),
+# GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG) and Bullet/OSMesa.
+# Prints one line per fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a
+# sanitizer report, a timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
+set -euo pipefail
+
+seconds="${1:-30}"
+shift || true
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${GRASP_FUZZ_BUILD_DIR:-${root}/build-fuzz}"
+jobs="${GRASP_FUZZ_JOBS:-2}"
+sim="${GRASP_FUZZ_SIM:-ON}"
+
+all=(stability_model tactile_predictor tactile_reading action_set)
+if [[ "${sim}" == "ON" ]]; then all+=(camera_config png); fi
+names=("$@")
+if [[ ${#names[@]} -eq 0 ]]; then names=("${all[@]}"); fi
+
+# -O1 with assertions (no NDEBUG): Eigen's and nlohmann's own checks stay on while fuzzing.
+cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DGRASP_BUILD_FUZZERS=ON -DGRASP_BUILD_SIM="${sim}" \
+  -DGRASP_BUILD_TESTS=OFF -DGRASP_BUILD_BENCHMARKS=OFF -DGRASP_WERROR=ON >/dev/null
+targets=()
+for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
+cmake --build "${build}" -j "${jobs}" --target "${targets[@]}"
+
+status=0
+mkdir -p "${build}/fuzz/findings"
+for name in "${names[@]}"; do
+  corpus="${build}/fuzz/corpus/${name}"  # a working copy: the committed seeds stay small
+  mkdir -p "${corpus}"
+  cp -n "${root}/fuzz/corpus/${name}/"* "${corpus}/" 2>/dev/null || true
+  log="${build}/fuzz/${name}.log"
+  set +e
+  "${build}/fuzz/${name}_fuzzer" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="${build}/fuzz/findings/${name}-" "${corpus}" \
+    >"${log}" 2>&1
+  rc=$?
+  set -e
+  runs="$(grep -E '^stat::number_of_executed_units:' "${log}" | awk '{print $2}' || true)"
+  cov="$(grep -oE 'cov: [0-9]+' "${log}" | tail -1 | awk '{print $2}' || true)"
+  if [[ ${rc} -eq 0 ]]; then
+    printf '%-18s ok       runs %-9s cov %-6s (%ss)\n' "${name}" "${runs:-?}" "${cov:-?}" "${seconds}"
+  else
+    printf '%-18s FINDING  runs %-9s exit %s, see %s\n' "${name}" "${runs:-?}" "${rc}" "${log}"
+    grep -E 'ERROR|grasp fuzz finding|runtime error|Test unit written' "${log}" | head -5 || true
+    status=1
+  fi
+done
+exit "${status}"
