@@ -279,8 +279,11 @@ void from_json(const nlohmann::json& j, PredictorSettings& s) {
   for (const auto& [key, value] : j.items()) {
     if (!value.is_number()) throw InputError("predictor settings: " + key + " must be a number");
     const bool integer = key == "num_variance_bins" || key == "min_entering_cells";
-    if (integer && !value.is_number_integer()) {
-      throw InputError("predictor settings: " + key + " must be an integer");
+    // An integer outside int's range would wrap silently (4294967297 -> 1).
+    if (integer && (!value.is_number_integer() || value.get<double>() < -2147483648.0 ||
+                    value.get<double>() > 2147483647.0)) {
+      throw InputError("predictor settings: " + key + " must be an integer in int's range, got " +
+                       value.dump());
     }
     if (key == "num_variance_bins") {
       s.num_variance_bins = value.get<int>();

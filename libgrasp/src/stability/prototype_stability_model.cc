@@ -170,7 +170,7 @@ PrototypeStabilityModel PrototypeStabilityModel::Load(const std::filesystem::pat
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(path.string() + ": not valid JSON (truncated or corrupt?): " + e.what());
   }
   return FromJson(j, path.string());

@@ -1,6 +1,7 @@
 #include "grasp/tactile/tactile_reading.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,12 @@
 #include "grasp/common/error.h"
 
 namespace grasp {
+namespace {
+
+// Largest accepted layout dimension and feature count (the default pads have 168 taxels).
+constexpr long long kMaxFeatures = 1000000;
+
+}  // namespace
 
 void TactileLayout::Validate() const {
   auto fail = [](const std::string& field, double value) {
@@ -19,6 +26,16 @@ void TactileLayout::Validate() const {
   if (cols < 1) fail("cols", cols);
   if (!(pitch_m > 0.0) || !std::isfinite(pitch_m)) fail("pitch_m", pitch_m);
   if (num_proprioception < 0) fail("num_proprioception", num_proprioception);
+  // Bound the size so that feature_dim() cannot overflow an int (a corrupt file, not a sensor).
+  const long long features = static_cast<long long>(num_pads) * rows * cols + num_proprioception;
+  if (num_pads > kMaxFeatures || rows > kMaxFeatures || cols > kMaxFeatures ||
+      features > kMaxFeatures) {
+    throw std::invalid_argument("TactileLayout: " + std::to_string(num_pads) + " pads x " +
+                                std::to_string(rows) + " x " + std::to_string(cols) + " taxels + " +
+                                std::to_string(num_proprioception) + " = " +
+                                std::to_string(features) + " features is out of range (at most " +
+                                std::to_string(kMaxFeatures) + ")");
+  }
 }
 
 TactileReading TactileReading::Zero(const TactileLayout& layout) {
@@ -97,13 +114,19 @@ Eigen::Isometry3d PoseFromJson(const nlohmann::json& j) {
     throw InputError("pose must be {\"p\": [x, y, z], \"q\": [w, x, y, z]}, got " + j.dump());
   }
   double v[7];
-  for (int i = 0; i < 3; ++i) v[i] = j["p"][i].get<double>();
-  for (int i = 0; i < 4; ++i) v[3 + i] = j["q"][i].get<double>();
+  for (int i = 0; i < 7; ++i) {
+    const auto& e = i < 3 ? j["p"][i] : j["q"][i - 3];
+    if (!e.is_number()) throw InputError("pose has a non-number " + e.dump() + ": " + j.dump());
+    v[i] = e.get<double>();
+  }
   for (double e : v) {
     if (!std::isfinite(e)) throw InputError("pose has a non-finite value: " + j.dump());
   }
   Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
-  if (q.norm() < 1e-9) throw InputError("pose has a zero quaternion: " + j.dump());
+  // A norm that overflows to infinity would normalise to a zero (not a rotation) matrix.
+  if (!(q.norm() >= 1e-9) || !std::isfinite(q.norm())) {
+    throw InputError("pose has a zero or overflowing quaternion: " + j.dump());
+  }
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = q.normalized().toRotationMatrix();
   X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -119,11 +142,25 @@ void to_json(nlohmann::json& j, const TactileLayout& l) {
 }
 
 void from_json(const nlohmann::json& j, TactileLayout& l) {
-  j.at("num_pads").get_to(l.num_pads);
-  j.at("rows").get_to(l.rows);
-  j.at("cols").get_to(l.cols);
-  j.at("pitch_m").get_to(l.pitch_m);
-  j.at("num_proprioception").get_to(l.num_proprioception);
+  if (!j.is_object()) throw InputError("tactile layout must be a JSON object, got " + j.dump());
+  // Integers are checked, not converted: 6.5 or true must not silently become 6 or 1 rows.
+  const auto integer = [&j](const char* key) {
+    const auto& v = j.at(key);
+    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+        v.get<long long>() > std::numeric_limits<int>::max() ||
+        (v.is_number_unsigned() && v.get<unsigned long long>() > std::numeric_limits<int>::max())) {
+      throw InputError(std::string("tactile layout: ") + key + " must be an integer, got " + v.dump());
+    }
+    return v.get<int>();
+  };
+  l.num_pads = integer("num_pads");
+  l.rows = integer("rows");
+  l.cols = integer("cols");
+  if (!j.at("pitch_m").is_number()) {
+    throw InputError("tactile layout: pitch_m must be a number, got " + j.at("pitch_m").dump());
+  }
+  l.pitch_m = j.at("pitch_m").get<double>();
+  l.num_proprioception = integer("num_proprioception");
   l.Validate();
 }
 
@@ -146,28 +183,53 @@ void to_json(nlohmann::json& j, const TactileReading& r) {
                                               r.proprioception.data() + r.proprioception.size())}};
 }
 
+namespace {
+
+// Pad k of a reading's JSON: an array of equally long rows of numbers in [0, 1].
+Eigen::MatrixXd PadFromJson(const nlohmann::json& pad, std::size_t k) {
+  const std::string where = "tactile reading: pads[" + std::to_string(k) + "]";
+  if (!pad.is_array() || pad.empty() || !pad[0].is_array()) {
+    throw InputError(where + ": expected an array of taxel rows, got " + pad.dump());
+  }
+  const auto rows = static_cast<Eigen::Index>(pad.size());
+  const auto cols = static_cast<Eigen::Index>(pad[0].size());
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const auto& row = pad[static_cast<std::size_t>(i)];
+    if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols) {
+      throw InputError(where + ": pad rows have different lengths (row " + std::to_string(i) + ")");
+    }
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      const auto& v = row[static_cast<std::size_t>(c)];
+      if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) {
+        throw InputError(where + "[" + std::to_string(i) + "][" + std::to_string(c) + "] = " +
+                         v.dump() + ": a taxel must be a number in [0, 1]");
+      }
+      m(i, c) = v.get<double>();
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
 void from_json(const nlohmann::json& j, TactileReading& r) {
   if (!j.is_object() || !j.contains("pads") || !j.contains("proprioception")) {
     throw InputError("tactile reading needs \"pads\" and \"proprioception\"");
   }
+  if (!j.at("pads").is_array()) throw InputError("tactile reading: pads must be an array");
   r.pads.clear();
   for (const auto& pad : j.at("pads")) {
-    const auto rows = static_cast<Eigen::Index>(pad.size());
-    const auto cols = rows > 0 ? static_cast<Eigen::Index>(pad[0].size()) : 0;
-    Eigen::MatrixXd m(rows, cols);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      if (static_cast<Eigen::Index>(pad[i].size()) != cols) {
-        throw InputError("tactile reading: pad rows have different lengths");
-      }
-      for (Eigen::Index c = 0; c < cols; ++c) m(i, c) = pad[i][c].get<double>();
-    }
+    Eigen::MatrixXd m = PadFromJson(pad, r.pads.size());
     if (!r.pads.empty() && (m.rows() != r.pads[0].rows() || m.cols() != r.pads[0].cols())) {
       throw InputError("tactile reading: pads have different shapes");
     }
     r.pads.push_back(std::move(m));
   }
+  if (r.pads.empty()) throw InputError("tactile reading: pads is empty");
   r.X_HP.clear();
   if (j.contains("X_HP")) {
+    if (!j.at("X_HP").is_array()) throw InputError("tactile reading: X_HP must be an array");
     for (const auto& X : j.at("X_HP")) r.X_HP.push_back(PoseFromJson(X));
   }
   if (r.X_HP.empty()) r.X_HP.assign(r.pads.size(), Eigen::Isometry3d::Identity());
@@ -175,7 +237,12 @@ void from_json(const nlohmann::json& j, TactileReading& r) {
     throw InputError("tactile reading: " + std::to_string(r.X_HP.size()) + " pad poses for " +
                      std::to_string(r.pads.size()) + " pads");
   }
-  const auto prop = j.at("proprioception").get<std::vector<double>>();
+  const auto& proprioception = j.at("proprioception");
+  if (!proprioception.is_array()) throw InputError("tactile reading: proprioception must be an array");
+  for (const auto& v : proprioception) {
+    if (!v.is_number()) throw InputError("tactile reading: proprioception has a non-number " + v.dump());
+  }
+  const auto prop = proprioception.get<std::vector<double>>();
   r.proprioception = Eigen::Map<const Eigen::VectorXd>(prop.data(), prop.size());
 }
 
