@@ -19,15 +19,20 @@ grasp_add_fuzzer(stability_model_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_predictor_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_reading_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(action_set_fuzzer LIBS grasp::grasp)
+# Regenerates fuzz/corpus/ from the project's own writers (not a fuzzer: a plain program; the
+# PNG seeds need grasp::sim).
+add_executable(grasp_write_seed_corpus write_seed_corpus.cc)
+target_include_directories(grasp_write_seed_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set_target_properties(grasp_write_seed_corpus PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+grasp_set_warnings(grasp_write_seed_corpus)
+
 if(GRASP_BUILD_SIM)
   grasp_add_fuzzer(camera_config_fuzzer LIBS grasp::sim)
   grasp_add_fuzzer(png_fuzzer LIBS grasp::sim)
-
-  # Regenerates fuzz/corpus/ from the project's own writers (not a fuzzer: a plain program).
-  add_executable(grasp_write_seed_corpus write_seed_corpus.cc)
   target_link_libraries(grasp_write_seed_corpus PRIVATE grasp::sim)
-  target_include_directories(grasp_write_seed_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  set_target_properties(grasp_write_seed_corpus PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
-  grasp_set_warnings(grasp_write_seed_corpus)
+  target_compile_definitions(grasp_write_seed_corpus PRIVATE GRASP_CORPUS_WITH_SIM=1)
+else()
+  target_link_libraries(grasp_write_seed_corpus PRIVATE grasp::grasp)
+  target_compile_definitions(grasp_write_seed_corpus PRIVATE GRASP_CORPUS_WITH_SIM=0)
 endif()

@@ -2,7 +2,7 @@
 // (trained on the synthetic data of the unit tests, seeded, so the bytes are reproducible) plus
 // a few malformed variants of each (empty, truncated, wrong type, out of range).
 //
-// Usage: grasp_write_seed_corpus <source dir> <corpus dir>
+// Usage: grasp_write_seed_corpus <source dir> <corpus dir>   (PNG seeds only in a sim build)
 //   e.g. build-fuzz/fuzz/grasp_write_seed_corpus . fuzz/corpus
 
 #include <cstdio>
@@ -18,7 +18,9 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/stability/prototype_stability_model.h"
 #include "grasp/tactile/tactile_reading.h"
+#if GRASP_CORPUS_WITH_SIM
 #include "grasp_sim/png_io.h"
+#endif
 #include "grasp/adaption/synthetic_world.h"  // tests/: the unit tests' synthetic data
 #include "test_utilities/klr_synthetic.h"
 
@@ -120,6 +122,7 @@ void CameraConfigs(const fs::path& source, const fs::path& dir) {
   Put(dir, "bad_scalar.yaml", "depth_camera: 3\n");
 }
 
+#if GRASP_CORPUS_WITH_SIM
 void Pngs(const fs::path& dir) {
   fs::create_directories(dir);
   grasp::sim::RgbImage image(3, 2, {0.2, 0.5, 0.9});
@@ -132,6 +135,7 @@ void Pngs(const fs::path& dir) {
   corrupt[20] = static_cast<char>(0x7f);  // inside the IHDR width: the CRC no longer matches
   Put(dir, "bad_crc.png", corrupt);
 }
+#endif
 
 }  // namespace
 
@@ -148,7 +152,9 @@ int main(int argc, char** argv) {
     Readings(corpus / "tactile_reading");
     ActionSets(corpus / "action_set");
     CameraConfigs(source, corpus / "camera_config");
+#if GRASP_CORPUS_WITH_SIM
     Pngs(corpus / "png");
+#endif
   } catch (const std::exception& e) {
     std::fprintf(stderr, "grasp_write_seed_corpus: %s\n", e.what());
     return 2;

@@ -1,0 +1,1 @@
+depth_camera: 3
