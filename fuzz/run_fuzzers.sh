@@ -6,8 +6,9 @@
 #
 # Environment: GRASP_FUZZ_BUILD_DIR (default build-fuzz), GRASP_FUZZ_JOBS (build jobs, default 2),
 # GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG) and Bullet/OSMesa.
-# Prints one line per fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a
-# sanitizer report, a timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
+# Replays fuzz/regressions/<name>/ (inputs of past findings), then fuzzes. Prints one line per
+# fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a sanitizer report, a
+# timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
 set -euo pipefail
 
 seconds="${1:-30}"
@@ -39,6 +40,14 @@ for name in "${names[@]}"; do
   cp -n "${root}/fuzz/corpus/${name}/"* "${corpus}/" 2>/dev/null || true
   log="${build}/fuzz/${name}.log"
   set +e
+  # First the inputs of past findings (fuzz/regressions/<name>/): each must run cleanly.
+  if compgen -G "${root}/fuzz/regressions/${name}/*" >/dev/null; then
+    if ! "${build}/fuzz/${name}_fuzzer" -rss_limit_mb=2048 -timeout=10 \
+        "${root}/fuzz/regressions/${name}/"* >"${log}.regressions" 2>&1; then
+      printf '%-18s FINDING  a past finding came back, see %s\n' "${name}" "${log}.regressions"
+      status=1
+    fi
+  fi
   "${build}/fuzz/${name}_fuzzer" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="${build}/fuzz/findings/${name}-" "${corpus}" \
     >"${log}" 2>&1

@@ -72,6 +72,15 @@ inline Eigen::MatrixXd Matrix(const nlohmann::json& j, const std::string& key,
   if (!v.is_array() || static_cast<Eigen::Index>(v.size()) != rows) {
     FieldError(where, key, "expected an array of " + std::to_string(rows) + " rows");
   }
+  // Check every row's length before allocating: a small corrupt file (rows of [] and a large
+  // feature_dim) must not make us allocate rows x cols doubles first (found by fuzzing).
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const auto& row = v[static_cast<std::size_t>(r)];
+    if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols) {
+      FieldError(where, key + "[" + std::to_string(r) + "]",
+                 "expected an array of " + std::to_string(cols) + " numbers");
+    }
+  }
   Eigen::MatrixXd M(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
     const nlohmann::json row = {{"row", v[static_cast<std::size_t>(r)]}};

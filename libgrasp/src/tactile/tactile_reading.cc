@@ -193,12 +193,17 @@ Eigen::MatrixXd PadFromJson(const nlohmann::json& pad, std::size_t k) {
   }
   const auto rows = static_cast<Eigen::Index>(pad.size());
   const auto cols = static_cast<Eigen::Index>(pad[0].size());
-  Eigen::MatrixXd m(rows, cols);
+  // Row lengths first: rows of [] after one long row must not allocate rows x cols doubles.
   for (Eigen::Index i = 0; i < rows; ++i) {
     const auto& row = pad[static_cast<std::size_t>(i)];
     if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols) {
-      throw InputError(where + ": pad rows have different lengths (row " + std::to_string(i) + ")");
+      throw InputError(where + ": pad rows have different lengths (row " + std::to_string(i) +
+                       " is not an array of " + std::to_string(cols) + " taxels like row 0)");
     }
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const auto& row = pad[static_cast<std::size_t>(i)];
     for (Eigen::Index c = 0; c < cols; ++c) {
       const auto& v = row[static_cast<std::size_t>(c)];
       if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) {

@@ -116,6 +116,25 @@ TEST(PrototypeStabilityModelBadInput, WrongSizes) {
   ExpectRejected(j, "pooled.feature_dim");
 }
 
+// Found by fuzzing: 20000 empty import-point rows and feature_dim 20000 (a 180 kB file) made
+// the loader allocate 20000 x 20000 doubles (3.2 GB) before it looked at the rows. The
+// reproducer is fuzz/regressions/stability_model/; here the message shows the rows are checked
+// before the matrix is built.
+TEST(PrototypeStabilityModelBadInput, ShortImportPointRowsAreRejectedBeforeAllocating) {
+  constexpr int kDim = 20000;
+  json j = ValidModel();
+  j["prototypes"] = json::array();
+  j["feature_dim"] = kDim;
+  json& pooled = j["pooled"];
+  pooled["feature_dim"] = kDim;
+  pooled["constant"] = false;
+  pooled["feature_mean"] = std::vector<double>(kDim, 0.0);
+  pooled["feature_inverse_scale"] = std::vector<double>(kDim, 0.0);
+  pooled["alpha"] = std::vector<double>(kDim, 0.0);
+  pooled["import_points"] = std::vector<json>(kDim, json::array());
+  ExpectRejected(j, "field 'import_points[0]': expected an array of 20000 numbers");
+}
+
 TEST(PrototypeStabilityModelBadInput, OutOfRangeValues) {
   json j = ValidModel();
   j["pooled"]["constant_probability"] = 1.5;

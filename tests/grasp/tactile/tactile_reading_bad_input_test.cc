@@ -84,6 +84,21 @@ TEST(TactileReadingBadInput, WrongShapes) {
   GRASP_EXPECT_THROW_MESSAGE(Parse(j), InputError, "pose must be");
 }
 
+// Found by fuzzing: one long row followed by empty rows (an 80 kB file) made from_json allocate
+// rows x cols doubles (3.2 GB) before it compared the row lengths. The reproducer is
+// fuzz/regressions/tactile_reading/; here the message shows the rows are checked first.
+TEST(TactileReadingBadInput, ShortRowsAreRejectedBeforeAllocating) {
+  constexpr int kTaxels = 20000;
+  json j = ValidReading();
+  json pad = json::array({std::vector<double>(kTaxels, 0.0)});
+  for (int i = 1; i < kTaxels; ++i) pad.push_back(json::array());
+  j["pads"] = json::array({pad});
+  j["X_HP"] = json::array();
+  GRASP_EXPECT_THROW_MESSAGE(Parse(j), InputError,
+                             "pads[0]: pad rows have different lengths (row 1 is not an array of "
+                             "20000 taxels like row 0)");
+}
+
 TEST(TactileReadingBadInput, OutOfRangeValues) {
   json j = ValidReading();
   j["pads"][0][0][0] = 1.5;  // above saturation
