@@ -34,7 +34,9 @@ struct Field {
   void OnlyKeys(const std::set<std::string>& allowed) const {
     if (!node.IsMap()) Fail("expected a mapping");
     for (const auto& entry : node) {
-      const auto key = entry.first.as<std::string>();
+      // A complex key ("? [a, b]: 1") would make as<std::string>() throw a YAML exception.
+      if (!entry.first.IsScalar()) Fail("a key is not a plain name");
+      const auto key = entry.first.Scalar();
       if (!allowed.contains(key)) Fail("unknown field '" + key + "'");
     }
   }
