@@ -148,9 +148,17 @@ TEST(PrototypeStabilityModelBadInput, OutOfRangeValues) {
   j = ValidModel();
   j["pooled"]["feature_dim"] = 0;
   ExpectRejected(j, "pooled: field 'feature_dim': out of range");
-  j = ValidModel();
-  j["pooled"]["bias"] = 1e400;  // parses as infinity
-  ExpectRejected(j, "not valid JSON");
+}
+
+TEST(PrototypeStabilityModelBadInput, NumberOverflowNamesTheFile) {
+  // 1e400 overflows a double: nlohmann throws out_of_range (not parse_error) for it.
+  json j = ValidModel();
+  j["pooled"]["bias"] = 12345.5;
+  std::string text = j.dump();
+  text.replace(text.find("12345.5"), 7, "1e400");
+  const ScratchFile file("model.json", text);
+  GRASP_EXPECT_THROW_NAMING(PrototypeStabilityModel::Load(file.path()), InputError,
+                            file.path().string(), "not valid JSON");
 }
 
 TEST(PrototypeStabilityModelBadInput, InconsistentPrototypes) {
