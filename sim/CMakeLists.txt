@@ -7,6 +7,8 @@ find_package(urdfdom REQUIRED)
 find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# Bullet's HACD convex decomposition (libbullet-extras-dev); double-precision build like Bullet.
+find_library(GRASP_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
 file(GLOB_RECURSE _sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(grasp_sim ${_sim_sources})
@@ -17,5 +19,5 @@ target_include_directories(grasp_sim PUBLIC
 target_include_directories(grasp_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(grasp_sim
   PUBLIC grasp::grasp PkgConfig::BULLET
-  PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG yaml-cpp Threads::Threads)
+  PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG yaml-cpp Threads::Threads ${GRASP_HACD_LIBRARY})
 grasp_set_warnings(grasp_sim)

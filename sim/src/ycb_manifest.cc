@@ -35,7 +35,9 @@ YcbManifestEntry ParseEntry(const TsvRow& row) {
   e.line = row.line;
   e.id = row.Text("id");
   if (e.id.empty()) row.Fail("id", e.id, "empty id");
-  e.mass_kg = row.PositiveNumber("mass_kg");
+  // An empty or '-' mass means "not published": the loader uses volume x material density.
+  const std::string& mass = row.Text("mass_kg");
+  e.mass_kg = (mass.empty() || mass == "-") ? 0.0 : row.PositiveNumber("mass_kg");
   e.bbox_m = {row.PositiveNumber("bbox_x_m"), row.PositiveNumber("bbox_y_m"),
               row.PositiveNumber("bbox_z_m")};
   const double triangles = row.PositiveNumber("triangles");
@@ -44,11 +46,12 @@ YcbManifestEntry ParseEntry(const TsvRow& row) {
   }
   e.triangles = static_cast<int>(triangles);
   e.visual_file = MeshPath(row, "visual_file", row.Text("visual_file"));
-  std::stringstream parts(row.Text("collision_file"));
+  // An empty or '-' list means "no convex parts": the loader decomposes the visual mesh.
+  const std::string& collision = row.Text("collision_file");
+  std::stringstream parts(collision == "-" ? std::string() : collision);
   for (std::string part; std::getline(parts, part, ';');) {
     e.collision_files.push_back(MeshPath(row, "collision_file", part));
   }
-  if (e.collision_files.empty()) row.Fail("collision_file", "", "no collision part listed");
   e.source_repo = row.Text("source_repo");
   e.source_commit = row.Text("source_commit");
   return e;

@@ -11,13 +11,20 @@
 /// of the object's material (materials.yaml); then it is volume x the material's density, and the
 /// load report says so (docs/objects.md lists the corrections). Inertia = mass / volume x the
 /// unit-density inertia. Friction and material name come from materials.yaml.
+///
+/// Objects without convex parts (a manifest line with no collision_file, or a mesh given by path,
+/// LoadMeshObject) are decomposed into parts (convex_decomposition.h, parameters in
+/// assets/configs/decomposition.yaml), cached on disk by the mesh's content hash. Without a
+/// published mass, the mass is the visual mesh's enclosed volume x the material's density.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "grasp_sim/convex_decomposition.h"
 #include "grasp_sim/material_table.h"
 #include "grasp_sim/object_model.h"
 #include "grasp_sim/procedural_objects.h"
@@ -41,8 +48,21 @@ struct MassCheck {
 /// An object and what was found while loading it.
 struct ObjectLoadReport {
   ObjectModel model;
-  std::optional<MassCheck> mass_check;  ///< YCB objects only
+  std::optional<MassCheck> mass_check;  ///< YCB objects with a published mass only
   double mesh_volume_m3 = 0.0;  ///< YCB: volume of the parts' own (dented) meshes, for comparison
+  bool decomposed = false;      ///< true if the parts come from a convex decomposition
+  /// How the mass was found: "manifest", "manifest corrected", "given", "volume x density".
+  std::string mass_source;
+  double mass_volume_m3 = 0.0;  ///< for "volume x density": the volume used [m^3]
+};
+
+/// An object from a mesh file that is in no manifest (LoadMeshObject).
+struct MeshObjectSpec {
+  std::filesystem::path mesh_file;       ///< anything assimp reads (OBJ, STL, PLY, ...)
+  std::optional<double> mass_kg;         ///< the mass [kg], if known
+  std::optional<double> density_kg_m3;   ///< else a density [kg/m^3] x the mesh's volume
+  double scale = 1.0;                    ///< file units -> metres (0.001 for millimetres)
+  std::string id;                        ///< object id; empty: "mesh_<file stem>"
 };
 
 /// Where the object assets are: $GRASP_ASSETS_DIR/objects if GRASP_ASSETS_DIR is set, else the
@@ -57,10 +77,13 @@ class ObjectLibrary {
   /// @param ycb_dir  the YCB mirror (see ResolveYcbDir), or nullopt for stand-ins
   /// @param assets_dir  folder with materials.yaml and stand_ins.tsv
   /// @param procedural  ranges of procedural shapes
+  /// @param decomposition  parameters of the convex decomposition; nullopt: read
+  ///   `assets_dir/../configs/decomposition.yaml` if it exists (else decomposing throws)
   /// @throws InputError for a bad YCB directory (YcbManifest::Load) or a bad asset file.
   explicit ObjectLibrary(std::optional<std::filesystem::path> ycb_dir,
                          const std::filesystem::path& assets_dir = DefaultObjectAssetsDir(),
-                         ProceduralParams procedural = {});
+                         ProceduralParams procedural = {},
+                         std::optional<DecompositionParams> decomposition = std::nullopt);
 
   /// The object `id`: a YCB id, a stand-in id (without a mirror) or a procedural id.
   /// @throws InputError for an unknown id (naming it and the manifest), for a YCB id without a
@@ -68,6 +91,18 @@ class ObjectLibrary {
   ObjectModel Load(std::string_view id) const { return LoadWithReport(id).model; }
   /// As Load, with the mass check of YCB objects.
   ObjectLoadReport LoadWithReport(std::string_view id) const;
+
+  /// An object from a mesh file in no manifest: validated (triangles, finite vertices, size after
+  /// scaling within decomposition.min/max_extent_m), decomposed into convex parts (cached), mass
+  /// = spec.mass_kg, else volume x spec.density_kg_m3, else volume x the default material's
+  /// density; COM and inertia from the parts. Friction from the id's material (materials.yaml).
+  /// @throws InputError naming the file and the problem (missing file, no triangles, NaN vertex,
+  ///   implausible size, non-positive mass/density/scale, both mass and density given).
+  ObjectLoadReport LoadMeshObject(const MeshObjectSpec& spec) const;
+
+  /// The decomposition cache (its counters tell how many meshes were decomposed).
+  /// @throws InputError when there is no decomposition config.
+  const DecompositionCache& decomposition() const;
 
   /// True when there is no YCB mirror and YCB ids load as primitive stand-ins.
   bool using_stand_ins() const { return !manifest_.has_value(); }
@@ -83,11 +118,16 @@ class ObjectLibrary {
 
  private:
   ObjectLoadReport LoadYcb(const YcbManifestEntry& entry) const;
+  // The convex parts of a visual mesh without shipped parts (validated, decomposed, cached).
+  std::vector<Eigen::Matrix3Xd> DecomposedParts(const std::filesystem::path& file,
+                                                const TriangleMesh& visual) const;
 
   std::optional<YcbManifest> manifest_;
   MaterialTable materials_;
   StandInTable stand_ins_;
   ProceduralParams procedural_;
+  std::shared_ptr<const DecompositionCache> decomposition_;  // null without a config
+  std::filesystem::path decomposition_config_;               // for the error without one
 };
 
 /// The mass check rule on its own: `manifest_mass_kg` over `volume_m3` against `material`.

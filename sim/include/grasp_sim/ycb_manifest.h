@@ -5,7 +5,9 @@
 /// Layout (see the mirror's ATTRIBUTION.md): `<dir>/manifest.tsv`, tab separated, one header line
 /// naming at least the columns id, mass_kg, bbox_x_m, bbox_y_m, bbox_z_m, triangles, visual_file,
 /// collision_file (';'-separated list), source_repo, source_commit; then one line per object.
-/// Mesh paths are relative to `<dir>`.
+/// Mesh paths are relative to `<dir>`. A mass_kg of "" or "-" means no published mass (the loader
+/// then uses volume x material density); a collision_file of "" or "-" means no convex parts (the
+/// loader decomposes the visual mesh, convex_decomposition.h).
 
 #include <array>
 #include <filesystem>
@@ -19,14 +21,17 @@ namespace grasp::sim {
 /// One line of manifest.tsv, with paths made absolute.
 struct YcbManifestEntry {
   std::string id;                    ///< e.g. "035_power_drill"
-  double mass_kg = 0.0;              ///< as published (may be doubtful, see docs/objects.md)
+  double mass_kg = 0.0;              ///< as published (may be doubtful, see docs/objects.md); 0: none
   std::array<double, 3> bbox_m{};    ///< axis-aligned size of the visual mesh in M [m]
   int triangles = 0;                 ///< triangle count of the visual mesh
   std::filesystem::path visual_file;                 ///< textured.obj
-  std::vector<std::filesystem::path> collision_files;  ///< textured_coacd_<k>.stl
+  std::vector<std::filesystem::path> collision_files;  ///< textured_coacd_<k>.stl; empty: none
   std::string source_repo;           ///< provenance
   std::string source_commit;         ///< provenance
   int line = 0;                      ///< 1-based line in manifest.tsv (for messages)
+
+  /// True when the manifest gives a mass.
+  bool has_mass() const { return mass_kg > 0.0; }
 };
 
 /// The parsed manifest of a YCB mirror. Immutable after construction.
