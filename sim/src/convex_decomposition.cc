@@ -202,7 +202,9 @@ void CheckObjectExtent(const Eigen::Matrix3Xd& vertices, const DecompositionPara
                        const std::string& source) {
   const double extent = (vertices.rowwise().maxCoeff() - vertices.rowwise().minCoeff()).maxCoeff();
   if (extent >= params.min_extent_m && extent <= params.max_extent_m) return;
-  throw InputError(source + ": the object is " + ShortestDecimal(extent) +
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g", extent);
+  throw InputError(source + ": the object is " + std::string(text) +
                    " m across (longest bounding-box edge, after scaling), outside the plausible [" +
                    ShortestDecimal(params.min_extent_m) + ", " + ShortestDecimal(params.max_extent_m) +
                    "] m (decomposition.min_extent_m / max_extent_m); check the mesh's unit and "
