@@ -19,6 +19,9 @@ decomposition:
                             # exactly this many (the concavity bound is then ignored).
   max_hull_vertices: 64     # [-] vertices of the hulls HACD builds while measuring concavity.
                             # (The final parts are hulls of the original vertices, not these.)
+  max_part_vertices: 64     # [-] a final part's hull with more vertices is thinned to this many
+                            # (its 6 axis extremes, then farthest-point sampling): Bullet's
+                            # collision cost grows with hull vertices; CoACD's parts have ~18.
   compacity_weight: 0.1     # [-] HACD's alpha: weight of the perimeter^2 / area term in the merge
                             # cost (favours compact clusters). HACD's own default.
   volume_weight: 0.0        # [-] HACD's beta: weight of the volume term in the merge cost.

@@ -100,11 +100,39 @@ std::vector<long> RunHacd(ClusteredMesh mesh, const DecompositionParams& p, std:
   return std::vector<long>(hacd.GetPartition(), hacd.GetPartition() + mesh.triangles.size());
 }
 
+// At most `max_points` of the hull vertices `points`: the six axis extremes (the bounding box is
+// kept), then farthest-point sampling (each next point the one farthest from those chosen).
+Eigen::Matrix3Xd ThinHullVertices(const Eigen::Matrix3Xd& points, int max_points) {
+  if (points.cols() <= max_points) return points;
+  std::vector<Eigen::Index> chosen;
+  Eigen::VectorXd distance = Eigen::VectorXd::Constant(points.cols(), 1e300);
+  auto choose = [&](Eigen::Index i) {
+    if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) return;
+    chosen.push_back(i);
+    distance = distance.cwiseMin((points.colwise() - points.col(i)).colwise().norm().transpose());
+  };
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Index lo = 0, hi = 0;
+    points.row(k).minCoeff(&lo);
+    points.row(k).maxCoeff(&hi);
+    choose(lo);
+    choose(hi);
+  }
+  while (static_cast<int>(chosen.size()) < max_points) {
+    Eigen::Index far = 0;
+    distance.maxCoeff(&far);
+    choose(far);
+  }
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(chosen.size()));
+  for (std::size_t i = 0; i < chosen.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points.col(chosen[i]);
+  return out;
+}
+
 // The hull vertices of the original vertices whose cells the triangles of each cluster touch.
 std::vector<Eigen::Matrix3Xd> PartsFromPartition(const Eigen::Matrix3Xd& vertices,
                                                  const ClusteredMesh& mesh,
                                                  const std::vector<long>& partition,
-                                                 std::size_t num_parts) {
+                                                 std::size_t num_parts, int max_part_vertices) {
   std::vector<std::set<long>> cells(num_parts);
   for (std::size_t t = 0; t < partition.size(); ++t) {
     const auto c = static_cast<std::size_t>(partition[t]);
@@ -122,7 +150,9 @@ std::vector<Eigen::Matrix3Xd> PartsFromPartition(const Eigen::Matrix3Xd& vertice
     for (std::size_t i = 0; i < members.size(); ++i) {
       points.col(static_cast<Eigen::Index>(i)) = vertices.col(members[i]);
     }
-    const HullMesh hull = ConvexHullMesh(points);
+    HullMesh hull = ConvexHullMesh(points);
+    if (hull.triangles.cols() == 0) continue;
+    hull = ConvexHullMesh(ThinHullVertices(hull.vertices, max_part_vertices));
     if (hull.triangles.cols() == 0) continue;
     if (!(MeshMassProperties(hull.vertices, hull.triangles).volume_m3 > 0.0)) continue;
     parts.push_back(hull.vertices);
@@ -164,6 +194,7 @@ DecompositionParams DecompositionParams::Load(const fs::path& file) {
   p.min_parts = Field<int>(node, "min_parts", file, s);
   p.max_parts = Field<int>(node, "max_parts", file, s);
   p.max_hull_vertices = Field<int>(node, "max_hull_vertices", file, s);
+  p.max_part_vertices = Field<int>(node, "max_part_vertices", file, s);
   p.compacity_weight = Field<double>(node, "compacity_weight", file, s);
   p.volume_weight = Field<double>(node, "volume_weight", file, s);
   p.connect_distance = Field<double>(node, "connect_distance", file, s);
@@ -188,6 +219,7 @@ void DecompositionParams::Validate(const std::string& source) const {
   if (min_parts < 1) fail("min_parts", std::to_string(min_parts), "must be >= 1");
   if (max_parts < min_parts) fail("max_parts", std::to_string(max_parts), "must be >= min_parts");
   if (max_hull_vertices < 4) fail("max_hull_vertices", std::to_string(max_hull_vertices), "must be >= 4");
+  if (max_part_vertices < 8) fail("max_part_vertices", std::to_string(max_part_vertices), "must be >= 8");
   if (!(compacity_weight >= 0.0)) fail("compacity_weight", ShortestDecimal(compacity_weight), "must be >= 0");
   if (!(volume_weight >= 0.0)) fail("volume_weight", ShortestDecimal(volume_weight), "must be >= 0");
   if (!(connect_distance >= 0.0) || !std::isfinite(connect_distance)) {
@@ -215,7 +247,7 @@ std::string DecompositionParams::CanonicalText() const {
   std::ostringstream out;
   out << "grid_cells=" << grid_cells << ";max_concavity=" << ShortestDecimal(max_concavity)
       << ";min_parts=" << min_parts << ";max_parts=" << max_parts
-      << ";max_hull_vertices=" << max_hull_vertices
+      << ";max_hull_vertices=" << max_hull_vertices << ";max_part_vertices=" << max_part_vertices
       << ";compacity_weight=" << ShortestDecimal(compacity_weight)
       << ";volume_weight=" << ShortestDecimal(volume_weight)
       << ";connect_distance=" << ShortestDecimal(connect_distance)
@@ -275,12 +307,15 @@ std::vector<Eigen::Matrix3Xd> DecomposeConvex(const Eigen::Matrix3Xd& vertices,
       partition = RunHacd(mesh, params, static_cast<std::size_t>(params.max_parts),
                           kUnboundedConcavity, &count);
     }
-    if (!partition.empty()) parts = PartsFromPartition(vertices, mesh, partition, count);
+    if (!partition.empty()) {
+      parts = PartsFromPartition(vertices, mesh, partition, count, params.max_part_vertices);
+    }
   }
   if (parts.empty()) {  // HACD failed or the mesh is too coarse: one hull of everything
     const HullMesh hull = ConvexHullMesh(vertices);
     if (hull.triangles.cols() == 0) throw InputError(source + ": mesh spans no volume (flat or a point)");
-    parts.push_back(hull.vertices);
+    const Eigen::Matrix3Xd thin = ThinHullVertices(hull.vertices, params.max_part_vertices);
+    parts.push_back(ConvexHullMesh(thin).vertices);
   }
   return parts;
 }

@@ -14,7 +14,9 @@
 ///     more than `max_parts`, it is rerun to merge down to exactly `max_parts`.
 ///  3. Each part is the convex hull of the *original* vertices whose grid cell is touched by the
 ///     cluster's triangles, so the union of the parts covers every vertex of the mesh (neighbouring
-///     parts overlap by up to one cell). Parts whose hull has no volume are dropped.
+///     parts overlap by up to one cell). A hull with more than `max_part_vertices` vertices is
+///     thinned to that many: the six axis extremes (so the bounding box is kept), then
+///     farthest-point sampling over its vertices. Parts whose hull has no volume are dropped.
 ///
 /// Everything is deterministic: the same file and parameters give the same parts, bit for bit.
 
@@ -35,6 +37,7 @@ struct DecompositionParams {
   int min_parts = 1;               ///< HACD merges down to at least this many parts [-]
   int max_parts = 16;              ///< at most this many parts (rerun with a forced count) [-]
   int max_hull_vertices = 64;      ///< vertices of HACD's internal hulls (its concavity test) [-]
+  int max_part_vertices = 64;      ///< vertices of a final part at most (thinned, see below) [-]
   double compacity_weight = 0.1;   ///< HACD's alpha: weight of the perimeter^2/area term [-]
   double volume_weight = 0.0;      ///< HACD's beta: weight of the volume term [-]
   double connect_distance = 0.03;  ///< disconnected pieces closer than this fraction of the
