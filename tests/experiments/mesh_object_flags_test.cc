@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,12 @@ using grasp::testing::ScopedTempDir;
 using grasp::testing::SourceDir;
 
 // Parses `args` (after the program name) on an app carrying only the mesh-object flags.
+// The flags outlive the app: the options write into the shared MeshObjectFlags.
 std::shared_ptr<MeshObjectFlags> Parse(std::vector<std::string> args) {
-  static CLI::App* app = nullptr;
-  static std::shared_ptr<MeshObjectFlags> flags;
-  delete app;
-  app = new CLI::App("test");
-  flags = AddMeshObjectFlags(*app);
+  CLI::App app("test");
+  std::shared_ptr<MeshObjectFlags> flags = AddMeshObjectFlags(app);
   std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
-  app->parse(args);
+  app.parse(args);
   return flags;
 }
 
