@@ -36,6 +36,16 @@ if(GRASP_BUILD_SIM)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(cli_${name} PROPERTIES LABELS sim TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
+  # tests/regression/*.sh: the quick reproduction against its committed baseline (label
+  # regression); see docs/regression.md.
+  file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)
+  foreach(script ${_regression_tests})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME regression_${name} COMMAND bash ${script} $<TARGET_FILE:grasp_cli>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(regression_${name} PROPERTIES LABELS regression TIMEOUT 1200
+                         SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 if(GRASP_BUILD_BENCHMARKS)

@@ -63,7 +63,7 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
     sim::GraspScene scene(ctx.assets, model, seed);  // the identical state for every candidate
     const auto& c = candidates[i];
     const sim::GraspAttempt attempt =
-        scene.Grasp(PlannerToHandFrame(c.X_WH, ctx.palm_face_m), c.opening_m);
+        scene.Grasp(PlannerToHandFrame(c.X_WH, ctx.palm_face_m), ctx.planner_hand.max_opening_m);
     const sim::GraspOutcome outcome = LiftIfHeld(scene, attempt.outcome);
     grasps.push_back({{"X_WH", PoseJson(c.X_WH)}, {"opening_m", c.opening_m},
                       {"outcome", OutcomeName(outcome)}});
@@ -81,6 +81,8 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = planner.PlanInScene(ObserveScene(ctx, first), plan_rng);
   line["plan_status"] = std::string(ToString(plan.status));
+  line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
+                              {"object_points", plan.num_object_points}, {"score", plan.score}};
   if (plan.status != GraspPlanStatus::kOk) {
     line["status"] = "no_grasp_planned";
     return line;
@@ -90,7 +92,7 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   line["X_WH"] = PoseJson(plan.X_WH);
   line["opening_m"] = plan.preshape_opening_m;
 
-  const sim::GraspAttempt initial = first.Grasp(X_WH, plan.preshape_opening_m);
+  const sim::GraspAttempt initial = first.Grasp(X_WH, ctx.planner_hand.max_opening_m);
   line["x0"] = initial.reading;
   line["label0"] = OutcomeName(LiftIfHeld(first, initial.outcome));
 
@@ -98,7 +100,7 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   Rng action_rng(DeriveSeed(seed, "action", 0));
   const int a = static_cast<int>(action_rng.UniformInt(ctx.actions.size()));
   sim::GraspScene second(ctx.assets, model, seed);
-  const sim::GraspAttempt again = second.Grasp(X_WH, plan.preshape_opening_m);
+  const sim::GraspAttempt again = second.Grasp(X_WH, ctx.planner_hand.max_opening_m);
   line["closed0"] = ClosedOnObject(initial.outcome);
   if (!ClosedOnObject(again.outcome)) return line;
   const sim::GraspAttempt moved = second.ExecuteAction(ctx.actions[a].p_H);

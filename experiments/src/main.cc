@@ -13,10 +13,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   grasp::cli::RegisterTrialCommand(app);
   grasp::cli::RegisterReproduceCommands(app);
+  grasp::cli::RegisterRegressionCommand(app);
   grasp::cli::RegisterMergeCommand(app);
   grasp::cli::RegisterSummarizeCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own failure status (e.g. a regression: 1)
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -119,6 +119,8 @@ nlohmann::json OracleBranch(const PipelineContext& ctx, const sim::ObjectModel& 
 nlohmann::json NoPlanLine(nlohmann::json line, const GraspPlan& plan) {
   // Failing to plan fails both branches: the trial counts, it is not excluded.
   line["plan_status"] = std::string(ToString(plan.status));
+  line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
+                              {"object_points", plan.num_object_points}, {"score", plan.score}};
   line["prototype"] = -1;
   line["initial"] = {{"p", 0.0}, {"closed", false}};
   line["without"] = {{"outcome", "no_grasp_planned"}};
@@ -142,8 +144,9 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   const Eigen::Isometry3d X_WH = PlannerToHandFrame(plan.X_WH, ctx.palm_face_m);
 
   // Branch A, "without corrections": estimate, then lift at once.
-  const sim::GraspAttempt initial = scene.Grasp(X_WH, plan.preshape_opening_m);
-  const Start start{X_WH, plan.preshape_opening_m, initial.reading};
+  // Preshape: the hand fully open (it closes until stall, whatever the prototype's opening).
+  const sim::GraspAttempt initial = scene.Grasp(X_WH, ctx.planner_hand.max_opening_m);
+  const Start start{X_WH, ctx.planner_hand.max_opening_m, initial.reading};
   const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
   const double p0 = Estimate(classifier, initial.reading);
   const std::string without = OutcomeName(

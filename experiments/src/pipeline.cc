@@ -1,6 +1,7 @@
 #include "pipeline.h"
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "grasp/common/atomic_file.h"
@@ -14,6 +15,12 @@
 #include "trial_functions.h"
 
 namespace grasp::cli {
+
+GraspPlannerSettings PlannerSettings() {
+  GraspPlannerSettings s;
+  s.min_score = -1e9;  // below any fit score (scores are fractions minus penalties)
+  return s;
+}
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& X) { return PoseToJson(X); }
 

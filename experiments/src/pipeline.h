@@ -71,6 +71,11 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                                     const std::optional<std::filesystem::path>& ycb_dir,
                                     const std::filesystem::path& out_dir, const BatchOptions& batch);
 
+/// The planner's settings in the reproduction: the library's defaults, except that the best fit
+/// is taken whatever its score (a grasp on a poor fit is still a grasp; refusing to grasp fails
+/// the trial in both branches, so a robot would rather try).
+GraspPlannerSettings PlannerSettings();
+
 /// The trained method: what a robot would carry from its experience.
 struct MethodModels {
   std::optional<PrototypeDictionary> dictionary;

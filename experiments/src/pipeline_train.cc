@@ -129,7 +129,7 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
     models.naive = NaivePredictor::Load(naive_path);
     return models;
   }
-  const GraspPlanner planner(dictionary);
+  const GraspPlanner planner(dictionary, PlannerSettings());
   const auto lines = RunStage(
       ctx, "experience", MakeTrialKeys(ctx.training_objects, ctx.config.experience_placements),
       [&](const TrialKey& key) { return ExperienceTrial(ctx, planner, key); }, false);
@@ -157,7 +157,7 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models) {
   GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
                "TestStage needs every model");
-  const GraspPlanner planner(*models.dictionary);
+  const GraspPlanner planner(*models.dictionary, PlannerSettings());
   const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
   return RunStage(ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
                   [&](const TrialKey& key) { return PairedTrial(ctx, method, key); }, true);

@@ -274,6 +274,7 @@ std::vector<int> Hand::LinksTouching(const btCollisionObject* body, double dista
     const btCollisionObject* other = nullptr;
     if (manifold->getBody0() == body) other = manifold->getBody1();
     if (manifold->getBody1() == body) other = manifold->getBody0();
+    if (other == nullptr) continue;  // a manifold of two other bodies
     const auto* col = btMultiBodyLinkCollider::upcast(other);
     if (col == nullptr || col->m_multiBody != multibody_.get()) continue;
     bool close = false;
