@@ -89,7 +89,7 @@ nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator
   const auto& s = ctx.config.adaption;
   int iterations = 0;
   double p = Estimate(classifier, x);
-  while (p <= s.stable_threshold && x.AllPadsInContact(s.contact_threshold) &&
+  while (p <= s.stable_threshold && x.AnyPadInContact(s.contact_threshold) &&
          iterations < s.max_iterations) {
     x = scene.ExecuteAction(ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))].p_H)
             .reading;

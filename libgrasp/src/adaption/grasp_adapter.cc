@@ -89,7 +89,7 @@ AdaptionResult GraspAdapter::Run(const TactileReading& initial,
       result.stop = AdaptionStop::kStable;
       break;
     }
-    if (!reading.AllPadsInContact(settings_.contact_threshold)) {
+    if (!reading.AnyPadInContact(settings_.contact_threshold)) {
       result.stop = AdaptionStop::kLostContact;
       break;
     }

@@ -95,6 +95,13 @@ double TactileReading::PadSum(int k) const {
   return pads[k].sum();
 }
 
+bool TactileReading::AnyPadInContact(double threshold) const {
+  for (const auto& p : pads) {
+    if (p.size() > 0 && p.maxCoeff() > threshold) return true;
+  }
+  return false;
+}
+
 bool TactileReading::AllPadsInContact(double threshold) const {
   for (const auto& p : pads) {
     if (!(p.maxCoeff() > threshold)) return false;

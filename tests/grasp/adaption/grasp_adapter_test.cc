@@ -110,19 +110,21 @@ TEST(GraspAdapter, StopsOnLostContact) {
   const CentredContactClassifier classifier;
   const GraspAdapter adapter(Actions(), Predictor(), classifier, Settings());
   BlobWorld world(0.011, 0.0, 1);
-  TactileReading one_pad = world.Read();
-  one_pad.pads[1].setZero();
+  TactileReading no_pad = world.Read();
+  no_pad.pads[0].setZero();
+  no_pad.pads[1].setZero();
   int calls = 0;
-  const AdaptionResult at_start = adapter.Run(one_pad, [&](const Action& a) {
+  const AdaptionResult at_start = adapter.Run(no_pad, [&](const Action& a) {
     ++calls;
     return world.Execute(a);
   });
   EXPECT_EQ(at_start.stop, AdaptionStop::kLostContact);
   EXPECT_EQ(calls, 0);
-  // The action pushes the object away: the reading after it has an empty pad.
+  // The action pushes the object away: the reading after it has no contact at all.
   const AdaptionResult after_push = adapter.Run(world.Read(), [&](const Action& a) {
     TactileReading r = world.Execute(a);
     r.pads[0].setZero();
+    r.pads[1].setZero();
     return r;
   });
   EXPECT_EQ(after_push.stop, AdaptionStop::kLostContact);

@@ -7,7 +7,8 @@
 /// (eq. 4). The best action (eq. 5) is executed only if its score beats the current estimate
 /// p(stable | x_n). The loop stops, checked in this order before each decision, when
 ///   1. p(stable | x_n) > stable_threshold                        (kStable),
-///   2. a pad has no taxel above contact_threshold                (kLostContact),
+///   2. no pad has a taxel above contact_threshold (the grasp lost the object; one pad in
+///      contact can still be corrected)                          (kLostContact),
 ///   3. max_iterations actions have been executed                 (kIterationCap),
 ///   4. no action's score beats the current estimate              (kNoImprovingAction).
 /// All actions of one decision share the same standard normal draws (common random numbers), so

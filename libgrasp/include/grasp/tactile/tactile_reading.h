@@ -64,6 +64,8 @@ struct TactileReading {
   double PadSum(int k) const;
   /// True when every pad has at least one taxel above `threshold`.
   bool AllPadsInContact(double threshold) const;
+  /// True when at least one pad has a taxel above `threshold`.
+  bool AnyPadInContact(double threshold) const;
 };
 
 /// JSON round trip (exact for doubles: nlohmann writes shortest round-trip representation).
