@@ -1,6 +1,7 @@
 #include "pipeline.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -15,6 +16,22 @@
 #include "trial_functions.h"
 
 namespace grasp::cli {
+
+// GRASP_ASSETS_DIR, else the first "assets" with configs/reproduce.yaml walking up from the
+// working directory, then from the program's folder.
+std::filesystem::path FindAssetsDir() {
+  if (const char* env = std::getenv("GRASP_ASSETS_DIR"); env != nullptr && *env != '\0') return env;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path start : {fs::current_path(ec), fs::read_symlink("/proc/self/exe", ec).parent_path()}) {
+    for (fs::path dir = start; !dir.empty(); dir = dir.parent_path()) {
+      if (fs::exists(dir / "assets" / "configs" / "reproduce.yaml")) return dir / "assets";
+      if (dir == dir.parent_path()) break;
+    }
+  }
+  throw InputError("cannot find the assets folder (assets/configs/reproduce.yaml) above the "
+                   "working directory or the program; set GRASP_ASSETS_DIR");
+}
 
 GraspPlannerSettings PlannerSettings() {
   GraspPlannerSettings s;

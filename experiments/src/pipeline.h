@@ -71,6 +71,10 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                                     const std::optional<std::filesystem::path>& ycb_dir,
                                     const std::filesystem::path& out_dir, const BatchOptions& batch);
 
+/// The assets folder: GRASP_ASSETS_DIR, else the first "assets" holding configs/reproduce.yaml
+/// walking up from the working directory, then from the program's folder. Throws InputError.
+std::filesystem::path FindAssetsDir();
+
 /// The planner's settings in the reproduction: the library's defaults, except that the best fit
 /// is taken whatever its score (a grasp on a poor fit is still a grasp; refusing to grasp fails
 /// the trial in both branches, so a robot would rather try).

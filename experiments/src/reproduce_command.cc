@@ -25,21 +25,6 @@ struct ReproduceOptions {
   BatchOptions batch;
 };
 
-// GRASP_ASSETS_DIR, else the first "assets" with configs/reproduce.yaml walking up from the
-// working directory, then from the program's folder.
-fs::path FindAssetsDir() {
-  if (const char* env = std::getenv("GRASP_ASSETS_DIR"); env != nullptr && *env != '\0') return env;
-  std::error_code ec;
-  for (fs::path start : {fs::current_path(ec), fs::read_symlink("/proc/self/exe", ec).parent_path()}) {
-    for (fs::path dir = start; !dir.empty(); dir = dir.parent_path()) {
-      if (fs::exists(dir / "assets" / "configs" / "reproduce.yaml")) return dir / "assets";
-      if (dir == dir.parent_path()) break;
-    }
-  }
-  throw InputError("cannot find the assets folder (assets/configs/reproduce.yaml) above the "
-                   "working directory or the program; set GRASP_ASSETS_DIR");
-}
-
 void AddCommonOptions(CLI::App* cmd, ReproduceOptions& o) {
   cmd->add_flag("--quick", o.quick, "a small but real run (the config's quick: block)");
   cmd->add_option("--config", o.config, "reproduce config (default assets/configs/reproduce.yaml)");

@@ -48,18 +48,6 @@ struct TrialOptions {
   std::string scene;         // scene config, or empty for <assets>/configs/scene.yaml
 };
 
-// The assets directory: GRASP_ASSETS_DIR, else the first "assets" found walking up from the
-// executable's directory, else ./assets.
-fs::path AssetsDir() {
-  if (const char* env = std::getenv("GRASP_ASSETS_DIR"); env != nullptr && *env != '\0') return env;
-  std::error_code ec;
-  fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  for (int up = 0; !ec && up < 6 && !dir.empty(); ++up, dir = dir.parent_path()) {
-    if (fs::exists(dir / "assets" / "configs" / "sim.yaml")) return dir / "assets";
-    if (dir == dir.parent_path()) break;
-  }
-  return fs::path("assets");
-}
 
 Eigen::Isometry3d ParsePose(const std::string& text) {
   std::vector<double> v;
@@ -243,7 +231,7 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
 
 void RunTrial(const TrialOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const fs::path assets_dir = AssetsDir();
+  const fs::path assets_dir = FindAssetsDir();
   const sim::SceneAssets assets = sim::SceneAssets::Load(
       OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
       OrDefault(o.config, assets_dir / "configs/sim.yaml"),
