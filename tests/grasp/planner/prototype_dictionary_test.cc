@@ -88,7 +88,7 @@ TEST(PrototypeDictionary, CorruptContentsAreClearErrors) {
   ExpectCorruptionReported("hand.json", [](auto& j) { j["hand"].erase("finger_reach_m"); },
                            "'finger_reach_m' missing");
   ExpectCorruptionReported("type.json", [](auto& j) { j["prototypes"][0]["X_PH"]["p"][0] = "x"; },
-                           "malformed prototype dictionary");
+                           "field 'X_PH'");
   ExpectCorruptionReported("empty.json", [](auto& j) { j["prototypes"] = nlohmann::json::array(); },
                            "no prototypes");
 }
