@@ -6,6 +6,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <LinearMath/btConvexHullComputer.h>
 
+#include "grasp_sim/bullet_conversions.h"
 #include "grasp_sim/tactile_sensor.h"
 
 namespace grasp::sim {
@@ -14,24 +15,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A face normal with |n_z| below this is treated as parallel to the rays.
 constexpr double kParallelEps = 1e-12;
-
-Eigen::Isometry3d ToEigen(const btTransform& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& b = t.getBasis();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) X.linear()(i, j) = b[i][j];
-    X.translation()[i] = t.getOrigin()[i];
-  }
-  return X;
-}
-
-btTransform ToBullet(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                          R(2, 2));
-  const Eigen::Vector3d& p = X.translation();
-  return btTransform(basis, btVector3(p.x(), p.y(), p.z()));
-}
 
 Eigen::Matrix4Xd BoxPlanes(const btVector3& half) {
   Eigen::Matrix4Xd planes(4, 6);

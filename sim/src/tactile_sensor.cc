@@ -7,20 +7,9 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include "grasp_sim/bullet_conversions.h"
+
 namespace grasp::sim {
-namespace {
-
-Eigen::Isometry3d ToEigen(const btTransform& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& b = t.getBasis();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) X.linear()(i, j) = b[i][j];
-    X.translation()[i] = t.getOrigin()[i];
-  }
-  return X;
-}
-
-}  // namespace
 
 TactileSensor::TactileSensor(TactilePadConfig config, btCollisionWorld* world,
                              const btCollisionObject* pad_collider, double time_step_s,
