@@ -152,8 +152,8 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
                   {"num_object_points", plan.num_object_points}};
   if (plan.status == GraspPlanStatus::kOk) {
     // The planner's hand frame sits on the palm face, the simulator's on the palm centre.
+    // Opened fully, as in the reproduction (chosen.opening_m's default).
     chosen.X_WH = PlannerToHandFrame(plan.X_WH, PalmFaceOffset(assets.hand));
-    chosen.opening_m = plan.preshape_opening_m;
     line["prototype_id"] = plan.prototype_id;
   }
   return chosen;
@@ -239,7 +239,7 @@ void RunTrial(const TrialOptions& o) {
       OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
   const LoadedObject object = LoadObject(o, assets_dir);
   std::optional<GraspPlanner> planner;
-  if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan));
+  if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan), PlannerSettings());
   nlohmann::json line = {{"object", o.object}, {"seed", o.seed}, {"objects", object.source},
                          {"config_hash", assets.sim.hash}};
   std::unique_ptr<sim::GraspScene> scene;

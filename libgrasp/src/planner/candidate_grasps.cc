@@ -27,6 +27,8 @@ struct Extent {
   int count = 0;
 };
 
+constexpr int kPlacementPasses = 3;
+
 }  // namespace
 
 void CandidateGraspSettings::Validate() const {
@@ -77,33 +79,61 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     const PointCloud& objects_W, const Eigen::Vector3d& seed_W, const Eigen::Matrix3d& R_WH,
     const std::optional<Plane>& table) const {
   const double half_open = hand_.max_opening_m / 2;
-  Eigen::Vector3d origin = seed_W;
+  Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_H = 0, in W
   double z0 = 0.0;
   Extent extent;
-  // Two passes: the second re-places the palm around the re-centred closing line.
-  for (int pass = 0; pass < 2; ++pass) {
+  // Each pass re-places the hand around the part found by the previous one.
+  for (int pass = 0; pass < kPlacementPasses; ++pass) {
+    // The hand's footprint: the nearest and the farthest seen point along the approach.
     double z_top = std::numeric_limits<double>::infinity();
+    double z_far = -std::numeric_limits<double>::infinity();
     for (const auto& p : objects_W.points_W) {
       const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
       if (std::abs(q.x()) <= half_open + hand_.finger_thickness_m &&
           std::abs(q.y()) <= hand_.palm_width_m / 2) {
         z_top = std::min(z_top, q.z());
+        z_far = std::max(z_far, q.z());
       }
     }
     if (!std::isfinite(z_top)) return std::nullopt;
-    z0 = z_top - hand_.palm_clearance_m;
-    extent = Extent{};
+    // The width across the pads of the part within the fingers' reach of its first point.
+    Extent front;
     for (const auto& p : objects_W.points_W) {
       const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
       if (std::abs(q.y()) <= hand_.finger_width_m / 2 && std::abs(q.x()) <= half_open &&
-          q.z() >= z0 && q.z() <= z0 + hand_.finger_reach_m) {
+          q.z() >= z_top && q.z() <= z_top + hand_.finger_reach_m) {
+        front.x_min = std::min(front.x_min, q.x());
+        front.x_max = std::max(front.x_max, q.x());
+        ++front.count;
+      }
+    }
+    if (front.count < settings_.min_points_between) return std::nullopt;
+    // The pads aim at the part's middle along the approach: half its seen depth, or half its
+    // width (the far side of a part seen from the front is missing), whichever is deeper; the
+    // palm never comes nearer than palm_clearance_m.
+    const double depth = std::max(z_far - z_top, front.x_max - front.x_min) / 2;
+    z0 = std::min(z_top - hand_.palm_clearance_m, z_top + depth - hand_.pad_center_z_m);
+    // Centre the closing line on the points between the pads, and along y_H on the part's
+    // extent within half the hand's opening of it.
+    extent = Extent{};
+    double y_min = std::numeric_limits<double>::infinity();
+    double y_max = -std::numeric_limits<double>::infinity();
+    for (const auto& p : objects_W.points_W) {
+      const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
+      if (std::abs(q.x()) > half_open || q.z() < z0 || q.z() > z0 + hand_.finger_reach_m) continue;
+      if (std::abs(q.y()) <= hand_.finger_width_m / 2) {
         extent.x_min = std::min(extent.x_min, q.x());
         extent.x_max = std::max(extent.x_max, q.x());
         ++extent.count;
       }
+      if (std::abs(q.y()) <= half_open) {
+        y_min = std::min(y_min, q.y());
+        y_max = std::max(y_max, q.y());
+      }
     }
     if (extent.count < settings_.min_points_between) return std::nullopt;
-    origin += R_WH.col(0) * ((extent.x_min + extent.x_max) / 2);
+    origin += R_WH.col(0) * ((extent.x_min + extent.x_max) / 2) +
+              R_WH.col(1) * ((y_min + y_max) / 2);
   }
   const double opening = extent.x_max - extent.x_min + 2 * hand_.preshape_margin_m;
   if (opening > hand_.max_opening_m) return std::nullopt;
@@ -113,13 +143,20 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
   grasp.X_WH.translation() = origin + R_WH.col(2) * z0;
   grasp.opening_m = opening;
   if (table) {
-    // Back the hand off along its approach axis until it clears the table, if that can help.
+    // A hand below the table slides up along y_H when that axis points up (side approaches),
+    // else backs off along its approach axis, if that can help.
     const double deficit =
         settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WH, opening, *table);
-    const double descent = -R_WH.col(2).dot(table->normal_W);  // height lost per metre of approach
     if (deficit > 0) {
-      if (descent < 0.1) return std::nullopt;
-      grasp.X_WH.translation() -= R_WH.col(2) * (deficit / descent + 1e-6);
+      const double rise = R_WH.col(1).dot(table->normal_W);  // height gained per metre along y_H
+      const double descent = -R_WH.col(2).dot(table->normal_W);  // height lost per metre of approach
+      if (std::abs(rise) > 0.5) {
+        grasp.X_WH.translation() += R_WH.col(1) * (deficit / rise + std::copysign(1e-6, rise));
+      } else if (descent >= 0.1) {
+        grasp.X_WH.translation() -= R_WH.col(2) * (deficit / descent + 1e-6);
+      } else {
+        return std::nullopt;
+      }
     }
   }
   for (const auto& p : objects_W.points_W) {

@@ -73,6 +73,42 @@ TEST(CandidateGraspGenerator, TopGraspOnACylinderFitsItsDiameter) {
             kVoxelAndNoise);
 }
 
+TEST(CandidateGraspGenerator, TopGraspSeededOnTheRimIsCentredOnTheAxis) {
+  // Seeded 28 mm off the axis along y_H (4 mm inside the rim): the closing line still passes
+  // the axis, so the pads meet the cylinder square rather than on a chord near its edge.
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 24);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  const auto grasp = generator.Place(scene.objects_W, {0.03, -0.02 + 0.028, 0.14},
+                                     HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()),
+                                     scene.table);
+  ASSERT_TRUE(grasp.has_value());
+  constexpr double kVoxelAndNoise = 0.006;
+  EXPECT_LT(testing::ClosingLineToAxis(grasp->X_WH, generator.hand(), {0.03, -0.02}),
+            kVoxelAndNoise);
+}
+
+TEST(CandidateGraspGenerator, SideGraspAimsThePadsAtThePartsMiddle) {
+  // A hand whose pads sit 110 mm from the palm, like the simulated one: from the camera's side
+  // the pads' centre reaches the cylinder's axis (half its width behind the seen surface) while
+  // the palm stays clear of the part.
+  HandGeometry hand;
+  hand.max_opening_m = 0.146;
+  hand.finger_reach_m = 0.14;
+  hand.pad_center_z_m = 0.11;
+  hand.palm_width_m = 0.06;
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.0), 25);
+  const CandidateGraspGenerator generator{hand};
+  const auto grasp = generator.Place(scene.objects_W, {0.03 + 0.032, -0.02, 0.07},
+                                     HandRotation(-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()),
+                                     scene.table);
+  ASSERT_TRUE(grasp.has_value());
+  const Eigen::Vector3d pads_W = grasp->X_WH * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
+  constexpr double kVoxelAndNoise = 0.008;
+  EXPECT_NEAR(pads_W.x(), 0.03, kVoxelAndNoise);
+  EXPECT_NEAR(pads_W.y(), -0.02, kVoxelAndNoise);
+  EXPECT_GE(grasp->X_WH.translation().x(), 0.03 + 0.032 + hand.palm_clearance_m - kVoxelAndNoise);
+}
+
 TEST(HandGeometry, FrameAndVolumes) {
   const HandGeometry hand;
   const Eigen::Matrix3d R = HandRotation({0, 0, -1}, {1, 0, 0.3});

@@ -52,11 +52,14 @@ class CandidateGraspGenerator {
                                        const Eigen::Vector3d& camera_position_W,
                                        const std::optional<Plane>& table, Rng& rng) const;
 
-  /// Places the hand with orientation R_WH on the part around `seed_W`: the palm stops
-  /// palm_clearance_m before the first cloud point in its footprint, the pads are centred on
-  /// the points between them and open by their width plus 2 preshape_margin_m. nullopt when the
-  /// part is wider than the hand, too few points lie between the pads, the hand would touch the
-  /// cloud or the table.
+  /// Places the hand with orientation R_WH on the part around `seed_W`: the pads' centre line
+  /// aims at the part's middle along the approach (half its seen depth or half its width,
+  /// whichever is deeper, beyond its first point in the footprint) while the palm stays
+  /// palm_clearance_m before that first point; the closing line is centred on the points between
+  /// the pads and, along y_H, on the part's extent within half the opening; the pads open by the
+  /// part's width plus 2 preshape_margin_m. A hand below the table slides up along y_H (side
+  /// approaches) or backs off along z_H. nullopt when the part is wider than the hand, too few
+  /// points lie between the pads, the hand would touch the cloud or the table.
   std::optional<CandidateGrasp> Place(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
                                       const Eigen::Matrix3d& R_WH,
                                       const std::optional<Plane>& table) const;
