@@ -16,6 +16,9 @@ void RegisterMergeCommand(CLI::App& app);
 /// `grasp reproduce`, `grasp learn-prototypes`, `grasp train`: the paper reproduction's stages.
 void RegisterReproduceCommands(CLI::App& app);
 
+/// `grasp evaluate`: prints the held-out classifier evaluation of a train/reproduce folder.
+void RegisterEvaluateCommand(CLI::App& app);
+
 /// `grasp check-regression`: a run's rates against a committed baseline.
 void RegisterRegressionCommand(CLI::App& app);
 

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../stability/json_fields.h"
+
 namespace grasp::stats {
 namespace {
 
@@ -185,6 +187,40 @@ void to_json(nlohmann::json& j, const ClassificationSummary& s) {
                     {"mean_predicted", b.mean_predicted}, {"observed_rate", b.observed_rate}});
   }
   j["reliability"] = std::move(bins);
+}
+
+ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string& where) {
+  using internal::FieldError;
+  using internal::Integer;
+  using internal::Number;
+  ClassificationSummary s;
+  s.num_examples = static_cast<int>(Integer(j, "num_examples", where));
+  s.num_stable = static_cast<int>(Integer(j, "num_stable", where));
+  s.accuracy = Number(j, "accuracy", where);
+  const nlohmann::json& auc = internal::Field(j, "roc_auc", where);
+  if (!auc.is_null()) s.roc_auc = internal::FiniteNumber(auc, "roc_auc", where);
+  s.brier_score = Number(j, "brier_score", where);
+  s.log_loss = Number(j, "log_loss", where);
+  s.expected_calibration_error = Number(j, "expected_calibration_error", where);
+  const nlohmann::json& bins = internal::Field(j, "reliability", where);
+  if (!bins.is_array()) FieldError(where, "reliability", "expected an array of bins");
+  int total = 0;
+  for (std::size_t k = 0; k < bins.size(); ++k) {
+    const std::string w = where + ": reliability[" + std::to_string(k) + "]";
+    ReliabilityBin b;
+    b.lower = Number(bins[k], "lower", w);
+    b.upper = Number(bins[k], "upper", w);
+    b.count = static_cast<int>(Integer(bins[k], "count", w));
+    b.mean_predicted = Number(bins[k], "mean_predicted", w);
+    b.observed_rate = Number(bins[k], "observed_rate", w);
+    total += b.count;
+    s.reliability.push_back(b);
+  }
+  if (total != s.num_examples) {
+    FieldError(where, "reliability", "bin counts add up to " + std::to_string(total) +
+                                         ", not num_examples = " + std::to_string(s.num_examples));
+  }
+  return s;
 }
 
 }  // namespace grasp::stats

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::stats {
@@ -61,6 +62,30 @@ TEST(ClassificationMetrics, SummaryPrintsAndSerialises) {
   EXPECT_EQ(j["reliability"].size(), 4u);
   EXPECT_TRUE(nlohmann::json(Summarize({0.3}, {true})).at("roc_auc").is_null());
   EXPECT_NE(Summarize({0.3}, {true}).ToString().find("ROC AUC n/a"), std::string::npos);
+}
+
+TEST(ClassificationMetrics, SummaryReadsBackFromJson) {
+  const ClassificationSummary s = Summarize(kP, kY, 4);
+  const ClassificationSummary back = SummaryFromJson(nlohmann::json(s), "test");
+  // JSON keeps doubles exactly (round-trip formatting), so the printed forms agree to the digit.
+  EXPECT_EQ(back.ToString("t"), s.ToString("t"));
+  EXPECT_EQ(nlohmann::json(back), nlohmann::json(s));
+  EXPECT_FALSE(SummaryFromJson(nlohmann::json(Summarize({0.3}, {true})), "t").roc_auc.has_value());
+
+  nlohmann::json missing = s;
+  missing.erase("brier_score");
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(missing, "r.json: classifier"), InputError,
+                             "r.json: classifier: field 'brier_score': missing");
+  nlohmann::json mistyped = s;
+  mistyped["reliability"][1]["count"] = "two";
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(mistyped, "r"), InputError,
+                             "r: reliability[1]: field 'count'");
+  nlohmann::json short_table = s;
+  short_table["reliability"].erase(short_table["reliability"].begin());
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(short_table, "r"), InputError,
+                             "bin counts add up to");
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(nlohmann::json::array(), "r"), InputError,
+                             "expected a JSON object");
 }
 
 TEST(ClassificationMetrics, RejectsBadInput) {

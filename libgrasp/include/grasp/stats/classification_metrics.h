@@ -77,4 +77,10 @@ ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<
 /// JSON form of a summary (roc_auc is null when undefined).
 void to_json(nlohmann::json& j, const ClassificationSummary& summary);
 
+/// The inverse of to_json: a summary read back from its JSON form (e.g. a block of
+/// training_report.json). `where` names the source in messages ("report.json: classifier").
+/// Throws InputError "<where>: field '<key>': <problem>" for a missing or mistyped field, a
+/// non-finite number or a reliability table whose counts do not add up to num_examples.
+ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string& where);
+
 }  // namespace grasp::stats
