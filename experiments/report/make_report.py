@@ -2,7 +2,10 @@
 """Writes the reproduction report: report.html with Table 1 beside the paper's numbers, and the
 PNG figures (Fig. 4 iterations, Fig. 5 initial vs final estimate, Fig. 6 a/b1/b2, calibration).
 
-    make_report.py --summary summary.json --trials trials.jsonl --out-dir report/
+    make_report.py --summary summary.json --trials trials.jsonl --out-dir report/ [--snapshots DIR]
+
+Snapshot sheets (`grasp reproduce --snapshots`, DIR/<key with '#' as '_'>/sheet.png; DIR defaults
+to the trials file's folder + "/snapshots") are linked from the trials table and shown when present.
 
 The summary is `grasp summarize`'s output (schema "grasp-summary/1", docs/batch.md); the trials
 file is the canonical JSONL of the run. Needs python3 and matplotlib (Debian: python3-matplotlib).
@@ -239,7 +242,32 @@ def baselines_html(summary):
             "<th>McNemar p vs without</th><th>vs method</th></tr>" + "".join(rows) + "</table>")
 
 
-def trials_html(trials):
+def snapshot_sheets(trials, snapshots_dir, out_dir):
+    """{trial key: path of its sheet relative to out_dir} for the sheets that exist."""
+    sheets = {}
+    for t in trials:
+        path = os.path.join(snapshots_dir, t["key"].replace("#", "_"), "sheet.png")
+        if os.path.isfile(path):
+            sheets[t["key"]] = os.path.relpath(path, out_dir)
+    return sheets
+
+
+def sheets_html(sheets):
+    if not sheets:
+        return ""
+    items = "".join(
+        f"<figure><a href='{html.escape(path)}'><img src='{html.escape(path)}' alt='{html.escape(key)}'>"
+        f"</a><figcaption>{html.escape(key)}</figcaption></figure>" for key, path in sorted(sheets.items()))
+    return ("<h2>Snapshot sheets</h2><p>Initial grasp, the lift without corrections, each correction "
+            "with its action's arrow, the final grasp and the lift with corrections.</p>"
+            f"<div class=sheets>{items}</div>")
+
+
+def sheet_cell(path):
+    return f"<td><a href='{html.escape(path)}'>sheet</a></td>" if path else "<td></td>"
+
+
+def trials_html(trials, sheets):
     rows = []
     for t in trials:
         with_branch = t.get("with", {}) or {}
@@ -248,19 +276,20 @@ def trials_html(trials):
             t["key"], t.get("status", ""), t.get("prototype", ""),
             "" if p is None else f"{p:.3f}", (t.get("without") or {}).get("outcome", ""),
             with_branch.get("outcome", ""), len(with_branch.get("iterations", []) or []),
-            with_branch.get("stop", ""))) + "</tr>")
+            with_branch.get("stop", ""))) + sheet_cell(sheets.get(t["key"])) + "</tr>")
     return ("<table class=small><tr><th>key</th><th>status</th><th>prototype</th><th>initial p</th>"
-            "<th>without</th><th>with</th><th>iterations</th><th>stop</th></tr>"
+            "<th>without</th><th>with</th><th>iterations</th><th>stop</th><th>sheet</th></tr>"
             + "".join(rows) + "</table>")
 
 
 STYLE = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
 table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px 8px;text-align:center}
 table.small{font-size:80%}.warn{background:#fee;padding:6px;border-left:4px solid #c33}
-.ok{background:#efe;padding:6px;border-left:4px solid #3a3}.figs img{max-width:48%;margin:1%}"""
+.ok{background:#efe;padding:6px;border-left:4px solid #3a3}.figs img{max-width:48%;margin:1%}
+.sheets img{max-width:100%}figure{margin:1em 0}"""
 
 
-def report_html(summary, trials, figures):
+def report_html(summary, trials, figures, sheets):
     notes = "".join(f"<p class=warn>{html.escape(str(n))}</p>" for n in summary.get("notes", []))
     excluded = summary["excluded"]
     reasons = ", ".join(f"{html.escape(k)}: {v}" for k, v in sorted(excluded["by_reason"].items()))
@@ -283,8 +312,9 @@ two-sided; a grasp is predicted stable when p &gt; {summary['predicted_stable_th
 <h2>Baselines (same paired design)</h2>
 {baselines_html(summary)}
 <h2>Figures</h2><div class=figs>{images}</div>
+{sheets_html(sheets)}
 <h2>Trials</h2>
-{trials_html(trials)}
+{trials_html(trials, sheets)}
 </body></html>
 """
 
@@ -294,6 +324,8 @@ def main(argv):
     parser.add_argument("--summary", required=True, help="summary JSON (grasp summarize)")
     parser.add_argument("--trials", required=True, help="canonical trials JSONL")
     parser.add_argument("--out-dir", required=True, help="folder for report.html and the PNGs")
+    parser.add_argument("--snapshots", help="folder of the snapshot sheets (default: the trials "
+                        "file's folder + /snapshots); linked when present")
     args = parser.parse_args(argv)
     try:
         summary = load_summary(args.summary)
@@ -313,7 +345,9 @@ def main(argv):
             draw(summary, os.path.join(args.out_dir, name), plt)
         path = os.path.join(args.out_dir, "report.html")
         with open(path + ".tmp", "w", encoding="utf-8") as f:
-            f.write(report_html(summary, trials, list(figures)))
+            snapshots = args.snapshots or os.path.join(os.path.dirname(args.trials), "snapshots")
+            sheets = snapshot_sheets(trials, snapshots, args.out_dir)
+            f.write(report_html(summary, trials, list(figures), sheets))
         os.replace(path + ".tmp", path)
     except InputError as e:
         print(f"make_report: error: {e}", file=sys.stderr)

@@ -6,6 +6,7 @@
 #include "grasp/adaption/prediction_metrics.h"
 #include "grasp/common/random.h"
 #include "trial_functions.h"
+#include "trial_snapshots.h"
 
 namespace grasp::cli {
 namespace {
@@ -44,11 +45,13 @@ nlohmann::json PredictionCheck(const TestMethod& method, const StabilityEstimato
 }
 
 // The adaption loop (eq. 4, 5) with `predictor`, then the lift. Records a, b1, b2 per step and,
-// for the method's own predictor, the prediction error against the truth.
+// for the method's own predictor, the prediction error against the truth. `snapshots` (may be
+// null) gets a panel before each action (with its arrow), of the final grasp and of the lift.
 nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
                            const StabilityEstimator& classifier, const ReadingPredictor& predictor,
                            bool check_predictions, const sim::ObjectModel& model,
-                           std::uint64_t seed, const Start& start) {
+                           std::uint64_t seed, const Start& start,
+                           TrialSnapshots* snapshots = nullptr) {
   sim::GraspScene scene(ctx.assets, model, seed);
   const sim::GraspAttempt initial = scene.Grasp(start.X_WH, start.opening_m);
   GraspAdapterSettings settings = ctx.config.adaption;
@@ -56,7 +59,14 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   const GraspAdapter adapter(ctx.actions, predictor, classifier, settings);
   nlohmann::json checks = nlohmann::json::array();
   TactileReading current = initial.reading;
+  int step = 0;
   const AdaptionResult result = adapter.Run(initial.reading, [&](const Action& action) {
+    if (snapshots != nullptr) {
+      ++step;
+      snapshots->Take(scene, "correction" + std::to_string(step),
+                      "with: correction " + std::to_string(step) + " " + action.name, &current,
+                      Estimate(classifier, current), action.p_H);
+    }
     const TactileReading next = scene.ExecuteAction(action.p_H).reading;
     if (check_predictions) {
       checks.push_back(PredictionCheck(method, classifier, current, action, next, seed,
@@ -70,7 +80,12 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
     steps.push_back({{"a", s.a}, {"b1", s.b1}, {"b2", s.b2}, {"action", s.action.name},
                      {"predicted_p", s.predicted_p}});
   }
-  nlohmann::json branch = {{"outcome", OutcomeName(scene.Lift())},
+  if (snapshots != nullptr) {
+    snapshots->Take(scene, "final", "with: final grasp", &current, result.final_p);
+  }
+  const std::string outcome = OutcomeName(scene.Lift());
+  if (snapshots != nullptr) snapshots->Take(scene, "with_lift", "with: lift " + outcome, nullptr);
+  nlohmann::json branch = {{"outcome", outcome},
                            {"iterations", std::move(steps)},
                            {"final_p", result.final_p},
                            {"stop", ToString(result.stop)},
@@ -132,7 +147,7 @@ nlohmann::json NoPlanLine(nlohmann::json line, const GraspPlan& plan) {
 }  // namespace
 
 nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
-                           const TrialKey& key) {
+                           const TrialKey& key, const std::filesystem::path& snapshot_dir) {
   const std::uint64_t seed = StageSeed(ctx, "test", key);
   const sim::ObjectModel model = ctx.library->Load(key.object);
   nlohmann::json line = {{"key", key.key}, {"object", key.object}, {"seed_index", key.seed_index},
@@ -140,7 +155,13 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   sim::GraspScene scene(ctx.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = method.planner.PlanInScene(ObserveScene(ctx, scene), plan_rng);
-  if (plan.status != GraspPlanStatus::kOk) return NoPlanLine(std::move(line), plan);
+  if (plan.status != GraspPlanStatus::kOk) {
+    TrialSnapshots snapshots(snapshot_dir, key.object);
+    snapshots.Take(scene, "no_plan", "no grasp planned: " + std::string(ToString(plan.status)),
+                   nullptr);
+    snapshots.WriteSheet();
+    return NoPlanLine(std::move(line), plan);
+  }
   const Eigen::Isometry3d X_WH = PlannerToHandFrame(plan.X_WH, ctx.palm_face_m);
 
   // Branch A, "without corrections": estimate, then lift at once.
@@ -149,8 +170,11 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   const Start start{X_WH, ctx.planner_hand.max_opening_m, initial.reading};
   const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
   const double p0 = Estimate(classifier, initial.reading);
+  TrialSnapshots snapshots(snapshot_dir, key.object, /*columns=*/4);
+  snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
   const std::string without = OutcomeName(
       ClosedOnObject(initial.outcome) ? scene.Lift() : initial.outcome);
+  snapshots.Take(scene, "without_lift", "without: lift " + without, nullptr);
   line["prototype"] = plan.prototype_id;
   line["plan"] = {{"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)},
                   {"opening_m", plan.preshape_opening_m}};
@@ -161,10 +185,13 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
     // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
     line["with"] = {{"outcome", without}, {"iterations", nlohmann::json::array()},
                     {"final_p", p0}, {"stop", "stable"}};
+    snapshots.WriteSheet();
     return line;
   }
   // Branch B, "with corrections", from the identical state.
-  line["with"] = AdaptBranch(ctx, method, classifier, method.predictor, true, model, seed, start);
+  line["with"] = AdaptBranch(ctx, method, classifier, method.predictor, true, model, seed, start,
+                             snapshots.enabled() ? &snapshots : nullptr);
+  snapshots.WriteSheet();
   if (ctx.config.baselines) {
     line["baselines"] = {
         {"random", RandomBranch(ctx, classifier, model, seed, start)},

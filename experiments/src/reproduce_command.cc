@@ -23,7 +23,25 @@ struct ReproduceOptions {
   std::string ycb_dir;  // empty: GRASP_YCB_DIR, else stand-ins
   std::string out = "results/reproduce";
   BatchOptions batch;
+  std::string snapshots;  // reproduce only: "", a count of test trials, or "all"
 };
+
+// --snapshots: -1 for "all", else a count >= 1; 0 when the flag is absent.
+int SnapshotCount(const std::string& text) {
+  if (text.empty()) return 0;
+  if (text == "all") return -1;
+  std::size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || n < 1) {
+    throw InputError("--snapshots '" + text + "': expected a number of test trials >= 1 or 'all'");
+  }
+  return n;
+}
 
 void AddCommonOptions(CLI::App* cmd, ReproduceOptions& o) {
   cmd->add_flag("--quick", o.quick, "a small but real run (the config's quick: block)");
@@ -112,10 +130,16 @@ void RegisterReproduceCommands(CLI::App& app) {
                    "42 test objects x seeds with and without corrections; writes trials, summary "
                    "and report into --out");
   AddCommonOptions(reproduce, *options);
+  reproduce->add_option("--snapshots", options->snapshots,
+                        "snapshot sheets of the first N test trials (or 'all') in "
+                        "<out>/snapshots/<object>_<seed index>/sheet.png; replayed after the "
+                        "test stage, the trials' results are unchanged");
   reproduce->callback([options] {
+    const int snapshots = SnapshotCount(options->snapshots);  // bad flag: fail before any work
     const PipelineContext ctx = MakeContext(*options);
     MethodModels models = TrainStage(ctx, LearnPrototypesStage(ctx));
     const auto lines = TestStage(ctx, models);
+    if (snapshots != 0) SnapshotStage(ctx, models, snapshots);
     if (ctx.batch.shard.count > 1) {
       std::fprintf(stderr, "grasp: shard done; merge the shards' trials.jsonl with grasp merge\n");
       return;

@@ -24,10 +24,9 @@
 #include "grasp_sim/builtin_shapes.h"
 #include "grasp_sim/grasp_scene.h"
 #include "grasp_sim/object_library.h"
-#include "grasp_sim/png_io.h"
-#include "grasp_sim/snapshot.h"
 #include "grasp_sim/tactile_image_io.h"
 #include "pipeline.h"
+#include "trial_snapshots.h"
 
 namespace grasp::cli {
 namespace {
@@ -176,35 +175,9 @@ void DumpTactile(const fs::path& dir, const TactileReading& reading) {
   if (!text) throw InputError((dir / "tactile.txt").string() + ": cannot be written");
 }
 
-// Snapshots of the trial's phases, written as <dir>/<index>_<name>.png, then the sheet.
-class Snapshots {
- public:
-  Snapshots(std::string dir, std::string object_id) : dir_(std::move(dir)), object_(std::move(object_id)) {
-    if (!dir_.empty()) fs::create_directories(dir_);
-  }
-  void Take(sim::GraspScene& scene, const std::string& name, const std::string& phase,
-            const TactileReading* reading) {
-    if (dir_.empty()) return;
-    const sim::RgbImage image =
-        sim::ComposeSnapshot(scene.RenderColour(), {object_, phase, std::nullopt}, reading);
-    sim::WritePng(fs::path(dir_) / (std::to_string(panels_.size()) + "_" + name + ".png"), image);
-    panels_.push_back(image);
-  }
-  void WriteSheet() const {
-    if (dir_.empty() || panels_.empty()) return;
-    sim::WritePng(fs::path(dir_) / "sheet.png",
-                  sim::ComposeSheet(panels_, static_cast<int>(panels_.size())));
-  }
-
- private:
-  std::string dir_;
-  std::string object_;
-  std::vector<sim::RgbImage> panels_;
-};
-
 // Grasp, read, lift; fills the line's outcome fields.
 void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const TrialOptions& o,
-                     const sim::SceneAssets& assets, Snapshots& snapshots, nlohmann::json& line) {
+                     const sim::SceneAssets& assets, TrialSnapshots& snapshots, nlohmann::json& line) {
   sim::GraspAttempt attempt;
   line["timing"]["grasp_s"] = Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m); });
   line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
@@ -247,7 +220,7 @@ void RunTrial(const TrialOptions& o) {
     scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed);
   });
   line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
-  Snapshots snapshots(o.snapshots, o.object);
+  TrialSnapshots snapshots(o.snapshots, o.object);
   snapshots.Take(*scene, "placed", "placed", nullptr);
   const ChosenGrasp grasp = ChooseGrasp(o, planner, assets, *scene, object.model, line);
   if (grasp.X_WH.has_value()) {

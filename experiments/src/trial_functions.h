@@ -4,6 +4,7 @@
 /// it builds its own GraspScenes from the key's seed and touches only immutable shared state.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -45,8 +46,11 @@ struct TestMethod {
 
 /// Stage 5: plan, grasp, estimate; branch "without" lifts at once; branch "with" adapts then
 /// lifts, from the identical state; the baselines likewise (trial line schema: docs/batch.md).
+/// With a `snapshot_dir`, also writes the trial's snapshot sheet there (trial_snapshots.h):
+/// initial grasp, branch A's lift, each correction with its action's arrow, the final grasp and
+/// branch B's lift. The returned line is the same with or without snapshots.
 nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
-                           const TrialKey& key);
+                           const TrialKey& key, const std::filesystem::path& snapshot_dir = {});
 
 /// "stable", "slipped", ... of a grasp outcome in the summary's vocabulary.
 std::string OutcomeName(const sim::GraspOutcome& outcome);

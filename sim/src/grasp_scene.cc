@@ -1,5 +1,6 @@
 #include "grasp_sim/grasp_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -212,7 +213,11 @@ RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_
   internal::AddHandLinks(s.meshes, X_WH_now,
                          s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), &scene);
   if (arrow_p_H.has_value() && arrow_p_H->norm() > 0.0) {
-    AddActionArrow(&scene, X_WH_now.translation(), X_WH_now * *arrow_p_H);
+    // Actions are ~1 cm: drawn at their true length they would be a few pixels.
+    constexpr double kMinArrowLength_m = 0.05;
+    const Eigen::Vector3d p_H =
+        arrow_p_H->normalized() * std::max(arrow_p_H->norm(), kMinArrowLength_m);
+    AddActionArrow(&scene, X_WH_now.translation(), X_WH_now * p_H);
   }
   return ThreadRenderer().Render(scene, s.assets.camera.colour);
 }

@@ -57,6 +57,9 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   WriteCanonicalFile(trials, by_key);
   WriteFileAtomically(summary, ComputeSummary(lines).dump(2));
   const auto out = dir.path() / "report";
+  // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it (beside trials).
+  std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
+  std::ofstream(dir.path() / "snapshots" / "C_001" / "sheet.png") << "\x89PNG";
   // The script exits 3 without matplotlib (127: no such interpreter): try the next one.
   std::optional<std::string> python;
   for (const std::string& candidate : PythonCandidates()) {
@@ -78,6 +81,9 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   EXPECT_NE(html.find("NOT reproduced"), std::string::npos);  // +16.7 points but p = 1.
   EXPECT_NE(html.find("baseline: oracle"), std::string::npos);
   EXPECT_NE(html.find("C#001"), std::string::npos);  // The per-trial table.
+  EXPECT_NE(html.find("<h2>Snapshot sheets</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<a href='../snapshots/C_001/sheet.png'>sheet</a>"), std::string::npos);
+  EXPECT_EQ(html.find("snapshots/C_000"), std::string::npos);  // no sheet, no link
 
   std::ofstream(summary) << "{\"schema\": \"something-else\"}";
   EXPECT_EQ(RunScript(*python, summary, trials, out), 2);

@@ -114,7 +114,8 @@ class GraspScene {
   TactileReading Read();
 
   /// A colour snapshot of the current scene (object, table, hand) from the colour camera, with
-  /// an optional action arrow from the palm along `arrow_p_H` (hand frame, metres).
+  /// an optional action arrow from the palm centre along `arrow_p_H` (hand frame, metres), drawn
+  /// at least 5 cm long and on top of the scene so that it shows over the palm.
   RgbImage RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
 
   /// True pose of the object: for logs and pictures only, never for the method.

@@ -49,7 +49,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Renders `scene` (every item, including those hidden from the depth camera).
+  /// Renders `scene` (every item). Items hidden from the depth camera are annotations: they are
+  /// drawn last, on top of the others.
   /// Throws std::invalid_argument for a bad config, InputError naming the item and file if a
   /// texture cannot be read.
   RgbImage Render(const RenderScene& scene, const ColorCameraConfig& camera);

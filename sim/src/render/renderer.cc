@@ -221,7 +221,15 @@ RgbImage Renderer::Render(const RenderScene& scene, const ColorCameraConfig& cam
   SetUpLights(camera);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
-  for (const RenderItem& item : scene.items()) impl_->DrawItem(item);
+  for (const RenderItem& item : scene.items()) {
+    if (item.visible_to_depth) impl_->DrawItem(item);
+  }
+  // Annotations (action arrows) last, over a cleared depth buffer: on top of the hand and the
+  // object (an action's arrow starts inside the palm), still shaded and self-occluding.
+  glClear(GL_DEPTH_BUFFER_BIT);
+  for (const RenderItem& item : scene.items()) {
+    if (!item.visible_to_depth) impl_->DrawItem(item);
+  }
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glFinish();

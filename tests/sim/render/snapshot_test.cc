@@ -84,6 +84,27 @@ TEST(Snapshot, ArrowShowsInColourButNotInDepth) {
   EXPECT_GT(changed, 300) << "an 8 cm arrow at 0.7 m covers hundreds of pixels";
 }
 
+TEST(Snapshot, ArrowInsideAnObjectIsDrawnOnTop) {
+  // An action's arrow starts inside the palm: annotations are drawn over the scene.
+  auto s = testing::MakeBoxScene();
+  const Eigen::Vector3d p_WTail = testing::BoxPose().translation();  // the box's centre
+  AddActionArrow(&s.scene, p_WTail,
+                 p_WTail + Eigen::Vector3d(0, 0, 0.8 * testing::kBoxHalfExtents.z()));
+  ColorCameraConfig camera;
+  camera.X_WC = testing::NoiseFreeCamera().X_WC;
+  camera.supersampling = 1;
+  Renderer renderer;
+  const RgbImage with_arrow = renderer.Render(s.scene, camera);
+  const RgbImage no_arrow = renderer.Render(testing::MakeBoxScene().scene, camera);
+  int changed = 0;
+  for (int v = 0; v < with_arrow.height; ++v) {
+    for (int u = 0; u < with_arrow.width; ++u) changed += with_arrow.Get(u, v) != no_arrow.Get(u, v);
+  }
+  // Inside the box the arrow would be hidden (0 pixels) without the on-top pass; a 6.4 cm arrow
+  // at 0.7 m covers dozens of pixels.
+  EXPECT_GT(changed, 30) << "the arrow inside the box does not show";
+}
+
 TEST(Snapshot, SheetTilesPanelsLikeFigureOne) {
   auto s = testing::MakeBoxScene();
   ColorCameraConfig camera;
