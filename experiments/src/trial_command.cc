@@ -25,6 +25,7 @@
 #include "grasp_sim/grasp_scene.h"
 #include "grasp_sim/object_library.h"
 #include "grasp_sim/tactile_image_io.h"
+#include "mesh_object_flags.h"
 #include "pipeline.h"
 #include "trial_snapshots.h"
 
@@ -79,13 +80,24 @@ bool IsBuiltIn(const std::string& id) {
   return false;
 }
 
-// The object and where it came from: "ycb", "stand-ins" or "built-in".
+// The object and where it came from: "ycb", "stand-ins", "built-in" or "mesh".
 struct LoadedObject {
   sim::ObjectModel model;
   std::string source;
 };
 
-LoadedObject LoadObject(const TrialOptions& o, const fs::path& assets) {
+LoadedObject LoadObject(const TrialOptions& o, const MeshObjectFlags& mesh, const fs::path& assets) {
+  if (mesh.given()) {
+    // An object in no manifest: the YCB mirror plays no part.
+    const sim::ObjectLibrary library(std::nullopt, assets / "objects");
+    const sim::ObjectLoadReport report = *LoadMeshObjectFromFlags(mesh, library);
+    std::cerr << "grasp trial: " << mesh.mesh << ": " << report.model.parts.size()
+              << " convex parts (" << (library.decomposition().decompositions() > 0
+                                           ? "decomposed now, cached"
+                                           : "from the cache")
+              << "), mass " << report.model.mass_kg << " kg (" << report.mass_source << ")\n";
+    return {report.model, "mesh"};
+  }
   if (IsBuiltIn(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
   const auto ycb = sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt
                                                          : std::optional<std::string>(o.ycb_dir));
@@ -202,7 +214,7 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   line["timing"]["phases"] = phases;
 }
 
-void RunTrial(const TrialOptions& o) {
+void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path assets_dir = FindAssetsDir();
   const sim::SceneAssets assets = sim::SceneAssets::Load(
@@ -210,17 +222,18 @@ void RunTrial(const TrialOptions& o) {
       OrDefault(o.config, assets_dir / "configs/sim.yaml"),
       OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
       OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
-  const LoadedObject object = LoadObject(o, assets_dir);
+  const LoadedObject object = LoadObject(o, mesh, assets_dir);
+  const std::string object_id = mesh.given() ? object.model.id : o.object;
   std::optional<GraspPlanner> planner;
   if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan));
-  nlohmann::json line = {{"object", o.object}, {"seed", o.seed}, {"objects", object.source},
+  nlohmann::json line = {{"object", object_id}, {"seed", o.seed}, {"objects", object.source},
                          {"config_hash", assets.sim.hash}};
   std::unique_ptr<sim::GraspScene> scene;
   line["timing"]["setup_s"] = Seconds([&] {
     scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed);
   });
   line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
-  TrialSnapshots snapshots(o.snapshots, o.object);
+  TrialSnapshots snapshots(o.snapshots, object_id);
   snapshots.Take(*scene, "placed", "placed", nullptr);
   const ChosenGrasp grasp = ChooseGrasp(o, planner, assets, *scene, object.model, line);
   if (grasp.X_WH.has_value()) {
@@ -246,7 +259,7 @@ void RegisterTrialCommand(CLI::App& app) {
       "SCRIPTED top-down grasp computed on the object's TRUE pose: a test grasp, not the method.");
   std::string names;
   for (const std::string& n : sim::BuiltInObjectNames()) names += (names.empty() ? "" : ", ") + n;
-  cmd->add_option("--object", options->object,
+  CLI::Option* object = cmd->add_option("--object", options->object,
                   "Object id: a YCB id (e.g. 006_mustard_bottle), a procedural id "
                   "(proc_box_0003) or a built-in test shape (" + names + ")")
       ->capture_default_str();
@@ -270,7 +283,9 @@ void RegisterTrialCommand(CLI::App& app) {
   cmd->add_option("--hand", options->hand, "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
   cmd->add_option("--camera", options->camera, "Camera config YAML (default: assets/configs/camera.yaml)");
   cmd->add_option("--scene", options->scene, "Scene config YAML (default: assets/configs/scene.yaml)");
-  cmd->callback([options] { RunTrial(*options); });
+  const std::shared_ptr<MeshObjectFlags> mesh = AddMeshObjectFlags(*cmd);
+  cmd->get_option("--mesh")->excludes(object);
+  cmd->callback([options, mesh] { RunTrial(*options, *mesh); });
 }
 
 }  // namespace grasp::cli

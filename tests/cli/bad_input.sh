@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Bad input to the `grasp` program (issue 2, docs/acceptance.md): a missing mesh, a malformed
-# URDF, an unknown object id and a YCB directory without a manifest must each give exactly one
+# URDF, an unknown object id, a YCB directory without a manifest and a bad --mesh object (no
+# triangles, a NaN vertex, 100 m wide at its --scale, a missing file) must each give exactly one
 # error line on stderr naming the file or id, exit status 2, no crash (status < 128), and no
 # result on stdout. `grasp --help` and `grasp trial --help` must exit 0.
 #
@@ -108,6 +109,32 @@ begin ycb_without_manifest
 mkdir -p "$TMP/ycb_empty"
 run_trial "$TMP/ycb_empty" --object 006_mustard_bottle --seed 1
 expect_one_error "manifest.tsv"
+
+# --- an object from a mesh file (grasp trial --mesh) -----------------------------------------
+# The decomposition cache goes into the scratch folder, not the user's ~/.cache.
+export XDG_CACHE_HOME="$TMP/cache"
+mkdir -p "$TMP/mesh"
+printf 'v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\n' >"$TMP/mesh/no_triangles.obj"
+begin mesh_without_triangles
+run_trial "" --mesh "$TMP/mesh/no_triangles.obj" --mass 0.2 --seed 1
+expect_one_error "no_triangles.obj"
+
+printf 'v 0 0 0\nv 0.1 0 0\nv 0 nan 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' \
+  >"$TMP/mesh/nan.obj"
+begin mesh_nan_vertex
+run_trial "" --mesh "$TMP/mesh/nan.obj" --mass 0.2 --seed 1
+expect_one_error "not finite"
+
+# A 10 cm tetrahedron scaled by 1000: 100 m across.
+printf 'v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' \
+  >"$TMP/mesh/tetra.obj"
+begin mesh_100_m_wide
+run_trial "" --mesh "$TMP/mesh/tetra.obj" --mass 0.2 --scale 1000 --seed 1
+expect_one_error "100 m across"
+
+begin mesh_missing
+run_trial "" --mesh "$TMP/mesh/no_such_mesh.obj" --mass 0.2 --seed 1
+expect_one_error "no_such_mesh.obj"
 
 if (( FAILURES > 0 )); then
   echo "$FAILURES check(s) failed (ycb dir passed by $([[ $YCB_BY_FLAG == 1 ]] && echo --ycb-dir || echo GRASP_YCB_DIR))"

@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -5,6 +6,8 @@
 
 #include "grasp/common/error.h"
 #include "grasp_sim/convex_decomposition.h"
+#include "grasp_sim/grasp_executor.h"
+#include "grasp_sim/grasp_scene.h"
 #include "grasp_sim/mass_properties.h"
 #include "grasp_sim/object_library.h"
 #include "test_utilities/decomposition_meshes.h"
@@ -146,6 +149,101 @@ TEST(LoadYcbWithoutParts, MugGetsSeveralPartsAndAMassFromItsVolume) {
   // The scan's enclosed volume (the ceramic, not the cup's inside) is far below the filled hull
   // parts' volume.
   EXPECT_LT(report.mass_volume_m3, report.mesh_volume_m3);
+}
+
+// A top-down grasp on the rim of an upright mug: the palm above the cup's axis, the pads closing
+// across the cup (perpendicular to the handle) on the outside of the wall just below the rim. The
+// mesh frame's z is the cup's axis (YCB scan frame) and the handle lies along x (the long side of
+// the 117 x 93 mm box). The top-down frame comes from TopDownGraspPose, turned so that x_H (the
+// closing axis) is the mug's y axis.
+Eigen::Isometry3d RimGraspPose(const ObjectModel& mug, const Eigen::Isometry3d& X_WO,
+                               const HandDescription& hand) {
+  constexpr double kRimBand_m = 0.003;       // vertices this close to the top are on the rim
+  constexpr double kPadBelowRim_m = 0.02;    // pad centres this far below the rim's top
+  const Eigen::Matrix3Xd& v = mug.visual.vertices_O;
+  const double top = v.row(2).maxCoeff();
+  double y_min = 1e9, y_max = -1e9, x_at_y_min = 0.0;
+  for (Eigen::Index i = 0; i < v.cols(); ++i) {
+    if (v(2, i) < top - kRimBand_m) continue;
+    if (v(1, i) < y_min) {
+      y_min = v(1, i);
+      x_at_y_min = v(0, i);
+    }
+    y_max = std::max(y_max, v(1, i));
+  }
+  EXPECT_GT(y_max - y_min, 0.08) << "the rim should span the cup's ~93 mm diameter";
+  const Eigen::Vector3d p_W_rim = X_WO * Eigen::Vector3d(x_at_y_min, 0.5 * (y_min + y_max), top);
+  // Pad centre below the palm centre along z_H at the open preshape.
+  const Eigen::VectorXd q = hand.JointPositionsForActuator(hand.actuator.open_position_rad);
+  const double pad_z_H = hand.PadPosesInHand(q).at(0).translation().z();
+  Eigen::Isometry3d X_WH = TopDownGraspPose(mug, X_WO, hand);
+  X_WH.linear() = X_WH.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+  X_WH.translation() = p_W_rim + Eigen::Vector3d(0, 0, pad_z_H - kPadBelowRim_m);
+  return X_WH;
+}
+
+struct RimGraspResult {
+  GraspStatus grasp = GraspStatus::kSimFault;
+  GraspStatus lift = GraspStatus::kSimFault;
+  double pad_sum[2] = {0.0, 0.0};
+  double displacement_m = 0.0;  // of the mug in the hand from the reading to the decision
+};
+
+RimGraspResult GraspTheRim(const ObjectModel& mug, std::uint64_t seed) {
+  static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
+  constexpr double kOpening_m = 0.12;  // the 93 mm cup plus 13 mm on each side
+  GraspScene scene(assets, mug, seed);
+  const GraspAttempt attempt =
+      scene.Grasp(RimGraspPose(mug, scene.X_WO_true(), assets.hand), kOpening_m);
+  RimGraspResult r;
+  r.grasp = attempt.outcome.status;
+  r.pad_sum[0] = attempt.reading.PadSum(0);
+  r.pad_sum[1] = attempt.reading.PadSum(1);
+  r.lift = r.grasp;
+  if (r.grasp == GraspStatus::kStable) {
+    const GraspOutcome lifted = scene.Lift();
+    r.lift = lifted.status;
+    r.displacement_m = lifted.displacement_m;
+  }
+  return r;
+}
+
+// The mug decomposed from its visual mesh, with the manifest's mass, lifted by its rim: the same
+// outcome as with the shipped CoACD parts, both pads on the wall, and the mug moves in the hand by
+// about as much. (Both part sets fill the cup's opening, docs/objects.md, so a finger cannot go
+// inside; the rim grasp tests the wall's outside near the top, where the hulls are cut.)
+TEST(LoadYcbWithoutParts, MugRimGraspBehavesLikeWithTheShippedParts) {
+  const auto ycb = YcbDir();
+  if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR not set";
+  ScopedTempDir tmp;
+  const std::string id = "025_mug";
+  CopyWithoutParts(*ycb, id, "0.118", tmp.path() / "mirror");  // the manifest's mass
+  const ObjectModel shipped = ObjectLibrary(*ycb, AssetsDir()).Load(id);
+  const ObjectModel decomposed =
+      ObjectLibrary(tmp.path() / "mirror", AssetsDir(), {}, ParamsWithCache(tmp.path() / "cache"))
+          .Load(id);
+  ASSERT_GT(decomposed.parts.size(), 1u);
+  // The mug's motion in the hand during lift, hold and shake: the part sets differ near the rim by
+  // up to a grid cell (extent / 16 ~ 7 mm), which moves where the pads meet the wall; 6.1 vs
+  // 13.0 mm was seen (seed 1). 10 mm, half the stability threshold of sim.yaml, is the bound.
+  constexpr double kDisplacementTol_m = 0.010;
+  for (const std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const RimGraspResult a = GraspTheRim(shipped, seed);
+    const RimGraspResult b = GraspTheRim(decomposed, seed);
+    ASSERT_EQ(ToString(a.lift), "stable") << "the scenario: the shipped mug lifts by its rim";
+    EXPECT_EQ(ToString(b.grasp), ToString(a.grasp));
+    EXPECT_EQ(ToString(b.lift), ToString(a.lift));
+    EXPECT_NEAR(b.displacement_m, a.displacement_m, kDisplacementTol_m);
+    std::printf("seed %d: shipped %s %.4f m, decomposed %s %.4f m, pads %.2f %.2f / %.2f %.2f\n",
+                static_cast<int>(seed), ToString(a.lift).c_str(), a.displacement_m,
+                ToString(b.lift).c_str(), b.displacement_m, a.pad_sum[0], a.pad_sum[1],
+                b.pad_sum[0], b.pad_sum[1]);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_GT(a.pad_sum[k], 0.0) << "shipped: pad " << k << " touches the wall";
+      EXPECT_GT(b.pad_sum[k], 0.0) << "decomposed: pad " << k << " touches the wall";
+    }
+  }
 }
 
 }  // namespace
