@@ -24,10 +24,10 @@
 #include "grasp_sim/builtin_shapes.h"
 #include "grasp_sim/grasp_scene.h"
 #include "grasp_sim/object_library.h"
-#include "grasp_sim/png_io.h"
-#include "grasp_sim/snapshot.h"
 #include "grasp_sim/tactile_image_io.h"
+#include "mesh_object_flags.h"
 #include "pipeline.h"
+#include "trial_snapshots.h"
 
 namespace grasp::cli {
 namespace {
@@ -80,13 +80,24 @@ bool IsBuiltIn(const std::string& id) {
   return false;
 }
 
-// The object and where it came from: "ycb", "stand-ins" or "built-in".
+// The object and where it came from: "ycb", "stand-ins", "built-in" or "mesh".
 struct LoadedObject {
   sim::ObjectModel model;
   std::string source;
 };
 
-LoadedObject LoadObject(const TrialOptions& o, const fs::path& assets) {
+LoadedObject LoadObject(const TrialOptions& o, const MeshObjectFlags& mesh, const fs::path& assets) {
+  if (mesh.given()) {
+    // An object in no manifest: the YCB mirror plays no part.
+    const sim::ObjectLibrary library(std::nullopt, assets / "objects");
+    const sim::ObjectLoadReport report = *LoadMeshObjectFromFlags(mesh, library);
+    std::cerr << "grasp trial: " << mesh.mesh << ": " << report.model.parts.size()
+              << " convex parts (" << (library.decomposition().decompositions() > 0
+                                           ? "decomposed now, cached"
+                                           : "from the cache")
+              << "), mass " << report.model.mass_kg << " kg (" << report.mass_source << ")\n";
+    return {report.model, "mesh"};
+  }
   if (IsBuiltIn(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
   const auto ycb = sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt
                                                          : std::optional<std::string>(o.ycb_dir));
@@ -176,35 +187,9 @@ void DumpTactile(const fs::path& dir, const TactileReading& reading) {
   if (!text) throw InputError((dir / "tactile.txt").string() + ": cannot be written");
 }
 
-// Snapshots of the trial's phases, written as <dir>/<index>_<name>.png, then the sheet.
-class Snapshots {
- public:
-  Snapshots(std::string dir, std::string object_id) : dir_(std::move(dir)), object_(std::move(object_id)) {
-    if (!dir_.empty()) fs::create_directories(dir_);
-  }
-  void Take(sim::GraspScene& scene, const std::string& name, const std::string& phase,
-            const TactileReading* reading) {
-    if (dir_.empty()) return;
-    const sim::RgbImage image =
-        sim::ComposeSnapshot(scene.RenderColour(), {object_, phase, std::nullopt}, reading);
-    sim::WritePng(fs::path(dir_) / (std::to_string(panels_.size()) + "_" + name + ".png"), image);
-    panels_.push_back(image);
-  }
-  void WriteSheet() const {
-    if (dir_.empty() || panels_.empty()) return;
-    sim::WritePng(fs::path(dir_) / "sheet.png",
-                  sim::ComposeSheet(panels_, static_cast<int>(panels_.size())));
-  }
-
- private:
-  std::string dir_;
-  std::string object_;
-  std::vector<sim::RgbImage> panels_;
-};
-
 // Grasp, read, lift; fills the line's outcome fields.
 void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const TrialOptions& o,
-                     const sim::SceneAssets& assets, Snapshots& snapshots, nlohmann::json& line) {
+                     const sim::SceneAssets& assets, TrialSnapshots& snapshots, nlohmann::json& line) {
   sim::GraspAttempt attempt;
   line["timing"]["grasp_s"] = Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m); });
   line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
@@ -229,7 +214,7 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   line["timing"]["phases"] = phases;
 }
 
-void RunTrial(const TrialOptions& o) {
+void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path assets_dir = FindAssetsDir();
   const sim::SceneAssets assets = sim::SceneAssets::Load(
@@ -237,17 +222,18 @@ void RunTrial(const TrialOptions& o) {
       OrDefault(o.config, assets_dir / "configs/sim.yaml"),
       OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
       OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
-  const LoadedObject object = LoadObject(o, assets_dir);
+  const LoadedObject object = LoadObject(o, mesh, assets_dir);
+  const std::string object_id = mesh.given() ? object.model.id : o.object;
   std::optional<GraspPlanner> planner;
   if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan), PlannerSettings());
-  nlohmann::json line = {{"object", o.object}, {"seed", o.seed}, {"objects", object.source},
+  nlohmann::json line = {{"object", object_id}, {"seed", o.seed}, {"objects", object.source},
                          {"config_hash", assets.sim.hash}};
   std::unique_ptr<sim::GraspScene> scene;
   line["timing"]["setup_s"] = Seconds([&] {
     scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed);
   });
   line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
-  Snapshots snapshots(o.snapshots, o.object);
+  TrialSnapshots snapshots(o.snapshots, object_id);
   snapshots.Take(*scene, "placed", "placed", nullptr);
   const ChosenGrasp grasp = ChooseGrasp(o, planner, assets, *scene, object.model, line);
   if (grasp.X_WH.has_value()) {
@@ -273,7 +259,7 @@ void RegisterTrialCommand(CLI::App& app) {
       "SCRIPTED top-down grasp computed on the object's TRUE pose: a test grasp, not the method.");
   std::string names;
   for (const std::string& n : sim::BuiltInObjectNames()) names += (names.empty() ? "" : ", ") + n;
-  cmd->add_option("--object", options->object,
+  CLI::Option* object = cmd->add_option("--object", options->object,
                   "Object id: a YCB id (e.g. 006_mustard_bottle), a procedural id "
                   "(proc_box_0003) or a built-in test shape (" + names + ")")
       ->capture_default_str();
@@ -297,7 +283,9 @@ void RegisterTrialCommand(CLI::App& app) {
   cmd->add_option("--hand", options->hand, "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
   cmd->add_option("--camera", options->camera, "Camera config YAML (default: assets/configs/camera.yaml)");
   cmd->add_option("--scene", options->scene, "Scene config YAML (default: assets/configs/scene.yaml)");
-  cmd->callback([options] { RunTrial(*options); });
+  const std::shared_ptr<MeshObjectFlags> mesh = AddMeshObjectFlags(*cmd);
+  cmd->get_option("--mesh")->excludes(object);
+  cmd->callback([options, mesh] { RunTrial(*options, *mesh); });
 }
 
 }  // namespace grasp::cli
