@@ -36,6 +36,8 @@ if(GRASP_BUILD_SIM)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(cli_${name} PROPERTIES LABELS sim TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
+  # Three small real runs of `grasp reproduce` (one uninterrupted, two killed and resumed).
+  set_tests_properties(cli_kill_resume PROPERTIES TIMEOUT 900)
   # tests/regression/*.sh: the quick reproduction against its committed baseline (label
   # regression); see docs/regression.md.
   file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)
