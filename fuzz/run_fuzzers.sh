@@ -5,7 +5,10 @@
 #   fuzz/run_fuzzers.sh [seconds per fuzzer, default 30] [fuzzer names...]
 #
 # Environment: GRASP_FUZZ_BUILD_DIR (default build-fuzz), GRASP_FUZZ_JOBS (build jobs, default 2),
-# GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG) and Bullet/OSMesa.
+# GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG, URDF, YCB manifest) and
+# Bullet/OSMesa; GRASP_FUZZ_STEP=build only configures and builds, GRASP_FUZZ_STEP=run only runs
+# (what the ctest label `fuzz` does: one build test, then one test per fuzzer);
+# GRASP_FUZZ_LAUNCHER is passed on as CMAKE_CXX_COMPILER_LAUNCHER (e.g. ccache).
 # Replays fuzz/regressions/<name>/ (inputs of past findings), then fuzzes. Prints one line per
 # fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a sanitizer report, a
 # timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
@@ -17,20 +20,33 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${GRASP_FUZZ_BUILD_DIR:-${root}/build-fuzz}"
 jobs="${GRASP_FUZZ_JOBS:-2}"
 sim="${GRASP_FUZZ_SIM:-ON}"
+step="${GRASP_FUZZ_STEP:-all}"
 
-all=(stability_model tactile_predictor tactile_reading action_set)
-if [[ "${sim}" == "ON" ]]; then all+=(camera_config png); fi
+all=(stability_model tactile_predictor tactile_reading action_set trial_results)
+if [[ "${sim}" == "ON" ]]; then all+=(camera_config png urdf ycb_manifest); fi
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then names=("${all[@]}"); fi
 
-# -O1 with assertions (no NDEBUG): Eigen's and nlohmann's own checks stay on while fuzzing.
-cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DGRASP_BUILD_FUZZERS=ON -DGRASP_BUILD_SIM="${sim}" \
-  -DGRASP_BUILD_TESTS=OFF -DGRASP_BUILD_BENCHMARKS=OFF -DGRASP_WERROR=ON >/dev/null
-targets=()
-for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
-cmake --build "${build}" -j "${jobs}" --target "${targets[@]}"
+if [[ "${step}" != "run" ]]; then
+  if ! command -v clang++ >/dev/null; then
+    echo "run_fuzzers.sh: clang++ not found (./dev setup installs clang and libclang-rt-14-dev)" >&2
+    exit 1
+  fi
+  launcher=()
+  if [[ -n "${GRASP_FUZZ_LAUNCHER:-}" ]]; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER="${GRASP_FUZZ_LAUNCHER}"
+              -DCMAKE_C_COMPILER_LAUNCHER="${GRASP_FUZZ_LAUNCHER}")
+  fi
+  # -O1 with assertions (no NDEBUG): Eigen's and nlohmann's own checks stay on while fuzzing.
+  cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DGRASP_BUILD_FUZZERS=ON -DGRASP_BUILD_SIM="${sim}" \
+    -DGRASP_BUILD_TESTS=OFF -DGRASP_BUILD_BENCHMARKS=OFF -DGRASP_WERROR=ON "${launcher[@]}" >/dev/null
+  targets=()
+  for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
+  cmake --build "${build}" -j "${jobs}" --target "${targets[@]}"
+fi
+if [[ "${step}" == "build" ]]; then exit 0; fi
 
 status=0
 mkdir -p "${build}/fuzz/findings"

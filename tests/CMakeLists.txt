@@ -48,6 +48,28 @@ if(GRASP_BUILD_SIM)
     set_tests_properties(regression_${name} PROPERTIES LABELS regression TIMEOUT 1200
                          SKIP_RETURN_CODE 77)
   endforeach()
+  # fuzz/*_fuzzer.cc (label fuzz): fuzz_build configures and builds every libFuzzer harness with
+  # clang into <build>/fuzz-build (fuzz/run_fuzzers.sh), then fuzz_<name> runs each one for
+  # GRASP_FUZZ_SECONDS on a copy of its committed seeds, after replaying fuzz/regressions/<name>/.
+  # Any crash, sanitizer report, hang, out-of-memory or unclean rejection fails that test.
+  set(GRASP_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs in the ctest label fuzz")
+  set(_fuzz_env GRASP_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz-build)
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND _fuzz_env GRASP_FUZZ_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  endif()
+  add_test(NAME fuzz_build COMMAND env ${_fuzz_env} GRASP_FUZZ_STEP=build
+           bash ${PROJECT_SOURCE_DIR}/fuzz/run_fuzzers.sh)
+  set_tests_properties(fuzz_build PROPERTIES LABELS fuzz TIMEOUT 3600 FIXTURES_SETUP fuzz_binaries)
+  file(GLOB _fuzzers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzzer.cc)
+  foreach(source ${_fuzzers})
+    get_filename_component(name ${source} NAME_WE)
+    string(REGEX REPLACE "_fuzzer$" "" name ${name})
+    add_test(NAME fuzz_${name} COMMAND env ${_fuzz_env} GRASP_FUZZ_STEP=run
+             bash ${PROJECT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${GRASP_FUZZ_SECONDS} ${name})
+    math(EXPR _fuzz_timeout "${GRASP_FUZZ_SECONDS} + 120")
+    set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT ${_fuzz_timeout}
+                         FIXTURES_REQUIRED fuzz_binaries)
+  endforeach()
 endif()
 
 if(GRASP_BUILD_BENCHMARKS)
