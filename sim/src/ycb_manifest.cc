@@ -3,9 +3,11 @@
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 #include "grasp/common/error.h"
 #include "tsv_table.h"
@@ -24,7 +26,13 @@ constexpr const char* kRequiredColumns[] = {"id",        "mass_kg",        "bbox
 fs::path MeshPath(const TsvRow& row, const std::string& column, const std::string& relative) {
   if (relative.empty()) row.Fail(column, relative, "empty file name");
   const fs::path path = row.table->file.parent_path() / relative;
-  if (!fs::is_regular_file(path)) {
+  std::error_code error;  // e.g. a name too long for the file system: bad input, not a crash
+  const fs::file_status status = fs::status(path, error);
+  if (error && status.type() != fs::file_type::not_found) {
+    row.Fail(column, relative, "cannot check the mesh file " + path.string() + ": " +
+                                   error.message());
+  }
+  if (!fs::is_regular_file(status)) {
     row.Fail(column, relative, "mesh file not found: " + path.string());
   }
   return path;
@@ -41,6 +49,9 @@ YcbManifestEntry ParseEntry(const TsvRow& row) {
   e.bbox_m = {row.PositiveNumber("bbox_x_m"), row.PositiveNumber("bbox_y_m"),
               row.PositiveNumber("bbox_z_m")};
   const double triangles = row.PositiveNumber("triangles");
+  if (triangles > std::numeric_limits<int>::max()) {  // before the cast: out of range is UB
+    row.Fail("triangles", row.Text("triangles"), "too large");
+  }
   if (triangles != static_cast<double>(static_cast<int>(triangles))) {
     row.Fail("triangles", row.Text("triangles"), "not an integer");
   }

@@ -86,6 +86,30 @@ TEST(YcbManifest, MissingMeshIsNamed) {
                              "mesh file not found");
 }
 
+// Found by reading the loader for the fuzzer (docs/reliability.md): a triangle count beyond int
+// was cast (undefined behaviour), and a mesh name too long for the file system escaped as a
+// std::filesystem_error.
+TEST(YcbManifest, HugeTriangleCountIsNamed) {
+  ScopedTempDir tmp;
+  MakeMeshFiles(tmp.path(), "001_thing");
+  std::string line = Line("001_thing");
+  line.replace(line.find("\t12\t"), 4, "\t1e20\t");
+  WriteTextFile(tmp.path() / "manifest.tsv", std::string(kHeader) + line);
+  GRASP_EXPECT_THROW_MESSAGE(YcbManifest::Load(tmp.path()), InputError,
+                             "column 'triangles' value '1e20': too large");
+}
+
+TEST(YcbManifest, TooLongMeshNameIsNamed) {
+  ScopedTempDir tmp;
+  MakeMeshFiles(tmp.path(), "001_thing");
+  const std::string long_name(300, 'x');  // longer than a file name may be (255 on Linux)
+  std::string line = Line("001_thing");
+  line.replace(line.find("001_thing/textured.obj"), 22, long_name + ".obj");
+  WriteTextFile(tmp.path() / "manifest.tsv", std::string(kHeader) + line);
+  GRASP_EXPECT_THROW_MESSAGE(YcbManifest::Load(tmp.path()), InputError,
+                             "column 'visual_file'");
+}
+
 TEST(YcbManifest, UnknownAndRepeatedIds) {
   ScopedTempDir tmp;
   MakeMeshFiles(tmp.path(), "001_thing");
