@@ -32,6 +32,11 @@ const std::vector<Metric>& Metrics() {
        P("/table1/with/predicted_unstable/n")},
       {"classifier held-out accuracy", P("/regression/classifier_correct"),
        P("/regression/classifier_n")},
+      // Of the actions the adapter executed (each predicted to raise p(stable): b1 > a), how many
+      // did raise it (b2 > a): the paper's a/b1/b2 check as a count, so that it has a binomial
+      // interval like the rates above.
+      {"executed actions that raised p (b2 > a)", P("/adaption/steps/raised"),
+       P("/adaption/steps/n")},
   };
   return metrics;
 }

@@ -182,6 +182,7 @@ double FinalP(const PairedTrial& trial) {
 json AdaptionJson(const std::vector<PairedTrial>& trials, double confidence) {
   std::vector<double> initial, final, a, b1, b2, gain;
   std::vector<int> histogram;
+  int raised = 0;  // executed actions after which the estimate was higher than before (b2 > a)
   json per_trial = json::array();
   json stops = json::object();
   for (const PairedTrial& trial : trials) {
@@ -196,6 +197,7 @@ json AdaptionJson(const std::vector<PairedTrial>& trials, double confidence) {
       b1.push_back(step.b1);
       b2.push_back(step.b2);
       gain.push_back(step.b2 - step.a);
+      raised += step.b2 > step.a ? 1 : 0;
     }
     const std::string stop = trial.stop.empty() ? "unknown" : trial.stop;
     stops[stop] = stops.value(stop, 0) + 1;
@@ -214,6 +216,7 @@ json AdaptionJson(const std::vector<PairedTrial>& trials, double confidence) {
           {"final_p", MeanJson(final, confidence)},
           {"steps",
            {{"n", a.size()},
+            {"raised", raised},
             {"a", MeanJson(a, confidence)},
             {"b1", MeanJson(b1, confidence)},
             {"b2", MeanJson(b2, confidence)},

@@ -60,6 +60,7 @@ TEST(Summary, AdaptionStatisticsByHand) {
   // C#001 has no final_p and no steps: its final estimate is its initial one.
   EXPECT_NEAR(adaption["final_p"]["mean"].get<double>(), 0.425, kSumTolerance);
   EXPECT_EQ(adaption["steps"]["n"], 4);
+  EXPECT_EQ(adaption["steps"]["raised"], 4);  // b2 > a in every hand-made step
   EXPECT_NEAR(adaption["steps"]["a"]["mean"].get<double>(), 0.3125, kSumTolerance);
   EXPECT_NEAR(adaption["steps"]["b1"]["mean"].get<double>(), 0.55, kSumTolerance);
   EXPECT_NEAR(adaption["steps"]["b2"]["mean"].get<double>(), 0.4875, kSumTolerance);
@@ -67,6 +68,15 @@ TEST(Summary, AdaptionStatisticsByHand) {
   EXPECT_EQ(adaption["stop_reasons"]["no_improvement"], 1);
   EXPECT_EQ(adaption["per_trial"].size(), 4u);
   EXPECT_EQ(adaption["per_trial"][0]["key"], "B#000");
+}
+
+TEST(Summary, CountsActionsThatRaisedTheEstimate) {
+  auto lines = grasp::testing::HandMadeTrialLines();
+  lines[4]["with"]["iterations"][0]["b2"] = 0.4;  // C#000: b2 == a is not a rise
+  lines[3]["with"]["iterations"][0]["b2"] = 0.1;  // B#001's first step: b2 < a
+  const json steps = ComputeSummary(lines)["adaption"]["steps"];
+  EXPECT_EQ(steps["n"], 4);
+  EXPECT_EQ(steps["raised"], 2);  // B#000 and B#001's second step
 }
 
 TEST(Summary, CalibrationOfPredictedStableGrasps) {

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# `grasp check-regression` on hand-made summaries (docs/regression.md): a rate at or above the
+# lower end of the baseline's 95% Wilson interval passes, one below it fails with exit status 1
+# and a REGRESSION row, and a metric the baseline does not have yet is shown, not checked.
+#
+# Usage: bash tests/cli/check_regression.sh path/to/grasp   (ctest does this)
+set -u
+
+GRASP=${1:?usage: check_regression.sh path/to/grasp}
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_check_regression.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+FAILURES=0
+fail() { echo "FAIL $CASE: $*"; FAILURES=$((FAILURES + 1)); }
+
+# summary RAISED: a summary with fixed Table 1 and classifier counts and RAISED of 15 executed
+# actions with b2 > a.
+summary() {
+  cat <<EOF
+{"table1": {"with": {"total": {"stable": 6, "n": 41}, "predicted_unstable": {"stable": 2, "n": 33}},
+            "without": {"total": {"stable": 6, "n": 41}}},
+ "training": {"classifier": {"num_examples": 21, "accuracy": 0.857142857}},
+ "adaption": {"steps": {"n": 15, "raised": $1}}}
+EOF
+}
+summary 8 >"$TMP/base_summary.json"
+"$GRASP" check-regression --summary "$TMP/base_summary.json" --baseline "$TMP/baseline.json" \
+  --update >/dev/null || { echo "FAIL: --update failed"; exit 1; }
+
+# check CASE RAISED WANT_STATUS ROW_PATTERN
+check() {
+  CASE=$1
+  summary "$2" >"$TMP/now.json"
+  "$GRASP" check-regression --summary "$TMP/now.json" --baseline "$TMP/baseline.json" >"$TMP/out" 2>&1
+  local status=$?
+  (( status == $3 )) || fail "exit status $status, want $3"
+  grep -q -- "$4" "$TMP/out" || fail "no row matching '$4'"
+  if (( FAILURES == 0 )); then echo "ok   $CASE"; else cat "$TMP/out"; fi
+}
+# Baseline 8/15 raised: the Wilson interval's lower end is 30.1%, so 5/15 (33.3%) is within the
+# noise and 4/15 (26.7%) is a regression.
+check unchanged 8 0 'raised p (b2 > a) .* 8/15 .* ok'
+check within_interval 5 0 'raised p (b2 > a) .* 5/15 .* ok'
+check below_interval 4 1 'raised p (b2 > a) .* 4/15 .*REGRESSION'
+
+# A baseline written before the metric existed: the row is shown and not checked.
+CASE=old_baseline
+python3 -c 'import json,sys; b=json.load(open(sys.argv[1])); b.pop("adaption"); json.dump(b, open(sys.argv[1], "w"))' \
+  "$TMP/baseline.json"
+summary 0 >"$TMP/now.json"
+"$GRASP" check-regression --summary "$TMP/now.json" --baseline "$TMP/baseline.json" >"$TMP/out" 2>&1 ||
+  fail "exit status $?, want 0"
+grep -q 'raised p (b2 > a) .*no baseline' "$TMP/out" || fail "no '(no baseline)' row"
+if (( FAILURES == 0 )); then echo "ok   $CASE"; else cat "$TMP/out"; fi
+
+if (( FAILURES > 0 )); then echo "$FAILURES failure(s)"; exit 1; fi
+echo "all ok"
