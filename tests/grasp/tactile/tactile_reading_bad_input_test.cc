@@ -45,7 +45,7 @@ TEST(TactileReadingBadInput, EmptyOrNotAnObject) {
 
 TEST(TactileReadingBadInput, TruncatedTextIsAJsonError) {
   const std::string text = ValidReading().dump();
-  EXPECT_THROW(json::parse(text.substr(0, text.size() / 2)), json::parse_error);
+  EXPECT_THROW((void)json::parse(text.substr(0, text.size() / 2)), json::parse_error);
 }
 
 TEST(TactileReadingBadInput, WrongTypes) {
