@@ -45,7 +45,13 @@ TEST(TactileReadingBadInput, EmptyOrNotAnObject) {
 
 TEST(TactileReadingBadInput, TruncatedTextIsAJsonError) {
   const std::string text = ValidReading().dump();
-  EXPECT_THROW((void)json::parse(text.substr(0, text.size() / 2)), json::parse_error);
+  // Kept in a variable: GCC ignores a (void) cast on a [[nodiscard]] result, clang warns without.
+  EXPECT_THROW(
+      {
+        const json parsed = json::parse(text.substr(0, text.size() / 2));
+        (void)parsed;
+      },
+      json::parse_error);
 }
 
 TEST(TactileReadingBadInput, WrongTypes) {
