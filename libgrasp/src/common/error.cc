@@ -2,8 +2,19 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
+#include <stdexcept>
 
-namespace grasp::internal {
+namespace grasp {
+
+void RequireSetting(bool ok, const char* settings, const char* field, double value) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << settings << ": bad " << field << " = " << value;
+  throw std::invalid_argument(msg.str());
+}
+
+namespace internal {
 
 void DemandFailed(const char* condition, const char* file, int line, const std::string& message) {
   std::fprintf(stderr, "grasp: internal error at %s:%d: %s (%s)\n", file, line, message.c_str(),
@@ -11,4 +22,5 @@ void DemandFailed(const char* condition, const char* file, int line, const std::
   std::abort();
 }
 
-}  // namespace grasp::internal
+}  // namespace internal
+}  // namespace grasp

@@ -8,17 +8,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "grasp/common/error.h"
 #include "grasp/perception/point_grid.h"
 
 namespace grasp {
 namespace {
 
 void Require(bool ok, const char* field, double value) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << "PlaneSegmentationSettings: bad " << field << " = " << value;
-    throw std::invalid_argument(msg.str());
-  }
+  RequireSetting(ok, "PlaneSegmentationSettings", field, value);
 }
 
 // Plane through three points, normal flipped toward `up`; nullopt when they are (nearly) collinear.

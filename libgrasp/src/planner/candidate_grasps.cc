@@ -9,15 +9,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "grasp/common/error.h"
+
 namespace grasp {
 namespace {
 
 void Require(bool ok, const char* field, double value) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << "CandidateGraspSettings: bad " << field << " = " << value;
-    throw std::invalid_argument(msg.str());
-  }
+  RequireSetting(ok, "CandidateGraspSettings", field, value);
 }
 
 // The points between the pads for a palm at depth z0 in the frame (origin, R).

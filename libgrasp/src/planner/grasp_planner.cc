@@ -7,17 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "grasp/common/error.h"
 #include "grasp/planner/shape_matching.h"
 
 namespace grasp {
 namespace {
 
 void Require(bool ok, const char* field, double value) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << "GraspPlannerSettings: bad " << field << " = " << value;
-    throw std::invalid_argument(msg.str());
-  }
+  RequireSetting(ok, "GraspPlannerSettings", field, value);
 }
 
 // A small random rigid motion about the part frame's origin.

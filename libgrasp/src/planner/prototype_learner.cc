@@ -6,17 +6,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "grasp/common/error.h"
 #include "grasp/planner/shape_matching.h"
 
 namespace grasp {
 namespace {
 
 void Require(bool ok, const char* field, double value) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << "PrototypeLearnerSettings: bad " << field << " = " << value;
-    throw std::invalid_argument(msg.str());
-  }
+  RequireSetting(ok, "PrototypeLearnerSettings", field, value);
 }
 
 std::vector<Eigen::Vector3d> Downsample(const std::vector<Eigen::Vector3d>& points, double voxel) {

@@ -20,6 +20,10 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Settings validation: throws std::invalid_argument "<settings>: bad <field> = <value>" unless
+/// `ok`, e.g. RequireSetting(n >= 1, "GraspPlannerSettings", "num_refined", n).
+void RequireSetting(bool ok, const char* settings, const char* field, double value);
+
 namespace internal {
 [[noreturn]] void DemandFailed(const char* condition, const char* file, int line,
                                const std::string& message);
