@@ -8,7 +8,11 @@
 # GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG, URDF, YCB manifest) and
 # Bullet/OSMesa; GRASP_FUZZ_STEP=build only configures and builds, GRASP_FUZZ_STEP=run only runs
 # (what the ctest label `fuzz` does: one build test, then one test per fuzzer);
-# GRASP_FUZZ_LAUNCHER is passed on as CMAKE_CXX_COMPILER_LAUNCHER (e.g. ccache).
+# GRASP_FUZZ_LAUNCHER is passed on as CMAKE_CXX_COMPILER_LAUNCHER (e.g. ccache);
+# GRASP_FUZZ_SEED (default 1) is libFuzzer's -seed, so a finding in CI replays with the same
+# seed; 0 lets libFuzzer pick one per run, for exploratory runs.
+# Leaks inside third-party libraries that the harnesses cannot fix are suppressed, with the
+# reason, in fuzz/lsan_suppressions.txt.
 # Replays fuzz/regressions/<name>/ (inputs of past findings), then fuzzes. Prints one line per
 # fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a sanitizer report, a
 # timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
@@ -49,6 +53,8 @@ fi
 if [[ "${step}" == "build" ]]; then exit 0; fi
 
 status=0
+seed="${GRASP_FUZZ_SEED:-1}"
+export LSAN_OPTIONS="suppressions=${root}/fuzz/lsan_suppressions.txt${LSAN_OPTIONS:+:${LSAN_OPTIONS}}"
 mkdir -p "${build}/fuzz/findings"
 for name in "${names[@]}"; do
   corpus="${build}/fuzz/corpus/${name}"  # a working copy: the committed seeds stay small
@@ -64,7 +70,7 @@ for name in "${names[@]}"; do
       status=1
     fi
   fi
-  "${build}/fuzz/${name}_fuzzer" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+  "${build}/fuzz/${name}_fuzzer" -seed="${seed}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="${build}/fuzz/findings/${name}-" "${corpus}" \
     >"${log}" 2>&1
   rc=$?

@@ -1,6 +1,7 @@
 #include "grasp_sim/urdf_hand_loader.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -31,7 +32,49 @@ class CapturingHandler : public console_bridge::OutputHandler {
   std::string messages_;
 };
 
+// Rejects text that is not well-formed UTF-8 or holds a NUL byte, naming the line and column.
+// TinyXML (under urdfdom) steps over a multi-byte character by the length its lead byte claims,
+// so a truncated sequence before the end makes it read past the buffer (found by fuzz_urdf);
+// a NUL would silently cut the document short.
+void RequireUtf8Text(const std::string& text, const std::string& source) {
+  // The length of a sequence from its lead byte (0: not a lead byte) and the smallest code point
+  // each length may encode (shorter, overlong forms are invalid).
+  const auto sequence_length = [](unsigned char lead) {
+    if (lead < 0x80) return 1;
+    if (lead >= 0xC2 && lead <= 0xDF) return 2;
+    if (lead >= 0xE0 && lead <= 0xEF) return 3;
+    if (lead >= 0xF0 && lead <= 0xF4) return 4;
+    return 0;
+  };
+  constexpr std::uint32_t kMinCode[] = {0, 0, 0x80, 0x800, 0x10000};
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const int length = sequence_length(lead);
+    bool valid = lead != 0 && length > 0 && i + static_cast<std::size_t>(length) <= text.size();
+    std::uint32_t code = length > 1 ? lead & (0x7Fu >> length) : lead;
+    for (int k = 1; valid && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      valid = (next & 0xC0u) == 0x80u;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    valid = valid && code >= kMinCode[length] && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF);
+    if (!valid) {
+      throw InputError(source + ": line " + std::to_string(line) + ", column " +
+                       std::to_string(i - line_start + 1) +
+                       (lead == 0 ? ": NUL byte in the URDF text" : ": the URDF text is not valid UTF-8"));
+    }
+    if (lead == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+    i += static_cast<std::size_t>(length);
+  }
+}
+
 urdf::ModelInterfaceSharedPtr ParseWithMessages(const std::string& text, const std::string& source) {
+  RequireUtf8Text(text, source);
   static std::mutex mutex;  // console_bridge's handler is process global
   std::lock_guard<std::mutex> lock(mutex);
   CapturingHandler handler;

@@ -75,6 +75,25 @@ TEST(Hand, RejectsMalformedUrdf) {
                              "mimic.urdf: joint 'j': <mimic> names unknown joint 'nope'");
 }
 
+// TinyXML steps over a multi-byte character by the length its lead byte claims, so a truncated
+// sequence made it read past the buffer (fuzz_urdf's finding); such text is now refused first.
+TEST(Hand, RejectsUrdfTextThatIsNotUtf8) {
+  const std::string robot = "<robot name='x'><link name='a'/></robot>";
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<?xml version='1.0'?>\n<robot name='\xC2'/>", "u.urdf"),
+                             InputError, "u.urdf: line 2, column 14: the URDF text is not valid UTF-8");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "<!-- \xE2\x82", "cut.urdf"), InputError,
+                             "cut.urdf: line 1, column 46: the URDF text is not valid UTF-8");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "\xC0\xAF", "overlong.urdf"), InputError, "not valid UTF-8");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "\xED\xA0\x80", "surrogate.urdf"), InputError,
+                             "not valid UTF-8");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(std::string("<robot\0name='x'/>", 18), "nul.urdf"), InputError,
+                             "nul.urdf: line 1, column 7: NUL byte in the URDF text");
+  // Well-formed multi-byte text (a comment with 2-, 3- and 4-byte characters) gets past the check
+  // to urdfdom, which reads the robot and finds the next problem.
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<!-- \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 -->" + robot, "ok.urdf"),
+                             InputError, "ok.urdf: link 'a': no <inertial>");
+}
+
 TEST(Hand, PadPosesFromKinematicsMatchBullet) {
   World world;
   Hand hand(world, LoadHandDescription(HandYaml()), TopDownPose({0, 0, 0.5}), 0.4);
