@@ -10,8 +10,14 @@ placement:
   y_range_m: 0.03        # object centre y uniform in [-y_range_m, +y_range_m] [m]
   yaw_range_deg: 180.0   # yaw about z_W uniform in [-yaw_range_deg, +yaw_range_deg] [deg], <= 180
   drop_height_m: 0.002   # gap between the object's lowest point and the table before the drop [m]
-  settle_time_s: 0.5     # simulated time the object is left to come to rest before anything
-                         # else happens [s]
+  settle_time_s: 0.5     # simulated time the object is left to settle before anything else
+                         # happens, at least [s]
+  max_settle_time_s: 3.0 # ... then longer, up to this in all, until it has been at rest for
+                         # rest_window_s: a bottle that tips over lies down before the camera
+                         # looks (022_windex_bottle still falls at 0.6 m/s after 0.5 s) [s]
+  rest_linear_speed_m_s: 0.005    # at rest: centre-of-mass speed below this [m/s]
+  rest_angular_speed_rad_s: 0.1   # ... and angular speed below this [rad/s]
+  rest_window_s: 0.1              # ... without a break for this long [s]
 
 # The hand's placement error (imperfect hand-eye calibration), drawn per hand placement k from
 # Rng(DeriveSeed(seed, "calibration", k)): the commanded pose is the planned pose translated by

@@ -50,7 +50,9 @@ YAML::Node Section(const YAML::Node& root, const std::string& name,
 PlacementConfig ReadPlacement(const YAML::Node& root, const std::filesystem::path& file) {
   const std::string s = "placement";
   const YAML::Node n = Section(root, s, file);
-  RejectUnknownKeys(n, {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s"},
+  RejectUnknownKeys(n, {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s",
+                        "max_settle_time_s", "rest_linear_speed_m_s", "rest_angular_speed_rad_s",
+                        "rest_window_s"},
                     file, s);
   PlacementConfig p;
   p.x_range_m = NonNegative(n, "x_range_m", file, s);
@@ -63,6 +65,14 @@ PlacementConfig ReadPlacement(const YAML::Node& root, const std::filesystem::pat
   p.yaw_range_rad = yaw_deg * kDegToRad;
   p.drop_height_m = NonNegative(n, "drop_height_m", file, s);
   p.settle_time_s = NonNegative(n, "settle_time_s", file, s);
+  p.max_settle_time_s = NonNegative(n, "max_settle_time_s", file, s);
+  if (p.max_settle_time_s < p.settle_time_s) {
+    throw InputError(file.string() + ": field 'placement.max_settle_time_s' = " +
+                     std::to_string(p.max_settle_time_s) + " must be >= settle_time_s");
+  }
+  p.rest_linear_speed_m_s = NonNegative(n, "rest_linear_speed_m_s", file, s);
+  p.rest_angular_speed_rad_s = NonNegative(n, "rest_angular_speed_rad_s", file, s);
+  p.rest_window_s = NonNegative(n, "rest_window_s", file, s);
   return p;
 }
 

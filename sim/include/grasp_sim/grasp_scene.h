@@ -43,7 +43,14 @@ struct PlacementConfig {
   double y_range_m = 0.03;     ///< ... and in [-y, y] [m]
   double yaw_range_rad = 3.14159265358979;  ///< yaw uniform in [-yaw, yaw] [rad]
   double drop_height_m = 0.002;  ///< gap between the object's lowest point and the table [m]
-  double settle_time_s = 0.5;    ///< simulated time to let it come to rest [s]
+  double settle_time_s = 0.5;    ///< simulated time it is left to settle, at least [s]
+  /// It is then left longer, up to this much in all, until it has been at rest (both speeds
+  /// below the two thresholds) for rest_window_s: a bottle that tips over lies down before the
+  /// camera looks [s].
+  double max_settle_time_s = 3.0;
+  double rest_linear_speed_m_s = 0.005;   ///< at rest: centre-of-mass speed below this [m/s]
+  double rest_angular_speed_rad_s = 0.1;  ///< ... and angular speed below this [rad/s]
+  double rest_window_s = 0.1;             ///< ... for this long without a break [s]
 };
 
 /// The hand's placement error: the robot's hand-eye calibration is imperfect.

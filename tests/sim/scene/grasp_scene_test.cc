@@ -198,5 +198,22 @@ TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
 }
 
+// 022_windex_bottle's scan frame does not stand: 0.5 s after the drop it is still falling at
+// 0.6 m/s. The scene waits until it is at rest, so the camera sees it where it stays: where it
+// would be after a long fixed wait.
+TEST(GraspScene, ATopplingObjectIsObservedAfterItCameToRest) {
+  const auto ycb = grasp::testing::YcbDir();
+  if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set";
+  const ObjectModel bottle = ObjectLibrary(*ycb, SourceDir() / "assets/objects").Load("022_windex_bottle");
+  SceneAssets long_wait = Assets();
+  long_wait.placement.settle_time_s = long_wait.placement.max_settle_time_s = 4.0;
+  const Eigen::Isometry3d X_WO = GraspScene(Assets(), bottle, 0).X_WO_initial();
+  const Eigen::Isometry3d X_WO_later = GraspScene(long_wait, bottle, 0).X_WO_initial();
+  EXPECT_LT(X_WO_later.linear()(2, 2), std::cos(1.0));  // it did topple: lying, not standing
+  constexpr double kAtRestToleranceM = 0.003;  // what it may still creep or rock after the window
+  EXPECT_LT((X_WO.translation() - X_WO_later.translation()).norm(), kAtRestToleranceM);
+  EXPECT_LT(Eigen::AngleAxisd(X_WO.linear().transpose() * X_WO_later.linear()).angle(), 0.05);
+}
+
 }  // namespace
 }  // namespace grasp::sim
