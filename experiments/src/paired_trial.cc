@@ -15,6 +15,12 @@ bool ClosedOnObject(const sim::GraspOutcome& outcome) {
   return outcome.status == sim::GraspStatus::kStable;
 }
 
+// Every branch ends the same way: a grasp whose hand does not touch the object is a failure
+// ("no_contact") without a lift, any other is lifted and judged (docs/protocol.md).
+std::string LiftOutcome(sim::GraspScene& scene, const sim::GraspOutcome& last_grasp) {
+  return OutcomeName(ClosedOnObject(last_grasp) ? scene.Lift() : last_grasp);
+}
+
 double Estimate(const StabilityEstimator& classifier, const TactileReading& reading) {
   return classifier.ProbabilityStable(reading.ToFeatureVector());
 }
@@ -59,6 +65,7 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   const GraspAdapter adapter(ctx.actions, predictor, classifier, settings);
   nlohmann::json checks = nlohmann::json::array();
   TactileReading current = initial.reading;
+  sim::GraspOutcome last_grasp = initial.outcome;
   int step = 0;
   const AdaptionResult result = adapter.Run(initial.reading, [&](const Action& action) {
     if (snapshots != nullptr) {
@@ -67,7 +74,9 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
                       "with: correction " + std::to_string(step) + " " + action.name, &current,
                       Estimate(classifier, current), action.p_H);
     }
-    const TactileReading next = scene.ExecuteAction(action.p_H).reading;
+    const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
+    const TactileReading& next = moved.reading;
+    last_grasp = moved.outcome;
     if (check_predictions) {
       checks.push_back(PredictionCheck(method, classifier, current, action, next, seed,
                                        settings.num_samples));
@@ -83,7 +92,7 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   if (snapshots != nullptr) {
     snapshots->Take(scene, "final", "with: final grasp", &current, result.final_p);
   }
-  const std::string outcome = OutcomeName(scene.Lift());
+  const std::string outcome = LiftOutcome(scene, last_grasp);
   if (snapshots != nullptr) snapshots->Take(scene, "with_lift", "with: lift " + outcome, nullptr);
   nlohmann::json branch = {{"outcome", outcome},
                            {"iterations", std::move(steps)},
@@ -99,19 +108,18 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
 nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator& classifier,
                             const sim::ObjectModel& model, std::uint64_t seed, const Start& start) {
   sim::GraspScene scene(ctx.assets, model, seed);
-  TactileReading x = scene.Grasp(start.X_WH, start.opening_m).reading;
+  sim::GraspAttempt attempt = scene.Grasp(start.X_WH, start.opening_m);
   Rng rng(DeriveSeed(seed, "random-actions", 0));
   const auto& s = ctx.config.adaption;
   int iterations = 0;
-  double p = Estimate(classifier, x);
-  while (p <= s.stable_threshold && x.AnyPadInContact(s.contact_threshold) &&
+  double p = Estimate(classifier, attempt.reading);
+  while (p <= s.stable_threshold && attempt.reading.AnyPadInContact(s.contact_threshold) &&
          iterations < s.max_iterations) {
-    x = scene.ExecuteAction(ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))].p_H)
-            .reading;
-    p = Estimate(classifier, x);
+    attempt = scene.ExecuteAction(ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))].p_H);
+    p = Estimate(classifier, attempt.reading);
     ++iterations;
   }
-  return {{"outcome", OutcomeName(scene.Lift())}, {"num_iterations", iterations}, {"final_p", p}};
+  return {{"outcome", LiftOutcome(scene, attempt.outcome)}, {"num_iterations", iterations}, {"final_p", p}};
 }
 
 // Upper bound that costs real grasps: try every action physically from the identical state.
@@ -123,8 +131,7 @@ nlohmann::json OracleBranch(const PipelineContext& ctx, const sim::ObjectModel& 
     sim::GraspScene scene(ctx.assets, model, seed);
     scene.Grasp(start.X_WH, start.opening_m);
     const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
-    const std::string outcome =
-        OutcomeName(ClosedOnObject(moved.outcome) ? scene.Lift() : moved.outcome);
+    const std::string outcome = LiftOutcome(scene, moved.outcome);
     any = any || outcome == "stable";
     tried[action.name] = outcome;
   }
@@ -172,8 +179,7 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   const double p0 = Estimate(classifier, initial.reading);
   TrialSnapshots snapshots(snapshot_dir, key.object, /*columns=*/4);
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
-  const std::string without = OutcomeName(
-      ClosedOnObject(initial.outcome) ? scene.Lift() : initial.outcome);
+  const std::string without = LiftOutcome(scene, initial.outcome);
   snapshots.Take(scene, "without_lift", "without: lift " + without, nullptr);
   line["prototype"] = plan.prototype_id;
   line["plan"] = {{"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)},
