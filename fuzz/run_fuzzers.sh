@@ -12,7 +12,7 @@
 # GRASP_FUZZ_SEED (default 1) is libFuzzer's -seed, so a finding in CI replays with the same
 # seed; 0 lets libFuzzer pick one per run, for exploratory runs.
 # Leaks inside third-party libraries that the harnesses cannot fix are suppressed, with the
-# reason, in fuzz/lsan_suppressions.txt.
+# reason, in tests/lsan_suppressions.txt.
 # Replays fuzz/regressions/<name>/ (inputs of past findings), then fuzzes. Prints one line per
 # fuzzer with its run count; exits 1 if any fuzzer found a crash, a leak, a sanitizer report, a
 # timeout or an out-of-memory (the input is kept in <build>/fuzz/findings/).
@@ -54,7 +54,7 @@ if [[ "${step}" == "build" ]]; then exit 0; fi
 
 status=0
 seed="${GRASP_FUZZ_SEED:-1}"
-export LSAN_OPTIONS="suppressions=${root}/fuzz/lsan_suppressions.txt${LSAN_OPTIONS:+:${LSAN_OPTIONS}}"
+export LSAN_OPTIONS="suppressions=${root}/tests/lsan_suppressions.txt${LSAN_OPTIONS:+:${LSAN_OPTIONS}}"
 mkdir -p "${build}/fuzz/findings"
 for name in "${names[@]}"; do
   corpus="${build}/fuzz/corpus/${name}"  # a working copy: the committed seeds stay small

@@ -123,12 +123,13 @@ TEST(BatchRunner, ResumeAfterAKilledProcessEqualsAnUninterruptedRun) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     // The child dies abruptly (no unwinding, no flushing) in the middle of its 9th trial while
-    // the other worker may be writing.
+    // the other worker may be writing. Any later start exits too: `_Exit` is not instant (slow
+    // under ASan), and the other worker must not finish a 10th trial meanwhile.
     std::atomic<int> started{0};
     RunBatch(
         TestKeys(),
         [&](const TrialKey& key) {
-          if (++started == 9) std::_Exit(9);
+          if (++started >= 9) std::_Exit(9);
           return FakeTrial(key);
         },
         killed);
