@@ -115,11 +115,14 @@ nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator
   double p = Estimate(classifier, attempt.reading);
   while (p <= s.stable_threshold && attempt.reading.AnyPadInContact(s.contact_threshold) &&
          iterations < s.max_iterations) {
-    attempt = scene.ExecuteAction(ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))].p_H);
+    const Action& action = ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))];
+    attempt = scene.ExecuteAction(action.p_H);
     p = Estimate(classifier, attempt.reading);
     ++iterations;
   }
-  return {{"outcome", LiftOutcome(scene, attempt.outcome)}, {"num_iterations", iterations}, {"final_p", p}};
+  return {{"outcome", LiftOutcome(scene, attempt.outcome)},
+          {"num_iterations", iterations},
+          {"final_p", p}};
 }
 
 // Upper bound that costs real grasps: try every action physically from the identical state.

@@ -59,11 +59,13 @@ void RequireUtf8Text(const std::string& text, const std::string& source) {
       valid = (next & 0xC0u) == 0x80u;
       code = (code << 6) | (next & 0x3Fu);
     }
-    valid = valid && code >= kMinCode[length] && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF);
+    const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
+    valid = valid && code >= kMinCode[length] && code <= 0x10FFFF && !surrogate;
     if (!valid) {
       throw InputError(source + ": line " + std::to_string(line) + ", column " +
                        std::to_string(i - line_start + 1) +
-                       (lead == 0 ? ": NUL byte in the URDF text" : ": the URDF text is not valid UTF-8"));
+                       (lead == 0 ? ": NUL byte in the URDF text"
+                                  : ": the URDF text is not valid UTF-8"));
     }
     if (lead == '\n') {
       ++line;
