@@ -70,8 +70,9 @@ for name in "${names[@]}"; do
       status=1
     fi
   fi
-  "${build}/fuzz/${name}_fuzzer" -seed="${seed}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="${build}/fuzz/findings/${name}-" "${corpus}" \
+  "${build}/fuzz/${name}_fuzzer" -seed="${seed}" -max_total_time="${seconds}" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="${build}/fuzz/findings/${name}-" \
+    "${corpus}" \
     >"${log}" 2>&1
   rc=$?
   set -e

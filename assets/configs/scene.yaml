@@ -14,7 +14,9 @@ placement:
                          # happens, at least [s]
   max_settle_time_s: 3.0 # ... then longer, up to this in all, until it has been at rest for
                          # rest_window_s: a bottle that tips over lies down before the camera
-                         # looks (022_windex_bottle still falls at 0.6 m/s after 0.5 s) [s]
+                         # looks (022_windex_bottle, seed 0: 64 mm and 0.83 rad from where it
+                         # comes to rest after 0.5 s; sim test
+                         # GraspScene.ATopplingObjectIsObservedAfterItCameToRest) [s]
   rest_linear_speed_m_s: 0.005    # at rest: centre-of-mass speed below this [m/s]
   rest_angular_speed_rad_s: 0.1   # ... and angular speed below this [rad/s]
   rest_window_s: 0.1              # ... without a break for this long [s]

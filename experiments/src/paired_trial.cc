@@ -1,6 +1,7 @@
 // Stage 5 of the reproduction: one paired test trial with its baselines (trial_functions.h).
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 #include "grasp/adaption/grasp_adapter.h"
 #include "grasp/adaption/prediction_metrics.h"
@@ -64,25 +65,22 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   settings.seed = DeriveSeed(seed, "adaption/" + predictor.name(), 0);
   const GraspAdapter adapter(ctx.actions, predictor, classifier, settings);
   nlohmann::json checks = nlohmann::json::array();
-  TactileReading current = initial.reading;
-  sim::GraspOutcome last_grasp = initial.outcome;
+  sim::GraspAttempt last = initial;  // the grasp the hand holds now
   int step = 0;
   const AdaptionResult result = adapter.Run(initial.reading, [&](const Action& action) {
     if (snapshots != nullptr) {
       ++step;
       snapshots->Take(scene, "correction" + std::to_string(step),
-                      "with: correction " + std::to_string(step) + " " + action.name, &current,
-                      Estimate(classifier, current), action.p_H);
+                      "with: correction " + std::to_string(step) + " " + action.name,
+                      &last.reading, Estimate(classifier, last.reading), action.p_H);
     }
-    const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
-    const TactileReading& next = moved.reading;
-    last_grasp = moved.outcome;
+    sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
     if (check_predictions) {
-      checks.push_back(PredictionCheck(method, classifier, current, action, next, seed,
-                                       settings.num_samples));
+      checks.push_back(PredictionCheck(method, classifier, last.reading, action, moved.reading,
+                                       seed, settings.num_samples));
     }
-    current = next;
-    return next;
+    last = std::move(moved);
+    return last.reading;
   });
   nlohmann::json steps = nlohmann::json::array();
   for (const AdaptionStep& s : result.steps) {
@@ -90,9 +88,9 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
                      {"predicted_p", s.predicted_p}});
   }
   if (snapshots != nullptr) {
-    snapshots->Take(scene, "final", "with: final grasp", &current, result.final_p);
+    snapshots->Take(scene, "final", "with: final grasp", &last.reading, result.final_p);
   }
-  const std::string outcome = LiftOutcome(scene, last_grasp);
+  const std::string outcome = LiftOutcome(scene, last.outcome);
   if (snapshots != nullptr) snapshots->Take(scene, "with_lift", "with: lift " + outcome, nullptr);
   nlohmann::json branch = {{"outcome", outcome},
                            {"iterations", std::move(steps)},

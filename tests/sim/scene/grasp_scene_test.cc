@@ -1,6 +1,7 @@
 #include "grasp_sim/grasp_scene.h"
 
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -198,21 +199,41 @@ TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
 }
 
-// 022_windex_bottle's scan frame does not stand: 0.5 s after the drop it is still falling at
-// 0.6 m/s. The scene waits until it is at rest, so the camera sees it where it stays: where it
-// would be after a long fixed wait.
+// 022_windex_bottle's scan frame does not stand: it topples after the drop. The scene waits until
+// it is at rest, so the camera sees it where it stays: where it is after a long fixed wait. The
+// old fixed 0.5 s wait imaged it while it was still falling.
 TEST(GraspScene, ATopplingObjectIsObservedAfterItCameToRest) {
   const auto ycb = grasp::testing::YcbDir();
   if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set";
-  const ObjectModel bottle = ObjectLibrary(*ycb, SourceDir() / "assets/objects").Load("022_windex_bottle");
-  SceneAssets long_wait = Assets();
-  long_wait.placement.settle_time_s = long_wait.placement.max_settle_time_s = 4.0;
+  const ObjectModel bottle =
+      ObjectLibrary(*ycb, SourceDir() / "assets/objects").Load("022_windex_bottle");
+  auto settled_pose = [&](double min_s, double max_s) {
+    SceneAssets assets = Assets();
+    assets.placement.settle_time_s = min_s;
+    assets.placement.max_settle_time_s = max_s;
+    return GraspScene(assets, bottle, 0).X_WO_initial();
+  };
+  const PlacementConfig& p = Assets().placement;
   const Eigen::Isometry3d X_WO = GraspScene(Assets(), bottle, 0).X_WO_initial();
-  const Eigen::Isometry3d X_WO_later = GraspScene(long_wait, bottle, 0).X_WO_initial();
+  const Eigen::Isometry3d X_WO_fixed_wait = settled_pose(p.settle_time_s, p.settle_time_s);
+  const Eigen::Isometry3d X_WO_later = settled_pose(4.0, 4.0);
+  auto distance_m = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return (a.translation() - b.translation()).norm();
+  };
+  auto angle_rad = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  };
+  std::cout << "022_windex_bottle, seed 0: from where it lies after 4 s, the pose after a fixed "
+            << p.settle_time_s << " s wait is " << 1000.0 * distance_m(X_WO_fixed_wait, X_WO_later)
+            << " mm and " << angle_rad(X_WO_fixed_wait, X_WO_later) << " rad away, the settled pose "
+            << 1000.0 * distance_m(X_WO, X_WO_later) << " mm and " << angle_rad(X_WO, X_WO_later)
+            << " rad\n";
   EXPECT_LT(X_WO_later.linear()(2, 2), std::cos(1.0));  // it did topple: lying, not standing
-  constexpr double kAtRestToleranceM = 0.003;  // what it may still creep or rock after the window
-  EXPECT_LT((X_WO.translation() - X_WO_later.translation()).norm(), kAtRestToleranceM);
-  EXPECT_LT(Eigen::AngleAxisd(X_WO.linear().transpose() * X_WO_later.linear()).angle(), 0.05);
+  EXPECT_GT(distance_m(X_WO_fixed_wait, X_WO_later), 0.02);  // and was still falling at 0.5 s
+  // At rest means at rest: measured 4e-10 mm and 9e-12 rad; 0.1 mm and 1 mrad leave room only
+  // for a last creep after the window.
+  EXPECT_LT(distance_m(X_WO, X_WO_later), 1e-4);
+  EXPECT_LT(angle_rad(X_WO, X_WO_later), 1e-3);
 }
 
 }  // namespace
