@@ -159,22 +159,24 @@ PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
   // is deterministic per seed, so this is the view the grasp was planned on).
   PrototypeLearner learner(ctx.planner_hand);
   int stable = 0, tried = 0;
-  for (const nlohmann::json& line : lines) {
-    if (line.at("status") != "ok") continue;
-    std::optional<PerceivedScene> view;
-    for (const nlohmann::json& g : line.at("grasps")) {
-      ++tried;
-      if (g.at("outcome") != "stable") continue;
-      ++stable;
-      if (!view) {
-        const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
-        sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
-        view = ObserveScene(ctx, scene);
+  ReadingStageLines(ctx, "exploration", [&] {
+    for (const nlohmann::json& line : lines) {
+      if (line.at("status") != "ok") continue;
+      std::optional<PerceivedScene> view;
+      for (const nlohmann::json& g : line.at("grasps")) {
+        ++tried;
+        if (g.at("outcome") != "stable") continue;
+        ++stable;
+        if (!view) {
+          const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
+          sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
+          view = ObserveScene(ctx, scene);
+        }
+        (void)learner.AddExample(view->objects_W, PoseFromJson(g.at("X_WH")),
+                                 g.at("opening_m").get<double>());
       }
-      (void)learner.AddExample(view->objects_W, PoseFromJson(g.at("X_WH")),
-                               g.at("opening_m").get<double>());
     }
-  }
+  });
   std::fprintf(stderr, "grasp: exploration: %d of %d grasps stable, %d prototype examples\n",
                stable, tried, learner.num_examples());
   if (learner.num_examples() < ctx.config.num_prototypes) {

@@ -28,6 +28,7 @@
 #include "grasp/adaption/action_set.h"
 #include "grasp/adaption/naive_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
+#include "grasp/common/error.h"
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/hand_geometry.h"
@@ -115,6 +116,21 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
 std::vector<nlohmann::json> RunStage(const PipelineContext& ctx, const std::string& name,
                                      const std::vector<TrialKey>& keys, const TrialFunction& trial,
                                      bool sharded);
+
+/// Calls `use`, which reads the canonical lines of stage `name`: on a resumed run they come back
+/// from <out>/<name>.jsonl, which may have been edited by hand, so a line without the fields its
+/// stage writes (or holds one of the wrong type) is an InputError naming that file rather than an
+/// internal error.
+template <typename Use>
+decltype(auto) ReadingStageLines(const PipelineContext& ctx, const std::string& name, Use&& use) {
+  try {
+    return use();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError((ctx.out_dir / (name + ".jsonl")).string() +
+                     ": a line is not as its stage writes it (" + e.what() +
+                     "); delete the file and its .log.jsonl to rerun the stage");
+  }
+}
 
 /// JSON of a pose as {"p": [...], "q": [...]} (grasp::PoseToJson), re-exported for lines.
 nlohmann::json PoseJson(const Eigen::Isometry3d& X);

@@ -133,7 +133,8 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const auto lines = RunStage(
       ctx, "experience", MakeTrialKeys(ctx.training_objects, ctx.config.experience_placements),
       [&](const TrialKey& key) { return ExperienceTrial(ctx, planner, key); }, false);
-  const Experience e = CollectExperience(ctx, lines);
+  const Experience e =
+      ReadingStageLines(ctx, "experience", [&] { return CollectExperience(ctx, lines); });
   std::fprintf(stderr, "grasp: experience: %zu classifier samples, %zu transitions\n",
                e.samples.size(), e.transitions.size());
   if (e.samples.empty() || e.transitions.empty()) {

@@ -56,6 +56,16 @@ double Probability(const json& value, const std::string& where) {
   return value.get<double>();
 }
 
+// An optional text field: empty when absent or null, an InputError when it holds anything else.
+std::string OptionalString(const json& object, const std::string& name, const std::string& where) {
+  if (!object.contains(name) || object.at(name).is_null()) return {};
+  const json& value = object.at(name);
+  if (!value.is_string()) {
+    throw InputError(where + "." + name + ": must be a string, got " + value.dump());
+  }
+  return value.get<std::string>();
+}
+
 std::string OutcomeOf(const json& branch, const std::string& where) {
   const json& outcome = Member(branch, "outcome", where);
   if (!outcome.is_string() || outcome.get_ref<const std::string&>().empty()) {
@@ -82,7 +92,7 @@ PairedTrial ParsePaired(const json& line) {
   const std::string where = TrialName(line);
   PairedTrial trial;
   trial.key = line.at(kKeyField).get<std::string>();
-  trial.object = line.value("object", std::string());
+  trial.object = OptionalString(line, "object", where);
   trial.initial_p = Probability(Member(Member(line, "initial", where), "p", where + ".initial"),
                                 where + ".initial.p");
   trial.predicted_stable = trial.initial_p > kPredictedStableThreshold;
@@ -93,8 +103,7 @@ PairedTrial ParsePaired(const json& line) {
   if (with.contains("final_p") && !with.at("final_p").is_null()) {
     trial.final_p = Probability(with.at("final_p"), where + ".with.final_p");
   }
-  if (with.contains("stop") && with.at("stop").is_string())
-    trial.stop = with.at("stop").get<std::string>();
+  trial.stop = OptionalString(with, "stop", where + ".with");
   if (line.contains("baselines")) {
     const json& baselines = line.at("baselines");
     if (!baselines.is_object()) throw InputError(where + ".baselines: must be an object");

@@ -2,7 +2,8 @@
 # Crash safety of the real pipeline (issue 10): `grasp reproduce` killed with SIGKILL at a random
 # moment, twice (once in the exploration stage, once in the paired test trials), then resumed,
 # must end with the same results as an uninterrupted run: every canonical stage file, the learned
-# models and the training report byte for byte equal, and no finished trial logged twice.
+# models and the training report byte for byte equal, and no finished trial logged twice. Then a
+# stage log edited by hand must be refused as bad input (status 2, the file named).
 #
 # To stay small (about a minute per run on 2 cores) it uses a reduced config (below; same keys as
 # assets/configs/reproduce.yaml) and one shard of the test trials (`--shard 1/6`: 7 of the 42 test
@@ -76,6 +77,25 @@ for log in exploration experience trials; do
   (( dups == 0 )) && echo "ok   $log.log.jsonl: no trial logged twice" ||
     fail "$log.log.jsonl: $dups trials logged twice"
 done
+
+# A stage log edited by hand is bad input, not an internal error: a resumed run that must retrain
+# from an experience line whose prototype is text stops with status 2, naming the file.
+cp -r "$TMP/run" "$TMP/edited"
+rm "$TMP/edited"/{stability_model,predictor,naive_predictor}.json "$TMP/edited/training_report.json"
+python3 - "$TMP/edited/experience.log.jsonl" <<'EOF'
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+next(l for l in lines if l.get("status") == "ok")["prototype"] = "one"
+open(sys.argv[1], "w").write("".join(json.dumps(l) + "\n" for l in lines))
+EOF
+"$GRASP" "${ARGS[@]}" --out "$TMP/edited" >"$TMP/edited.out" 2>"$TMP/edited.err"
+status=$?
+last=$(tail -n 1 "$TMP/edited.err")
+if (( status == 2 )) && [[ $last == "grasp: error: $TMP/edited/experience.jsonl: "* ]]; then
+  echo "ok   an edited experience log: $last"
+else
+  fail "an edited experience log gave status $status and: $last"
+fi
 
 if (( FAILURES > 0 )); then echo "$FAILURES failure(s)"; exit 1; fi
 echo "all ok"

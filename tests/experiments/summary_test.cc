@@ -127,6 +127,15 @@ TEST(Summary, RejectsBadLinesNamingKeyAndField) {
                              "trial 'A#000': missing field 'without'");
   lines[0].erase("status");
   GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError, "missing field 'status'");
+  // Found by fuzz_trial_results in CI: a number where a name belongs escaped as a JSON type error.
+  lines = grasp::testing::HandMadeTrialLines();
+  lines[0]["object"] = 7;
+  GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError,
+                             "trial 'A#000'.object: must be a string, got 7");
+  lines = grasp::testing::HandMadeTrialLines();
+  lines[2]["with"]["stop"] = json::array();
+  GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(lines), InputError,
+                             "trial 'B#000'.with.stop: must be a string, got []");
 }
 
 TEST(Summary, EmptyInputGivesNullRates) {
