@@ -39,11 +39,7 @@ nlohmann::json ReadReport(const fs::path& out_dir) {
     throw InputError(path.string() + ": missing (run grasp train --out " + out_dir.string() +
                      " first)");
   }
-  try {
-    return nlohmann::json::parse(ReadWholeFile(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + ": not valid JSON (truncated or corrupt?): " + e.what());
-  }
+  return ReadJsonFile(path);
 }
 
 std::string Row(const std::string& name, const stats::ClassificationSummary& s) {

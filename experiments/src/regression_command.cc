@@ -2,7 +2,9 @@
 // rate drops below what the baseline's binomial confidence interval allows (docs/regression.md).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -41,24 +43,75 @@ const std::vector<Metric>& Metrics() {
   return metrics;
 }
 
-// The counts the metrics read, derived from a summary.
-nlohmann::json Counts(const nlohmann::json& summary) {
-  nlohmann::json s = summary;
-  const auto& c = summary.value("training", nlohmann::json::object()).value("classifier",
-                                                                             nlohmann::json());
-  const int n = c.is_object() ? c.value("num_examples", 0) : 0;
-  s["regression"]["classifier_n"] = n;
-  s["regression"]["classifier_correct"] =
-      n > 0 ? static_cast<int>(std::lround(c.value("accuracy", 0.0) * n)) : 0;
-  return s;
+using nlohmann::json;
+
+// The value at `pointer`, or null when the path is absent (or runs through a non-container).
+json At(const json& j, const json::json_pointer& pointer) {
+  try {
+    return j.contains(pointer) ? j.at(pointer) : json();
+  } catch (const json::exception&) {  // e.g. a non-numeric index into an array
+    return json();
+  }
 }
 
-int Check(const nlohmann::json& now, const nlohmann::json& base, double confidence) {
+// A metric's counts in a summary or baseline file: absent counts read as 0 of 0 (a run that did
+// not measure the metric, or a baseline from before it existed); anything but two integers with
+// 0 <= successes <= trials is an InputError naming the file and the field.
+struct Counts {
+  int successes{0};
+  int trials{0};
+};
+
+int CountAt(const json& j, const json::json_pointer& pointer, const std::string& source) {
+  const json v = At(j, pointer);
+  if (v.is_null()) return 0;
+  if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000000) {
+    throw InputError(source + ": " + pointer.to_string() + ": must be a count (an integer >= 0), "
+                     "got " + v.dump());
+  }
+  return v.get<int>();
+}
+
+Counts CountsOf(const json& j, const Metric& m, const std::string& source) {
+  const Counts c{CountAt(j, m.successes, source), CountAt(j, m.trials, source)};
+  if (c.successes > c.trials) {
+    throw InputError(source + ": " + m.successes.to_string() + " = " +
+                     std::to_string(c.successes) + " is more than " + m.trials.to_string() +
+                     " = " + std::to_string(c.trials));
+  }
+  return c;
+}
+
+// A run's summary with the classifier's held-out count and correct count added under
+// /regression (the training report gives its size and accuracy).
+json WithClassifierCounts(json summary, const std::string& source) {
+  const json n = At(summary, json::json_pointer("/training/classifier/num_examples"));
+  const json accuracy = At(summary, json::json_pointer("/training/classifier/accuracy"));
+  if (n.is_null()) return summary;
+  if (!n.is_number_integer() || n.get<long long>() < 0 || !accuracy.is_number() ||
+      !(accuracy.get<double>() >= 0.0 && accuracy.get<double>() <= 1.0)) {
+    throw InputError(source + ": /training/classifier: num_examples must be an integer >= 0 and "
+                     "accuracy a number in [0, 1], got " + n.dump() + " and " + accuracy.dump());
+  }
+  summary["regression"]["classifier_n"] = n;
+  summary["regression"]["classifier_correct"] =
+      static_cast<int>(std::lround(accuracy.get<double>() * n.get<double>()));
+  return summary;
+}
+
+int Check(const json& now, const std::string& now_source, const json& base,
+          const std::string& base_source, double confidence) {
+  // Every count is read (and so validated) before the table starts.
+  std::vector<std::pair<Counts, Counts>> counts;
+  for (const Metric& m : Metrics()) {
+    counts.emplace_back(CountsOf(base, m, base_source), CountsOf(now, m, now_source));
+  }
   std::printf("%-38s %16s %16s %16s  %s\n", "metric", "baseline", "now", "allowed >=", "");
   int failures = 0;
-  for (const Metric& m : Metrics()) {
-    const int kb = base.value(m.successes, 0), nb = base.value(m.trials, 0);
-    const int kn = now.value(m.successes, 0), nn = now.value(m.trials, 0);
+  for (std::size_t i = 0; i < Metrics().size(); ++i) {
+    const Metric& m = Metrics()[i];
+    const auto [kb, nb] = counts[i].first;
+    const auto [kn, nn] = counts[i].second;
     if (nb == 0) {
       std::printf("%-38s %16s %9d/%-6d %16s  (no baseline)\n", m.name.c_str(), "-", kn, nn, "-");
       continue;
@@ -91,22 +144,31 @@ void RegisterRegressionCommand(CLI::App& app) {
   cmd->add_option("--summary", o->summary, "summary.json of the run")->required();
   cmd->add_option("--baseline", o->baseline, "baseline file (tests/regression/*.json)")->required();
   cmd->add_flag("--update", o->update, "write the run's counts as the new baseline");
-  cmd->add_option("--confidence", o->confidence, "level of the Wilson interval")
-      ->capture_default_str();
+  cmd->add_option("--confidence", o->confidence, "level of the Wilson interval, in (0, 1)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            char* end = nullptr;
+            const double c = std::strtod(text.c_str(), &end);
+            const bool ok = !text.empty() && *end == '\0' && c > 0.0 && c < 1.0;
+            return ok ? std::string() : "must be a number in (0, 1), got " + text;
+          },
+          "(0, 1)"));
   cmd->callback([o] {
-    const nlohmann::json now = Counts(nlohmann::json::parse(ReadWholeFile(o->summary)));
+    const json now = WithClassifierCounts(ReadJsonFile(o->summary), o->summary);
     if (o->update) {
-      nlohmann::json base;
+      json base;
       for (const Metric& m : Metrics()) {
-        base[m.successes] = now.value(m.successes, 0);
-        base[m.trials] = now.value(m.trials, 0);
+        const Counts c = CountsOf(now, m, o->summary);
+        base[m.successes] = c.successes;
+        base[m.trials] = c.trials;
       }
       WriteFileAtomically(o->baseline, base.dump(2) + "\n");
       std::printf("wrote %s\n", o->baseline.c_str());
       return;
     }
-    const nlohmann::json base = nlohmann::json::parse(ReadWholeFile(o->baseline));
-    if (Check(now, base, o->confidence) > 0) throw CLI::RuntimeError(1);
+    const json base = ReadJsonFile(o->baseline);
+    if (Check(now, o->summary, base, o->baseline, o->confidence) > 0) throw CLI::RuntimeError(1);
   });
 }
 

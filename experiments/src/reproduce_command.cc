@@ -89,7 +89,7 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
                        {"training_objects", ctx.training_objects.size()}};
   const fs::path training = ctx.out_dir / "training_report.json";
   if (fs::exists(training)) {
-    summary["training"] = nlohmann::json::parse(ReadWholeFile(training));
+    summary["training"] = ReadJsonFile(training);
   }
   const fs::path summary_path = ctx.out_dir / "summary.json";
   WriteFileAtomically(summary_path, summary.dump(2) + "\n");
@@ -112,7 +112,7 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
 
 // One line on stdout: the headline figures of the run.
 void PrintHeadline(const PipelineContext& ctx) {
-  const nlohmann::json s = nlohmann::json::parse(ReadWholeFile(ctx.out_dir / "summary.json"));
+  const nlohmann::json s = ReadJsonFile(ctx.out_dir / "summary.json");
   nlohmann::json headline = {{"out", ctx.out_dir.string()},
                              {"objects", ctx.library->using_stand_ins() ? "stand-ins" : "ycb"},
                              {"with", s["table1"]["with"]["total"]},
@@ -168,7 +168,7 @@ void RegisterReproduceCommands(CLI::App& app) {
   train->callback([train_options] {
     const PipelineContext ctx = MakeContext(*train_options);
     TrainStage(ctx, LearnPrototypesStage(ctx));
-    const auto report = nlohmann::json::parse(ReadWholeFile(ctx.out_dir / "training_report.json"));
+    const auto report = ReadJsonFile(ctx.out_dir / "training_report.json");
     std::printf("%s\n", report.dump().c_str());
   });
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "grasp/common/atomic_file.h"
 #include "summary.h"
 #include "trial_log.h"
 

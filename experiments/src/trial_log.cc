@@ -5,23 +5,14 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 
 namespace grasp::cli {
 namespace {
 
 std::string ErrnoText() { return std::strerror(errno); }
-
-std::string ReadWholeFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 nlohmann::json ParseLine(const std::filesystem::path& path, int line_number,
                          const std::string& text) {
@@ -50,14 +41,6 @@ void AddUnique(std::map<std::string, nlohmann::json>& trials, nlohmann::json lin
     throw InputError(where + ": trial \"" + key + "\" disagrees with its earlier line" +
                      (origin != origins.end() ? " in " + origin->second : std::string()));
   }
-}
-
-void FsyncDirectoryOf(const std::filesystem::path& path) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) return;  // Best effort: some filesystems do not allow opening directories.
-  ::fsync(fd);
-  ::close(fd);
 }
 
 void WriteAll(int fd, const std::string& data, const std::filesystem::path& path) {
@@ -111,26 +94,6 @@ void WriteCanonicalFile(const std::filesystem::path& path,
   std::string data;
   for (const auto& [key, line] : trials) data += CanonicalTrial(line).dump() + "\n";
   WriteFileAtomically(path, data);
-}
-
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& data) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(temporary.string() + ": cannot create: " + ErrnoText());
-  try {
-    WriteAll(fd, data, temporary);
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const std::string sync_error = synced ? std::string() : ErrnoText();
-  ::close(fd);
-  if (!synced) throw InputError(temporary.string() + ": fsync failed: " + sync_error);
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    throw InputError(path.string() + ": cannot rename the temporary file: " + ErrnoText());
-  }
-  FsyncDirectoryOf(path);
 }
 
 std::map<std::string, nlohmann::json> MergeTrialFiles(

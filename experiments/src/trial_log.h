@@ -54,11 +54,6 @@ nlohmann::json CanonicalTrial(const nlohmann::json& line);
 void WriteCanonicalFile(const std::filesystem::path& path,
                         const std::map<std::string, nlohmann::json>& trials);
 
-/// Writes `text` to `path` atomically: a temporary file beside it is written, fsync'ed and
-/// renamed over `path`, so a reader never sees a half-written file.
-/// @throws InputError if the file cannot be written.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
-
 /// Merges trial files (logs or canonical files, e.g. one per shard) into one map by key.
 /// Identical duplicates are kept once.
 /// @throws InputError naming both files and the key when two lines of the same key disagree

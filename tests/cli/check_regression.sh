@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `grasp check-regression` on hand-made summaries (docs/regression.md): a rate at or above the
 # lower end of the baseline's 95% Wilson interval passes, one below it fails with exit status 1
-# and a REGRESSION row, and a metric the baseline does not have yet is shown, not checked.
+# and a REGRESSION row, and a metric the baseline does not have yet is shown, not checked. A
+# truncated or ill-typed summary or baseline is bad input: status 2, the file and field named.
 #
 # Usage: bash tests/cli/check_regression.sh path/to/grasp   (ctest does this)
 set -u
@@ -51,6 +52,35 @@ summary 0 >"$TMP/now.json"
   fail "exit status $?, want 0"
 grep -q 'raised p (b2 > a) .*no baseline' "$TMP/out" || fail "no '(no baseline)' row"
 if (( FAILURES == 0 )); then echo "ok   $CASE"; else cat "$TMP/out"; fi
+
+# Bad input is status 2 (not 1, which means a regression), with one error line naming the file
+# and the field, and no table.
+# bad CASE FILE_ARG NEEDLE: FILE_ARG is "summary" or "baseline", the other file is a valid one.
+bad() {
+  CASE=$1
+  local before=$FAILURES
+  if [[ $2 == summary ]]; then
+    "$GRASP" check-regression --summary "$TMP/bad.json" --baseline "$TMP/baseline.json" >"$TMP/out" 2>"$TMP/err"
+  else
+    "$GRASP" check-regression --summary "$TMP/base_summary.json" --baseline "$TMP/bad.json" >"$TMP/out" 2>"$TMP/err"
+  fi
+  local status=$?
+  (( status == 2 )) || fail "exit status $status, want 2"
+  [[ -s $TMP/out ]] && fail "printed a table: $(cat "$TMP/out")"
+  grep -q -- "grasp: error: $TMP/bad.json: .*$3" "$TMP/err" || fail "stderr does not name the file and '$3': $(cat "$TMP/err")"
+  if (( FAILURES == before )); then echo "ok   $CASE: $(cat "$TMP/err")"; fi
+}
+summary 8 | head -c 60 >"$TMP/bad.json"
+bad truncated_summary summary 'not valid JSON'
+summary 8 | sed 's/"raised": 8/"raised": "8"/' >"$TMP/bad.json"
+bad count_is_text summary '/adaption/steps/raised: must be a count'
+summary 8 | sed 's/"accuracy": 0.857142857/"accuracy": 1.5/' >"$TMP/bad.json"
+bad accuracy_above_one summary '/training/classifier'
+python3 -c 'import json,sys; b=json.load(open(sys.argv[1])); b["table1"]["with"]["total"]["stable"]=42; print(json.dumps(b))' \
+  "$TMP/baseline.json" >"$TMP/bad.json"
+bad more_successes_than_trials baseline '/table1/with/total/stable = 42 is more than /table1/with/total/n = 41'
+: >"$TMP/bad.json"
+bad empty_baseline baseline 'not valid JSON'
 
 if (( FAILURES > 0 )); then echo "$FAILURES failure(s)"; exit 1; fi
 echo "all ok"

@@ -11,6 +11,7 @@
 
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
+#include "grasp/common/atomic_file.h"
 #include "summary.h"
 #include "test_utilities/test_utilities.h"
 #include "trial_log.h"

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "predictor_internal.h"
 
@@ -94,11 +95,11 @@ NaivePredictor NaivePredictor::FromJson(const nlohmann::json& j, const std::stri
 }
 
 void NaivePredictor::Save(const std::filesystem::path& path) const {
-  internal::WriteFileAtomically(path, ToJson().dump(1) + "\n");
+  WriteFileAtomically(path, ToJson().dump(1) + "\n");
 }
 
 NaivePredictor NaivePredictor::Load(const std::filesystem::path& path) {
-  return FromJson(internal::ReadJsonFile(path), path.string());
+  return FromJson(ReadJsonFile(path), path.string());
 }
 
 }  // namespace grasp

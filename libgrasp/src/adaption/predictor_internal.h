@@ -74,11 +74,6 @@ nlohmann::json VectorToJson(const Eigen::VectorXd& v);
 Eigen::VectorXd VectorFromJson(const nlohmann::json& j, int size, const std::string& what);
 /// Throws InputError("<what>: ...") if the variances are not all finite and > 0.
 void CheckVariances(const Eigen::VectorXd& v, const std::string& what);
-/// Writes `text` to `path` through a temporary file in the same folder and a rename, so a reader
-/// never sees a partial file. Throws InputError naming the path on failure.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
-/// Parses the JSON file at `path`; throws InputError naming the path if it cannot.
-nlohmann::json ReadJsonFile(const std::filesystem::path& path);
 /// Throws InputError unless j["format"] == format and j["version"] == version.
 void CheckFormat(const nlohmann::json& j, const std::string& format, int version,
                  const std::string& source);

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "predictor_internal.h"
 
@@ -259,11 +260,11 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
 }
 
 void TactilePredictor::Save(const std::filesystem::path& path) const {
-  internal::WriteFileAtomically(path, ToJson().dump(1) + "\n");
+  WriteFileAtomically(path, ToJson().dump(1) + "\n");
 }
 
 TactilePredictor TactilePredictor::Load(const std::filesystem::path& path) {
-  return FromJson(internal::ReadJsonFile(path), path.string());
+  return FromJson(ReadJsonFile(path), path.string());
 }
 
 void to_json(nlohmann::json& j, const PredictorSettings& s) {

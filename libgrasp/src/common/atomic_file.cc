@@ -27,6 +27,14 @@ std::filesystem::path TemporaryPath(const std::filesystem::path& path) {
 
 }  // namespace
 
+void FsyncDirectoryOf(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path tmp = TemporaryPath(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -53,6 +61,7 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     ::unlink(tmp.c_str());
     Fail(path, "cannot rename " + tmp.string() + " into place", err);
   }
+  FsyncDirectoryOf(path);
 }
 
 std::string ReadWholeFile(const std::filesystem::path& path) {
@@ -62,6 +71,15 @@ std::string ReadWholeFile(const std::filesystem::path& path) {
   text << in.rdbuf();
   if (in.bad()) throw InputError(path.string() + ": read failed");
   return text.str();
+}
+
+nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
+  const std::string text = ReadWholeFile(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
+    throw InputError(path.string() + ": not valid JSON (truncated or corrupt?): " + e.what());
+  }
 }
 
 }  // namespace grasp

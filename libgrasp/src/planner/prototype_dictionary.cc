@@ -1,12 +1,11 @@
 #include "grasp/planner/prototype_dictionary.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
-#include <system_error>
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 
 namespace grasp {
@@ -99,33 +98,11 @@ PrototypeDictionary PrototypeDictionary::FromJson(const nlohmann::json& j,
 }
 
 void PrototypeDictionary::Save(const std::filesystem::path& path) const {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string() + ": cannot open for writing");
-    out << ToJson().dump(1) << '\n';
-    out.flush();
-    if (!out) throw InputError(path.string() + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path.string() + ": cannot replace the file: " + reason);
-  }
+  WriteFileAtomically(path, ToJson().dump(1) + "\n");
 }
 
 PrototypeDictionary PrototypeDictionary::Load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the prototype dictionary");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + ": not valid JSON: " + e.what());
-  }
-  return FromJson(j, path.string());
+  return FromJson(ReadJsonFile(path), path.string());
 }
 
 }  // namespace grasp

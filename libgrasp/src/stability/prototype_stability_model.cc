@@ -166,14 +166,7 @@ void PrototypeStabilityModel::Save(const std::filesystem::path& path) const {
 }
 
 PrototypeStabilityModel PrototypeStabilityModel::Load(const std::filesystem::path& path) {
-  const std::string text = ReadWholeFile(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
-    throw InputError(path.string() + ": not valid JSON (truncated or corrupt?): " + e.what());
-  }
-  return FromJson(j, path.string());
+  return FromJson(ReadJsonFile(path), path.string());
 }
 
 }  // namespace grasp
