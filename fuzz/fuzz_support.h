@@ -17,7 +17,9 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <typeinfo>
+#include <vector>
 
 #include <unistd.h>
 
@@ -44,12 +46,26 @@ inline std::string_view AsText(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }
 
-/// A per-process scratch file `grasp_fuzz_<pid><suffix>` in the temporary directory, rewritten
-/// with each input: the loaders under test read files, not buffers.
+/// `grasp_fuzz_<pid><suffix>` in the temporary directory, removed (with its contents, if a
+/// folder) when the process exits normally, as libFuzzer does at the end of -max_total_time.
+/// Call once per suffix: each call registers one removal.
+inline std::filesystem::path ScratchPath(const std::string& suffix) {
+  static std::vector<std::filesystem::path> paths;
+  if (paths.empty()) {
+    std::atexit([] {
+      std::error_code ignored;
+      for (const auto& p : paths) std::filesystem::remove_all(p, ignored);
+    });
+  }
+  paths.push_back(std::filesystem::temp_directory_path() /
+                  ("grasp_fuzz_" + std::to_string(::getpid()) + suffix));
+  return paths.back();
+}
+
+/// A per-process scratch file ScratchPath(suffix), rewritten with each input: the loaders under
+/// test read files, not buffers.
 inline std::filesystem::path WriteScratchFile(std::string_view bytes, const std::string& suffix) {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("grasp_fuzz_" + std::to_string(::getpid()) + suffix);
+  static const std::filesystem::path path = ScratchPath(suffix);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();

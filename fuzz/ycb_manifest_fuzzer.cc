@@ -14,7 +14,6 @@
 #include <set>
 #include <string>
 
-#include <unistd.h>
 
 #include "fuzz_support.h"
 #include "grasp_sim/ycb_manifest.h"
@@ -26,7 +25,7 @@ namespace fs = std::filesystem;
 // The scratch mirror, created once per process.
 const fs::path& MirrorDir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("grasp_fuzz_ycb_" + std::to_string(::getpid()));
+    const fs::path d = grasp::fuzz::ScratchPath("_ycb");
     fs::create_directories(d / "obj");
     for (const char* mesh : {"obj/textured.obj", "obj/textured_coacd_0.stl"}) {
       std::ofstream(d / mesh).put('\n');

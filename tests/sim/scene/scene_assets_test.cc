@@ -1,5 +1,4 @@
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -7,6 +6,7 @@
 #include "grasp/common/error.h"
 #include "grasp_sim/grasp_scene.h"
 #include "grasp_sim/hand.h"
+#include "test_utilities/object_test_utilities.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {
@@ -17,12 +17,10 @@ using grasp::testing::SourceDir;
 
 fs::path Assets() { return SourceDir() / "assets"; }
 
-// Writes `text` as a scene config in a fresh temporary directory and returns its path.
-fs::path WriteSceneYaml(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("grasp_scene_assets_test_" + name);
-  fs::create_directories(dir);
-  const fs::path file = dir / "scene.yaml";
-  std::ofstream(file) << text;
+// Writes `text` as scene.yaml in `dir` (the test's scratch folder) and returns its path.
+fs::path WriteSceneYaml(const grasp::testing::ScopedTempDir& dir, const std::string& text) {
+  const fs::path file = dir.path() / "scene.yaml";
+  grasp::testing::WriteTextFile(file, text);
   return file;
 }
 
@@ -63,34 +61,40 @@ TEST(SceneAssets, ActuatorForOpeningInvertsTheKinematics) {
 }
 
 TEST(SceneAssets, RejectsAMissingField) {
+  const grasp::testing::ScopedTempDir dir;
   const fs::path file = WriteSceneYaml(
-      "missing", "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-                 "  drop_height_m: 0.002\n" + kCalibration);
+      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+           "  drop_height_m: 0.002\n" + kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.settle_time_s");
 }
 
 TEST(SceneAssets, RejectsANegativeValueNamingIt) {
+  const grasp::testing::ScopedTempDir dir;
   const fs::path file = WriteSceneYaml(
-      "negative", "placement:\n  x_range_m: -0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-                  "  drop_height_m: 0.002\n  settle_time_s: 0.5\n" + kCalibration);
+      dir, "placement:\n  x_range_m: -0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n" + kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.x_range_m");
 }
 
 TEST(SceneAssets, RejectsAMaximumSettleTimeBelowTheMinimum) {
+  const grasp::testing::ScopedTempDir dir;
   const fs::path file = WriteSceneYaml(
-      "settle", "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-                "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  max_settle_time_s: 0.2\n"
-                "  rest_linear_speed_m_s: 0.005\n  rest_angular_speed_rad_s: 0.1\n  rest_window_s: 0.1\n" +
-                kCalibration);
-  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError,
-                             "field 'placement.max_settle_time_s' = 0.200000 must be >= settle_time_s");
+      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  max_settle_time_s: 0.2\n"
+           "  rest_linear_speed_m_s: 0.005\n  rest_angular_speed_rad_s: 0.1\n"
+           "  rest_window_s: 0.1\n" + kCalibration);
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadWithScene(file), InputError,
+      "field 'placement.max_settle_time_s' = 0.200000 must be >= settle_time_s");
 }
 
 TEST(SceneAssets, RejectsAnUnknownField) {
+  const grasp::testing::ScopedTempDir dir;
   const fs::path file = WriteSceneYaml(
-      "unknown", "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-                 "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" + kCalibration);
-  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "unknown field 'placement.z_range_m'");
+      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" + kCalibration);
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError,
+                             "unknown field 'placement.z_range_m'");
 }
 
 TEST(SceneAssets, RejectsAMissingFileNamingIt) {
