@@ -46,6 +46,7 @@ nlohmann::json PredictionCheck(const TestMethod& method, const StabilityEstimato
     j[p->name()] = {{"rmse_taxels", metrics.rmse_taxels},
                     {"log_likelihood_per_feature", metrics.log_likelihood_per_feature},
                     {"p_predicted", metrics.p_predicted},
+                    {"p_at_mean", metrics.p_at_mean},
                     {"p_truth", metrics.p_truth}};
   }
   return j;

@@ -16,7 +16,7 @@ void GraspAdapterSettings::Validate() const {
                                 " is out of range");
   };
   if (!(stable_threshold >= 0.0 && stable_threshold < 1.0)) fail("stable_threshold", stable_threshold);
-  if (num_samples < 1) fail("num_samples", num_samples);
+  if (num_samples < 0) fail("num_samples", num_samples);
   if (max_iterations < 0) fail("max_iterations", max_iterations);
   if (!(contact_threshold >= 0.0 && contact_threshold < 1.0)) {
     fail("contact_threshold", contact_threshold);
@@ -62,7 +62,12 @@ AdaptionDecision GraspAdapter::Decide(const TactileReading& current, Rng& rng) c
   AdaptionDecision decision;
   decision.predicted_p.reserve(static_cast<std::size_t>(actions_.size()));
   for (const Action& action : actions_.actions()) {
-    const Eigen::MatrixXd x = predictor_.Predict(current, action).SampleFeatures(z);
+    const ReadingPrediction prediction = predictor_.Predict(current, action);
+    if (m == 0) {
+      decision.predicted_p.push_back(classifier_.ProbabilityStable(prediction.mean));
+      continue;
+    }
+    const Eigen::MatrixXd x = prediction.SampleFeatures(z);
     double sum = 0.0;
     for (int i = 0; i < m; ++i) sum += classifier_.ProbabilityStable(x.col(i));
     decision.predicted_p.push_back(sum / m);

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/stats/mean_interval.h"
+
 namespace grasp {
 
 PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
@@ -33,10 +35,15 @@ PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
   metrics.log_likelihood =
       -0.5 * ((2.0 * std::numbers::pi * v).log() + error.array().square() / v).sum();
   metrics.log_likelihood_per_feature = metrics.log_likelihood / static_cast<double>(x.size());
-  const Eigen::MatrixXd samples = prediction.SampleFeatures(m, rng);
-  double sum = 0.0;
-  for (int i = 0; i < m; ++i) sum += classifier.ProbabilityStable(samples.col(i));
-  metrics.p_predicted = sum / m;
+  metrics.p_at_mean = classifier.ProbabilityStable(prediction.mean);
+  if (m < 0) throw std::invalid_argument("EvaluatePrediction: m = " + std::to_string(m) + " < 0");
+  metrics.p_predicted = metrics.p_at_mean;
+  if (m > 0) {
+    const Eigen::MatrixXd samples = prediction.SampleFeatures(m, rng);
+    double sum = 0.0;
+    for (int i = 0; i < m; ++i) sum += classifier.ProbabilityStable(samples.col(i));
+    metrics.p_predicted = sum / m;
+  }
   metrics.p_truth = classifier.ProbabilityStable(x);
   return metrics;
 }
@@ -48,6 +55,7 @@ PredictionSummary EvaluatePredictor(const ReadingPredictor& predictor,
   if (data.empty()) throw std::invalid_argument("EvaluatePredictor: no transitions");
   PredictionSummary s;
   s.predictor = predictor.name();
+  std::vector<double> b1, at_mean, b2;
   for (std::size_t i = 0; i < data.size(); ++i) {
     Rng rng(DeriveSeed(seed, "metrics", i));
     const PredictionMetrics metrics = EvaluatePrediction(
@@ -57,6 +65,10 @@ PredictionSummary EvaluatePredictor(const ReadingPredictor& predictor,
     s.mean_p_predicted += metrics.p_predicted;
     s.mean_p_truth += metrics.p_truth;
     s.mean_abs_p_error += std::abs(metrics.p_predicted - metrics.p_truth);
+    s.mean_abs_p_at_mean_error += std::abs(metrics.p_at_mean - metrics.p_truth);
+    b1.push_back(metrics.p_predicted);
+    at_mean.push_back(metrics.p_at_mean);
+    b2.push_back(metrics.p_truth);
   }
   s.count = static_cast<int>(data.size());
   const double n = static_cast<double>(data.size());
@@ -65,6 +77,9 @@ PredictionSummary EvaluatePredictor(const ReadingPredictor& predictor,
   s.mean_p_predicted /= n;
   s.mean_p_truth /= n;
   s.mean_abs_p_error /= n;
+  s.mean_abs_p_at_mean_error /= n;
+  s.corr_p_predicted_truth = stats::PearsonCorrelation(b1, b2);
+  s.corr_p_at_mean_truth = stats::PearsonCorrelation(at_mean, b2);
   return s;
 }
 
@@ -74,6 +89,7 @@ void to_json(nlohmann::json& j, const PredictionMetrics& m) {
        {"log_likelihood", m.log_likelihood},
        {"log_likelihood_per_feature", m.log_likelihood_per_feature},
        {"p_predicted", m.p_predicted},
+       {"p_at_mean", m.p_at_mean},
        {"p_truth", m.p_truth}};
 }
 
@@ -84,7 +100,10 @@ void to_json(nlohmann::json& j, const PredictionSummary& s) {
        {"mean_log_likelihood_per_feature", s.mean_log_likelihood_per_feature},
        {"mean_p_predicted", s.mean_p_predicted},
        {"mean_p_truth", s.mean_p_truth},
-       {"mean_abs_p_error", s.mean_abs_p_error}};
+       {"mean_abs_p_error", s.mean_abs_p_error},
+       {"mean_abs_p_at_mean_error", s.mean_abs_p_at_mean_error},
+       {"corr_p_predicted_truth", s.corr_p_predicted_truth},
+       {"corr_p_at_mean_truth", s.corr_p_at_mean_truth}};
 }
 
 }  // namespace grasp

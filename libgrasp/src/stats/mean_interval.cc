@@ -57,6 +57,21 @@ double SampleStdDev(const std::vector<double>& values) {
   return std::sqrt(sum_sq / static_cast<double>(values.size() - 1));
 }
 
+double PearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) {
+    throw std::invalid_argument("PearsonCorrelation: " + std::to_string(a.size()) + " and " +
+                                std::to_string(b.size()) + " values");
+  }
+  const double mean_a = Mean(a), mean_b = Mean(b);
+  double ab = 0.0, aa = 0.0, bb = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ab += (a[i] - mean_a) * (b[i] - mean_b);
+    aa += (a[i] - mean_a) * (a[i] - mean_a);
+    bb += (b[i] - mean_b) * (b[i] - mean_b);
+  }
+  return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : 0.0;
+}
+
 ConfidenceInterval MeanTInterval(const std::vector<double>& values, double confidence) {
   CheckValues(values, 2, "MeanTInterval");
   CheckConfidence(confidence, "MeanTInterval");

@@ -58,6 +58,23 @@ TEST(GraspAdapter, PicksTheActionThatCentresTheContact) {
   EXPECT_EQ(Actions()[adapter.Decide(other_side.Read(), rng).best].name, "lateral-8mm");
 }
 
+TEST(GraspAdapter, WithoutSamplesScoresThePredictedMean) {
+  const CentredContactClassifier classifier;
+  GraspAdapterSettings settings = Settings();
+  settings.num_samples = 0;
+  const GraspAdapter adapter(Actions(), Predictor(), classifier, settings);
+  BlobWorld world(0.0068, 0.0, 1);
+  const TactileReading reading = world.Read();
+  Rng rng(5);
+  const AdaptionDecision decision = adapter.Decide(reading, rng);
+  ASSERT_EQ(decision.predicted_p.size(), 4u);
+  for (int k = 0; k < Actions().size(); ++k) {
+    EXPECT_EQ(decision.predicted_p[static_cast<std::size_t>(k)],
+              classifier.ProbabilityStable(Predictor().Predict(reading, Actions()[k]).mean));
+  }
+  EXPECT_EQ(Actions()[decision.best].name, "approach+11mm");
+}
+
 TEST(GraspAdapter, StopsWhenStable) {
   const CentredContactClassifier classifier;  // p = 0.70 at the centre
   int calls = 0;
@@ -144,9 +161,9 @@ TEST(GraspAdapter, SameSeedGivesSameDecisions) {
 TEST(GraspAdapter, BadInputIsReported) {
   const CentredContactClassifier classifier;
   GraspAdapterSettings bad = Settings();
-  bad.num_samples = 0;
+  bad.num_samples = -1;
   GRASP_EXPECT_THROW_MESSAGE(GraspAdapter(Actions(), Predictor(), classifier, bad),
-                             std::invalid_argument, "num_samples = 0");
+                             std::invalid_argument, "num_samples = -1");
   GRASP_EXPECT_THROW_MESSAGE(
       nlohmann::json::parse(R"({"num_samples": 10, "treshold": 0.5})").get<GraspAdapterSettings>(),
       InputError, "unknown key 'treshold'");

@@ -60,6 +60,11 @@ TEST(PredictionMetrics, MatchesTheClosedFormOnASmallCase) {
   EXPECT_DOUBLE_EQ(m.p_truth, classifier.ProbabilityStable(truth.ToFeatureVector()));
   EXPECT_GT(m.p_predicted, 0.0);
   EXPECT_LT(m.p_predicted, 1.0);
+  EXPECT_DOUBLE_EQ(m.p_at_mean, classifier.ProbabilityStable(prediction.mean));
+  // m = 0: no draws, b1 is the estimate at the predicted mean.
+  const PredictionMetrics at_mean = EvaluatePrediction(prediction, truth, classifier, 0, rng);
+  EXPECT_EQ(at_mean.p_predicted, at_mean.p_at_mean);
+  EXPECT_THROW(EvaluatePrediction(prediction, truth, classifier, -1, rng), std::invalid_argument);
 }
 
 TEST(PredictionMetrics, ShiftPredictorBeatsNaiveInTheBlobWorld) {
@@ -82,6 +87,11 @@ TEST(PredictionMetrics, ShiftPredictorBeatsNaiveInTheBlobWorld) {
   EXPECT_LT(2.0 * s.mean_rmse_taxels, n.mean_rmse_taxels);
   EXPECT_GT(s.mean_log_likelihood_per_feature, n.mean_log_likelihood_per_feature + 1.0);
   EXPECT_LT(2.0 * s.mean_abs_p_error, n.mean_abs_p_error);
+  // Ranking: the shift model's estimates follow the truths' (the naive one's cannot: it
+  // predicts the same reading for every action).
+  EXPECT_GT(s.corr_p_predicted_truth, 0.5);
+  EXPECT_GT(s.corr_p_at_mean_truth, 0.5);
+  EXPECT_GT(s.corr_p_at_mean_truth, n.corr_p_at_mean_truth);
 }
 
 TEST(PredictionMetrics, BadInputIsReported) {

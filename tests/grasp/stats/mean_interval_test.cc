@@ -49,6 +49,16 @@ TEST(MeanInterval, ConstantValuesGiveAPointInterval) {
   EXPECT_NEAR(ci.upper, 0.7, kReferenceTolerance);
 }
 
+TEST(MeanInterval, PearsonCorrelationByHand) {
+  // a = (1, 2, 3), b = (2, 4, 5): sums of deviations ab = 3, aa = 2, bb = 14/3.
+  EXPECT_NEAR(PearsonCorrelation({1, 2, 3}, {2, 4, 5}), 3.0 / std::sqrt(2.0 * 14.0 / 3.0), 1e-12);
+  EXPECT_NEAR(PearsonCorrelation({1, 2, 3}, {3, 2, 1}), -1.0, 1e-12);
+  EXPECT_EQ(PearsonCorrelation({1, 2, 3}, {4, 4, 4}), 0.0);  // no spread
+  EXPECT_EQ(PearsonCorrelation({1}, {2}), 0.0);
+  EXPECT_THROW(PearsonCorrelation({1, 2}, {1}), std::invalid_argument);
+  EXPECT_THROW(PearsonCorrelation({}, {}), std::invalid_argument);
+}
+
 TEST(MeanInterval, RejectsBadInput) {
   GRASP_EXPECT_THROW_MESSAGE(MeanTInterval({1.0}), std::invalid_argument, "at least 2");
   GRASP_EXPECT_THROW_MESSAGE(MeanTInterval({1.0, NAN}), std::invalid_argument, "value 1");

@@ -32,7 +32,10 @@ namespace grasp {
 /// Settings of the adaption loop.
 struct GraspAdapterSettings {
   double stable_threshold = 0.5;     ///< stop when p(stable | x_n) > this (paper: 0.5)
-  int num_samples = 100;             ///< m, samples per action (eq. 4)
+  /// m, samples per action (eq. 4); 0 scores the predicted mean reading instead of averaging
+  /// over draws (docs/prediction.md: the draws' independent per-cell noise takes them away
+  /// from every training reading, where the RBF classifier falls back to its bias).
+  int num_samples = 100;
   int max_iterations = 5;            ///< cap on executed actions
   double contact_threshold = 0.02;   ///< a pad is in contact if a taxel exceeds this [0, 1]
   std::uint64_t seed = 0;            ///< base seed of the samples (logged in the result)

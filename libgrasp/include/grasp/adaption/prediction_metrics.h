@@ -24,12 +24,14 @@ struct PredictionMetrics {
   /// the clamping of taxels to [0, 1]; it is a density, so it can be positive.
   double log_likelihood = 0.0;
   double log_likelihood_per_feature = 0.0;  ///< log_likelihood / feature_dim
-  double p_predicted = 0.0;  ///< b1: mean classifier probability over m samples (eq. 4)
+  double p_predicted = 0.0;  ///< b1: mean classifier probability over m samples (eq. 4), or
+                             ///< p_at_mean when m = 0
+  double p_at_mean = 0.0;    ///< classifier probability on the predicted mean (no sampling)
   double p_truth = 0.0;      ///< b2: classifier probability on the true reading
 };
 
 /// Metrics of `prediction` against `truth`. Throws std::invalid_argument if `truth` does not
-/// have the prediction's layout or the classifier's dimension differs, or if m < 1.
+/// have the prediction's layout or the classifier's dimension differs, or if m < 0.
 PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
                                      const TactileReading& truth,
                                      const StabilityEstimator& classifier, int m, Rng& rng);
@@ -43,6 +45,12 @@ struct PredictionSummary {
   double mean_p_predicted = 0.0;     ///< mean b1
   double mean_p_truth = 0.0;         ///< mean b2
   double mean_abs_p_error = 0.0;     ///< mean |b1 - b2|
+  double mean_abs_p_at_mean_error = 0.0;  ///< mean |p_at_mean - b2|
+  /// Pearson correlation over the transitions of b1 with b2, and of p_at_mean with b2: whether
+  /// the estimate of an action ranks actions as their true readings would (0 when either has no
+  /// spread, e.g. a single transition).
+  double corr_p_predicted_truth = 0.0;
+  double corr_p_at_mean_truth = 0.0;
 };
 
 /// Evaluates `predictor` on every transition (prediction from `before` and `action`, truth

@@ -22,6 +22,10 @@ double Mean(const std::vector<double>& values);
 /// @throws std::invalid_argument if `values` is empty.
 double SampleStdDev(const std::vector<double>& values);
 
+/// Pearson correlation of paired values; 0 when either side has no spread (or one pair).
+/// @throws std::invalid_argument if the sizes differ or there are no values.
+double PearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b);
+
 /// Student-t confidence interval for the mean.
 /// @throws std::invalid_argument if fewer than 2 values, a value is not finite, or
 ///         confidence is not in (0, 1).
