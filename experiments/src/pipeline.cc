@@ -141,7 +141,7 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                         "hands/two_finger_adaptive.yaml", "hands/two_finger_adaptive.urdf",
                         "objects/materials.yaml", "objects/test_set.yaml",
                         "objects/training_set.yaml"}) {
-    all += "|" + ReadWholeFile(assets_dir / f);
+    all += "|" + ContentForHash(assets_dir / f);
   }
   std::ostringstream hash;
   hash << std::hex << HashString(all);

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
 
@@ -95,7 +96,65 @@ void Validate(const ReproduceConfig& c, const std::string& where) {
   }
 }
 
+// A YAML tree as text, independent of the file's comments, layout and flow/block style.
+void CanonicalYaml(const YAML::Node& node, std::string& out) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      out += std::to_string(node.Scalar().size()) + ":" + node.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      out += "[";
+      for (const YAML::Node& item : node) {
+        CanonicalYaml(item, out);
+        out += ",";
+      }
+      out += "]";
+      break;
+    case YAML::NodeType::Map:
+      out += "{";
+      for (const auto& entry : node) {
+        CanonicalYaml(entry.first, out);
+        out += "=";
+        CanonicalYaml(entry.second, out);
+        out += ",";
+      }
+      out += "}";
+      break;
+    default:  // Null or Undefined
+      out += "~";
+  }
+}
+
+std::string CanonicalYaml(const YAML::Node& node) {
+  std::string out;
+  CanonicalYaml(node, out);
+  return out;
+}
+
 }  // namespace
+
+std::string ContentForHash(const std::filesystem::path& file) {
+  const std::string text = ReadWholeFile(file);
+  const std::string ext = file.extension().string();
+  if (ext == ".yaml" || ext == ".yml") {
+    try {
+      return CanonicalYaml(YAML::Load(text));
+    } catch (const YAML::Exception& e) {
+      throw InputError(file.string() + ": bad YAML: " + e.what());
+    }
+  }
+  if (ext != ".urdf" && ext != ".xml") return text;
+  std::string content;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t open = text.find("<!--", at);
+    content += text.substr(at, open == std::string::npos ? std::string::npos : open - at);
+    if (open == std::string::npos) break;
+    const std::size_t close = text.find("-->", open + 4);
+    if (close == std::string::npos) throw InputError(file.string() + ": unterminated comment");
+    at = close + 3;
+  }
+  return content;
+}
 
 ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick) {
   std::ifstream in(file);
@@ -118,7 +177,7 @@ ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quic
   Validate(c, where);
   c.source = file.string() + (quick ? " (quick)" : "");
   std::ostringstream hash;
-  hash << std::hex << HashString(text.str() + (quick ? "#quick" : "#full"));
+  hash << std::hex << HashString(CanonicalYaml(root) + (quick ? "#quick" : "#full"));
   c.text_hash = hash.str();
   return c;
 }

@@ -29,8 +29,14 @@ struct ReproduceConfig {
   ActionSetSettings actions;
 
   std::string source;        ///< the file it came from (and "+quick")
-  std::string text_hash;     ///< hash of the file's text and the quick flag (config hash)
+  std::string text_hash;     ///< hash of the file's content (ContentForHash) and the quick flag
 };
+
+/// The content of a config or asset file as far as it shapes results, for the config hash: YAML
+/// re-emitted from its parsed tree and XML without its comments, so editing a comment or the
+/// layout does not stop a run from resuming; any other file as it is. Throws InputError naming
+/// the file if it cannot be read or parsed.
+std::string ContentForHash(const std::filesystem::path& file);
 
 /// Reads `file`; with `quick`, applies its `quick:` block on top. Throws InputError naming the
 /// file and key for a missing file, bad YAML, an unknown key or a value out of range.
