@@ -60,6 +60,13 @@ std::set<std::string> HeldOutObjects(const PipelineContext& ctx) {
   return held;
 }
 
+// The predictors count contact as the adapter does.
+PredictorSettings PredictorSettingsOf(const PipelineContext& ctx) {
+  PredictorSettings s;
+  s.contact_threshold = ctx.config.adaption.contact_threshold;
+  return s;
+}
+
 PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx) {
   PrototypeStabilitySettings s;
   s.seed = DeriveSeed(ctx.config.base_seed, "klr", 0);
@@ -103,8 +110,8 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
   report["test_transitions"] = test_t.size();
   if (!train_t.empty() && !test_t.empty()) {
     const TactileLayout layout = ctx.assets.tactile_layout();
-    const auto shift = TactilePredictor::Train(layout, train_t);
-    const auto naive = NaivePredictor::Train(layout, train_t);
+    const auto shift = TactilePredictor::Train(layout, train_t, PredictorSettingsOf(ctx));
+    const auto naive = NaivePredictor::Train(layout, train_t, PredictorSettingsOf(ctx));
     const StabilityEstimator& pooled = model.ForPrototype(-1);
     const std::uint64_t seed = DeriveSeed(ctx.config.base_seed, "predictor-eval", 0);
     report["predictor"] = {
@@ -144,8 +151,8 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   nlohmann::json report = HeldOutEvaluation(ctx, e);
   models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx));
   const TactileLayout layout = ctx.assets.tactile_layout();
-  models.predictor = TactilePredictor::Train(layout, e.transitions);
-  models.naive = NaivePredictor::Train(layout, e.transitions);
+  models.predictor = TactilePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
+  models.naive = NaivePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   report["final_samples"] = e.samples.size();
   report["final_transitions"] = e.transitions.size();
   WriteFileAtomically(ctx.out_dir / "training_report.json", report.dump(2) + "\n");

@@ -62,15 +62,8 @@ AdaptionDecision GraspAdapter::Decide(const TactileReading& current, Rng& rng) c
   AdaptionDecision decision;
   decision.predicted_p.reserve(static_cast<std::size_t>(actions_.size()));
   for (const Action& action : actions_.actions()) {
-    const ReadingPrediction prediction = predictor_.Predict(current, action);
-    if (m == 0) {
-      decision.predicted_p.push_back(classifier_.ProbabilityStable(prediction.mean));
-      continue;
-    }
-    const Eigen::MatrixXd x = prediction.SampleFeatures(z);
-    double sum = 0.0;
-    for (int i = 0; i < m; ++i) sum += classifier_.ProbabilityStable(x.col(i));
-    decision.predicted_p.push_back(sum / m);
+    decision.predicted_p.push_back(
+        predictor_.Predict(current, action).ExpectedStability(classifier_, z));
   }
   for (int k = 0; k < actions_.size(); ++k) {
     if (decision.best < 0 || decision.predicted_p[k] > decision.best_p) {

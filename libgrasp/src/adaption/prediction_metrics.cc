@@ -35,15 +35,10 @@ PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
   metrics.log_likelihood =
       -0.5 * ((2.0 * std::numbers::pi * v).log() + error.array().square() / v).sum();
   metrics.log_likelihood_per_feature = metrics.log_likelihood / static_cast<double>(x.size());
-  metrics.p_at_mean = classifier.ProbabilityStable(prediction.mean);
   if (m < 0) throw std::invalid_argument("EvaluatePrediction: m = " + std::to_string(m) + " < 0");
-  metrics.p_predicted = metrics.p_at_mean;
-  if (m > 0) {
-    const Eigen::MatrixXd samples = prediction.SampleFeatures(m, rng);
-    double sum = 0.0;
-    for (int i = 0; i < m; ++i) sum += classifier.ProbabilityStable(samples.col(i));
-    metrics.p_predicted = sum / m;
-  }
+  metrics.p_at_mean = prediction.ExpectedStability(classifier, Eigen::MatrixXd(x.size(), 0));
+  metrics.p_predicted = prediction.ExpectedStability(
+      classifier, ReadingPrediction::StandardNormals(static_cast<int>(x.size()), m, rng));
   metrics.p_truth = classifier.ProbabilityStable(x);
   return metrics;
 }

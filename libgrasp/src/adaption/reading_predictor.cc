@@ -37,6 +37,32 @@ void CheckReadingLayout(const TactileReading& reading, const TactileLayout& layo
   if (!reading.proprioception.allFinite()) fail("proprioception is not finite");
 }
 
+Eigen::VectorXd ReadingPrediction::ContactLostFeatures() const {
+  Eigen::VectorXd x = mean;
+  x.head(static_cast<Eigen::Index>(layout.num_pads) * layout.taxels_per_pad()).setZero();
+  return x;
+}
+
+double ReadingPrediction::ExpectedStability(const StabilityEstimator& classifier,
+                                            const Eigen::MatrixXd& z) const {
+  if (z.rows() != mean.size()) {
+    throw std::invalid_argument("ReadingPrediction::ExpectedStability: draws have " +
+                                std::to_string(z.rows()) + " rows, the prediction " +
+                                std::to_string(mean.size()));
+  }
+  double kept = 0.0;
+  if (z.cols() == 0) {
+    kept = classifier.ProbabilityStable(mean);
+  } else {
+    const Eigen::MatrixXd x = SampleFeatures(z);
+    for (Eigen::Index j = 0; j < x.cols(); ++j) kept += classifier.ProbabilityStable(x.col(j));
+    kept /= static_cast<double>(x.cols());
+  }
+  if (p_contact_lost == 0.0) return kept;
+  return (1.0 - p_contact_lost) * kept +
+         p_contact_lost * classifier.ProbabilityStable(ContactLostFeatures());
+}
+
 TactileReading ReadingPrediction::MeanReading() const {
   TactileReading reading = TactileReading::FromFeatureVector(mean, layout);
   reading.X_HP = X_HP;

@@ -98,6 +98,9 @@ void PredictorSettings::Validate() const {
   if (!(prior_samples >= 0.0) || !std::isfinite(prior_samples)) fail("prior_samples", prior_samples);
   if (!(min_variance > 0.0) || !std::isfinite(min_variance)) fail("min_variance", min_variance);
   if (min_entering_cells < 1) fail("min_entering_cells", min_entering_cells);
+  if (!(contact_threshold >= 0.0 && contact_threshold < 1.0)) {
+    fail("contact_threshold", contact_threshold);
+  }
 }
 
 TactilePredictor TactilePredictor::Train(const TactileLayout& layout,
@@ -131,7 +134,25 @@ TactilePredictor TactilePredictor::Train(const TactileLayout& layout,
                                                           settings.min_variance);
   p.proprio_coefficients_ = proprio.coefficients;
   p.proprio_variance_ = proprio.variance;
+
+  for (const Transition& t : data) {
+    if (!t.before.AnyPadInContact(settings.contact_threshold)) continue;
+    ContactLossCount& count = p.contact_loss_[t.action.name];
+    ++count.transitions;
+    count.lost += t.after.AnyPadInContact(settings.contact_threshold) ? 0 : 1;
+  }
   return p;
+}
+
+double TactilePredictor::ContactLossProbability(const std::string& action_name) const {
+  const auto found = contact_loss_.find(action_name);
+  if (found != contact_loss_.end()) return found->second.Probability();
+  ContactLossCount all;
+  for (const auto& [name, count] : contact_loss_) {
+    all.transitions += count.transitions;
+    all.lost += count.lost;
+  }
+  return all.Probability();
 }
 
 double TactilePredictor::TaxelVariance(double level) const {
@@ -174,6 +195,7 @@ ReadingPrediction TactilePredictor::Predict(const TactileReading& current,
   internal::ProprioceptionModel proprio{proprio_coefficients_, proprio_variance_};
   prediction.mean.tail(layout_.num_proprioception) = proprio.Mean(current.proprioception, action.p_H);
   prediction.variance.tail(layout_.num_proprioception) = proprio_variance_;
+  prediction.p_contact_lost = ContactLossProbability(action.name);
   return prediction;
 }
 
@@ -181,6 +203,10 @@ nlohmann::json TactilePredictor::ToJson() const {
   nlohmann::json coefficients = nlohmann::json::array();
   for (Eigen::Index r = 0; r < proprio_coefficients_.rows(); ++r) {
     coefficients.push_back(internal::VectorToJson(proprio_coefficients_.row(r).transpose()));
+  }
+  nlohmann::json contact_loss = nlohmann::json::object();
+  for (const auto& [name, count] : contact_loss_) {
+    contact_loss[name] = {{"transitions", count.transitions}, {"lost", count.lost}};
   }
   return {{"format", kFormat},
           {"version", kVersion},
@@ -193,7 +219,8 @@ nlohmann::json TactilePredictor::ToJson() const {
           {"taxel_variance_by_level", internal::VectorToJson(taxel_variance_)},
           {"proprioception",
            {{"coefficients", std::move(coefficients)},
-            {"variance", internal::VectorToJson(proprio_variance_)}}}};
+            {"variance", internal::VectorToJson(proprio_variance_)}}},
+          {"contact_loss", std::move(contact_loss)}};
 }
 
 namespace {
@@ -256,6 +283,19 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
   p.proprio_variance_ = internal::VectorFromJson(proprio.value("variance", nlohmann::json()), n,
                                                  source + ": proprioception.variance");
   internal::CheckVariances(p.proprio_variance_, source + ": proprioception.variance");
+  for (const auto& [name, count] : ObjectField(j, "contact_loss", source).items()) {
+    const std::string where = source + ": contact_loss." + name;
+    const auto integer = [&](const char* key) {
+      if (!count.is_object() || !count.contains(key) || !count[key].is_number_integer() ||
+          count[key].get<long long>() < 0 || count[key].get<long long>() > 1000000000) {
+        throw InputError(where + ": \"" + key + "\" must be an integer in [0, 1e9]");
+      }
+      return count[key].get<int>();
+    };
+    const ContactLossCount c{integer("transitions"), integer("lost")};
+    if (c.lost > c.transitions) throw InputError(where + ": more lost than transitions");
+    p.contact_loss_[name] = c;
+  }
   return p;
 }
 
@@ -271,7 +311,8 @@ void to_json(nlohmann::json& j, const PredictorSettings& s) {
   j = {{"num_variance_bins", s.num_variance_bins},
        {"prior_samples", s.prior_samples},
        {"min_variance", s.min_variance},
-       {"min_entering_cells", s.min_entering_cells}};
+       {"min_entering_cells", s.min_entering_cells},
+       {"contact_threshold", s.contact_threshold}};
 }
 
 void from_json(const nlohmann::json& j, PredictorSettings& s) {
@@ -294,6 +335,8 @@ void from_json(const nlohmann::json& j, PredictorSettings& s) {
       s.min_variance = value.get<double>();
     } else if (key == "min_entering_cells") {
       s.min_entering_cells = value.get<int>();
+    } else if (key == "contact_threshold") {
+      s.contact_threshold = value.get<double>();
     } else {
       throw InputError("predictor settings: unknown key '" + key + "'");
     }

@@ -69,8 +69,13 @@ TEST(GraspAdapter, WithoutSamplesScoresThePredictedMean) {
   const AdaptionDecision decision = adapter.Decide(reading, rng);
   ASSERT_EQ(decision.predicted_p.size(), 4u);
   for (int k = 0; k < Actions().size(); ++k) {
-    EXPECT_EQ(decision.predicted_p[static_cast<std::size_t>(k)],
-              classifier.ProbabilityStable(Predictor().Predict(reading, Actions()[k]).mean));
+    const ReadingPrediction prediction = Predictor().Predict(reading, Actions()[k]);
+    const double q = prediction.p_contact_lost;
+    EXPECT_GT(q, 0.0);  // Laplace's rule: never 0, even if no training transition lost contact
+    EXPECT_NEAR(decision.predicted_p[static_cast<std::size_t>(k)],
+                (1.0 - q) * classifier.ProbabilityStable(prediction.mean) +
+                    q * classifier.ProbabilityStable(prediction.ContactLostFeatures()),
+                1e-15);
   }
   EXPECT_EQ(Actions()[decision.best].name, "approach+11mm");
 }

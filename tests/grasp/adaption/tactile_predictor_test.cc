@@ -200,6 +200,26 @@ TEST(TactilePredictor, SampleIsClampedAndSeeded) {
   GRASP_EXPECT_THROW_MESSAGE(prediction.Sample(0, a), std::invalid_argument, "m = 0");
 }
 
+TEST(ReadingPrediction, ExpectedStabilityIsEq4MixedWithContactLoss) {
+  testing::BlobWorld world(0.004, 0.0, 3);
+  ReadingPrediction prediction = BlobPredictor().Predict(world.Read(), ActionSet()[0]);
+  prediction.p_contact_lost = 0.25;
+  const testing::CentredContactClassifier classifier;
+  Rng rng(4);
+  const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(
+      static_cast<int>(prediction.mean.size()), 7, rng);
+  const Eigen::MatrixXd x = prediction.SampleFeatures(z);
+  double kept = 0.0;
+  for (Eigen::Index j = 0; j < x.cols(); ++j) kept += classifier.ProbabilityStable(x.col(j));
+  const double lost = classifier.ProbabilityStable(prediction.ContactLostFeatures());
+  EXPECT_NEAR(prediction.ExpectedStability(classifier, z), 0.75 * kept / 7 + 0.25 * lost, 1e-15);
+  const Eigen::MatrixXd none(prediction.mean.size(), 0);  // m = 0: the mean itself
+  EXPECT_NEAR(prediction.ExpectedStability(classifier, none),
+              0.75 * classifier.ProbabilityStable(prediction.mean) + 0.25 * lost, 1e-15);
+  GRASP_EXPECT_THROW_MESSAGE(prediction.ExpectedStability(classifier, Eigen::MatrixXd(3, 2)),
+                             std::invalid_argument, "draws have 3 rows");
+}
+
 TEST(ReadingPrediction, StandardNormalsHaveUnitMoments) {
   Rng rng(12);
   const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(101, 99, rng);  // odd size
@@ -228,6 +248,39 @@ TEST(PredictorSettings, JsonIsChecked) {
   GRASP_EXPECT_THROW_MESSAGE(
       nlohmann::json::parse(R"({"min_entering_cells": 1.5})").get<PredictorSettings>(),
       InputError, "must be an integer");
+}
+
+TEST(TactilePredictor, LearnsHowOftenEachActionLosesContact) {
+  // Blob transitions, with every "approach+11mm" after-reading emptied: the object left the grasp.
+  const ActionSet actions;
+  std::vector<Transition> data = testing::BlobTransitions(actions, 150, 7);
+  int approach = 0;
+  for (Transition& t : data) {
+    if (t.action.name != "approach+11mm") continue;
+    for (auto& pad : t.after.pads) pad.setZero();
+    ++approach;
+  }
+  const TactilePredictor predictor = TactilePredictor::Train(WorldLayout(), data);
+  const ContactLossCount& lost = predictor.contact_loss().at("approach+11mm");
+  EXPECT_EQ(lost.transitions, approach);
+  EXPECT_EQ(lost.lost, approach);
+  EXPECT_DOUBLE_EQ(predictor.ContactLossProbability("approach+11mm"),
+                   (approach + 1.0) / (approach + 2.0));
+  const ContactLossCount& kept = predictor.contact_loss().at("lateral+8mm");
+  EXPECT_EQ(kept.lost, 0);
+  EXPECT_DOUBLE_EQ(predictor.ContactLossProbability("lateral+8mm"),
+                   1.0 / (kept.transitions + 2.0));
+  // An action the data never had: the rate over all of them.
+  int all = 0;
+  for (const auto& [name, count] : predictor.contact_loss()) all += count.transitions;
+  EXPECT_DOUBLE_EQ(predictor.ContactLossProbability("twist"), (approach + 1.0) / (all + 2.0));
+  // The prediction carries it, and eq. 4 mixes in the classifier's view of an empty reading.
+  testing::BlobWorld world(0.0, 0.0, 1);
+  const ReadingPrediction p = predictor.Predict(world.Read(), actions[0]);
+  EXPECT_EQ(p.p_contact_lost, predictor.ContactLossProbability(actions[0].name));
+  EXPECT_TRUE(p.ContactLostFeatures().head(p.layout.num_pads * p.layout.taxels_per_pad()).isZero());
+  EXPECT_EQ(p.ContactLostFeatures().tail(p.layout.num_proprioception),
+            p.mean.tail(p.layout.num_proprioception));
 }
 
 TEST(TactilePredictor, SaveLoadRoundTripIsExact) {
@@ -296,6 +349,20 @@ TEST(TactilePredictor, CorruptFilesAreInputErrors) {
   write(j.dump());
   GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError,
                              "proprioception.variance: has 0 entries, expected 1");
+  j = BlobPredictor().ToJson();
+  j["contact_loss"]["approach+11mm"]["lost"] = 1000;
+  write(j.dump());
+  GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError,
+                             "contact_loss.approach+11mm: more lost than transitions");
+  j = BlobPredictor().ToJson();
+  j["contact_loss"]["approach+11mm"]["transitions"] = -1;
+  write(j.dump());
+  GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError,
+                             "contact_loss.approach+11mm: \"transitions\" must be an integer");
+  j = BlobPredictor().ToJson();
+  j["version"] = 1;  // before the contact-loss counts
+  write(j.dump());
+  GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError, "version 1");
   j = BlobPredictor().ToJson();
   j["format"] = "grasp.naive_predictor";
   write(j.dump());

@@ -26,7 +26,7 @@ struct PredictionMetrics {
   double log_likelihood_per_feature = 0.0;  ///< log_likelihood / feature_dim
   double p_predicted = 0.0;  ///< b1: mean classifier probability over m samples (eq. 4), or
                              ///< p_at_mean when m = 0
-  double p_at_mean = 0.0;    ///< classifier probability on the predicted mean (no sampling)
+  double p_at_mean = 0.0;    ///< the same scoring the predicted mean instead of draws (m = 0)
   double p_truth = 0.0;      ///< b2: classifier probability on the true reading
 };
 

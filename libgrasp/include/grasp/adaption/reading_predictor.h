@@ -12,6 +12,7 @@
 
 #include "grasp/adaption/action_set.h"
 #include "grasp/common/random.h"
+#include "grasp/stability/stability_estimator.h"
 #include "grasp/tactile/tactile_reading.h"
 
 namespace grasp {
@@ -24,13 +25,24 @@ struct Transition {
   TactileReading after;
 };
 
-/// A diagonal Gaussian over the feature vector x (TactileReading::ToFeatureVector order: pad 0
-/// row-major, pad 1, ..., proprioception).
+/// The distribution of the next feature vector x (TactileReading::ToFeatureVector order: pad 0
+/// row-major, pad 1, ..., proprioception): with probability p_contact_lost the action loses
+/// contact (the object slides or rolls away, which a model of a still object cannot represent)
+/// and x is ContactLostFeatures(); otherwise x follows a diagonal Gaussian (mean, variance).
 struct ReadingPrediction {
   TactileLayout layout;                ///< shape of the predicted reading
-  Eigen::VectorXd mean;                ///< E[x_{n+1}], taxels in [0, 1]
-  Eigen::VectorXd variance;            ///< Var[x_{n+1}] per feature, > 0
+  Eigen::VectorXd mean;                ///< E[x_{n+1}] if contact is kept, taxels in [0, 1]
+  Eigen::VectorXd variance;            ///< Var[x_{n+1}] per feature if contact is kept, > 0
   std::vector<Eigen::Isometry3d> X_HP;  ///< pad poses of the prediction (those of x_n)
+  double p_contact_lost = 0.0;         ///< probability that no pad is in contact afterwards
+
+  /// x when contact is lost: every taxel 0, proprioception as in `mean`.
+  Eigen::VectorXd ContactLostFeatures() const;
+  /// Eq. 4, p(stable | alpha): the classifier averaged over the Gaussian draws for standard
+  /// normals z (feature_dim x m, e.g. from StandardNormals; m = 0 scores `mean` itself), mixed
+  /// with the contact-lost reading: (1 - p_contact_lost) avg_j p(x_j) + p_contact_lost p(x_lost).
+  /// Throws std::invalid_argument if z.rows() != feature_dim.
+  double ExpectedStability(const StabilityEstimator& classifier, const Eigen::MatrixXd& z) const;
 
   /// The mean as a reading (pad poses X_HP).
   TactileReading MeanReading() const;

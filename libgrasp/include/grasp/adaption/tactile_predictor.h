@@ -17,8 +17,15 @@
 /// whose source point lies u in [0, 1] taxels outside the grid is the mixture (1-u) known + u
 /// entering: mean (1-u) m_k + u m_e, variance (1-u) v(m_k) + u v_e + u (1-u) (m_k - m_e)^2.
 /// Proprioception: x' = x + C [1, p_H] with per-joint residual variance, C by least squares.
+///
+/// Contact loss: an action may push or roll the object out of the grasp, which no model of a
+/// still object predicts. So each prediction also carries p_contact_lost for its action: of the
+/// training transitions of that action that started with a pad in contact, the fraction that
+/// ended with none, by Laplace's rule (lost + 1) / (transitions + 2); an action name absent from
+/// the training data gets the rate over all actions.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,6 +42,8 @@ struct PredictorSettings {
   double prior_samples = 20.0;     ///< pseudo-counts pulling a bin's variance to the pooled one
   double min_variance = 1e-6;      ///< floor of every learned variance [normalised units^2]
   int min_entering_cells = 10;     ///< fewer fully entering cells in the data: InputError
+  double contact_threshold = 0.02;  ///< a pad is in contact if a taxel exceeds this (as the
+                                    ///< adapter's), for the contact-loss counts
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -45,6 +54,14 @@ struct EnteringModel {
   double intercept = 0.0;  ///< mean of an entering cell next to an empty edge
   double slope = 0.0;      ///< dependence on the nearest in-grid value of the current image
   double variance = 1.0;   ///< residual variance
+};
+
+/// Training transitions of one action that started in contact, and how many lost it.
+struct ContactLossCount {
+  int transitions = 0;
+  int lost = 0;
+  /// (lost + 1) / (transitions + 2).
+  double Probability() const { return (lost + 1.0) / (transitions + 2.0); }
 };
 
 /// The shift predictor; immutable after Train/Load, thread-safe.
@@ -71,6 +88,10 @@ class TactilePredictor final : public ReadingPredictor {
   /// P x 4 matrix C of delta proprioception = C [1, p_H].
   const Eigen::MatrixXd& proprioception_coefficients() const { return proprio_coefficients_; }
   const Eigen::VectorXd& proprioception_variance() const { return proprio_variance_; }
+  /// p_contact_lost of a prediction for the action named `action_name`.
+  double ContactLossProbability(const std::string& action_name) const;
+  /// Contact-loss counts by action name.
+  const std::map<std::string, ContactLossCount>& contact_loss() const { return contact_loss_; }
 
   /// Versioned JSON ({"format": "grasp.tactile_predictor", "version": 1, ...}).
   nlohmann::json ToJson() const;
@@ -82,7 +103,7 @@ class TactilePredictor final : public ReadingPredictor {
   static TactilePredictor Load(const std::filesystem::path& path);
 
   static constexpr const char* kFormat = "grasp.tactile_predictor";
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;  ///< 2: contact-loss counts
 
  private:
   TactilePredictor() = default;
@@ -93,6 +114,7 @@ class TactilePredictor final : public ReadingPredictor {
   Eigen::VectorXd taxel_variance_;
   Eigen::MatrixXd proprio_coefficients_;
   Eigen::VectorXd proprio_variance_;
+  std::map<std::string, ContactLossCount> contact_loss_;
 };
 
 void to_json(nlohmann::json& j, const PredictorSettings& settings);
