@@ -283,8 +283,10 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
   p.proprio_variance_ = internal::VectorFromJson(proprio.value("variance", nlohmann::json()), n,
                                                  source + ": proprioception.variance");
   internal::CheckVariances(p.proprio_variance_, source + ": proprioception.variance");
-  for (const auto& [name, count] : ObjectField(j, "contact_loss", source).items()) {
-    const std::string where = source + ": contact_loss." + name;
+  for (const auto& entry : ObjectField(j, "contact_loss", source).items()) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda.
+    const nlohmann::json& count = entry.value();
+    const std::string where = source + ": contact_loss." + entry.key();
     const auto integer = [&](const char* key) {
       if (!count.is_object() || !count.contains(key) || !count[key].is_number_integer() ||
           count[key].get<long long>() < 0 || count[key].get<long long>() > 1000000000) {
@@ -294,7 +296,7 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
     };
     const ContactLossCount c{integer("transitions"), integer("lost")};
     if (c.lost > c.transitions) throw InputError(where + ": more lost than transitions");
-    p.contact_loss_[name] = c;
+    p.contact_loss_[entry.key()] = c;
   }
   return p;
 }
