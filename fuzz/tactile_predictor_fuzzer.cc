@@ -35,6 +35,11 @@ void Exercise(const Predictor& predictor) {
   grasp::fuzz::Check(prediction.mean.allFinite(), predictor.name() + ": non-finite mean");
   grasp::fuzz::Check(prediction.variance.allFinite() && (prediction.variance.array() > 0.0).all(),
                      predictor.name() + ": variance not finite and positive");
+  // Unknown action names too: the rate over all actions.
+  for (const char* name : {"approach+11mm", "no such action"}) {
+    const double q = predictor.Predict(reading, {name, action.p_H}).p_contact_lost;
+    grasp::fuzz::Check(q >= 0.0 && q < 1.0, predictor.name() + ": p_contact_lost outside [0, 1)");
+  }
   const nlohmann::json j = predictor.ToJson();
   grasp::fuzz::Check(Predictor::FromJson(j, "round trip").ToJson() == j,
                      predictor.name() + ": ToJson -> FromJson -> ToJson changed the model");

@@ -147,12 +147,12 @@ TactilePredictor TactilePredictor::Train(const TactileLayout& layout,
 double TactilePredictor::ContactLossProbability(const std::string& action_name) const {
   const auto found = contact_loss_.find(action_name);
   if (found != contact_loss_.end()) return found->second.Probability();
-  ContactLossCount all;
+  double transitions = 0.0, lost = 0.0;  // sums of up to 1e9 per action: not in an int
   for (const auto& [name, count] : contact_loss_) {
-    all.transitions += count.transitions;
-    all.lost += count.lost;
+    transitions += count.transitions;
+    lost += count.lost;
   }
-  return all.Probability();
+  return (lost + 1.0) / (transitions + 2.0);
 }
 
 double TactilePredictor::TaxelVariance(double level) const {

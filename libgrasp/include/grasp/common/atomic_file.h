@@ -15,8 +15,9 @@
 namespace grasp {
 
 /// Writes `contents` to `path` atomically (temp file + fsync + rename + fsync of the directory,
-/// so the rename itself survives a power cut). The parent directory must exist. Throws InputError naming `path` when the temporary cannot be created, written or renamed;
-/// the temporary is removed on failure.
+/// so the rename itself survives a power cut). The parent directory must exist. Throws
+/// InputError naming `path` when the temporary cannot be created, written or renamed; the
+/// temporary is removed on failure.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 /// Flushes the directory entry of `path` to disk (after creating or renaming a file in it). Best
