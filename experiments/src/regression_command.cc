@@ -54,14 +54,14 @@ json At(const json& j, const json::json_pointer& pointer) {
   }
 }
 
-// A metric's counts in a summary or baseline file: absent counts read as 0 of 0 (a run that did
-// not measure the metric, or a baseline from before it existed); anything but two integers with
-// 0 <= successes <= trials is an InputError naming the file and the field.
+// A metric's counts in a summary or baseline file.
 struct Counts {
   int successes{0};
   int trials{0};
 };
 
+// Absent counts read as 0 (a run that did not measure the metric, or a baseline from before it
+// existed); anything but an integer in [0, 1e9] is an InputError naming the file and the field.
 int CountAt(const json& j, const json::json_pointer& pointer, const std::string& source) {
   const json v = At(j, pointer);
   if (v.is_null()) return 0;
@@ -72,6 +72,7 @@ int CountAt(const json& j, const json::json_pointer& pointer, const std::string&
   return v.get<int>();
 }
 
+// Both counts of `m`; successes > trials is an InputError too.
 Counts CountsOf(const json& j, const Metric& m, const std::string& source) {
   const Counts c{CountAt(j, m.successes, source), CountAt(j, m.trials, source)};
   if (c.successes > c.trials) {

@@ -1,6 +1,5 @@
 #include "reproduce_config.h"
 
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -157,13 +156,9 @@ std::string ContentForHash(const std::filesystem::path& file) {
 }
 
 ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the reproduce config");
-  std::stringstream text;
-  text << in.rdbuf();
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(ReadWholeFile(file));
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ": bad YAML: " + e.what());
   }

@@ -15,23 +15,25 @@ namespace {
 using grasp::testing::ScopedTempDir;
 using grasp::testing::WriteTextFile;
 
+// ContentForHash of `text` written as `name` in `dir`.
+std::string ContentOf(const ScopedTempDir& dir, const std::string& name, const std::string& text) {
+  WriteTextFile(dir.path() / name, text);
+  return ContentForHash(dir.path() / name);
+}
+
 TEST(ContentForHash, IgnoresYamlCommentsAndLayoutButNotValues) {
   const ScopedTempDir dir;
-  WriteTextFile(dir.path() / "a.yaml", "x: 1   # metres\ny: [1, 2]\n");
-  WriteTextFile(dir.path() / "b.yaml", "# a header comment\nx: 1\ny:\n  - 1\n  - 2\n");
-  WriteTextFile(dir.path() / "c.yaml", "x: 2\ny: [1, 2]\n");
-  EXPECT_EQ(ContentForHash(dir.path() / "a.yaml"), ContentForHash(dir.path() / "b.yaml"));
-  EXPECT_NE(ContentForHash(dir.path() / "a.yaml"), ContentForHash(dir.path() / "c.yaml"));
+  const std::string flow = ContentOf(dir, "a.yaml", "x: 1   # metres\ny: [1, 2]\n");
+  EXPECT_EQ(ContentOf(dir, "b.yaml", "# a header comment\nx: 1\ny:\n  - 1\n  - 2\n"), flow);
+  EXPECT_NE(ContentOf(dir, "c.yaml", "x: 2\ny: [1, 2]\n"), flow);
 }
 
 TEST(ContentForHash, IgnoresXmlCommentsOnly) {
   const ScopedTempDir dir;
-  WriteTextFile(dir.path() / "a.urdf", "<!-- v1 --><robot name=\"r\"/>\n");
-  WriteTextFile(dir.path() / "b.urdf", "<!-- v2, longer --><robot name=\"r\"/><!---->\n");
-  WriteTextFile(dir.path() / "c.urdf", "<robot name=\"s\"/>\n");
-  EXPECT_EQ(ContentForHash(dir.path() / "a.urdf"), "<robot name=\"r\"/>\n");
-  EXPECT_EQ(ContentForHash(dir.path() / "a.urdf"), ContentForHash(dir.path() / "b.urdf"));
-  EXPECT_NE(ContentForHash(dir.path() / "a.urdf"), ContentForHash(dir.path() / "c.urdf"));
+  const std::string robot = ContentOf(dir, "a.urdf", "<!-- v1 --><robot name=\"r\"/>\n");
+  EXPECT_EQ(robot, "<robot name=\"r\"/>\n");
+  EXPECT_EQ(ContentOf(dir, "b.urdf", "<!-- v2, longer --><robot name=\"r\"/><!---->\n"), robot);
+  EXPECT_NE(ContentOf(dir, "c.urdf", "<robot name=\"s\"/>\n"), robot);
 }
 
 TEST(ContentForHash, BadFilesAreInputErrorsNamingThem) {

@@ -89,8 +89,8 @@ TEST(PredictionMetrics, ShiftPredictorBeatsNaiveInTheBlobWorld) {
   EXPECT_LT(2.0 * s.mean_abs_p_error, n.mean_abs_p_error);
   // Ranking: the shift model's estimates follow the truths' (the naive one's cannot: it
   // predicts the same reading for every action).
-  EXPECT_GT(s.corr_p_predicted_truth, 0.5);
-  EXPECT_GT(s.corr_p_at_mean_truth, 0.5);
+  EXPECT_GT(s.corr_p_predicted_truth, 0.9);  // measured 0.98
+  EXPECT_GT(s.corr_p_at_mean_truth, 0.9);    // measured 0.997
   EXPECT_GT(s.corr_p_at_mean_truth, n.corr_p_at_mean_truth);
 }
 

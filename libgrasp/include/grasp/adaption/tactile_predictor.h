@@ -93,7 +93,7 @@ class TactilePredictor final : public ReadingPredictor {
   /// Contact-loss counts by action name.
   const std::map<std::string, ContactLossCount>& contact_loss() const { return contact_loss_; }
 
-  /// Versioned JSON ({"format": "grasp.tactile_predictor", "version": 1, ...}).
+  /// Versioned JSON ({"format": "grasp.tactile_predictor", "version": kVersion, ...}).
   nlohmann::json ToJson() const;
   /// Throws InputError naming `source` and the field on a malformed or wrong-version model.
   static TactilePredictor FromJson(const nlohmann::json& j, const std::string& source);
