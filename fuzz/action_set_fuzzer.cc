@@ -31,14 +31,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         grasp::fuzz::Check(names.insert(a.name).second, "ActionSet: duplicate name " + a.name);
       }
     } catch (const std::exception& e) {
-      grasp::fuzz::Finding(std::string("ActionSet rejects settings from_json accepted: ") + e.what());
+      grasp::fuzz::Finding(std::string("ActionSet rejects settings from_json accepted: ") +
+                           e.what());
     }
     const nlohmann::json out = settings;
     grasp::fuzz::Check(nlohmann::json(out.get<grasp::ActionSetSettings>()) == out,
                        "ActionSetSettings: round trip changed the settings");
   }
   grasp::PredictorSettings predictor;
-  if (grasp::fuzz::AcceptsOrRejectsCleanly([&] { predictor = j.get<grasp::PredictorSettings>(); })) {
+  if (grasp::fuzz::AcceptsOrRejectsCleanly(
+          [&] { predictor = j.get<grasp::PredictorSettings>(); })) {
     grasp::fuzz::Check(nlohmann::json(nlohmann::json(predictor).get<grasp::PredictorSettings>()) ==
                            nlohmann::json(predictor),
                        "PredictorSettings: round trip changed the settings");

@@ -32,8 +32,8 @@ void CheckProbability(const grasp::StabilityEstimator& estimator, const Eigen::V
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using grasp::PrototypeStabilityModel;
-  const auto path = grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size),
-                                                  ".stability_model.json");
+  const auto path =
+      grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size), ".stability_model.json");
   std::optional<PrototypeStabilityModel> model;
   const bool accepted = grasp::fuzz::AcceptsOrRejectsCleanly(
       [&] { model.emplace(PrototypeStabilityModel::Load(path)); }, path.string());
@@ -41,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   if (model->feature_dim() <= kMaxEvaluatedDim) {
     const Eigen::VectorXd x = Eigen::VectorXd::Zero(model->feature_dim());
-    for (const auto& info : model->prototypes()) CheckProbability(model->ForPrototype(info.id), x, info.id);
+    for (const auto& info : model->prototypes())
+      CheckProbability(model->ForPrototype(info.id), x, info.id);
     CheckProbability(model->pooled(), x, -1);
   }
   const nlohmann::json j = model->ToJson();

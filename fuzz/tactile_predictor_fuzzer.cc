@@ -48,16 +48,16 @@ void Exercise(const Predictor& predictor) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto path = grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size),
-                                                  ".predictor.json");
+  const auto path =
+      grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size), ".predictor.json");
   std::optional<grasp::TactilePredictor> shift;
-  if (grasp::fuzz::AcceptsOrRejectsCleanly([&] { shift.emplace(grasp::TactilePredictor::Load(path)); },
-                                           path.string())) {
+  if (grasp::fuzz::AcceptsOrRejectsCleanly(
+          [&] { shift.emplace(grasp::TactilePredictor::Load(path)); }, path.string())) {
     Exercise(*shift);
   }
   std::optional<grasp::NaivePredictor> naive;
-  if (grasp::fuzz::AcceptsOrRejectsCleanly([&] { naive.emplace(grasp::NaivePredictor::Load(path)); },
-                                           path.string())) {
+  if (grasp::fuzz::AcceptsOrRejectsCleanly(
+          [&] { naive.emplace(grasp::NaivePredictor::Load(path)); }, path.string())) {
     Exercise(*naive);
   }
   return 0;

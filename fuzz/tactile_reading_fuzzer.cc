@@ -39,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                            nlohmann::json(back)["proprioception"] == out["proprioception"],
                        "TactileReading: to_json -> from_json changed the taxels");
     for (std::size_t k = 0; k < back.X_HP.size(); ++k) {
-      const double error = (back.X_HP[k].matrix() - reading->X_HP[k].matrix()).cwiseAbs().maxCoeff();
+      const double error =
+          (back.X_HP[k].matrix() - reading->X_HP[k].matrix()).cwiseAbs().maxCoeff();
       grasp::fuzz::Check(error <= kPoseRoundTripTolerance,
                          "TactileReading: pose " + std::to_string(k) + " moved by " +
                              std::to_string(error) + " in a JSON round trip");

@@ -20,8 +20,8 @@ constexpr const char* kSource = "fuzz_hand.urdf";
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(grasp::fuzz::AsText(data, size));
   grasp::sim::HandDescription hand;
-  if (!grasp::fuzz::AcceptsOrRejectsCleanly([&] { hand = grasp::sim::ParseHandUrdf(text, kSource); },
-                                            kSource)) {
+  if (!grasp::fuzz::AcceptsOrRejectsCleanly(
+          [&] { hand = grasp::sim::ParseHandUrdf(text, kSource); }, kSource)) {
     return 0;
   }
   grasp::fuzz::Check(hand.links.size() == hand.joints.size() + 1, "links != joints + 1");

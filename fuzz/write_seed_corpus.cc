@@ -108,10 +108,15 @@ void ActionSets(const fs::path& dir) {
   Put(dir, "valid_custom.json", json(custom).dump() + "\n");
   Put(dir, "valid_predictor_settings.json", json(grasp::PredictorSettings{}).dump() + "\n");
   PutBrokenJson(dir, json(custom).dump());
-  Put(dir, "bad_negative_step.json", R"({"approach_step_m": -0.01})" "\n");
-  Put(dir, "bad_unknown_key.json", R"({"approach_step": 0.01})" "\n");
+  Put(dir, "bad_negative_step.json",
+      R"({"approach_step_m": -0.01})"
+      "\n");
+  Put(dir, "bad_unknown_key.json",
+      R"({"approach_step": 0.01})"
+      "\n");
   Put(dir, "bad_duplicate_name.json",
-      R"({"custom_actions": [{"name": "a", "p_H": [0, 0, 0.01]}, {"name": "a", "p_H": [0, 0.01, 0]}]})" "\n");
+      R"({"custom_actions": [{"name": "a", "p_H": [0, 0, 0.01]}, {"name": "a", "p_H": [0, 0.01, 0]}]})"
+      "\n");
 }
 
 void CameraConfigs(const fs::path& source, const fs::path& dir) {

@@ -14,7 +14,6 @@
 #include <set>
 #include <string>
 
-
 #include "fuzz_support.h"
 #include "grasp_sim/ycb_manifest.h"
 

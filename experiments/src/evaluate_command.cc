@@ -72,7 +72,8 @@ std::vector<std::pair<int, stats::ClassificationSummary>> PerPrototype(const nlo
     }
     rows.emplace_back(id, stats::SummaryFromJson(value, where + ": per_prototype." + key));
   }
-  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(rows.begin(), rows.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   return rows;
 }
 
@@ -111,7 +112,8 @@ void Evaluate(const EvaluateOptions& o) {
   std::printf("\n%-13s %5s %7s %9s %8s %8s %8s\n", "", "n", "stable", "accuracy", "ROC AUC",
               "Brier", "ECE");
   std::printf("%s", Row("overall", *overall).c_str());
-  for (const auto& [id, s] : per) std::printf("%s", Row("prototype " + std::to_string(id), s).c_str());
+  for (const auto& [id, s] : per)
+    std::printf("%s", Row("prototype " + std::to_string(id), s).c_str());
   std::printf("(accuracy at p >= 0.5; ECE over %zu equal-width bins)\n\n",
               overall->reliability.size());
   std::printf("%s", overall->ToString("reliability, overall").c_str());
@@ -127,10 +129,12 @@ void Evaluate(const EvaluateOptions& o) {
 void RegisterEvaluateCommand(CLI::App& app) {
   auto options = std::make_shared<EvaluateOptions>();
   auto* cmd = app.add_subcommand(
-      "evaluate", "Print the held-out evaluation of the stability classifiers that grasp train "
-                  "wrote into --out (accuracy, ROC AUC, Brier, ECE overall and per prototype; "
-                  "the reliability table)");
-  cmd->add_option("--out", options->out, "the reproduce/train output folder")->capture_default_str();
+      "evaluate",
+      "Print the held-out evaluation of the stability classifiers that grasp train "
+      "wrote into --out (accuracy, ROC AUC, Brier, ECE overall and per prototype; "
+      "the reliability table)");
+  cmd->add_option("--out", options->out, "the reproduce/train output folder")
+      ->capture_default_str();
   cmd->add_flag("--per-prototype-tables", options->per_prototype_tables,
                 "also print each prototype's reliability table");
   cmd->callback([options] { Evaluate(*options); });

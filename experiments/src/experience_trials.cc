@@ -18,9 +18,7 @@ PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene) 
   return PerceiveScene(image, ctx.perception, rng);
 }
 
-std::string OutcomeName(const sim::GraspOutcome& outcome) {
-  return sim::ToString(outcome.status);
-}
+std::string OutcomeName(const sim::GraspOutcome& outcome) { return sim::ToString(outcome.status); }
 
 namespace {
 
@@ -34,8 +32,11 @@ sim::GraspOutcome LiftIfHeld(sim::GraspScene& scene, const sim::GraspOutcome& cl
 }
 
 nlohmann::json BaseLine(const TrialKey& key, std::uint64_t seed) {
-  return {{"key", key.key}, {"object", key.object}, {"seed_index", key.seed_index},
-          {"seed", seed}, {"status", "ok"}};
+  return {{"key", key.key},
+          {"object", key.object},
+          {"seed_index", key.seed_index},
+          {"seed", seed},
+          {"status", "ok"}};
 }
 
 }  // namespace
@@ -65,7 +66,8 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
     const sim::GraspAttempt attempt =
         scene.Grasp(PlannerToHandFrame(c.X_WH, ctx.palm_face_m), ctx.planner_hand.max_opening_m);
     const sim::GraspOutcome outcome = LiftIfHeld(scene, attempt.outcome);
-    grasps.push_back({{"X_WH", PoseJson(c.X_WH)}, {"opening_m", c.opening_m},
+    grasps.push_back({{"X_WH", PoseJson(c.X_WH)},
+                      {"opening_m", c.opening_m},
                       {"outcome", OutcomeName(outcome)}});
   }
   line["grasps"] = std::move(grasps);
@@ -82,7 +84,8 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   const GraspPlan plan = planner.PlanInScene(ObserveScene(ctx, first), plan_rng);
   line["plan_status"] = std::string(ToString(plan.status));
   line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
-                              {"object_points", plan.num_object_points}, {"score", plan.score}};
+                              {"object_points", plan.num_object_points},
+                              {"score", plan.score}};
   if (plan.status != GraspPlanStatus::kOk) {
     line["status"] = "no_grasp_planned";
     return line;

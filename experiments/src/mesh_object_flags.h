@@ -16,11 +16,11 @@ namespace grasp::cli {
 
 /// The values of the mesh-object flags after parsing.
 struct MeshObjectFlags {
-  std::string mesh;                      ///< --mesh: mesh file (OBJ, STL, PLY, ...); empty: unused
-  std::optional<double> mass_kg;         ///< --mass [kg]
-  std::optional<double> density_kg_m3;   ///< --density [kg/m^3] (instead of --mass)
-  double scale = 1.0;                    ///< --scale: file units -> metres
-  std::string id;                        ///< --mesh-id; empty: "mesh_<file stem>"
+  std::string mesh;                     ///< --mesh: mesh file (OBJ, STL, PLY, ...); empty: unused
+  std::optional<double> mass_kg;        ///< --mass [kg]
+  std::optional<double> density_kg_m3;  ///< --density [kg/m^3] (instead of --mass)
+  double scale = 1.0;                   ///< --scale: file units -> metres
+  std::string id;                       ///< --mesh-id; empty: "mesh_<file stem>"
 
   /// True when --mesh was given.
   bool given() const { return !mesh.empty(); }

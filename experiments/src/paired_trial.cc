@@ -72,8 +72,8 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
     if (snapshots != nullptr) {
       ++step;
       snapshots->Take(scene, "correction" + std::to_string(step),
-                      "with: correction " + std::to_string(step) + " " + action.name,
-                      &last.reading, Estimate(classifier, last.reading), action.p_H);
+                      "with: correction " + std::to_string(step) + " " + action.name, &last.reading,
+                      Estimate(classifier, last.reading), action.p_H);
     }
     sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
     if (check_predictions) {
@@ -85,7 +85,10 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   });
   nlohmann::json steps = nlohmann::json::array();
   for (const AdaptionStep& s : result.steps) {
-    steps.push_back({{"a", s.a}, {"b1", s.b1}, {"b2", s.b2}, {"action", s.action.name},
+    steps.push_back({{"a", s.a},
+                     {"b1", s.b1},
+                     {"b2", s.b2},
+                     {"action", s.action.name},
                      {"predicted_p", s.predicted_p}});
   }
   if (snapshots != nullptr) {
@@ -93,12 +96,12 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   }
   const std::string outcome = LiftOutcome(scene, last.outcome);
   if (snapshots != nullptr) snapshots->Take(scene, "with_lift", "with: lift " + outcome, nullptr);
-  nlohmann::json branch = {{"outcome", outcome},
-                           {"iterations", std::move(steps)},
-                           {"final_p", result.final_p},
-                           {"stop", ToString(result.stop)},
-                           {"replay_identical", initial.reading.ToFeatureVector() ==
-                                                    start.reading.ToFeatureVector()}};
+  nlohmann::json branch = {
+      {"outcome", outcome},
+      {"iterations", std::move(steps)},
+      {"final_p", result.final_p},
+      {"stop", ToString(result.stop)},
+      {"replay_identical", initial.reading.ToFeatureVector() == start.reading.ToFeatureVector()}};
   if (check_predictions) branch["prediction_checks"] = std::move(checks);
   return branch;
 }
@@ -144,12 +147,15 @@ nlohmann::json NoPlanLine(nlohmann::json line, const GraspPlan& plan) {
   // Failing to plan fails both branches: the trial counts, it is not excluded.
   line["plan_status"] = std::string(ToString(plan.status));
   line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
-                              {"object_points", plan.num_object_points}, {"score", plan.score}};
+                              {"object_points", plan.num_object_points},
+                              {"score", plan.score}};
   line["prototype"] = -1;
   line["initial"] = {{"p", 0.0}, {"closed", false}};
   line["without"] = {{"outcome", "no_grasp_planned"}};
-  line["with"] = {{"outcome", "no_grasp_planned"}, {"iterations", nlohmann::json::array()},
-                  {"final_p", 0.0}, {"stop", "no_grasp_planned"}};
+  line["with"] = {{"outcome", "no_grasp_planned"},
+                  {"iterations", nlohmann::json::array()},
+                  {"final_p", 0.0},
+                  {"stop", "no_grasp_planned"}};
   return line;
 }
 
@@ -159,8 +165,11 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
                            const TrialKey& key, const std::filesystem::path& snapshot_dir) {
   const std::uint64_t seed = StageSeed(ctx, "test", key);
   const sim::ObjectModel model = ctx.library->Load(key.object);
-  nlohmann::json line = {{"key", key.key}, {"object", key.object}, {"seed_index", key.seed_index},
-                         {"seed", seed}, {"status", "ok"}};
+  nlohmann::json line = {{"key", key.key},
+                         {"object", key.object},
+                         {"seed_index", key.seed_index},
+                         {"seed", seed},
+                         {"status", "ok"}};
   sim::GraspScene scene(ctx.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = method.planner.PlanInScene(ObserveScene(ctx, scene), plan_rng);
@@ -184,15 +193,18 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   const std::string without = LiftOutcome(scene, initial.outcome);
   snapshots.Take(scene, "without_lift", "without: lift " + without, nullptr);
   line["prototype"] = plan.prototype_id;
-  line["plan"] = {{"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)},
-                  {"opening_m", plan.preshape_opening_m}};
-  line["initial"] = {{"p", p0}, {"closed", ClosedOnObject(initial.outcome)},
+  line["plan"] = {
+      {"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)}, {"opening_m", plan.preshape_opening_m}};
+  line["initial"] = {{"p", p0},
+                     {"closed", ClosedOnObject(initial.outcome)},
                      {"pad_sums", {initial.reading.PadSum(0), initial.reading.PadSum(1)}}};
   line["without"] = {{"outcome", without}};
   if (p0 > ctx.config.adaption.stable_threshold) {
     // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
-    line["with"] = {{"outcome", without}, {"iterations", nlohmann::json::array()},
-                    {"final_p", p0}, {"stop", "stable"}};
+    line["with"] = {{"outcome", without},
+                    {"iterations", nlohmann::json::array()},
+                    {"final_p", p0},
+                    {"stop", "stable"}};
     snapshots.WriteSheet();
     return line;
   }

@@ -23,14 +23,16 @@ std::filesystem::path FindAssetsDir() {
   if (const char* env = std::getenv("GRASP_ASSETS_DIR"); env != nullptr && *env != '\0') return env;
   namespace fs = std::filesystem;
   std::error_code ec;
-  for (fs::path start : {fs::current_path(ec), fs::read_symlink("/proc/self/exe", ec).parent_path()}) {
+  for (fs::path start :
+       {fs::current_path(ec), fs::read_symlink("/proc/self/exe", ec).parent_path()}) {
     for (fs::path dir = start; !dir.empty(); dir = dir.parent_path()) {
       if (fs::exists(dir / "assets" / "configs" / "reproduce.yaml")) return dir / "assets";
       if (dir == dir.parent_path()) break;
     }
   }
-  throw InputError("cannot find the assets folder (assets/configs/reproduce.yaml) above the "
-                   "working directory or the program; set GRASP_ASSETS_DIR");
+  throw InputError(
+      "cannot find the assets folder (assets/configs/reproduce.yaml) above the "
+      "working directory or the program; set GRASP_ASSETS_DIR");
 }
 
 GraspPlannerSettings PlannerSettings() {
@@ -55,7 +57,6 @@ std::vector<nlohmann::json> RunStage(const PipelineContext& ctx, const std::stri
   if (report.selected == 0) return {};
   return ReadTrialLines(options.canonical_path);
 }
-
 
 double PalmFaceOffset(const sim::HandDescription& hand) {
   double face = 0.0;
@@ -87,7 +88,8 @@ HandGeometry PlannerHandGeometry(const sim::HandDescription& hand) {
     for (const sim::HandBox& box : hand.links[l].boxes) {
       const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
       for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+        const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
+                                (corner & 4) ? 1 : -1);
         reach = std::max(reach, (X_HG * box.half_extents_m.cwiseProduct(s)).z() - face);
       }
       width = std::max(width, 2.0 * box.half_extents_m.y());
@@ -104,13 +106,15 @@ HandGeometry PlannerHandGeometry(const sim::HandDescription& hand) {
 PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                                     const std::filesystem::path& config_file, bool quick,
                                     const std::optional<std::filesystem::path>& ycb_dir,
-                                    const std::filesystem::path& out_dir, const BatchOptions& batch) {
+                                    const std::filesystem::path& out_dir,
+                                    const BatchOptions& batch) {
   PipelineContext ctx;
   ctx.config = LoadReproduceConfig(config_file, quick);
   ctx.assets = sim::SceneAssets::LoadDefaults(assets_dir);
   std::optional<std::string> flag;
   if (ycb_dir) flag = ycb_dir->string();
-  ctx.library = std::make_unique<sim::ObjectLibrary>(sim::ResolveYcbDir(flag), assets_dir / "objects");
+  ctx.library =
+      std::make_unique<sim::ObjectLibrary>(sim::ResolveYcbDir(flag), assets_dir / "objects");
   ctx.planner_hand = PlannerHandGeometry(ctx.assets.hand);
   ctx.palm_face_m = PalmFaceOffset(ctx.assets.hand);
   ctx.actions = ActionSet(ctx.config.actions);
@@ -137,10 +141,10 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   }
   // The config hash covers every file that shapes the results, and the object source.
   std::string all = ctx.config.text_hash + "|" + ctx.library->SourceDescription();
-  for (const char* f : {"configs/sim.yaml", "configs/camera.yaml", "configs/scene.yaml",
-                        "hands/two_finger_adaptive.yaml", "hands/two_finger_adaptive.urdf",
-                        "objects/materials.yaml", "objects/test_set.yaml",
-                        "objects/training_set.yaml"}) {
+  for (const char* f :
+       {"configs/sim.yaml", "configs/camera.yaml", "configs/scene.yaml",
+        "hands/two_finger_adaptive.yaml", "hands/two_finger_adaptive.urdf",
+        "objects/materials.yaml", "objects/test_set.yaml", "objects/training_set.yaml"}) {
     all += "|" + ContentForHash(assets_dir / f);
   }
   std::ostringstream hash;

@@ -58,8 +58,8 @@ struct PipelineContext {
   PerceptionSettings perception;
   ActionSet actions;
   std::filesystem::path out_dir;
-  std::string config_hash;   ///< of every config file that shapes the results
-  BatchOptions batch;        ///< jobs, shard and progress from the command line
+  std::string config_hash;  ///< of every config file that shapes the results
+  BatchOptions batch;       ///< jobs, shard and progress from the command line
 
   std::vector<std::string> training_objects;
   std::vector<std::string> test_objects;
@@ -70,7 +70,8 @@ struct PipelineContext {
 PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                                     const std::filesystem::path& config_file, bool quick,
                                     const std::optional<std::filesystem::path>& ycb_dir,
-                                    const std::filesystem::path& out_dir, const BatchOptions& batch);
+                                    const std::filesystem::path& out_dir,
+                                    const BatchOptions& batch);
 
 /// The assets folder: GRASP_ASSETS_DIR, else the first "assets" holding configs/reproduce.yaml
 /// walking up from the working directory, then from the program's folder. Throws InputError.

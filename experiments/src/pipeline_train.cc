@@ -1,6 +1,6 @@
 // Stages 3-5 of the reproduction: experience, training with held-out evaluation, test trials.
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -79,11 +79,11 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
   std::vector<StabilitySample> train;
   std::vector<const StabilitySample*> test;
   for (std::size_t i = 0; i < e.samples.size(); ++i) {
-    (held.count(e.sample_objects[i]) ? test.push_back(&e.samples[i]), void()
-                                     : train.push_back(e.samples[i]));
+    (held.count(e.sample_objects[i]) ? test.push_back(&e.samples[i]),
+     void()                          : train.push_back(e.samples[i]));
   }
-  nlohmann::json report = {{"held_out_objects", held}, {"train_samples", train.size()},
-                           {"test_samples", test.size()}};
+  nlohmann::json report = {
+      {"held_out_objects", held}, {"train_samples", train.size()}, {"test_samples", test.size()}};
   if (train.empty() || test.empty()) return report;
   const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx));
   std::vector<double> p;
@@ -96,7 +96,8 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
     per_prototype[s->prototype_id].second.push_back(s->stable);
   }
   const stats::ClassificationSummary overall = stats::Summarize(p, y);
-  std::fprintf(stderr, "%s\n", overall.ToString("held-out classifier (objects not trained on)").c_str());
+  std::fprintf(stderr, "%s\n",
+               overall.ToString("held-out classifier (objects not trained on)").c_str());
   report["classifier"] = overall;
   for (const auto& [id, py] : per_prototype) {
     report["per_prototype"][std::to_string(id)] = stats::Summarize(py.first, py.second);
@@ -145,8 +146,9 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   std::fprintf(stderr, "grasp: experience: %zu classifier samples, %zu transitions\n",
                e.samples.size(), e.transitions.size());
   if (e.samples.empty() || e.transitions.empty()) {
-    throw InputError("the experience stage produced no usable samples or transitions; "
-                     "raise training.experience_placements or the number of training objects");
+    throw InputError(
+        "the experience stage produced no usable samples or transitions; "
+        "raise training.experience_placements or the number of training objects");
   }
   nlohmann::json report = HeldOutEvaluation(ctx, e);
   models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx));
@@ -167,8 +169,9 @@ std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodMo
                "TestStage needs every model");
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
   const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
-  return RunStage(ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
-                  [&](const TrialKey& key) { return PairedTrial(ctx, method, key); }, true);
+  return RunStage(
+      ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
+      [&](const TrialKey& key) { return PairedTrial(ctx, method, key); }, true);
 }
 
 std::filesystem::path SnapshotDir(const PipelineContext& ctx, const std::string& key) {
@@ -185,9 +188,10 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
   if (keys.empty()) return 0;
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
   const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
-  const auto replayed = RunStage(ctx, "snapshots", keys, [&](const TrialKey& key) {
-    return PairedTrial(ctx, method, key, SnapshotDir(ctx, key.key));
-  }, true);
+  const auto replayed = RunStage(
+      ctx, "snapshots", keys,
+      [&](const TrialKey& key) { return PairedTrial(ctx, method, key, SnapshotDir(ctx, key.key)); },
+      true);
   // The snapshots must show the trials that were counted: compare with the test stage's lines.
   std::map<std::string, std::string> counted;
   for (const nlohmann::json& line : ReadTrialLines(ctx.out_dir / "trials.jsonl")) {
@@ -198,12 +202,16 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
     const std::string key = line.at("key").get<std::string>();
     if (counted.count(key) == 0 || counted[key] != line.dump()) {
       ++differ;
-      std::fprintf(stderr, "grasp: WARNING: the snapshot replay of %s differs from its line in "
-                   "trials.jsonl\n", key.c_str());
+      std::fprintf(stderr,
+                   "grasp: WARNING: the snapshot replay of %s differs from its line in "
+                   "trials.jsonl\n",
+                   key.c_str());
     }
   }
-  std::fprintf(stderr, "grasp: snapshots: %zu sheets in %s; %zu of %zu replays identical to "
-               "trials.jsonl\n", replayed.size(), (ctx.out_dir / "snapshots").string().c_str(),
+  std::fprintf(stderr,
+               "grasp: snapshots: %zu sheets in %s; %zu of %zu replays identical to "
+               "trials.jsonl\n",
+               replayed.size(), (ctx.out_dir / "snapshots").string().c_str(),
                replayed.size() - static_cast<std::size_t>(differ), replayed.size());
   return differ;
 }

@@ -66,8 +66,10 @@ int CountAt(const json& j, const json::json_pointer& pointer, const std::string&
   const json v = At(j, pointer);
   if (v.is_null()) return 0;
   if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000000) {
-    throw InputError(source + ": " + pointer.to_string() + ": must be a count (an integer >= 0), "
-                     "got " + v.dump());
+    throw InputError(source + ": " + pointer.to_string() +
+                     ": must be a count (an integer >= 0), "
+                     "got " +
+                     v.dump());
   }
   return v.get<int>();
 }
@@ -76,9 +78,8 @@ int CountAt(const json& j, const json::json_pointer& pointer, const std::string&
 Counts CountsOf(const json& j, const Metric& m, const std::string& source) {
   const Counts c{CountAt(j, m.successes, source), CountAt(j, m.trials, source)};
   if (c.successes > c.trials) {
-    throw InputError(source + ": " + m.successes.to_string() + " = " +
-                     std::to_string(c.successes) + " is more than " + m.trials.to_string() +
-                     " = " + std::to_string(c.trials));
+    throw InputError(source + ": " + m.successes.to_string() + " = " + std::to_string(c.successes) +
+                     " is more than " + m.trials.to_string() + " = " + std::to_string(c.trials));
   }
   return c;
 }
@@ -91,8 +92,10 @@ json WithClassifierCounts(json summary, const std::string& source) {
   if (n.is_null()) return summary;
   if (!n.is_number_integer() || n.get<long long>() < 0 || !accuracy.is_number() ||
       !(accuracy.get<double>() >= 0.0 && accuracy.get<double>() <= 1.0)) {
-    throw InputError(source + ": /training/classifier: num_examples must be an integer >= 0 and "
-                     "accuracy a number in [0, 1], got " + n.dump() + " and " + accuracy.dump());
+    throw InputError(source +
+                     ": /training/classifier: num_examples must be an integer >= 0 and "
+                     "accuracy a number in [0, 1], got " +
+                     n.dump() + " and " + accuracy.dump());
   }
   summary["regression"]["classifier_n"] = n;
   summary["regression"]["classifier_correct"] =
@@ -139,9 +142,9 @@ void RegisterRegressionCommand(CLI::App& app) {
     double confidence = 0.95;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "check-regression", "Compare a run's summary.json with a baseline; exit 1 when a rate "
-                          "drops below the baseline's binomial confidence interval");
+  auto* cmd = app.add_subcommand("check-regression",
+                                 "Compare a run's summary.json with a baseline; exit 1 when a rate "
+                                 "drops below the baseline's binomial confidence interval");
   cmd->add_option("--summary", o->summary, "summary.json of the run")->required();
   cmd->add_option("--baseline", o->baseline, "baseline file (tests/regression/*.json)")->required();
   cmd->add_flag("--update", o->update, "write the run's counts as the new baseline");

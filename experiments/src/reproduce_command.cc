@@ -54,7 +54,8 @@ void AddCommonOptions(CLI::App* cmd, ReproduceOptions& o) {
 
 PipelineContext MakeContext(const ReproduceOptions& o) {
   const fs::path assets = FindAssetsDir();
-  const fs::path config = o.config.empty() ? assets / "configs" / "reproduce.yaml" : fs::path(o.config);
+  const fs::path config =
+      o.config.empty() ? assets / "configs" / "reproduce.yaml" : fs::path(o.config);
   std::optional<fs::path> ycb;
   if (!o.ycb_dir.empty()) ycb = o.ycb_dir;
   fs::create_directories(o.out);
@@ -69,7 +70,8 @@ PipelineContext MakeContext(const ReproduceOptions& o) {
 // The first python3 that has matplotlib: GRASP_PYTHON, python3 on PATH, Debian's own.
 std::optional<std::string> FindPython() {
   std::vector<std::string> candidates;
-  if (const char* p = std::getenv("GRASP_PYTHON"); p != nullptr && *p != '\0') candidates.push_back(p);
+  if (const char* p = std::getenv("GRASP_PYTHON"); p != nullptr && *p != '\0')
+    candidates.push_back(p);
   candidates.push_back("python3");
   candidates.push_back("/usr/bin/python3");
   for (const std::string& c : candidates) {
@@ -83,7 +85,8 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
   nlohmann::json summary = ComputeSummary(lines);
   summary["objects_source"] = ctx.library->SourceDescription();
   summary["stand_ins"] = ctx.library->using_stand_ins();
-  summary["config"] = {{"source", ctx.config.source}, {"hash", ctx.config_hash},
+  summary["config"] = {{"source", ctx.config.source},
+                       {"hash", ctx.config_hash},
                        {"test_seeds", ctx.config.test_seeds},
                        {"prototypes", ctx.config.num_prototypes},
                        {"training_objects", ctx.training_objects.size()}};
@@ -94,7 +97,8 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
   const fs::path summary_path = ctx.out_dir / "summary.json";
   WriteFileAtomically(summary_path, summary.dump(2) + "\n");
   std::fprintf(stderr, "grasp: wrote %s\n", summary_path.string().c_str());
-  const fs::path script = FindAssetsDir().parent_path() / "experiments" / "report" / "make_report.py";
+  const fs::path script =
+      FindAssetsDir().parent_path() / "experiments" / "report" / "make_report.py";
   const auto python = FindPython();
   if (!python || !fs::exists(script)) {
     std::fprintf(stderr, "grasp: no python3 with matplotlib (or no %s): report not drawn\n",
@@ -126,9 +130,10 @@ void PrintHeadline(const PipelineContext& ctx) {
 void RegisterReproduceCommands(CLI::App& app) {
   auto options = std::make_shared<ReproduceOptions>();
   auto* reproduce = app.add_subcommand(
-      "reproduce", "The paper's experiment: learn prototypes, collect experience, train, then "
-                   "42 test objects x seeds with and without corrections; writes trials, summary "
-                   "and report into --out");
+      "reproduce",
+      "The paper's experiment: learn prototypes, collect experience, train, then "
+      "42 test objects x seeds with and without corrections; writes trials, summary "
+      "and report into --out");
   AddCommonOptions(reproduce, *options);
   reproduce->add_option("--snapshots", options->snapshots,
                         "snapshot sheets of the first N test trials (or 'all') in "
@@ -149,9 +154,9 @@ void RegisterReproduceCommands(CLI::App& app) {
   });
 
   auto learn_options = std::make_shared<ReproduceOptions>();
-  auto* learn = app.add_subcommand(
-      "learn-prototypes", "Explore grasps on the training objects and learn the prototype "
-                          "dictionary (<out>/prototypes.json)");
+  auto* learn = app.add_subcommand("learn-prototypes",
+                                   "Explore grasps on the training objects and learn the prototype "
+                                   "dictionary (<out>/prototypes.json)");
   AddCommonOptions(learn, *learn_options);
   learn->callback([learn_options] {
     const PipelineContext ctx = MakeContext(*learn_options);
@@ -162,8 +167,9 @@ void RegisterReproduceCommands(CLI::App& app) {
 
   auto train_options = std::make_shared<ReproduceOptions>();
   auto* train = app.add_subcommand(
-      "train", "Collect experience with the dictionary and train the per-prototype classifiers "
-               "and the tactile predictor; prints the held-out evaluation");
+      "train",
+      "Collect experience with the dictionary and train the per-prototype classifiers "
+      "and the tactile predictor; prints the held-out evaluation");
   AddCommonOptions(train, *train_options);
   train->callback([train_options] {
     const PipelineContext ctx = MakeContext(*train_options);

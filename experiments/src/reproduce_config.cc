@@ -22,8 +22,8 @@ void Read(const YAML::Node& node, const char* key, const std::string& where, T& 
     value = v.as<T>();
   } catch (const YAML::Exception&) {
     throw InputError(where + "." + key + ": expected a " +
-                     (std::is_same_v<T, bool> ? "boolean" : "number") + ", got '" +
-                     YAML::Dump(v) + "'");
+                     (std::is_same_v<T, bool> ? "boolean" : "number") + ", got '" + YAML::Dump(v) +
+                     "'");
   }
 }
 
@@ -45,8 +45,8 @@ void RequireAtLeast(int value, int lo, const std::string& where) {
 
 // Applies one block (the top level or `quick:`) to `c`.
 void Apply(const YAML::Node& root, const std::string& where, ReproduceConfig& c) {
-  RejectUnknown(root, {"base_seed", "test", "training", "prototypes", "adaption", "actions", "quick"},
-                where);
+  RejectUnknown(
+      root, {"base_seed", "test", "training", "prototypes", "adaption", "actions", "quick"}, where);
   Read(root, "base_seed", where, c.base_seed);
   const auto test = root["test"];
   RejectUnknown(test, {"seeds", "baselines"}, where + ".test");
@@ -54,8 +54,10 @@ void Apply(const YAML::Node& root, const std::string& where, ReproduceConfig& c)
   Read(test, "baselines", where + ".test", c.baselines);
   const auto tr = root["training"];
   const std::string wt = where + ".training";
-  RejectUnknown(tr, {"ycb_objects", "procedural_objects", "exploration_placements",
-                     "exploration_grasps", "experience_placements", "holdout_every"}, wt);
+  RejectUnknown(tr,
+                {"ycb_objects", "procedural_objects", "exploration_placements",
+                 "exploration_grasps", "experience_placements", "holdout_every"},
+                wt);
   Read(tr, "ycb_objects", wt, c.training_ycb_objects);
   Read(tr, "procedural_objects", wt, c.procedural_objects);
   Read(tr, "exploration_placements", wt, c.exploration_placements);

@@ -28,8 +28,8 @@ struct ReproduceConfig {
   GraspAdapterSettings adaption;
   ActionSetSettings actions;
 
-  std::string source;        ///< the file it came from (and "+quick")
-  std::string text_hash;     ///< hash of the file's content (ContentForHash) and the quick flag
+  std::string source;     ///< the file it came from (and "+quick")
+  std::string text_hash;  ///< hash of the file's content (ContentForHash) and the quick flag
 };
 
 /// The content of a config or asset file as far as it shapes results, for the config hash: YAML

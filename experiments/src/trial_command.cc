@@ -48,7 +48,6 @@ struct TrialOptions {
   std::string scene;         // scene config, or empty for <assets>/configs/scene.yaml
 };
 
-
 Eigen::Isometry3d ParsePose(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
@@ -86,21 +85,22 @@ struct LoadedObject {
   std::string source;
 };
 
-LoadedObject LoadObject(const TrialOptions& o, const MeshObjectFlags& mesh, const fs::path& assets) {
+LoadedObject LoadObject(const TrialOptions& o, const MeshObjectFlags& mesh,
+                        const fs::path& assets) {
   if (mesh.given()) {
     // An object in no manifest: the YCB mirror plays no part.
     const sim::ObjectLibrary library(std::nullopt, assets / "objects");
     const sim::ObjectLoadReport report = *LoadMeshObjectFromFlags(mesh, library);
     std::cerr << "grasp trial: " << mesh.mesh << ": " << report.model.parts.size()
-              << " convex parts (" << (library.decomposition().decompositions() > 0
-                                           ? "decomposed now, cached"
-                                           : "from the cache")
+              << " convex parts ("
+              << (library.decomposition().decompositions() > 0 ? "decomposed now, cached"
+                                                               : "from the cache")
               << "), mass " << report.model.mass_kg << " kg (" << report.mass_source << ")\n";
     return {report.model, "mesh"};
   }
   if (IsBuiltIn(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
-  const auto ycb = sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt
-                                                         : std::optional<std::string>(o.ycb_dir));
+  const auto ycb =
+      sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt : std::optional<std::string>(o.ycb_dir));
   const sim::ObjectLibrary library(ycb, assets / "objects");
   LoadedObject loaded{library.Load(o.object), library.using_stand_ins() ? "stand-ins" : "ycb"};
   if (library.using_stand_ins()) {
@@ -173,9 +173,8 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
 nlohmann::json ReadingSummary(const TactileReading& r) {
   nlohmann::json sums = nlohmann::json::array();
   for (int k = 0; k < static_cast<int>(r.pads.size()); ++k) sums.push_back(r.PadSum(k));
-  const double opening = r.proprioception.size() > 0
-                             ? r.proprioception[r.proprioception.size() - 1]
-                             : 0.0;
+  const double opening =
+      r.proprioception.size() > 0 ? r.proprioception[r.proprioception.size() - 1] : 0.0;
   return {{"pad_sums", sums}, {"opening_m", opening}};
 }
 
@@ -189,7 +188,8 @@ void DumpTactile(const fs::path& dir, const TactileReading& reading) {
 
 // Grasp, read, lift; fills the line's outcome fields.
 void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const TrialOptions& o,
-                     const sim::SceneAssets& assets, TrialSnapshots& snapshots, nlohmann::json& line) {
+                     const sim::SceneAssets& assets, TrialSnapshots& snapshots,
+                     nlohmann::json& line) {
   sim::GraspAttempt attempt;
   line["timing"]["grasp_s"] = Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m); });
   line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
@@ -199,7 +199,8 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   line["stalled"] = attempt.outcome.stalled;
   line["contact_links"] = attempt.outcome.contact_links_at_reading;
   if (!o.dump_tactile.empty()) DumpTactile(o.dump_tactile, attempt.reading);
-  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.outcome.status), &attempt.reading);
+  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.outcome.status),
+                 &attempt.reading);
   nlohmann::json phases = PhasesJson(attempt.outcome.phases);
   sim::GraspOutcome outcome = attempt.outcome;
   if (attempt.outcome.status == sim::GraspStatus::kStable) {
@@ -217,21 +218,23 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
 void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path assets_dir = FindAssetsDir();
-  const sim::SceneAssets assets = sim::SceneAssets::Load(
-      OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
-      OrDefault(o.config, assets_dir / "configs/sim.yaml"),
-      OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
-      OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
+  const sim::SceneAssets assets =
+      sim::SceneAssets::Load(OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
+                             OrDefault(o.config, assets_dir / "configs/sim.yaml"),
+                             OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
+                             OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
   const LoadedObject object = LoadObject(o, mesh, assets_dir);
   const std::string object_id = mesh.given() ? object.model.id : o.object;
   std::optional<GraspPlanner> planner;
-  if (o.grasp_pose.empty() && !o.plan.empty()) planner.emplace(PrototypeDictionary::Load(o.plan), PlannerSettings());
-  nlohmann::json line = {{"object", object_id}, {"seed", o.seed}, {"objects", object.source},
+  if (o.grasp_pose.empty() && !o.plan.empty())
+    planner.emplace(PrototypeDictionary::Load(o.plan), PlannerSettings());
+  nlohmann::json line = {{"object", object_id},
+                         {"seed", o.seed},
+                         {"objects", object.source},
                          {"config_hash", assets.sim.hash}};
   std::unique_ptr<sim::GraspScene> scene;
-  line["timing"]["setup_s"] = Seconds([&] {
-    scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed);
-  });
+  line["timing"]["setup_s"] =
+      Seconds([&] { scene = std::make_unique<sim::GraspScene>(assets, object.model, o.seed); });
   line["X_WO_initial"] = PoseToJson(scene->X_WO_initial());
   TrialSnapshots snapshots(o.snapshots, object_id);
   snapshots.Take(*scene, "placed", "placed", nullptr);
@@ -259,10 +262,12 @@ void RegisterTrialCommand(CLI::App& app) {
       "SCRIPTED top-down grasp computed on the object's TRUE pose: a test grasp, not the method.");
   std::string names;
   for (const std::string& n : sim::BuiltInObjectNames()) names += (names.empty() ? "" : ", ") + n;
-  CLI::Option* object = cmd->add_option("--object", options->object,
-                  "Object id: a YCB id (e.g. 006_mustard_bottle), a procedural id "
-                  "(proc_box_0003) or a built-in test shape (" + names + ")")
-      ->capture_default_str();
+  CLI::Option* object =
+      cmd->add_option("--object", options->object,
+                      "Object id: a YCB id (e.g. 006_mustard_bottle), a procedural id "
+                      "(proc_box_0003) or a built-in test shape (" +
+                          names + ")")
+          ->capture_default_str();
   cmd->add_option("--seed", options->seed,
                   "Trial seed: draws the placement, depth noise, calibration error and tactile "
                   "noise (docs/protocol.md)")
@@ -279,10 +284,14 @@ void RegisterTrialCommand(CLI::App& app) {
                   "Directory to write the grasp's reading to (tactile.png heatmap, tactile.txt)");
   cmd->add_option("--snapshots", options->snapshots,
                   "Directory to write PNG snapshots of the phases and sheet.png to");
-  cmd->add_option("--config", options->config, "Simulation config YAML (default: assets/configs/sim.yaml)");
-  cmd->add_option("--hand", options->hand, "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
-  cmd->add_option("--camera", options->camera, "Camera config YAML (default: assets/configs/camera.yaml)");
-  cmd->add_option("--scene", options->scene, "Scene config YAML (default: assets/configs/scene.yaml)");
+  cmd->add_option("--config", options->config,
+                  "Simulation config YAML (default: assets/configs/sim.yaml)");
+  cmd->add_option("--hand", options->hand,
+                  "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
+  cmd->add_option("--camera", options->camera,
+                  "Camera config YAML (default: assets/configs/camera.yaml)");
+  cmd->add_option("--scene", options->scene,
+                  "Scene config YAML (default: assets/configs/scene.yaml)");
   const std::shared_ptr<MeshObjectFlags> mesh = AddMeshObjectFlags(*cmd);
   cmd->get_option("--mesh")->excludes(object);
   cmd->callback([options, mesh] { RunTrial(*options, *mesh); });

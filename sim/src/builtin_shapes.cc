@@ -13,7 +13,8 @@ constexpr double kDefaultFriction = 0.8;
 
 }  // namespace
 
-ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, double mass_kg, double friction) {
+ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, double mass_kg,
+                         double friction) {
   if (!((size_m.array() > 0).all()) || !(mass_kg > 0)) {
     throw InputError("box '" + id + "': sizes and mass must be positive");
   }
@@ -22,7 +23,8 @@ ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, d
   model.mass_kg = mass_kg;
   model.friction = friction;
   const Eigen::Vector3d s2 = size_m.cwiseProduct(size_m);
-  model.I_O = (mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y())).asDiagonal();
+  model.I_O = (mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()))
+                  .asDiagonal();
   ConvexPart part;
   part.kind = ConvexPart::Kind::kBox;
   part.half_extents_m = 0.5 * size_m;
@@ -30,8 +32,8 @@ ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, d
   return model;
 }
 
-ObjectModel MakeCylinderModel(const std::string& id, double radius_m, double height_m, double mass_kg,
-                              double friction) {
+ObjectModel MakeCylinderModel(const std::string& id, double radius_m, double height_m,
+                              double mass_kg, double friction) {
   if (!(radius_m > 0 && height_m > 0 && mass_kg > 0)) {
     throw InputError("cylinder '" + id + "': radius, height and mass must be positive");
   }
@@ -53,7 +55,8 @@ std::vector<std::string> BuiltInObjectNames() { return {"box", "heavy_box", "cyl
 
 ObjectModel BuiltInObject(const std::string& name) {
   if (name == "box") return MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, kDefaultFriction);
-  if (name == "heavy_box") return MakeBoxModel("heavy_box", {0.06, 0.06, 0.12}, 0.5, kDefaultFriction);
+  if (name == "heavy_box")
+    return MakeBoxModel("heavy_box", {0.06, 0.06, 0.12}, 0.5, kDefaultFriction);
   if (name == "cylinder") return MakeCylinderModel("cylinder", 0.035, 0.12, 0.4, kDefaultFriction);
   std::string known;
   for (const std::string& n : BuiltInObjectNames()) known += (known.empty() ? "" : ", ") + n;

@@ -56,19 +56,22 @@ ClusteredMesh ClusterVertices(const Eigen::Matrix3Xd& vertices, const Eigen::Mat
   for (Eigen::Index v = 0; v < vertices.cols(); ++v) {
     std::array<long, 3> key{};
     for (int k = 0; k < 3; ++k) {
-      key[k] = std::min<long>(grid_cells - 1, std::lround(std::floor((vertices(k, v) - lo[k]) / cell)));
+      key[k] =
+          std::min<long>(grid_cells - 1, std::lround(std::floor((vertices(k, v) - lo[k]) / cell)));
     }
     const auto [it, inserted] = cell_index.emplace(key, static_cast<long>(sums.size()));
     if (inserted) sums.push_back(Eigen::Vector4d::Zero());
-    sums[static_cast<std::size_t>(it->second)] += Eigen::Vector4d(vertices(0, v), vertices(1, v),
-                                                                  vertices(2, v), 1.0);
+    sums[static_cast<std::size_t>(it->second)] +=
+        Eigen::Vector4d(vertices(0, v), vertices(1, v), vertices(2, v), 1.0);
     out.cell_of_vertex[static_cast<std::size_t>(v)] = it->second;
   }
-  for (const Eigen::Vector4d& s : sums) out.points.emplace_back(s[0] / s[3], s[1] / s[3], s[2] / s[3]);
+  for (const Eigen::Vector4d& s : sums)
+    out.points.emplace_back(s[0] / s[3], s[1] / s[3], s[2] / s[3]);
   std::set<std::array<long, 3>> seen;
   for (Eigen::Index t = 0; t < triangles.cols(); ++t) {
     std::array<long, 3> tri{};
-    for (int k = 0; k < 3; ++k) tri[k] = out.cell_of_vertex[static_cast<std::size_t>(triangles(k, t))];
+    for (int k = 0; k < 3; ++k)
+      tri[k] = out.cell_of_vertex[static_cast<std::size_t>(triangles(k, t))];
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
     std::array<long, 3> sorted = tri;
     std::sort(sorted.begin(), sorted.end());
@@ -124,7 +127,8 @@ Eigen::Matrix3Xd ThinHullVertices(const Eigen::Matrix3Xd& points, int max_points
     choose(far);
   }
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(chosen.size()));
-  for (std::size_t i = 0; i < chosen.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points.col(chosen[i]);
+  for (std::size_t i = 0; i < chosen.size(); ++i)
+    out.col(static_cast<Eigen::Index>(i)) = points.col(chosen[i]);
   return out;
 }
 
@@ -144,7 +148,8 @@ std::vector<Eigen::Matrix3Xd> PartsFromPartition(const Eigen::Matrix3Xd& vertice
   for (const std::set<long>& part_cells : cells) {
     std::vector<Eigen::Index> members;
     for (Eigen::Index v = 0; v < vertices.cols(); ++v) {
-      if (part_cells.count(mesh.cell_of_vertex[static_cast<std::size_t>(v)]) > 0) members.push_back(v);
+      if (part_cells.count(mesh.cell_of_vertex[static_cast<std::size_t>(v)]) > 0)
+        members.push_back(v);
     }
     Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(members.size()));
     for (std::size_t i = 0; i < members.size(); ++i) {
@@ -175,7 +180,8 @@ std::string FileBytes(const fs::path& file) {
 double ParseDouble(const std::string& token, const fs::path& file, int line) {
   double value = 0.0;
   const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (result.ec != std::errc() || result.ptr != token.data() + token.size() || !std::isfinite(value)) {
+  if (result.ec != std::errc() || result.ptr != token.data() + token.size() ||
+      !std::isfinite(value)) {
     FailCacheFile(file, line, "bad number '" + token + "'");
   }
   return value;
@@ -203,7 +209,8 @@ DecompositionParams DecompositionParams::Load(const fs::path& file) {
   p.min_extent_m = internal::PositiveField(node, "min_extent_m", file, s);
   p.max_extent_m = internal::PositiveField(node, "max_extent_m", file, s);
   const auto cache = internal::FieldOr<std::string>(node, "cache_dir", file, s, "");
-  if (!cache.empty()) p.cache_dir = fs::path(cache).is_absolute() ? fs::path(cache) : file.parent_path() / cache;
+  if (!cache.empty())
+    p.cache_dir = fs::path(cache).is_absolute() ? fs::path(cache) : file.parent_path() / cache;
   p.Validate(file.string());
   return p;
 }
@@ -212,16 +219,21 @@ void DecompositionParams::Validate(const std::string& source) const {
   auto fail = [&](const std::string& field, const std::string& value, const std::string& rule) {
     throw InputError(source + ": field 'decomposition." + field + "' = " + value + " " + rule);
   };
-  if (grid_cells < 4 || grid_cells > 256) fail("grid_cells", std::to_string(grid_cells), "must be in [4, 256]");
+  if (grid_cells < 4 || grid_cells > 256)
+    fail("grid_cells", std::to_string(grid_cells), "must be in [4, 256]");
   if (!(max_concavity > 0.0) || !std::isfinite(max_concavity)) {
     fail("max_concavity", ShortestDecimal(max_concavity), "must be a positive fraction");
   }
   if (min_parts < 1) fail("min_parts", std::to_string(min_parts), "must be >= 1");
   if (max_parts < min_parts) fail("max_parts", std::to_string(max_parts), "must be >= min_parts");
-  if (max_hull_vertices < 4) fail("max_hull_vertices", std::to_string(max_hull_vertices), "must be >= 4");
-  if (max_part_vertices < 8) fail("max_part_vertices", std::to_string(max_part_vertices), "must be >= 8");
-  if (!(compacity_weight >= 0.0)) fail("compacity_weight", ShortestDecimal(compacity_weight), "must be >= 0");
-  if (!(volume_weight >= 0.0)) fail("volume_weight", ShortestDecimal(volume_weight), "must be >= 0");
+  if (max_hull_vertices < 4)
+    fail("max_hull_vertices", std::to_string(max_hull_vertices), "must be >= 4");
+  if (max_part_vertices < 8)
+    fail("max_part_vertices", std::to_string(max_part_vertices), "must be >= 8");
+  if (!(compacity_weight >= 0.0))
+    fail("compacity_weight", ShortestDecimal(compacity_weight), "must be >= 0");
+  if (!(volume_weight >= 0.0))
+    fail("volume_weight", ShortestDecimal(volume_weight), "must be >= 0");
   if (!(connect_distance >= 0.0) || !std::isfinite(connect_distance)) {
     fail("connect_distance", ShortestDecimal(connect_distance), "must be >= 0");
   }
@@ -238,7 +250,8 @@ void CheckObjectExtent(const Eigen::Matrix3Xd& vertices, const DecompositionPara
   std::snprintf(text, sizeof(text), "%.4g", extent);
   throw InputError(source + ": the object is " + std::string(text) +
                    " m across (longest bounding-box edge, after scaling), outside the plausible [" +
-                   ShortestDecimal(params.min_extent_m) + ", " + ShortestDecimal(params.max_extent_m) +
+                   ShortestDecimal(params.min_extent_m) + ", " +
+                   ShortestDecimal(params.max_extent_m) +
                    "] m (decomposition.min_extent_m / max_extent_m); check the mesh's unit and "
                    "the scale (e.g. 0.001 for a mesh in millimetres)");
 }
@@ -300,9 +313,8 @@ std::vector<Eigen::Matrix3Xd> DecomposeConvex(const Eigen::Matrix3Xd& vertices,
   std::vector<Eigen::Matrix3Xd> parts;
   if (mesh.triangles.size() >= 4) {
     std::size_t count = 0;
-    std::vector<long> partition =
-        RunHacd(mesh, params, static_cast<std::size_t>(params.min_parts),
-                params.max_concavity * kHacdNormalisedSize, &count);
+    std::vector<long> partition = RunHacd(mesh, params, static_cast<std::size_t>(params.min_parts),
+                                          params.max_concavity * kHacdNormalisedSize, &count);
     if (count > static_cast<std::size_t>(params.max_parts)) {
       partition = RunHacd(mesh, params, static_cast<std::size_t>(params.max_parts),
                           kUnboundedConcavity, &count);
@@ -313,7 +325,8 @@ std::vector<Eigen::Matrix3Xd> DecomposeConvex(const Eigen::Matrix3Xd& vertices,
   }
   if (parts.empty()) {  // HACD failed or the mesh is too coarse: one hull of everything
     const HullMesh hull = ConvexHullMesh(vertices);
-    if (hull.triangles.cols() == 0) throw InputError(source + ": mesh spans no volume (flat or a point)");
+    if (hull.triangles.cols() == 0)
+      throw InputError(source + ": mesh spans no volume (flat or a point)");
     const Eigen::Matrix3Xd thin = ThinHullVertices(hull.vertices, params.max_part_vertices);
     parts.push_back(ConvexHullMesh(thin).vertices);
   }
@@ -347,7 +360,8 @@ std::vector<Eigen::Matrix3Xd> DecompositionCache::Parts(const fs::path& mesh_fil
       // A corrupt cache file (e.g. from another version) is recomputed and replaced below.
     }
   }
-  std::vector<Eigen::Matrix3Xd> parts = DecomposeConvex(vertices, triangles, params_, mesh_file.string());
+  std::vector<Eigen::Matrix3Xd> parts =
+      DecomposeConvex(vertices, triangles, params_, mesh_file.string());
   ++decompositions_;
   WriteDecompositionFile(cache_file, parts);
   return parts;
@@ -356,7 +370,8 @@ std::vector<Eigen::Matrix3Xd> DecompositionCache::Parts(const fs::path& mesh_fil
 void WriteDecompositionFile(const fs::path& file, const std::vector<Eigen::Matrix3Xd>& parts) {
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
-  if (ec) throw InputError(file.parent_path().string() + ": cannot create cache folder: " + ec.message());
+  if (ec)
+    throw InputError(file.parent_path().string() + ": cannot create cache folder: " + ec.message());
   std::ostringstream text;
   text << kCacheMagic << "\nparts " << parts.size() << "\n";
   for (const Eigen::Matrix3Xd& part : parts) {
@@ -369,8 +384,8 @@ void WriteDecompositionFile(const fs::path& file, const std::vector<Eigen::Matri
   text << "end\n";
   // Unique temporary name in the same folder, then rename: readers see all or nothing.
   static std::atomic<unsigned> counter{0};
-  const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                       std::to_string(counter++);
+  const fs::path tmp =
+      file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text.str();
@@ -388,12 +403,14 @@ std::vector<Eigen::Matrix3Xd> ReadDecompositionFile(const fs::path& file) {
   if (!in) throw InputError(file.string() + ": cannot read decomposition cache file");
   std::string line;
   int line_no = 1;
-  if (!std::getline(in, line) || line != kCacheMagic) FailCacheFile(file, line_no, "not a decomposition file");
+  if (!std::getline(in, line) || line != kCacheMagic)
+    FailCacheFile(file, line_no, "not a decomposition file");
   auto header = [&](const std::string& word) {
     ++line_no;
     std::string got;
     long count = -1;
-    if (!std::getline(in, line) || !(std::istringstream(line) >> got >> count) || got != word || count < 0) {
+    if (!std::getline(in, line) || !(std::istringstream(line) >> got >> count) || got != word ||
+        count < 0) {
       FailCacheFile(file, line_no, "expected '" + word + " <count>'");
     }
     return count;
@@ -413,7 +430,8 @@ std::vector<Eigen::Matrix3Xd> ReadDecompositionFile(const fs::path& file) {
     }
     parts.push_back(std::move(points));
   }
-  if (!std::getline(in, line) || line != "end") FailCacheFile(file, line_no + 1, "truncated (no 'end')");
+  if (!std::getline(in, line) || line != "end")
+    FailCacheFile(file, line_no + 1, "truncated (no 'end')");
   if (parts.empty()) FailCacheFile(file, 2, "no parts");
   return parts;
 }

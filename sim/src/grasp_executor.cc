@@ -27,12 +27,14 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
   const Eigen::Vector3d u_O = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
   const double top_z = X_WO.translation().z() + ExtentAlongAxis(model, u_O);
   // Deepest reach of the hand along z_H at the open preshape, and the palm's face.
-  const auto X_HL = hand.LinkPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
+  const auto X_HL =
+      hand.LinkPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
   double reach = 0.0, palm_face = 0.0;
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (const HandBox& box : hand.links[l].boxes) {
       const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      const double z = X_HG.translation().z() + box.half_extents_m.dot((X_HG.linear().transpose().col(2)).cwiseAbs());
+      const double z = X_HG.translation().z() +
+                       box.half_extents_m.dot((X_HG.linear().transpose().col(2)).cwiseAbs());
       (l == 0 ? palm_face : reach) = std::max(l == 0 ? palm_face : reach, z);
     }
   }
@@ -48,7 +50,8 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
   return X_WH;
 }
 
-GraspExecutor::GraspExecutor(World& world, Hand& hand, ObjectHandle object, const ExecutorConfig& config)
+GraspExecutor::GraspExecutor(World& world, Hand& hand, ObjectHandle object,
+                             const ExecutorConfig& config)
     : world_(world), hand_(hand), object_(object), config_(config) {
   hand_.SetMotionForceLimit(config_.hand_max_force_n);
 }
@@ -91,7 +94,8 @@ SimStatus GraspExecutor::Close(bool& stalled) {
   for (long i = 0; i < max_steps; ++i) {
     const SimStatus status = world_.Step();
     if (status != SimStatus::kOk) return status;
-    if (hand_.actuator_position() >= a.closed_position_rad - 1e-3) return SimStatus::kOk;  // at the limit
+    if (hand_.actuator_position() >= a.closed_position_rad - 1e-3)
+      return SimStatus::kOk;  // at the limit
     slow_steps = std::abs(hand_.actuator_velocity()) < a.stall_speed_rad_s ? slow_steps + 1 : 0;
     if (slow_steps >= stall_steps) {
       stalled = true;
@@ -109,7 +113,8 @@ SimStatus GraspExecutor::Shake() {
     for (long i = 1; i <= steps; ++i) {
       const double t = static_cast<double>(i) * world_.time_step_s();
       Eigen::Isometry3d X = base;
-      X.translation()[axis] += config_.shake_amplitude_m * std::sin(2.0 * M_PI * config_.shake_frequency_hz * t);
+      X.translation()[axis] +=
+          config_.shake_amplitude_m * std::sin(2.0 * M_PI * config_.shake_frequency_hz * t);
       hand_.SetPoseTarget(X);
       const SimStatus status = world_.Step();
       if (status != SimStatus::kOk) return status;
@@ -125,7 +130,9 @@ SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
   const auto wall0 = std::chrono::steady_clock::now();
   const SimStatus status = phase();
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall0;
-  outcome.phases.push_back({name, static_cast<double>(world_.num_steps() - steps0) * world_.time_step_s(), wall.count()});
+  outcome.phases.push_back({name,
+                            static_cast<double>(world_.num_steps() - steps0) * world_.time_step_s(),
+                            wall.count()});
   if (status != SimStatus::kOk) {
     outcome.status = GraspStatus::kSimFault;
     outcome.sim_status = status;
@@ -133,7 +140,9 @@ SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
   return status;
 }
 
-Eigen::Isometry3d GraspExecutor::ObjectInHand() const { return hand_.X_WH().inverse() * world_.object_pose(object_); }
+Eigen::Isometry3d GraspExecutor::ObjectInHand() const {
+  return hand_.X_WH().inverse() * world_.object_pose(object_);
+}
 
 int GraspExecutor::FingerOf(int hand_link) const {
   const HandDescription& d = hand_.description();
@@ -153,8 +162,10 @@ bool GraspExecutor::HeldBetweenFingers() const {
 }
 
 GraspOutcome GraspExecutor::FinishReach(GraspOutcome outcome) {
-  outcome.contact_links_at_reading = hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
-  outcome.status = outcome.contact_links_at_reading.empty() ? GraspStatus::kNoContact : GraspStatus::kStable;
+  outcome.contact_links_at_reading =
+      hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
+  outcome.status =
+      outcome.contact_links_at_reading.empty() ? GraspStatus::kNoContact : GraspStatus::kStable;
   X_HO_reading_ = ObjectInHand();
   outcome.X_HO_reading = outcome.X_HO_final = X_HO_reading_;
   return outcome;
@@ -169,9 +180,12 @@ GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double pr
     return s != SimStatus::kOk ? s : Hold(preshape_s);
   };
   if (Timed("place", out, place) != SimStatus::kOk) return out;
-  if (Timed("approach", out, [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s); }) != SimStatus::kOk) return out;
+  if (Timed("approach", out, [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
   if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
-  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk) return out;
+  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
+    return out;
   return FinishReach(std::move(out));
 }
 
@@ -183,9 +197,12 @@ GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_ra
   };
   if (Timed("open", out, open) != SimStatus::kOk) return out;
   const Eigen::Isometry3d goal = hand_.pose_target() * Eigen::Translation3d(p_H);
-  if (Timed("translate", out, [&] { return MoveHandTo(goal, config_.adapt_speed_m_s); }) != SimStatus::kOk) return out;
+  if (Timed("translate", out, [&] { return MoveHandTo(goal, config_.adapt_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
   if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
-  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk) return out;
+  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
+    return out;
   return FinishReach(std::move(out));
 }
 
@@ -194,7 +211,9 @@ GraspOutcome GraspExecutor::LiftAndEvaluate() {
   out.X_HO_reading = X_HO_reading_;
   Eigen::Isometry3d lifted = hand_.pose_target();
   lifted.translation().z() += config_.lift_height_m;
-  if (Timed("lift", out, [&] { return MoveHandTo(lifted, config_.lift_speed_m_s); }) != SimStatus::kOk) return out;
+  if (Timed("lift", out, [&] { return MoveHandTo(lifted, config_.lift_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
   if (Timed("hold", out, [&] { return Hold(config_.hold_time_s); }) != SimStatus::kOk) return out;
   auto shake = [&] {
     const SimStatus s = Shake();
@@ -203,16 +222,19 @@ GraspOutcome GraspExecutor::LiftAndEvaluate() {
   if (Timed("shake", out, shake) != SimStatus::kOk) return out;
   out.X_HO_final = ObjectInHand();
   out.displacement_m = (out.X_HO_final.translation() - X_HO_reading_.translation()).norm();
-  out.rotation_rad = Eigen::AngleAxisd(X_HO_reading_.linear().transpose() * out.X_HO_final.linear()).angle();
+  out.rotation_rad =
+      Eigen::AngleAxisd(X_HO_reading_.linear().transpose() * out.X_HO_final.linear()).angle();
   if (!HeldBetweenFingers()) {
     out.status = GraspStatus::kDropped;
   } else {
-    out.status = out.displacement_m < config_.success_max_displacement_m ? GraspStatus::kStable : GraspStatus::kSlipped;
+    out.status = out.displacement_m < config_.success_max_displacement_m ? GraspStatus::kStable
+                                                                         : GraspStatus::kSlipped;
   }
   return out;
 }
 
-GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad, const ReadingHook& hook) {
+GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                const ReadingHook& hook) {
   GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad);
   if (reach.status != GraspStatus::kStable) return reach;
   if (hook) hook(world_, hand_);

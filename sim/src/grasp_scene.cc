@@ -114,9 +114,8 @@ struct GraspScene::Impl {
       const int link = assets.hand.pads[k].link;
       // The collider frame sits at the link's centre of mass: X_CL = translation(-p_LLcm).
       const Eigen::Isometry3d X_CL(Eigen::Translation3d(-assets.hand.links[link].p_LLcm));
-      sensors.push_back(std::make_unique<TactileSensor>(assets.pads[k], world.bullet_world(),
-                                                        hand->collider(link),
-                                                        world.time_step_s(), X_CL));
+      sensors.push_back(std::make_unique<TactileSensor>(
+          assets.pads[k], world.bullet_world(), hand->collider(link), world.time_step_s(), X_CL));
       sensors.back()->SetObject(world.object_body(object));
     }
   }
@@ -132,8 +131,9 @@ struct GraspScene::Impl {
     for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
       const SimStatus status = world.Step();
       if (status != SimStatus::kOk) return status;
-      const bool at_rest = world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
-                           world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
+      const bool at_rest =
+          world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
+          world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
       steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
     }
     return SimStatus::kOk;
@@ -159,7 +159,8 @@ struct GraspScene::Impl {
 GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object, std::uint64_t seed)
     : impl_(std::make_unique<Impl>(assets, object, seed)), seed_(seed) {
   Rng placement(DeriveSeed(seed, "placement", 0));
-  impl_->object = impl_->world.AddObject(object, DrawPlacement(object, assets.placement, placement));
+  impl_->object =
+      impl_->world.AddObject(object, DrawPlacement(object, assets.placement, placement));
   impl_->placement_status = impl_->Settle(assets.placement);
   impl_->X_WO_initial = impl_->world.object_pose(impl_->object);
   impl_->BuildHand(ParkPose(), assets.hand.actuator.open_position_rad);

@@ -40,7 +40,8 @@ struct Hand::Impl {
   btMultiBodyJointMotor* motor = nullptr;
 };
 
-Hand::Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH, double actuator_rad)
+Hand::Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH,
+           double actuator_rad)
     : world_(world), description_(std::move(description)), impl_(std::make_unique<Impl>()) {
   GRASP_DEMAND(description_.actuator.joint >= 0, "hand description without an actuator");
   BuildMultiBody(X_WH, actuator_rad);
@@ -64,8 +65,9 @@ Hand::~Hand() {
 void Hand::BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad) {
   const auto& links = description_.links;
   const HandLink& palm = links[0];
-  multibody_ = std::make_unique<btMultiBody>(static_cast<int>(description_.joints.size()), palm.mass_kg,
-                                             ToBullet(palm.inertia_diag), false, false);
+  multibody_ =
+      std::make_unique<btMultiBody>(static_cast<int>(description_.joints.size()), palm.mass_kg,
+                                    ToBullet(palm.inertia_diag), false, false);
   for (size_t k = 0; k < description_.joints.size(); ++k) {
     const HandJoint& j = description_.joints[k];
     const HandLink& parent = links[static_cast<size_t>(j.parent_link)];
@@ -75,7 +77,8 @@ void Hand::BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad) {
     btQuaternion rot_parent_to_this;
     R_JP.getRotation(rot_parent_to_this);
     multibody_->setupRevolute(static_cast<int>(k), child.mass_kg, ToBullet(child.inertia_diag),
-                              BulletLinkIndex(j.parent_link), rot_parent_to_this, ToBullet(j.axis_J),
+                              BulletLinkIndex(j.parent_link), rot_parent_to_this,
+                              ToBullet(j.axis_J),
                               ToBullet(Eigen::Vector3d(j.X_PJ.translation() - parent.p_LLcm)),
                               ToBullet(child.p_LLcm), true);
   }
@@ -144,9 +147,9 @@ void Hand::BuildConstraints() {
       root = leader.mimic_leader;
     }
     // Gear row: q_A + ratio q_B = target, with A the follower and B the root leader.
-    auto gear = std::make_unique<btMultiBodyGearConstraint>(mb, link, mb, root, btVector3(0, 0, 0),
-                                                            btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
-                                                            btMatrix3x3::getIdentity());
+    auto gear = std::make_unique<btMultiBodyGearConstraint>(
+        mb, link, mb, root, btVector3(0, 0, 0), btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+        btMatrix3x3::getIdentity());
     gear->setGearRatio(-multiplier);
     gear->setRelativePositionTarget(offset);
     gear->setErp(world_.config().mimic_erp);
@@ -158,9 +161,9 @@ void Hand::BuildConstraints() {
   impl_->motor = motor.get();
   add(std::move(motor));
   const Eigen::Vector3d p_BH = -description_.links[0].p_LLcm;
-  auto motion = std::make_unique<btMultiBodyFixedConstraint>(mb, -1, static_cast<btRigidBody*>(nullptr),
-                                                             ToBullet(p_BH), btVector3(0, 0, 0),
-                                                             btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  auto motion = std::make_unique<btMultiBodyFixedConstraint>(
+      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(p_BH), btVector3(0, 0, 0),
+      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
   impl_->motion = motion.get();
   add(std::move(motion));
   SetMotionForceLimit(2000.0);
@@ -173,7 +176,8 @@ void Hand::SetPoseTarget(const Eigen::Isometry3d& X_WH_target) {
 }
 
 void Hand::SetMotionForceLimit(double max_force_n) {
-  if (!(max_force_n > 0)) throw std::invalid_argument("Hand::SetMotionForceLimit: force must be positive");
+  if (!(max_force_n > 0))
+    throw std::invalid_argument("Hand::SetMotionForceLimit: force must be positive");
   impl_->motion->setMaxAppliedImpulse(max_force_n * world_.time_step_s());
 }
 
@@ -187,8 +191,9 @@ void Hand::CommandPosition(double actuator_rad) {
   const ActuatorSpec& a = description_.actuator;
   if (!position_mode_) position_now_rad_ = actuator_position();
   position_mode_ = true;
-  position_goal_rad_ = std::clamp(actuator_rad, description_.joints[static_cast<size_t>(a.joint)].lower_rad,
-                                  description_.joints[static_cast<size_t>(a.joint)].upper_rad);
+  position_goal_rad_ =
+      std::clamp(actuator_rad, description_.joints[static_cast<size_t>(a.joint)].lower_rad,
+                 description_.joints[static_cast<size_t>(a.joint)].upper_rad);
 }
 
 void Hand::PreStep() {
@@ -202,11 +207,13 @@ void Hand::PreStep() {
   // Gravity compensation: cancel the weight the world adds to every hand link this step.
   const btVector3 g = world_.bullet_world()->getGravity();
   multibody_->addBaseForce(-g * multibody_->getBaseMass());
-  for (int i = 0; i < multibody_->getNumLinks(); ++i) multibody_->addLinkForce(i, -g * multibody_->getLinkMass(i));
+  for (int i = 0; i < multibody_->getNumLinks(); ++i)
+    multibody_->addLinkForce(i, -g * multibody_->getLinkMass(i));
 }
 
 Eigen::Isometry3d Hand::X_WH() const {
-  return ToEigen(multibody_->getBaseWorldTransform()) * Eigen::Translation3d(-description_.links[0].p_LLcm);
+  return ToEigen(multibody_->getBaseWorldTransform()) *
+         Eigen::Translation3d(-description_.links[0].p_LLcm);
 }
 
 Eigen::VectorXd Hand::joint_positions() const {
@@ -221,8 +228,12 @@ Eigen::VectorXd Hand::joint_velocities() const {
   return v;
 }
 
-double Hand::actuator_position() const { return multibody_->getJointPos(description_.actuator.joint); }
-double Hand::actuator_velocity() const { return multibody_->getJointVel(description_.actuator.joint); }
+double Hand::actuator_position() const {
+  return multibody_->getJointPos(description_.actuator.joint);
+}
+double Hand::actuator_velocity() const {
+  return multibody_->getJointVel(description_.actuator.joint);
+}
 
 double Hand::opening_m() const {
   const std::vector<Eigen::Isometry3d> X_HP = PadPosesInHand();
@@ -278,9 +289,11 @@ std::vector<int> Hand::LinksTouching(const btCollisionObject* body, double dista
     const auto* col = btMultiBodyLinkCollider::upcast(other);
     if (col == nullptr || col->m_multiBody != multibody_.get()) continue;
     bool close = false;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) close |= manifold->getContactPoint(p).getDistance() < distance_m;
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      close |= manifold->getContactPoint(p).getDistance() < distance_m;
     const int hand_link = col->m_link + 1;
-    if (close && std::find(touching.begin(), touching.end(), hand_link) == touching.end()) touching.push_back(hand_link);
+    if (close && std::find(touching.begin(), touching.end(), hand_link) == touching.end())
+      touching.push_back(hand_link);
   }
   std::sort(touching.begin(), touching.end());
   return touching;

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <LinearMath/btConvexHullComputer.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <LinearMath/btConvexHullComputer.h>
 
 namespace grasp::sim {
 namespace {

@@ -40,8 +40,10 @@ LoadedPart LoadPart(const fs::path& file) {
   LoadedPart part;
   part.mesh_volume_m3 = MeshMassProperties(mesh.vertices, mesh.triangles).volume_m3;
   if (!(part.mesh_volume_m3 > 0.0)) {
-    throw InputError(file.string() + ": collision part is not a closed outward-oriented mesh "
-                     "(signed volume " + std::to_string(part.mesh_volume_m3) + " m^3)");
+    throw InputError(file.string() +
+                     ": collision part is not a closed outward-oriented mesh "
+                     "(signed volume " +
+                     std::to_string(part.mesh_volume_m3) + " m^3)");
   }
   part.hull = ConvexHullMesh(mesh.vertices);
   if (part.hull.triangles.cols() == 0) {
@@ -102,8 +104,9 @@ fs::path DefaultObjectAssetsDir() {
   if (!ec) {
     if (auto found = FindAssetsUpwards(exe.parent_path())) return *found;
   }
-  throw InputError("cannot find the object assets (assets/objects/materials.yaml) above the "
-                   "working directory or the program; set GRASP_ASSETS_DIR to the assets folder");
+  throw InputError(
+      "cannot find the object assets (assets/objects/materials.yaml) above the "
+      "working directory or the program; set GRASP_ASSETS_DIR to the assets folder");
 }
 
 MassCheck CheckMass(double manifest_mass_kg, double volume_m3, const Material& material) {

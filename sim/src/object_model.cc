@@ -11,10 +11,8 @@ namespace {
 Eigen::Vector3d PrimitiveHalfExtents_O(const ConvexPart& part) {
   const Eigen::Matrix3d R_OP = part.X_OP.linear();
   switch (part.kind) {
-    case ConvexPart::Kind::kBox:
-      return R_OP.cwiseAbs() * part.half_extents_m;
-    case ConvexPart::Kind::kSphere:
-      return Eigen::Vector3d::Constant(part.radius_m);
+    case ConvexPart::Kind::kBox: return R_OP.cwiseAbs() * part.half_extents_m;
+    case ConvexPart::Kind::kSphere: return Eigen::Vector3d::Constant(part.radius_m);
     case ConvexPart::Kind::kCylinder: {
       // A disc of radius r with unit normal a reaches r sqrt(1 - a_i^2) along axis i.
       const Eigen::Vector3d a = R_OP.col(2);
@@ -25,8 +23,7 @@ Eigen::Vector3d PrimitiveHalfExtents_O(const ConvexPart& part) {
       }
       return out;
     }
-    case ConvexPart::Kind::kHull:
-      break;
+    case ConvexPart::Kind::kHull: break;
   }
   return Eigen::Vector3d::Zero();
 }

@@ -39,8 +39,8 @@ ObjectSetEntry ParseEntry(const YAML::Node& node, const fs::path& file, std::siz
   return entry;
 }
 
-void AppendProcedural(const YAML::Node& node, const fs::path& file, std::optional<int> count_override,
-                      ObjectSet* set) {
+void AppendProcedural(const YAML::Node& node, const fs::path& file,
+                      std::optional<int> count_override, ObjectSet* set) {
   if (!node.IsMap()) Fail(file, "procedural", "expected a mapping with count, kinds, why");
   int count = 0;
   try {

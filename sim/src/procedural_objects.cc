@@ -15,11 +15,13 @@ namespace {
 void CheckParams(const ProceduralParams& p) {
   if (!(p.min_size_m > 0.0 && p.min_size_m <= p.max_grasp_width_m &&
         p.min_size_m <= p.max_length_m)) {
-    throw std::invalid_argument("ProceduralParams: need 0 < min_size_m <= max_grasp_width_m, "
-                                "max_length_m");
+    throw std::invalid_argument(
+        "ProceduralParams: need 0 < min_size_m <= max_grasp_width_m, "
+        "max_length_m");
   }
   if (!(p.min_density_kg_m3 > 0.0 && p.min_density_kg_m3 <= p.max_density_kg_m3)) {
-    throw std::invalid_argument("ProceduralParams: need 0 < min_density_kg_m3 <= max_density_kg_m3");
+    throw std::invalid_argument(
+        "ProceduralParams: need 0 < min_density_kg_m3 <= max_density_kg_m3");
   }
   if (!(p.max_mass_kg > 0.0)) {
     throw std::invalid_argument("ProceduralParams: max_mass_kg must be > 0");
@@ -54,7 +56,8 @@ MassProperties BuildShape(ProceduralKind kind, const Eigen::Vector3d& size,
       break;
     case ProceduralKind::kEllipsoid: {
       part.kind = ConvexPart::Kind::kHull;
-      model->visual = MakeEllipsoidMesh(size / 2.0, params.ellipsoid_rings, params.ellipsoid_segments);
+      model->visual =
+          MakeEllipsoidMesh(size / 2.0, params.ellipsoid_rings, params.ellipsoid_segments);
       part.points_P = model->visual.vertices_O;
       props = MeshMassProperties(model->visual.vertices_O, model->visual.triangles);
       break;
@@ -77,8 +80,8 @@ std::string_view ProceduralKindName(ProceduralKind kind) {
 }
 
 ProceduralKind ParseProceduralKind(std::string_view name) {
-  for (ProceduralKind k : {ProceduralKind::kBox, ProceduralKind::kCylinder,
-                           ProceduralKind::kSphere, ProceduralKind::kEllipsoid}) {
+  for (ProceduralKind k : {ProceduralKind::kBox, ProceduralKind::kCylinder, ProceduralKind::kSphere,
+                           ProceduralKind::kEllipsoid}) {
     if (ProceduralKindName(k) == name) return k;
   }
   throw InputError("unknown procedural shape kind '" + std::string(name) +
@@ -117,8 +120,9 @@ ObjectModel MakeProceduralObject(ProceduralKind kind, Rng& rng, const Procedural
 
 ObjectModel MakeProceduralObject(std::string_view id, const ProceduralParams& params) {
   const auto fail = [&]() -> InputError {
-    return InputError("bad procedural object id '" + std::string(id) +
-                      "' (expected proc_<box|cylinder|sphere|ellipsoid>_<number>, e.g. proc_box_0003)");
+    return InputError(
+        "bad procedural object id '" + std::string(id) +
+        "' (expected proc_<box|cylinder|sphere|ellipsoid>_<number>, e.g. proc_box_0003)");
   };
   if (!IsProceduralId(id)) throw fail();
   const std::string_view rest = id.substr(5);

@@ -50,10 +50,11 @@ YAML::Node Section(const YAML::Node& root, const std::string& name,
 PlacementConfig ReadPlacement(const YAML::Node& root, const std::filesystem::path& file) {
   const std::string s = "placement";
   const YAML::Node n = Section(root, s, file);
-  RejectUnknownKeys(n, {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s",
-                        "max_settle_time_s", "rest_linear_speed_m_s", "rest_angular_speed_rad_s",
-                        "rest_window_s"},
-                    file, s);
+  RejectUnknownKeys(
+      n,
+      {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s",
+       "max_settle_time_s", "rest_linear_speed_m_s", "rest_angular_speed_rad_s", "rest_window_s"},
+      file, s);
   PlacementConfig p;
   p.x_range_m = NonNegative(n, "x_range_m", file, s);
   p.y_range_m = NonNegative(n, "y_range_m", file, s);
@@ -96,8 +97,8 @@ void CheckPadsMatchHand(const SceneAssets& a, const std::filesystem::path& hand_
   for (std::size_t k = 0; k < a.pads.size(); ++k) {
     const PadMount& mount = a.hand.pads[k];
     if (a.pads[k].name != mount.name || a.hand.FindLink(a.pads[k].link) != mount.link) {
-      throw InputError(hand_yaml.string() + ": pad " + std::to_string(k) + " ('" +
-                       a.pads[k].name + "') does not match the hand's pad '" + mount.name + "'");
+      throw InputError(hand_yaml.string() + ": pad " + std::to_string(k) + " ('" + a.pads[k].name +
+                       "') does not match the hand's pad '" + mount.name + "'");
     }
     if (a.pads[k].rows != a.pads[0].rows || a.pads[k].cols != a.pads[0].cols ||
         a.pads[k].pitch_m != a.pads[0].pitch_m) {

@@ -9,9 +9,9 @@
 namespace grasp::sim::internal {
 namespace {
 
-const Eigen::Vector3d kTableRgb{0.62, 0.5, 0.38};   // wood-like table top, in [0, 1]
-const Eigen::Vector3d kPalmRgb{0.35, 0.37, 0.42};   // dark grey palm
-const Eigen::Vector3d kFingerRgb{0.55, 0.58, 0.64}; // lighter grey fingers
+const Eigen::Vector3d kTableRgb{0.62, 0.5, 0.38};    // wood-like table top, in [0, 1]
+const Eigen::Vector3d kPalmRgb{0.35, 0.37, 0.42};    // dark grey palm
+const Eigen::Vector3d kFingerRgb{0.55, 0.58, 0.64};  // lighter grey fingers
 
 TriangleMesh PartMesh(const ConvexPart& part) {
   switch (part.kind) {

@@ -22,7 +22,8 @@ PhysicsConfig ReadPhysics(const YAML::Node& n, const std::filesystem::path& file
   p.erp = PositiveField(n, "erp", file, s);
   p.mimic_erp = Field<double>(n, "mimic_erp", file, s);
   const auto half = Field<std::vector<double>>(n, "table_half_extents_m", file, s);
-  if (half.size() != 3) throw InputError(file.string() + ": field 'physics.table_half_extents_m' needs 3 numbers");
+  if (half.size() != 3)
+    throw InputError(file.string() + ": field 'physics.table_half_extents_m' needs 3 numbers");
   p.table_half_extents_m = Eigen::Vector3d(half[0], half[1], half[2]);
   p.table_friction = Field<double>(n, "table_friction", file, s);
   p.fault_max_speed_m_s = PositiveField(n, "fault_max_speed_m_s", file, s);
@@ -73,7 +74,8 @@ SimConfig LoadSimConfig(const std::filesystem::path& file) {
   std::stringstream bytes;
   bytes << in.rdbuf();
   char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(HashString(bytes.str())));
+  std::snprintf(hex, sizeof(hex), "%016llx",
+                static_cast<unsigned long long>(HashString(bytes.str())));
   config.hash = hex;
   return config;
 }

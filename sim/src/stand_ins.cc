@@ -10,8 +10,8 @@
 namespace grasp::sim {
 namespace {
 
-constexpr const char* kColumns[] = {"id", "kind", "axis", "size_x_m", "size_y_m", "size_z_m",
-                                    "mass_kg", "why"};
+constexpr const char* kColumns[] = {"id",       "kind",     "axis",    "size_x_m",
+                                    "size_y_m", "size_z_m", "mass_kg", "why"};
 
 ConvexPart::Kind ParseKind(const TsvRow& row) {
   const std::string& kind = row.Text("kind");
@@ -31,8 +31,10 @@ int ParseAxis(const TsvRow& row) {
 
 // The rotation taking the part's z axis onto mesh axis `axis`.
 Eigen::Matrix3d AxisRotation(int axis) {
-  if (axis == 0) return Eigen::AngleAxisd(EIGEN_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  if (axis == 1) return Eigen::AngleAxisd(-EIGEN_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  if (axis == 0)
+    return Eigen::AngleAxisd(EIGEN_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  if (axis == 1)
+    return Eigen::AngleAxisd(-EIGEN_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   return Eigen::Matrix3d::Identity();
 }
 

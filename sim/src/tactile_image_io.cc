@@ -77,7 +77,8 @@ void WriteTactilePng(const grasp::TactileReading& reading, const std::filesystem
   CheckReading(reading);
   if (options.taxel_px < 1 || options.taxel_px > 256 || options.gap_px < 0 ||
       options.gap_px > 256) {
-    throw std::invalid_argument("WriteTactilePng: taxel_px must be in [1, 256], gap_px in [0, 256]");
+    throw std::invalid_argument(
+        "WriteTactilePng: taxel_px must be in [1, 256], gap_px in [0, 256]");
   }
   int width = 0;
   int height = 0;

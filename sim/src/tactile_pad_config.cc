@@ -13,10 +13,19 @@ namespace grasp::sim {
 namespace {
 
 const std::set<std::string>& KnownKeys() {
-  static const std::set<std::string> keys = {
-      "name", "link", "origin_xyz", "origin_rpy", "rows", "cols", "pitch_m",
-      "layer_thickness_m", "pressure_exponent", "noise_stddev_counts", "deadband_counts",
-      "bits", "saturation_pressure_pa"};
+  static const std::set<std::string> keys = {"name",
+                                             "link",
+                                             "origin_xyz",
+                                             "origin_rpy",
+                                             "rows",
+                                             "cols",
+                                             "pitch_m",
+                                             "layer_thickness_m",
+                                             "pressure_exponent",
+                                             "noise_stddev_counts",
+                                             "deadband_counts",
+                                             "bits",
+                                             "saturation_pressure_pa"};
   return keys;
 }
 

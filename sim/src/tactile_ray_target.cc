@@ -2,9 +2,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include <btBulletCollisionCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <LinearMath/btConvexHullComputer.h>
+#include <btBulletCollisionCommon.h>
 
 #include "grasp_sim/bullet_conversions.h"
 #include "grasp_sim/tactile_sensor.h"
@@ -55,8 +55,9 @@ Eigen::Matrix4Xd HullPlanes(const btConvexHullShape& shape) {
     do {
       const btVector3& a = hull.vertices[e->getSourceVertex()];
       const btVector3& b = hull.vertices[e->getTargetVertex()];
-      normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                                (a.x() - b.x()) * (a.y() + b.y()));
+      normal +=
+          Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                          (a.x() - b.x()) * (a.y() + b.y()));
       on_face = Eigen::Vector3d(a.x(), a.y(), a.z());
       e = e->getNextEdgeOfFace();
     } while (e != start);
@@ -113,14 +114,13 @@ void TactileRayTarget::AddShape(const btCollisionShape* shape, const Eigen::Isom
       piece.bound_radius_m = std::hypot(piece.radius_m, piece.half_height_m);
       break;
     }
-    case CAPSULE_SHAPE_PROXYTYPE:
-      AddCapsule(shape, X_OS);
-      return;
+    case CAPSULE_SHAPE_PROXYTYPE: AddCapsule(shape, X_OS); return;
     case CONVEX_HULL_SHAPE_PROXYTYPE: {
       const auto* hull = static_cast<const btConvexHullShape*>(shape);
       piece.planes_S = HullPlanes(*hull);
       double r = 0.0;
-      for (int i = 0; i < hull->getNumPoints(); ++i) r = std::max(r, hull->getScaledPoint(i).length());
+      for (int i = 0; i < hull->getNumPoints(); ++i)
+        r = std::max(r, hull->getScaledPoint(i).length());
       piece.bound_radius_m = r + hull->getMargin();
       break;
     }
@@ -253,8 +253,8 @@ void TactileRayTarget::CastCylinder(const Piece& piece, const Eigen::Isometry3d&
   const Eigen::ArrayXd wu = u.x() * wx + u.y() * wy + u.z() * wz;
   const Eigen::ArrayXd px = wx - wu * u.x(), py = wy - wu * u.y(), pz = wz - wu * u.z();
   const Eigen::ArrayXd b = e_perp.x() * px + e_perp.y() * py + e_perp.z() * pz;
-  const Eigen::ArrayXd k = px.square() + py.square() + pz.square() -
-                           piece.radius_m * piece.radius_m;
+  const Eigen::ArrayXd k =
+      px.square() + py.square() + pz.square() - piece.radius_m * piece.radius_m;
   if (a > kParallelEps) {
     const Eigen::ArrayXd disc = b.square() - a * k;
     const Eigen::ArrayXd root = disc.max(0.0).sqrt();
@@ -274,8 +274,8 @@ void TactileRayTarget::CastCylinder(const Piece& piece, const Eigen::Isometry3d&
 }
 
 void TactileRayTarget::CastRayTest(const Piece& piece, const Eigen::Isometry3d& X_WF,
-                                   const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-                                   double z_begin, double z_end, Eigen::ArrayXd* entry) const {
+                                   const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, double z_begin,
+                                   double z_end, Eigen::ArrayXd* entry) const {
   const btTransform X_WS = object_->getWorldTransform() * ToBullet(piece.X_OS);
   // Bullet's ray test API takes a mutable object but does not modify it.
   auto* object = const_cast<btCollisionObject*>(object_);

@@ -94,11 +94,10 @@ Eigen::MatrixXd TactileSensor::ComputePressure() const {
 
 Eigen::MatrixXd TactileSensor::Digitise(const Eigen::MatrixXd& pressure_pa, Rng& rng) const {
   if (pressure_pa.rows() != config_.rows || pressure_pa.cols() != config_.cols) {
-    throw std::invalid_argument("TactileSensor::Digitise: pressure is " +
-                                std::to_string(pressure_pa.rows()) + " x " +
-                                std::to_string(pressure_pa.cols()) + ", pad '" + config_.name +
-                                "' is " + std::to_string(config_.rows) + " x " +
-                                std::to_string(config_.cols));
+    throw std::invalid_argument(
+        "TactileSensor::Digitise: pressure is " + std::to_string(pressure_pa.rows()) + " x " +
+        std::to_string(pressure_pa.cols()) + ", pad '" + config_.name + "' is " +
+        std::to_string(config_.rows) + " x " + std::to_string(config_.cols));
   }
   const double max_count = config_.max_count();
   const double counts_per_pa = max_count / config_.saturation_pressure_pa;

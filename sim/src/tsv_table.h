@@ -20,7 +20,7 @@ struct TsvHeader {
 // One data line of a TsvTable.
 struct TsvRow {
   std::shared_ptr<const TsvHeader> table;
-  int line = 0;                     // 1-based line number in the file
+  int line = 0;  // 1-based line number in the file
   std::vector<std::string> cells;
 
   // The cell of `column` (which must be one of the table's required columns).

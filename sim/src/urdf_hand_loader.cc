@@ -62,10 +62,10 @@ void RequireUtf8Text(const std::string& text, const std::string& source) {
     const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
     valid = valid && code >= kMinCode[length] && code <= 0x10FFFF && !surrogate;
     if (!valid) {
-      throw InputError(source + ": line " + std::to_string(line) + ", column " +
-                       std::to_string(i - line_start + 1) +
-                       (lead == 0 ? ": NUL byte in the URDF text"
-                                  : ": the URDF text is not valid UTF-8"));
+      throw InputError(
+          source + ": line " + std::to_string(line) + ", column " +
+          std::to_string(i - line_start + 1) +
+          (lead == 0 ? ": NUL byte in the URDF text" : ": the URDF text is not valid UTF-8"));
     }
     if (lead == '\n') {
       ++line;
@@ -75,7 +75,8 @@ void RequireUtf8Text(const std::string& text, const std::string& source) {
   }
 }
 
-urdf::ModelInterfaceSharedPtr ParseWithMessages(const std::string& text, const std::string& source) {
+urdf::ModelInterfaceSharedPtr ParseWithMessages(const std::string& text,
+                                                const std::string& source) {
   RequireUtf8Text(text, source);
   static std::mutex mutex;  // console_bridge's handler is process global
   std::lock_guard<std::mutex> lock(mutex);
@@ -84,8 +85,9 @@ urdf::ModelInterfaceSharedPtr ParseWithMessages(const std::string& text, const s
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
-    throw InputError(source + ": malformed URDF: " +
-                     (handler.messages().empty() ? std::string("urdfdom rejected it") : handler.messages()));
+    throw InputError(
+        source + ": malformed URDF: " +
+        (handler.messages().empty() ? std::string("urdfdom rejected it") : handler.messages()));
   }
   return model;
 }
@@ -93,9 +95,10 @@ urdf::ModelInterfaceSharedPtr ParseWithMessages(const std::string& text, const s
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 
@@ -105,20 +108,26 @@ HandLink ConvertLink(const urdf::Link& link, const std::string& source) {
   out.name = link.name;
   if (!link.inertial) throw InputError(where + ": no <inertial>");
   const urdf::Inertial& in = *link.inertial;
-  if (!(in.mass > 0)) throw InputError(where + ": mass must be positive, is " + std::to_string(in.mass));
+  if (!(in.mass > 0))
+    throw InputError(where + ": mass must be positive, is " + std::to_string(in.mass));
   double r, p, y;
   in.origin.rotation.getRPY(r, p, y);
-  if (std::abs(r) + std::abs(p) + std::abs(y) > 1e-12) throw InputError(where + ": rotated <inertial> origin is not supported");
-  if (in.ixy != 0 || in.ixz != 0 || in.iyz != 0) throw InputError(where + ": non-diagonal inertia is not supported");
-  if (!(in.ixx > 0 && in.iyy > 0 && in.izz > 0)) throw InputError(where + ": inertia diagonal must be positive");
+  if (std::abs(r) + std::abs(p) + std::abs(y) > 1e-12)
+    throw InputError(where + ": rotated <inertial> origin is not supported");
+  if (in.ixy != 0 || in.ixz != 0 || in.iyz != 0)
+    throw InputError(where + ": non-diagonal inertia is not supported");
+  if (!(in.ixx > 0 && in.iyy > 0 && in.izz > 0))
+    throw InputError(where + ": inertia diagonal must be positive");
   out.mass_kg = in.mass;
   out.p_LLcm = Eigen::Vector3d(in.origin.position.x, in.origin.position.y, in.origin.position.z);
   out.inertia_diag = Eigen::Vector3d(in.ixx, in.iyy, in.izz);
   for (const auto& collision : link.collision_array) {
     auto box = std::dynamic_pointer_cast<urdf::Box>(collision->geometry);
     if (!box) throw InputError(where + ": only <box> collision geometry is supported");
-    if (!(box->dim.x > 0 && box->dim.y > 0 && box->dim.z > 0)) throw InputError(where + ": box size must be positive");
-    out.boxes.push_back({ToIsometry(collision->origin), 0.5 * Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z)});
+    if (!(box->dim.x > 0 && box->dim.y > 0 && box->dim.z > 0))
+      throw InputError(where + ": box size must be positive");
+    out.boxes.push_back(
+        {ToIsometry(collision->origin), 0.5 * Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z)});
   }
   if (out.boxes.empty()) throw InputError(where + ": no <collision> box");
   return out;
@@ -126,7 +135,8 @@ HandLink ConvertLink(const urdf::Link& link, const std::string& source) {
 
 HandJoint ConvertJoint(const urdf::Joint& joint, const std::string& source) {
   const std::string where = source + ": joint '" + joint.name + "'";
-  if (joint.type != urdf::Joint::REVOLUTE) throw InputError(where + ": only revolute joints are supported");
+  if (joint.type != urdf::Joint::REVOLUTE)
+    throw InputError(where + ": only revolute joints are supported");
   if (!joint.limits) throw InputError(where + ": revolute joint without <limit>");
   const urdf::JointLimits& lim = *joint.limits;
   if (!(lim.lower < lim.upper)) throw InputError(where + ": <limit> lower must be below upper");
@@ -144,7 +154,8 @@ HandJoint ConvertJoint(const urdf::Joint& joint, const std::string& source) {
   return out;
 }
 
-void ResolveMimics(const urdf::ModelInterface& model, HandDescription& hand, const std::string& source) {
+void ResolveMimics(const urdf::ModelInterface& model, HandDescription& hand,
+                   const std::string& source) {
   for (HandJoint& joint : hand.joints) {
     const urdf::JointConstSharedPtr urdf_joint = model.getJoint(joint.name);
     if (urdf_joint == nullptr || urdf_joint->mimic == nullptr) continue;
@@ -160,8 +171,10 @@ void ResolveMimics(const urdf::ModelInterface& model, HandDescription& hand, con
   }
   for (size_t k = 0; k < hand.joints.size(); ++k) {  // a chain of leaders must end
     std::set<int> seen;
-    for (int j = static_cast<int>(k); j >= 0; j = hand.joints[static_cast<size_t>(j)].mimic_leader) {
-      if (!seen.insert(j).second) throw InputError(source + ": joint '" + hand.joints[k].name + "': <mimic> cycle");
+    for (int j = static_cast<int>(k); j >= 0;
+         j = hand.joints[static_cast<size_t>(j)].mimic_leader) {
+      if (!seen.insert(j).second)
+        throw InputError(source + ": joint '" + hand.joints[k].name + "': <mimic> cycle");
     }
   }
 }
@@ -184,8 +197,8 @@ int HandDescription::FindJoint(const std::string& joint_name) const {
 
 std::vector<Eigen::Isometry3d> HandDescription::LinkPosesInHand(const Eigen::VectorXd& q) const {
   if (q.size() != static_cast<int>(joints.size())) {
-    throw std::invalid_argument("LinkPosesInHand: q has " + std::to_string(q.size()) + " entries, the hand " +
-                                std::to_string(joints.size()) + " joints");
+    throw std::invalid_argument("LinkPosesInHand: q has " + std::to_string(q.size()) +
+                                " entries, the hand " + std::to_string(joints.size()) + " joints");
   }
   std::vector<Eigen::Isometry3d> X_HL(links.size(), Eigen::Isometry3d::Identity());
   for (size_t k = 0; k < joints.size(); ++k) {  // parents precede children

@@ -49,19 +49,24 @@ std::unique_ptr<btCollisionShape> MakePartShape(const ConvexPart& part, const st
       shape = std::make_unique<btBoxShape>(ToBullet(part.half_extents_m));
       break;
     case ConvexPart::Kind::kSphere:
-      Require(part.radius_m > 0 && std::isfinite(part.radius_m), where + ": sphere radius must be positive");
+      Require(part.radius_m > 0 && std::isfinite(part.radius_m),
+              where + ": sphere radius must be positive");
       shape = std::make_unique<btSphereShape>(part.radius_m);
       break;
     case ConvexPart::Kind::kCylinder:
-      Require(part.radius_m > 0 && part.half_height_m > 0, where + ": cylinder radius and half height must be positive");
-      shape = std::make_unique<btCylinderShapeZ>(btVector3(part.radius_m, part.radius_m, part.half_height_m));
+      Require(part.radius_m > 0 && part.half_height_m > 0,
+              where + ": cylinder radius and half height must be positive");
+      shape = std::make_unique<btCylinderShapeZ>(
+          btVector3(part.radius_m, part.radius_m, part.half_height_m));
       break;
   }
   if (part.kind != ConvexPart::Kind::kSphere) shape->setMargin(kShapeMargin);
   return shape;
 }
 
-bool Finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool Finite(const btVector3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 }  // namespace
 
@@ -81,12 +86,15 @@ void PhysicsConfig::Validate() const {
     os << "physics config: " << field << " = " << value << " is out of range";
     throw InputError(os.str());
   };
-  if (!(time_step_s > 0 && time_step_s <= 1.0 / 240.0)) bad("time_step_s (needs (0, 1/240])", time_step_s);
-  if (solver_iterations < 1 || solver_iterations > 10000) bad("solver_iterations", solver_iterations);
+  if (!(time_step_s > 0 && time_step_s <= 1.0 / 240.0))
+    bad("time_step_s (needs (0, 1/240])", time_step_s);
+  if (solver_iterations < 1 || solver_iterations > 10000)
+    bad("solver_iterations", solver_iterations);
   if (!std::isfinite(gravity_m_s2)) bad("gravity_m_s2", gravity_m_s2);
   if (!(erp > 0 && erp <= 1)) bad("erp (needs (0, 1])", erp);
   if (!(mimic_erp >= 0 && mimic_erp <= 10)) bad("mimic_erp (needs [0, 10])", mimic_erp);
-  if (!((table_half_extents_m.array() > 0).all())) bad("table_half_extents_m", table_half_extents_m.minCoeff());
+  if (!((table_half_extents_m.array() > 0).all()))
+    bad("table_half_extents_m", table_half_extents_m.minCoeff());
   if (!(table_friction >= 0)) bad("table_friction", table_friction);
   if (!(fault_max_speed_m_s > 0)) bad("fault_max_speed_m_s", fault_max_speed_m_s);
   if (!std::isfinite(fault_min_z_m)) bad("fault_min_z_m", fault_min_z_m);
@@ -107,10 +115,12 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
   // Convex-convex pairs (hulls, cylinders) otherwise add one contact point per step; perturbed
   // multi-point generation fills the manifold at once so that a pad-object contact has a patch and
   // resists torsion. Box-box pairs use Bullet's box-box detector (up to 4 points) anyway.
-  impl_->collision_config.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
-  impl_->collision_config.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
-  impl_->world = std::make_unique<btMultiBodyDynamicsWorld>(&impl_->dispatcher, &impl_->broadphase,
-                                                            &impl_->solver, &impl_->collision_config);
+  impl_->collision_config.setConvexConvexMultipointIterations(kMultipointIterations,
+                                                              kMultipointThreshold);
+  impl_->collision_config.setPlaneConvexMultipointIterations(kMultipointIterations,
+                                                             kMultipointThreshold);
+  impl_->world = std::make_unique<btMultiBodyDynamicsWorld>(
+      &impl_->dispatcher, &impl_->broadphase, &impl_->solver, &impl_->collision_config);
   auto* w = impl_->world.get();
   w->setGravity(btVector3(0, 0, config_.gravity_m_s2));
   btContactSolverInfo& info = w->getSolverInfo();
@@ -141,7 +151,8 @@ ObjectHandle World::AddObject(const ObjectModel& model, const Eigen::Isometry3d&
   Require(!model.parts.empty(), where + ": has no collision parts");
   Require(model.mass_kg > 0 && std::isfinite(model.mass_kg),
           where + ": mass_kg = " + std::to_string(model.mass_kg) + " must be positive");
-  Require(model.I_O.allFinite() && (model.I_O - model.I_O.transpose()).norm() <= 1e-9 * model.I_O.norm(),
+  Require(model.I_O.allFinite() &&
+              (model.I_O - model.I_O.transpose()).norm() <= 1e-9 * model.I_O.norm(),
           where + ": inertia I_O must be finite and symmetric");
   Require(model.friction >= 0 && std::isfinite(model.friction), where + ": friction must be >= 0");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(model.I_O);
@@ -164,8 +175,9 @@ ObjectHandle World::AddObject(const ObjectModel& model, const Eigen::Isometry3d&
   body->setWorldTransform(ToBullet(Eigen::Isometry3d(X_WO * X_OB)));
   body->setFriction(model.friction);
   body->setActivationState(DISABLE_DEACTIVATION);
-  impl_->world->addRigidBody(body.get(), collision_group::kObject,
-                             collision_group::kStatic | collision_group::kObject | collision_group::kHand);
+  impl_->world->addRigidBody(
+      body.get(), collision_group::kObject,
+      collision_group::kStatic | collision_group::kObject | collision_group::kHand);
   objects_.push_back({body.get(), X_OB.inverse()});
   impl_->shapes.push_back(std::move(compound));
   impl_->bodies.push_back(std::move(body));
@@ -239,7 +251,8 @@ SimStatus World::CheckHealth() const {
     if (!Finite(mb->getBasePos()) || !Finite(mb->getBaseVel())) return SimStatus::kNonFinite;
     if (mb->getBaseVel().length() > max_speed) return SimStatus::kExplodingVelocity;
     for (int j = 0; j < mb->getNumLinks(); ++j) {
-      if (!std::isfinite(mb->getJointPos(j)) || !std::isfinite(mb->getJointVel(j))) return SimStatus::kNonFinite;
+      if (!std::isfinite(mb->getJointPos(j)) || !std::isfinite(mb->getJointVel(j)))
+        return SimStatus::kNonFinite;
     }
   }
   return SimStatus::kOk;

@@ -27,7 +27,8 @@ template <typename T>
 T Field(const YAML::Node& node, const std::string& key, const std::filesystem::path& file,
         const std::string& path) {
   const std::string name = path.empty() ? key : path + "." + key;
-  if (!node.IsMap() || !node[key]) throw InputError(file.string() + ": missing field '" + name + "'");
+  if (!node.IsMap() || !node[key])
+    throw InputError(file.string() + ": missing field '" + name + "'");
   try {
     return node[key].as<T>();
   } catch (const YAML::Exception&) {
@@ -45,12 +46,12 @@ T FieldOr(const YAML::Node& node, const std::string& key, const std::filesystem:
 }
 
 /// A positive finite number field.
-inline double PositiveField(const YAML::Node& node, const std::string& key, const std::filesystem::path& file,
-                            const std::string& path) {
+inline double PositiveField(const YAML::Node& node, const std::string& key,
+                            const std::filesystem::path& file, const std::string& path) {
   const double value = Field<double>(node, key, file, path);
   if (!(value > 0) || !std::isfinite(value)) {
-    throw InputError(file.string() + ": field '" + path + "." + key + "' = " + std::to_string(value) +
-                     " must be positive");
+    throw InputError(file.string() + ": field '" + path + "." + key +
+                     "' = " + std::to_string(value) + " must be positive");
   }
   return value;
 }

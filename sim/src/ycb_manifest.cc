@@ -17,10 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kRequiredColumns[] = {"id",        "mass_kg",        "bbox_x_m",
-                                            "bbox_y_m",  "bbox_z_m",       "triangles",
-                                            "visual_file", "collision_file", "source_repo",
-                                            "source_commit"};
+constexpr const char* kRequiredColumns[] = {
+    "id",        "mass_kg",     "bbox_x_m",       "bbox_y_m",    "bbox_z_m",
+    "triangles", "visual_file", "collision_file", "source_repo", "source_commit"};
 
 // Makes a path from the manifest absolute and checks that the file exists.
 fs::path MeshPath(const TsvRow& row, const std::string& column, const std::string& relative) {
@@ -29,8 +28,8 @@ fs::path MeshPath(const TsvRow& row, const std::string& column, const std::strin
   std::error_code error;  // e.g. a name too long for the file system: bad input, not a crash
   const fs::file_status status = fs::status(path, error);
   if (error && status.type() != fs::file_type::not_found) {
-    row.Fail(column, relative, "cannot check the mesh file " + path.string() + ": " +
-                                   error.message());
+    row.Fail(column, relative,
+             "cannot check the mesh file " + path.string() + ": " + error.message());
   }
   if (!fs::is_regular_file(status)) {
     row.Fail(column, relative, "mesh file not found: " + path.string());

@@ -70,9 +70,11 @@ int main(int argc, char** argv) {
   const ObjectLibrary library{fs::path(ycb)};
   static const grasp::sim::DecompositionParams params = grasp::sim::DecompositionParams::Load(
       grasp::sim::DefaultObjectAssetsDir().parent_path() / "configs" / "decomposition.yaml");
-  const auto set = grasp::sim::LoadObjectSet(grasp::sim::DefaultObjectAssetsDir() / "test_set.yaml");
+  const auto set =
+      grasp::sim::LoadObjectSet(grasp::sim::DefaultObjectAssetsDir() / "test_set.yaml");
   for (const std::string& id : set.ids()) {
-    benchmark::RegisterBenchmark(("BM_Decompose/" + id).c_str(), BM_Decompose, &library, &params, id)
+    benchmark::RegisterBenchmark(("BM_Decompose/" + id).c_str(), BM_Decompose, &library, &params,
+                                 id)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
   }

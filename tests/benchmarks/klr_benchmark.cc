@@ -1,6 +1,6 @@
 // Kernel logistic regression timings (Google Benchmark). Units: wall time per iteration as reported
-// (us for evaluation, ms for training). Data: tactile-like vectors of dimension 174 (2 pads x 6 x 14
-// taxels + 6 proprioception values), see tests/test_utilities/klr_synthetic.h.
+// (us for evaluation, ms for training). Data: tactile-like vectors of dimension 174 (2 pads x 6 x
+// 14 taxels + 6 proprioception values), see tests/test_utilities/klr_synthetic.h.
 //
 //   build/benchmarks/klr_benchmark
 //
@@ -12,8 +12,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "grasp/stability/klr_classifier.h"
 #include "../test_utilities/klr_synthetic.h"
+#include "grasp/stability/klr_classifier.h"
 
 namespace grasp {
 namespace {
@@ -63,8 +63,12 @@ void BM_Fit(benchmark::State& state) {
   state.counters["heldout_accuracy"] = accuracy;
 }
 BENCHMARK(BM_Fit)
-    ->Args({100, 100})->Args({300, 300})->Args({1000, 1000})
-    ->Args({100, 50})->Args({300, 100})->Args({1000, 150})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Args({1000, 1000})
+    ->Args({100, 50})
+    ->Args({300, 100})
+    ->Args({1000, 150})
     ->Unit(benchmark::kMillisecond);
 
 void BM_TrainWithCv(benchmark::State& state) {
@@ -78,8 +82,12 @@ void BM_TrainWithCv(benchmark::State& state) {
     benchmark::DoNotOptimize(KlrClassifier::Train(train.X, train.stable, s).bias());
   }
 }
-BENCHMARK(BM_TrainWithCv)->Args({100, 100})->Args({300, 300})->Args({1000, 150})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_TrainWithCv)
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Args({1000, 150})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace grasp

@@ -3,10 +3,10 @@
 //   volume_cm3       union of the convex hulls of the collision parts
 //   mesh_vol_ratio   volume of the parts' own (dented) meshes / hull volume
 //   density          manifest mass / volume [kg/m^3]
-//   corrected        1 if the manifest mass was replaced (materials.yaml rule), mass_g the mass used
-//   com_offset_mm    |p_MOcm|: how far the COM is from the scan frame's origin
-//   bbox_err_pct     worst relative error of the visual mesh's bounding box vs the manifest
-//   coll_bbox_pct    the same for the collision parts
+//   corrected        1 if the manifest mass was replaced (materials.yaml rule), mass_g the mass
+//   used com_offset_mm    |p_MOcm|: how far the COM is from the scan frame's origin bbox_err_pct
+//   worst relative error of the visual mesh's bounding box vs the manifest coll_bbox_pct    the
+//   same for the collision parts
 // Run: build/benchmarks/object_loading_benchmark  (with GRASP_YCB_DIR set, from the source tree)
 #include <benchmark/benchmark.h>
 

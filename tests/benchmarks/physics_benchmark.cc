@@ -32,12 +32,14 @@ void BM_ProjectHandOnBox(benchmark::State& state) {
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
   X_WH.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   X_WH.translation() = Eigen::Vector3d(0, 0, 0.18);
-  grasp::sim::Hand hand(world, grasp::sim::LoadHandDescription("assets/hands/two_finger_adaptive.yaml"), X_WH, 0.0);
+  grasp::sim::Hand hand(
+      world, grasp::sim::LoadHandDescription("assets/hands/two_finger_adaptive.yaml"), X_WH, 0.0);
   hand.CommandClose(0.6);
   world.StepN(720);  // closed and stalled on the box
   for (auto _ : state) world.Step();
   state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ProjectHandOnBox)->Unit(benchmark::kMicrosecond);
 
@@ -62,7 +64,8 @@ struct BareScene {
   void AddRigid(double mass, btCollisionShape* shape, const btVector3& p) {
     btVector3 inertia(0, 0, 0);
     if (mass > 0) shape->calculateLocalInertia(mass, inertia);
-    auto body = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(mass, nullptr, shape, inertia));
+    auto body = std::make_unique<btRigidBody>(
+        btRigidBody::btRigidBodyConstructionInfo(mass, nullptr, shape, inertia));
     body->setWorldTransform(btTransform(btQuaternion::getIdentity(), p));
     body->setFriction(0.8);
     body->setActivationState(DISABLE_DEACTIVATION);
@@ -72,7 +75,10 @@ struct BareScene {
   void AddCollider(int link, btCollisionShape* shape) {
     auto col = std::make_unique<btMultiBodyLinkCollider>(hand.get(), link);
     col->setCollisionShape(shape);
-    if (link < 0) hand->setBaseCollider(col.get()); else hand->getLink(link).m_collider = col.get();
+    if (link < 0)
+      hand->setBaseCollider(col.get());
+    else
+      hand->getLink(link).m_collider = col.get();
     world.addCollisionObject(col.get(), 2, 1);
     objects.push_back(std::move(col));
   }
@@ -81,21 +87,25 @@ struct BareScene {
     world.getSolverInfo().m_numIterations = kIterations;
     AddRigid(0, Box(0.5, 0.5, 0.05), btVector3(0, 0, -0.05));
     AddRigid(0.3, Box(0.025, 0.025, 0.05), btVector3(0, 0, 0.05));
-    hand = std::make_unique<btMultiBody>(4, 0.6, btVector3(3.05e-4, 2.125e-3, 2.18e-3), false, false);
+    hand =
+        std::make_unique<btMultiBody>(4, 0.6, btVector3(3.05e-4, 2.125e-3, 2.18e-3), false, false);
     const btQuaternion flip(btVector3(1, 0, 0), M_PI);
     for (int f = 0; f < 2; ++f) {
       const double s = f == 0 ? 1.0 : -1.0;
-      hand->setupRevolute(2 * f, 0.08, btVector3(4.9e-5, 4.4e-5, 7.7e-6), -1, btQuaternion::getIdentity(),
-                          btVector3(0, -s, 0), btVector3(0.08 * s, 0, 0.025), btVector3(0.004 * s, 0, 0.04), true);
-      hand->setupRevolute(2 * f + 1, 0.06, btVector3(2.3e-5, 1.9e-5, 5.2e-6), 2 * f, btQuaternion::getIdentity(),
-                          btVector3(0, -s, 0), btVector3(-0.004 * s, 0, 0.04), btVector3(-0.001 * s, 0, 0.03), true);
+      hand->setupRevolute(2 * f, 0.08, btVector3(4.9e-5, 4.4e-5, 7.7e-6), -1,
+                          btQuaternion::getIdentity(), btVector3(0, -s, 0),
+                          btVector3(0.08 * s, 0, 0.025), btVector3(0.004 * s, 0, 0.04), true);
+      hand->setupRevolute(2 * f + 1, 0.06, btVector3(2.3e-5, 1.9e-5, 5.2e-6), 2 * f,
+                          btQuaternion::getIdentity(), btVector3(0, -s, 0),
+                          btVector3(-0.004 * s, 0, 0.04), btVector3(-0.001 * s, 0, 0.03), true);
     }
     hand->finalizeMultiDof();
     hand->setBaseWorldTransform(btTransform(flip, btVector3(0, 0, 0.18)));
     for (int k = 0; k < 4; ++k) hand->setJointPos(k, k % 2 == 0 ? kClosedQ : -kClosedQ);
     world.addMultiBody(hand.get());
     AddCollider(-1, Box(0.1, 0.03, 0.025));
-    for (int k = 0; k < 4; ++k) AddCollider(k, k % 2 == 0 ? Box(0.008, 0.015, 0.04) : Box(0.006, 0.015, 0.03));
+    for (int k = 0; k < 4; ++k)
+      AddCollider(k, k % 2 == 0 ? Box(0.008, 0.015, 0.04) : Box(0.006, 0.015, 0.03));
     btAlignedObjectArray<btQuaternion> sq;
     btAlignedObjectArray<btVector3> sm;
     hand->forwardKinematics(sq, sm);
@@ -103,18 +113,18 @@ struct BareScene {
     const int followers[3][2] = {{1, 0}, {2, 0}, {3, 0}};
     const double ratios[3] = {1.0, -1.0, 1.0};
     for (int i = 0; i < 3; ++i) {
-      auto gear = std::make_unique<btMultiBodyGearConstraint>(hand.get(), followers[i][0], hand.get(), followers[i][1],
-                                                              btVector3(0, 0, 0), btVector3(0, 0, 0),
-                                                              btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      auto gear = std::make_unique<btMultiBodyGearConstraint>(
+          hand.get(), followers[i][0], hand.get(), followers[i][1], btVector3(0, 0, 0),
+          btVector3(0, 0, 0), btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(ratios[i]);
       gear->setErp(2.0);
       gear->setMaxAppliedImpulse(20.0 * kDt);
       constraints.push_back(std::move(gear));
     }
     constraints.push_back(std::make_unique<btMultiBodyJointMotor>(hand.get(), 0, 0.6, 8.8 * kDt));
-    auto fixed = std::make_unique<btMultiBodyFixedConstraint>(hand.get(), -1, static_cast<btRigidBody*>(nullptr),
-                                                              btVector3(0, 0, 0), btVector3(0, 0, 0.18),
-                                                              btMatrix3x3::getIdentity(), btMatrix3x3(flip));
+    auto fixed = std::make_unique<btMultiBodyFixedConstraint>(
+        hand.get(), -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0),
+        btVector3(0, 0, 0.18), btMatrix3x3::getIdentity(), btMatrix3x3(flip));
     fixed->setMaxAppliedImpulse(2000.0 * kDt);
     constraints.push_back(std::move(fixed));
     for (auto& c : constraints) {
@@ -134,7 +144,8 @@ void BM_BareBulletHandOnBox(benchmark::State& state) {
   BareScene scene;
   for (auto _ : state) scene.world.stepSimulation(kDt, 0, kDt);
   state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareBulletHandOnBox)->Unit(benchmark::kMicrosecond);
 

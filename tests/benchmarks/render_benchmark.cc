@@ -48,7 +48,10 @@ void BM_ColourImage640x480(benchmark::State& state) {
   Renderer renderer;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.Render(scene, camera));
 }
-BENCHMARK(BM_ColourImage640x480)->Arg(1)->Arg(3)->ArgName("supersampling")
+BENCHMARK(BM_ColourImage640x480)
+    ->Arg(1)
+    ->Arg(3)
+    ->ArgName("supersampling")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

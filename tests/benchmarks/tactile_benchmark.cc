@@ -26,9 +26,9 @@ std::unique_ptr<btCollisionShape> Hull(int n) {
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < n; ++i) {  // Fibonacci sphere
     const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1.0 - z * z);
-    hull->addPoint(btVector3(0.02 * r * std::cos(golden * i), 0.03 * r * std::sin(golden * i),
-                             0.03 * z),
-                   false);
+    hull->addPoint(
+        btVector3(0.02 * r * std::cos(golden * i), 0.03 * r * std::sin(golden * i), 0.03 * z),
+        false);
   }
   hull->recalcLocalAabb();
   hull->setMargin(0.001);
@@ -52,8 +52,8 @@ struct GraspScene {
   explicit GraspScene(Object kind) {
     scene.AddBody(std::make_unique<btBoxShape>(btVector3(0.2, 0.2, 0.01)), 0.0,
                   Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)));
-    const btRigidBody* object = scene.AddBody(
-        MakeShape(kind), 0.3, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.0305)));
+    const btRigidBody* object =
+        scene.AddBody(MakeShape(kind), 0.3, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.0305)));
     for (int side : {1, -1}) {  // finger 0 at +x pressing along -x, finger 1 the mirror image
       Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
       X_WB.linear() = Eigen::AngleAxisd(-side * std::numbers::pi / 2, Eigen::Vector3d::UnitY())

@@ -40,8 +40,8 @@ TEST(MeshObjectFlags, LoadTheObjectAndRejectBadInput) {
   const sim::ObjectLibrary library(std::nullopt, SourceDir() / "assets" / "objects", {}, params);
 
   EXPECT_FALSE(LoadMeshObjectFromFlags(*Parse({}), library).has_value());
-  const auto report =
-      LoadMeshObjectFromFlags(*Parse({"--mesh", mesh, "--mass", "0.25", "--scale", "0.001"}), library);
+  const auto report = LoadMeshObjectFromFlags(
+      *Parse({"--mesh", mesh, "--mass", "0.25", "--scale", "0.001"}), library);
   ASSERT_TRUE(report.has_value());
   EXPECT_EQ(report->model.id, "mesh_block");
   EXPECT_EQ(report->model.mass_kg, 0.25);

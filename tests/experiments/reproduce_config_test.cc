@@ -56,8 +56,8 @@ TEST(ReproduceConfig, HashFollowsValuesNotComments) {
   const std::string samples = "samples: 100";
   const std::size_t at = text.find(samples);
   ASSERT_NE(at, std::string::npos);
-  WriteTextFile(dir.path() / "other.yaml", std::string(text).replace(at, samples.size(),
-                                                                      "samples: 99"));
+  WriteTextFile(dir.path() / "other.yaml",
+                std::string(text).replace(at, samples.size(), "samples: 99"));
   const ReproduceConfig base =
       LoadReproduceConfig(grasp::testing::SourceDir() / "assets/configs/reproduce.yaml", false);
   EXPECT_EQ(LoadReproduceConfig(dir.path() / "same.yaml", false).text_hash, base.text_hash);

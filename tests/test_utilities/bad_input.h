@@ -38,16 +38,16 @@ class ScratchFile {
 
 /// EXPECT that `statement` throws `exception_type` whose message contains both `file` (the
 /// path as a string) and `field`.
-#define GRASP_EXPECT_THROW_NAMING(statement, exception_type, file, field)                 \
-  do {                                                                                    \
-    try {                                                                                 \
-      statement;                                                                          \
-      ADD_FAILURE() << "expected " #exception_type " from " #statement;                   \
-    } catch (const exception_type& e) {                                                  \
-      const std::string message = e.what();                                               \
-      EXPECT_NE(message.find(file), std::string::npos) << "no file in: " << message;      \
-      EXPECT_NE(message.find(field), std::string::npos) << "no field in: " << message;    \
-    }                                                                                     \
+#define GRASP_EXPECT_THROW_NAMING(statement, exception_type, file, field)              \
+  do {                                                                                 \
+    try {                                                                              \
+      statement;                                                                       \
+      ADD_FAILURE() << "expected " #exception_type " from " #statement;                \
+    } catch (const exception_type& e) {                                                \
+      const std::string message = e.what();                                            \
+      EXPECT_NE(message.find(file), std::string::npos) << "no file in: " << message;   \
+      EXPECT_NE(message.find(field), std::string::npos) << "no field in: " << message; \
+    }                                                                                  \
   } while (false)
 
 }  // namespace grasp::testing

@@ -28,8 +28,8 @@ inline std::string ObjText(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix
 /// `solid(x, y, z)` holds, voxels `cell_m` wide, corner at the origin (a face per exposed side,
 /// two triangles each, shared vertices joined).
 template <typename Solid>
-void VoxelMesh(const Eigen::Vector3i& n, Solid solid_voxel, double cell_m, Eigen::Matrix3Xd* vertices,
-               Eigen::Matrix3Xi* triangles) {
+void VoxelMesh(const Eigen::Vector3i& n, Solid solid_voxel, double cell_m,
+               Eigen::Matrix3Xd* vertices, Eigen::Matrix3Xi* triangles) {
   const int nx = n.x(), ny = n.y(), nz = n.z();
   auto solid = [&](int x, int y, int z) {
     if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return false;
@@ -72,21 +72,25 @@ void VoxelMesh(const Eigen::Vector3i& n, Solid solid_voxel, double cell_m, Eigen
     }
   }
   vertices->resize(3, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) vertices->col(static_cast<Eigen::Index>(i)) = points[i];
+  for (std::size_t i = 0; i < points.size(); ++i)
+    vertices->col(static_cast<Eigen::Index>(i)) = points[i];
   triangles->resize(3, static_cast<Eigen::Index>(tris.size()));
-  for (std::size_t i = 0; i < tris.size(); ++i) triangles->col(static_cast<Eigen::Index>(i)) = tris[i];
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    triangles->col(static_cast<Eigen::Index>(i)) = tris[i];
 }
 
 /// A U-shaped (concave) block: 6 x 2 x 4 voxels with the notch x in [2, 4), z in [2, 4) removed.
 inline void UMesh(double cell_m, Eigen::Matrix3Xd* vertices, Eigen::Matrix3Xi* triangles) {
-  VoxelMesh({6, 2, 4}, [](int x, int, int z) { return !(x >= 2 && x < 4 && z >= 2); }, cell_m,
-            vertices, triangles);
+  VoxelMesh(
+      {6, 2, 4}, [](int x, int, int z) { return !(x >= 2 && x < 4 && z >= 2); }, cell_m, vertices,
+      triangles);
 }
 
 /// A box of nx x ny x nz voxels (a subdivided box mesh).
 inline void BoxVoxelMesh(const Eigen::Vector3i& n, double cell_m, Eigen::Matrix3Xd* vertices,
                          Eigen::Matrix3Xi* triangles) {
-  VoxelMesh(n, [](int, int, int) { return true; }, cell_m, vertices, triangles);
+  VoxelMesh(
+      n, [](int, int, int) { return true; }, cell_m, vertices, triangles);
 }
 
 }  // namespace grasp::testing

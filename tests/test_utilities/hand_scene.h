@@ -15,7 +15,9 @@
 namespace grasp::testing {
 
 /// The project's hand description file.
-inline std::filesystem::path HandYaml() { return SourceDir() / "assets/hands/two_finger_adaptive.yaml"; }
+inline std::filesystem::path HandYaml() {
+  return SourceDir() / "assets/hands/two_finger_adaptive.yaml";
+}
 /// The project's simulation config file.
 inline std::filesystem::path SimYaml() { return SourceDir() / "assets/configs/sim.yaml"; }
 

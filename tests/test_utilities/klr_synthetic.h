@@ -53,6 +53,8 @@ inline LabelledData TactileLikeData(int n, int dim, std::uint64_t seed) {
 }
 
 /// Row i of X as a vector.
-inline Eigen::VectorXd Row(const Eigen::MatrixXd& X, Eigen::Index i) { return X.row(i).transpose(); }
+inline Eigen::VectorXd Row(const Eigen::MatrixXd& X, Eigen::Index i) {
+  return X.row(i).transpose();
+}
 
 }  // namespace grasp::testing

@@ -48,7 +48,8 @@ inline void AddSyntheticExperience(PrototypeLearner& learner, int per_scene, std
     s.cylinders.push_back(SceneCylinder{{0.0, 0.0}, r, 0.14});
     scenes.push_back(s);
   }
-  for (const Eigen::Vector3d& size : {Eigen::Vector3d(0.05, 0.07, 0.12), Eigen::Vector3d(0.04, 0.09, 0.1)}) {
+  for (const Eigen::Vector3d& size :
+       {Eigen::Vector3d(0.05, 0.07, 0.12), Eigen::Vector3d(0.04, 0.09, 0.1)}) {
     SyntheticScene s;
     s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.4, size});
     scenes.push_back(s);
@@ -63,7 +64,8 @@ inline void AddSyntheticExperience(PrototypeLearner& learner, int per_scene, std
       for (const CandidateGrasp& c :
            generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng)) {
         if (added >= per_scene) break;
-        const bool across = std::abs(c.X_WH.linear().col(0).z()) < std::sin(20.0 * std::numbers::pi / 180);
+        const bool across =
+            std::abs(c.X_WH.linear().col(0).z()) < std::sin(20.0 * std::numbers::pi / 180);
         if (!across || ClosingLineToAxis(c.X_WH, generator.hand(), {0.0, 0.0}) > 0.008) continue;
         if (learner.AddExample(scene.objects_W, c.X_WH, c.opening_m)) ++added;
       }

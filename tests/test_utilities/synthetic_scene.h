@@ -77,7 +77,8 @@ inline double RayAabb(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const 
 }
 
 inline double RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const SceneBox& b) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d c(b.center_xy.x(), b.center_xy.y(), b.size.z() / 2);
   return RayAabb(R.transpose() * (o - c), R.transpose() * d, -b.size / 2, b.size / 2);
 }

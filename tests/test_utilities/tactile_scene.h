@@ -7,13 +7,13 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+#include <Eigen/Geometry>
 
 #include "grasp_sim/tactile_pad_config.h"
 
@@ -75,8 +75,8 @@ class TactileScene {
     const double a = 2 * kLinkHalfX, b = 2 * kLinkHalfY, c = 2 * kLinkHalfZ;
     const btVector3 inertia(kLinkMass * (b * b + c * c) / 12, kLinkMass * (a * a + c * c) / 12,
                             kLinkMass * (a * a + b * b) / 12);
-    body->setupPrismatic(0, kLinkMass, inertia, -1, btQuaternion::getIdentity(),
-                         btVector3(0, 0, 1), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+    body->setupPrismatic(0, kLinkMass, inertia, -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
+                         btVector3(0, 0, 0), btVector3(0, 0, 0), true);
     body->finalizeMultiDof();
     world_.addMultiBody(body.get());
     shapes_.push_back(std::make_unique<btBoxShape>(btVector3(kLinkHalfX, kLinkHalfY, kLinkHalfZ)));

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 namespace grasp::testing {
 
@@ -34,15 +34,15 @@ inline ::testing::AssertionResult PosesNear(const Eigen::Isometry3d& a, const Ei
 }
 
 /// EXPECT that `statement` throws `exception_type` whose what() contains `substring`.
-#define GRASP_EXPECT_THROW_MESSAGE(statement, exception_type, substring)                   \
-  do {                                                                                     \
-    try {                                                                                  \
-      statement;                                                                           \
-      ADD_FAILURE() << "expected " #exception_type " from " #statement;                    \
-    } catch (const exception_type& e) {                                                    \
-      EXPECT_NE(std::string(e.what()).find(substring), std::string::npos)                  \
-          << "message was: " << e.what();                                                  \
-    }                                                                                      \
+#define GRASP_EXPECT_THROW_MESSAGE(statement, exception_type, substring)  \
+  do {                                                                    \
+    try {                                                                 \
+      statement;                                                          \
+      ADD_FAILURE() << "expected " #exception_type " from " #statement;   \
+    } catch (const exception_type& e) {                                   \
+      EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) \
+          << "message was: " << e.what();                                 \
+    }                                                                     \
   } while (false)
 
 /// The YCB mirror from GRASP_YCB_DIR, or nullopt (tests that need it then GTEST_SKIP).

@@ -15,7 +15,8 @@ void GraspAdapterSettings::Validate() const {
     throw std::invalid_argument("GraspAdapterSettings." + field + " = " + std::to_string(value) +
                                 " is out of range");
   };
-  if (!(stable_threshold >= 0.0 && stable_threshold < 1.0)) fail("stable_threshold", stable_threshold);
+  if (!(stable_threshold >= 0.0 && stable_threshold < 1.0))
+    fail("stable_threshold", stable_threshold);
   if (num_samples < 0) fail("num_samples", num_samples);
   if (max_iterations < 0) fail("max_iterations", max_iterations);
   if (!(contact_threshold >= 0.0 && contact_threshold < 1.0)) {
@@ -48,10 +49,10 @@ GraspAdapter::GraspAdapter(const ActionSet& actions, const ReadingPredictor& pre
   settings_.Validate();
   if (actions_.size() == 0) throw std::invalid_argument("GraspAdapter: the action set is empty");
   if (classifier_.feature_dim() != predictor_.layout().feature_dim()) {
-    throw std::invalid_argument(
-        "GraspAdapter: the classifier expects " + std::to_string(classifier_.feature_dim()) +
-        " features, the predictor's layout has " +
-        std::to_string(predictor_.layout().feature_dim()));
+    throw std::invalid_argument("GraspAdapter: the classifier expects " +
+                                std::to_string(classifier_.feature_dim()) +
+                                " features, the predictor's layout has " +
+                                std::to_string(predictor_.layout().feature_dim()));
   }
 }
 
@@ -107,7 +108,8 @@ AdaptionResult GraspAdapter::Run(const TactileReading& initial,
     CheckReadingLayout(next, predictor_.layout(),
                        "GraspAdapter::Run: reading after '" + action.name + "'");
     const double p_next = classifier_.ProbabilityStable(next.ToFeatureVector());
-    result.steps.push_back({p, decision.best, action, decision.best_p, p_next, decision.predicted_p});
+    result.steps.push_back(
+        {p, decision.best, action, decision.best_p, p_next, decision.predicted_p});
     reading = std::move(next);
     p = p_next;
   }
@@ -117,8 +119,8 @@ AdaptionResult GraspAdapter::Run(const TactileReading& initial,
 }
 
 void to_json(nlohmann::json& j, const AdaptionStep& s) {
-  j = {{"a", s.a},           {"action_index", s.action_index}, {"action", s.action},
-       {"b1", s.b1},         {"b2", s.b2},                     {"predicted_p", s.predicted_p}};
+  j = {{"a", s.a},   {"action_index", s.action_index}, {"action", s.action}, {"b1", s.b1},
+       {"b2", s.b2}, {"predicted_p", s.predicted_p}};
 }
 
 void from_json(const nlohmann::json& j, AdaptionStep& s) {
@@ -175,7 +177,8 @@ void from_json(const nlohmann::json& j, GraspAdapterSettings& s) {
     if (key == "stable_threshold") {
       s.stable_threshold = value.get<double>();
     } else if (key == "num_samples" || key == "max_iterations") {
-      if (!value.is_number_integer()) throw InputError("adapter settings: " + key + " must be an integer");
+      if (!value.is_number_integer())
+        throw InputError("adapter settings: " + key + " must be an integer");
       (key == "num_samples" ? s.num_samples : s.max_iterations) = value.get<int>();
     } else if (key == "contact_threshold") {
       s.contact_threshold = value.get<double>();

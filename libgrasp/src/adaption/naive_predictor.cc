@@ -33,8 +33,8 @@ NaivePredictor NaivePredictor::Train(const TactileLayout& layout,
   }
   variance.Finish("naive predictor training");
   p.taxel_variance_ = variance.variances();
-  p.proprio_variance_ = internal::ProprioceptionModel::Fit(data, layout.num_proprioception,
-                                                           false, settings.min_variance)
+  p.proprio_variance_ = internal::ProprioceptionModel::Fit(data, layout.num_proprioception, false,
+                                                           settings.min_variance)
                             .variance;
   return p;
 }
@@ -81,15 +81,17 @@ NaivePredictor NaivePredictor::FromJson(const nlohmann::json& j, const std::stri
     throw InputError(source + ": bad \"layout\": " + e.what());
   }
   if (!j.contains("taxel_variance_by_level") || !j.contains("proprioception_variance")) {
-    throw InputError(source + ": needs \"taxel_variance_by_level\" and \"proprioception_variance\"");
+    throw InputError(source +
+                     ": needs \"taxel_variance_by_level\" and \"proprioception_variance\"");
   }
   p.taxel_variance_ = internal::VectorFromJson(j["taxel_variance_by_level"], -1,
                                                source + ": taxel_variance_by_level");
-  if (p.taxel_variance_.size() == 0) throw InputError(source + ": taxel_variance_by_level is empty");
+  if (p.taxel_variance_.size() == 0)
+    throw InputError(source + ": taxel_variance_by_level is empty");
   internal::CheckVariances(p.taxel_variance_, source + ": taxel_variance_by_level");
-  p.proprio_variance_ = internal::VectorFromJson(j["proprioception_variance"],
-                                                 p.layout_.num_proprioception,
-                                                 source + ": proprioception_variance");
+  p.proprio_variance_ =
+      internal::VectorFromJson(j["proprioception_variance"], p.layout_.num_proprioception,
+                               source + ": proprioception_variance");
   internal::CheckVariances(p.proprio_variance_, source + ": proprioception_variance");
   return p;
 }

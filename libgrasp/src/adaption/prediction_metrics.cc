@@ -25,8 +25,8 @@ PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
   PredictionMetrics metrics;
   const Eigen::Index per_pad = layout.taxels_per_pad();
   for (int k = 0; k < layout.num_pads; ++k) {
-    metrics.rmse_per_pad.push_back(
-        std::sqrt(error.segment(k * per_pad, per_pad).squaredNorm() / static_cast<double>(per_pad)));
+    metrics.rmse_per_pad.push_back(std::sqrt(error.segment(k * per_pad, per_pad).squaredNorm() /
+                                             static_cast<double>(per_pad)));
   }
   const Eigen::Index num_taxels = layout.num_pads * per_pad;
   metrics.rmse_taxels =

@@ -28,7 +28,8 @@ void CheckReadingLayout(const TactileReading& reading, const TactileLayout& layo
            " x " + std::to_string(layout.cols));
     }
     if (!pad.allFinite()) fail("pad " + std::to_string(k) + " has a non-finite taxel");
-    if (!reading.X_HP[k].matrix().allFinite()) fail("pad pose " + std::to_string(k) + " is not finite");
+    if (!reading.X_HP[k].matrix().allFinite())
+      fail("pad pose " + std::to_string(k) + " is not finite");
   }
   if (reading.proprioception.size() != layout.num_proprioception) {
     fail("has " + std::to_string(reading.proprioception.size()) +

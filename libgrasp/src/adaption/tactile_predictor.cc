@@ -94,8 +94,10 @@ void PredictorSettings::Validate() const {
     throw std::invalid_argument("PredictorSettings." + field + " = " + std::to_string(value) +
                                 " is out of range");
   };
-  if (num_variance_bins < 1 || num_variance_bins > 1000) fail("num_variance_bins", num_variance_bins);
-  if (!(prior_samples >= 0.0) || !std::isfinite(prior_samples)) fail("prior_samples", prior_samples);
+  if (num_variance_bins < 1 || num_variance_bins > 1000)
+    fail("num_variance_bins", num_variance_bins);
+  if (!(prior_samples >= 0.0) || !std::isfinite(prior_samples))
+    fail("prior_samples", prior_samples);
   if (!(min_variance > 0.0) || !std::isfinite(min_variance)) fail("min_variance", min_variance);
   if (min_entering_cells < 1) fail("min_entering_cells", min_entering_cells);
   if (!(contact_threshold >= 0.0 && contact_threshold < 1.0)) {
@@ -193,7 +195,8 @@ ReadingPrediction TactilePredictor::Predict(const TactileReading& current,
     }
   }
   internal::ProprioceptionModel proprio{proprio_coefficients_, proprio_variance_};
-  prediction.mean.tail(layout_.num_proprioception) = proprio.Mean(current.proprioception, action.p_H);
+  prediction.mean.tail(layout_.num_proprioception) =
+      proprio.Mean(current.proprioception, action.p_H);
   prediction.variance.tail(layout_.num_proprioception) = proprio_variance_;
   prediction.p_contact_lost = ContactLossProbability(action.name);
   return prediction;
@@ -264,7 +267,8 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
   }
   p.taxel_variance_ = internal::VectorFromJson(j["taxel_variance_by_level"], -1,
                                                source + ": taxel_variance_by_level");
-  if (p.taxel_variance_.size() == 0) throw InputError(source + ": taxel_variance_by_level is empty");
+  if (p.taxel_variance_.size() == 0)
+    throw InputError(source + ": taxel_variance_by_level is empty");
   internal::CheckVariances(p.taxel_variance_, source + ": taxel_variance_by_level");
   const auto& proprio = ObjectField(j, "proprioception", source);
   const int n = p.layout_.num_proprioception;
@@ -276,8 +280,9 @@ TactilePredictor TactilePredictor::FromJson(const nlohmann::json& j, const std::
   p.proprio_coefficients_.resize(n, 4);
   for (int r = 0; r < n; ++r) {
     p.proprio_coefficients_.row(r) =
-        internal::VectorFromJson(proprio["coefficients"][static_cast<std::size_t>(r)], 4,
-                                 source + ": proprioception.coefficients[" + std::to_string(r) + "]")
+        internal::VectorFromJson(
+            proprio["coefficients"][static_cast<std::size_t>(r)], 4,
+            source + ": proprioception.coefficients[" + std::to_string(r) + "]")
             .transpose();
   }
   p.proprio_variance_ = internal::VectorFromJson(proprio.value("variance", nlohmann::json()), n,

@@ -14,8 +14,8 @@ DepthFreeSpace::DepthFreeSpace(DepthImage image, FreeSpaceSettings settings)
       !(k.fy > 0)) {
     std::ostringstream msg;
     msg << "depth image: depth_m is " << image_.depth_m.rows() << " x " << image_.depth_m.cols()
-        << " but the intrinsics say " << k.height << " x " << k.width << " (fx " << k.fx
-        << ", fy " << k.fy << ")";
+        << " but the intrinsics say " << k.height << " x " << k.width << " (fx " << k.fx << ", fy "
+        << k.fy << ")";
     throw InputError(msg.str());
   }
   if (!(settings_.margin_m >= 0)) {

@@ -109,7 +109,8 @@ PlaneSegmentation SegmentSupportPlane(const PointCloud& cloud_W,
   std::vector<int> above;
   for (std::size_t i = 0; i < cloud_W.size(); ++i) {
     const double h = result.plane.SignedDistance(cloud_W.points_W[i]);
-    if (h > settings.min_height_m && h < settings.max_height_m) above.push_back(static_cast<int>(i));
+    if (h > settings.min_height_m && h < settings.max_height_m)
+      above.push_back(static_cast<int>(i));
   }
   const PointCloud candidates = SelectPoints(cloud_W, above);
   const PointGrid grid(candidates.points_W, settings.neighbor_radius_m);

@@ -17,8 +17,8 @@ void ValidateImage(const DepthImage& image) {
   const CameraIntrinsics& k = image.intrinsics;
   if (k.width <= 0 || k.height <= 0 || !(k.fx > 0) || !(k.fy > 0)) {
     std::ostringstream msg;
-    msg << "depth image: intrinsics must be positive (width " << k.width << ", height "
-        << k.height << ", fx " << k.fx << ", fy " << k.fy << ")";
+    msg << "depth image: intrinsics must be positive (width " << k.width << ", height " << k.height
+        << ", fx " << k.fx << ", fy " << k.fy << ")";
     throw InputError(msg.str());
   }
   if (image.depth_m.rows() != k.height || image.depth_m.cols() != k.width) {

@@ -67,8 +67,10 @@ void PointGrid::ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& v
   for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix) {
     for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy) {
       const std::int64_t row = (ix * dims_[1] + iy) * dims_[2];
-      const auto begin = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + lo[2])]);
-      const auto end = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + hi[2] + 1)]);
+      const auto begin =
+          static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + lo[2])]);
+      const auto end =
+          static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(row + hi[2] + 1)]);
       for (std::size_t k = begin; k < end; ++k) {
         const int i = order_[k];
         const double d2 = (points_[static_cast<std::size_t>(i)] - p).squaredNorm();

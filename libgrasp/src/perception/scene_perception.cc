@@ -17,8 +17,8 @@ PerceivedScene PerceiveScene(const DepthImage& image, const PerceptionSettings& 
                              Rng& rng) {
   settings.Validate();
   DepthFreeSpace free_space(image, settings.free_space);
-  PointCloud cloud = VoxelDownsample(PointCloudFromDepthImage(image, settings.cloud),
-                                     settings.voxel_m);
+  PointCloud cloud =
+      VoxelDownsample(PointCloudFromDepthImage(image, settings.cloud), settings.voxel_m);
   PlaneSegmentation segmentation = SegmentSupportPlane(cloud, settings.segmentation, rng);
   std::optional<Plane> table;
   PointCloud objects;

@@ -30,7 +30,8 @@ inline std::int64_t VoxelIndex(double x, double cell_m) {
 inline std::uint64_t VoxelKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
   constexpr std::int64_t kOffset = std::int64_t{1} << 20;
   return (static_cast<std::uint64_t>(ix + kOffset) << 42) |
-         (static_cast<std::uint64_t>(iy + kOffset) << 21) | static_cast<std::uint64_t>(iz + kOffset);
+         (static_cast<std::uint64_t>(iy + kOffset) << 21) |
+         static_cast<std::uint64_t>(iz + kOffset);
 }
 
 /// Key of the voxel holding p.

@@ -130,8 +130,8 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
       }
     }
     if (extent.count < settings_.min_points_between) return std::nullopt;
-    origin += R_WH.col(0) * ((extent.x_min + extent.x_max) / 2) +
-              R_WH.col(1) * ((y_min + y_max) / 2);
+    origin +=
+        R_WH.col(0) * ((extent.x_min + extent.x_max) / 2) + R_WH.col(1) * ((y_min + y_max) / 2);
   }
   const double opening = extent.x_max - extent.x_min + 2 * hand_.preshape_margin_m;
   if (opening > hand_.max_opening_m) return std::nullopt;
@@ -147,7 +147,8 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
         settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WH, opening, *table);
     if (deficit > 0) {
       const double rise = R_WH.col(1).dot(table->normal_W);  // height gained per metre along y_H
-      const double descent = -R_WH.col(2).dot(table->normal_W);  // height lost per metre of approach
+      const double descent =
+          -R_WH.col(2).dot(table->normal_W);  // height lost per metre of approach
       if (std::abs(rise) > 0.5) {
         grasp.X_WH.translation() += R_WH.col(1) * (deficit / rise + std::copysign(1e-6, rise));
       } else if (descent >= 0.1) {
@@ -158,8 +159,7 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     }
   }
   for (const auto& p : objects_W.points_W) {
-    grasp.num_points_between +=
-        hand_.InClosingRegion(grasp.X_WH.inverse() * p, opening) ? 1 : 0;
+    grasp.num_points_between += hand_.InClosingRegion(grasp.X_WH.inverse() * p, opening) ? 1 : 0;
   }
   if (grasp.num_points_between < settings_.min_points_between) return std::nullopt;
   if (CountCollisions(objects_W, grasp.X_WH, opening) > settings_.max_collision_points) {
@@ -177,8 +177,8 @@ int CandidateGraspGenerator::CountCollisions(const PointCloud& objects_W,
   return count;
 }
 
-double CandidateGraspGenerator::MinHeightAboveTable(const Eigen::Isometry3d& X_WH,
-                                                    double opening_m, const Plane& table) const {
+double CandidateGraspGenerator::MinHeightAboveTable(const Eigen::Isometry3d& X_WH, double opening_m,
+                                                    const Plane& table) const {
   const Eigen::Matrix3Xd corners_H = hand_.OutlineCorners(opening_m);
   double lowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < corners_H.cols(); ++i) {

@@ -54,7 +54,8 @@ void GraspPlannerSettings::Validate() const {
   Require(icp_iterations >= 0, "icp_iterations", icp_iterations);
   Require(icp_max_distance_m > 0, "icp_max_distance_m", icp_max_distance_m);
   Require(num_perturbations >= 0, "num_perturbations", num_perturbations);
-  Require(perturbation_translation_m >= 0, "perturbation_translation_m", perturbation_translation_m);
+  Require(perturbation_translation_m >= 0, "perturbation_translation_m",
+          perturbation_translation_m);
   Require(perturbation_rotation_rad >= 0, "perturbation_rotation_rad", perturbation_rotation_rad);
   Require(std::isfinite(min_score), "min_score", min_score);
 }
@@ -71,8 +72,8 @@ double GraspPlanner::Score(const PerceivedScene& scene, const PointGrid& objects
   const Prototype& prototype = dictionary_.prototype(prototype_id);
   const Eigen::Isometry3d X_WH = X_WP * prototype.X_PH;
   const double opening = prototype.preshape_opening_m;
-  if (scene.table && generator_.MinHeightAboveTable(X_WH, opening, *scene.table) <
-                         settings_.table_clearance_m) {
+  if (scene.table &&
+      generator_.MinHeightAboveTable(X_WH, opening, *scene.table) < settings_.table_clearance_m) {
     return -std::numeric_limits<double>::infinity();
   }
   int explained = 0;

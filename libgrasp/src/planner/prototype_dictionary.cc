@@ -24,8 +24,8 @@ void ValidatePrototype(const Prototype& p, int expected_id, const HandGeometry& 
   }
   if (!(p.preshape_opening_m > 0) || p.preshape_opening_m > hand.max_opening_m) {
     std::ostringstream msg;
-    msg << Describe(p) << ": 'preshape_opening_m' = " << p.preshape_opening_m
-        << " is outside (0, " << hand.max_opening_m << "]";
+    msg << Describe(p) << ": 'preshape_opening_m' = " << p.preshape_opening_m << " is outside (0, "
+        << hand.max_opening_m << "]";
     throw InputError(msg.str());
   }
   const Eigen::Matrix3d R = p.X_PH.linear();
@@ -78,8 +78,8 @@ PrototypeDictionary PrototypeDictionary::FromJson(const nlohmann::json& j,
     }
     if (!j.contains("version") || !j.at("version").is_number_integer() ||
         j.at("version").get<int>() != kFormatVersion) {
-      throw InputError("unsupported version " + (j.contains("version") ? j.at("version").dump()
-                                                                        : std::string("(none)")) +
+      throw InputError("unsupported version " +
+                       (j.contains("version") ? j.at("version").dump() : std::string("(none)")) +
                        " (this build reads version " + std::to_string(kFormatVersion) + ")");
     }
     if (!j.contains("hand")) throw InputError("missing field 'hand'");

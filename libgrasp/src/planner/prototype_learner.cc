@@ -131,7 +131,8 @@ bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isom
     throw std::invalid_argument(msg.str());
   }
   const Eigen::Matrix3d R = X_WH.linear();
-  if (!X_WH.matrix().allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6) {
+  if (!X_WH.matrix().allFinite() ||
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6) {
     throw std::invalid_argument("PrototypeLearner::AddExample: X_WH is not a rigid transform");
   }
   const Eigen::Isometry3d X_HW = X_WH.inverse();
@@ -161,10 +162,11 @@ double PrototypeLearner::ExampleDistance(int i, int j) const {
   const auto& a = examples_.at(static_cast<std::size_t>(i));
   const auto& b = examples_.at(static_cast<std::size_t>(j));
   const double cap = settings_.chamfer_cap_m;
-  const double shape = 0.5 * (MeanCappedDistance(a.shape_P, grids_[static_cast<std::size_t>(j)], cap) +
-                              MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
-  const double grasp = (a.X_PH.translation() - b.X_PH.translation()).norm() +
-                       std::abs(a.opening_m - b.opening_m);
+  const double shape =
+      0.5 * (MeanCappedDistance(a.shape_P, grids_[static_cast<std::size_t>(j)], cap) +
+             MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
+  const double grasp =
+      (a.X_PH.translation() - b.X_PH.translation()).norm() + std::abs(a.opening_m - b.opening_m);
   return shape + settings_.grasp_weight * grasp;
 }
 
@@ -176,9 +178,9 @@ Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& mem
   for (const int i : members) {
     if (i == medoid) continue;
     const auto& shape = examples_[static_cast<std::size_t>(i)].shape_P;
-    const Eigen::Isometry3d X = AlignIcp(shape, medoid_grid, Eigen::Isometry3d::Identity(),
-                                         settings_.merge_icp_iterations,
-                                         settings_.merge_icp_max_distance_m);
+    const Eigen::Isometry3d X =
+        AlignIcp(shape, medoid_grid, Eigen::Isometry3d::Identity(), settings_.merge_icp_iterations,
+                 settings_.merge_icp_max_distance_m);
     for (const auto& p : shape) merged.push_back(X * p);
   }
   merged = Downsample(merged, settings_.shape_voxel_m);
@@ -195,9 +197,9 @@ Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& mem
 LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
   const int n = num_examples();
   if (num_prototypes < 1 || num_prototypes > n) {
-    throw std::invalid_argument("PrototypeLearner::Learn: num_prototypes = " +
-                                std::to_string(num_prototypes) + " must be in [1, " +
-                                std::to_string(n) + "] (the number of examples)");
+    throw std::invalid_argument(
+        "PrototypeLearner::Learn: num_prototypes = " + std::to_string(num_prototypes) +
+        " must be in [1, " + std::to_string(n) + "] (the number of examples)");
   }
   Matrix D(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
   for (int i = 0; i < n; ++i) {
@@ -226,7 +228,8 @@ LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
   std::vector<Prototype> prototypes;
   for (int id = 0; id < num_prototypes; ++id) {
     std::vector<int> members;
-    for (int i = 0; i < n; ++i) if (best_assign[i] == order[id]) members.push_back(i);
+    for (int i = 0; i < n; ++i)
+      if (best_assign[i] == order[id]) members.push_back(i);
     prototypes.push_back(MergeCluster(best_medoids[order[id]], members, id));
   }
   std::vector<int> example_prototype;

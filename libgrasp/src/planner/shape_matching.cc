@@ -33,8 +33,7 @@ Eigen::Isometry3d KabschAlign(const std::vector<Eigen::Vector3d>& source,
 }
 
 Eigen::Isometry3d AlignIcp(const std::vector<Eigen::Vector3d>& source, const PointGrid& target,
-                           const Eigen::Isometry3d& X_init, int iterations,
-                           double max_distance_m) {
+                           const Eigen::Isometry3d& X_init, int iterations, double max_distance_m) {
   Eigen::Isometry3d X = X_init;
   std::vector<Eigen::Vector3d> src;
   std::vector<Eigen::Vector3d> dst;
@@ -54,8 +53,7 @@ Eigen::Isometry3d AlignIcp(const std::vector<Eigen::Vector3d>& source, const Poi
   return X;
 }
 
-double MeanCappedDistance(const std::vector<Eigen::Vector3d>& a, const PointGrid& b,
-                          double cap_m) {
+double MeanCappedDistance(const std::vector<Eigen::Vector3d>& a, const PointGrid& b, double cap_m) {
   if (a.empty()) return 0.0;
   double sum = 0.0;
   for (const auto& p : a) {

@@ -55,12 +55,14 @@ inline Eigen::VectorXd Vector(const nlohmann::json& j, const std::string& key,
   const auto& v = Field(j, key, where);
   if (!v.is_array()) FieldError(where, key, "expected an array");
   if (expected_size >= 0 && static_cast<Eigen::Index>(v.size()) != expected_size) {
-    FieldError(where, key, "expected " + std::to_string(expected_size) + " numbers, got " +
-                               std::to_string(v.size()));
+    FieldError(
+        where, key,
+        "expected " + std::to_string(expected_size) + " numbers, got " + std::to_string(v.size()));
   }
   Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
   for (std::size_t i = 0; i < v.size(); ++i) {
-    x[static_cast<Eigen::Index>(i)] = FiniteNumber(v[i], key + "[" + std::to_string(i) + "]", where);
+    x[static_cast<Eigen::Index>(i)] =
+        FiniteNumber(v[i], key + "[" + std::to_string(i) + "]", where);
   }
   return x;
 }

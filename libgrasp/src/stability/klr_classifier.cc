@@ -33,8 +33,9 @@ void ValidateData(const Eigen::MatrixXd& X, const std::vector<bool>& stable, con
   if (X.rows() == 0) throw std::invalid_argument(f + ": no training examples (X has 0 rows)");
   if (X.cols() == 0) throw std::invalid_argument(f + ": X has 0 feature columns");
   if (static_cast<std::size_t>(X.rows()) != stable.size()) {
-    throw std::invalid_argument(f + ": X has " + std::to_string(X.rows()) + " rows but stable has " +
-                                std::to_string(stable.size()) + " labels");
+    throw std::invalid_argument(f + ": X has " + std::to_string(X.rows()) +
+                                " rows but stable has " + std::to_string(stable.size()) +
+                                " labels");
   }
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     if (!X.row(i).allFinite()) {
@@ -77,7 +78,8 @@ void Shuffle(std::vector<int>& v, Rng& rng) {
 // Indices of each class, shuffled with `rng`: [0] unstable, [1] stable.
 std::array<std::vector<int>, 2> ShuffledClasses(const std::vector<bool>& stable, Rng& rng) {
   std::array<std::vector<int>, 2> classes;
-  for (std::size_t i = 0; i < stable.size(); ++i) classes[stable[i] ? 1 : 0].push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < stable.size(); ++i)
+    classes[stable[i] ? 1 : 0].push_back(static_cast<int>(i));
   Shuffle(classes[0], rng);
   Shuffle(classes[1], rng);
   return classes;
@@ -115,14 +117,15 @@ std::vector<int> AssignFolds(const std::vector<bool>& stable, int k, std::uint64
   std::vector<int> fold(stable.size());
   for (const auto& members : classes) {
     for (std::size_t r = 0; r < members.size(); ++r) {
-      fold[static_cast<std::size_t>(members[r])] = static_cast<int>(r % static_cast<std::size_t>(k));
+      fold[static_cast<std::size_t>(members[r])] =
+          static_cast<int>(r % static_cast<std::size_t>(k));
     }
   }
   return fold;
 }
 
-std::vector<int> Where(const std::vector<int>& values, const std::vector<int>& of,
-                       int fold, bool equal) {
+std::vector<int> Where(const std::vector<int>& values, const std::vector<int>& of, int fold,
+                       bool equal) {
   std::vector<int> out;
   for (int i : values) {
     if ((of[static_cast<std::size_t>(i)] == fold) == equal) out.push_back(i);
@@ -279,8 +282,9 @@ KlrClassifier KlrClassifier::Train(const Eigen::MatrixXd& X, const std::vector<b
     if (!(l > 0.0) || !std::isfinite(l))
       throw std::invalid_argument("KlrClassifier::Train: regularizations has " + Str(l));
   }
-  if (s.folds < 2) throw std::invalid_argument("KlrClassifier::Train: folds = " +
-                                               std::to_string(s.folds) + " must be >= 2");
+  if (s.folds < 2)
+    throw std::invalid_argument("KlrClassifier::Train: folds = " + std::to_string(s.folds) +
+                                " must be >= 2");
   const int n = static_cast<int>(stable.size()), n1 = CountStable(stable);
   if (n1 == 0 || n1 == n) return KlrTrainer::Constant(X, stable, s.fit.hyper);
   const KlrTrainer trainer(X, stable, s.fit);
@@ -299,9 +303,9 @@ KlrClassifier KlrClassifier::Train(const Eigen::MatrixXd& X, const std::vector<b
 
 void KlrClassifier::CheckInput(const Eigen::VectorXd& x, const char* where) const {
   if (x.size() != mean_.size()) {
-    throw std::invalid_argument(std::string("KlrClassifier::") + where + ": feature vector has size " +
-                                std::to_string(x.size()) + ", expected " +
-                                std::to_string(mean_.size()));
+    throw std::invalid_argument(std::string("KlrClassifier::") + where +
+                                ": feature vector has size " + std::to_string(x.size()) +
+                                ", expected " + std::to_string(mean_.size()));
   }
   if (!x.allFinite()) {
     throw std::invalid_argument(std::string("KlrClassifier::") + where +
@@ -346,9 +350,13 @@ nlohmann::json ReportJson(const KlrTrainingReport& r) {
                   {"regularization", e.hyper.regularization},
                   {"mean_log_loss", e.mean_log_loss}});
   }
-  return {{"num_examples", r.num_examples}, {"num_stable", r.num_stable},
-          {"num_import_points", r.num_import_points}, {"iterations", r.iterations},
-          {"converged", r.converged}, {"folds_used", r.folds_used}, {"cross_validation", cv}};
+  return {{"num_examples", r.num_examples},
+          {"num_stable", r.num_stable},
+          {"num_import_points", r.num_import_points},
+          {"iterations", r.iterations},
+          {"converged", r.converged},
+          {"folds_used", r.folds_used},
+          {"cross_validation", cv}};
 }
 
 KlrTrainingReport ReportFromJson(const nlohmann::json& j, const std::string& where) {
@@ -364,9 +372,9 @@ KlrTrainingReport ReportFromJson(const nlohmann::json& j, const std::string& whe
   if (!cv.is_array()) FieldError(where, "cross_validation", "expected an array");
   for (std::size_t i = 0; i < cv.size(); ++i) {
     const std::string w = where + ": cross_validation[" + std::to_string(i) + "]";
-    r.cross_validation.push_back({{Number(cv[i], "kernel_width", w),
-                                   Number(cv[i], "regularization", w)},
-                                  Number(cv[i], "mean_log_loss", w)});
+    r.cross_validation.push_back(
+        {{Number(cv[i], "kernel_width", w), Number(cv[i], "regularization", w)},
+         Number(cv[i], "mean_log_loss", w)});
   }
   return r;
 }
@@ -414,7 +422,8 @@ KlrClassifier KlrClassifier::FromJson(const nlohmann::json& j, const std::string
   if ((c.inv_scale_.array() < 0.0).any())
     FieldError(where, "feature_inverse_scale", "has a negative entry");
   c.alpha_ = Vector(j, "alpha", where);
-  if (c.constant_ && c.alpha_.size() != 0) FieldError(where, "alpha", "must be empty for a constant model");
+  if (c.constant_ && c.alpha_.size() != 0)
+    FieldError(where, "alpha", "must be empty for a constant model");
   if (!c.constant_ && c.alpha_.size() == 0) FieldError(where, "alpha", "is empty");
   c.import_points_ = Matrix(j, "import_points", where, c.alpha_.size(), d);
   c.report_ = ReportFromJson(Field(j, "training", where), where + ": training");

@@ -53,7 +53,9 @@ void GradientAndHessian(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& K_mm,
 
 }  // namespace
 
-double Softplus(double f) { return f > 0.0 ? f + std::log1p(std::exp(-f)) : std::log1p(std::exp(f)); }
+double Softplus(double f) {
+  return f > 0.0 ? f + std::log1p(std::exp(-f)) : std::log1p(std::exp(f));
+}
 
 double Sigmoid(double f) {
   if (f >= 0.0) return 1.0 / (1.0 + std::exp(-f));
@@ -90,7 +92,7 @@ IrlsResult SolveKlrIrls(const Eigen::MatrixXd& K_nm, const Eigen::MatrixXd& K_mm
     GradientAndHessian(Phi, K_mm, y, lambda, theta, g, H);
     const Eigen::VectorXd delta = -H.ldlt().solve(g);
     const double slope = g.dot(delta);  // <= 0; -slope is the Newton decrement
-    if (-slope <= tolerance * J) {       // converged: take the last (tiny) full step and stop
+    if (-slope <= tolerance * J) {      // converged: take the last (tiny) full step and stop
       theta += delta;
       J = Objective(Phi, K_mm, y, lambda, theta);
       result.converged = true;

@@ -16,8 +16,8 @@ struct IrlsResult {
 };
 
 /// Minimises J(b, alpha) = mean_i [softplus(f_i) - y_i f_i] + lambda/2 alpha^T K_mm alpha with
-/// f = b + K_nm alpha, y in {0, 1}. Newton steps with Armijo step halving; stops after the step whose
-/// Newton decrement was <= tolerance * J (see the header of KlrClassifier).
+/// f = b + K_nm alpha, y in {0, 1}. Newton steps with Armijo step halving; stops after the step
+/// whose Newton decrement was <= tolerance * J (see the header of KlrClassifier).
 IrlsResult SolveKlrIrls(const Eigen::MatrixXd& K_nm, const Eigen::MatrixXd& K_mm,
                         const Eigen::VectorXd& y, double lambda, int max_iterations,
                         double tolerance);

@@ -115,25 +115,26 @@ nlohmann::json PrototypeStabilityModel::ToJson() const {
                       {"uses_pooled", e.info.uses_pooled},
                       {"classifier", e.classifier ? e.classifier->ToJson() : nlohmann::json()}});
   }
-  return {{"format", kFormat},         {"version", kFormatVersion},
-          {"feature_dim", feature_dim()}, {"settings", settings_json_},
-          {"pooled", pooled_.ToJson()}, {"prototypes", protos}};
+  return {
+      {"format", kFormat},          {"version", kFormatVersion},  {"feature_dim", feature_dim()},
+      {"settings", settings_json_}, {"pooled", pooled_.ToJson()}, {"prototypes", protos}};
 }
 
 PrototypeStabilityModel PrototypeStabilityModel::FromJson(const nlohmann::json& j,
                                                           const std::string& where) {
   using namespace internal;
   const auto& format = Field(j, "format", where);
-  if (format != kFormat) FieldError(where, "format", "expected \"" + std::string(kFormat) +
-                                                         "\", got " + format.dump());
+  if (format != kFormat)
+    FieldError(where, "format", "expected \"" + std::string(kFormat) + "\", got " + format.dump());
   const long long version = Integer(j, "version", where);
   if (version != kFormatVersion) {
-    FieldError(where, "version", "unsupported version " + std::to_string(version) +
-                                     " (this program reads version " +
-                                     std::to_string(kFormatVersion) + ")");
+    FieldError(where, "version",
+               "unsupported version " + std::to_string(version) + " (this program reads version " +
+                   std::to_string(kFormatVersion) + ")");
   }
   const long long d = Integer(j, "feature_dim", where);
-  PrototypeStabilityModel model(KlrClassifier::FromJson(Field(j, "pooled", where), where + ": pooled"));
+  PrototypeStabilityModel model(
+      KlrClassifier::FromJson(Field(j, "pooled", where), where + ": pooled"));
   if (model.pooled_.feature_dim() != d)
     FieldError(where, "pooled.feature_dim", "differs from feature_dim " + std::to_string(d));
   model.settings_json_ = Field(j, "settings", where);

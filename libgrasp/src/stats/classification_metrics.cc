@@ -161,8 +161,9 @@ std::string ClassificationSummary::ToString(const std::string& title) const {
   out << title << ": n = " << num_examples << " (" << num_stable << " stable)\n";
   char auc[32] = "n/a";
   if (roc_auc) std::snprintf(auc, sizeof auc, "%.4f", *roc_auc);
-  std::snprintf(line, sizeof line, "  accuracy %.4f  ROC AUC %s  Brier %.4f  log loss %.4f  ECE %.4f\n",
-                accuracy, auc, brier_score, log_loss, expected_calibration_error);
+  std::snprintf(line, sizeof line,
+                "  accuracy %.4f  ROC AUC %s  Brier %.4f  log loss %.4f  ECE %.4f\n", accuracy, auc,
+                brier_score, log_loss, expected_calibration_error);
   out << line;
   out << "  bin            count  mean p  observed\n";
   for (const auto& b : reliability) {
@@ -183,8 +184,11 @@ void to_json(nlohmann::json& j, const ClassificationSummary& s) {
                      {"expected_calibration_error", s.expected_calibration_error}};
   nlohmann::json bins = nlohmann::json::array();
   for (const auto& b : s.reliability) {
-    bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"count", b.count},
-                    {"mean_predicted", b.mean_predicted}, {"observed_rate", b.observed_rate}});
+    bins.push_back({{"lower", b.lower},
+                    {"upper", b.upper},
+                    {"count", b.count},
+                    {"mean_predicted", b.mean_predicted},
+                    {"observed_rate", b.observed_rate}});
   }
   j["reliability"] = std::move(bins);
 }
@@ -217,8 +221,9 @@ ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string
     s.reliability.push_back(b);
   }
   if (total != s.num_examples) {
-    FieldError(where, "reliability", "bin counts add up to " + std::to_string(total) +
-                                         ", not num_examples = " + std::to_string(s.num_examples));
+    FieldError(where, "reliability",
+               "bin counts add up to " + std::to_string(total) +
+                   ", not num_examples = " + std::to_string(s.num_examples));
   }
   return s;
 }

@@ -156,7 +156,8 @@ void from_json(const nlohmann::json& j, TactileLayout& l) {
     if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
         v.get<long long>() > std::numeric_limits<int>::max() ||
         (v.is_number_unsigned() && v.get<unsigned long long>() > std::numeric_limits<int>::max())) {
-      throw InputError(std::string("tactile layout: ") + key + " must be an integer, got " + v.dump());
+      throw InputError(std::string("tactile layout: ") + key + " must be an integer, got " +
+                       v.dump());
     }
     return v.get<int>();
   };
@@ -214,8 +215,8 @@ Eigen::MatrixXd PadFromJson(const nlohmann::json& pad, std::size_t k) {
     for (Eigen::Index c = 0; c < cols; ++c) {
       const auto& v = row[static_cast<std::size_t>(c)];
       if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) {
-        throw InputError(where + "[" + std::to_string(i) + "][" + std::to_string(c) + "] = " +
-                         v.dump() + ": a taxel must be a number in [0, 1]");
+        throw InputError(where + "[" + std::to_string(i) + "][" + std::to_string(c) +
+                         "] = " + v.dump() + ": a taxel must be a number in [0, 1]");
       }
       m(i, c) = v.get<double>();
     }
@@ -250,9 +251,11 @@ void from_json(const nlohmann::json& j, TactileReading& r) {
                      std::to_string(r.pads.size()) + " pads");
   }
   const auto& proprioception = j.at("proprioception");
-  if (!proprioception.is_array()) throw InputError("tactile reading: proprioception must be an array");
+  if (!proprioception.is_array())
+    throw InputError("tactile reading: proprioception must be an array");
   for (const auto& v : proprioception) {
-    if (!v.is_number()) throw InputError("tactile reading: proprioception has a non-number " + v.dump());
+    if (!v.is_number())
+      throw InputError("tactile reading: proprioception has a non-number " + v.dump());
   }
   const auto prop = proprioception.get<std::vector<double>>();
   r.proprioception = Eigen::Map<const Eigen::VectorXd>(prop.data(), prop.size());

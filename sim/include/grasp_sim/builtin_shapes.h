@@ -14,11 +14,12 @@ namespace grasp::sim {
 
 /// A solid box of full size `size_m` [m] and mass `mass_kg`, centred on O, with the inertia of a
 /// uniform box. Throws InputError if a size or the mass is not positive.
-ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, double mass_kg, double friction);
+ObjectModel MakeBoxModel(const std::string& id, const Eigen::Vector3d& size_m, double mass_kg,
+                         double friction);
 
 /// A solid cylinder about z_O (radius, full height) with uniform density.
-ObjectModel MakeCylinderModel(const std::string& id, double radius_m, double height_m, double mass_kg,
-                              double friction);
+ObjectModel MakeCylinderModel(const std::string& id, double radius_m, double height_m,
+                              double mass_kg, double friction);
 
 /// Names accepted by BuiltInObject: "box" (5 x 5 x 10 cm, 0.3 kg), "heavy_box" (6 x 6 x 12 cm,
 /// 0.5 kg), "cylinder" (r 3.5 cm, h 12 cm, 0.4 kg).

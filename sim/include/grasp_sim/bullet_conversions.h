@@ -3,9 +3,9 @@
 /// Conversions between Eigen and Bullet types (Bullet is built in double precision, so these are
 /// exact copies).
 
+#include <LinearMath/btTransform.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <LinearMath/btTransform.h>
 
 namespace grasp::sim {
 
@@ -17,7 +17,8 @@ inline btMatrix3x3 ToBullet(const Eigen::Matrix3d& R) {
 }
 
 inline btTransform ToBullet(const Eigen::Isometry3d& X) {
-  return btTransform(ToBullet(Eigen::Matrix3d(X.linear())), ToBullet(Eigen::Vector3d(X.translation())));
+  return btTransform(ToBullet(Eigen::Matrix3d(X.linear())),
+                     ToBullet(Eigen::Vector3d(X.translation())));
 }
 
 inline Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }

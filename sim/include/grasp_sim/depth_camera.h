@@ -8,7 +8,8 @@
 /// 1. random dropout with probability `random_dropout_probability`;
 /// 2. grazing dropout with probability 0 for theta <= grazing_start_deg, rising linearly to 1 at
 ///    grazing_full_deg (surfaces seen edge-on return nothing, as with structured light / ToF);
-/// 3. depth noise z' = z + N(0, sigma(z)^2), sigma(z) = sigma_constant_m + sigma_quadratic_per_m z^2
+/// 3. depth noise z' = z + N(0, sigma(z)^2), sigma(z) = sigma_constant_m + sigma_quadratic_per_m
+/// z^2
 ///    (axial noise grows with the square of distance, cf. Nguyen, Izadi, Lovell 2012 for Kinect);
 ///    z' outside [near_m, far_m] is dropped.
 /// Dropped pixels read 0. The far side of every object is missing because only the first surface

@@ -52,9 +52,9 @@ struct PhaseTiming {
 /// What a grasp (or an adaption action) produced.
 struct GraspOutcome {
   GraspStatus status = GraspStatus::kSimFault;
-  SimStatus sim_status = SimStatus::kOk;   ///< the fault when status == kSimFault
+  SimStatus sim_status = SimStatus::kOk;  ///< the fault when status == kSimFault
   std::vector<PhaseTiming> phases;
-  bool stalled = false;                    ///< closing ended in a stall (not a timeout/limit)
+  bool stalled = false;                       ///< closing ended in a stall (not a timeout/limit)
   std::vector<int> contact_links_at_reading;  ///< hand links touching the object at the reading
   Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
   Eigen::Isometry3d X_HO_final = Eigen::Isometry3d::Identity();    ///< object in H at the decision
@@ -89,7 +89,8 @@ class GraspExecutor {
   /// Lift, hold, shake and decide, from the reading point of the last Grasp()/Adapt().
   GraspOutcome LiftAndEvaluate();
   /// Grasp(), the hook, then LiftAndEvaluate(): one whole trial with all phases.
-  GraspOutcome Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad, const ReadingHook& hook = {});
+  GraspOutcome Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                   const ReadingHook& hook = {});
 
   // Phase primitives (each steps the world; returns the first fault or kOk).
   /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`.
@@ -105,7 +106,8 @@ class GraspExecutor {
   bool HeldBetweenFingers() const;
 
  private:
-  SimStatus Timed(const std::string& name, GraspOutcome& outcome, const std::function<SimStatus()>& phase);
+  SimStatus Timed(const std::string& name, GraspOutcome& outcome,
+                  const std::function<SimStatus()>& phase);
   GraspOutcome FinishReach(GraspOutcome outcome);
   SimStatus Shake();
   int FingerOf(int hand_link) const;

@@ -39,8 +39,8 @@ namespace grasp::sim {
 
 /// Where an object is put on the table (assets/configs/scene.yaml documents every value).
 struct PlacementConfig {
-  double x_range_m = 0.03;     ///< object centre uniform in [-x, x] around the table centre [m]
-  double y_range_m = 0.03;     ///< ... and in [-y, y] [m]
+  double x_range_m = 0.03;  ///< object centre uniform in [-x, x] around the table centre [m]
+  double y_range_m = 0.03;  ///< ... and in [-y, y] [m]
   double yaw_range_rad = 3.14159265358979;  ///< yaw uniform in [-yaw, yaw] [rad]
   double drop_height_m = 0.002;  ///< gap between the object's lowest point and the table [m]
   double settle_time_s = 0.5;    ///< simulated time it is left to settle, at least [s]
@@ -87,8 +87,8 @@ struct SceneAssets {
 
 /// The result of placing the hand and closing it (a grasp or an adaption action).
 struct GraspAttempt {
-  GraspOutcome outcome;       ///< kStable here means "closed on the object"
-  TactileReading reading;     ///< the reading at the reading point
+  GraspOutcome outcome;    ///< kStable here means "closed on the object"
+  TactileReading reading;  ///< the reading at the reading point
   Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();  ///< with calibration error
 };
 

@@ -3,8 +3,9 @@
 /// The simulated underactuated hand: a floating-base btMultiBody built from a HandDescription.
 ///
 /// - Coupling: every `<mimic>` joint is tied to its leader by a btMultiBodyGearConstraint
-///   (q_follower - multiplier * q_leader = offset) with position feedback (PhysicsConfig::mimic_erp)
-///   so that it does not drift, and an impulse bound of the follower's URDF effort x time step.
+///   (q_follower - multiplier * q_leader = offset) with position feedback
+///   (PhysicsConfig::mimic_erp) so that it does not drift, and an impulse bound of the follower's
+///   URDF effort x time step.
 /// - Actuator: one btMultiBodyJointMotor on the driven joint; its max impulse per step is the
 ///   torque limit (ActuatorSpec::max_torque_n_m) x time step. Closing is velocity control until
 ///   stall; opening is a position target moved at the opening speed.
@@ -40,7 +41,8 @@ class Hand {
  public:
   /// Adds the hand to `world` with its frame H at `X_WH` and the actuator at `actuator_rad`
   /// (joints set kinematically consistent with the mimic relations, at rest).
-  Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH, double actuator_rad);
+  Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH,
+       double actuator_rad);
   ~Hand();
   Hand(const Hand&) = delete;
   Hand& operator=(const Hand&) = delete;
@@ -69,7 +71,9 @@ class Hand {
   double opening_m() const;
   /// Joint positions, actuator position and opening (see ProprioceptionNames()).
   Eigen::VectorXd proprioception() const;
-  std::vector<std::string> ProprioceptionNames() const { return HandProprioceptionNames(description_); }
+  std::vector<std::string> ProprioceptionNames() const {
+    return HandProprioceptionNames(description_);
+  }
   /// Largest |q_follower - (multiplier q_leader + offset)| over the mimic joints [rad].
   double MaxMimicErrorRad() const;
 

@@ -17,20 +17,20 @@ namespace grasp::sim {
 /// Volume, centroid and unit-density inertia of a solid. The centroid is in whatever frame the
 /// geometry was given in (call it M); the inertia is about the centroid, axes of M.
 struct MassProperties {
-  double volume_m3 = 0.0;                            ///< [m^3], > 0 for a valid solid
-  Eigen::Vector3d p_Mcm{0, 0, 0};                    ///< centroid [m]
-  Eigen::Matrix3d I_cm_unit = Eigen::Matrix3d::Zero();  ///< inertia about the centroid at 1 kg/m^3 [m^5]
+  double volume_m3 = 0.0;          ///< [m^3], > 0 for a valid solid
+  Eigen::Vector3d p_Mcm{0, 0, 0};  ///< centroid [m]
+  Eigen::Matrix3d I_cm_unit =
+      Eigen::Matrix3d::Zero();  ///< inertia about the centroid at 1 kg/m^3 [m^5]
 
   /// Inertia about the centroid for a uniform solid of `mass_kg` [kg m^2].
-  Eigen::Matrix3d InertiaForMass(double mass_kg) const {
-    return I_cm_unit * (mass_kg / volume_m3);
-  }
+  Eigen::Matrix3d InertiaForMass(double mass_kg) const { return I_cm_unit * (mass_kg / volume_m3); }
 };
 
 /// Mass properties of a closed triangle mesh (vertices one per column, triangles counter-clockwise
 /// seen from outside). An inside-out mesh gives a negative volume; callers check the sign.
 /// @throws std::invalid_argument if a triangle index is out of range.
-MassProperties MeshMassProperties(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles);
+MassProperties MeshMassProperties(const Eigen::Matrix3Xd& vertices,
+                                  const Eigen::Matrix3Xi& triangles);
 
 /// A closed triangle mesh: the boundary of a convex hull.
 struct HullMesh {

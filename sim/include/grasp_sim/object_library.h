@@ -41,8 +41,8 @@ struct MassCheck {
   std::string material;                ///< material whose plausible range was used
   double min_density_kg_m3 = 0.0;      ///< that range
   double max_density_kg_m3 = 0.0;
-  bool corrected = false;              ///< true if mass_kg != manifest_mass_kg
-  double mass_kg = 0.0;                ///< the mass used [kg]
+  bool corrected = false;  ///< true if mass_kg != manifest_mass_kg
+  double mass_kg = 0.0;    ///< the mass used [kg]
 };
 
 /// An object and what was found while loading it.
@@ -58,11 +58,11 @@ struct ObjectLoadReport {
 
 /// An object from a mesh file that is in no manifest (LoadMeshObject).
 struct MeshObjectSpec {
-  std::filesystem::path mesh_file;       ///< anything assimp reads (OBJ, STL, PLY, ...)
-  std::optional<double> mass_kg;         ///< the mass [kg], if known
-  std::optional<double> density_kg_m3;   ///< else a density [kg/m^3] x the mesh's volume
-  double scale = 1.0;                    ///< file units -> metres (0.001 for millimetres)
-  std::string id;                        ///< object id; empty: "mesh_<file stem>"
+  std::filesystem::path mesh_file;      ///< anything assimp reads (OBJ, STL, PLY, ...)
+  std::optional<double> mass_kg;        ///< the mass [kg], if known
+  std::optional<double> density_kg_m3;  ///< else a density [kg/m^3] x the mesh's volume
+  double scale = 1.0;                   ///< file units -> metres (0.001 for millimetres)
+  std::string id;                       ///< object id; empty: "mesh_<file stem>"
 };
 
 /// Where the object assets are: $GRASP_ASSETS_DIR/objects if GRASP_ASSETS_DIR is set, else the

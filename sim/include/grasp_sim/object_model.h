@@ -31,23 +31,23 @@ struct ConvexPart {
   enum class Kind { kHull, kBox, kSphere, kCylinder };
   Kind kind = Kind::kHull;
   Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  ///< part frame in the object frame
-  Eigen::Matrix3Xd points_P;       ///< hull points [m] in the part frame (kHull)
+  Eigen::Matrix3Xd points_P;                ///< hull points [m] in the part frame (kHull)
   Eigen::Vector3d half_extents_m{0, 0, 0};  ///< box half sizes (kBox)
-  double radius_m = 0.0;           ///< sphere / cylinder radius (kSphere, kCylinder)
-  double half_height_m = 0.0;      ///< cylinder half height along z_P (kCylinder)
+  double radius_m = 0.0;                    ///< sphere / cylinder radius (kSphere, kCylinder)
+  double half_height_m = 0.0;               ///< cylinder half height along z_P (kCylinder)
 };
 
 /// Everything the world needs to simulate and draw one object.
 struct ObjectModel {
-  std::string id;                  ///< e.g. "006_mustard_bottle" or "proc_box_0003"
-  bool is_stand_in = false;        ///< true for built-in primitive stand-ins of YCB objects
+  std::string id;            ///< e.g. "006_mustard_bottle" or "proc_box_0003"
+  bool is_stand_in = false;  ///< true for built-in primitive stand-ins of YCB objects
   double mass_kg = 0.0;
-  Eigen::Vector3d p_MOcm{0, 0, 0}; ///< centre of mass in the mesh frame M [m]
+  Eigen::Vector3d p_MOcm{0, 0, 0};                ///< centre of mass in the mesh frame M [m]
   Eigen::Matrix3d I_O = Eigen::Matrix3d::Zero();  ///< inertia about the COM, in O [kg m^2]
-  std::vector<ConvexPart> parts;   ///< collision geometry in O
-  TriangleMesh visual;             ///< appearance in O (may be empty for procedural shapes)
-  double friction = 0.8;           ///< Coulomb friction coefficient against the fingers/table
-  std::string material;            ///< free text, e.g. "cardboard", used to pick friction
+  std::vector<ConvexPart> parts;                  ///< collision geometry in O
+  TriangleMesh visual;    ///< appearance in O (may be empty for procedural shapes)
+  double friction = 0.8;  ///< Coulomb friction coefficient against the fingers/table
+  std::string material;   ///< free text, e.g. "cardboard", used to pick friction
 
   /// Axis-aligned bounding box of the collision parts in O: {min, max}.
   std::array<Eigen::Vector3d, 2> CollisionBounds_O() const;

@@ -28,8 +28,8 @@ TriangleMesh MakeSphereMesh(double radius_m, int rings = 16, int segments = 32,
                             const Eigen::Vector3d& rgb = {0.7, 0.7, 0.7});
 
 /// Ellipsoid with semi-axes `semi_axes_m` along x_M, y_M, z_M: the UV sphere scaled per axis.
-TriangleMesh MakeEllipsoidMesh(const Eigen::Vector3d& semi_axes_m, int rings = 16, int segments = 32,
-                               const Eigen::Vector3d& rgb = {0.7, 0.7, 0.7});
+TriangleMesh MakeEllipsoidMesh(const Eigen::Vector3d& semi_axes_m, int rings = 16,
+                               int segments = 32, const Eigen::Vector3d& rgb = {0.7, 0.7, 0.7});
 
 /// Cone about z_M: base disc of radius `radius_m` at z = 0, apex at z = height_m.
 TriangleMesh MakeConeMesh(double radius_m, double height_m, int segments = 32,

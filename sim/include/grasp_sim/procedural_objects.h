@@ -29,17 +29,18 @@ ProceduralKind ParseProceduralKind(std::string_view name);
 
 /// Ranges of the random draws (defaults: see docs/objects.md for why).
 struct ProceduralParams {
-  double min_size_m = 0.030;         ///< smallest dimension of any shape [m]
-  double max_grasp_width_m = 0.110;  ///< largest closing dimension: max opening 140 mm minus margin [m]
-  double max_length_m = 0.200;       ///< largest non-closing dimension [m]
-  double min_density_kg_m3 = 150.0;  ///< lightest: a packed cardboard box [kg/m^3]
-  double max_density_kg_m3 = 1000.0; ///< heaviest: a full drink bottle [kg/m^3]
-  double max_mass_kg = 1.2;          ///< cap: just above the heaviest test object (1.131 kg) [kg]
-  double friction = 0.6;             ///< Coulomb friction (ObjectLibrary uses materials.yaml's
-                                     ///< "procedural" entry instead)
-  int ellipsoid_rings = 8;           ///< hull tessellation of ellipsoids (pole-to-pole bands)
-  int ellipsoid_segments = 16;       ///< hull tessellation of ellipsoids (around)
-  std::uint64_t seed = 20240611;     ///< base seed of id-determined shapes (see below)
+  double min_size_m = 0.030;  ///< smallest dimension of any shape [m]
+  double max_grasp_width_m =
+      0.110;                    ///< largest closing dimension: max opening 140 mm minus margin [m]
+  double max_length_m = 0.200;  ///< largest non-closing dimension [m]
+  double min_density_kg_m3 = 150.0;   ///< lightest: a packed cardboard box [kg/m^3]
+  double max_density_kg_m3 = 1000.0;  ///< heaviest: a full drink bottle [kg/m^3]
+  double max_mass_kg = 1.2;           ///< cap: just above the heaviest test object (1.131 kg) [kg]
+  double friction = 0.6;              ///< Coulomb friction (ObjectLibrary uses materials.yaml's
+                                      ///< "procedural" entry instead)
+  int ellipsoid_rings = 8;            ///< hull tessellation of ellipsoids (pole-to-pole bands)
+  int ellipsoid_segments = 16;        ///< hull tessellation of ellipsoids (around)
+  std::uint64_t seed = 20240611;      ///< base seed of id-determined shapes (see below)
 };
 
 /// The id "proc_<kind>_<index, 4 digits>".

@@ -23,8 +23,8 @@ struct RenderGeometry {
 
 /// One drawable thing: a mesh posed in the world.
 struct RenderItem {
-  std::string name;                          ///< e.g. "table", "object", "finger_0_distal"
-  std::shared_ptr<const TriangleMesh> mesh;  ///< vertices in the item's mesh frame M
+  std::string name;                                ///< e.g. "table", "object", "finger_0_distal"
+  std::shared_ptr<const TriangleMesh> mesh;        ///< vertices in the item's mesh frame M
   std::shared_ptr<const RenderGeometry> geometry;  ///< derived from `mesh` by RenderScene
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  ///< mesh frame in the world
   bool visible_to_depth = true;  ///< false for annotations (arrows) the depth camera must not see

@@ -32,7 +32,7 @@ struct ColorCameraConfig {
   Eigen::Vector3d background_rgb{0.93, 0.94, 0.96};  ///< where no item is seen
   Eigen::Vector3d ambient_rgb{0.35, 0.35, 0.35};     ///< light reaching every surface
   std::vector<DirectionalLight> lights{
-      {Eigen::Vector3d(-0.4, -0.3, 1.0), Eigen::Vector3d(0.55, 0.55, 0.55)},   // key, above
+      {Eigen::Vector3d(-0.4, -0.3, 1.0), Eigen::Vector3d(0.55, 0.55, 0.55)},  // key, above
       {Eigen::Vector3d(-1.0, 0.6, 0.3), Eigen::Vector3d(0.25, 0.25, 0.28)}};  // fill, side
 
   /// Throws std::invalid_argument naming `where` + the field if a value is out of range

@@ -23,11 +23,11 @@ namespace grasp::sim {
 
 /// One line of stand_ins.tsv.
 struct StandInSpec {
-  std::string id;                              ///< YCB id of the object it stands in for
+  std::string id;                                  ///< YCB id of the object it stands in for
   ConvexPart::Kind kind = ConvexPart::Kind::kBox;  ///< kBox, kCylinder or kSphere
-  int axis = 2;                                ///< cylinder axis: 0 = x, 1 = y, 2 = z
-  Eigen::Vector3d size_m{0, 0, 0};             ///< YCB bounding-box size [m]
-  double mass_kg = 0.0;                        ///< YCB published mass [kg]
+  int axis = 2;                                    ///< cylinder axis: 0 = x, 1 = y, 2 = z
+  Eigen::Vector3d size_m{0, 0, 0};                 ///< YCB bounding-box size [m]
+  double mass_kg = 0.0;                            ///< YCB published mass [kg]
 };
 
 /// The stand-in table. Immutable after loading.

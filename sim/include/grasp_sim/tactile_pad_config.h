@@ -36,18 +36,18 @@ namespace grasp::sim {
 
 /// One pad: where it is and how it senses. Plain data; Validate() checks the ranges.
 struct TactilePadConfig {
-  std::string name = "pad_0";                          ///< unique pad name
-  std::string link;                                    ///< URDF link carrying the pad
+  std::string name = "pad_0";                              ///< unique pad name
+  std::string link;                                        ///< URDF link carrying the pad
   Eigen::Isometry3d X_LP = Eigen::Isometry3d::Identity();  ///< pad frame P in link frame L
-  int rows = 6;                                        ///< taxel rows (along y_P)
-  int cols = 14;                                       ///< taxel columns (along x_P)
-  double pitch_m = 0.0034;                             ///< taxel pitch [m]
-  double layer_thickness_m = 0.002;                    ///< compliant layer thickness [m]
-  double pressure_exponent = 1.0;                      ///< p ~ compression^exponent, >= 0.5
-  double noise_stddev_counts = 2.0;                    ///< Gaussian noise [counts], >= 0
-  double deadband_counts = 10.0;                       ///< counts <= this read 0, >= 0
-  int bits = 12;                                       ///< ADC bits, 1..16
-  double saturation_pressure_pa = 250e3;               ///< full-scale pressure [Pa]
+  int rows = 6;                                            ///< taxel rows (along y_P)
+  int cols = 14;                                           ///< taxel columns (along x_P)
+  double pitch_m = 0.0034;                                 ///< taxel pitch [m]
+  double layer_thickness_m = 0.002;                        ///< compliant layer thickness [m]
+  double pressure_exponent = 1.0;                          ///< p ~ compression^exponent, >= 0.5
+  double noise_stddev_counts = 2.0;                        ///< Gaussian noise [counts], >= 0
+  double deadband_counts = 10.0;                           ///< counts <= this read 0, >= 0
+  int bits = 12;                                           ///< ADC bits, 1..16
+  double saturation_pressure_pa = 250e3;                   ///< full-scale pressure [Pa]
 
   /// Largest count, 2^bits - 1 (4095 for 12 bits).
   int max_count() const { return (1 << bits) - 1; }

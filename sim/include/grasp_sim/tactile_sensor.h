@@ -66,12 +66,12 @@ class TactileRayTarget {
     enum class Kind { kPlanes, kSphere, kCylinder, kRayTest };
     Kind kind = Kind::kPlanes;
     Eigen::Isometry3d X_OS = Eigen::Isometry3d::Identity();  ///< piece frame S in O
-    Eigen::Matrix4Xd planes_S;  ///< kPlanes: columns (n, d), inside where n . p_S <= d
-    double radius_m = 0.0;      ///< kSphere, kCylinder
-    double half_height_m = 0.0; ///< kCylinder, along axis `axis` of S
-    int axis = 2;               ///< kCylinder
+    Eigen::Matrix4Xd planes_S;   ///< kPlanes: columns (n, d), inside where n . p_S <= d
+    double radius_m = 0.0;       ///< kSphere, kCylinder
+    double half_height_m = 0.0;  ///< kCylinder, along axis `axis` of S
+    int axis = 2;                ///< kCylinder
     double bound_radius_m = std::numeric_limits<double>::infinity();  ///< about S's origin
-    const btCollisionShape* shape = nullptr;  ///< kRayTest
+    const btCollisionShape* shape = nullptr;                          ///< kRayTest
   };
 
  private:

@@ -43,9 +43,9 @@ struct HandJoint {
   Eigen::Vector3d axis_J{0, 0, 1};  ///< unit rotation axis in the joint (= child link) frame
   double lower_rad = 0.0;
   double upper_rad = 0.0;
-  double effort_n_m = 0.0;          ///< torque limit [N m]
-  double velocity_rad_s = 0.0;      ///< speed limit [rad/s]
-  int mimic_leader = -1;            ///< index of the leader joint, -1 if actuated/independent
+  double effort_n_m = 0.0;      ///< torque limit [N m]
+  double velocity_rad_s = 0.0;  ///< speed limit [rad/s]
+  int mimic_leader = -1;        ///< index of the leader joint, -1 if actuated/independent
   double mimic_multiplier = 1.0;
   double mimic_offset_rad = 0.0;
 };
@@ -59,16 +59,16 @@ struct PadMount {
 
 /// Hand-level parameters of the single actuator (hand YAML, section `actuator`).
 struct ActuatorSpec {
-  int joint = -1;                       ///< the driven joint
-  double closing_speed_rad_s = 0.6;     ///< commanded speed while closing [rad/s]
-  double opening_speed_rad_s = 1.5;     ///< speed limit while opening [rad/s]
-  double force_limit_n = 40.0;          ///< nominal normal force per pad at stall [N]
-  double lever_arm_m = 0.11;            ///< joint axis to pad centre [m]
-  double stall_speed_rad_s = 0.02;      ///< stall when |speed| stays below this [rad/s]
-  double stall_time_s = 0.08;           ///< ... for this long [s]
-  double position_gain = 0.3;           ///< Bullet motor position gain for preshape moves [-]
-  double open_position_rad = 0.0;       ///< fully open
-  double closed_position_rad = 1.0;     ///< closing limit
+  int joint = -1;                    ///< the driven joint
+  double closing_speed_rad_s = 0.6;  ///< commanded speed while closing [rad/s]
+  double opening_speed_rad_s = 1.5;  ///< speed limit while opening [rad/s]
+  double force_limit_n = 40.0;       ///< nominal normal force per pad at stall [N]
+  double lever_arm_m = 0.11;         ///< joint axis to pad centre [m]
+  double stall_speed_rad_s = 0.02;   ///< stall when |speed| stays below this [rad/s]
+  double stall_time_s = 0.08;        ///< ... for this long [s]
+  double position_gain = 0.3;        ///< Bullet motor position gain for preshape moves [-]
+  double open_position_rad = 0.0;    ///< fully open
+  double closed_position_rad = 1.0;  ///< closing limit
 
   /// Motor torque limit [N m]: two pads share the one motor, 2 * force_limit_n * lever_arm_m.
   double max_torque_n_m() const { return 2.0 * force_limit_n * lever_arm_m; }
@@ -82,7 +82,7 @@ struct HandDescription {
   std::vector<HandJoint> joints;    ///< joints[k].child_link == k + 1
   std::vector<PadMount> pads;
   ActuatorSpec actuator;
-  double link_friction = 1.0;       ///< Coulomb friction of all hand links [-]
+  double link_friction = 1.0;  ///< Coulomb friction of all hand links [-]
 
   /// Index of the link or joint with this name, or -1.
   int FindLink(const std::string& link_name) const;

@@ -24,13 +24,13 @@ namespace grasp::sim {
 
 /// Physical parameters of the world (assets/configs/sim.yaml, section `physics`).
 struct PhysicsConfig {
-  double time_step_s = 1.0 / 480.0;   ///< fixed step [s]
-  int solver_iterations = 100;        ///< sequential-impulse iterations per step
-  double gravity_m_s2 = -9.81;        ///< gravity along z_W [m/s^2]
-  double erp = 0.2;                   ///< contact/joint error reduction per step [-]
-  double mimic_erp = 2.0;             ///< position feedback of the mimic gear constraints [-]
+  double time_step_s = 1.0 / 480.0;  ///< fixed step [s]
+  int solver_iterations = 100;       ///< sequential-impulse iterations per step
+  double gravity_m_s2 = -9.81;       ///< gravity along z_W [m/s^2]
+  double erp = 0.2;                  ///< contact/joint error reduction per step [-]
+  double mimic_erp = 2.0;            ///< position feedback of the mimic gear constraints [-]
   Eigen::Vector3d table_half_extents_m{0.5, 0.5, 0.05};  ///< table box; top at z_W = 0 [m]
-  double table_friction = 0.8;        ///< table Coulomb friction [-]
+  double table_friction = 0.8;                           ///< table Coulomb friction [-]
   double fault_max_speed_m_s = 20.0;  ///< faster than this is a simulation fault [m/s]
   double fault_min_z_m = -0.02;       ///< an object centre below this z_W fell through [m]
 
@@ -40,10 +40,10 @@ struct PhysicsConfig {
 
 /// Health of the simulation, checked after every step.
 enum class SimStatus {
-  kOk,               ///< all states finite and plausible
-  kNonFinite,        ///< a NaN or infinite position or velocity
-  kExplodingVelocity,///< a body faster than PhysicsConfig::fault_max_speed_m_s
-  kBelowTable,       ///< an object's centre below PhysicsConfig::fault_min_z_m
+  kOk,                 ///< all states finite and plausible
+  kNonFinite,          ///< a NaN or infinite position or velocity
+  kExplodingVelocity,  ///< a body faster than PhysicsConfig::fault_max_speed_m_s
+  kBelowTable,         ///< an object's centre below PhysicsConfig::fault_min_z_m
 };
 
 /// Name of a status ("ok", "non_finite", ...).

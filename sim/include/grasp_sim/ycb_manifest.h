@@ -20,15 +20,15 @@ namespace grasp::sim {
 
 /// One line of manifest.tsv, with paths made absolute.
 struct YcbManifestEntry {
-  std::string id;                    ///< e.g. "035_power_drill"
-  double mass_kg = 0.0;              ///< as published (may be doubtful, see docs/objects.md); 0: none
-  std::array<double, 3> bbox_m{};    ///< axis-aligned size of the visual mesh in M [m]
-  int triangles = 0;                 ///< triangle count of the visual mesh
-  std::filesystem::path visual_file;                 ///< textured.obj
+  std::string id;                  ///< e.g. "035_power_drill"
+  double mass_kg = 0.0;            ///< as published (may be doubtful, see docs/objects.md); 0: none
+  std::array<double, 3> bbox_m{};  ///< axis-aligned size of the visual mesh in M [m]
+  int triangles = 0;               ///< triangle count of the visual mesh
+  std::filesystem::path visual_file;                   ///< textured.obj
   std::vector<std::filesystem::path> collision_files;  ///< textured_coacd_<k>.stl; empty: none
-  std::string source_repo;           ///< provenance
-  std::string source_commit;         ///< provenance
-  int line = 0;                      ///< 1-based line in manifest.tsv (for messages)
+  std::string source_repo;                             ///< provenance
+  std::string source_commit;                           ///< provenance
+  int line = 0;  ///< 1-based line in manifest.tsv (for messages)
 
   /// True when the manifest gives a mass.
   bool has_mass() const { return mass_kg > 0.0; }

@@ -45,7 +45,7 @@ struct Field {
     try {
       return node.as<T>();
     } catch (const YAML::Exception&) {
-      const char* kind = std::is_same_v<T, bool>   ? "boolean"
+      const char* kind = std::is_same_v<T, bool> ? "boolean"
                          : std::is_integral_v<T> ? "integer"
                                                  : "number";
       Fail(std::string("expected a ") + kind + ", got '" +
@@ -56,7 +56,8 @@ struct Field {
     if (!node.IsSequence() || node.size() != 3) Fail("expected a list of 3 numbers");
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
-      v[i] = Field{node[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]", file}.As<double>();
+      v[i] = Field{node[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]", file}
+                 .As<double>();
     }
     return v;
   }
@@ -84,9 +85,9 @@ Eigen::Isometry3d ReadPose(const Field& f) {
   const double deg = std::numbers::pi / 180.0;
   const double elevation = f.Child("elevation_deg").As<double>();
   if (!(std::abs(elevation) < 90.0)) f.Fail("elevation_deg must be in (-90, 90)");
-  return LookAt(OrbitEye(target, distance, f.Child("azimuth_deg").As<double>() * deg,
-                         elevation * deg),
-                target);
+  return LookAt(
+      OrbitEye(target, distance, f.Child("azimuth_deg").As<double>() * deg, elevation * deg),
+      target);
 }
 
 DepthCameraConfig ReadDepth(const Field& f) {
@@ -94,9 +95,9 @@ DepthCameraConfig ReadDepth(const Field& f) {
   DepthCameraConfig c;
   c.intrinsics = ReadIntrinsics(f.Child("intrinsics"));
   c.X_WC = ReadPose(f.Child("pose"));
-  const Field n = f.Child("noise", {"enabled", "sigma_constant_m", "sigma_quadratic_per_m",
-                                    "grazing_start_deg", "grazing_full_deg",
-                                    "random_dropout_probability"});
+  const Field n =
+      f.Child("noise", {"enabled", "sigma_constant_m", "sigma_quadratic_per_m", "grazing_start_deg",
+                        "grazing_full_deg", "random_dropout_probability"});
   c.noise.enabled = n.Child("enabled").As<bool>();
   c.noise.sigma_constant_m = n.Child("sigma_constant_m").As<double>();
   c.noise.sigma_quadratic_per_m = n.Child("sigma_quadratic_per_m").As<double>();

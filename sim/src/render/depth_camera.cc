@@ -78,18 +78,17 @@ DepthImage ApplyDepthNoise(const DepthTruth& truth, const DepthNoiseConfig& nois
       const double grazing_draw = rng.Uniform();
       const double gauss = rng.Normal();
       const double noisy = z + DepthNoiseSigma(noise, z) * gauss;
-      const bool dropped = random_draw < noise.random_dropout_probability ||
-                           grazing_draw < GrazingDropoutProbability(noise, truth.cos_incidence(v, u)) ||
-                           noisy < k.near_m || noisy > k.far_m;
+      const bool dropped =
+          random_draw < noise.random_dropout_probability ||
+          grazing_draw < GrazingDropoutProbability(noise, truth.cos_incidence(v, u)) ||
+          noisy < k.near_m || noisy > k.far_m;
       out.depth_m(v, u) = dropped ? 0.0f : static_cast<float>(noisy);
     }
   }
   return out;
 }
 
-DepthCamera::DepthCamera(const DepthCameraConfig& config) : config_(config) {
-  config_.Validate();
-}
+DepthCamera::DepthCamera(const DepthCameraConfig& config) : config_(config) { config_.Validate(); }
 
 DepthCamera::~DepthCamera() = default;
 
@@ -125,12 +124,14 @@ DepthTruth DepthCamera::RenderTruth(const RenderScene& scene) {
                             static_cast<std::size_t>(u);
       const unsigned char* c = &rgba[4 * i];
       if (depth[i] >= 1.0f || c[3] == 0) continue;  // cleared: no surface in range
-      truth.depth.depth_m(v, u) = static_cast<float>(internal::LineariseDepth(depth[i], k.near_m, k.far_m));
+      truth.depth.depth_m(v, u) =
+          static_cast<float>(internal::LineariseDepth(depth[i], k.near_m, k.far_m));
       truth.labels(v, u) = c[3];
       const Eigen::Vector3d n_C = (Eigen::Vector3d(c[0], c[1], c[2]) / 127.5).array() - 1.0;
       const Eigen::Vector3d ray_C = truth.depth.Unproject(u, v, 1.0).normalized();
       const double norm = n_C.norm();
-      truth.cos_incidence(v, u) = norm > 0.0 ? static_cast<float>(std::abs(n_C.dot(ray_C)) / norm) : 0.0f;
+      truth.cos_incidence(v, u) =
+          norm > 0.0 ? static_cast<float>(std::abs(n_C.dot(ray_C)) / norm) : 0.0f;
     }
   }
   return truth;

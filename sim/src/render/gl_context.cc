@@ -24,11 +24,16 @@ GlContext::GlContext(int width, int height) : impl_(std::make_unique<Impl>()) {
                                 std::to_string(height) + " is outside [1, " +
                                 std::to_string(kMaxSize) + "]");
   }
-  const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS,   24,
-                            OSMESA_STENCIL_BITS, 0,
-                            OSMESA_ACCUM_BITS,   0,
-                            OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
                             0};
   impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (impl_->context == nullptr) {
@@ -56,11 +61,9 @@ void GlContext::Resize(int width, int height) {
 }
 
 void GlContext::MakeCurrent() {
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_,
-                         height_)) {
-    throw std::runtime_error("GlContext: OSMesaMakeCurrent failed for a " +
-                             std::to_string(width_) + " x " + std::to_string(height_) +
-                             " RGBA8 buffer");
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    throw std::runtime_error("GlContext: OSMesaMakeCurrent failed for a " + std::to_string(width_) +
+                             " x " + std::to_string(height_) + " RGBA8 buffer");
   }
 }
 

@@ -11,8 +11,8 @@ namespace grasp::sim {
 
 void WritePng(const std::filesystem::path& file, const RgbImage& image) {
   if (image.width < 1 || image.height < 1 ||
-      image.data.size() != 3 * static_cast<std::size_t>(image.width) *
-                               static_cast<std::size_t>(image.height)) {
+      image.data.size() !=
+          3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
     throw InputError(file.string() + ": cannot write an empty or inconsistent image (" +
                      std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
   }

@@ -65,8 +65,10 @@ void AddDisc(double radius, double z, int segments, bool up, MeshBuilder* b) {
   for (int i = 0; i < segments; ++i) {
     const int a = first + i;
     const int c = first + (i + 1) % segments;
-    if (up) b->Triangle(centre, a, c);
-    else b->Triangle(centre, c, a);
+    if (up)
+      b->Triangle(centre, a, c);
+    else
+      b->Triangle(centre, c, a);
   }
 }
 
@@ -190,7 +192,8 @@ Eigen::Isometry3d ArrowPose(const Eigen::Vector3d& p_WTail, const Eigen::Vector3
   const Eigen::Vector3d d = p_WTip - p_WTail;
   if (!(d.norm() > 0.0)) throw std::invalid_argument("ArrowPose: tail and tip coincide");
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  X_WM.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
   X_WM.translation() = p_WTail;
   return X_WM;
 }
@@ -210,8 +213,7 @@ void AppendMesh(const TriangleMesh& part, const Eigen::Isometry3d& X_MP, Triangl
   }
   const Eigen::Index t0 = mesh->triangles.cols();
   mesh->triangles.conservativeResize(3, t0 + part.triangles.cols());
-  mesh->triangles.rightCols(part.triangles.cols()) =
-      part.triangles.array() + static_cast<int>(n0);
+  mesh->triangles.rightCols(part.triangles.cols()) = part.triangles.array() + static_cast<int>(n0);
 }
 
 TriangleMesh MakeEllipsoidMesh(const Eigen::Vector3d& semi_axes_m, int rings, int segments,

@@ -56,7 +56,8 @@ RgbImage TactileHeatmap(const Eigen::MatrixXd& pad, int cell_px) {
   RgbImage image(cols * cell_px + 1, rows * cell_px + 1, kGrid);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      image.FillRect(c * cell_px + 1, r * cell_px + 1, cell_px - 1, cell_px - 1, HotColour(pad(r, c)));
+      image.FillRect(c * cell_px + 1, r * cell_px + 1, cell_px - 1, cell_px - 1,
+                     HotColour(pad(r, c)));
     }
   }
   return image;
@@ -64,7 +65,8 @@ RgbImage TactileHeatmap(const Eigen::MatrixXd& pad, int cell_px) {
 
 RgbImage ComposeSnapshot(const RgbImage& scene, const SnapshotLabels& labels,
                          const TactileReading* tactile) {
-  if (scene.width < 1 || scene.height < 1) throw std::invalid_argument("ComposeSnapshot: empty scene");
+  if (scene.width < 1 || scene.height < 1)
+    throw std::invalid_argument("ComposeSnapshot: empty scene");
   RgbImage out = scene;
   const int scale = std::max(1, scene.width / 320);
   const std::vector<std::string> lines = LabelLines(labels);
@@ -86,12 +88,13 @@ RgbImage ComposeSnapshot(const RgbImage& scene, const SnapshotLabels& labels,
   int u = scene.width - margin;
   for (int k = n - 1; k >= 0; --k) {
     const Eigen::MatrixXd& pad = tactile->pads[static_cast<std::size_t>(k)];
-    const int cell = std::max(2, std::min(12 * scale, max_width / std::max<int>(1, static_cast<int>(pad.cols()))));
+    const int cell = std::max(
+        2, std::min(12 * scale, max_width / std::max<int>(1, static_cast<int>(pad.cols()))));
     const RgbImage inset = TactileHeatmap(pad, cell);
     u -= inset.width;
     const int v = scene.height - margin - inset.height;
-    BlendRect(u - 2, v - TextHeight(scale) - 4, inset.width + 4, inset.height + TextHeight(scale) + 6,
-              kPanel, 0.8, &out);
+    BlendRect(u - 2, v - TextHeight(scale) - 4, inset.width + 4,
+              inset.height + TextHeight(scale) + 6, kPanel, 0.8, &out);
     out.Paste(inset, u, v);
     DrawText("PAD " + std::to_string(k), u, v - TextHeight(scale) - 2, kInk, scale, &out);
     u -= margin;

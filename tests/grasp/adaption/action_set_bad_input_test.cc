@@ -16,7 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-ActionSetSettings Parse(const std::string& text) { return json::parse(text).get<ActionSetSettings>(); }
+ActionSetSettings Parse(const std::string& text) {
+  return json::parse(text).get<ActionSetSettings>();
+}
 
 TEST(ActionSetSettingsBadInput, EmptyObjectGivesThePaperDefaults) {
   const ActionSet actions(Parse("{}"));
@@ -57,7 +59,8 @@ TEST(ActionSetSettingsBadInput, UnknownKey) {
 TEST(ActionSetSettingsBadInput, OutOfRangeSteps) {
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"approach_step_m": -0.011})"), InputError,
                              "approach_step_m = -0.011");
-  GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"lateral_step_m": 0.5})"), InputError, "lateral_step_m = 0.5");
+  GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"lateral_step_m": 0.5})"), InputError,
+                             "lateral_step_m = 0.5");
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"lateral_step_m": 1e308, "approach_step_m": 0})"),
                              InputError, "lateral_step_m");
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"approach_step_m": 0, "lateral_step_m": 0})"), InputError,
@@ -67,10 +70,9 @@ TEST(ActionSetSettingsBadInput, OutOfRangeSteps) {
 TEST(ActionSetSettingsBadInput, OutOfRangeCustomActions) {
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"custom_actions": [{"name": "", "p_H": [0, 0, 0.01]}]})"),
                              InputError, "custom_actions[0]: empty name");
-  GRASP_EXPECT_THROW_MESSAGE(
-      Parse(R"({"custom_actions": [{"name": "a", "p_H": [0, 0, 0.01]},
+  GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"custom_actions": [{"name": "a", "p_H": [0, 0, 0.01]},
                                    {"name": "a", "p_H": [0, 0.01, 0]}]})"),
-      InputError, "custom_actions[1]: duplicate name 'a'");
+                             InputError, "custom_actions[1]: duplicate name 'a'");
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"custom_actions": [{"name": "still", "p_H": [0, 0, 0]}]})"),
                              InputError, "custom_actions[0] 'still': |p_H|");
   GRASP_EXPECT_THROW_MESSAGE(Parse(R"({"custom_actions": [{"name": "far", "p_H": [0, 0, 0.2]}]})"),

@@ -29,9 +29,9 @@ TEST(ActionSet, FromJsonWithCustomStepsAndActions) {
   const ActionSet two(steps);
   ASSERT_EQ(two.size(), 2);
   EXPECT_EQ(two[0].name, "approach+10.5mm");
-  const auto custom = nlohmann::json::parse(
-                          R"({"custom_actions": [{"name": "squeeze", "p_H": [0.002, 0, 0]}]})")
-                          .get<ActionSetSettings>();
+  const auto custom =
+      nlohmann::json::parse(R"({"custom_actions": [{"name": "squeeze", "p_H": [0.002, 0, 0]}]})")
+          .get<ActionSetSettings>();
   const ActionSet one(custom);
   ASSERT_EQ(one.size(), 1);
   EXPECT_EQ(one[0].p_H, Eigen::Vector3d(0.002, 0, 0));

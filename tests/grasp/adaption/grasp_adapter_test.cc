@@ -173,14 +173,13 @@ TEST(GraspAdapter, BadInputIsReported) {
       nlohmann::json::parse(R"({"num_samples": 10, "treshold": 0.5})").get<GraspAdapterSettings>(),
       InputError, "unknown key 'treshold'");
   GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"stable_threshold": 1.5})").get<GraspAdapterSettings>(),
-      InputError, "stable_threshold = 1.5");
+      nlohmann::json::parse(R"({"stable_threshold": 1.5})").get<GraspAdapterSettings>(), InputError,
+      "stable_threshold = 1.5");
   GRASP_EXPECT_THROW_MESSAGE(
       nlohmann::json::parse(R"({"num_samples": 2.5})").get<GraspAdapterSettings>(), InputError,
       "num_samples must be an integer");
-  const auto parsed =
-      nlohmann::json::parse(R"({"num_samples": 7, "seed": 9, "max_iterations": 2})")
-          .get<GraspAdapterSettings>();
+  const auto parsed = nlohmann::json::parse(R"({"num_samples": 7, "seed": 9, "max_iterations": 2})")
+                          .get<GraspAdapterSettings>();
   EXPECT_EQ(parsed.num_samples, 7);
   EXPECT_EQ(parsed.seed, 9u);
   EXPECT_EQ(nlohmann::json(nlohmann::json(parsed).get<GraspAdapterSettings>()).dump(),
@@ -191,8 +190,9 @@ TEST(GraspAdapter, BadInputIsReported) {
   GRASP_EXPECT_THROW_MESSAGE(adapter.Run(wrong, [](const Action&) { return TactileReading(); }),
                              std::invalid_argument, "initial reading: has 1 pads");
   BlobWorld world(0.011, 0.0, 1);
-  GRASP_EXPECT_THROW_MESSAGE(adapter.Run(world.Read(), [](const Action&) { return TactileReading(); }),
-                             std::invalid_argument, "reading after 'approach+11mm'");
+  GRASP_EXPECT_THROW_MESSAGE(
+      adapter.Run(world.Read(), [](const Action&) { return TactileReading(); }),
+      std::invalid_argument, "reading after 'approach+11mm'");
   GRASP_EXPECT_THROW_MESSAGE(AdaptionStopFromString("done"), InputError, "'done'");
 }
 

@@ -1,7 +1,7 @@
 #include "grasp/adaption/naive_predictor.h"
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 

@@ -108,9 +108,8 @@ TEST(PredictionMetrics, BadInputIsReported) {
       std::invalid_argument, "expects 3 features");
   TactileReading truth = TactileReading::Zero(layout);
   truth.proprioception.resize(0);
-  GRASP_EXPECT_THROW_MESSAGE(
-      EvaluatePrediction(prediction, truth, SumClassifier(9), 5, rng), std::invalid_argument,
-      "true reading: has 0 proprioception values");
+  GRASP_EXPECT_THROW_MESSAGE(EvaluatePrediction(prediction, truth, SumClassifier(9), 5, rng),
+                             std::invalid_argument, "true reading: has 0 proprioception values");
   const NaivePredictor naive =
       NaivePredictor::Train(testing::WorldLayout(), testing::BlobTransitions(ActionSet(), 5, 1));
   GRASP_EXPECT_THROW_MESSAGE(

@@ -80,8 +80,8 @@ class BlobWorld {
     return Read();
   }
 
-  static constexpr double kAmplitude = 0.8;     // peak pressure, normalised
-  static constexpr double kSigmaTaxels = 1.5;   // blob radius [taxels]
+  static constexpr double kAmplitude = 0.8;    // peak pressure, normalised
+  static constexpr double kSigmaTaxels = 1.5;  // blob radius [taxels]
 
  private:
   std::vector<Eigen::Isometry3d> X_HP_;
@@ -102,7 +102,8 @@ inline std::vector<Transition> BlobTransitions(const ActionSet& actions, int cou
     BlobWorld world(rng.Uniform(-half_x, half_x), rng.Uniform(-half_y, half_y), rng());
     Transition t;
     t.before = world.Read();
-    t.action = actions[static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(actions.size())))];
+    t.action =
+        actions[static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(actions.size())))];
     t.after = world.Execute(t.action);
     data.push_back(std::move(t));
   }

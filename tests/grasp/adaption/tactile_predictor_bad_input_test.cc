@@ -54,7 +54,8 @@ TEST(TactilePredictorBadInput, ValidFilesLoad) {
 }
 
 TEST(TactilePredictorBadInput, MissingFile) {
-  const std::string path = (std::filesystem::temp_directory_path() / "no_such_predictor.json").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "no_such_predictor.json").string();
   GRASP_EXPECT_THROW_NAMING(TactilePredictor::Load(path), InputError, path, "cannot open");
   GRASP_EXPECT_THROW_NAMING(NaivePredictor::Load(path), InputError, path, "cannot open");
 }

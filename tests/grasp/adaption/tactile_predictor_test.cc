@@ -1,8 +1,8 @@
 #include "grasp/adaption/tactile_predictor.h"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -45,7 +45,8 @@ TactileReading ShiftedTruth(const TactileReading& before, int dr, int dc, double
     for (int r = 0; r < rows; ++r) {
       for (int c = 0; c < cols; ++c) {
         const int sr = r + dr, sc = c + dc;
-        const double edge = before.pads[k](std::clamp(sr, 0, rows - 1), std::clamp(sc, 0, cols - 1));
+        const double edge =
+            before.pads[k](std::clamp(sr, 0, rows - 1), std::clamp(sc, 0, cols - 1));
         const bool inside = sr >= 0 && sr < rows && sc >= 0 && sc < cols;
         after.pads[k](r, c) = inside ? edge * (1.0 + gain_times_dn) + noise_sd * rng.Normal()
                                      : intercept + slope * edge + sd * rng.Normal();
@@ -165,7 +166,8 @@ TEST(TactilePredictor, LearnsNormalGainAndVarianceAndProprioception) {
     t.after = ShiftedTruth(t.before, 0, dc, -kGain * x_H, kNoiseSd, 0.2, 0.0, 0.03, rng);
     t1.after = ShiftedTruth(t.before, 0, dc, kGain * x_H, kNoiseSd, 0.2, 0.0, 0.03, rng);
     t.after.pads[1] = t1.after.pads[1];
-    t.after.proprioception[0] = t.before.proprioception[0] + kOpeningPerM * x_H + 3e-3 * rng.Normal();
+    t.after.proprioception[0] =
+        t.before.proprioception[0] + kOpeningPerM * x_H + 3e-3 * rng.Normal();
     data.push_back(std::move(t));
   }
   const TactilePredictor predictor = TactilePredictor::Train(WorldLayout(), data);
@@ -174,7 +176,8 @@ TEST(TactilePredictor, LearnsNormalGainAndVarianceAndProprioception) {
   for (Eigen::Index b = 0; b < predictor.taxel_variance_by_level().size(); ++b) {
     // Every bin holds thousands of cells or takes the pooled value: 10% is > 5 SE.
     EXPECT_NEAR(predictor.taxel_variance_by_level()[b], kNoiseSd * kNoiseSd,
-                0.1 * kNoiseSd * kNoiseSd) << "bin " << b;
+                0.1 * kNoiseSd * kNoiseSd)
+        << "bin " << b;
   }
   // SE of the slope: 3e-3 / (sqrt(200) * 1.4e-3) = 0.15.
   EXPECT_NEAR(predictor.proprioception_coefficients()(0, 1), kOpeningPerM, 0.6);
@@ -206,8 +209,8 @@ TEST(ReadingPrediction, ExpectedStabilityIsEq4MixedWithContactLoss) {
   prediction.p_contact_lost = 0.25;
   const testing::CentredContactClassifier classifier;
   Rng rng(4);
-  const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(
-      static_cast<int>(prediction.mean.size()), 7, rng);
+  const Eigen::MatrixXd z =
+      ReadingPrediction::StandardNormals(static_cast<int>(prediction.mean.size()), 7, rng);
   const Eigen::MatrixXd x = prediction.SampleFeatures(z);
   double kept = 0.0;
   for (Eigen::Index j = 0; j < x.cols(); ++j) kept += classifier.ProbabilityStable(x.col(j));
@@ -246,8 +249,8 @@ TEST(PredictorSettings, JsonIsChecked) {
       nlohmann::json::parse(R"({"num_variance_bins": 0})").get<PredictorSettings>(), InputError,
       "num_variance_bins = 0");
   GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"min_entering_cells": 1.5})").get<PredictorSettings>(),
-      InputError, "must be an integer");
+      nlohmann::json::parse(R"({"min_entering_cells": 1.5})").get<PredictorSettings>(), InputError,
+      "must be an integer");
 }
 
 TEST(TactilePredictor, LearnsHowOftenEachActionLosesContact) {
@@ -268,8 +271,7 @@ TEST(TactilePredictor, LearnsHowOftenEachActionLosesContact) {
                    (approach + 1.0) / (approach + 2.0));
   const ContactLossCount& kept = predictor.contact_loss().at("lateral+8mm");
   EXPECT_EQ(kept.lost, 0);
-  EXPECT_DOUBLE_EQ(predictor.ContactLossProbability("lateral+8mm"),
-                   1.0 / (kept.transitions + 2.0));
+  EXPECT_DOUBLE_EQ(predictor.ContactLossProbability("lateral+8mm"), 1.0 / (kept.transitions + 2.0));
   // An action the data never had: the rate over all of them.
   int all = 0;
   for (const auto& [name, count] : predictor.contact_loss()) all += count.transitions;
@@ -366,7 +368,8 @@ TEST(TactilePredictor, CorruptFilesAreInputErrors) {
   j = BlobPredictor().ToJson();
   j["format"] = "grasp.naive_predictor";
   write(j.dump());
-  GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError, "not a grasp.tactile_predictor");
+  GRASP_EXPECT_THROW_MESSAGE(TactilePredictor::Load(path), InputError,
+                             "not a grasp.tactile_predictor");
   std::filesystem::remove(path);
 }
 

@@ -26,7 +26,8 @@ SyntheticScene OneCylinder() {
 
 PerceivedScene Perceive(const SyntheticScene& scene, std::uint64_t seed) {
   Rng noise(seed);
-  const DepthImage image = RenderDepth(scene, StandardCamera(0.3), testing::TestIntrinsics(), kNoise, &noise);
+  const DepthImage image =
+      RenderDepth(scene, StandardCamera(0.3), testing::TestIntrinsics(), kNoise, &noise);
   Rng rng(seed + 1);
   return PerceiveScene(image, PerceptionSettings{}, rng);
 }

@@ -54,8 +54,8 @@ TEST(PointCloudFromDepthImage, FarSideIsAbsentAndNormalsFaceTheCamera) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d& p = cloud.points_W[i];
     EXPECT_GT(cloud.normals_W[i].dot(eye - p), 0.0);
-    const bool on_far_face = std::abs(p.x() + 0.03) < 0.002 && p.z() > 0.005 && p.z() < 0.095 &&
-                             std::abs(p.y()) < 0.04;
+    const bool on_far_face =
+        std::abs(p.x() + 0.03) < 0.002 && p.z() > 0.005 && p.z() < 0.095 && std::abs(p.y()) < 0.04;
     EXPECT_FALSE(on_far_face) << "far-side point " << p.transpose();
   }
 }

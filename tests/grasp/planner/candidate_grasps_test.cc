@@ -60,9 +60,9 @@ TEST(CandidateGraspGenerator, PartWiderThanTheHandIsRejected) {
 TEST(CandidateGraspGenerator, TopGraspOnACylinderFitsItsDiameter) {
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 23);
   const CandidateGraspGenerator generator{HandGeometry{}};
-  const auto grasp = generator.Place(scene.objects_W, {0.03, -0.02, 0.14},
-                                     HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()),
-                                     scene.table);
+  const auto grasp = generator.Place(
+      scene.objects_W, {0.03, -0.02, 0.14},
+      HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()), scene.table);
   ASSERT_TRUE(grasp.has_value());
   // Opening = seen width + 2 x 10 mm margin; the seen width of the 64 mm top is within a voxel
   // (4 mm) plus noise of the diameter, and the palm stops 10 mm above the 14 cm top.
@@ -78,9 +78,9 @@ TEST(CandidateGraspGenerator, TopGraspSeededOnTheRimIsCentredOnTheAxis) {
   // the axis, so the pads meet the cylinder square rather than on a chord near its edge.
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 24);
   const CandidateGraspGenerator generator{HandGeometry{}};
-  const auto grasp = generator.Place(scene.objects_W, {0.03, -0.02 + 0.028, 0.14},
-                                     HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()),
-                                     scene.table);
+  const auto grasp = generator.Place(
+      scene.objects_W, {0.03, -0.02 + 0.028, 0.14},
+      HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()), scene.table);
   ASSERT_TRUE(grasp.has_value());
   constexpr double kVoxelAndNoise = 0.006;
   EXPECT_LT(testing::ClosingLineToAxis(grasp->X_WH, generator.hand(), {0.03, -0.02}),
@@ -98,9 +98,9 @@ TEST(CandidateGraspGenerator, SideGraspAimsThePadsAtThePartsMiddle) {
   hand.palm_width_m = 0.06;
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.0), 25);
   const CandidateGraspGenerator generator{hand};
-  const auto grasp = generator.Place(scene.objects_W, {0.03 + 0.032, -0.02, 0.07},
-                                     HandRotation(-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()),
-                                     scene.table);
+  const auto grasp = generator.Place(
+      scene.objects_W, {0.03 + 0.032, -0.02, 0.07},
+      HandRotation(-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()), scene.table);
   ASSERT_TRUE(grasp.has_value());
   const Eigen::Vector3d pads_W = grasp->X_WH * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
   constexpr double kVoxelAndNoise = 0.008;

@@ -1,8 +1,8 @@
 #include "grasp/planner/prototype_dictionary.h"
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -74,23 +74,27 @@ void ExpectCorruptionReported(const std::string& name,
 }
 
 TEST(PrototypeDictionary, CorruptContentsAreClearErrors) {
-  ExpectCorruptionReported("format.json", [](auto& j) { j["format"] = "klr_model"; },
-                           "not a prototype dictionary");
-  ExpectCorruptionReported("version.json", [](auto& j) { j["version"] = 99; },
-                           "unsupported version 99");
-  ExpectCorruptionReported("opening.json",
-                           [](auto& j) { j["prototypes"][1]["preshape_opening_m"] = 0.5; },
-                           "prototype 1: 'preshape_opening_m' = 0.5");
-  ExpectCorruptionReported("point.json", [](auto& j) { j["prototypes"][0]["shape_P"][2] = {1, 2}; },
-                           "'shape_P[2]' is not [x, y, z]");
-  ExpectCorruptionReported("ids.json", [](auto& j) { j["prototypes"][1]["id"] = 7; },
-                           "entry 1 has id 7");
-  ExpectCorruptionReported("hand.json", [](auto& j) { j["hand"].erase("finger_reach_m"); },
-                           "'finger_reach_m' missing");
-  ExpectCorruptionReported("type.json", [](auto& j) { j["prototypes"][0]["X_PH"]["p"][0] = "x"; },
-                           "field 'X_PH'");
-  ExpectCorruptionReported("empty.json", [](auto& j) { j["prototypes"] = nlohmann::json::array(); },
-                           "no prototypes");
+  ExpectCorruptionReported(
+      "format.json", [](auto& j) { j["format"] = "klr_model"; }, "not a prototype dictionary");
+  ExpectCorruptionReported(
+      "version.json", [](auto& j) { j["version"] = 99; }, "unsupported version 99");
+  ExpectCorruptionReported(
+      "opening.json", [](auto& j) { j["prototypes"][1]["preshape_opening_m"] = 0.5; },
+      "prototype 1: 'preshape_opening_m' = 0.5");
+  ExpectCorruptionReported(
+      "point.json",
+      [](auto& j) {
+        j["prototypes"][0]["shape_P"][2] = {1, 2};
+      },
+      "'shape_P[2]' is not [x, y, z]");
+  ExpectCorruptionReported(
+      "ids.json", [](auto& j) { j["prototypes"][1]["id"] = 7; }, "entry 1 has id 7");
+  ExpectCorruptionReported(
+      "hand.json", [](auto& j) { j["hand"].erase("finger_reach_m"); }, "'finger_reach_m' missing");
+  ExpectCorruptionReported(
+      "type.json", [](auto& j) { j["prototypes"][0]["X_PH"]["p"][0] = "x"; }, "field 'X_PH'");
+  ExpectCorruptionReported(
+      "empty.json", [](auto& j) { j["prototypes"] = nlohmann::json::array(); }, "no prototypes");
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ void AddTopGrasp(PrototypeLearner& learner, const SyntheticScene& s, double azim
                  std::uint64_t seed) {
   const PerceivedScene scene = PerceiveSynthetic(s, StandardCamera(azimuth), seed);
   const CandidateGraspGenerator generator{HandGeometry{}};
-  const auto grasp = generator.Place(scene.objects_W, top_W,
-                                     HandRotation(-Eigen::Vector3d::UnitZ(), closing_W), scene.table);
+  const auto grasp = generator.Place(
+      scene.objects_W, top_W, HandRotation(-Eigen::Vector3d::UnitZ(), closing_W), scene.table);
   ASSERT_TRUE(grasp.has_value());
   ASSERT_TRUE(learner.AddExample(scene.objects_W, grasp->X_WH, grasp->opening_m));
 }
@@ -68,7 +68,8 @@ TEST(PrototypeLearner, SimilarPartsShareAPrototypeADifferentPartGetsAnother) {
   EXPECT_EQ(learned.dictionary.prototype(a[0]).num_members, 6);
   EXPECT_EQ(learned.dictionary.prototype(a[6]).num_members, 3);
   // The merged cylinder shape covers more than any single view.
-  EXPECT_GT(learned.dictionary.prototype(a[0]).shape_P.size(), learner.examples()[0].shape_P.size());
+  EXPECT_GT(learned.dictionary.prototype(a[0]).shape_P.size(),
+            learner.examples()[0].shape_P.size());
 }
 
 TEST(PrototypeLearner, SameSeedSameDictionary) {
@@ -82,7 +83,8 @@ TEST(PrototypeLearner, SameSeedSameDictionary) {
 TEST(PrototypeLearner, RejectsBadInput) {
   PrototypeLearner learner{HandGeometry{}};
   PointCloud far_away;
-  for (int i = 0; i < 50; ++i) far_away.Append({5.0 + 0.001 * i, 5.0, 5.0}, Eigen::Vector3d::UnitZ());
+  for (int i = 0; i < 50; ++i)
+    far_away.Append({5.0 + 0.001 * i, 5.0, 5.0}, Eigen::Vector3d::UnitZ());
   EXPECT_FALSE(learner.AddExample(far_away, Eigen::Isometry3d::Identity(), 0.05));
   GRASP_EXPECT_THROW_MESSAGE((void)learner.AddExample(far_away, Eigen::Isometry3d::Identity(), 0.5),
                              std::invalid_argument, "opening_m = 0.5");

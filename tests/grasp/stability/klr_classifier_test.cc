@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include "grasp/common/error.h"
@@ -22,7 +22,8 @@ using testing::Row;
 double HeldOutAccuracy(const KlrClassifier& c, const LabelledData& test) {
   int correct = 0;
   for (Eigen::Index i = 0; i < test.X.rows(); ++i) {
-    correct += (c.ProbabilityStable(Row(test.X, i)) >= 0.5) == test.stable[static_cast<std::size_t>(i)];
+    correct +=
+        (c.ProbabilityStable(Row(test.X, i)) >= 0.5) == test.stable[static_cast<std::size_t>(i)];
   }
   return static_cast<double>(correct) / static_cast<double>(test.X.rows());
 }
@@ -67,7 +68,8 @@ Reference ReferenceIrls(const Eigen::MatrixXd& X, const std::vector<bool>& stabl
   const double sigma = width * std::sqrt(static_cast<double>(d));
   Eigen::MatrixXd K(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) K(i, j) = std::exp(-(Z.row(i) - Z.row(j)).squaredNorm() / (2 * sigma * sigma));
+    for (int j = 0; j < n; ++j)
+      K(i, j) = std::exp(-(Z.row(i) - Z.row(j)).squaredNorm() / (2 * sigma * sigma));
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(n + 1);
   for (int it = 0; it < 60; ++it) {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n + 1);
@@ -129,8 +131,8 @@ TEST(KlrClassifier, ImportPointApproximationCostsLittleAccuracy) {
 TEST(KlrClassifier, CrossValidationRejectsAbsurdHyperParameters) {
   const LabelledData train = CircleData(150, 31);
   KlrTrainingSettings s;
-  s.kernel_widths = {0.005, 0.3, 50.0};   // one spike per point / sensible / near-linear
-  s.regularizations = {1e-3, 100.0};      // sensible / crushes every coefficient
+  s.kernel_widths = {0.005, 0.3, 50.0};  // one spike per point / sensible / near-linear
+  s.regularizations = {1e-3, 100.0};     // sensible / crushes every coefficient
   s.folds = 3;
   const KlrClassifier c = KlrClassifier::Train(train.X, train.stable, s);
   EXPECT_EQ(c.hyper_parameters().kernel_width, 0.3);
@@ -168,7 +170,8 @@ TEST(KlrClassifier, ImportPointsKeepBothClassesOfImbalancedData) {
   o.max_import_points = 10;
   const KlrClassifier c = KlrClassifier::Fit(d.X, d.stable, o);
   EXPECT_EQ(c.training_report().num_import_points, 10);
-  EXPECT_GT(c.ProbabilityStable(Eigen::Vector2d(0, 0)), c.ProbabilityStable(Eigen::Vector2d(0.9, 0.9)));
+  EXPECT_GT(c.ProbabilityStable(Eigen::Vector2d(0, 0)),
+            c.ProbabilityStable(Eigen::Vector2d(0.9, 0.9)));
   o.max_import_points = 1;
   GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Fit(d.X, d.stable, o), std::invalid_argument,
                              "max_import_points = 1");
@@ -249,11 +252,13 @@ TEST(KlrClassifier, ConcurrentEvaluationAgrees) {
   const LabelledData train = CircleData(60, 91), test = CircleData(100, 92);
   const KlrClassifier c = KlrClassifier::Fit(train.X, train.stable, KlrFitOptions{});
   std::vector<double> serial(100), parallel(100);
-  for (int i = 0; i < 100; ++i) serial[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
+  for (int i = 0; i < 100; ++i)
+    serial[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&, t] {
-      for (int i = t; i < 100; i += 4) parallel[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
+      for (int i = t; i < 100; i += 4)
+        parallel[static_cast<std::size_t>(i)] = c.ProbabilityStable(Row(test.X, i));
     });
   }
   for (auto& th : threads) th.join();

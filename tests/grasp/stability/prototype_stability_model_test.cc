@@ -22,7 +22,8 @@ std::vector<StabilitySample> Samples() {
   std::vector<StabilitySample> samples;
   const auto add = [&](int id, const testing::LabelledData& d, bool force_stable) {
     for (Eigen::Index i = 0; i < d.X.rows(); ++i) {
-      samples.push_back({id, testing::Row(d.X, i), force_stable || d.stable[static_cast<std::size_t>(i)]});
+      samples.push_back(
+          {id, testing::Row(d.X, i), force_stable || d.stable[static_cast<std::size_t>(i)]});
     }
   };
   add(1, testing::CircleData(40, 1), false);
@@ -44,7 +45,11 @@ PrototypeStabilitySettings FastSettings() {
 // A fresh directory under the system temp dir, removed at the end of the test.
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / ("grasp_psm_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+  TempDir()
+      : path_(fs::temp_directory_path() /
+              ("grasp_psm_test_" +
+               std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -80,7 +85,8 @@ TEST(PrototypeStabilityModel, SaveLoadRoundTripsExactly) {
   for (int id : {1, 2, 3, 99}) {
     for (Eigen::Index i = 0; i < probe.X.rows(); ++i) {
       const Eigen::VectorXd x = testing::Row(probe.X, i);
-      ASSERT_EQ(model.ForPrototype(id).ProbabilityStable(x), back.ForPrototype(id).ProbabilityStable(x));
+      ASSERT_EQ(model.ForPrototype(id).ProbabilityStable(x),
+                back.ForPrototype(id).ProbabilityStable(x));
     }
   }
   back.Save(dir.path() / "again.json");

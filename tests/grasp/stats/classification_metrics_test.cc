@@ -18,12 +18,12 @@ const std::vector<bool> kY = {false, false, true, true};
 constexpr double kExact = 1e-12;  // sums of four terms: only rounding error
 
 TEST(ClassificationMetrics, MatchHandComputedValues) {
-  EXPECT_DOUBLE_EQ(Accuracy(kP, kY), 0.75);             // 0.35 is misclassified
-  EXPECT_NEAR(*RocAuc(kP, kY), 0.75, kExact);             // 3 of 4 pairs ordered
+  EXPECT_DOUBLE_EQ(Accuracy(kP, kY), 0.75);    // 0.35 is misclassified
+  EXPECT_NEAR(*RocAuc(kP, kY), 0.75, kExact);  // 3 of 4 pairs ordered
   EXPECT_NEAR(BrierScore(kP, kY), (0.01 + 0.16 + 0.4225 + 0.04) / 4, kExact);
-  EXPECT_NEAR(LogLoss(kP, kY), -(std::log(0.9) + std::log(0.6) + std::log(0.35) + std::log(0.8)) / 4,
-              kExact);
-  EXPECT_DOUBLE_EQ(Accuracy(kP, kY, 0.3), 0.75);          // now 0.4 is wrong, 0.35 right
+  EXPECT_NEAR(LogLoss(kP, kY),
+              -(std::log(0.9) + std::log(0.6) + std::log(0.35) + std::log(0.8)) / 4, kExact);
+  EXPECT_DOUBLE_EQ(Accuracy(kP, kY, 0.3), 0.75);  // now 0.4 is wrong, 0.35 right
 }
 
 TEST(ClassificationMetrics, RocAucCountsTiesAsHalf) {
@@ -82,8 +82,7 @@ TEST(ClassificationMetrics, SummaryReadsBackFromJson) {
                              "r: reliability[1]: field 'count'");
   nlohmann::json short_table = s;
   short_table["reliability"].erase(short_table["reliability"].begin());
-  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(short_table, "r"), InputError,
-                             "bin counts add up to");
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(short_table, "r"), InputError, "bin counts add up to");
   GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(nlohmann::json::array(), "r"), InputError,
                              "expected a JSON object");
 }

@@ -125,10 +125,12 @@ TEST(TactileLayoutBadInput, WrongTypesAndRanges) {
   EXPECT_EQ(valid.get<TactileLayout>(), TactileLayout{});
   json j = valid;
   j["rows"] = 6.5;
-  GRASP_EXPECT_THROW_MESSAGE(j.get<TactileLayout>(), InputError, "rows must be an integer, got 6.5");
+  GRASP_EXPECT_THROW_MESSAGE(j.get<TactileLayout>(), InputError,
+                             "rows must be an integer, got 6.5");
   j = valid;
   j["cols"] = true;
-  GRASP_EXPECT_THROW_MESSAGE(j.get<TactileLayout>(), InputError, "cols must be an integer, got true");
+  GRASP_EXPECT_THROW_MESSAGE(j.get<TactileLayout>(), InputError,
+                             "cols must be an integer, got true");
   j = valid;
   j["num_pads"] = 4294967298LL;
   GRASP_EXPECT_THROW_MESSAGE(j.get<TactileLayout>(), InputError, "num_pads must be an integer");
@@ -145,7 +147,8 @@ TEST(TactileLayoutBadInput, WrongTypesAndRanges) {
   j = valid;
   j.erase("cols");
   EXPECT_THROW(j.get<TactileLayout>(), json::out_of_range);
-  GRASP_EXPECT_THROW_MESSAGE(json::array().get<TactileLayout>(), InputError, "must be a JSON object");
+  GRASP_EXPECT_THROW_MESSAGE(json::array().get<TactileLayout>(), InputError,
+                             "must be a JSON object");
 }
 
 }  // namespace

@@ -54,8 +54,9 @@ TEST(TactileReading, JsonRoundTripIsExact) {
 TEST(TactileReading, MalformedJsonIsInputError) {
   GRASP_EXPECT_THROW_MESSAGE(nlohmann::json::parse(R"({"pads": []})").get<TactileReading>(),
                              InputError, "proprioception");
-  GRASP_EXPECT_THROW_MESSAGE(PoseFromJson(nlohmann::json::parse(R"({"p": [0, 0], "q": [1, 0, 0, 0]})")),
-                             InputError, "pose must be");
+  GRASP_EXPECT_THROW_MESSAGE(
+      PoseFromJson(nlohmann::json::parse(R"({"p": [0, 0], "q": [1, 0, 0, 0]})")), InputError,
+      "pose must be");
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   SettledPose(world, object);
   const double open = description.actuator.open_position_rad;
-  const Eigen::Isometry3d X_WH_pre = grasp.X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
+  const Eigen::Isometry3d X_WH_pre =
+      grasp.X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
   Hand hand(world, description, X_WH_pre, open);
   GraspExecutor executor(world, hand, object, config.executor);
   return executor.Run(grasp.X_WH, open);
@@ -62,10 +63,11 @@ GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
 // The candidates of `model` from the pose it settles in (the same settling as RunCandidate's, so
 // the same bits: the world is deterministic).
 std::vector<ScriptedGrasp> ScriptedGraspsFor(const ObjectModel& model, const SimConfig& config,
-                                          const HandDescription& description) {
+                                             const HandDescription& description) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM);
+  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM,
+                        kClearanceM);
 }
 
 // What the search found for one object.
@@ -77,11 +79,11 @@ struct ObjectResult {
   std::vector<std::string> tried;  // "name:status"
   std::string first_stable;        // empty if none
   double wall_s = 0.0;
-  std::string error;               // load error, if any
+  std::string error;  // load error, if any
 };
 
-ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id, const SimConfig& config,
-                          const HandDescription& description) {
+ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id,
+                          const SimConfig& config, const HandDescription& description) {
   ObjectResult r;
   r.id = id;
   const auto t0 = std::chrono::steady_clock::now();
@@ -107,8 +109,8 @@ ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id, c
 }
 
 void PrintHeader() {
-  std::printf("%-26s %7s %4s %5s %-9s %6s  %s\n", "object", "mass_kg", "mu", "poses", "stable_at", "wall_s",
-              "tried (pose:status)");
+  std::printf("%-26s %7s %4s %5s %-9s %6s  %s\n", "object", "mass_kg", "mu", "poses", "stable_at",
+              "wall_s", "tried (pose:status)");
 }
 
 // One row of the table, printed as soon as the object is done (a slow run shows its progress).
@@ -116,9 +118,9 @@ void PrintRow(const ObjectResult& r) {
   std::ostringstream tried;
   for (const std::string& t : r.tried) tried << t << ' ';
   if (!r.error.empty()) tried << "LOAD ERROR: " << r.error;
-  std::printf("%-26s %7.3f %4.2f %2zu/%-2d %-9s %6.1f  %s\n", r.id.c_str(), r.mass_kg, r.friction, r.tried.size(),
-              r.num_candidates, r.first_stable.empty() ? "-" : r.first_stable.c_str(), r.wall_s,
-              tried.str().c_str());
+  std::printf("%-26s %7.3f %4.2f %2zu/%-2d %-9s %6.1f  %s\n", r.id.c_str(), r.mass_kg, r.friction,
+              r.tried.size(), r.num_candidates,
+              r.first_stable.empty() ? "-" : r.first_stable.c_str(), r.wall_s, tried.str().c_str());
   std::fflush(stdout);
 }
 
@@ -149,23 +151,25 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   const HandDescription description = LoadHandDescription(grasp::testing::HandYaml());
   const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
   const Eigen::Isometry3d X_WO = grasp::testing::RestingPose(box, 0, 0);
-  const std::vector<ScriptedGrasp> c = ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
+  const std::vector<ScriptedGrasp> c =
+      ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
   ASSERT_EQ(c.size(), 12u);  // all four axes fit: 50 mm and 71 mm (diagonal) < 146 - 10 mm
   EXPECT_EQ(c[0].name, "top@0");
   EXPECT_EQ(c[1].name, "side@0+");
   EXPECT_EQ(c[2].name, "side@0-");
   EXPECT_EQ(c[3].name, "top@90");
-  EXPECT_EQ(c[6].name, "top@45");  // the diagonals (71 mm) come last
+  EXPECT_EQ(c[6].name, "top@45");         // the diagonals (71 mm) come last
   constexpr double kGeometryTolM = 1e-9;  // exact arithmetic on a box centred on O
   EXPECT_NEAR(c[0].width_m, 0.05, kGeometryTolM);
   EXPECT_NEAR(c[6].width_m, 0.05 * std::sqrt(2.0), kGeometryTolM);
   EXPECT_NEAR(c[0].X_WH.linear().col(2).z(), -1.0, kGeometryTolM);  // top: z_H = -z_W
   EXPECT_NEAR(c[1].X_WH.linear().col(2).z(), 0.0, kGeometryTolM);   // side: z_H horizontal
-  EXPECT_GT(c[0].X_WH.translation().z(), 0.10);  // palm above the box top
+  EXPECT_GT(c[0].X_WH.translation().z(), 0.10);                     // palm above the box top
   // Too wide for the open hand along every axis: no candidate.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
-  EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
-                              kClearanceM).empty());
+  EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description,
+                             kFingerMarginM, kClearanceM)
+                  .empty());
 }
 
 TEST(Acceptance, TopAndSideCandidatesLiftABox) {

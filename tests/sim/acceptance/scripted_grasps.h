@@ -49,11 +49,11 @@ struct ScriptedGrasp {
 
 /// Dimensions of the open hand that the poses need, from its description (all in H).
 struct OpenHandGeometry {
-  double pad_depth_m = 0.0;         ///< z_H of the pad centres at the open preshape [m]
-  double palm_face_m = 0.0;         ///< z_H of the palm's face toward the object [m]
-  double opening_m = 0.0;           ///< distance of the pad centres along x_H [m]
-  double half_height_m = 0.0;       ///< largest extent of any link along +-y_H [m]
-  double finger_half_width_m = 0.0; ///< largest extent of a finger link along +-y_H [m]
+  double pad_depth_m = 0.0;          ///< z_H of the pad centres at the open preshape [m]
+  double palm_face_m = 0.0;          ///< z_H of the palm's face toward the object [m]
+  double opening_m = 0.0;            ///< distance of the pad centres along x_H [m]
+  double half_height_m = 0.0;        ///< largest extent of any link along +-y_H [m]
+  double finger_half_width_m = 0.0;  ///< largest extent of a finger link along +-y_H [m]
 };
 
 /// Reads OpenHandGeometry from `hand` at its open actuator position.
@@ -65,7 +65,8 @@ inline OpenHandGeometry MeasureOpenHand(const sim::HandDescription& hand) {
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (const sim::HandBox& box : hand.links[l].boxes) {
       const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      const Eigen::Vector3d reach = X_HG.linear().cwiseAbs() * box.half_extents_m;  // along H's axes
+      const Eigen::Vector3d reach =
+          X_HG.linear().cwiseAbs() * box.half_extents_m;  // along H's axes
       const double y = std::abs(X_HG.translation().y()) + reach.y();
       g.half_height_m = std::max(g.half_height_m, y);
       if (l == 0) g.palm_face_m = std::max(g.palm_face_m, X_HG.translation().z() + reach.z());
@@ -112,15 +113,18 @@ inline Eigen::Matrix3Xd PartPoints_O(const sim::ConvexPart& part) {
   } else if (part.kind == Kind::kBox) {
     p_P.resize(3, 8);
     for (int i = 0; i < 8; ++i) {
-      p_P.col(i) = Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1).cwiseProduct(part.half_extents_m);
+      p_P.col(i) = Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)
+                       .cwiseProduct(part.half_extents_m);
     }
   } else {  // cylinder: two rims; sphere: three great circles
     const bool sphere = part.kind == Kind::kSphere;
     p_P.resize(3, 2 * kN + (sphere ? kN : 0));
     for (int i = 0; i < kN; ++i) {
-      const double a = 2.0 * M_PI * i / kN, r = part.radius_m, c = r * std::cos(a), s = r * std::sin(a);
+      const double a = 2.0 * M_PI * i / kN, r = part.radius_m, c = r * std::cos(a),
+                   s = r * std::sin(a);
       p_P.col(i) = sphere ? Eigen::Vector3d(c, s, 0) : Eigen::Vector3d(c, s, part.half_height_m);
-      p_P.col(kN + i) = sphere ? Eigen::Vector3d(c, 0, s) : Eigen::Vector3d(c, s, -part.half_height_m);
+      p_P.col(kN + i) =
+          sphere ? Eigen::Vector3d(c, 0, s) : Eigen::Vector3d(c, s, -part.half_height_m);
       if (sphere) p_P.col(2 * kN + i) = Eigen::Vector3d(0, c, s);
     }
   }
@@ -131,9 +135,10 @@ inline Eigen::Matrix3Xd PartPoints_O(const sim::ConvexPart& part) {
 /// (u, v, c in W). Exact for convex parts: every segment between two points of a part lies in it,
 /// so the clipped part's extremes are points inside the band or band crossings of such segments.
 /// Returns {+inf, -inf} (a width of -inf) when nothing lies in the band.
-inline std::pair<double, double> BandExtent(const sim::ObjectModel& model, const Eigen::Isometry3d& X_WO,
-                                            const Eigen::Vector3d& c, const Eigen::Vector3d& u,
-                                            const Eigen::Vector3d& v, double b) {
+inline std::pair<double, double> BandExtent(const sim::ObjectModel& model,
+                                            const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& c,
+                                            const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                                            double b) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const sim::ConvexPart& part : model.parts) {
     const Eigen::Matrix3Xd p_W = (X_WO * PartPoints_O(part)).colwise() - c;
@@ -172,17 +177,23 @@ inline Eigen::Isometry3d HandFrame(const Eigen::Vector3d& x_W_axis, const Eigen:
 /// The scripted poses of `model` resting at X_WO, most likely first (see the file comment).
 /// `margin_m`: free space wanted between each open pad and the object; `clearance_m`: gap kept
 /// between the hand and the object's top / near side and between the hand and the table.
-inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model, const Eigen::Isometry3d& X_WO,
+inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model,
+                                                 const Eigen::Isometry3d& X_WO,
                                                  const sim::HandDescription& hand, double margin_m,
                                                  double clearance_m) {
   const OpenHandGeometry g = MeasureOpenHand(hand);
   const Eigen::Vector3d z_W = Eigen::Vector3d::UnitZ(), p_WO = X_WO.translation();
   const double top_z = sim::TopDownGraspPose(model, X_WO, hand, clearance_m).translation().z();
-  const double mid_z = p_WO.z() + 0.5 * (SupportAlong(model, X_WO, z_W) - SupportAlong(model, X_WO, -z_W));
+  const double mid_z =
+      p_WO.z() + 0.5 * (SupportAlong(model, X_WO, z_W) - SupportAlong(model, X_WO, -z_W));
   const Eigen::Vector3d p_side(p_WO.x(), p_WO.y(), std::max(mid_z, g.half_height_m + clearance_m));
   const double band = g.finger_half_width_m + margin_m, max_width = g.opening_m - 2.0 * margin_m;
 
-  struct Axis { int yaw_deg; Eigen::Vector3d u; double top_width, top_mid, side_width, side_mid; };
+  struct Axis {
+    int yaw_deg;
+    Eigen::Vector3d u;
+    double top_width, top_mid, side_width, side_mid;
+  };
   std::vector<Axis> axes;
   for (int yaw_deg : {0, 90, 45, 135}) {
     const double yaw = NarrowAxisYaw(model, X_WO) + yaw_deg * M_PI / 180.0;
@@ -191,7 +202,8 @@ inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model, 
     const auto [s0, s1] = BandExtent(model, X_WO, p_side, u, z_W, band);
     axes.push_back({yaw_deg, u, t1 - t0, 0.5 * (t0 + t1), s1 - s0, 0.5 * (s0 + s1)});
   }
-  std::stable_sort(axes.begin(), axes.end(), [](const Axis& a, const Axis& b) { return a.top_width < b.top_width; });
+  std::stable_sort(axes.begin(), axes.end(),
+                   [](const Axis& a, const Axis& b) { return a.top_width < b.top_width; });
 
   std::vector<ScriptedGrasp> out;
   for (const Axis& a : axes) {
@@ -203,9 +215,10 @@ inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model, 
     if (!std::isfinite(a.side_width) || a.side_width > max_width) continue;
     for (double sign : {1.0, -1.0}) {
       const Eigen::Vector3d d = sign * z_W.cross(a.u);  // approach direction
-      const double back = std::max(PadDepthAtWidth(hand, a.side_width), SupportAlong(model, X_WO, -d) + g.palm_face_m + clearance_m);
-      out.push_back({"side@" + yaw + (sign > 0 ? "+" : "-"), HandFrame(a.u, d, p_side + a.side_mid * a.u - back * d),
-                     a.side_width});
+      const double back = std::max(PadDepthAtWidth(hand, a.side_width),
+                                   SupportAlong(model, X_WO, -d) + g.palm_face_m + clearance_m);
+      out.push_back({"side@" + yaw + (sign > 0 ? "+" : "-"),
+                     HandFrame(a.u, d, p_side + a.side_mid * a.u - back * d), a.side_width});
     }
   }
   return out;

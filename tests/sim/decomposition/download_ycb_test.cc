@@ -46,9 +46,9 @@ void MakeTarball(const fs::path& tmp, const std::string& id, const Eigen::Vector
   WriteTextFile(dir / "textured.mtl", "newmtl m\nKd 0.8 0.2 0.1\n");
   WriteTextFile(dir / "nontextured.ply", "not used\n");  // the real archives hold more files
   fs::create_directories(tmp / "mirror");
-  ASSERT_EQ(RunShell("tar -czf '" + (tmp / "mirror" / (id + "_google_16k.tgz")).string() + "' -C '" +
-                    (tmp / "src").string() + "' " + id,
-                tmp / "log"),
+  ASSERT_EQ(RunShell("tar -czf '" + (tmp / "mirror" / (id + "_google_16k.tgz")).string() +
+                         "' -C '" + (tmp / "src").string() + "' " + id,
+                     tmp / "log"),
             0);
 }
 
@@ -61,8 +61,8 @@ TEST(DownloadYcb, LaysOutAMirrorTheLibraryLoads) {
   const fs::path out = tmp.path() / "ycb";
   const fs::path log = tmp.path() / "log";
   ASSERT_EQ(RunShell("bash '" + script.string() + "' -u '" + url + "' -o '" + out.string() +
-                    "' 003_cracker_box 999_thing",
-                log),
+                         "' 003_cracker_box 999_thing",
+                     log),
             0)
       << ReadText(log);
   EXPECT_TRUE(fs::is_regular_file(out / "003_cracker_box" / "textured.obj"));
@@ -82,15 +82,15 @@ TEST(DownloadYcb, LaysOutAMirrorTheLibraryLoads) {
   // A second run finds both objects present and downloads nothing (the mirror is gone).
   fs::remove_all(tmp.path() / "mirror");
   EXPECT_EQ(RunShell("bash '" + script.string() + "' -u '" + url + "' -o '" + out.string() +
-                    "' 003_cracker_box 999_thing",
-                log),
+                         "' 003_cracker_box 999_thing",
+                     log),
             0)
       << ReadText(log);
   // An id the mirror does not have: exit 1, naming the URL.
-  EXPECT_EQ(RunShell("bash '" + script.string() + "' -u '" + url + "' -o '" + out.string() +
-                    "' 025_mug",
-                log),
-            1);
+  EXPECT_EQ(
+      RunShell("bash '" + script.string() + "' -u '" + url + "' -o '" + out.string() + "' 025_mug",
+               log),
+      1);
   EXPECT_NE(ReadText(log).find("cannot download " + url + "/025_mug_google_16k.tgz"),
             std::string::npos)
       << ReadText(log);

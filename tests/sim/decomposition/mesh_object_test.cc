@@ -73,8 +73,9 @@ TEST(LoadMeshObject, BadMeshesAndArgumentsGiveClearErrors) {
   };
   WriteTextFile(tmp.path() / "empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
   GRASP_EXPECT_THROW_MESSAGE(load("empty.obj", 1.0), InputError, "empty.obj");
-  WriteTextFile(tmp.path() / "nan.obj", "v 0 0 0\nv 0.1 0 0\nv 0 nan 0\nv 0 0 0.1\n"
-                                        "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  WriteTextFile(tmp.path() / "nan.obj",
+                "v 0 0 0\nv 0.1 0 0\nv 0 nan 0\nv 0 0 0.1\n"
+                "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
   GRASP_EXPECT_THROW_MESSAGE(load("nan.obj", 1.0), InputError, "is not finite (0, nan, 0)");
   Eigen::Matrix3Xd vertices;
   Eigen::Matrix3Xi triangles;
@@ -82,7 +83,8 @@ TEST(LoadMeshObject, BadMeshesAndArgumentsGiveClearErrors) {
   WriteTextFile(tmp.path() / "cube.obj", grasp::testing::ObjText(vertices, triangles));
   GRASP_EXPECT_THROW_MESSAGE(load("cube.obj", 1000.0), InputError, "is 100 m across");
   GRASP_EXPECT_THROW_MESSAGE(load("cube.obj", -1.0), InputError, "scale -1 must be finite and > 0");
-  GRASP_EXPECT_THROW_MESSAGE(load("missing.obj", 1.0), InputError, "missing.obj: mesh file not found");
+  GRASP_EXPECT_THROW_MESSAGE(load("missing.obj", 1.0), InputError,
+                             "missing.obj: mesh file not found");
   GRASP_EXPECT_THROW_MESSAGE(library.LoadMeshObject({tmp.path() / "cube.obj", 0.1, 100.0, 1.0, ""}),
                              InputError, "give a mass or a density, not both");
 }
@@ -97,7 +99,8 @@ void CopyWithoutParts(const fs::path& ycb, const std::string& id, const std::str
   WriteTextFile(dir / "manifest.tsv",
                 "id\tmass_kg\tbbox_x_m\tbbox_y_m\tbbox_z_m\ttriangles\tvisual_file\t"
                 "collision_file\tsource_repo\tsource_commit\n" +
-                    id + "\t" + mass + "\t0.1\t0.1\t0.1\t16384\t" + id + "/textured.obj\t\trepo\tabc\n");
+                    id + "\t" + mass + "\t0.1\t0.1\t0.1\t16384\t" + id +
+                    "/textured.obj\t\trepo\tabc\n");
 }
 
 // Decomposed vs shipped (CoACD) parts of the same scan. Both are hull unions covering the visual
@@ -158,8 +161,8 @@ TEST(LoadYcbWithoutParts, MugGetsSeveralPartsAndAMassFromItsVolume) {
 // closing axis) is the mug's y axis.
 Eigen::Isometry3d RimGraspPose(const ObjectModel& mug, const Eigen::Isometry3d& X_WO,
                                const HandDescription& hand) {
-  constexpr double kRimBand_m = 0.003;       // vertices this close to the top are on the rim
-  constexpr double kPadBelowRim_m = 0.02;    // pad centres this far below the rim's top
+  constexpr double kRimBand_m = 0.003;     // vertices this close to the top are on the rim
+  constexpr double kPadBelowRim_m = 0.02;  // pad centres this far below the rim's top
   const Eigen::Matrix3Xd& v = mug.visual.vertices_O;
   const double top = v.row(2).maxCoeff();
   double y_min = 1e9, y_max = -1e9, x_at_y_min = 0.0;

@@ -16,16 +16,22 @@ using grasp::testing::SimYaml;
 
 // One scene: the project's hand and config, one object resting at the origin.
 struct Scene {
-  explicit Scene(const ObjectModel& model, const Eigen::Isometry3d& X_WH_grasp_offset = Eigen::Isometry3d::Identity())
+  explicit Scene(const ObjectModel& model,
+                 const Eigen::Isometry3d& X_WH_grasp_offset = Eigen::Isometry3d::Identity())
       : config(LoadSimConfig(SimYaml())), world(config.physics) {
     const HandDescription description = LoadHandDescription(HandYaml());
     object = world.AddObject(model, RestingPose(model, 0, 0));
-    X_WH_grasp = TopDownGraspPose(model, world.object_pose(object), description) * X_WH_grasp_offset;
-    const Eigen::Isometry3d X_WH_pre = X_WH_grasp * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
-    hand = std::make_unique<Hand>(world, description, X_WH_pre, description.actuator.open_position_rad);
+    X_WH_grasp =
+        TopDownGraspPose(model, world.object_pose(object), description) * X_WH_grasp_offset;
+    const Eigen::Isometry3d X_WH_pre =
+        X_WH_grasp * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
+    hand = std::make_unique<Hand>(world, description, X_WH_pre,
+                                  description.actuator.open_position_rad);
     executor = std::make_unique<GraspExecutor>(world, *hand, object, config.executor);
   }
-  GraspOutcome Run() { return executor->Run(X_WH_grasp, hand->description().actuator.open_position_rad); }
+  GraspOutcome Run() {
+    return executor->Run(X_WH_grasp, hand->description().actuator.open_position_rad);
+  }
 
   SimConfig config;
   World world;
@@ -48,7 +54,8 @@ TEST(GraspExecutor, CentredGraspLiftsABox) {
   EXPECT_LT(out.displacement_m, scene.config.executor.success_max_displacement_m);
   // The object really went up with the hand: 15 cm lift, less the slip allowed.
   const double lifted = scene.world.object_pose(scene.object).translation().z() - 0.05;
-  EXPECT_GT(lifted, scene.config.executor.lift_height_m - scene.config.executor.success_max_displacement_m);
+  EXPECT_GT(lifted,
+            scene.config.executor.lift_height_m - scene.config.executor.success_max_displacement_m);
   ASSERT_EQ(out.phases.size(), 7u);
   EXPECT_EQ(out.phases[0].name, "place");
   EXPECT_EQ(out.phases[6].name, "shake");
@@ -62,7 +69,8 @@ TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeFails) {
   constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, -kBackOffM));
   const GraspOutcome out = scene.Run();
-  EXPECT_TRUE(out.status == GraspStatus::kDropped || out.status == GraspStatus::kSlipped) << ToString(out.status);
+  EXPECT_TRUE(out.status == GraspStatus::kDropped || out.status == GraspStatus::kSlipped)
+      << ToString(out.status);
   EXPECT_FALSE(out.contact_links_at_reading.empty());  // it did catch the edge
 }
 

@@ -45,30 +45,37 @@ TEST(Hand, LoadsJointsLimitsAndCoupling) {
 
 TEST(Hand, OpensAtLeast140MmAndPadsFaceEachOther) {
   const HandDescription hand = LoadHandDescription(HandYaml());
-  const auto X_HP = hand.PadPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
+  const auto X_HP =
+      hand.PadPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
   EXPECT_GE(X_HP[0].translation().x() - X_HP[1].translation().x(), 0.140);
-  constexpr double kExact = 1e-12;  // rotations built from exact pi/2 angles
+  constexpr double kExact = 1e-12;                         // rotations built from exact pi/2 angles
   EXPECT_NEAR(X_HP[0].linear().col(2).x(), -1.0, kExact);  // pad 0 at +x looks toward -x
   EXPECT_NEAR(X_HP[1].linear().col(2).x(), 1.0, kExact);
-  EXPECT_NEAR(X_HP[0].linear().col(0).z(), 1.0, kExact);   // x_P along the finger, away from palm
+  EXPECT_NEAR(X_HP[0].linear().col(0).z(), 1.0, kExact);  // x_P along the finger, away from palm
   // The distal phalanx carries the 47.6 x 20.4 mm sensing area.
   for (const PadMount& pad : hand.pads) {
-    const Eigen::Vector3d size = 2.0 * hand.links[static_cast<size_t>(pad.link)].boxes[0].half_extents_m;
+    const Eigen::Vector3d size =
+        2.0 * hand.links[static_cast<size_t>(pad.link)].boxes[0].half_extents_m;
     EXPECT_GE(size.z(), 0.0476);
     EXPECT_GE(size.y(), 0.0204);
   }
 }
 
 TEST(Hand, RejectsMalformedUrdf) {
-  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<robot name='x'><link", "bad.urdf"), InputError, "bad.urdf: malformed URDF");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<robot name='x'><link", "bad.urdf"), InputError,
+                             "bad.urdf: malformed URDF");
   const std::string no_limit =
       "<robot name='x'><link name='a'/><link name='b'/>"
-      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 1 0'/></joint></robot>";
+      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 1 "
+      "0'/></joint></robot>";
   GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(no_limit, "nolimit.urdf"), InputError, "limit");
-  const std::string inertial = "<inertial><mass value='0.1'/><inertia ixx='1e-4' ixy='0' ixz='0' iyy='1e-4' iyz='0' izz='1e-4'/></inertial>"
-                               "<collision><geometry><box size='0.01 0.01 0.01'/></geometry></collision>";
+  const std::string inertial =
+      "<inertial><mass value='0.1'/><inertia ixx='1e-4' ixy='0' ixz='0' iyy='1e-4' iyz='0' "
+      "izz='1e-4'/></inertial>"
+      "<collision><geometry><box size='0.01 0.01 0.01'/></geometry></collision>";
   const std::string bad_mimic =
-      "<robot name='x'><link name='a'>" + inertial + "</link><link name='b'>" + inertial + "</link>"
+      "<robot name='x'><link name='a'>" + inertial + "</link><link name='b'>" + inertial +
+      "</link>"
       "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 1 0'/>"
       "<limit lower='0' upper='1' effort='1' velocity='1'/><mimic joint='nope'/></joint></robot>";
   GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(bad_mimic, "mimic.urdf"), InputError,
@@ -80,18 +87,21 @@ TEST(Hand, RejectsMalformedUrdf) {
 TEST(Hand, RejectsUrdfTextThatIsNotUtf8) {
   const std::string robot = "<robot name='x'><link name='a'/></robot>";
   GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<?xml version='1.0'?>\n<robot name='\xC2'/>", "u.urdf"),
-                             InputError, "u.urdf: line 2, column 14: the URDF text is not valid UTF-8");
+                             InputError,
+                             "u.urdf: line 2, column 14: the URDF text is not valid UTF-8");
   GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "<!-- \xE2\x82", "cut.urdf"), InputError,
                              "cut.urdf: line 1, column 46: the URDF text is not valid UTF-8");
-  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "\xC0\xAF", "overlong.urdf"), InputError, "not valid UTF-8");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "\xC0\xAF", "overlong.urdf"), InputError,
+                             "not valid UTF-8");
   GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(robot + "\xED\xA0\x80", "surrogate.urdf"), InputError,
                              "not valid UTF-8");
-  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(std::string("<robot\0name='x'/>", 18), "nul.urdf"), InputError,
-                             "nul.urdf: line 1, column 7: NUL byte in the URDF text");
+  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf(std::string("<robot\0name='x'/>", 18), "nul.urdf"),
+                             InputError, "nul.urdf: line 1, column 7: NUL byte in the URDF text");
   // Well-formed multi-byte text (a comment with 2-, 3- and 4-byte characters) gets past the check
   // to urdfdom, which reads the robot and finds the next problem.
-  GRASP_EXPECT_THROW_MESSAGE(ParseHandUrdf("<!-- \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 -->" + robot, "ok.urdf"),
-                             InputError, "ok.urdf: link 'a': no <inertial>");
+  GRASP_EXPECT_THROW_MESSAGE(
+      ParseHandUrdf("<!-- \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 -->" + robot, "ok.urdf"),
+      InputError, "ok.urdf: link 'a': no <inertial>");
 }
 
 TEST(Hand, PadPosesFromKinematicsMatchBullet) {

@@ -16,8 +16,7 @@ constexpr double kExactTol = 1e-12;
 TEST(MeshMassProperties, UnitBoxMatchesClosedForm) {
   const TriangleMesh box = MakeBoxMesh(Eigen::Vector3d::Constant(0.5));
   const Eigen::Vector3d offset(0.3, -2.0, 1.5);  // the integrals must not depend on the origin
-  const MassProperties props =
-      MeshMassProperties(box.vertices_O.colwise() + offset, box.triangles);
+  const MassProperties props = MeshMassProperties(box.vertices_O.colwise() + offset, box.triangles);
   EXPECT_NEAR(props.volume_m3, 1.0, kExactTol);
   GRASP_EXPECT_MATRIX_NEAR(props.p_Mcm, offset, kExactTol);
   // Unit cube, unit density: I = m (a^2 + b^2) / 12 = 1/6 on the diagonal, 0 off it.
@@ -27,9 +26,7 @@ TEST(MeshMassProperties, UnitBoxMatchesClosedForm) {
 TEST(HullMassProperties, TetrahedronMatchesClosedForm) {
   Eigen::Matrix3Xd points(3, 5);
   // The corner tetrahedron plus one interior point that the hull must drop.
-  points << 0, 1, 0, 0, 0.1,
-            0, 0, 1, 0, 0.1,
-            0, 0, 0, 1, 0.1;
+  points << 0, 1, 0, 0, 0.1, 0, 0, 1, 0, 0.1, 0, 0, 0, 1, 0.1;
   const MassProperties props = HullMassProperties(points);
   EXPECT_NEAR(props.volume_m3, 1.0 / 6.0, kExactTol);
   GRASP_EXPECT_MATRIX_NEAR(props.p_Mcm, Eigen::Vector3d::Constant(0.25), kExactTol);
@@ -41,9 +38,7 @@ TEST(HullMassProperties, TetrahedronMatchesClosedForm) {
 
 TEST(HullMassProperties, RejectsFlatPointSets) {
   Eigen::Matrix3Xd square(3, 4);
-  square << 0, 1, 1, 0,
-            0, 0, 1, 1,
-            0, 0, 0, 0;
+  square << 0, 1, 1, 0, 0, 0, 1, 1, 0, 0, 0, 0;
   EXPECT_THROW(HullMassProperties(square), std::invalid_argument);
 }
 

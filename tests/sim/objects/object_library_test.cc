@@ -3,8 +3,8 @@
 
 #include <set>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "grasp/common/error.h"
 #include "grasp_sim/mass_properties.h"
@@ -28,8 +28,9 @@ const std::vector<std::string>& TestIds() {
 }
 
 // Objects whose manifest mass is trusted (not one of the doubtful families).
-constexpr const char* kTrusted[] = {"002_master_chef_can", "006_mustard_bottle", "011_banana",
-                                    "035_power_drill", "025_mug", "077_rubiks_cube"};
+constexpr const char* kTrusted[] = {
+    "002_master_chef_can", "006_mustard_bottle", "011_banana", "035_power_drill", "025_mug",
+    "077_rubiks_cube"};
 
 // "Match the manifest" means within 1% (issue 2). The visual mesh is the one the manifest's
 // bounding box was measured on, so the 1% is a margin over rounding to 0.1 mm (<= 0.7% for the
@@ -47,8 +48,8 @@ TEST(ObjectLibrary, YcbMassAndBoundingBoxMatchManifest) {
     const YcbManifestEntry& entry = library.manifest()->Find(id);
     EXPECT_FALSE(model.is_stand_in);
     EXPECT_NEAR(model.mass_kg / entry.mass_kg, 1.0, kManifestRelTol);
-    const Eigen::Vector3d size = model.visual.vertices_O.rowwise().maxCoeff() -
-                                 model.visual.vertices_O.rowwise().minCoeff();
+    const Eigen::Vector3d size =
+        model.visual.vertices_O.rowwise().maxCoeff() - model.visual.vertices_O.rowwise().minCoeff();
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(size[i] / entry.bbox_m[i], 1.0, kManifestRelTol);
     EXPECT_EQ(model.visual.triangles.cols(), entry.triangles);
     EXPECT_EQ(model.parts.size(), entry.collision_files.size());
@@ -88,10 +89,9 @@ TEST(ObjectLibrary, DoubtfulMassesAreCorrectedAndTrustedOnesKept) {
   const ObjectLibrary library(*dir, AssetsDir());
   // The corrections that docs/objects.md lists: all in the doubtful families, none a test object.
   const std::set<std::string> expected = {
-      "063-a_marbles",      "063-b_marbles",      "070-a_colored_wood_blocks",
-      "072-c_toy_airplane", "072-d_toy_airplane", "072-e_toy_airplane",
-      "073-a_lego_duplo",   "073-b_lego_duplo",   "073-c_lego_duplo",
-      "073-f_lego_duplo"};
+      "063-a_marbles",      "063-b_marbles",      "070-a_colored_wood_blocks", "072-c_toy_airplane",
+      "072-d_toy_airplane", "072-e_toy_airplane", "073-a_lego_duplo",          "073-b_lego_duplo",
+      "073-c_lego_duplo",   "073-f_lego_duplo"};
   std::set<std::string> corrected;
   for (const std::string& id : library.ids()) {
     const ObjectLoadReport report = library.LoadWithReport(id);
@@ -173,8 +173,9 @@ TEST(ObjectLibrary, BrokenMeshIsAClearError) {
   grasp::testing::WriteTextFile(
       tmp.path() / "manifest.tsv",
       "id\tmass_kg\tbbox_x_m\tbbox_y_m\tbbox_z_m\ttriangles\tvisual_file\tcollision_file\t"
-      "source_repo\tsource_commit\n" + id + "\t0.349\t0.0679\t0.0677\t0.1019\t16384\t" + id +
-      "/textured.obj\t" + id + "/textured_coacd_0.stl\trepo\tabc\n");
+      "source_repo\tsource_commit\n" +
+          id + "\t0.349\t0.0679\t0.0677\t0.1019\t16384\t" + id + "/textured.obj\t" + id +
+          "/textured_coacd_0.stl\trepo\tabc\n");
   const ObjectLibrary library(tmp.path(), AssetsDir());
   GRASP_EXPECT_THROW_MESSAGE(library.Load(id), InputError, "textured_coacd_0.stl");
   // And a texture that went missing.
@@ -186,8 +187,8 @@ TEST(ObjectLibrary, BrokenMeshIsAClearError) {
 
 TEST(CheckMass, ReplacesOnlyImplausibleDensities) {
   Material glass{"glass", 0.35, 2500, 1500, 2700};
-  const double volume = 1e-4;  // 100 cm^3
-  EXPECT_FALSE(CheckMass(0.2, volume, glass).corrected);  // 2000 kg/m^3
+  const double volume = 1e-4;                               // 100 cm^3
+  EXPECT_FALSE(CheckMass(0.2, volume, glass).corrected);    // 2000 kg/m^3
   const MassCheck light = CheckMass(0.001, volume, glass);  // 10 kg/m^3
   EXPECT_TRUE(light.corrected);
   EXPECT_DOUBLE_EQ(light.mass_kg, 0.25);

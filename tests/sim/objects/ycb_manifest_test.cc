@@ -20,8 +20,8 @@ const char* kHeader =
 
 // A one-object mirror whose mesh files exist (their content is not read by the manifest).
 std::string Line(const std::string& id, const std::string& mass = "0.5") {
-  return id + "\t" + mass + "\t0.1\t0.1\t0.1\t12\t" + id + "/textured.obj\t" + id + "/a.stl;" +
-         id + "/b.stl\trepo\tabc\n";
+  return id + "\t" + mass + "\t0.1\t0.1\t0.1\t12\t" + id + "/textured.obj\t" + id + "/a.stl;" + id +
+         "/b.stl\trepo\tabc\n";
 }
 
 void MakeMeshFiles(const std::filesystem::path& dir, const std::string& id) {
@@ -106,8 +106,7 @@ TEST(YcbManifest, TooLongMeshNameIsNamed) {
   std::string line = Line("001_thing");
   line.replace(line.find("001_thing/textured.obj"), 22, long_name + ".obj");
   WriteTextFile(tmp.path() / "manifest.tsv", std::string(kHeader) + line);
-  GRASP_EXPECT_THROW_MESSAGE(YcbManifest::Load(tmp.path()), InputError,
-                             "column 'visual_file'");
+  GRASP_EXPECT_THROW_MESSAGE(YcbManifest::Load(tmp.path()), InputError, "column 'visual_file'");
 }
 
 TEST(YcbManifest, UnknownAndRepeatedIds) {

@@ -21,8 +21,8 @@ std::filesystem::path WriteVariant(const std::string& name, const std::string& f
   std::ifstream in(grasp::testing::SourceDir() / kConfig);
   std::stringstream text;
   text << in.rdbuf();
-  const std::string modified = std::regex_replace(text.str(), std::regex(from), to,
-                                                  std::regex_constants::format_first_only);
+  const std::string modified =
+      std::regex_replace(text.str(), std::regex(from), to, std::regex_constants::format_first_only);
   EXPECT_NE(modified, text.str()) << "pattern " << from << " not found";
   const auto file = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(file) << modified;
@@ -49,7 +49,8 @@ TEST(CameraConfig, BadValuesNameTheFileAndField) {
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig("no/such/camera.yaml"), InputError,
                              "no/such/camera.yaml: camera config not found");
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c1.yaml", "fx: 525.0", "fx: abc")),
-                             InputError, "depth_camera.intrinsics.fx: expected a number, got 'abc'");
+                             InputError,
+                             "depth_camera.intrinsics.fx: expected a number, got 'abc'");
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c2.yaml", "fy: 525.0", "fyy: 525.0")),
                              InputError, "unknown field 'fyy'");
   GRASP_EXPECT_THROW_MESSAGE(

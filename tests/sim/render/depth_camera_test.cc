@@ -21,9 +21,7 @@ using testing::NoiseFreeCamera;
 constexpr double kGeometryTolerance_m = 1e-3;
 
 // Distance of p_B outside (> 0) or inside (< 0) the box surface, per face axis.
-Eigen::Vector3d FaceOffsets(const Eigen::Vector3d& p_B) {
-  return p_B.cwiseAbs() - kBoxHalfExtents;
-}
+Eigen::Vector3d FaceOffsets(const Eigen::Vector3d& p_B) { return p_B.cwiseAbs() - kBoxHalfExtents; }
 
 TEST(DepthCamera, BoxDepthMatchesGeometry) {
   auto s = MakeBoxScene();
@@ -74,8 +72,8 @@ TEST(DepthCamera, FarSideOfTheBoxIsAbsent) {
           on_visible_face = true;
         }
       }
-      ASSERT_TRUE(on_visible_face) << "pixel " << u << ", " << v << " sees p_B = "
-                                   << p_B.transpose();
+      ASSERT_TRUE(on_visible_face)
+          << "pixel " << u << ", " << v << " sees p_B = " << p_B.transpose();
     }
   }
 }
@@ -105,10 +103,9 @@ TEST(DepthCamera, BoxPixelsFallWhereItsProjectionFalls) {
       if (analytic(v, u) == (truth.labels(v, u) == s.box + 1)) continue;
       ++mismatches;
       // Only pixels whose centre ray grazes the silhouette may disagree (rasterisation ties).
-      const bool on_boundary = analytic(v - 1, u) != analytic(v, u) ||
-                               analytic(v + 1, u) != analytic(v, u) ||
-                               analytic(v, u - 1) != analytic(v, u) ||
-                               analytic(v, u + 1) != analytic(v, u);
+      const bool on_boundary =
+          analytic(v - 1, u) != analytic(v, u) || analytic(v + 1, u) != analytic(v, u) ||
+          analytic(v, u - 1) != analytic(v, u) || analytic(v, u + 1) != analytic(v, u);
       EXPECT_TRUE(on_boundary) << "pixel " << u << ", " << v;
     }
   }

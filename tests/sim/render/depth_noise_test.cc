@@ -16,8 +16,8 @@ DepthTruth FlatTruth(double z_m, double incidence_deg, int width = 200, int heig
   truth.depth.intrinsics.width = width;
   truth.depth.intrinsics.height = height;
   truth.depth.depth_m.setConstant(height, width, static_cast<float>(z_m));
-  truth.cos_incidence.setConstant(height, width,
-                                  static_cast<float>(std::cos(incidence_deg * std::numbers::pi / 180)));
+  truth.cos_incidence.setConstant(
+      height, width, static_cast<float>(std::cos(incidence_deg * std::numbers::pi / 180)));
   truth.labels.setOnes(height, width);
   return truth;
 }
@@ -73,8 +73,10 @@ TEST(DepthNoise, RandomAndGrazingDropoutFollowTheConfig) {
               kFractionTolerance);
   EXPECT_DOUBLE_EQ(
       Measure(ApplyDepthNoise(FlatTruth(0.7, noise.grazing_start_deg - 1), noise, rng), 0.7)
-          .valid_fraction, 1.0);
-  const DepthImage edge_on = ApplyDepthNoise(FlatTruth(0.7, noise.grazing_full_deg + 1), noise, rng);
+          .valid_fraction,
+      1.0);
+  const DepthImage edge_on =
+      ApplyDepthNoise(FlatTruth(0.7, noise.grazing_full_deg + 1), noise, rng);
   EXPECT_EQ((edge_on.depth_m.array() > 0).count(), 0);
   EXPECT_EQ(kPixels, edge_on.depth_m.size());
 }
@@ -131,7 +133,8 @@ TEST(DepthNoise, RejectsBadConfig) {
   GRASP_EXPECT_THROW_MESSAGE(DepthCamera{config}, std::invalid_argument, "intrinsics.far_m");
   config = testing::NoiseFreeCamera();
   config.noise.random_dropout_probability = 1.5;
-  GRASP_EXPECT_THROW_MESSAGE(DepthCamera{config}, std::invalid_argument, "random_dropout_probability");
+  GRASP_EXPECT_THROW_MESSAGE(DepthCamera{config}, std::invalid_argument,
+                             "random_dropout_probability");
 }
 
 }  // namespace

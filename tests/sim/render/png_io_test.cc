@@ -39,9 +39,11 @@ TEST(PngIo, SameImageGivesSameBytes) {
 }
 
 TEST(PngIo, MissingOrCorruptFilesAreInputErrors) {
-  GRASP_EXPECT_THROW_MESSAGE(ReadPng(Temp("missing.png")), InputError, "missing.png: PNG file not found");
+  GRASP_EXPECT_THROW_MESSAGE(ReadPng(Temp("missing.png")), InputError,
+                             "missing.png: PNG file not found");
   std::ofstream(Temp("corrupt.png")) << "this is not a png";
-  GRASP_EXPECT_THROW_MESSAGE(ReadPng(Temp("corrupt.png")), InputError, "corrupt.png: not a readable PNG");
+  GRASP_EXPECT_THROW_MESSAGE(ReadPng(Temp("corrupt.png")), InputError,
+                             "corrupt.png: not a readable PNG");
   GRASP_EXPECT_THROW_MESSAGE(WritePng(Temp("empty.png"), RgbImage()), InputError, "empty.png");
   GRASP_EXPECT_THROW_MESSAGE(WritePng(Temp("no_dir/x.png"), RgbImage(2, 2)), InputError,
                              "x.png: cannot write PNG");

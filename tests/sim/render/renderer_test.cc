@@ -36,8 +36,9 @@ std::filesystem::path MakeCheckerPng(const std::string& name) {
   RgbImage checker(64, 64);
   for (int v = 0; v < 64; ++v) {
     for (int u = 0; u < 64; ++u) {
-      checker.Set(u, v, ((u / 8 + v / 8) % 2 == 0) ? Eigen::Vector3d(1.0, 0.9, 0.1)
-                                                  : Eigen::Vector3d(0.1, 0.1, 0.6));
+      checker.Set(u, v,
+                  ((u / 8 + v / 8) % 2 == 0) ? Eigen::Vector3d(1.0, 0.9, 0.1)
+                                             : Eigen::Vector3d(0.1, 0.1, 0.6));
     }
   }
   const auto file = std::filesystem::path(::testing::TempDir()) / name;

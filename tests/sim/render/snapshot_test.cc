@@ -19,7 +19,8 @@ constexpr double kByteTolerance = 0.5 / 255.0;
 int CountColour(const RgbImage& image, const Eigen::Vector3d& rgb, int u0, int v0, int u1, int v1) {
   int count = 0;
   for (int v = v0; v < v1; ++v) {
-    for (int u = u0; u < u1; ++u) count += (image.Get(u, v) - rgb).cwiseAbs().maxCoeff() <= kByteTolerance;
+    for (int u = u0; u < u1; ++u)
+      count += (image.Get(u, v) - rgb).cwiseAbs().maxCoeff() <= kByteTolerance;
   }
   return count;
 }
@@ -40,8 +41,8 @@ TEST(Snapshot, HeatmapMapsTaxelsToCells) {
   const RgbImage map = TactileHeatmap(GradientReading().pads[0], 8);
   EXPECT_EQ(map.width, 14 * 8 + 1);
   EXPECT_EQ(map.height, 6 * 8 + 1);
-  EXPECT_TRUE(map.Get(4, 4).isZero());                          // taxel (0, 0) = 0
-  EXPECT_TRUE(map.Get(13 * 8 + 4, 5 * 8 + 4).isOnes());         // taxel (5, 13) = 1
+  EXPECT_TRUE(map.Get(4, 4).isZero());                   // taxel (0, 0) = 0
+  EXPECT_TRUE(map.Get(13 * 8 + 4, 5 * 8 + 4).isOnes());  // taxel (5, 13) = 1
   GRASP_EXPECT_THROW_MESSAGE(TactileHeatmap(Eigen::MatrixXd(0, 0)), std::invalid_argument, "empty");
   Eigen::MatrixXd bad = Eigen::MatrixXd::Zero(2, 2);
   bad(1, 1) = std::nan("");
@@ -51,7 +52,8 @@ TEST(Snapshot, HeatmapMapsTaxelsToCells) {
 TEST(Snapshot, LabelsAndInsetsLandInTheirCorners) {
   const RgbImage scene(640, 480, {0.5, 0.6, 0.7});
   const TactileReading reading = GradientReading();
-  const RgbImage shot = ComposeSnapshot(scene, {"035_power_drill", "initial grasp", 0.42}, &reading);
+  const RgbImage shot =
+      ComposeSnapshot(scene, {"035_power_drill", "initial grasp", 0.42}, &reading);
   ASSERT_EQ(shot.width, 640);
   ASSERT_EQ(shot.height, 480);
   const Eigen::Vector3d ink(0.05, 0.05, 0.08);
@@ -79,7 +81,8 @@ TEST(Snapshot, ArrowShowsInColourButNotInDepth) {
   const RgbImage no_arrow = renderer.Render(without, camera);
   int changed = 0;
   for (int v = 0; v < with_arrow.height; ++v) {
-    for (int u = 0; u < with_arrow.width; ++u) changed += with_arrow.Get(u, v) != no_arrow.Get(u, v);
+    for (int u = 0; u < with_arrow.width; ++u)
+      changed += with_arrow.Get(u, v) != no_arrow.Get(u, v);
   }
   EXPECT_GT(changed, 300) << "an 8 cm arrow at 0.7 m covers hundreds of pixels";
 }
@@ -98,7 +101,8 @@ TEST(Snapshot, ArrowInsideAnObjectIsDrawnOnTop) {
   const RgbImage no_arrow = renderer.Render(testing::MakeBoxScene().scene, camera);
   int changed = 0;
   for (int v = 0; v < with_arrow.height; ++v) {
-    for (int u = 0; u < with_arrow.width; ++u) changed += with_arrow.Get(u, v) != no_arrow.Get(u, v);
+    for (int u = 0; u < with_arrow.width; ++u)
+      changed += with_arrow.Get(u, v) != no_arrow.Get(u, v);
   }
   // Inside the box the arrow would be hidden (0 pixels) without the on-top pass; a 6.4 cm arrow
   // at 0.7 m covers dozens of pixels.
@@ -115,13 +119,13 @@ TEST(Snapshot, SheetTilesPanelsLikeFigureOne) {
   std::vector<RgbImage> panels;
   const TactileReading reading = GradientReading();
   const Eigen::Vector3d p_WTail = testing::BoxPose().translation() + Eigen::Vector3d(0, 0, 0.12);
-  panels.push_back(ComposeSnapshot(renderer.Render(s.scene, camera),
-                                   {"box", "initial grasp", 0.31}, &reading));
+  panels.push_back(
+      ComposeSnapshot(renderer.Render(s.scene, camera), {"box", "initial grasp", 0.31}, &reading));
   AddActionArrow(&s.scene, p_WTail, p_WTail + Eigen::Vector3d(0, 0.06, 0));
   panels.push_back(ComposeSnapshot(renderer.Render(s.scene, camera),
                                    {"box", "correction 1: +y 8 mm", 0.47}, &reading));
-  panels.push_back(ComposeSnapshot(renderer.Render(s.scene, camera),
-                                   {"box", "final: stable", 0.71}, &reading));
+  panels.push_back(
+      ComposeSnapshot(renderer.Render(s.scene, camera), {"box", "final: stable", 0.71}, &reading));
   const RgbImage sheet = ComposeSheet(panels, 2, 8);
   EXPECT_EQ(sheet.width, 2 * 320 + 3 * 8);
   EXPECT_EQ(sheet.height, 2 * 240 + 3 * 8);

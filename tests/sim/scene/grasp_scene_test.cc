@@ -160,8 +160,10 @@ TEST(GraspScene, ColourRenderShowsTheObject) {
   ASSERT_EQ(image.height, camera.intrinsics.height);
   auto pixel_at = [&](const Eigen::Vector3d& p_W) {
     const Eigen::Vector3d p_C = camera.X_WC.inverse() * p_W;
-    const int u = static_cast<int>(std::lround(camera.intrinsics.fx * p_C.x() / p_C.z() + camera.intrinsics.cx));
-    const int v = static_cast<int>(std::lround(camera.intrinsics.fy * p_C.y() / p_C.z() + camera.intrinsics.cy));
+    const int u = static_cast<int>(
+        std::lround(camera.intrinsics.fx * p_C.x() / p_C.z() + camera.intrinsics.cx));
+    const int v = static_cast<int>(
+        std::lround(camera.intrinsics.fy * p_C.y() / p_C.z() + camera.intrinsics.cy));
     return image.Get(u, v);
   };
   // The box is untextured grey (r = g = b), the table brown (r well above b).
@@ -169,7 +171,8 @@ TEST(GraspScene, ColourRenderShowsTheObject) {
   const Eigen::Vector3d object = pixel_at(scene.X_WO_true().translation());
   EXPECT_NEAR(object.x(), object.z(), kGreyTolerance) << object.transpose();
   EXPECT_LT(object.x(), 0.9) << "background colour where the object should be";
-  const Eigen::Vector3d table = pixel_at(scene.X_WO_true().translation() + Eigen::Vector3d(0, 0.12, -0.05));
+  const Eigen::Vector3d table =
+      pixel_at(scene.X_WO_true().translation() + Eigen::Vector3d(0, 0.12, -0.05));
   EXPECT_GT(table.x() - table.z(), 0.1) << table.transpose();
 }
 
@@ -225,10 +228,10 @@ TEST(GraspScene, ATopplingObjectIsObservedAfterItCameToRest) {
   };
   std::cout << "022_windex_bottle, seed 0: from where it lies after 4 s, the pose after a fixed "
             << p.settle_time_s << " s wait is " << 1000.0 * distance_m(X_WO_fixed_wait, X_WO_later)
-            << " mm and " << angle_rad(X_WO_fixed_wait, X_WO_later) << " rad away, the settled pose "
-            << 1000.0 * distance_m(X_WO, X_WO_later) << " mm and " << angle_rad(X_WO, X_WO_later)
-            << " rad\n";
-  EXPECT_LT(X_WO_later.linear()(2, 2), std::cos(1.0));  // it did topple: lying, not standing
+            << " mm and " << angle_rad(X_WO_fixed_wait, X_WO_later)
+            << " rad away, the settled pose " << 1000.0 * distance_m(X_WO, X_WO_later) << " mm and "
+            << angle_rad(X_WO, X_WO_later) << " rad\n";
+  EXPECT_LT(X_WO_later.linear()(2, 2), std::cos(1.0));       // it did topple: lying, not standing
   EXPECT_GT(distance_m(X_WO_fixed_wait, X_WO_later), 0.02);  // and was still falling at 0.5 s
   // At rest means at rest: measured 4e-10 mm and 9e-12 rad; 0.1 mm and 1 mrad leave room only
   // for a last creep after the window.

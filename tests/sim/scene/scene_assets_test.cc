@@ -62,27 +62,33 @@ TEST(SceneAssets, ActuatorForOpeningInvertsTheKinematics) {
 
 TEST(SceneAssets, RejectsAMissingField) {
   const grasp::testing::ScopedTempDir dir;
-  const fs::path file = WriteSceneYaml(
-      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-           "  drop_height_m: 0.002\n" + kCalibration);
+  const fs::path file =
+      WriteSceneYaml(dir,
+                     "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                     "  drop_height_m: 0.002\n" +
+                         kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.settle_time_s");
 }
 
 TEST(SceneAssets, RejectsANegativeValueNamingIt) {
   const grasp::testing::ScopedTempDir dir;
-  const fs::path file = WriteSceneYaml(
-      dir, "placement:\n  x_range_m: -0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n" + kCalibration);
+  const fs::path file =
+      WriteSceneYaml(dir,
+                     "placement:\n  x_range_m: -0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                     "  drop_height_m: 0.002\n  settle_time_s: 0.5\n" +
+                         kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError, "placement.x_range_m");
 }
 
 TEST(SceneAssets, RejectsAMaximumSettleTimeBelowTheMinimum) {
   const grasp::testing::ScopedTempDir dir;
-  const fs::path file = WriteSceneYaml(
-      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  max_settle_time_s: 0.2\n"
-           "  rest_linear_speed_m_s: 0.005\n  rest_angular_speed_rad_s: 0.1\n"
-           "  rest_window_s: 0.1\n" + kCalibration);
+  const fs::path file =
+      WriteSceneYaml(dir,
+                     "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                     "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  max_settle_time_s: 0.2\n"
+                     "  rest_linear_speed_m_s: 0.005\n  rest_angular_speed_rad_s: 0.1\n"
+                     "  rest_window_s: 0.1\n" +
+                         kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(
       LoadWithScene(file), InputError,
       "field 'placement.max_settle_time_s' = 0.200000 must be >= settle_time_s");
@@ -90,9 +96,11 @@ TEST(SceneAssets, RejectsAMaximumSettleTimeBelowTheMinimum) {
 
 TEST(SceneAssets, RejectsAnUnknownField) {
   const grasp::testing::ScopedTempDir dir;
-  const fs::path file = WriteSceneYaml(
-      dir, "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-           "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" + kCalibration);
+  const fs::path file =
+      WriteSceneYaml(dir,
+                     "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
+                     "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" +
+                         kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError,
                              "unknown field 'placement.z_range_m'");
 }

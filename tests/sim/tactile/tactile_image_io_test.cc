@@ -15,8 +15,8 @@ namespace {
 
 grasp::TactileReading TwoPads() {
   grasp::TactileReading reading = grasp::TactileReading::Zero(grasp::TactileLayout{});
-  reading.pads[0](0, 0) = 1.0;    // bottom-left of pad 0 (row 0 is drawn at the bottom)
-  reading.pads[1](5, 13) = 0.5;   // top-right of pad 1
+  reading.pads[0](0, 0) = 1.0;   // bottom-left of pad 0 (row 0 is drawn at the bottom)
+  reading.pads[1](5, 13) = 0.5;  // top-right of pad 1
   reading.proprioception = Eigen::Vector3d(0.1, 0.2, 0.08);
   return reading;
 }

@@ -85,8 +85,8 @@ TEST(TactilePadConfig, ErrorsNameFilePadAndKey) {
                              InputError, "h.yaml: pad 'pad_0': rows: cannot read 'six'");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    pitch_m: -1\n"), "h.yaml"),
                              InputError, "pitch_m = -1");
-  GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    bits: 24\n"), "h.yaml"),
-                             InputError, "bits = 24");
+  GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    bits: 24\n"), "h.yaml"), InputError,
+                             "bits = 24");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    colums: 3\n"), "h.yaml"),
                              InputError, "h.yaml: pad 'pad_0': colums: unknown key");
   GRASP_EXPECT_THROW_MESSAGE(
@@ -102,7 +102,8 @@ TEST(TactilePadConfig, ErrorsNameFilePadAndKey) {
                              "h.yaml: pads: required list is missing");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs("pads: [\n", "h.yaml"), InputError,
                              "h.yaml: malformed YAML");
-  const std::string twice = OnePad("    name: a\n") + "  - name: a\n    link: l\n"
+  const std::string twice = OnePad("    name: a\n") +
+                            "  - name: a\n    link: l\n"
                             "    origin_xyz: [0, 0, 0]\n    origin_rpy: [0, 0, 0]\n";
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(twice, "h.yaml"), InputError,
                              "pad 'a': name: duplicate pad name");

@@ -96,8 +96,9 @@ TEST(TactileRayTarget, CompoundTakesTheNearestChild) {
                          &high);
   const btCollisionObject object = MakeObject(&compound, Eigen::Isometry3d::Identity());
   const TactileRayTarget target(&object);
-  const Eigen::ArrayXd entry = target.FirstEntry(
-      Eigen::Isometry3d::Identity(), Eigen::Array2d(0.004, 0.02), Eigen::Array2d(0, 0), -0.01, 0.01);
+  const Eigen::ArrayXd entry =
+      target.FirstEntry(Eigen::Isometry3d::Identity(), Eigen::Array2d(0.004, 0.02),
+                        Eigen::Array2d(0, 0), -0.01, 0.01);
   EXPECT_NEAR(entry[0], 0.001, kAnalyticTol);  // the lower sphere's bottom
   EXPECT_EQ(entry[1], kInf);
 }
@@ -105,7 +106,8 @@ TEST(TactileRayTarget, CompoundTakesTheNearestChild) {
 TEST(TactileRayTarget, OtherShapesFallBackToBulletsRayTest) {
   // A concave triangle mesh: a 12 mm square at z = 4 mm, facing the rays.
   btTriangleMesh mesh;
-  const btVector3 a(-0.006, -0.006, 0), b(0.006, -0.006, 0), c(0.006, 0.006, 0), d(-0.006, 0.006, 0);
+  const btVector3 a(-0.006, -0.006, 0), b(0.006, -0.006, 0), c(0.006, 0.006, 0),
+      d(-0.006, 0.006, 0);
   mesh.addTriangle(a, b, c);
   mesh.addTriangle(a, c, d);
   btBvhTriangleMeshShape square(&mesh, true);

@@ -22,10 +22,10 @@ namespace {
 
 using testing::TactileScene;
 
-constexpr double kPitch = 0.0034;       // default taxel pitch [m]
-constexpr double kPressForce = 10.0;    // motor force pressing the pad [N]
-constexpr double kApproachGap = 0.0005; // object starts this far above the pad [m]
-constexpr int kSettleSteps = 150;       // 0.31 s: contact after ~12 steps, then settles
+constexpr double kPitch = 0.0034;        // default taxel pitch [m]
+constexpr double kPressForce = 10.0;     // motor force pressing the pad [N]
+constexpr double kApproachGap = 0.0005;  // object starts this far above the pad [m]
+constexpr int kSettleSteps = 150;        // 0.31 s: contact after ~12 steps, then settles
 // The bar: the summed pad force agrees with the solver's normal force within 10%.
 constexpr double kForceRelTol = 0.10;
 
@@ -166,8 +166,8 @@ TEST(TactileSensor, BoxEdgeAlongLongAxisGivesLine) {
 }
 
 TEST(TactileSensor, SphereGivesOneBlobAtTheRightTaxel) {
-  const PressResult res = Press(std::make_unique<btSphereShape>(kSphereRadius),
-                                SphereOver(TaxelCentre(2, 9)));
+  const PressResult res =
+      Press(std::make_unique<btSphereShape>(kSphereRadius), SphereOver(TaxelCentre(2, 9)));
   Show("sphere", res);
   Eigen::Index r_max = 0, c_max = 0;
   res.image.maxCoeff(&r_max, &c_max);
@@ -249,7 +249,7 @@ TEST(TactileSensor, MovingThePadOnePitchShiftsTheImageOneTaxel) {
   const Eigen::MatrixXd a = press(Eigen::Vector3d::Zero());
   const Eigen::MatrixXd bx = press(Eigen::Vector3d(kPitch, 0, 0));  // pad +x: image one column -x
   const Eigen::MatrixXd by = press(Eigen::Vector3d(0, kPitch, 0));  // pad +y: image one row -y
-  constexpr double kMinShiftNcc = 0.9;  // the bar
+  constexpr double kMinShiftNcc = 0.9;                              // the bar
   std::cout << "shift x: NCC " << Ncc(a.rightCols(13), bx.leftCols(13)) << " (unshifted "
             << Ncc(a.rightCols(13), bx.rightCols(13)) << "); shift y: NCC "
             << Ncc(a.bottomRows(5), by.topRows(5)) << " (unshifted "
@@ -309,8 +309,8 @@ TEST(TactileSensor, NoiseOnARealContactHasTheConfiguredSpread) {
   TactileSensor sensor(pad, scene.world(), finger.collider, TactileScene::kTimeStep);
   sensor.SetObject(box);
   scene.Step(kSettleSteps);
-  const Eigen::MatrixXd truth = sensor.ComputePressure() * (pad.max_count() /
-                                                            pad.saturation_pressure_pa);
+  const Eigen::MatrixXd truth =
+      sensor.ComputePressure() * (pad.max_count() / pad.saturation_pressure_pa);
   Rng rng(8);
   constexpr int kReads = 300;
   double sum2 = 0;
@@ -330,9 +330,12 @@ TEST(TactileSensor, NoiseOnARealContactHasTheConfiguredSpread) {
 
 TEST(TactileSensor, SameSeedSameImage) {
   auto sphere = [] { return std::make_unique<btSphereShape>(kSphereRadius); };
-  const Eigen::MatrixXd a = Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 11).image;
-  const Eigen::MatrixXd b = Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 11).image;
-  const Eigen::MatrixXd c = Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 12).image;
+  const Eigen::MatrixXd a =
+      Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 11).image;
+  const Eigen::MatrixXd b =
+      Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 11).image;
+  const Eigen::MatrixXd c =
+      Press(sphere(), SphereOver(TaxelCentre(3, 4)), Eigen::Vector3d::Zero(), 12).image;
   EXPECT_TRUE(a == b);  // exact: determinism
   EXPECT_FALSE(a == c);
 }

@@ -27,7 +27,8 @@ TEST(World, BoxComesToRestOnTheTable) {
 TEST(World, NonDiagonalInertiaKeepsTheObjectFrame) {
   World world;
   ObjectModel box = MakeBoxModel("rotated", {0.02, 0.04, 0.08}, 0.2, 0.8);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   box.parts[0].X_OP.linear() = R;
   box.I_O = R * box.I_O * R.transpose();  // no longer diagonal in O
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
@@ -39,7 +40,8 @@ TEST(World, NonDiagonalInertiaKeepsTheObjectFrame) {
 
 TEST(World, DetectsFaultsInsteadOfCrashing) {
   World world;
-  const ObjectHandle h = world.AddObject(MakeBoxModel("box", {0.05, 0.05, 0.05}, 0.1, 0.8), Eigen::Isometry3d::Identity());
+  const ObjectHandle h = world.AddObject(MakeBoxModel("box", {0.05, 0.05, 0.05}, 0.1, 0.8),
+                                         Eigen::Isometry3d::Identity());
   Eigen::Isometry3d below = Eigen::Isometry3d::Identity();
   below.translation().z() = -0.5;
   world.SetObjectPose(h, below);
@@ -54,10 +56,12 @@ TEST(World, RejectsBadObjects) {
   World world;
   ObjectModel no_parts = MakeBoxModel("empty", {0.05, 0.05, 0.05}, 0.1, 0.8);
   no_parts.parts.clear();
-  GRASP_EXPECT_THROW_MESSAGE(world.AddObject(no_parts, Eigen::Isometry3d::Identity()), InputError, "'empty': has no collision parts");
+  GRASP_EXPECT_THROW_MESSAGE(world.AddObject(no_parts, Eigen::Isometry3d::Identity()), InputError,
+                             "'empty': has no collision parts");
   ObjectModel bad_inertia = MakeBoxModel("flat", {0.05, 0.05, 0.05}, 0.1, 0.8);
   bad_inertia.I_O(2, 2) = -1.0;
-  GRASP_EXPECT_THROW_MESSAGE(world.AddObject(bad_inertia, Eigen::Isometry3d::Identity()), InputError, "not positive definite");
+  GRASP_EXPECT_THROW_MESSAGE(world.AddObject(bad_inertia, Eigen::Isometry3d::Identity()),
+                             InputError, "not positive definite");
   PhysicsConfig slow;
   slow.time_step_s = 0.01;
   GRASP_EXPECT_THROW_MESSAGE(World{slow}, InputError, "time_step_s");

@@ -15,7 +15,7 @@ namespace grasp {
 /// One corrective action alpha: translate the whole hand by `p_H` (metres, hand frame at the
 /// current grasp). Executing it means: open to the preshape, translate, close again.
 struct Action {
-  std::string name;                             ///< unique label, e.g. "approach+11mm"
+  std::string name;                               ///< unique label, e.g. "approach+11mm"
   Eigen::Vector3d p_H = Eigen::Vector3d::Zero();  ///< translation of the hand [m], frame H
 };
 
@@ -23,8 +23,8 @@ struct Action {
 /// +/-8 mm along y_H. A step of 0 leaves that axis out. `custom_actions`, when not empty,
 /// replaces the generated actions altogether (a user's own action set).
 struct ActionSetSettings {
-  double approach_step_m = 0.011;  ///< |translation| along the approach axis z_H [m]; 0 = none
-  double lateral_step_m = 0.008;   ///< |translation| along y_H [m]; 0 = none
+  double approach_step_m = 0.011;      ///< |translation| along the approach axis z_H [m]; 0 = none
+  double lateral_step_m = 0.008;       ///< |translation| along y_H [m]; 0 = none
   std::vector<Action> custom_actions;  ///< if non-empty, the action set is exactly these
 
   /// Largest accepted translation [m]: a correction longer than a pad (14 x 3.4 mm) would

@@ -31,14 +31,14 @@ namespace grasp {
 
 /// Settings of the adaption loop.
 struct GraspAdapterSettings {
-  double stable_threshold = 0.5;     ///< stop when p(stable | x_n) > this (paper: 0.5)
+  double stable_threshold = 0.5;  ///< stop when p(stable | x_n) > this (paper: 0.5)
   /// m, samples per action (eq. 4); 0 scores the predicted mean reading instead of averaging
   /// over draws (docs/prediction.md: the draws' independent per-cell noise takes them away
   /// from every training reading, where the RBF classifier falls back to its bias).
   int num_samples = 100;
-  int max_iterations = 5;            ///< cap on executed actions
-  double contact_threshold = 0.02;   ///< a pad is in contact if a taxel exceeds this [0, 1]
-  std::uint64_t seed = 0;            ///< base seed of the samples (logged in the result)
+  int max_iterations = 5;           ///< cap on executed actions
+  double contact_threshold = 0.02;  ///< a pad is in contact if a taxel exceeds this [0, 1]
+  std::uint64_t seed = 0;           ///< base seed of the samples (logged in the result)
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -77,7 +77,7 @@ struct AdaptionResult {
   AdaptionStop stop = AdaptionStop::kStable;
   /// Scores of the last decision that was not executed (kNoImprovingAction), else empty.
   std::vector<double> rejected_predicted_p;
-  TactileReading final_reading;     ///< x_n at the stop
+  TactileReading final_reading;  ///< x_n at the stop
 
   int num_iterations() const { return static_cast<int>(steps.size()); }
 };

@@ -38,13 +38,13 @@ PredictionMetrics EvaluatePrediction(const ReadingPrediction& prediction,
 
 /// Means of the metrics over a set of transitions, for one predictor.
 struct PredictionSummary {
-  std::string predictor;             ///< ReadingPredictor::name()
-  int count = 0;                     ///< number of transitions
+  std::string predictor;  ///< ReadingPredictor::name()
+  int count = 0;          ///< number of transitions
   double mean_rmse_taxels = 0.0;
   double mean_log_likelihood_per_feature = 0.0;
-  double mean_p_predicted = 0.0;     ///< mean b1
-  double mean_p_truth = 0.0;         ///< mean b2
-  double mean_abs_p_error = 0.0;     ///< mean |b1 - b2|
+  double mean_p_predicted = 0.0;          ///< mean b1
+  double mean_p_truth = 0.0;              ///< mean b2
+  double mean_abs_p_error = 0.0;          ///< mean |b1 - b2|
   double mean_abs_p_at_mean_error = 0.0;  ///< mean |p_at_mean - b2|
   /// Pearson correlation over the transitions of b1 with b2, and of p_at_mean with b2: whether
   /// the estimate of an action ranks actions as their true readings would (0 when either has no

@@ -30,11 +30,11 @@ struct Transition {
 /// contact (the object slides or rolls away, which a model of a still object cannot represent)
 /// and x is ContactLostFeatures(); otherwise x follows a diagonal Gaussian (mean, variance).
 struct ReadingPrediction {
-  TactileLayout layout;                ///< shape of the predicted reading
-  Eigen::VectorXd mean;                ///< E[x_{n+1}] if contact is kept, taxels in [0, 1]
-  Eigen::VectorXd variance;            ///< Var[x_{n+1}] per feature if contact is kept, > 0
+  TactileLayout layout;                 ///< shape of the predicted reading
+  Eigen::VectorXd mean;                 ///< E[x_{n+1}] if contact is kept, taxels in [0, 1]
+  Eigen::VectorXd variance;             ///< Var[x_{n+1}] per feature if contact is kept, > 0
   std::vector<Eigen::Isometry3d> X_HP;  ///< pad poses of the prediction (those of x_n)
-  double p_contact_lost = 0.0;         ///< probability that no pad is in contact afterwards
+  double p_contact_lost = 0.0;          ///< probability that no pad is in contact afterwards
 
   /// x when contact is lost: every taxel 0, proprioception as in `mean`.
   Eigen::VectorXd ContactLostFeatures() const;

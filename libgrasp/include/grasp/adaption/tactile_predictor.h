@@ -38,10 +38,10 @@ namespace grasp {
 
 /// Training settings shared by TactilePredictor and NaivePredictor.
 struct PredictorSettings {
-  int num_variance_bins = 10;      ///< bins of the predicted taxel level over [0, 1]
-  double prior_samples = 20.0;     ///< pseudo-counts pulling a bin's variance to the pooled one
-  double min_variance = 1e-6;      ///< floor of every learned variance [normalised units^2]
-  int min_entering_cells = 10;     ///< fewer fully entering cells in the data: InputError
+  int num_variance_bins = 10;       ///< bins of the predicted taxel level over [0, 1]
+  double prior_samples = 20.0;      ///< pseudo-counts pulling a bin's variance to the pooled one
+  double min_variance = 1e-6;       ///< floor of every learned variance [normalised units^2]
+  int min_entering_cells = 10;      ///< fewer fully entering cells in the data: InputError
   double contact_threshold = 0.02;  ///< a pad is in contact if a taxel exceeds this (as the
                                     ///< adapter's), for the contact-loss counts
 

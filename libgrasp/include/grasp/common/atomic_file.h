@@ -24,7 +24,8 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 /// effort: some file systems do not allow opening a directory, and then this does nothing.
 void FsyncDirectoryOf(const std::filesystem::path& path);
 
-/// Reads a whole file into a string. Throws InputError naming `path` if it cannot be opened or read.
+/// Reads a whole file into a string. Throws InputError naming `path` if it cannot be opened or
+/// read.
 std::string ReadWholeFile(const std::filesystem::path& path);
 
 /// Reads and parses a whole JSON file. Throws InputError naming `path` if it cannot be read or is

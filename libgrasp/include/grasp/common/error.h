@@ -33,9 +33,9 @@ namespace internal {
 
 /// Aborts with file, line and message when `condition` is false. For invariants only: never for
 /// input that a user can get wrong.
-#define GRASP_DEMAND(condition, message)                                               \
-  do {                                                                                 \
-    if (!(condition)) {                                                                \
-      ::grasp::internal::DemandFailed(#condition, __FILE__, __LINE__, (message));      \
-    }                                                                                  \
+#define GRASP_DEMAND(condition, message)                                          \
+  do {                                                                            \
+    if (!(condition)) {                                                           \
+      ::grasp::internal::DemandFailed(#condition, __FILE__, __LINE__, (message)); \
+    }                                                                             \
   } while (false)

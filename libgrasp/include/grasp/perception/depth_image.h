@@ -14,10 +14,10 @@ namespace grasp {
 struct CameraIntrinsics {
   int width = 640;
   int height = 480;
-  double fx = 525.0;  ///< focal length along u [px]
-  double fy = 525.0;  ///< focal length along v [px]
-  double cx = 319.5;  ///< principal point u [px]
-  double cy = 239.5;  ///< principal point v [px]
+  double fx = 525.0;    ///< focal length along u [px]
+  double fy = 525.0;    ///< focal length along v [px]
+  double cx = 319.5;    ///< principal point u [px]
+  double cy = 239.5;    ///< principal point v [px]
   double near_m = 0.1;  ///< closest measurable depth [m]
   double far_m = 3.0;   ///< farthest measurable depth [m]
 };
@@ -27,7 +27,7 @@ struct CameraIntrinsics {
 struct DepthImage {
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in the world
-  Eigen::MatrixXf depth_m;  ///< height x width
+  Eigen::MatrixXf depth_m;                                 ///< height x width
 
   /// Back-projects pixel (u, v) at depth z into the camera frame.
   Eigen::Vector3d Unproject(double u, double v, double z) const {

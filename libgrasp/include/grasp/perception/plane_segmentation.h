@@ -22,13 +22,13 @@ struct Plane {
 /// Parameters of the support-plane search. Defaults suit a tabletop seen from 0.5-1.5 m with
 /// millimetre depth noise.
 struct PlaneSegmentationSettings {
-  int ransac_iterations = 200;        ///< plane hypotheses drawn
-  double inlier_distance_m = 0.006;   ///< |distance| counted as "on the plane" [m]
+  int ransac_iterations = 200;       ///< plane hypotheses drawn
+  double inlier_distance_m = 0.006;  ///< |distance| counted as "on the plane" [m]
   /// The support plane's normal must be within this angle [rad] of `up_W` (a table is roughly
   /// horizontal; this keeps a box's side face from winning).
   double max_tilt_rad = 0.35;
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  ///< gravity-up direction in W
-  int min_plane_points = 100;         ///< fewer inliers: no support plane found
+  int min_plane_points = 100;                       ///< fewer inliers: no support plane found
   /// Object points lie between these heights [m] above the plane. The lower bound sits above the
   /// inlier band so that the plane's noisy points do not leak into the object.
   double min_height_m = 0.008;

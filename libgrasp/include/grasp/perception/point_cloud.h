@@ -47,7 +47,8 @@ struct PointCloudSettings {
 /// are dropped. Points come out in row-major pixel order.
 /// Throws InputError when the depth matrix does not match the intrinsics or the intrinsics are
 /// not positive; std::invalid_argument for bad settings.
-PointCloud PointCloudFromDepthImage(const DepthImage& image, const PointCloudSettings& settings = {});
+PointCloud PointCloudFromDepthImage(const DepthImage& image,
+                                    const PointCloudSettings& settings = {});
 
 /// Replaces the points of each cubic voxel of edge `voxel_m` [m] by their mean (normals are
 /// averaged and renormalised). Voxels are emitted in the order their first point appears, so the

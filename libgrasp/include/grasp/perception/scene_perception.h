@@ -15,20 +15,20 @@ namespace grasp {
 
 /// Settings of PerceiveScene.
 struct PerceptionSettings {
-  PointCloudSettings cloud;              ///< depth image -> cloud
-  double voxel_m = 0.004;                ///< downsampling voxel edge [m]
+  PointCloudSettings cloud;                ///< depth image -> cloud
+  double voxel_m = 0.004;                  ///< downsampling voxel edge [m]
   PlaneSegmentationSettings segmentation;  ///< support plane
-  FreeSpaceSettings free_space;          ///< seen-empty test
+  FreeSpaceSettings free_space;            ///< seen-empty test
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;
 };
 
 /// What the planner knows about a scene: only what one depth image shows.
 struct PerceivedScene {
-  PointCloud cloud_W;            ///< the downsampled cloud of everything seen
-  PointCloud objects_W;          ///< points above the support plane
-  std::optional<Plane> table;    ///< the support plane, if one was found
-  DepthFreeSpace free_space;     ///< seen-empty queries on the original image
+  PointCloud cloud_W;          ///< the downsampled cloud of everything seen
+  PointCloud objects_W;        ///< points above the support plane
+  std::optional<Plane> table;  ///< the support plane, if one was found
+  DepthFreeSpace free_space;   ///< seen-empty queries on the original image
   Eigen::Vector3d camera_position_W() const { return free_space.camera_position_W(); }
 };
 

@@ -26,14 +26,14 @@ struct CandidateGrasp {
 
 /// Parameters of the generator.
 struct CandidateGraspSettings {
-  int num_seed_points = 30;         ///< cloud points (drawn with the rng) the grasps centre on
-  int num_yaw_angles = 4;           ///< closing axes per approach: the local minor axis + k*pi/n
-  bool approach_from_above = true;  ///< z_H = -up_W
-  bool approach_from_camera = true; ///< z_H = horizontal direction from the camera to the seed
-  double pca_radius_m = 0.04;       ///< neighbourhood whose spread picks the closing axis [m]
-  int min_points_between = 8;       ///< fewer cloud points between the pads: rejected
-  int max_collision_points = 0;     ///< more cloud points inside palm/fingers: rejected
-  double table_clearance_m = 0.005; ///< every hand corner stays this high above the table [m]
+  int num_seed_points = 30;          ///< cloud points (drawn with the rng) the grasps centre on
+  int num_yaw_angles = 4;            ///< closing axes per approach: the local minor axis + k*pi/n
+  bool approach_from_above = true;   ///< z_H = -up_W
+  bool approach_from_camera = true;  ///< z_H = horizontal direction from the camera to the seed
+  double pca_radius_m = 0.04;        ///< neighbourhood whose spread picks the closing axis [m]
+  int min_points_between = 8;        ///< fewer cloud points between the pads: rejected
+  int max_collision_points = 0;      ///< more cloud points inside palm/fingers: rejected
+  double table_clearance_m = 0.005;  ///< every hand corner stays this high above the table [m]
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  ///< gravity-up in W
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;

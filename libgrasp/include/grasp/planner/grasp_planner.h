@@ -51,21 +51,21 @@ struct GraspPlan {
 
 /// Planner parameters. Lengths in metres, angles in radians.
 struct GraspPlannerSettings {
-  PerceptionSettings perception;       ///< image -> segmented cloud
-  CandidateGraspSettings candidates;   ///< initial poses
-  int min_object_points = 20;          ///< fewer segmented points: kNoCandidate
-  int min_image_points = 100;          ///< fewer measured cloud points: kEmptyCloud
-  double match_radius_m = 0.006;       ///< a shape point is explained by a point this close
-  double empty_weight = 1.0;           ///< w_empty: cost of a shape point in seen-empty space
-  double collision_weight = 0.02;      ///< w_collision: cost per observed point inside the hand
-  double table_clearance_m = 0.003;    ///< hand outline must stay this high above the table
-  int num_refined = 3;                 ///< best initial poses per prototype refined by ICP
-  int icp_iterations = 6;              ///< ICP rounds per refinement
-  double icp_max_distance_m = 0.015;   ///< ICP pairs farther apart are ignored
-  int num_perturbations = 12;          ///< random poses tried around each prototype's best
+  PerceptionSettings perception;      ///< image -> segmented cloud
+  CandidateGraspSettings candidates;  ///< initial poses
+  int min_object_points = 20;         ///< fewer segmented points: kNoCandidate
+  int min_image_points = 100;         ///< fewer measured cloud points: kEmptyCloud
+  double match_radius_m = 0.006;      ///< a shape point is explained by a point this close
+  double empty_weight = 1.0;          ///< w_empty: cost of a shape point in seen-empty space
+  double collision_weight = 0.02;     ///< w_collision: cost per observed point inside the hand
+  double table_clearance_m = 0.003;   ///< hand outline must stay this high above the table
+  int num_refined = 3;                ///< best initial poses per prototype refined by ICP
+  int icp_iterations = 6;             ///< ICP rounds per refinement
+  double icp_max_distance_m = 0.015;  ///< ICP pairs farther apart are ignored
+  int num_perturbations = 12;         ///< random poses tried around each prototype's best
   double perturbation_translation_m = 0.006;  ///< std. dev. per axis
   double perturbation_rotation_rad = 0.08;    ///< std. dev. per axis (rotation vector)
-  double min_score = 0.25;             ///< a best fit below this: kNoCandidate
+  double min_score = 0.25;                    ///< a best fit below this: kNoCandidate
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;
 };

@@ -16,16 +16,16 @@ namespace grasp {
 
 /// Planner-side hand model. All lengths in metres.
 struct HandGeometry {
-  double max_opening_m = 0.14;       ///< largest distance between the pads
-  double finger_width_m = 0.025;     ///< finger (pad) extent along y_H
-  double finger_thickness_m = 0.015; ///< finger extent along x_H, outward from the pad
-  double finger_reach_m = 0.05;      ///< fingertip distance from the palm along z_H
-  double pad_center_z_m = 0.035;     ///< z_H of the pads' centres (where the closing line runs)
-  double palm_clearance_m = 0.01;    ///< gap kept between the palm and the object at preshape
-  double preshape_margin_m = 0.01;   ///< opening beyond the object's width, per side
-  double palm_half_length_m = 0.09;  ///< palm half extent along x_H
-  double palm_width_m = 0.05;        ///< palm extent along y_H
-  double palm_depth_m = 0.04;        ///< palm extent along -z_H
+  double max_opening_m = 0.14;        ///< largest distance between the pads
+  double finger_width_m = 0.025;      ///< finger (pad) extent along y_H
+  double finger_thickness_m = 0.015;  ///< finger extent along x_H, outward from the pad
+  double finger_reach_m = 0.05;       ///< fingertip distance from the palm along z_H
+  double pad_center_z_m = 0.035;      ///< z_H of the pads' centres (where the closing line runs)
+  double palm_clearance_m = 0.01;     ///< gap kept between the palm and the object at preshape
+  double preshape_margin_m = 0.01;    ///< opening beyond the object's width, per side
+  double palm_half_length_m = 0.09;   ///< palm half extent along x_H
+  double palm_width_m = 0.05;         ///< palm extent along y_H
+  double palm_depth_m = 0.04;         ///< palm extent along -z_H
 
   /// Throws std::invalid_argument naming the bad field (non-positive lengths, pad centre outside
   /// the fingers' reach).

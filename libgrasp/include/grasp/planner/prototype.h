@@ -18,11 +18,11 @@ namespace grasp {
 
 /// One prototype of a PrototypeDictionary.
 struct Prototype {
-  int id = 0;                                     ///< index in its dictionary
-  std::vector<Eigen::Vector3d> shape_P;           ///< part surface points in P [m]
+  int id = 0;                                              ///< index in its dictionary
+  std::vector<Eigen::Vector3d> shape_P;                    ///< part surface points in P [m]
   Eigen::Isometry3d X_PH = Eigen::Isometry3d::Identity();  ///< the grasp: hand in P
-  double preshape_opening_m = 0.0;                ///< opening between the pads before closing [m]
-  int num_members = 0;                            ///< successful grasps merged into it
+  double preshape_opening_m = 0.0;  ///< opening between the pads before closing [m]
+  int num_members = 0;              ///< successful grasps merged into it
 };
 
 /// JSON: {"id", "num_members", "preshape_opening_m", "X_PH": pose, "shape_P": [[x,y,z], ...]}.

@@ -19,7 +19,7 @@ namespace grasp {
 /// "hand": HandGeometry, "prototypes": [Prototype, ...]} with prototype ids 0..K-1 in order.
 class PrototypeDictionary {
  public:
-  static constexpr int kFormatVersion = 1;                           ///< written and accepted
+  static constexpr int kFormatVersion = 1;  ///< written and accepted
   static constexpr const char* kFormatName = "grasp.prototype_dictionary";
 
   /// Validates and takes the prototypes. Throws InputError when there are none, ids are not

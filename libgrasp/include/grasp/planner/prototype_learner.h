@@ -29,9 +29,9 @@ struct PrototypeLearnerSettings {
   /// (each term capped at chamfer_cap_m) + grasp_weight * (|t_PH difference| + |opening diff|).
   double chamfer_cap_m = 0.03;
   double grasp_weight = 0.5;
-  int restarts = 8;          ///< k-medoids runs from different seeded starts; the best is kept
-  int max_iterations = 50;   ///< assignment/update rounds per run
-  int merge_icp_iterations = 10;     ///< ICP of each member's shape onto the medoid's
+  int restarts = 8;               ///< k-medoids runs from different seeded starts; the best is kept
+  int max_iterations = 50;        ///< assignment/update rounds per run
+  int merge_icp_iterations = 10;  ///< ICP of each member's shape onto the medoid's
   double merge_icp_max_distance_m = 0.02;
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;
@@ -39,9 +39,9 @@ struct PrototypeLearnerSettings {
 
 /// One kept example: the local shape in its part frame and its grasp.
 struct PrototypeExample {
-  std::vector<Eigen::Vector3d> shape_P;  ///< points in the example's part frame P
+  std::vector<Eigen::Vector3d> shape_P;                    ///< points in the example's part frame P
   Eigen::Isometry3d X_PH = Eigen::Isometry3d::Identity();  ///< hand in P
-  double opening_m = 0.0;                ///< preshape opening [m]
+  double opening_m = 0.0;                                  ///< preshape opening [m]
 };
 
 /// Result of PrototypeLearner::Learn.

@@ -18,10 +18,10 @@
 ///
 ///     J(b, alpha) = (1/n) sum_i [log(1 + exp(f_i)) - y_i f_i] + (lambda / 2) alpha^T K_mm alpha
 ///
-/// (the bias b is not penalised) by Newton's method (IRLS) with step halving. Convergence rule: stop
-/// after the iteration whose Newton decrement (the predicted decrease of J) was at most
-/// `tolerance * J`, i.e. when the relative change of the objective falls below `tolerance`; or after
-/// `max_iterations` (then `converged` is false in the report).
+/// (the bias b is not penalised) by Newton's method (IRLS) with step halving. Convergence rule:
+/// stop after the iteration whose Newton decrement (the predicted decrease of J) was at most
+/// `tolerance * J`, i.e. when the relative change of the objective falls below `tolerance`; or
+/// after `max_iterations` (then `converged` is false in the report).
 ///
 /// Exact vs approximate. With n <= max_import_points every training example is an import point
 /// (m = n: exact KLR). Above it, m = max_import_points import points are drawn (seeded,
@@ -49,23 +49,23 @@ namespace grasp {
 
 /// The two hyper-parameters of KLR.
 struct KlrHyperParameters {
-  double kernel_width = 1.0;    ///< sigma / sqrt(d_active); > 0
-  double regularization = 1e-3; ///< lambda of the L2 penalty (per example, see J); > 0
+  double kernel_width = 1.0;     ///< sigma / sqrt(d_active); > 0
+  double regularization = 1e-3;  ///< lambda of the L2 penalty (per example, see J); > 0
 };
 
 /// How one fit is done (hyper-parameters fixed).
 struct KlrFitOptions {
-  KlrHyperParameters hyper;    ///< the hyper-parameters of this fit
-  int max_import_points = 300; ///< m >= 2; n <= m means exact KLR
-  int max_iterations = 50;     ///< Newton iterations at most
-  double tolerance = 1e-10;    ///< relative change of J at which Newton stops
-  std::uint64_t seed = 1;      ///< seeds the import-point subset (m < n) and the CV folds
+  KlrHyperParameters hyper;     ///< the hyper-parameters of this fit
+  int max_import_points = 300;  ///< m >= 2; n <= m means exact KLR
+  int max_iterations = 50;      ///< Newton iterations at most
+  double tolerance = 1e-10;     ///< relative change of J at which Newton stops
+  std::uint64_t seed = 1;       ///< seeds the import-point subset (m < n) and the CV folds
 };
 
 /// Training with cross-validated hyper-parameters.
 struct KlrTrainingSettings {
-  std::vector<double> kernel_widths = {0.25, 0.5, 1.0, 2.0};   ///< grid of kernel_width
-  std::vector<double> regularizations = {1e-4, 1e-3, 1e-2, 1e-1}; ///< grid of lambda
+  std::vector<double> kernel_widths = {0.25, 0.5, 1.0, 2.0};       ///< grid of kernel_width
+  std::vector<double> regularizations = {1e-4, 1e-3, 1e-2, 1e-1};  ///< grid of lambda
   int folds = 5;  ///< k of k-fold CV; reduced to the smaller class's count when that is less
   /// Everything else of the fit; `fit.hyper` is used when CV is impossible (fewer than two
   /// examples of either class).
@@ -80,12 +80,12 @@ struct KlrCrossValidationEntry {
 
 /// What happened in training (saved with the model for the record).
 struct KlrTrainingReport {
-  int num_examples = 0;        ///< n
-  int num_stable = 0;          ///< examples labelled stable
-  int num_import_points = 0;   ///< m (0 for a constant model)
-  int iterations = 0;          ///< Newton iterations of the final fit
-  bool converged = true;       ///< the convergence rule was met within max_iterations
-  int folds_used = 0;          ///< 0 when no cross-validation was run
+  int num_examples = 0;       ///< n
+  int num_stable = 0;         ///< examples labelled stable
+  int num_import_points = 0;  ///< m (0 for a constant model)
+  int iterations = 0;         ///< Newton iterations of the final fit
+  bool converged = true;      ///< the convergence rule was met within max_iterations
+  int folds_used = 0;         ///< 0 when no cross-validation was run
   std::vector<KlrCrossValidationEntry> cross_validation;  ///< in grid order (widths outer)
 };
 

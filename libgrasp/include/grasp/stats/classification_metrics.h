@@ -6,7 +6,8 @@
 /// `stable` (true = the grasp held) of the same length n >= 1, and throws std::invalid_argument
 /// naming the argument and the offending index/value when that does not hold.
 ///
-/// - Accuracy: the fraction of grasps whose prediction (stable iff p >= threshold) equals the label.
+/// - Accuracy: the fraction of grasps whose prediction (stable iff p >= threshold) equals the
+/// label.
 /// - ROC AUC: P(p_stable > p_unstable) + 0.5 P(p_stable == p_unstable) over all (stable, unstable)
 ///   pairs (the Mann-Whitney statistic with average ranks for ties). Undefined with one class.
 /// - Brier score: mean of (p_i - y_i)^2.
@@ -56,10 +57,10 @@ double ExpectedCalibrationError(const std::vector<double>& p, const std::vector<
 
 /// All of the above for one set of predictions.
 struct ClassificationSummary {
-  int num_examples = 0;             ///< n
-  int num_stable = 0;               ///< how many labels are stable
-  double accuracy = 0.0;            ///< at threshold 0.5
-  std::optional<double> roc_auc;    ///< nullopt with one class
+  int num_examples = 0;           ///< n
+  int num_stable = 0;             ///< how many labels are stable
+  double accuracy = 0.0;          ///< at threshold 0.5
+  std::optional<double> roc_auc;  ///< nullopt with one class
   double brier_score = 0.0;
   double log_loss = 0.0;
   double expected_calibration_error = 0.0;

@@ -8,8 +8,8 @@
 ///   perpendicular to the approach axis and to the pad normals.
 /// - P, a pad frame: origin at the centre of the sensing surface; z_P is the pad's outward normal
 ///   (into the grasp); x_P runs along the finger from its base toward its tip; y_P = z_P x x_P.
-/// Taxel (r, c) of a rows x cols pad sits at p_P = ((c - (cols-1)/2) pitch, (r - (rows-1)/2) pitch, 0):
-/// columns run along x_P (the finger's length), rows along y_P.
+/// Taxel (r, c) of a rows x cols pad sits at p_P = ((c - (cols-1)/2) pitch, (r - (rows-1)/2) pitch,
+/// 0): columns run along x_P (the finger's length), rows along y_P.
 
 #include <string>
 #include <vector>
@@ -22,11 +22,11 @@ namespace grasp {
 
 /// Shape of a reading: how many pads, their taxel grids and the proprioception size.
 struct TactileLayout {
-  int num_pads = 2;           ///< number of pads
-  int rows = 6;               ///< taxel rows per pad (along y_P)
-  int cols = 14;              ///< taxel columns per pad (along x_P)
-  double pitch_m = 0.0034;    ///< centre-to-centre taxel distance [m]
-  int num_proprioception = 0; ///< length of the proprioception vector
+  int num_pads = 2;            ///< number of pads
+  int rows = 6;                ///< taxel rows per pad (along y_P)
+  int cols = 14;               ///< taxel columns per pad (along x_P)
+  double pitch_m = 0.0034;     ///< centre-to-centre taxel distance [m]
+  int num_proprioception = 0;  ///< length of the proprioception vector
 
   int taxels_per_pad() const { return rows * cols; }
   /// Length of the flattened feature vector x.
