@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
-#include "grasp_sim/camera_config.h"
+#include "grasp_sim/render/camera_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size), ".camera.yaml");

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "grasp_sim/png_io.h"
+#include "grasp_sim/render/png_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size), ".png");

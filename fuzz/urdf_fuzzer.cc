@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 
 #include "fuzz_support.h"
-#include "grasp_sim/urdf_hand_loader.h"
+#include "grasp_sim/hand/urdf_hand_loader.h"
 
 namespace {
 constexpr const char* kSource = "fuzz_hand.urdf";

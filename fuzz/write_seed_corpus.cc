@@ -19,7 +19,7 @@
 #include "grasp/stability/prototype_stability_model.h"
 #include "grasp/tactile/tactile_reading.h"
 #if GRASP_CORPUS_WITH_SIM
-#include "grasp_sim/png_io.h"
+#include "grasp_sim/render/png_io.h"
 #endif
 #include "grasp/adaption/synthetic_world.h"  // tests/: the unit tests' synthetic data
 #include "test_utilities/klr_synthetic.h"

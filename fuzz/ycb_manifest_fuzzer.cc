@@ -15,7 +15,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "grasp_sim/ycb_manifest.h"
+#include "grasp_sim/objects/ycb_manifest.h"
 
 namespace {
 

@@ -16,6 +16,9 @@ add_library(grasp::sim ALIAS grasp_sim)
 target_include_directories(grasp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Private headers (Bullet conversions, the GL context, table readers) sit beside their sources and
+# are included as "<area>/<name>.h" from src/.
+target_include_directories(grasp_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(grasp_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(grasp_sim
   PUBLIC grasp::grasp PkgConfig::BULLET

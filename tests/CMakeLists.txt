@@ -20,7 +20,10 @@ endfunction()
 
 _grasp_add_area_tests(grasp unit grasp::grasp)
 if(GRASP_BUILD_SIM)
-  _grasp_add_area_tests(sim sim "grasp::sim;grasp::grasp")
+  # sim's private headers (world/bullet_conversions.h, ...) are reachable from its tests.
+  add_library(grasp_sim_internals INTERFACE)
+  target_include_directories(grasp_sim_internals INTERFACE ${PROJECT_SOURCE_DIR}/sim/src)
+  _grasp_add_area_tests(sim sim "grasp::sim;grasp::grasp;grasp_sim_internals")
   # tests/experiments/*_test.cc: the program's building blocks (batch runner, report, ...).
   file(GLOB _experiment_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*_test.cc)
   if(_experiment_tests)

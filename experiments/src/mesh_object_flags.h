@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "grasp_sim/object_library.h"
+#include "grasp_sim/objects/object_library.h"
 
 namespace grasp::cli {
 

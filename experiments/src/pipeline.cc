@@ -10,8 +10,8 @@
 #include "grasp/common/random.h"
 #include "grasp/planner/prototype_learner.h"
 #include "grasp/stats/classification_metrics.h"
-#include "grasp_sim/object_set.h"
-#include "grasp_sim/ycb_manifest.h"
+#include "grasp_sim/objects/object_set.h"
+#include "grasp_sim/objects/ycb_manifest.h"
 #include "summary.h"
 #include "trial_functions.h"
 

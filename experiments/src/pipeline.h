@@ -33,8 +33,8 @@
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/hand_geometry.h"
 #include "grasp/stability/prototype_stability_model.h"
-#include "grasp_sim/grasp_scene.h"
-#include "grasp_sim/object_library.h"
+#include "grasp_sim/objects/object_library.h"
+#include "grasp_sim/scene/grasp_scene.h"
 #include "reproduce_config.h"
 
 namespace grasp::cli {

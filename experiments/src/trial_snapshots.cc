@@ -2,8 +2,8 @@
 
 #include <utility>
 
-#include "grasp_sim/png_io.h"
-#include "grasp_sim/snapshot.h"
+#include "grasp_sim/render/png_io.h"
+#include "grasp_sim/render/snapshot.h"
 
 namespace grasp::cli {
 

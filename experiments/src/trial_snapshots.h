@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The snapshot sheet of one trial (grasp_sim/snapshot.h), shared by `grasp trial --snapshots`
+/// The snapshot sheet of one trial (grasp_sim/render/snapshot.h), shared by `grasp trial --snapshots`
 /// and `grasp reproduce --snapshots`: each Take renders the scene's current state into a panel
 /// (object id, phase, estimated stability, tactile insets, the next action's arrow), writes it
 /// as <dir>/<index>_<name>.png, and WriteSheet tiles the panels into <dir>/sheet.png.
@@ -16,8 +16,8 @@
 #include <Eigen/Core>
 
 #include "grasp/tactile/tactile_reading.h"
-#include "grasp_sim/grasp_scene.h"
-#include "grasp_sim/rgb_image.h"
+#include "grasp_sim/render/rgb_image.h"
+#include "grasp_sim/scene/grasp_scene.h"
 
 namespace grasp::cli {
 

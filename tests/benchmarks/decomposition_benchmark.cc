@@ -14,11 +14,11 @@
 #include <iostream>
 #include <string>
 
-#include "grasp_sim/convex_decomposition.h"
-#include "grasp_sim/mass_properties.h"
-#include "grasp_sim/mesh_loading.h"
-#include "grasp_sim/object_library.h"
-#include "grasp_sim/object_set.h"
+#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/mass_properties.h"
+#include "grasp_sim/objects/mesh_loading.h"
+#include "grasp_sim/objects/object_library.h"
+#include "grasp_sim/objects/object_set.h"
 
 namespace {
 

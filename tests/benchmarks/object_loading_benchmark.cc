@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-#include "grasp_sim/object_library.h"
+#include "grasp_sim/objects/object_library.h"
 
 namespace {
 

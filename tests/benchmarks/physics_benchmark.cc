@@ -14,8 +14,8 @@
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
-#include "grasp_sim/builtin_shapes.h"
-#include "grasp_sim/hand.h"
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/objects/builtin_shapes.h"
 
 namespace {
 

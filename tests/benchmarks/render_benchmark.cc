@@ -6,10 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "grasp_sim/camera_pose.h"
-#include "grasp_sim/depth_camera.h"
-#include "grasp_sim/primitive_meshes.h"
-#include "grasp_sim/renderer.h"
+#include "grasp_sim/render/camera_pose.h"
+#include "grasp_sim/render/depth_camera.h"
+#include "grasp_sim/render/primitive_meshes.h"
+#include "grasp_sim/render/renderer.h"
 
 namespace grasp::sim {
 namespace {

@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../test_utilities/tactile_scene.h"
-#include "grasp_sim/tactile_sensor.h"
+#include "grasp_sim/tactile/tactile_sensor.h"
 
 namespace grasp::sim {
 namespace {

@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "grasp_sim/builtin_shapes.h"
-#include "grasp_sim/urdf_hand_loader.h"
-#include "grasp_sim/world.h"
+#include "grasp_sim/hand/urdf_hand_loader.h"
+#include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/world/world.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::testing {

@@ -15,7 +15,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <Eigen/Geometry>
 
-#include "grasp_sim/tactile_pad_config.h"
+#include "grasp_sim/tactile/tactile_pad_config.h"
 
 namespace grasp::testing {
 

@@ -1,4 +1,4 @@
-#include "grasp_sim/bitmap_font.h"
+#include "render/bitmap_font.h"
 
 #include <array>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "grasp_sim/camera_config.h"
+#include "grasp_sim/render/camera_config.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,7 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/camera_pose.h"
+#include "grasp_sim/render/camera_pose.h"
 
 namespace grasp::sim {
 namespace {

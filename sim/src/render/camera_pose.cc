@@ -1,4 +1,4 @@
-#include "grasp_sim/camera_pose.h"
+#include "grasp_sim/render/camera_pose.h"
 
 #include <cmath>
 #include <stdexcept>

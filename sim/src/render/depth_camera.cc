@@ -1,4 +1,4 @@
-#include "grasp_sim/depth_camera.h"
+#include "grasp_sim/render/depth_camera.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <GL/gl.h>
 
-#include "gl_draw.h"
-#include "grasp_sim/gl_context.h"
+#include "render/gl_context.h"
+#include "render/gl_draw.h"
 
 namespace grasp::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "grasp_sim/gl_context.h"
+#include "render/gl_context.h"
 
 #include <stdexcept>
 #include <vector>

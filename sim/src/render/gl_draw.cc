@@ -1,4 +1,4 @@
-#include "gl_draw.h"
+#include "render/gl_draw.h"
 
 #include <cmath>
 

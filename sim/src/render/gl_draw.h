@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "grasp/perception/depth_image.h"
-#include "grasp_sim/render_scene.h"
+#include "grasp_sim/render/render_scene.h"
 
 namespace grasp::sim::internal {
 

@@ -1,4 +1,4 @@
-#include "grasp_sim/png_io.h"
+#include "grasp_sim/render/png_io.h"
 
 #include <cstring>
 #include <string>

@@ -1,4 +1,4 @@
-#include "grasp_sim/primitive_meshes.h"
+#include "grasp_sim/render/primitive_meshes.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "grasp_sim/render_scene.h"
+#include "grasp_sim/render/render_scene.h"
 
 #include <stdexcept>
 

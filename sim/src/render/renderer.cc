@@ -1,4 +1,4 @@
-#include "grasp_sim/renderer.h"
+#include "grasp_sim/render/renderer.h"
 
 #include <cmath>
 #include <map>
@@ -6,11 +6,11 @@
 
 #include <GL/gl.h>
 
-#include "gl_draw.h"
 #include "grasp/common/error.h"
-#include "grasp_sim/depth_camera.h"
-#include "grasp_sim/gl_context.h"
-#include "grasp_sim/png_io.h"
+#include "grasp_sim/render/depth_camera.h"
+#include "grasp_sim/render/png_io.h"
+#include "render/gl_context.h"
+#include "render/gl_draw.h"
 
 namespace grasp::sim {
 namespace {

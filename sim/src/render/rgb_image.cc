@@ -1,4 +1,4 @@
-#include "grasp_sim/rgb_image.h"
+#include "grasp_sim/render/rgb_image.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "grasp_sim/snapshot.h"
+#include "grasp_sim/render/snapshot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "grasp_sim/bitmap_font.h"
-#include "grasp_sim/primitive_meshes.h"
+#include "grasp_sim/render/primitive_meshes.h"
+#include "render/bitmap_font.h"
 
 namespace grasp::sim {
 namespace {

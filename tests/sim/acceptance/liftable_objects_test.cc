@@ -14,11 +14,11 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/grasp_executor.h"
-#include "grasp_sim/hand.h"
-#include "grasp_sim/object_library.h"
-#include "grasp_sim/object_set.h"
-#include "grasp_sim/sim_config.h"
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/objects/object_library.h"
+#include "grasp_sim/objects/object_set.h"
+#include "grasp_sim/scene/grasp_executor.h"
+#include "grasp_sim/scene/sim_config.h"
 #include "scripted_grasps.h"
 #include "test_utilities/hand_scene.h"
 

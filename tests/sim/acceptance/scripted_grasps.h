@@ -33,10 +33,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "grasp_sim/builtin_shapes.h"
-#include "grasp_sim/grasp_executor.h"
-#include "grasp_sim/object_model.h"
-#include "grasp_sim/urdf_hand_loader.h"
+#include "grasp_sim/hand/urdf_hand_loader.h"
+#include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/objects/object_model.h"
+#include "grasp_sim/scene/grasp_executor.h"
 
 namespace grasp::testing {
 

@@ -1,4 +1,4 @@
-#include "grasp_sim/hand.h"
+#include "grasp_sim/hand/hand.h"
 
 #include <cmath>
 
@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/bullet_conversions.h"
 #include "test_utilities/hand_scene.h"
+#include "world/bullet_conversions.h"
 
 namespace grasp::sim {
 namespace {

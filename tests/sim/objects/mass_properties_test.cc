@@ -1,10 +1,10 @@
-#include "grasp_sim/mass_properties.h"
+#include "grasp_sim/objects/mass_properties.h"
 
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/primitive_meshes.h"
+#include "grasp_sim/render/primitive_meshes.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {

@@ -1,4 +1,4 @@
-#include "grasp_sim/material_table.h"
+#include "grasp_sim/objects/material_table.h"
 
 #include <gtest/gtest.h>
 

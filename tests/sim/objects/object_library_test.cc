@@ -1,5 +1,5 @@
-#include "grasp_sim/object_library.h"
-#include "grasp_sim/object_set.h"
+#include "grasp_sim/objects/object_library.h"
+#include "grasp_sim/objects/object_set.h"
 
 #include <set>
 
@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/mass_properties.h"
+#include "grasp_sim/objects/mass_properties.h"
 #include "test_utilities/object_test_utilities.h"
 #include "test_utilities/test_utilities.h"
 

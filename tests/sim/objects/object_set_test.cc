@@ -1,4 +1,4 @@
-#include "grasp_sim/object_set.h"
+#include "grasp_sim/objects/object_set.h"
 
 #include <algorithm>
 #include <sstream>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/ycb_manifest.h"
+#include "grasp_sim/objects/ycb_manifest.h"
 #include "test_utilities/object_test_utilities.h"
 #include "test_utilities/test_utilities.h"
 

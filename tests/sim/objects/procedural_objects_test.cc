@@ -1,9 +1,9 @@
-#include "grasp_sim/procedural_objects.h"
+#include "grasp_sim/objects/procedural_objects.h"
 
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/mass_properties.h"
+#include "grasp_sim/objects/mass_properties.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {

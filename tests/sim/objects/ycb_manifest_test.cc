@@ -1,4 +1,4 @@
-#include "grasp_sim/ycb_manifest.h"
+#include "grasp_sim/objects/ycb_manifest.h"
 
 #include <cstdlib>
 

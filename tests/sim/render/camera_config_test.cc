@@ -1,4 +1,4 @@
-#include "grasp_sim/camera_config.h"
+#include "grasp_sim/render/camera_config.h"
 
 #include <cmath>
 #include <filesystem>

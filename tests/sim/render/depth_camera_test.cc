@@ -1,4 +1,4 @@
-#include "grasp_sim/depth_camera.h"
+#include "grasp_sim/render/depth_camera.h"
 
 #include <cmath>
 #include <cstring>

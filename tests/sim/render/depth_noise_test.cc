@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/depth_camera.h"
+#include "grasp_sim/render/depth_camera.h"
 #include "test_scene.h"
 #include "test_utilities/test_utilities.h"
 

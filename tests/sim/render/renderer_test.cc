@@ -1,11 +1,11 @@
-#include "grasp_sim/renderer.h"
+#include "grasp_sim/render/renderer.h"
 
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/png_io.h"
+#include "grasp_sim/render/png_io.h"
 #include "test_scene.h"
 #include "test_utilities/test_utilities.h"
 

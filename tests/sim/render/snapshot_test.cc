@@ -1,12 +1,12 @@
-#include "grasp_sim/snapshot.h"
+#include "grasp_sim/render/snapshot.h"
 
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/bitmap_font.h"
-#include "grasp_sim/png_io.h"
-#include "grasp_sim/renderer.h"
+#include "grasp_sim/render/png_io.h"
+#include "grasp_sim/render/renderer.h"
+#include "render/bitmap_font.h"
 #include "test_scene.h"
 #include "test_utilities/test_utilities.h"
 

@@ -8,10 +8,10 @@
 
 #include <Eigen/Geometry>
 
-#include "grasp_sim/camera_pose.h"
-#include "grasp_sim/depth_camera.h"
-#include "grasp_sim/primitive_meshes.h"
-#include "grasp_sim/render_scene.h"
+#include "grasp_sim/render/camera_pose.h"
+#include "grasp_sim/render/depth_camera.h"
+#include "grasp_sim/render/primitive_meshes.h"
+#include "grasp_sim/render/render_scene.h"
 
 namespace grasp::sim::testing {
 

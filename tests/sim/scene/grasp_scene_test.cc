@@ -1,4 +1,4 @@
-#include "grasp_sim/grasp_scene.h"
+#include "grasp_sim/scene/grasp_scene.h"
 
 #include <cmath>
 #include <iostream>
@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "grasp/perception/point_cloud.h"
-#include "grasp_sim/builtin_shapes.h"
-#include "grasp_sim/object_library.h"
+#include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/objects/object_library.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {

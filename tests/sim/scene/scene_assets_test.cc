@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/grasp_scene.h"
-#include "grasp_sim/hand.h"
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/scene/grasp_scene.h"
 #include "test_utilities/object_test_utilities.h"
 #include "test_utilities/test_utilities.h"
 

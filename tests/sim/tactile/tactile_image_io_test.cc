@@ -1,4 +1,4 @@
-#include "grasp_sim/tactile_image_io.h"
+#include "grasp_sim/tactile/tactile_image_io.h"
 
 #include <cstdio>
 #include <filesystem>

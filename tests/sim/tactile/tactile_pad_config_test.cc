@@ -1,4 +1,4 @@
-#include "grasp_sim/tactile_pad_config.h"
+#include "grasp_sim/tactile/tactile_pad_config.h"
 
 #include <filesystem>
 #include <fstream>

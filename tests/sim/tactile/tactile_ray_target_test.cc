@@ -5,7 +5,7 @@
 #include <btBulletCollisionCommon.h>
 #include <gtest/gtest.h>
 
-#include "grasp_sim/tactile_sensor.h"
+#include "grasp_sim/tactile/tactile_sensor.h"
 #include "test_utilities/tactile_scene.h"
 #include "test_utilities/test_utilities.h"
 

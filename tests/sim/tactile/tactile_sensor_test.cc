@@ -1,7 +1,7 @@
 // Tactile pads on real Bullet scenes: a fixed-base multibody whose single link carries the pad
 // (facing +z_W) slides up on a prismatic joint whose motor presses it, with a known force, against
 // a static object; and a dynamic box resting on an upward pad under gravity.
-#include "grasp_sim/tactile_sensor.h"
+#include "grasp_sim/tactile/tactile_sensor.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/tactile_image_io.h"
+#include "grasp_sim/tactile/tactile_image_io.h"
 #include "test_utilities/tactile_scene.h"
 #include "test_utilities/test_utilities.h"
 

@@ -1,4 +1,4 @@
-#include "grasp_sim/world.h"
+#include "grasp_sim/world/world.h"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/builtin_shapes.h"
+#include "grasp_sim/objects/builtin_shapes.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {

@@ -1,0 +1,122 @@
+#pragma once
+/// @file
+/// The grasp protocol on a simulated hand and object (docs/protocol.md):
+///
+///   place   open to the preshape at the pre-grasp pose (grasp pose backed off along -z_H)
+///   approach along z_H to the grasp pose
+///   close   actuator velocity control until the fingers stall at the torque limit
+///   settle  hold still                             <- reading point (the tactile hook runs here)
+///   lift    15 cm along +z_W, hold 2 s, shake (x_W then y_W), hold
+///   decide  stable if the object is still between the fingers (touching both) and moved less
+///           than 2 cm relative to the hand since the reading point.
+///
+/// The adaption action (paper III-C): open to the preshape, translate the hand by an offset in
+/// its own frame H, close again until stall, settle.
+///
+/// Deterministic: the executor only steps the world; the same calls on a fresh world give a
+/// bit-identical trajectory. Wall times are recorded but never feed back into the simulation.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/objects/object_model.h"
+#include "grasp_sim/scene/sim_config.h"
+#include "grasp_sim/world/world.h"
+
+namespace grasp::sim {
+
+/// Outcome of a grasp trial.
+enum class GraspStatus {
+  kStable,     ///< held through lift, hold and shake, moved < success_max_displacement_m in H
+  kSlipped,    ///< still between the fingers but moved too far relative to the hand
+  kDropped,    ///< no longer between the fingers
+  kNoContact,  ///< the closed fingers touched nothing (a grasp on empty air)
+  kSimFault,   ///< the simulation faulted (NaN, explosion, tunnelling): never count the trial
+};
+
+/// "stable", "slipped", "dropped", "no_contact", "sim_fault".
+std::string ToString(GraspStatus status);
+
+/// Simulated and wall-clock duration of one phase.
+struct PhaseTiming {
+  std::string name;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+};
+
+/// What a grasp (or an adaption action) produced.
+struct GraspOutcome {
+  GraspStatus status = GraspStatus::kSimFault;
+  SimStatus sim_status = SimStatus::kOk;  ///< the fault when status == kSimFault
+  std::vector<PhaseTiming> phases;
+  bool stalled = false;                       ///< closing ended in a stall (not a timeout/limit)
+  std::vector<int> contact_links_at_reading;  ///< hand links touching the object at the reading
+  Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
+  Eigen::Isometry3d X_HO_final = Eigen::Isometry3d::Identity();    ///< object in H at the decision
+  double displacement_m = 0.0;  ///< |p_HO_final - p_HO_reading| [m]
+  double rotation_rad = 0.0;    ///< rotation of the object in H since the reading [rad]
+};
+
+/// The default grasp of `model` resting at `X_WO`: top down (z_H = -z_W), x_H along the object's
+/// x axis projected on the table, the palm centred above the object's centre at the height where
+/// its face clears the object's top by `clearance_m` and the open fingertips clear the table by
+/// `clearance_m`, whichever is higher.
+Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
+                                   const HandDescription& hand, double clearance_m = 0.015);
+
+/// Runs at the reading point with the settled world and hand (e.g. to take a tactile reading).
+using ReadingHook = std::function<void(const World&, const Hand&)>;
+
+class GraspExecutor {
+ public:
+  /// `world`, `hand` and the object must outlive the executor.
+  GraspExecutor(World& world, Hand& hand, ObjectHandle object, const ExecutorConfig& config);
+
+  /// The pre-grasp pose of `X_WH_grasp`: backed off by pregrasp_distance_m along -z_H.
+  Eigen::Isometry3d PregraspPose(const Eigen::Isometry3d& X_WH_grasp) const;
+
+  /// Place, approach, close, settle: the hand ends at the reading point. Returns kStable as
+  /// "grasp in place" when the object is touched, else kNoContact or kSimFault.
+  GraspOutcome Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad);
+  /// The adaption action from the current grasp: open to `preshape_rad`, translate by `p_H`
+  /// (in the current hand frame H), close, settle. Same status convention as Grasp().
+  GraspOutcome Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
+  /// Lift, hold, shake and decide, from the reading point of the last Grasp()/Adapt().
+  GraspOutcome LiftAndEvaluate();
+  /// Grasp(), the hook, then LiftAndEvaluate(): one whole trial with all phases.
+  GraspOutcome Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                   const ReadingHook& hook = {});
+
+  // Phase primitives (each steps the world; returns the first fault or kOk).
+  /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`.
+  SimStatus MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s);
+  /// Keeps the current targets for `duration_s`.
+  SimStatus Hold(double duration_s);
+  /// Closes until stall, the closing limit or the timeout; sets `stalled`.
+  SimStatus Close(bool& stalled);
+
+  /// Object pose in the measured hand frame.
+  Eigen::Isometry3d ObjectInHand() const;
+  /// True if the object touches links of at least two different fingers.
+  bool HeldBetweenFingers() const;
+
+ private:
+  SimStatus Timed(const std::string& name, GraspOutcome& outcome,
+                  const std::function<SimStatus()>& phase);
+  GraspOutcome FinishReach(GraspOutcome outcome);
+  SimStatus Shake();
+  int FingerOf(int hand_link) const;
+
+  World& world_;
+  Hand& hand_;
+  ObjectHandle object_;
+  ExecutorConfig config_;
+  Eigen::Isometry3d X_HO_reading_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace grasp::sim

@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// One grasping trial's world as the method meets it: a table, one object resting at a random
+/// pose, the hand, its two tactile pads and the depth camera. It hands the method only what a
+/// robot would have: a depth image, tactile + proprioceptive readings (with the pad poses from
+/// forward kinematics), and the outcome of the lift test. The object's true pose is available
+/// for logging and snapshots only (`X_WO_true()`), never for the method.
+///
+/// Randomness: every source draws from its own stream derived from the trial seed, so that the
+/// same seed gives the same placement, the same image, the same calibration error and the same
+/// readings, and so that two GraspScenes built with the same seed and driven by the same calls
+/// are bit-identical. This is how a trial branches (with / without corrections): replay.
+///   placement   Rng(DeriveSeed(seed, "placement", 0))
+///   camera      Rng(DeriveSeed(seed, "camera", 0))
+///   calibration Rng(DeriveSeed(seed, "calibration", k))   k-th hand placement
+///   tactile     Rng(DeriveSeed(seed, "tactile", k))       k-th reading
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp/perception/depth_image.h"
+#include "grasp/tactile/tactile_reading.h"
+#include "grasp_sim/objects/object_model.h"
+#include "grasp_sim/render/rgb_image.h"
+#include "grasp_sim/scene/grasp_executor.h"
+#include "grasp_sim/scene/scene_assets.h"
+
+namespace grasp::sim {
+
+/// The result of placing the hand and closing it (a grasp or an adaption action).
+struct GraspAttempt {
+  GraspOutcome outcome;    ///< kStable here means "closed on the object"
+  TactileReading reading;  ///< the reading at the reading point
+  Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();  ///< with calibration error
+};
+
+class GraspScene {
+ public:
+  /// Builds the world, puts `object` on the table at a random pose from the seed's placement
+  /// stream, lets it settle, and adds the hand parked out of view, open. `assets` and `object`
+  /// must outlive the scene.
+  GraspScene(const SceneAssets& assets, const ObjectModel& object, std::uint64_t seed);
+  ~GraspScene();
+  GraspScene(const GraspScene&) = delete;
+  GraspScene& operator=(const GraspScene&) = delete;
+
+  /// The depth image of the scene (object + table; the hand is parked out of view), with noise
+  /// from the camera stream. Needs an OSMesa context on this thread (created on first use).
+  DepthImage Observe();
+
+  /// Moves the hand to the planned grasp `X_WH_planned` (plus the calibration error), opened to
+  /// `opening_m`, approaches, closes, settles and reads the pads.
+  GraspAttempt Grasp(const Eigen::Isometry3d& X_WH_planned, double opening_m);
+
+  /// The adaption action: open to the last grasp's opening, translate by `p_H` in the hand
+  /// frame, close, settle, read.
+  GraspAttempt ExecuteAction(const Eigen::Vector3d& p_H);
+
+  /// Lift 15 cm, hold, shake, decide (from the current reading point).
+  GraspOutcome Lift();
+
+  /// A fresh tactile + proprioceptive reading of the current state (next tactile stream).
+  TactileReading Read();
+
+  /// A colour snapshot of the current scene (object, table, hand) from the colour camera, with
+  /// an optional action arrow from the palm centre along `arrow_p_H` (hand frame, metres), drawn
+  /// at least 5 cm long and on top of the scene so that it shows over the palm.
+  RgbImage RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
+
+  /// True pose of the object: for logs and pictures only, never for the method.
+  Eigen::Isometry3d X_WO_true() const;
+  /// The object as placed after settling (for logs).
+  const Eigen::Isometry3d& X_WO_initial() const;
+  /// The measured hand pose.
+  Eigen::Isometry3d X_WH() const;
+  std::uint64_t seed() const { return seed_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::uint64_t seed_;
+};
+
+}  // namespace grasp::sim

@@ -1,0 +1,128 @@
+#pragma once
+/// @file
+/// The Bullet world: a btMultiBodyDynamicsWorld in double precision, z up, SI units, a static table
+/// whose top face is the plane z_W = 0, and a fixed time step.
+///
+/// Determinism: the world is single threaded, steps exactly one fixed step per Step() call (no
+/// internal sub-stepping or time accumulation) and adds bodies in call order, so the same sequence
+/// of calls on a fresh World gives a bit-identical trajectory.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp_sim/objects/object_model.h"
+
+class btMultiBodyDynamicsWorld;
+class btRigidBody;
+
+namespace grasp::sim {
+
+/// Physical parameters of the world (assets/configs/sim.yaml, section `physics`).
+struct PhysicsConfig {
+  double time_step_s = 1.0 / 480.0;  ///< fixed step [s]
+  int solver_iterations = 100;       ///< sequential-impulse iterations per step
+  double gravity_m_s2 = -9.81;       ///< gravity along z_W [m/s^2]
+  double erp = 0.2;                  ///< contact/joint error reduction per step [-]
+  double mimic_erp = 2.0;            ///< position feedback of the mimic gear constraints [-]
+  Eigen::Vector3d table_half_extents_m{0.5, 0.5, 0.05};  ///< table box; top at z_W = 0 [m]
+  double table_friction = 0.8;                           ///< table Coulomb friction [-]
+  double fault_max_speed_m_s = 20.0;  ///< faster than this is a simulation fault [m/s]
+  double fault_min_z_m = -0.02;       ///< an object centre below this z_W fell through [m]
+
+  /// Throws InputError naming the field when a value is out of range.
+  void Validate() const;
+};
+
+/// Health of the simulation, checked after every step.
+enum class SimStatus {
+  kOk,                 ///< all states finite and plausible
+  kNonFinite,          ///< a NaN or infinite position or velocity
+  kExplodingVelocity,  ///< a body faster than PhysicsConfig::fault_max_speed_m_s
+  kBelowTable,         ///< an object's centre below PhysicsConfig::fault_min_z_m
+};
+
+/// Name of a status ("ok", "non_finite", ...).
+std::string ToString(SimStatus status);
+
+/// Handle of an object added to the world (index in insertion order).
+struct ObjectHandle {
+  int index = -1;
+};
+
+/// Collision groups (Bullet filter bits) used by every body of the project.
+namespace collision_group {
+inline constexpr int kStatic = 1 << 6;  ///< the table
+inline constexpr int kObject = 1 << 7;  ///< grasped objects
+inline constexpr int kHand = 1 << 8;    ///< the hand's links (no self-collision)
+}  // namespace collision_group
+
+/// The simulated scene. Not copyable; owns every Bullet object it creates.
+class World {
+ public:
+  /// Builds the world and the table. Throws InputError if `config` is invalid.
+  explicit World(const PhysicsConfig& config = PhysicsConfig{});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const PhysicsConfig& config() const { return config_; }
+  double time_step_s() const { return config_.time_step_s; }
+  /// Simulated time since construction [s] (number of steps x time step).
+  double time_s() const { return static_cast<double>(num_steps_) * config_.time_step_s; }
+  long num_steps() const { return num_steps_; }
+
+  /// Adds `model` as a dynamic rigid body whose object frame O is at `X_WO`. The collision shape
+  /// is a compound of the model's convex parts; the body frame is the principal-axis frame of
+  /// I_O (the rotation goes into the compound's child transforms). Throws InputError if the model
+  /// has no parts, a non-positive mass, a non-positive-definite inertia or a bad part.
+  ObjectHandle AddObject(const ObjectModel& model, const Eigen::Isometry3d& X_WO);
+
+  int num_objects() const { return static_cast<int>(objects_.size()); }
+  /// Pose of the object frame O in the world.
+  Eigen::Isometry3d object_pose(ObjectHandle handle) const;
+  /// Velocity of the object's centre of mass in W [m/s].
+  Eigen::Vector3d object_linear_velocity(ObjectHandle handle) const;
+  /// Angular velocity of the object in W [rad/s].
+  Eigen::Vector3d object_angular_velocity(ObjectHandle handle) const;
+  /// Teleports an object (pose and zero velocity); for scene setup only.
+  void SetObjectPose(ObjectHandle handle, const Eigen::Isometry3d& X_WO);
+  /// The Bullet body of an object (for contact queries by the sensors).
+  btRigidBody* object_body(ObjectHandle handle) const;
+
+  /// Registers `callback` to run before every step (forces that must be re-applied each step,
+  /// e.g. gravity compensation). Returns an id for RemovePreStepCallback.
+  int AddPreStepCallback(std::function<void()> callback);
+  void RemovePreStepCallback(int id);
+
+  /// Advances exactly one fixed time step and returns the health of the scene afterwards.
+  SimStatus Step();
+  /// Steps `n` times, stopping at the first fault; returns the last status.
+  SimStatus StepN(long n);
+  /// Health check of every object and multibody without stepping.
+  SimStatus CheckHealth() const;
+
+  /// The underlying Bullet world (for the hand, sensors and renderer inside grasp::sim).
+  btMultiBodyDynamicsWorld* bullet_world() const;
+
+ private:
+  struct Impl;
+  PhysicsConfig config_;
+  std::unique_ptr<Impl> impl_;
+  struct ObjectEntry {
+    btRigidBody* body = nullptr;
+    Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();  ///< object frame in body frame
+  };
+  std::vector<ObjectEntry> objects_;
+  std::vector<std::pair<int, std::function<void()>>> pre_step_;
+  int next_callback_id_ = 0;
+  long num_steps_ = 0;
+
+  const ObjectEntry& entry(ObjectHandle handle) const;
+};
+
+}  // namespace grasp::sim

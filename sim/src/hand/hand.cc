@@ -1,0 +1,302 @@
+#include "grasp_sim/hand/hand.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "grasp/common/error.h"
+#include "world/bullet_conversions.h"
+
+namespace grasp::sim {
+namespace {
+
+// Collision margin of the hand's boxes [m]; btBoxShape keeps the margin inside the box, so the
+// geometry stays exact. 1 mm is well below every link dimension.
+constexpr double kHandMargin = 0.001;
+
+}  // namespace
+
+std::vector<std::string> HandProprioceptionNames(const HandDescription& hand) {
+  std::vector<std::string> names;
+  for (const HandJoint& j : hand.joints) names.push_back(j.name + "_rad");
+  names.push_back("actuator_rad");
+  names.push_back("opening_m");
+  return names;
+}
+
+struct Hand::Impl {
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // [0] = palm
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  btMultiBodyFixedConstraint* motion = nullptr;
+  btMultiBodyJointMotor* motor = nullptr;
+};
+
+Hand::Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH,
+           double actuator_rad)
+    : world_(world), description_(std::move(description)), impl_(std::make_unique<Impl>()) {
+  GRASP_DEMAND(description_.actuator.joint >= 0, "hand description without an actuator");
+  BuildMultiBody(X_WH, actuator_rad);
+  BuildColliders();
+  BuildConstraints();
+  X_WH_target_ = X_WH;
+  SetPoseTarget(X_WH);
+  position_goal_rad_ = position_now_rad_ = actuator_rad;
+  CommandPosition(actuator_rad);
+  callback_id_ = world_.AddPreStepCallback([this] { PreStep(); });
+}
+
+Hand::~Hand() {
+  world_.RemovePreStepCallback(callback_id_);
+  btMultiBodyDynamicsWorld* w = world_.bullet_world();
+  for (auto& c : impl_->constraints) w->removeMultiBodyConstraint(c.get());
+  for (auto& c : impl_->colliders) w->removeCollisionObject(c.get());
+  w->removeMultiBody(multibody_.get());
+}
+
+void Hand::BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad) {
+  const auto& links = description_.links;
+  const HandLink& palm = links[0];
+  multibody_ =
+      std::make_unique<btMultiBody>(static_cast<int>(description_.joints.size()), palm.mass_kg,
+                                    ToBullet(palm.inertia_diag), false, false);
+  for (size_t k = 0; k < description_.joints.size(); ++k) {
+    const HandJoint& j = description_.joints[k];
+    const HandLink& parent = links[static_cast<size_t>(j.parent_link)];
+    const HandLink& child = links[static_cast<size_t>(j.child_link)];
+    // Bullet's link frame is the link's COM frame (axes of the URDF link frame here).
+    const btMatrix3x3 R_JP = ToBullet(Eigen::Matrix3d(j.X_PJ.linear().transpose()));
+    btQuaternion rot_parent_to_this;
+    R_JP.getRotation(rot_parent_to_this);
+    multibody_->setupRevolute(static_cast<int>(k), child.mass_kg, ToBullet(child.inertia_diag),
+                              BulletLinkIndex(j.parent_link), rot_parent_to_this,
+                              ToBullet(j.axis_J),
+                              ToBullet(Eigen::Vector3d(j.X_PJ.translation() - parent.p_LLcm)),
+                              ToBullet(child.p_LLcm), true);
+  }
+  multibody_->finalizeMultiDof();
+  multibody_->setHasSelfCollision(false);
+  multibody_->setCanSleep(false);
+  Eigen::Isometry3d X_WB = X_WH * Eigen::Translation3d(palm.p_LLcm);
+  multibody_->setBaseWorldTransform(ToBullet(X_WB));
+  const Eigen::VectorXd q = description_.JointPositionsForActuator(actuator_rad);
+  for (int k = 0; k < q.size(); ++k) multibody_->setJointPos(k, q[k]);
+  world_.bullet_world()->addMultiBody(multibody_.get());
+}
+
+void Hand::BuildColliders() {
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  multibody_->forwardKinematics(scratch_q, scratch_m);
+  for (size_t i = 0; i < description_.links.size(); ++i) {
+    const HandLink& link = description_.links[i];
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const HandBox& box : link.boxes) {
+      auto shape = std::make_unique<btBoxShape>(ToBullet(box.half_extents_m));
+      shape->setMargin(kHandMargin);
+      const Eigen::Isometry3d X_CmG = Eigen::Translation3d(-link.p_LLcm) * box.X_LG;
+      compound->addChildShape(ToBullet(X_CmG), shape.get());
+      impl_->shapes.push_back(std::move(shape));
+    }
+    const int bullet_index = BulletLinkIndex(static_cast<int>(i));
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_.get(), bullet_index);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(description_.link_friction);
+    if (bullet_index < 0) {
+      multibody_->setBaseCollider(collider.get());
+    } else {
+      multibody_->getLink(bullet_index).m_collider = collider.get();
+    }
+    world_.bullet_world()->addCollisionObject(collider.get(), collision_group::kHand,
+                                              collision_group::kStatic | collision_group::kObject);
+    impl_->shapes.push_back(std::move(compound));
+    impl_->colliders.push_back(std::move(collider));
+  }
+  multibody_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
+
+void Hand::BuildConstraints() {
+  const double dt = world_.time_step_s();
+  btMultiBody* mb = multibody_.get();
+  auto add = [&](std::unique_ptr<btMultiBodyConstraint> c) {
+    c->finalizeMultiDof();
+    world_.bullet_world()->addMultiBodyConstraint(c.get());
+    impl_->constraints.push_back(std::move(c));
+  };
+  for (size_t k = 0; k < description_.joints.size(); ++k) {
+    const HandJoint& j = description_.joints[k];
+    const int link = static_cast<int>(k);
+    add(std::make_unique<btMultiBodyJointLimitConstraint>(mb, link, j.lower_rad, j.upper_rad));
+    if (j.mimic_leader < 0) continue;
+    // Chains of mimics (d1 -> d0 -> p0) are resolved to their root so that every follower is tied
+    // directly to the driven joint: a chain of gear rows converges much more slowly in PGS.
+    int root = j.mimic_leader;
+    double multiplier = j.mimic_multiplier, offset = j.mimic_offset_rad;
+    while (description_.joints[static_cast<size_t>(root)].mimic_leader >= 0) {
+      const HandJoint& leader = description_.joints[static_cast<size_t>(root)];
+      offset += multiplier * leader.mimic_offset_rad;
+      multiplier *= leader.mimic_multiplier;
+      root = leader.mimic_leader;
+    }
+    // Gear row: q_A + ratio q_B = target, with A the follower and B the root leader.
+    auto gear = std::make_unique<btMultiBodyGearConstraint>(
+        mb, link, mb, root, btVector3(0, 0, 0), btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+        btMatrix3x3::getIdentity());
+    gear->setGearRatio(-multiplier);
+    gear->setRelativePositionTarget(offset);
+    gear->setErp(world_.config().mimic_erp);
+    gear->setMaxAppliedImpulse(j.effort_n_m * dt);
+    add(std::move(gear));
+  }
+  auto motor = std::make_unique<btMultiBodyJointMotor>(mb, description_.actuator.joint, 0.0,
+                                                       description_.actuator.max_torque_n_m() * dt);
+  impl_->motor = motor.get();
+  add(std::move(motor));
+  const Eigen::Vector3d p_BH = -description_.links[0].p_LLcm;
+  auto motion = std::make_unique<btMultiBodyFixedConstraint>(
+      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(p_BH), btVector3(0, 0, 0),
+      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  impl_->motion = motion.get();
+  add(std::move(motion));
+  SetMotionForceLimit(2000.0);
+}
+
+void Hand::SetPoseTarget(const Eigen::Isometry3d& X_WH_target) {
+  X_WH_target_ = X_WH_target;
+  impl_->motion->setPivotInB(ToBullet(Eigen::Vector3d(X_WH_target.translation())));
+  impl_->motion->setFrameInB(ToBullet(Eigen::Matrix3d(X_WH_target.linear())));
+}
+
+void Hand::SetMotionForceLimit(double max_force_n) {
+  if (!(max_force_n > 0))
+    throw std::invalid_argument("Hand::SetMotionForceLimit: force must be positive");
+  impl_->motion->setMaxAppliedImpulse(max_force_n * world_.time_step_s());
+}
+
+void Hand::CommandClose(double speed_rad_s) {
+  position_mode_ = false;
+  impl_->motor->setPositionTarget(0.0, 0.0);
+  impl_->motor->setVelocityTarget(speed_rad_s, 1.0);
+}
+
+void Hand::CommandPosition(double actuator_rad) {
+  const ActuatorSpec& a = description_.actuator;
+  if (!position_mode_) position_now_rad_ = actuator_position();
+  position_mode_ = true;
+  position_goal_rad_ =
+      std::clamp(actuator_rad, description_.joints[static_cast<size_t>(a.joint)].lower_rad,
+                 description_.joints[static_cast<size_t>(a.joint)].upper_rad);
+}
+
+void Hand::PreStep() {
+  if (position_mode_) {
+    const ActuatorSpec& a = description_.actuator;
+    const double max_step = a.opening_speed_rad_s * world_.time_step_s();
+    position_now_rad_ += std::clamp(position_goal_rad_ - position_now_rad_, -max_step, max_step);
+    impl_->motor->setVelocityTarget(0.0, 1.0);
+    impl_->motor->setPositionTarget(position_now_rad_, a.position_gain);
+  }
+  // Gravity compensation: cancel the weight the world adds to every hand link this step.
+  const btVector3 g = world_.bullet_world()->getGravity();
+  multibody_->addBaseForce(-g * multibody_->getBaseMass());
+  for (int i = 0; i < multibody_->getNumLinks(); ++i)
+    multibody_->addLinkForce(i, -g * multibody_->getLinkMass(i));
+}
+
+Eigen::Isometry3d Hand::X_WH() const {
+  return ToEigen(multibody_->getBaseWorldTransform()) *
+         Eigen::Translation3d(-description_.links[0].p_LLcm);
+}
+
+Eigen::VectorXd Hand::joint_positions() const {
+  Eigen::VectorXd q(multibody_->getNumLinks());
+  for (int k = 0; k < q.size(); ++k) q[k] = multibody_->getJointPos(k);
+  return q;
+}
+
+Eigen::VectorXd Hand::joint_velocities() const {
+  Eigen::VectorXd v(multibody_->getNumLinks());
+  for (int k = 0; k < v.size(); ++k) v[k] = multibody_->getJointVel(k);
+  return v;
+}
+
+double Hand::actuator_position() const {
+  return multibody_->getJointPos(description_.actuator.joint);
+}
+double Hand::actuator_velocity() const {
+  return multibody_->getJointVel(description_.actuator.joint);
+}
+
+double Hand::opening_m() const {
+  const std::vector<Eigen::Isometry3d> X_HP = PadPosesInHand();
+  if (X_HP.size() < 2) return 0.0;
+  return X_HP[0].translation().x() - X_HP[1].translation().x();
+}
+
+Eigen::VectorXd Hand::proprioception() const {
+  const Eigen::VectorXd q = joint_positions();
+  Eigen::VectorXd out(q.size() + 2);
+  out << q, actuator_position(), opening_m();
+  return out;
+}
+
+double Hand::MaxMimicErrorRad() const {
+  const Eigen::VectorXd q = joint_positions();
+  double worst = 0.0;
+  for (size_t k = 0; k < description_.joints.size(); ++k) {
+    const HandJoint& j = description_.joints[k];
+    if (j.mimic_leader < 0) continue;
+    const double expected = j.mimic_multiplier * q[j.mimic_leader] + j.mimic_offset_rad;
+    worst = std::max(worst, std::abs(q[static_cast<int>(k)] - expected));
+  }
+  return worst;
+}
+
+std::vector<Eigen::Isometry3d> Hand::PadPosesInHand() const {
+  return description_.PadPosesInHand(joint_positions());
+}
+
+std::vector<int> Hand::pad_link_indices() const {
+  std::vector<int> out;
+  for (const PadMount& pad : description_.pads) out.push_back(BulletLinkIndex(pad.link));
+  return out;
+}
+
+btMultiBodyLinkCollider* Hand::collider(int hand_link) const {
+  if (hand_link < 0 || hand_link >= static_cast<int>(impl_->colliders.size())) {
+    throw std::invalid_argument("Hand::collider: no link " + std::to_string(hand_link));
+  }
+  return impl_->colliders[static_cast<size_t>(hand_link)].get();
+}
+
+std::vector<int> Hand::LinksTouching(const btCollisionObject* body, double distance_m) const {
+  std::vector<int> touching;
+  btDispatcher* dispatcher = world_.bullet_world()->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* other = nullptr;
+    if (manifold->getBody0() == body) other = manifold->getBody1();
+    if (manifold->getBody1() == body) other = manifold->getBody0();
+    if (other == nullptr) continue;  // a manifold of two other bodies
+    const auto* col = btMultiBodyLinkCollider::upcast(other);
+    if (col == nullptr || col->m_multiBody != multibody_.get()) continue;
+    bool close = false;
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      close |= manifold->getContactPoint(p).getDistance() < distance_m;
+    const int hand_link = col->m_link + 1;
+    if (close && std::find(touching.begin(), touching.end(), hand_link) == touching.end())
+      touching.push_back(hand_link);
+  }
+  std::sort(touching.begin(), touching.end());
+  return touching;
+}
+
+}  // namespace grasp::sim

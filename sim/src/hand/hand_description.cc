@@ -1,0 +1,56 @@
+#include "grasp_sim/hand/hand_description.h"
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace grasp::sim {
+
+int HandDescription::FindLink(const std::string& link_name) const {
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int HandDescription::FindJoint(const std::string& joint_name) const {
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].name == joint_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<Eigen::Isometry3d> HandDescription::LinkPosesInHand(const Eigen::VectorXd& q) const {
+  if (q.size() != static_cast<int>(joints.size())) {
+    throw std::invalid_argument("LinkPosesInHand: q has " + std::to_string(q.size()) +
+                                " entries, the hand " + std::to_string(joints.size()) + " joints");
+  }
+  std::vector<Eigen::Isometry3d> X_HL(links.size(), Eigen::Isometry3d::Identity());
+  for (size_t k = 0; k < joints.size(); ++k) {  // parents precede children
+    const HandJoint& j = joints[k];
+    X_HL[static_cast<size_t>(j.child_link)] = X_HL[static_cast<size_t>(j.parent_link)] * j.X_PJ *
+                                              Eigen::AngleAxisd(q[static_cast<int>(k)], j.axis_J);
+  }
+  return X_HL;
+}
+
+std::vector<Eigen::Isometry3d> HandDescription::PadPosesInHand(const Eigen::VectorXd& q) const {
+  const std::vector<Eigen::Isometry3d> X_HL = LinkPosesInHand(q);
+  std::vector<Eigen::Isometry3d> X_HP;
+  for (const PadMount& pad : pads) X_HP.push_back(X_HL[static_cast<size_t>(pad.link)] * pad.X_LP);
+  return X_HP;
+}
+
+Eigen::VectorXd HandDescription::JointPositionsForActuator(double actuator_rad) const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(joints.size()));
+  std::function<double(int)> value = [&](int k) -> double {
+    if (k == actuator.joint) return actuator_rad;
+    const HandJoint& j = joints[static_cast<size_t>(k)];
+    if (j.mimic_leader < 0) return 0.0;
+    return j.mimic_multiplier * value(j.mimic_leader) + j.mimic_offset_rad;
+  };
+  for (int k = 0; k < q.size(); ++k) q[k] = value(k);
+  return q;
+}
+
+}  // namespace grasp::sim

@@ -1,0 +1,249 @@
+#include "grasp_sim/scene/grasp_executor.h"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "grasp/common/error.h"
+#include "grasp_sim/objects/builtin_shapes.h"
+
+namespace grasp::sim {
+
+std::string ToString(GraspStatus status) {
+  switch (status) {
+    case GraspStatus::kStable: return "stable";
+    case GraspStatus::kSlipped: return "slipped";
+    case GraspStatus::kDropped: return "dropped";
+    case GraspStatus::kNoContact: return "no_contact";
+    case GraspStatus::kSimFault: return "sim_fault";
+  }
+  return "unknown";
+}
+
+Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
+                                   const HandDescription& hand, double clearance_m) {
+  const Eigen::Vector3d u_O = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
+  const double top_z = X_WO.translation().z() + ExtentAlongAxis(model, u_O);
+  // Deepest reach of the hand along z_H at the open preshape, and the palm's face.
+  const auto X_HL =
+      hand.LinkPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
+  double reach = 0.0, palm_face = 0.0;
+  for (size_t l = 0; l < hand.links.size(); ++l) {
+    for (const HandBox& box : hand.links[l].boxes) {
+      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
+      const double z = X_HG.translation().z() +
+                       box.half_extents_m.dot((X_HG.linear().transpose().col(2)).cwiseAbs());
+      (l == 0 ? palm_face : reach) = std::max(l == 0 ? palm_face : reach, z);
+    }
+  }
+  Eigen::Vector3d x_W = X_WO.linear().col(0);
+  x_W.z() = 0.0;
+  if (x_W.norm() < 1e-6) x_W = Eigen::Vector3d::UnitX();
+  x_W.normalize();
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z_W = -Eigen::Vector3d::UnitZ();
+  X_WH.linear() << x_W, z_W.cross(x_W), z_W;
+  X_WH.translation() = X_WO.translation();
+  X_WH.translation().z() = std::max(top_z + palm_face + clearance_m, reach + clearance_m);
+  return X_WH;
+}
+
+GraspExecutor::GraspExecutor(World& world, Hand& hand, ObjectHandle object,
+                             const ExecutorConfig& config)
+    : world_(world), hand_(hand), object_(object), config_(config) {
+  hand_.SetMotionForceLimit(config_.hand_max_force_n);
+}
+
+Eigen::Isometry3d GraspExecutor::PregraspPose(const Eigen::Isometry3d& X_WH_grasp) const {
+  return X_WH_grasp * Eigen::Translation3d(0, 0, -config_.pregrasp_distance_m);
+}
+
+SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s) {
+  const Eigen::Isometry3d start = hand_.pose_target();
+  const double distance = (X_WH_goal.translation() - start.translation()).norm();
+  // Rotations move at 1 rad per metre-equivalent of the speed (an arbitrary but fixed scale).
+  const double angle = Eigen::AngleAxisd(start.linear().transpose() * X_WH_goal.linear()).angle();
+  const double duration = std::max(distance, angle * 0.1) / speed_m_s;
+  const long steps = std::max(1L, static_cast<long>(std::ceil(duration / world_.time_step_s())));
+  const Eigen::Quaterniond q0(start.linear()), q1(X_WH_goal.linear());
+  for (long i = 1; i <= steps; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(steps);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q0.slerp(s, q1).toRotationMatrix();
+    X.translation() = (1.0 - s) * start.translation() + s * X_WH_goal.translation();
+    hand_.SetPoseTarget(X);
+    const SimStatus status = world_.Step();
+    if (status != SimStatus::kOk) return status;
+  }
+  return SimStatus::kOk;
+}
+
+SimStatus GraspExecutor::Hold(double duration_s) {
+  return world_.StepN(std::lround(duration_s / world_.time_step_s()));
+}
+
+SimStatus GraspExecutor::Close(bool& stalled) {
+  const ActuatorSpec& a = hand_.description().actuator;
+  hand_.CommandClose(a.closing_speed_rad_s);
+  stalled = false;
+  const long max_steps = std::lround(config_.close_timeout_s / world_.time_step_s());
+  const long stall_steps = std::max(1L, std::lround(a.stall_time_s / world_.time_step_s()));
+  long slow_steps = 0;
+  for (long i = 0; i < max_steps; ++i) {
+    const SimStatus status = world_.Step();
+    if (status != SimStatus::kOk) return status;
+    if (hand_.actuator_position() >= a.closed_position_rad - 1e-3)
+      return SimStatus::kOk;  // at the limit
+    slow_steps = std::abs(hand_.actuator_velocity()) < a.stall_speed_rad_s ? slow_steps + 1 : 0;
+    if (slow_steps >= stall_steps) {
+      stalled = true;
+      return SimStatus::kOk;
+    }
+  }
+  return SimStatus::kOk;
+}
+
+SimStatus GraspExecutor::Shake() {
+  const Eigen::Isometry3d base = hand_.pose_target();
+  const double period = 1.0 / config_.shake_frequency_hz;
+  const long steps = std::lround(config_.shake_cycles * period / world_.time_step_s());
+  for (int axis = 0; axis < 2; ++axis) {  // x_W, then y_W
+    for (long i = 1; i <= steps; ++i) {
+      const double t = static_cast<double>(i) * world_.time_step_s();
+      Eigen::Isometry3d X = base;
+      X.translation()[axis] +=
+          config_.shake_amplitude_m * std::sin(2.0 * M_PI * config_.shake_frequency_hz * t);
+      hand_.SetPoseTarget(X);
+      const SimStatus status = world_.Step();
+      if (status != SimStatus::kOk) return status;
+    }
+    hand_.SetPoseTarget(base);
+  }
+  return SimStatus::kOk;
+}
+
+SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
+                               const std::function<SimStatus()>& phase) {
+  const long steps0 = world_.num_steps();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const SimStatus status = phase();
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall0;
+  outcome.phases.push_back({name,
+                            static_cast<double>(world_.num_steps() - steps0) * world_.time_step_s(),
+                            wall.count()});
+  if (status != SimStatus::kOk) {
+    outcome.status = GraspStatus::kSimFault;
+    outcome.sim_status = status;
+  }
+  return status;
+}
+
+Eigen::Isometry3d GraspExecutor::ObjectInHand() const {
+  return hand_.X_WH().inverse() * world_.object_pose(object_);
+}
+
+int GraspExecutor::FingerOf(int hand_link) const {
+  const HandDescription& d = hand_.description();
+  int link = hand_link;
+  while (link > 0 && d.joints[static_cast<size_t>(link - 1)].parent_link != 0) {
+    link = d.joints[static_cast<size_t>(link - 1)].parent_link;
+  }
+  return link;
+}
+
+bool GraspExecutor::HeldBetweenFingers() const {
+  std::set<int> fingers;
+  for (int link : hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m)) {
+    if (FingerOf(link) > 0) fingers.insert(FingerOf(link));
+  }
+  return fingers.size() >= 2;
+}
+
+GraspOutcome GraspExecutor::FinishReach(GraspOutcome outcome) {
+  outcome.contact_links_at_reading =
+      hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
+  outcome.status =
+      outcome.contact_links_at_reading.empty() ? GraspStatus::kNoContact : GraspStatus::kStable;
+  X_HO_reading_ = ObjectInHand();
+  outcome.X_HO_reading = outcome.X_HO_final = X_HO_reading_;
+  return outcome;
+}
+
+GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad) {
+  GraspOutcome out;
+  const double preshape_s = config_.preshape_time_s;
+  auto place = [&] {
+    hand_.CommandPosition(preshape_rad);
+    const SimStatus s = MoveHandTo(PregraspPose(X_WH_grasp), config_.approach_speed_m_s);
+    return s != SimStatus::kOk ? s : Hold(preshape_s);
+  };
+  if (Timed("place", out, place) != SimStatus::kOk) return out;
+  if (Timed("approach", out, [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
+  if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
+  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
+    return out;
+  return FinishReach(std::move(out));
+}
+
+GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_rad) {
+  GraspOutcome out;
+  auto open = [&] {
+    hand_.CommandPosition(preshape_rad);
+    return Hold(config_.preshape_time_s);
+  };
+  if (Timed("open", out, open) != SimStatus::kOk) return out;
+  const Eigen::Isometry3d goal = hand_.pose_target() * Eigen::Translation3d(p_H);
+  if (Timed("translate", out, [&] { return MoveHandTo(goal, config_.adapt_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
+  if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
+  if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
+    return out;
+  return FinishReach(std::move(out));
+}
+
+GraspOutcome GraspExecutor::LiftAndEvaluate() {
+  GraspOutcome out;
+  out.X_HO_reading = X_HO_reading_;
+  Eigen::Isometry3d lifted = hand_.pose_target();
+  lifted.translation().z() += config_.lift_height_m;
+  if (Timed("lift", out, [&] { return MoveHandTo(lifted, config_.lift_speed_m_s); }) !=
+      SimStatus::kOk)
+    return out;
+  if (Timed("hold", out, [&] { return Hold(config_.hold_time_s); }) != SimStatus::kOk) return out;
+  auto shake = [&] {
+    const SimStatus s = Shake();
+    return s != SimStatus::kOk ? s : Hold(config_.post_shake_time_s);
+  };
+  if (Timed("shake", out, shake) != SimStatus::kOk) return out;
+  out.X_HO_final = ObjectInHand();
+  out.displacement_m = (out.X_HO_final.translation() - X_HO_reading_.translation()).norm();
+  out.rotation_rad =
+      Eigen::AngleAxisd(X_HO_reading_.linear().transpose() * out.X_HO_final.linear()).angle();
+  if (!HeldBetweenFingers()) {
+    out.status = GraspStatus::kDropped;
+  } else {
+    out.status = out.displacement_m < config_.success_max_displacement_m ? GraspStatus::kStable
+                                                                         : GraspStatus::kSlipped;
+  }
+  return out;
+}
+
+GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                const ReadingHook& hook) {
+  GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad);
+  if (reach.status != GraspStatus::kStable) return reach;
+  if (hook) hook(world_, hand_);
+  GraspOutcome lift = LiftAndEvaluate();
+  reach.phases.insert(reach.phases.end(), lift.phases.begin(), lift.phases.end());
+  lift.phases = std::move(reach.phases);
+  lift.stalled = reach.stalled;
+  lift.contact_links_at_reading = reach.contact_links_at_reading;
+  return lift;
+}
+
+}  // namespace grasp::sim

@@ -1,0 +1,249 @@
+#include "grasp_sim/scene/grasp_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "grasp/common/random.h"
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/render/depth_camera.h"
+#include "grasp_sim/render/renderer.h"
+#include "grasp_sim/render/snapshot.h"
+#include "grasp_sim/tactile/tactile_sensor.h"
+#include "grasp_sim/world/world.h"
+#include "scene/scene_render.h"
+
+namespace grasp::sim {
+namespace {
+
+// The parked hand's palm sits this high above the table centre [m]: above the eyes of both
+// default cameras (depth 0.55 m, colour 0.51 m above the table, both looking down), so it is out
+// of their views. The depth image never draws the hand anyway (Observe renders table + object).
+constexpr double kParkHeightM = 1.2;
+
+bool SameIntrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+         a.cx == b.cx && a.cy == b.cy && a.near_m == b.near_m && a.far_m == b.far_m;
+}
+
+bool SameNoise(const DepthNoiseConfig& a, const DepthNoiseConfig& b) {
+  return a.enabled == b.enabled && a.sigma_constant_m == b.sigma_constant_m &&
+         a.sigma_quadratic_per_m == b.sigma_quadratic_per_m &&
+         a.grazing_start_deg == b.grazing_start_deg && a.grazing_full_deg == b.grazing_full_deg &&
+         a.random_dropout_probability == b.random_dropout_probability;
+}
+
+// One depth camera (and so one OSMesa context) per thread, reused by every scene on that thread
+// and rebuilt only when a scene needs other intrinsics or noise.
+DepthCamera& ThreadDepthCamera(const DepthCameraConfig& config) {
+  thread_local std::unique_ptr<DepthCamera> camera;
+  if (!camera || !SameIntrinsics(camera->config().intrinsics, config.intrinsics) ||
+      !SameNoise(camera->config().noise, config.noise)) {
+    camera = std::make_unique<DepthCamera>(config);
+  }
+  camera->set_pose(config.X_WC);
+  return *camera;
+}
+
+// One colour renderer (context + texture cache) per thread.
+Renderer& ThreadRenderer() {
+  thread_local Renderer renderer;
+  return renderer;
+}
+
+// Object frame O uniform in the placement box and yaw range, lowest point drop_height_m above
+// the table. Draws x, y, yaw in that order.
+Eigen::Isometry3d DrawPlacement(const ObjectModel& model, const PlacementConfig& p, Rng& rng) {
+  const double x = rng.Uniform(-p.x_range_m, p.x_range_m);
+  const double y = rng.Uniform(-p.y_range_m, p.y_range_m);
+  const double yaw = rng.Uniform(-p.yaw_range_rad, p.yaw_range_rad);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(x, y, LowestPointBelowOrigin(model) + p.drop_height_m);
+  return X_WO;
+}
+
+// X_WH_planned with the calibration error: a translation N(0, s_t^2) per world axis, and a
+// rotation exp([w]x) about the hand origin, w ~ N(0, s_r^2) per world axis. Draws t then w.
+Eigen::Isometry3d ApplyCalibrationError(const Eigen::Isometry3d& X_WH,
+                                        const CalibrationErrorConfig& c, Rng& rng) {
+  Eigen::Vector3d dp, w;
+  for (int i = 0; i < 3; ++i) dp[i] = rng.Normal(0.0, c.translation_stddev_m);
+  for (int i = 0; i < 3; ++i) w[i] = rng.Normal(0.0, c.rotation_stddev_rad);
+  Eigen::Isometry3d out = X_WH;
+  out.translation() += dp;
+  if (w.norm() > 0.0) {
+    out.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * X_WH.linear();
+  }
+  return out;
+}
+
+Eigen::Isometry3d ParkPose() {
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  X_WH.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X_WH.translation() = Eigen::Vector3d(0, 0, kParkHeightM);
+  return X_WH;
+}
+
+}  // namespace
+
+struct GraspScene::Impl {
+  Impl(const SceneAssets& a, const ObjectModel& m, std::uint64_t seed)
+      : assets(a),
+        model(m),
+        world(a.sim.physics),
+        camera_rng(DeriveSeed(seed, "camera", 0)),
+        meshes(internal::MakeSceneMeshes(m, a.hand, a.sim.physics.table_half_extents_m)) {}
+
+  // (Re)builds the hand at X_WH with the actuator at `actuator_rad`, its executor and one
+  // tactile sensor per pad on the pad link's collider. Members are destroyed sensors first.
+  void BuildHand(const Eigen::Isometry3d& X_WH, double actuator_rad) {
+    sensors.clear();
+    executor.reset();
+    hand.reset();
+    hand = std::make_unique<Hand>(world, assets.hand, X_WH, actuator_rad);
+    executor = std::make_unique<GraspExecutor>(world, *hand, object, assets.sim.executor);
+    for (std::size_t k = 0; k < assets.pads.size(); ++k) {
+      const int link = assets.hand.pads[k].link;
+      // The collider frame sits at the link's centre of mass: X_CL = translation(-p_LLcm).
+      const Eigen::Isometry3d X_CL(Eigen::Translation3d(-assets.hand.links[link].p_LLcm));
+      sensors.push_back(std::make_unique<TactileSensor>(
+          assets.pads[k], world.bullet_world(), hand->collider(link), world.time_step_s(), X_CL));
+      sensors.back()->SetObject(world.object_body(object));
+    }
+  }
+
+  // Lets the dropped object come to rest: at least settle_time_s, then until it has been at rest
+  // for rest_window_s (or max_settle_time_s has passed).
+  SimStatus Settle(const PlacementConfig& p) {
+    const double dt = world.time_step_s();
+    const long min_steps = std::lround(p.settle_time_s / dt);
+    const long max_steps = std::max(min_steps, std::lround(p.max_settle_time_s / dt));
+    const long window = std::max(1L, std::lround(p.rest_window_s / dt));
+    long steps_at_rest = 0;
+    for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
+      const SimStatus status = world.Step();
+      if (status != SimStatus::kOk) return status;
+      const bool at_rest =
+          world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
+          world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
+      steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
+    }
+    return SimStatus::kOk;
+  }
+
+  const SceneAssets& assets;
+  const ObjectModel& model;
+  World world;  // declared before the hand: destroyed after it
+  ObjectHandle object;
+  Eigen::Isometry3d X_WO_initial = Eigen::Isometry3d::Identity();
+  SimStatus placement_status = SimStatus::kOk;
+  std::unique_ptr<Hand> hand;
+  std::unique_ptr<GraspExecutor> executor;
+  std::vector<std::unique_ptr<TactileSensor>> sensors;
+  Rng camera_rng;
+  internal::SceneMeshes meshes;
+  std::uint64_t num_placements = 0;  // index k of the calibration stream
+  std::uint64_t num_readings = 0;    // index k of the tactile stream
+  bool grasped = false;              // a Grasp() has placed the hand
+  double preshape_rad = 0.0;         // actuator preshape of the last Grasp()
+};
+
+GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(assets, object, seed)), seed_(seed) {
+  Rng placement(DeriveSeed(seed, "placement", 0));
+  impl_->object =
+      impl_->world.AddObject(object, DrawPlacement(object, assets.placement, placement));
+  impl_->placement_status = impl_->Settle(assets.placement);
+  impl_->X_WO_initial = impl_->world.object_pose(impl_->object);
+  impl_->BuildHand(ParkPose(), assets.hand.actuator.open_position_rad);
+}
+
+GraspScene::~GraspScene() = default;
+
+DepthImage GraspScene::Observe() {
+  const RenderScene scene = internal::TableAndObject(impl_->meshes, X_WO_true());
+  return ThreadDepthCamera(impl_->assets.camera.depth).Render(scene, impl_->camera_rng);
+}
+
+GraspAttempt GraspScene::Grasp(const Eigen::Isometry3d& X_WH_planned, double opening_m) {
+  Impl& s = *impl_;
+  Rng calibration(DeriveSeed(seed_, "calibration", s.num_placements++));
+  GraspAttempt attempt;
+  attempt.X_WH_commanded = ApplyCalibrationError(X_WH_planned, s.assets.calibration, calibration);
+  s.preshape_rad = s.assets.ActuatorForOpening(opening_m);
+  s.grasped = true;
+  if (s.placement_status != SimStatus::kOk) {  // the object faulted while settling
+    attempt.outcome.status = GraspStatus::kSimFault;
+    attempt.outcome.sim_status = s.placement_status;
+    attempt.reading = TactileReading::Zero(s.assets.tactile_layout());
+    return attempt;
+  }
+  // The move from the park pose through free space is not simulated: the hand is rebuilt at
+  // the pre-grasp pose, already at the preshape (docs/protocol.md).
+  s.BuildHand(s.executor->PregraspPose(attempt.X_WH_commanded), s.preshape_rad);
+  attempt.outcome = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad);
+  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+                        ? TactileReading::Zero(s.assets.tactile_layout())
+                        : Read();
+  return attempt;
+}
+
+GraspAttempt GraspScene::ExecuteAction(const Eigen::Vector3d& p_H) {
+  Impl& s = *impl_;
+  if (!s.grasped) throw std::invalid_argument("GraspScene::ExecuteAction: called before Grasp()");
+  if (!p_H.allFinite()) throw std::invalid_argument("GraspScene::ExecuteAction: p_H is not finite");
+  GraspAttempt attempt;
+  attempt.outcome = s.executor->Adapt(p_H, s.preshape_rad);
+  attempt.X_WH_commanded = s.hand->pose_target();
+  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+                        ? TactileReading::Zero(s.assets.tactile_layout())
+                        : Read();
+  return attempt;
+}
+
+GraspOutcome GraspScene::Lift() {
+  if (!impl_->grasped) throw std::invalid_argument("GraspScene::Lift: called before Grasp()");
+  return impl_->executor->LiftAndEvaluate();
+}
+
+TactileReading GraspScene::Read() {
+  Impl& s = *impl_;
+  Rng rng(DeriveSeed(seed_, "tactile", s.num_readings++));
+  TactileReading reading;
+  for (const auto& sensor : s.sensors) reading.pads.push_back(sensor->Sense(rng));
+  reading.X_HP = s.hand->PadPosesInHand();
+  reading.proprioception = s.hand->proprioception();
+  return reading;
+}
+
+RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+  const Impl& s = *impl_;
+  RenderScene scene = internal::TableAndObject(s.meshes, X_WO_true());
+  const Eigen::Isometry3d X_WH_now = X_WH();
+  internal::AddHandLinks(s.meshes, X_WH_now,
+                         s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), &scene);
+  if (arrow_p_H.has_value() && arrow_p_H->norm() > 0.0) {
+    // Actions are ~1 cm: drawn at their true length they would be a few pixels.
+    constexpr double kMinArrowLength_m = 0.05;
+    const Eigen::Vector3d p_H =
+        arrow_p_H->normalized() * std::max(arrow_p_H->norm(), kMinArrowLength_m);
+    AddActionArrow(&scene, X_WH_now.translation(), X_WH_now * p_H);
+  }
+  return ThreadRenderer().Render(scene, s.assets.camera.colour);
+}
+
+Eigen::Isometry3d GraspScene::X_WO_true() const { return impl_->world.object_pose(impl_->object); }
+
+const Eigen::Isometry3d& GraspScene::X_WO_initial() const { return impl_->X_WO_initial; }
+
+Eigen::Isometry3d GraspScene::X_WH() const { return impl_->hand->X_WH(); }
+
+}  // namespace grasp::sim

@@ -1,0 +1,172 @@
+// SceneAssets (grasp_scene.h): loading the configs a GraspScene needs, the tactile layout and the
+// opening -> actuator map.
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "common/yaml_fields.h"
+#include "grasp/common/error.h"
+#include "grasp_sim/hand/hand.h"
+#include "grasp_sim/scene/grasp_scene.h"
+
+namespace grasp::sim {
+namespace {
+
+using internal::Field;
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Throws InputError if `node` (section `section` of `file`) holds a key not in `known`.
+void RejectUnknownKeys(const YAML::Node& node, const std::set<std::string>& known,
+                       const std::filesystem::path& file, const std::string& section) {
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (known.count(key) == 0) {
+      throw InputError(file.string() + ": unknown field '" + section + "." + key + "'");
+    }
+  }
+}
+
+// A finite number >= 0 (> 0 when `positive`), else InputError naming file, field and value.
+double NonNegative(const YAML::Node& n, const std::string& key, const std::filesystem::path& file,
+                   const std::string& section, bool positive = false) {
+  const double value = Field<double>(n, key, file, section);
+  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+    throw InputError(file.string() + ": field '" + section + "." + key + "' = " +
+                     std::to_string(value) + (positive ? " must be positive" : " must be >= 0"));
+  }
+  return value;
+}
+
+YAML::Node Section(const YAML::Node& root, const std::string& name,
+                   const std::filesystem::path& file) {
+  if (!root.IsMap() || !root[name] || !root[name].IsMap()) {
+    throw InputError(file.string() + ": missing section '" + name + "'");
+  }
+  return root[name];
+}
+
+PlacementConfig ReadPlacement(const YAML::Node& root, const std::filesystem::path& file) {
+  const std::string s = "placement";
+  const YAML::Node n = Section(root, s, file);
+  RejectUnknownKeys(
+      n,
+      {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s",
+       "max_settle_time_s", "rest_linear_speed_m_s", "rest_angular_speed_rad_s", "rest_window_s"},
+      file, s);
+  PlacementConfig p;
+  p.x_range_m = NonNegative(n, "x_range_m", file, s);
+  p.y_range_m = NonNegative(n, "y_range_m", file, s);
+  const double yaw_deg = NonNegative(n, "yaw_range_deg", file, s);
+  if (yaw_deg > 180.0) {
+    throw InputError(file.string() + ": field 'placement.yaw_range_deg' = " +
+                     std::to_string(yaw_deg) + " must be <= 180");
+  }
+  p.yaw_range_rad = yaw_deg * kDegToRad;
+  p.drop_height_m = NonNegative(n, "drop_height_m", file, s);
+  p.settle_time_s = NonNegative(n, "settle_time_s", file, s);
+  p.max_settle_time_s = NonNegative(n, "max_settle_time_s", file, s);
+  if (p.max_settle_time_s < p.settle_time_s) {
+    throw InputError(file.string() + ": field 'placement.max_settle_time_s' = " +
+                     std::to_string(p.max_settle_time_s) + " must be >= settle_time_s");
+  }
+  p.rest_linear_speed_m_s = NonNegative(n, "rest_linear_speed_m_s", file, s);
+  p.rest_angular_speed_rad_s = NonNegative(n, "rest_angular_speed_rad_s", file, s);
+  p.rest_window_s = NonNegative(n, "rest_window_s", file, s);
+  return p;
+}
+
+CalibrationErrorConfig ReadCalibration(const YAML::Node& root, const std::filesystem::path& file) {
+  const std::string s = "calibration_error";
+  const YAML::Node n = Section(root, s, file);
+  RejectUnknownKeys(n, {"translation_stddev_m", "rotation_stddev_deg"}, file, s);
+  CalibrationErrorConfig c;
+  c.translation_stddev_m = NonNegative(n, "translation_stddev_m", file, s);
+  c.rotation_stddev_rad = NonNegative(n, "rotation_stddev_deg", file, s) * kDegToRad;
+  return c;
+}
+
+// Pad configs must describe the hand's pads, in the same order and on the same links.
+void CheckPadsMatchHand(const SceneAssets& a, const std::filesystem::path& hand_yaml) {
+  if (a.pads.size() != a.hand.pads.size() || a.pads.empty()) {
+    throw InputError(hand_yaml.string() + ": " + std::to_string(a.pads.size()) +
+                     " pad configs for a hand with " + std::to_string(a.hand.pads.size()) +
+                     " pads (need at least one)");
+  }
+  for (std::size_t k = 0; k < a.pads.size(); ++k) {
+    const PadMount& mount = a.hand.pads[k];
+    if (a.pads[k].name != mount.name || a.hand.FindLink(a.pads[k].link) != mount.link) {
+      throw InputError(hand_yaml.string() + ": pad " + std::to_string(k) + " ('" + a.pads[k].name +
+                       "') does not match the hand's pad '" + mount.name + "'");
+    }
+    if (a.pads[k].rows != a.pads[0].rows || a.pads[k].cols != a.pads[0].cols ||
+        a.pads[k].pitch_m != a.pads[0].pitch_m) {
+      throw InputError(hand_yaml.string() + ": pad '" + a.pads[k].name +
+                       "': every pad needs the same rows, cols and pitch_m as pad 0");
+    }
+  }
+}
+
+// Distance between the pad centres along x_H when the actuator is at `actuator_rad` [m].
+double OpeningAt(const HandDescription& hand, double actuator_rad) {
+  const auto X_HP = hand.PadPosesInHand(hand.JointPositionsForActuator(actuator_rad));
+  return X_HP[0].translation().x() - X_HP[1].translation().x();
+}
+
+}  // namespace
+
+SceneAssets SceneAssets::Load(const std::filesystem::path& hand_yaml,
+                              const std::filesystem::path& sim_yaml,
+                              const std::filesystem::path& camera_yaml,
+                              const std::filesystem::path& scene_yaml) {
+  SceneAssets a;
+  a.hand = LoadHandDescription(hand_yaml);
+  a.pads = LoadTactilePadConfigs(hand_yaml);
+  CheckPadsMatchHand(a, hand_yaml);
+  a.sim = LoadSimConfig(sim_yaml);
+  a.camera = LoadCameraConfig(camera_yaml);
+  const YAML::Node root = internal::LoadYamlFile(scene_yaml);
+  if (!root.IsMap()) throw InputError(scene_yaml.string() + ": expected a map at the top level");
+  RejectUnknownKeys(root, {"placement", "calibration_error"}, scene_yaml, "");
+  a.placement = ReadPlacement(root, scene_yaml);
+  a.calibration = ReadCalibration(root, scene_yaml);
+  return a;
+}
+
+SceneAssets SceneAssets::LoadDefaults(const std::filesystem::path& assets_dir) {
+  return Load(assets_dir / "hands/two_finger_adaptive.yaml", assets_dir / "configs/sim.yaml",
+              assets_dir / "configs/camera.yaml", assets_dir / "configs/scene.yaml");
+}
+
+TactileLayout SceneAssets::tactile_layout() const {
+  TactileLayout layout;
+  layout.num_pads = static_cast<int>(pads.size());
+  layout.rows = pads.empty() ? 0 : pads[0].rows;
+  layout.cols = pads.empty() ? 0 : pads[0].cols;
+  layout.pitch_m = pads.empty() ? 0.0 : pads[0].pitch_m;
+  layout.num_proprioception = static_cast<int>(HandProprioceptionNames(hand).size());
+  return layout;
+}
+
+double SceneAssets::ActuatorForOpening(double opening_m) const {
+  if (!std::isfinite(opening_m)) {
+    throw std::invalid_argument("SceneAssets::ActuatorForOpening: opening " +
+                                std::to_string(opening_m) + " m is not finite");
+  }
+  if (hand.pads.size() < 2) {
+    throw std::invalid_argument("SceneAssets::ActuatorForOpening: the hand has fewer than 2 pads");
+  }
+  // The opening shrinks monotonically as the actuator closes: bisect on [open, closed].
+  double lo = hand.actuator.open_position_rad;    // widest opening
+  double hi = hand.actuator.closed_position_rad;  // narrowest
+  if (opening_m >= OpeningAt(hand, lo)) return lo;
+  if (opening_m <= OpeningAt(hand, hi)) return hi;
+  for (int i = 0; i < 60; ++i) {  // 2^-60 of the range: far below any joint's resolution
+    const double mid = 0.5 * (lo + hi);
+    (OpeningAt(hand, mid) > opening_m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace grasp::sim

@@ -1,0 +1,263 @@
+#include "grasp_sim/world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "grasp/common/error.h"
+#include "world/bullet_conversions.h"
+
+namespace grasp::sim {
+namespace {
+
+// Collision margin of every object shape [m]. Bullet's default (4 cm) would inflate hulls visibly;
+// 1 mm keeps the GJK/EPA contact generation robust while staying below the tactile layer depth.
+constexpr double kShapeMargin = 0.001;
+// Perturbation iterations / minimum manifold size of Bullet's multi-point contact generation.
+constexpr int kMultipointIterations = 3;
+constexpr int kMultipointThreshold = 3;
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw InputError(what);
+}
+
+std::unique_ptr<btCollisionShape> MakePartShape(const ConvexPart& part, const std::string& where) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (part.kind) {
+    case ConvexPart::Kind::kHull: {
+      Require(part.points_P.cols() >= 4 && part.points_P.allFinite(),
+              where + ": hull needs at least 4 finite points, has " +
+                  std::to_string(part.points_P.cols()));
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (int i = 0; i < part.points_P.cols(); ++i) {
+        hull->addPoint(ToBullet(Eigen::Vector3d(part.points_P.col(i))), false);
+      }
+      hull->recalcLocalAabb();
+      shape = std::move(hull);
+      break;
+    }
+    case ConvexPart::Kind::kBox:
+      Require((part.half_extents_m.array() > 0).all() && part.half_extents_m.allFinite(),
+              where + ": box half extents must be positive");
+      shape = std::make_unique<btBoxShape>(ToBullet(part.half_extents_m));
+      break;
+    case ConvexPart::Kind::kSphere:
+      Require(part.radius_m > 0 && std::isfinite(part.radius_m),
+              where + ": sphere radius must be positive");
+      shape = std::make_unique<btSphereShape>(part.radius_m);
+      break;
+    case ConvexPart::Kind::kCylinder:
+      Require(part.radius_m > 0 && part.half_height_m > 0,
+              where + ": cylinder radius and half height must be positive");
+      shape = std::make_unique<btCylinderShapeZ>(
+          btVector3(part.radius_m, part.radius_m, part.half_height_m));
+      break;
+  }
+  if (part.kind != ConvexPart::Kind::kSphere) shape->setMargin(kShapeMargin);
+  return shape;
+}
+
+bool Finite(const btVector3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+}  // namespace
+
+std::string ToString(SimStatus status) {
+  switch (status) {
+    case SimStatus::kOk: return "ok";
+    case SimStatus::kNonFinite: return "non_finite";
+    case SimStatus::kExplodingVelocity: return "exploding_velocity";
+    case SimStatus::kBelowTable: return "below_table";
+  }
+  return "unknown";
+}
+
+void PhysicsConfig::Validate() const {
+  auto bad = [](const std::string& field, double value) {
+    std::ostringstream os;
+    os << "physics config: " << field << " = " << value << " is out of range";
+    throw InputError(os.str());
+  };
+  if (!(time_step_s > 0 && time_step_s <= 1.0 / 240.0))
+    bad("time_step_s (needs (0, 1/240])", time_step_s);
+  if (solver_iterations < 1 || solver_iterations > 10000)
+    bad("solver_iterations", solver_iterations);
+  if (!std::isfinite(gravity_m_s2)) bad("gravity_m_s2", gravity_m_s2);
+  if (!(erp > 0 && erp <= 1)) bad("erp (needs (0, 1])", erp);
+  if (!(mimic_erp >= 0 && mimic_erp <= 10)) bad("mimic_erp (needs [0, 10])", mimic_erp);
+  if (!((table_half_extents_m.array() > 0).all()))
+    bad("table_half_extents_m", table_half_extents_m.minCoeff());
+  if (!(table_friction >= 0)) bad("table_friction", table_friction);
+  if (!(fault_max_speed_m_s > 0)) bad("fault_max_speed_m_s", fault_max_speed_m_s);
+  if (!std::isfinite(fault_min_z_m)) bad("fault_min_z_m", fault_min_z_m);
+}
+
+struct World::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+};
+
+World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
+  config_.Validate();
+  // Convex-convex pairs (hulls, cylinders) otherwise add one contact point per step; perturbed
+  // multi-point generation fills the manifold at once so that a pad-object contact has a patch and
+  // resists torsion. Box-box pairs use Bullet's box-box detector (up to 4 points) anyway.
+  impl_->collision_config.setConvexConvexMultipointIterations(kMultipointIterations,
+                                                              kMultipointThreshold);
+  impl_->collision_config.setPlaneConvexMultipointIterations(kMultipointIterations,
+                                                             kMultipointThreshold);
+  impl_->world = std::make_unique<btMultiBodyDynamicsWorld>(
+      &impl_->dispatcher, &impl_->broadphase, &impl_->solver, &impl_->collision_config);
+  auto* w = impl_->world.get();
+  w->setGravity(btVector3(0, 0, config_.gravity_m_s2));
+  btContactSolverInfo& info = w->getSolverInfo();
+  info.m_numIterations = config_.solver_iterations;
+  info.m_erp = config_.erp;
+  info.m_erp2 = config_.erp;
+  info.m_timeStep = config_.time_step_s;
+
+  auto table_shape = std::make_unique<btBoxShape>(ToBullet(config_.table_half_extents_m));
+  btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, table_shape.get());
+  auto table = std::make_unique<btRigidBody>(ci);
+  btTransform X_WT = btTransform::getIdentity();
+  X_WT.setOrigin(btVector3(0, 0, -config_.table_half_extents_m.z()));
+  table->setWorldTransform(X_WT);
+  table->setFriction(config_.table_friction);
+  w->addRigidBody(table.get(), collision_group::kStatic,
+                  collision_group::kObject | collision_group::kHand);
+  impl_->shapes.push_back(std::move(table_shape));
+  impl_->bodies.push_back(std::move(table));
+}
+
+World::~World() {
+  for (auto& body : impl_->bodies) impl_->world->removeRigidBody(body.get());
+}
+
+ObjectHandle World::AddObject(const ObjectModel& model, const Eigen::Isometry3d& X_WO) {
+  const std::string where = "object '" + model.id + "'";
+  Require(!model.parts.empty(), where + ": has no collision parts");
+  Require(model.mass_kg > 0 && std::isfinite(model.mass_kg),
+          where + ": mass_kg = " + std::to_string(model.mass_kg) + " must be positive");
+  Require(model.I_O.allFinite() &&
+              (model.I_O - model.I_O.transpose()).norm() <= 1e-9 * model.I_O.norm(),
+          where + ": inertia I_O must be finite and symmetric");
+  Require(model.friction >= 0 && std::isfinite(model.friction), where + ": friction must be >= 0");
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(model.I_O);
+  Require(eig.eigenvalues().minCoeff() > 0, where + ": inertia I_O is not positive definite");
+  Eigen::Matrix3d R_OB = eig.eigenvectors();
+  if (R_OB.determinant() < 0) R_OB.col(2) *= -1.0;
+  Eigen::Isometry3d X_OB = Eigen::Isometry3d::Identity();
+  X_OB.linear() = R_OB;
+
+  auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(model.parts.size()));
+  for (size_t i = 0; i < model.parts.size(); ++i) {
+    auto child = MakePartShape(model.parts[i], where + " part " + std::to_string(i));
+    const Eigen::Isometry3d X_BP = X_OB.inverse() * model.parts[i].X_OP;
+    compound->addChildShape(ToBullet(X_BP), child.get());
+    impl_->shapes.push_back(std::move(child));
+  }
+  btRigidBody::btRigidBodyConstructionInfo ci(model.mass_kg, nullptr, compound.get(),
+                                              ToBullet(Eigen::Vector3d(eig.eigenvalues())));
+  auto body = std::make_unique<btRigidBody>(ci);
+  body->setWorldTransform(ToBullet(Eigen::Isometry3d(X_WO * X_OB)));
+  body->setFriction(model.friction);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  impl_->world->addRigidBody(
+      body.get(), collision_group::kObject,
+      collision_group::kStatic | collision_group::kObject | collision_group::kHand);
+  objects_.push_back({body.get(), X_OB.inverse()});
+  impl_->shapes.push_back(std::move(compound));
+  impl_->bodies.push_back(std::move(body));
+  return ObjectHandle{static_cast<int>(objects_.size()) - 1};
+}
+
+const World::ObjectEntry& World::entry(ObjectHandle handle) const {
+  if (handle.index < 0 || handle.index >= num_objects()) {
+    throw std::invalid_argument("World: unknown object handle " + std::to_string(handle.index));
+  }
+  return objects_[static_cast<size_t>(handle.index)];
+}
+
+Eigen::Isometry3d World::object_pose(ObjectHandle handle) const {
+  const ObjectEntry& e = entry(handle);
+  return ToEigen(e.body->getWorldTransform()) * e.X_BO;
+}
+
+Eigen::Vector3d World::object_linear_velocity(ObjectHandle handle) const {
+  return ToEigen(entry(handle).body->getLinearVelocity());
+}
+
+Eigen::Vector3d World::object_angular_velocity(ObjectHandle handle) const {
+  return ToEigen(entry(handle).body->getAngularVelocity());
+}
+
+void World::SetObjectPose(ObjectHandle handle, const Eigen::Isometry3d& X_WO) {
+  const ObjectEntry& e = entry(handle);
+  e.body->setWorldTransform(ToBullet(Eigen::Isometry3d(X_WO * e.X_BO.inverse())));
+  e.body->setLinearVelocity(btVector3(0, 0, 0));
+  e.body->setAngularVelocity(btVector3(0, 0, 0));
+}
+
+btRigidBody* World::object_body(ObjectHandle handle) const { return entry(handle).body; }
+
+int World::AddPreStepCallback(std::function<void()> callback) {
+  pre_step_.emplace_back(next_callback_id_, std::move(callback));
+  return next_callback_id_++;
+}
+
+void World::RemovePreStepCallback(int id) {
+  std::erase_if(pre_step_, [id](const auto& entry_) { return entry_.first == id; });
+}
+
+SimStatus World::Step() {
+  for (auto& [id, callback] : pre_step_) callback();
+  // maxSubSteps = 0: exactly one step of exactly time_step_s, no interpolation or accumulation.
+  impl_->world->stepSimulation(config_.time_step_s, 0, config_.time_step_s);
+  ++num_steps_;
+  return CheckHealth();
+}
+
+SimStatus World::StepN(long n) {
+  SimStatus status = SimStatus::kOk;
+  for (long i = 0; i < n && status == SimStatus::kOk; ++i) status = Step();
+  return status;
+}
+
+SimStatus World::CheckHealth() const {
+  const double max_speed = config_.fault_max_speed_m_s;
+  for (const ObjectEntry& e : objects_) {
+    const btVector3& p = e.body->getWorldTransform().getOrigin();
+    const btVector3& v = e.body->getLinearVelocity();
+    const btVector3& w = e.body->getAngularVelocity();
+    if (!Finite(p) || !Finite(v) || !Finite(w)) return SimStatus::kNonFinite;
+    if (v.length() > max_speed) return SimStatus::kExplodingVelocity;
+    if (p.z() < config_.fault_min_z_m) return SimStatus::kBelowTable;
+  }
+  for (int i = 0; i < impl_->world->getNumMultibodies(); ++i) {
+    const btMultiBody* mb = impl_->world->getMultiBody(i);
+    if (!Finite(mb->getBasePos()) || !Finite(mb->getBaseVel())) return SimStatus::kNonFinite;
+    if (mb->getBaseVel().length() > max_speed) return SimStatus::kExplodingVelocity;
+    for (int j = 0; j < mb->getNumLinks(); ++j) {
+      if (!std::isfinite(mb->getJointPos(j)) || !std::isfinite(mb->getJointVel(j)))
+        return SimStatus::kNonFinite;
+    }
+  }
+  return SimStatus::kOk;
+}
+
+btMultiBodyDynamicsWorld* World::bullet_world() const { return impl_->world.get(); }
+
+}  // namespace grasp::sim

@@ -1,0 +1,122 @@
+#include "grasp_sim/scene/grasp_executor.h"
+
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "test_utilities/hand_scene.h"
+
+namespace grasp::sim {
+namespace {
+
+using grasp::testing::HandYaml;
+using grasp::testing::RestingPose;
+using grasp::testing::SimYaml;
+
+// One scene: the project's hand and config, one object resting at the origin.
+struct Scene {
+  explicit Scene(const ObjectModel& model,
+                 const Eigen::Isometry3d& X_WH_grasp_offset = Eigen::Isometry3d::Identity())
+      : config(LoadSimConfig(SimYaml())), world(config.physics) {
+    const HandDescription description = LoadHandDescription(HandYaml());
+    object = world.AddObject(model, RestingPose(model, 0, 0));
+    X_WH_grasp =
+        TopDownGraspPose(model, world.object_pose(object), description) * X_WH_grasp_offset;
+    const Eigen::Isometry3d X_WH_pre =
+        X_WH_grasp * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
+    hand = std::make_unique<Hand>(world, description, X_WH_pre,
+                                  description.actuator.open_position_rad);
+    executor = std::make_unique<GraspExecutor>(world, *hand, object, config.executor);
+  }
+  GraspOutcome Run() {
+    return executor->Run(X_WH_grasp, hand->description().actuator.open_position_rad);
+  }
+
+  SimConfig config;
+  World world;
+  ObjectHandle object;
+  Eigen::Isometry3d X_WH_grasp;
+  std::unique_ptr<Hand> hand;
+  std::unique_ptr<GraspExecutor> executor;
+};
+
+Eigen::Isometry3d Shift(double x, double y, double z) {
+  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
+}
+
+TEST(GraspExecutor, CentredGraspLiftsABox) {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
+  const GraspOutcome out = scene.Run();
+  EXPECT_EQ(ToString(out.status), "stable");
+  EXPECT_TRUE(out.stalled);
+  EXPECT_EQ(out.contact_links_at_reading.size(), 2u);
+  EXPECT_LT(out.displacement_m, scene.config.executor.success_max_displacement_m);
+  // The object really went up with the hand: 15 cm lift, less the slip allowed.
+  const double lifted = scene.world.object_pose(scene.object).translation().z() - 0.05;
+  EXPECT_GT(lifted,
+            scene.config.executor.lift_height_m - scene.config.executor.success_max_displacement_m);
+  ASSERT_EQ(out.phases.size(), 7u);
+  EXPECT_EQ(out.phases[0].name, "place");
+  EXPECT_EQ(out.phases[6].name, "shake");
+}
+
+TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeFails) {
+  // The fingers are 30 mm wide along y_H; shifting the hand by 25 + 15 - 5 mm along y_H leaves
+  // 5 mm of the 50 mm box face between the pads. Backing the hand off along -z_H by kBackOffM
+  // leaves only the top 5 mm of the box between the fingertips: the pads hold a 5 x 5 mm patch at
+  // the box's top edge.
+  constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, -kBackOffM));
+  const GraspOutcome out = scene.Run();
+  EXPECT_TRUE(out.status == GraspStatus::kDropped || out.status == GraspStatus::kSlipped)
+      << ToString(out.status);
+  EXPECT_FALSE(out.contact_links_at_reading.empty());  // it did catch the edge
+}
+
+TEST(GraspExecutor, GraspOnEmptyAirReportsNoContact) {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.25, 0));
+  const GraspOutcome out = scene.Run();
+  EXPECT_EQ(out.status, GraspStatus::kNoContact);
+  EXPECT_TRUE(out.contact_links_at_reading.empty());
+  EXPECT_EQ(out.phases.size(), 4u);  // stops at the reading point
+}
+
+// Object pose and hand joints every step of a whole trial plus an adaption action.
+std::vector<double> Trajectory() {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
+  std::vector<double> samples;
+  scene.world.AddPreStepCallback([&] {
+    const Eigen::Isometry3d X = scene.world.object_pose(scene.object);
+    samples.insert(samples.end(), X.data(), X.data() + 16);
+    const Eigen::VectorXd q = scene.hand->joint_positions();
+    samples.insert(samples.end(), q.data(), q.data() + q.size());
+  });
+  scene.executor->Grasp(scene.X_WH_grasp, 0.0);
+  scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
+  scene.executor->LiftAndEvaluate();
+  return samples;
+}
+
+TEST(GraspExecutor, SameCommandsGiveABitIdenticalTrajectory) {
+  const std::vector<double> a = Trajectory();
+  const std::vector<double> b = Trajectory();
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b);  // exact: determinism
+}
+
+TEST(GraspExecutor, AdaptionTranslatesTheHandInItsOwnFrame) {
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
+  ASSERT_EQ(scene.executor->Grasp(scene.X_WH_grasp, 0.0).status, GraspStatus::kStable);
+  const Eigen::Isometry3d X_HO_before = scene.executor->ObjectInHand();
+  const GraspOutcome out = scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
+  EXPECT_EQ(out.status, GraspStatus::kStable);
+  EXPECT_TRUE(out.stalled);
+  const Eigen::Vector3d moved = out.X_HO_reading.translation() - X_HO_before.translation();
+  constexpr double kRegraspSlopM = 0.002;  // the object shifts a little when released and regrasped
+  EXPECT_NEAR(moved.y(), -0.008, kRegraspSlopM);  // the hand moved +8 mm along y_H
+  EXPECT_EQ(out.phases.front().name, "open");
+}
+
+}  // namespace
+}  // namespace grasp::sim
