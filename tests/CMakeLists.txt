@@ -38,6 +38,18 @@ if(GRASP_BUILD_SIM)
   endforeach()
   # Three small real runs of `grasp reproduce` (one uninterrupted, two killed and resumed).
   set_tests_properties(cli_kill_resume PROPERTIES TIMEOUT 900)
+  # tests/browser/report_browser.sh: the report of a real small run in headless Chromium
+  # (label browser); skipped without Chromium.
+  add_test(NAME ReportBrowser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser.sh
+           $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ReportBrowser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # tests/cluster/reproduce_array.sh: experiments/slurm/reproduce_array.sh on a one-node Slurm
+  # cluster started by the test (label cluster; needs root, skipped without slurm-wlm/munge).
+  add_test(NAME cluster_reproduce_array
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/reproduce_array.sh
+           $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster_reproduce_array PROPERTIES LABELS cluster TIMEOUT 1800
+                       SKIP_RETURN_CODE 77)
   # tests/regression/*.sh: the quick reproduction against its committed baseline (label
   # regression); see docs/regression.md.
   file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)

@@ -9,7 +9,9 @@ to the trials file's folder + "/snapshots") are linked from the trials table and
 
 The summary is `grasp summarize`'s output (schema "grasp-summary/1", docs/batch.md); the trials
 file is the canonical JSONL of the run. Needs python3 and matplotlib (Debian: python3-matplotlib).
-Exit status 2 on bad input, with one "make_report: error: ..." line; 3 without matplotlib.
+Exit status 2 on bad input, with one "make_report: error: ..." line; 3 without matplotlib; 1 when
+a figure's title or labels do not fit the figure (they would be cut off in the PNG; titles are
+broken onto more lines to fit, so this means a single word or a label is too wide).
 """
 
 import argparse
@@ -80,9 +82,70 @@ def mean_of(entry):
     return None if entry is None else entry.get("mean")
 
 
+class LayoutError(Exception):
+    """A figure's drawn content does not fit inside the figure (a title or label cut off)."""
+
+
+DPI = 100  # figure pixels per inch
+
+
+def fit_title(fig, ax, text):
+    """Sets the axes' title, broken at spaces onto as many lines as it takes for every line to be
+    no wider than the axes (so no wider than the figure), then lays the figure out again. A single
+    word wider than the axes stays whole; save() then reports it."""
+    fig.tight_layout()
+    renderer = fig.canvas.get_renderer()
+    limit_px = ax.get_window_extent(renderer).width
+    lines, current = [], ""
+    for word in text.split():
+        candidate = f"{current} {word}" if current else word
+        ax.set_title(candidate)
+        if current and ax.title.get_window_extent(renderer).width > limit_px:
+            lines.append(current)
+            current = word
+        else:
+            current = candidate
+    lines.append(current)
+    ax.set_title("\n".join(lines))
+    fig.tight_layout()
+
+
+def texts_outside(fig, renderer):
+    """The visible titles, axis labels and legend texts of fig whose extent leaves the figure."""
+    bounds = fig.bbox
+    texts = []
+    for ax in fig.axes:
+        texts += [ax.title, ax.xaxis.label, ax.yaxis.label]
+        if ax.get_legend() is not None:
+            texts += ax.get_legend().get_texts()
+    outside = []
+    for t in texts:
+        if not t.get_visible() or not t.get_text():
+            continue
+        e = t.get_window_extent(renderer)
+        if e.x0 < bounds.x0 or e.y0 < bounds.y0 or e.x1 > bounds.x1 or e.y1 > bounds.y1:
+            outside.append(f"'{t.get_text()}' spans x {e.x0:.0f}..{e.x1:.0f}, y {e.y0:.0f}..{e.y1:.0f}")
+    return outside
+
+
 def save(fig, path):
+    """Writes fig as a PNG, after checking with matplotlib's own extents that everything drawn
+    (titles, labels, ticks, legends) lies inside the figure: a title wider than the figure is cut
+    off in the PNG, so it raises LayoutError naming the file and the text instead."""
+    renderer = fig.canvas.get_renderer()
+    drawn = fig.get_tightbbox(renderer)  # inches, the union of every visible artist
+    frame = fig.bbox_inches
+    slack = 0.5 / DPI  # half a pixel: extents are fractional, pixels are not
+    if (drawn.x0 < frame.x0 - slack or drawn.y0 < frame.y0 - slack or
+            drawn.x1 > frame.x1 + slack or drawn.y1 > frame.y1 + slack):
+        width, height = fig.bbox.width, fig.bbox.height
+        details = "; ".join(texts_outside(fig, renderer)) or (
+            f"drawn content spans x {drawn.x0 * DPI:.0f}..{drawn.x1 * DPI:.0f}, "
+            f"y {drawn.y0 * DPI:.0f}..{drawn.y1 * DPI:.0f}")
+        raise LayoutError(f"{os.path.basename(path)}: content does not fit the {width:.0f} x "
+                          f"{height:.0f} px figure: {details}")
     # No software/version metadata, so that the same data gives the same bytes.
-    fig.savefig(path, dpi=100, metadata={"Software": None})
+    fig.savefig(path, dpi=DPI, metadata={"Software": None})
 
 
 def figure_iterations(summary, path, plt):
@@ -91,9 +154,8 @@ def figure_iterations(summary, path, plt):
     ax.bar(range(len(histogram)), histogram, color="#4477aa")
     ax.set_xlabel("adaption iterations (executed actions)")
     ax.set_ylabel("trials")
-    ax.set_title("Fig. 4: iterations needed (predicted-unstable initial grasps)")
     ax.set_xticks(range(len(histogram)))
-    fig.tight_layout()
+    fit_title(fig, ax, "Fig. 4: iterations needed (predicted-unstable initial grasps)")
     save(fig, path)
     plt.close(fig)
 
@@ -119,8 +181,7 @@ def figure_estimates(summary, path, plt):
     entries = [adaption["initial_p"], adaption["final_p"]]
     bars_with_paper(ax, ["initial", "final"], [mean_of(e) for e in entries],
                     [PAPER["initial_p"], PAPER["final_p"]], [e.get("t_interval") for e in entries])
-    ax.set_title("Fig. 5: estimate before and after adaption")
-    fig.tight_layout()
+    fit_title(fig, ax, "Fig. 5: estimate before and after adaption")
     save(fig, path)
     plt.close(fig)
 
@@ -131,8 +192,7 @@ def figure_steps(summary, path, plt):
     names = ["a", "b1", "b2"]
     bars_with_paper(ax, names, [mean_of(steps[n]) for n in names], [PAPER[n] for n in names],
                     [steps[n].get("t_interval") for n in names])
-    ax.set_title("Fig. 6: a (before), b1 (predicted), b2 (after)")
-    fig.tight_layout()
+    fit_title(fig, ax, "Fig. 6: a (before), b1 (predicted), b2 (after)")
     save(fig, path)
     plt.close(fig)
 
@@ -149,9 +209,8 @@ def figure_calibration(summary, path, plt):
     ax.set_ylim(0, 1)
     ax.set_xlabel("estimated p(stable)")
     ax.set_ylabel("observed success rate")
-    ax.set_title("Calibration of the stability estimate")
     ax.legend(loc="upper left", fontsize=8)
-    fig.tight_layout()
+    fit_title(fig, ax, "Calibration of the stability estimate")
     save(fig, path)
     plt.close(fig)
 
@@ -296,6 +355,7 @@ def report_html(summary, trials, figures, sheets):
     images = "".join(f"<img src='{name}' alt='{name}'>" for name in figures)
     return f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>Tactile grasp adaption: reproduction report</title>
+<link rel="icon" href="data:,">
 <style>{STYLE}</style></head><body>
 <h1>Estimating tactile data for adaptive grasping: reproduction report</h1>
 {notes}
@@ -355,6 +415,9 @@ def main(argv):
     except (KeyError, TypeError) as e:
         print(f"make_report: error: {args.summary}: unexpected summary layout ({e!r})", file=sys.stderr)
         return 2
+    except LayoutError as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
+        return 1
     print(f"make_report: wrote {path}", file=sys.stderr)
     return 0
 

@@ -24,9 +24,12 @@ bin=${GRASP_BIN:-build/bin/grasp}
 python=${GRASP_PYTHON:-python3}
 cpus=${GRASP_CPUS_PER_TASK:-8}
 time_limit=${GRASP_TIME_LIMIT:-02:00:00}
+# The report script of this checkout, wherever the jobs start.
+report_script=$(cd "$(dirname "${BASH_SOURCE[0]}")/../report" && pwd)/make_report.py
 [ -x "$bin" ] || { echo "reproduce_array.sh: error: $bin not found; build first (./dev build)" >&2; exit 2; }
 [[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce_array.sh: error: shards must be a positive integer, got '$shards'" >&2; exit 2; }
 [ -n "${GRASP_YCB_DIR:-}" ] || echo "reproduce_array.sh: warning: GRASP_YCB_DIR is unset: the run uses the built-in stand-in objects" >&2
+"$python" -c 'import matplotlib' >/dev/null 2>&1 || echo "reproduce_array.sh: warning: $python has no matplotlib here: the merge job's report may fail (set GRASP_PYTHON)" >&2
 mkdir -p "$out/shards" "$out/slurm"
 
 common=(--parsable --export=ALL)
@@ -51,7 +54,7 @@ merge_job=$(sbatch "${common[@]}" \
   --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/merge.out" \
   --wrap "set -e; $(printf '%q' "$bin") merge --out $(printf '%q' "$out")/trials.jsonl $(printf '%q' "$out")/shards/*/trials.jsonl \
 && $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
-&& $(printf '%q' "$python") experiments/report/make_report.py --summary $(printf '%q' "$out")/summary.json \
+&& $(printf '%q' "$python") $(printf '%q' "$report_script") --summary $(printf '%q' "$out")/summary.json \
 --trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")
 
 echo "submitted array job $array_job ($shards shards) and merge job $merge_job; results in $out/"

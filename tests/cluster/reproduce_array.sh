@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# The Slurm example on a real cluster (issue 20): a one-node Slurm cluster on 127.0.0.1
+# (tests/cluster/slurm_cluster.sh: munged, slurmctld and slurmd from Debian's slurm-wlm and
+# munge, configured in a temporary folder) runs
+#
+# 1. an array job of 3 tasks and a job after it (--dependency afterok): the afterok job must
+#    start only after the three tasks, see their output, and every job must end COMPLETED;
+# 2. experiments/slurm/reproduce_array.sh with 3 shards on a small config (below; the keys of
+#    assets/configs/reproduce.yaml): its merged trials.jsonl must be byte for byte the one of a
+#    one-machine `grasp reproduce` with the same config, and the merge job must have written the
+#    summary and the report.
+#
+# It also prints how often each training stage ran (today every shard repeats exploration,
+# prototypes, experience and training; the per-stage submit script will run each once).
+#
+# Usage: bash tests/cluster/reproduce_array.sh path/to/grasp   (from the source tree; ctest does
+# this). Skipped (exit 77) when not root or slurm-wlm / munge are not installed (`./dev setup`
+# installs them). Uses GRASP_YCB_DIR when set, else the built-in stand-ins (for both runs alike).
+set -u
+
+GRASP=${1:?usage: reproduce_array.sh path/to/grasp}
+GRASP=$(cd "$(dirname "$GRASP")" && pwd)/$(basename "$GRASP")
+SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=slurm_cluster.sh
+source "$SOURCE_DIR/tests/cluster/slurm_cluster.sh"
+if ! why=$(slurm_cluster_check); then
+  echo "$why: skipping"
+  exit 77
+fi
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_cluster.XXXXXX")
+cleanup() {
+  slurm_cluster_stop
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+FAILURES=0
+fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
+# Wall time limit of each wait for the queue to drain (the whole test takes a few minutes).
+kQueueTimeoutS=1200
+
+# expect_completed N: the completion records hold N jobs, all COMPLETED with exit code 0:0.
+expect_completed() {
+  local want=$1 jobs
+  jobs=$(slurm_cluster_jobs)
+  local n
+  n=$(grep -c . <<<"$jobs")
+  (( n == want )) || fail "$n finished jobs recorded, want $want:"$'\n'"$jobs"
+  local bad
+  bad=$(awk '$3 != "COMPLETED" || $4 != "0:0"' <<<"$jobs")
+  [ -z "$bad" ] || fail "jobs that did not complete:"$'\n'"$bad"
+}
+
+started=$SECONDS
+slurm_cluster_start "$TMP/cluster" || { fail "the cluster did not start"; exit 1; }
+echo "ok   cluster up ($(sinfo -h -o '%N %c CPUs %T'), SLURM_CONF=$SLURM_CONF) in $((SECONDS - started)) s"
+
+# 1. An array job and an afterok job after it.
+mkdir -p "$TMP/smoke"
+array=$(sbatch --parsable --job-name smoke-array --array 0-2 --output "$TMP/smoke/task-%a.out" \
+  --wrap 'echo "task $SLURM_ARRAY_TASK_ID of $SLURM_ARRAY_TASK_COUNT on $SLURMD_NODENAME"; sleep 1') ||
+  fail "sbatch of the array job failed"
+after=$(sbatch --parsable --job-name smoke-after --dependency "afterok:$array" \
+  --output "$TMP/smoke/after.out" --wrap "cat $TMP/smoke/task-*.out") ||
+  fail "sbatch of the afterok job failed"
+slurm_cluster_wait_idle 60 || fail "the smoke jobs did not finish"
+expected=$(printf 'task %d of 3 on node0\n' 0 1 2)
+if [ "$(cat "$TMP/smoke/after.out" 2>/dev/null)" = "$expected" ]; then
+  echo "ok   array job $array (3 tasks) then afterok job $after: the latter saw all three outputs"
+else
+  fail "afterok job output is not the three tasks' lines:"$'\n'"$(cat "$TMP/smoke/after.out" 2>&1)"
+fi
+expect_completed 4
+
+# 2. The reproduction: one machine, then 3 shards on the cluster.
+cat >"$TMP/small.yaml" <<'EOF'
+# A reduced reproduction for the cluster test (keys as in assets/configs/reproduce.yaml).
+base_seed: 2016
+test: {seeds: 1, baselines: false}
+training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
+           experience_placements: 2, holdout_every: 3}
+prototypes: {count: 2}
+adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
+actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
+EOF
+python=""
+for candidate in ${GRASP_PYTHON:-} python3 /usr/bin/python3; do
+  if "$candidate" -c 'import matplotlib' >/dev/null 2>&1; then python=$candidate; break; fi
+done
+[ -n "$python" ] || fail "no python3 with matplotlib (Debian: python3-matplotlib) for the report"
+
+started=$SECONDS
+"$GRASP" reproduce --config "$TMP/small.yaml" --jobs "$(nproc)" --progress none --out "$TMP/one" \
+  >"$TMP/one.out" 2>"$TMP/one.err" || { fail "one-machine run failed:"; cat "$TMP/one.err"; exit 1; }
+echo "ok   one-machine grasp reproduce: $(wc -l <"$TMP/one/trials.jsonl") trials in $((SECONDS - started)) s"
+
+started=$SECONDS
+submitted=$(cd "$SOURCE_DIR" && GRASP_BIN="$GRASP" GRASP_PYTHON="$python" GRASP_CPUS_PER_TASK=1 \
+  GRASP_TIME_LIMIT=00:30:00 experiments/slurm/reproduce_array.sh 3 "$TMP/array" \
+  --config "$TMP/small.yaml" 2>&1) || { fail "reproduce_array.sh failed: $submitted"; exit 1; }
+echo "ok   $submitted"
+slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not finish"
+echo "ok   queue drained in $((SECONDS - started)) s"
+expect_completed 8  # the 4 smoke jobs, 3 shards, the merge
+echo "     jobs: $(slurm_cluster_jobs | awk '{printf "%s%s %s %s", sep, $1, $2, $3; sep="; "}')"
+
+if cmp -s "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"; then
+  echo "ok   merged trials.jsonl of 3 shards identical to the one-machine run's ($(wc -l <"$TMP/one/trials.jsonl") lines)"
+else
+  fail "merged trials.jsonl differs from the one-machine run's"
+  cmp "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"
+  for f in "$TMP"/array/slurm/*.out; do echo "--- $f"; tail -5 "$f"; done
+fi
+for f in summary.json report/report.html report/fig4_iterations.png; do
+  [ -s "$TMP/array/$f" ] && echo "ok   merge job wrote $f" || fail "merge job did not write $f"
+done
+
+# How often the training stages ran: every shard has its own exploration and experience log.
+for stage in exploration experience; do
+  one=$(wc -l <"$TMP/one/$stage.log.jsonl")
+  per_shard=$(for i in 0 1 2; do wc -l <"$TMP/array/shards/$i/$stage.log.jsonl" 2>/dev/null || echo 0; done | paste -sd+)
+  echo "note $stage: one-machine run $one trials; shards 0+1+2 ran $per_shard (each shard repeats the stage)"
+done
+echo "note prototypes + training ran in $(ls "$TMP"/array/shards/*/stability_model.json 2>/dev/null | wc -l) shards"
+
+if (( FAILURES > 0 )); then
+  echo "$FAILURES failures"
+  exit 1
+fi
+echo "all cluster checks passed"
