@@ -13,8 +13,8 @@ prints one line per problem:
 - "script error: ...": an uncaught exception, or an error on the console;
 - "broken link: HREF (status)": a local link whose target the server does not have;
 - "figure cut off: SRC (...)": a figure (an <img> inside .figs) with ink within kEdgeBandPx of
-  its border, i.e. drawn content running off the image; make_report.py's layout keeps every
-  artist 1.08 font sizes (15 px) from the edge;
+  its border, i.e. drawn content running off the image (or crammed against its edge);
+  make_report.py's layout keeps every artist 1.08 font sizes (15 px) from the edge;
 - with --sheets N: "sheets: ..." unless the page shows exactly N snapshot sheets (.sheets figure,
   captioned with a trial key) and the trials table links each shown trial to its sheet.
 

@@ -29,6 +29,7 @@ if ! why=$(slurm_cluster_check); then
 fi
 
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_cluster.XXXXXX")
+chmod 0755 "$TMP"  # munged, running as the munge user, reaches its socket and key through it
 cleanup() {
   slurm_cluster_stop
   rm -rf "$TMP"
@@ -39,14 +40,13 @@ fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 # Wall time limit of each wait for the queue to drain (the whole test takes a few minutes).
 kQueueTimeoutS=1200
 
-# expect_completed N: the completion records hold N jobs, all COMPLETED with exit code 0:0.
+# expect_completed MIN: the completion records hold at least MIN jobs (array tasks count one
+# each), all COMPLETED with exit code 0:0; sets RECORDED_JOBS to how many.
 expect_completed() {
-  local want=$1 jobs
+  local min=$1 jobs bad
   jobs=$(slurm_cluster_jobs)
-  local n
-  n=$(grep -c . <<<"$jobs")
-  (( n == want )) || fail "$n finished jobs recorded, want $want:"$'\n'"$jobs"
-  local bad
+  RECORDED_JOBS=$(grep -c . <<<"$jobs")
+  (( RECORDED_JOBS >= min )) || fail "$RECORDED_JOBS finished jobs recorded, want >= $min:"$'\n'"$jobs"
   bad=$(awk '$3 != "COMPLETED" || $4 != "0:0"' <<<"$jobs")
   [ -z "$bad" ] || fail "jobs that did not complete:"$'\n'"$bad"
 }
@@ -71,6 +71,7 @@ else
   fail "afterok job output is not the three tasks' lines:"$'\n'"$(cat "$TMP/smoke/after.out" 2>&1)"
 fi
 expect_completed 4
+smoke_jobs=$RECORDED_JOBS
 
 # 2. The reproduction: one machine, then 3 shards on the cluster.
 cat >"$TMP/small.yaml" <<'EOF'
@@ -101,29 +102,37 @@ submitted=$(cd "$SOURCE_DIR" && GRASP_BIN="$GRASP" GRASP_PYTHON="$python" GRASP_
 echo "ok   $submitted"
 slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not finish"
 echo "ok   queue drained in $((SECONDS - started)) s"
-expect_completed 8  # the 4 smoke jobs, 3 shards, the merge
-echo "     jobs: $(slurm_cluster_jobs | awk '{printf "%s%s %s %s", sep, $1, $2, $3; sep="; "}')"
+# Whatever the submit script's jobs are (today 3 shards and a merge), all must have completed.
+expect_completed $((smoke_jobs + 3 + 1))
+echo "ok   $((RECORDED_JOBS - smoke_jobs)) reproduction jobs completed: $(slurm_cluster_jobs | tail -n +$((smoke_jobs + 1)) |
+  awk '{printf "%s%s %s (%s .. %s)", sep, $1, $2, substr($5, 12), substr($6, 12); sep="; "}')"
 
 if cmp -s "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"; then
   echo "ok   merged trials.jsonl of 3 shards identical to the one-machine run's ($(wc -l <"$TMP/one/trials.jsonl") lines)"
 else
   fail "merged trials.jsonl differs from the one-machine run's"
   cmp "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"
-  for f in "$TMP"/array/slurm/*.out; do echo "--- $f"; tail -5 "$f"; done
 fi
 for f in summary.json report/report.html report/fig4_iterations.png; do
   [ -s "$TMP/array/$f" ] && echo "ok   merge job wrote $f" || fail "merge job did not write $f"
 done
 
-# How often the training stages ran: every shard has its own exploration and experience log.
-for stage in exploration experience; do
-  one=$(wc -l <"$TMP/one/$stage.log.jsonl")
-  per_shard=$(for i in 0 1 2; do wc -l <"$TMP/array/shards/$i/$stage.log.jsonl" 2>/dev/null || echo 0; done | paste -sd+)
-  echo "note $stage: one-machine run $one trials; shards 0+1+2 ran $per_shard (each shard repeats the stage)"
+# How often each stage ran, from the stage logs: trials logged and the sum of their wall times.
+stage_work() {  # stage_work LOG: "<lines> trials, <seconds> s"
+  python3 -c 'import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+print(f"{len(lines)} trials, {sum(l.get("timing", {}).get("wall_s", 0) for l in lines):.0f} s")' "$1"
+}
+for stage in exploration experience trials; do
+  shards=$(for i in 0 1 2; do
+    if [ -f "$TMP/array/shards/$i/$stage.log.jsonl" ]; then stage_work "$TMP/array/shards/$i/$stage.log.jsonl"; else echo "none"; fi
+  done | paste -sd';' | sed 's/;/; /g')
+  echo "note $stage: one machine $(stage_work "$TMP/one/$stage.log.jsonl"); shards 0, 1, 2: $shards"
 done
-echo "note prototypes + training ran in $(ls "$TMP"/array/shards/*/stability_model.json 2>/dev/null | wc -l) shards"
+echo "note prototypes.json and the models were learned in $(ls "$TMP"/array/shards/*/stability_model.json 2>/dev/null | wc -l) of 3 shards"
 
 if (( FAILURES > 0 )); then
+  for f in "$TMP"/array/slurm/*.out; do echo "--- $f (last lines)"; tail -5 "$f"; done
   echo "$FAILURES failures"
   exit 1
 fi

@@ -58,10 +58,11 @@ _slurm_cluster_wait_for() {
   done
 }
 
-# slurm_cluster_start DIR: writes the configuration into DIR (created if needed), starts munged,
-# slurmctld and slurmd, and waits until the node is idle. Exports SLURM_CONF (for the clients,
-# and through sbatch --export to the jobs) and SLURM_CLUSTER_DIR. On failure prints the daemons'
-# logs and returns 1 (call slurm_cluster_stop to clean up).
+# slurm_cluster_start DIR: writes the configuration into DIR (created if needed; the folders above
+# it must be searchable by the munge user), starts munged, slurmctld and slurmd, and waits until
+# the node is idle. Exports SLURM_CONF (for the clients, and through sbatch --export to the jobs)
+# and SLURM_CLUSTER_DIR. On failure prints the daemons' logs and returns 1 (call
+# slurm_cluster_stop to clean up).
 slurm_cluster_start() {
   local dir=${1:?usage: slurm_cluster_start DIR}
   mkdir -p "$dir"
@@ -71,6 +72,11 @@ slurm_cluster_start() {
   # munged checks the whole path of its files: every folder on it searchable by all (clients
   # reach the socket through it) and writable only by its owner; the key itself is 0600.
   chmod 0755 "$dir"
+  if ! runuser -u munge -- test -x "$dir"; then
+    echo "slurm_cluster: the munge user cannot reach $dir: make the folders above it searchable" \
+         "(chmod o+x, e.g. a mktemp -d folder is 0700)" >&2
+    return 1
+  fi
   mkdir -p "$dir/munge" "$dir/state" "$dir/spool" "$dir/log" "$dir/run"
   chown munge:munge "$dir/munge"
   chmod 0755 "$dir/munge"
@@ -163,7 +169,8 @@ slurm_cluster_wait_idle() {
 }
 
 # slurm_cluster_jobs: one line per finished job (array tasks as <array job>_<task>), from the
-# completion records: "<id> <name> <state> <exit code> <run time s>", in finishing order.
+# completion records: "<id> <name> <state> <exit code> <start> <end>" (times as Slurm writes
+# them, e.g. 2026-01-31T12:00:00), in finishing order.
 slurm_cluster_jobs() {
   [ -f "$SLURM_CLUSTER_DIR/log/jobcomp.txt" ] || return 0
   awk '{
@@ -171,7 +178,7 @@ slurm_cluster_jobs() {
     id = f["JobId"]
     if (f["ArrayJobId"] != "" && f["ArrayJobId"] != "0" && f["ArrayTaskId"] != "4294967294")
       id = f["ArrayJobId"] "_" f["ArrayTaskId"]
-    print id, f["Name"], f["JobState"], f["ExitCode"], f["ElapsedSeconds"]
+    print id, f["Name"], f["JobState"], f["ExitCode"], f["StartTime"], f["EndTime"]
     delete f
   }' "$SLURM_CLUSTER_DIR/log/jobcomp.txt"
 }
