@@ -10,7 +10,8 @@
 #
 # First a control page proves that the checker finds what it is there to find: an image that
 # does not exist, a script that throws, and Fig. 4 as it was drawn before its title was fitted
-# (the title runs off the right edge). The check must fail on it, naming all three.
+# (the title runs off the right edge). The check must fail on it, naming all three. And
+# make_report.py's own guard must refuse to save that figure, while its fit_title makes it fit.
 #
 # Usage: bash tests/browser/report_browser.sh path/to/grasp   (from the source tree; ctest does
 # this). Skipped (exit 77) only when Chromium is not installed (Debian: chromium; `./dev setup`
@@ -69,6 +70,35 @@ for problem in "image did not load: missing.png" "script error: ReferenceError: 
 done
 (( FAILURES == 0 )) && echo "ok   control page: the check finds the missing image, the script error and the cut-off title"
 (( FAILURES == 0 )) || cat "$TMP/control.out"
+
+# make_report.py's own guard: save() refuses that figure, and fit_title() makes it fit.
+"$python" - "$SOURCE_DIR/experiments/report" "$TMP/control" >"$TMP/guard.out" 2>&1 <<'EOF'
+import os, sys
+sys.path.insert(0, sys.argv[1])
+import make_report
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+title = "Fig. 4: iterations needed (predicted-unstable initial grasps)"
+fig, ax = plt.subplots(figsize=(5, 3.2))
+ax.set_title(title)
+fig.tight_layout()
+try:
+    make_report.save(fig, os.path.join(sys.argv[2], "refused.png"))
+    sys.exit("save() wrote a figure whose title runs off its edge")
+except make_report.LayoutError as e:
+    print(f"refused: {e}")
+fig, ax = plt.subplots(figsize=(5, 3.2))
+make_report.fit_title(fig, ax, title)
+make_report.save(fig, os.path.join(sys.argv[2], "fitted.png"))
+print(f"fitted: {ax.get_title()!r}")
+EOF
+if grep -qF "refused: refused.png: content does not fit the 500 x 320 px figure: 'Fig. 4" "$TMP/guard.out" &&
+   grep -q "^fitted: " "$TMP/guard.out"; then
+  echo "ok   make_report.py refuses the cut-off title at save time, and fit_title makes it fit"
+else
+  fail "make_report.py's layout guard:"$'\n'"$(cat "$TMP/guard.out")"
+fi
 
 # 2. The report of a real small run.
 cat >"$TMP/small.yaml" <<'EOF'

@@ -121,7 +121,8 @@ done
 stage_work() {  # stage_work LOG: "<lines> trials, <seconds> s"
   python3 -c 'import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
-print(f"{len(lines)} trials, {sum(l.get("timing", {}).get("wall_s", 0) for l in lines):.0f} s")' "$1"
+seconds = sum(l.get("timing", {}).get("wall_s", 0) for l in lines)
+print("%d trials, %.0f s" % (len(lines), seconds))' "$1"
 }
 for stage in exploration experience trials; do
   shards=$(for i in 0 1 2; do

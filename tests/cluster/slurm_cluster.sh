@@ -30,7 +30,7 @@ slurm_cluster_check() {
   fi
   local missing=() tool
   for tool in "${_slurm_cluster_tools[@]}"; do
-    command -v "$tool" >/dev/null 2>&1 || [ -x "/usr/sbin/$tool" ] || missing+=("$tool")
+    command -v "$tool" >/dev/null 2>&1 || missing+=("$tool")
   done
   if [ ${#missing[@]} -gt 0 ]; then
     echo "slurm_cluster: missing ${missing[*]} (Debian: slurm-wlm munge; ./dev setup installs them)"
