@@ -104,8 +104,8 @@ slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not
 echo "ok   queue drained in $((SECONDS - started)) s"
 # Whatever the submit script's jobs are (today 3 shards and a merge), all must have completed.
 expect_completed $((smoke_jobs + 3 + 1))
-echo "ok   $((RECORDED_JOBS - smoke_jobs)) reproduction jobs completed: $(slurm_cluster_jobs | tail -n +$((smoke_jobs + 1)) |
-  awk '{printf "%s%s %s (%s .. %s)", sep, $1, $2, substr($5, 12), substr($6, 12); sep="; "}')"
+echo "     $((RECORDED_JOBS - smoke_jobs)) reproduction jobs recorded: $(slurm_cluster_jobs | tail -n +$((smoke_jobs + 1)) |
+  awk '{printf "%s%s %s %s (%s .. %s)", sep, $1, $2, $3, substr($5, 12), substr($6, 12); sep="; "}')"
 
 if cmp -s "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"; then
   echo "ok   merged trials.jsonl of 3 shards identical to the one-machine run's ($(wc -l <"$TMP/one/trials.jsonl") lines)"

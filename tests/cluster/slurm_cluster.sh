@@ -121,7 +121,8 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SlurmdParameters=config_overrides
 # The main scheduling loop every second (default 60 s) so that a job whose dependency is met
-# starts at once; a job whose dependency can never be met is cancelled instead of pending.
+# starts at once; a job whose dependency can never be met is cancelled (slowly: the waits below
+# do not wait for it).
 SchedulerType=sched/backfill
 SchedulerParameters=kill_invalid_depend,sched_interval=1,bf_interval=1
 # Accounting without a database: one line per finished job or array task.
@@ -153,15 +154,21 @@ EOF
   }
 }
 
-# slurm_cluster_wait_idle SECONDS: waits until no job is pending or running; 1 on timeout (the
-# queue is printed).
+# slurm_cluster_wait_idle SECONDS: waits until no job is pending or running. Returns 1, printing
+# the queue, on timeout or as soon as every job left waits on a dependency that can never be met
+# (a job it needed failed; kill_invalid_depend cancels those only slowly).
 slurm_cluster_wait_idle() {
   local seconds=${1:?usage: slurm_cluster_wait_idle SECONDS}
-  local deadline=$((SECONDS + seconds))
-  while [ -n "$(squeue -h -o %i)" ]; do
+  local deadline=$((SECONDS + seconds)) queue
+  while queue=$(squeue -h -o '%i %j %T %r') && [ -n "$queue" ]; do
+    if ! grep -qv ' DependencyNeverSatisfied$' <<<"$queue"; then
+      echo "slurm_cluster: the jobs left can never start (a job they depend on failed):" >&2
+      echo "$queue" >&2
+      return 1
+    fi
     if (( SECONDS >= deadline )); then
       echo "slurm_cluster: jobs still queued after ${seconds} s:" >&2
-      squeue -o '%i %j %T %r' >&2
+      echo "$queue" >&2
       return 1
     fi
     sleep 1
