@@ -1,5 +1,6 @@
 # Tests mirror the source tree: tests/grasp/<area>/*_test.cc (label unit, libgrasp only) and
 # tests/sim/<area>/*_test.cc (label sim), tests/experiments/*_test.cc (label unit). One executable per area. Benchmarks in benchmarks/.
+# Shell-driven: tests/cli (sim), tests/browser (browser), tests/cluster (cluster), tests/regression.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
