@@ -8,18 +8,14 @@
 #include "grasp/common/random.h"
 #include "trial_functions.h"
 #include "trial_snapshots.h"
+#include "trial_steps.h"
 
 namespace grasp::cli {
 namespace {
 
-bool ClosedOnObject(const sim::GraspOutcome& outcome) {
-  return outcome.status == sim::GraspStatus::kStable;
-}
-
-// Every branch ends the same way: a grasp whose hand does not touch the object is a failure
-// ("no_contact") without a lift, any other is lifted and judged (docs/protocol.md).
+// The outcome name of a branch that ends with `last_grasp` (trial_steps.h).
 std::string LiftOutcome(sim::GraspScene& scene, const sim::GraspOutcome& last_grasp) {
-  return OutcomeName(ClosedOnObject(last_grasp) ? scene.Lift() : last_grasp);
+  return OutcomeName(LiftIfHeld(scene, last_grasp));
 }
 
 double Estimate(const StabilityEstimator& classifier, const TactileReading& reading) {
@@ -145,10 +141,7 @@ nlohmann::json OracleBranch(const PipelineContext& ctx, const sim::ObjectModel& 
 
 nlohmann::json NoPlanLine(nlohmann::json line, const GraspPlan& plan) {
   // Failing to plan fails both branches: the trial counts, it is not excluded.
-  line["plan_status"] = std::string(ToString(plan.status));
-  line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
-                              {"object_points", plan.num_object_points},
-                              {"score", plan.score}};
+  AddPlanStatus(plan, line);
   line["prototype"] = -1;
   line["initial"] = {{"p", 0.0}, {"closed", false}};
   line["without"] = {{"outcome", "no_grasp_planned"}};
@@ -165,11 +158,7 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
                            const TrialKey& key, const std::filesystem::path& snapshot_dir) {
   const std::uint64_t seed = StageSeed(ctx, "test", key);
   const sim::ObjectModel model = ctx.library->Load(key.object);
-  nlohmann::json line = {{"key", key.key},
-                         {"object", key.object},
-                         {"seed_index", key.seed_index},
-                         {"seed", seed},
-                         {"status", "ok"}};
+  nlohmann::json line = TrialLineHeader(key, seed);
   sim::GraspScene scene(ctx.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = method.planner.PlanInScene(ObserveScene(ctx, scene), plan_rng);

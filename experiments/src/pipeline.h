@@ -14,73 +14,20 @@
 /// Every stage writes its result into the output folder and is skipped when the result exists,
 /// so a rerun resumes; the batch stages resume trial by trial from their logs.
 
-#include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "batch_runner.h"
-#include "grasp/adaption/action_set.h"
 #include "grasp/adaption/naive_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
-#include "grasp/common/error.h"
-#include "grasp/perception/scene_perception.h"
-#include "grasp/planner/grasp_planner.h"
-#include "grasp/planner/hand_geometry.h"
+#include "grasp/planner/prototype_dictionary.h"
 #include "grasp/stability/prototype_stability_model.h"
-#include "grasp_sim/objects/object_library.h"
-#include "grasp_sim/scene/grasp_scene.h"
-#include "reproduce_config.h"
+#include "pipeline_context.h"
 
 namespace grasp::cli {
-
-/// The planner's model of the hand (hand_geometry.h), measured from the hand's description at
-/// its open preshape. The planner's frame has its origin on the palm's face; the simulator's H
-/// on the palm's centre: PlannerToHandFrame converts.
-HandGeometry PlannerHandGeometry(const sim::HandDescription& hand);
-/// Distance from the palm centre (sim H origin) to the palm face along z_H [m].
-double PalmFaceOffset(const sim::HandDescription& hand);
-/// X_WH of the simulator's hand frame for a planner pose X_WH_planner.
-Eigen::Isometry3d PlannerToHandFrame(const Eigen::Isometry3d& X_WH_planner, double palm_face_m);
-
-/// Everything a stage needs; immutable once built, shared by the worker threads.
-struct PipelineContext {
-  ReproduceConfig config;
-  sim::SceneAssets assets;
-  std::unique_ptr<sim::ObjectLibrary> library;
-  HandGeometry planner_hand;
-  double palm_face_m = 0.0;
-  PerceptionSettings perception;
-  ActionSet actions;
-  std::filesystem::path out_dir;
-  std::string config_hash;  ///< of every config file that shapes the results
-  BatchOptions batch;       ///< jobs, shard and progress from the command line
-
-  std::vector<std::string> training_objects;
-  std::vector<std::string> test_objects;
-};
-
-/// Loads configs, assets, the object library and the object sets. `ycb_dir` empty means the
-/// flag was not given (GRASP_YCB_DIR is then used, else stand-ins).
-PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
-                                    const std::filesystem::path& config_file, bool quick,
-                                    const std::optional<std::filesystem::path>& ycb_dir,
-                                    const std::filesystem::path& out_dir,
-                                    const BatchOptions& batch);
-
-/// The assets folder: GRASP_ASSETS_DIR, else the first "assets" holding configs/reproduce.yaml
-/// walking up from the working directory, then from the program's folder. Throws InputError.
-std::filesystem::path FindAssetsDir();
-
-/// The planner's settings in the reproduction: the library's defaults, except that the best fit
-/// is taken whatever its score (a grasp on a poor fit is still a grasp; refusing to grasp fails
-/// the trial in both branches, so a robot would rather try).
-GraspPlannerSettings PlannerSettings();
 
 /// The trained method: what a robot would carry from its experience.
 struct MethodModels {
@@ -110,30 +57,5 @@ std::filesystem::path SnapshotDir(const PipelineContext& ctx, const std::string&
 /// Returns the number of replayed lines that differ from trials.jsonl (0: the snapshots show
 /// exactly the trials that were counted).
 int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count);
-
-/// Runs one batch stage into <out>/<name>.log.jsonl (resumable) and <out>/<name>.jsonl
-/// (canonical); `sharded` applies the command line's --shard (test trials only). Returns the
-/// canonical lines of the selected keys.
-std::vector<nlohmann::json> RunStage(const PipelineContext& ctx, const std::string& name,
-                                     const std::vector<TrialKey>& keys, const TrialFunction& trial,
-                                     bool sharded);
-
-/// Calls `use`, which reads the canonical lines of stage `name`: on a resumed run they come back
-/// from <out>/<name>.jsonl, which may have been edited by hand, so a line without the fields its
-/// stage writes (or holds one of the wrong type) is an InputError naming that file rather than an
-/// internal error.
-template <typename Use>
-decltype(auto) ReadingStageLines(const PipelineContext& ctx, const std::string& name, Use&& use) {
-  try {
-    return use();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError((ctx.out_dir / (name + ".jsonl")).string() +
-                     ": a line is not as its stage writes it (" + e.what() +
-                     "); delete the file and its .log.jsonl to rerun the stage");
-  }
-}
-
-/// JSON of a pose as {"p": [...], "q": [...]} (grasp::PoseToJson), re-exported for lines.
-nlohmann::json PoseJson(const Eigen::Isometry3d& X);
 
 }  // namespace grasp::cli

@@ -26,7 +26,7 @@
 #include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/tactile/tactile_image_io.h"
 #include "mesh_object_flags.h"
-#include "pipeline.h"
+#include "pipeline_context.h"
 #include "trial_snapshots.h"
 
 namespace grasp::cli {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// One trial of each batch stage (pipeline.h). Each is deterministic per key and thread-safe:
-/// it builds its own GraspScenes from the key's seed and touches only immutable shared state.
+/// One trial of each batch stage (pipeline.h); the steps they share are in trial_steps.h. Each
+/// is deterministic per key and thread-safe: it builds its own GraspScenes from the key's seed
+/// and touches only immutable shared state.
 
 #include <cstdint>
 #include <filesystem>
@@ -15,16 +16,9 @@
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/stability/prototype_stability_model.h"
-#include "pipeline.h"
+#include "pipeline_context.h"
 
 namespace grasp::cli {
-
-/// Seed of a trial of `stage` ("explore", "experience", "test") on `key`.
-std::uint64_t StageSeed(const PipelineContext& ctx, const std::string& stage, const TrialKey& key);
-
-/// The segmented view of a scene: render with the seed's camera stream, then PerceiveScene with
-/// Rng(DeriveSeed(seed, "perception", 0)). Deterministic per seed.
-PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene);
 
 /// Stage 1: candidate grasps from the single view, each executed from the identical state (a
 /// fresh scene of the same seed) and lifted. Line: {"grasps": [{"X_WH", "opening_m", "outcome"}]}
@@ -51,8 +45,5 @@ struct TestMethod {
 /// branch B's lift. The returned line is the same with or without snapshots.
 nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
                            const TrialKey& key, const std::filesystem::path& snapshot_dir = {});
-
-/// "stable", "slipped", ... of a grasp outcome in the summary's vocabulary.
-std::string OutcomeName(const sim::GraspOutcome& outcome);
 
 }  // namespace grasp::cli

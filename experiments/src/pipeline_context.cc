@@ -1,19 +1,16 @@
-#include "pipeline.h"
+// The pipeline's shared context: configs, assets, object sets, the config hash, and the batch
+// stage runner (pipeline_context.h).
+#include "pipeline_context.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <sstream>
 
-#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
-#include "grasp/planner/prototype_learner.h"
-#include "grasp/stats/classification_metrics.h"
 #include "grasp_sim/objects/object_set.h"
 #include "grasp_sim/objects/ycb_manifest.h"
 #include "summary.h"
-#include "trial_functions.h"
 
 namespace grasp::cli {
 
@@ -151,48 +148,6 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   hash << std::hex << HashString(all);
   ctx.config_hash = hash.str();
   return ctx;
-}
-
-PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
-  const auto path = ctx.out_dir / "prototypes.json";
-  if (std::filesystem::exists(path)) return PrototypeDictionary::Load(path);
-  const auto lines = RunStage(
-      ctx, "exploration", MakeTrialKeys(ctx.training_objects, ctx.config.exploration_placements),
-      [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, false);
-  // The learner needs the cloud each successful grasp saw: re-observe the same seed (the image
-  // is deterministic per seed, so this is the view the grasp was planned on).
-  PrototypeLearner learner(ctx.planner_hand);
-  int stable = 0, tried = 0;
-  ReadingStageLines(ctx, "exploration", [&] {
-    for (const nlohmann::json& line : lines) {
-      if (line.at("status") != "ok") continue;
-      std::optional<PerceivedScene> view;
-      for (const nlohmann::json& g : line.at("grasps")) {
-        ++tried;
-        if (g.at("outcome") != "stable") continue;
-        ++stable;
-        if (!view) {
-          const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
-          sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
-          view = ObserveScene(ctx, scene);
-        }
-        (void)learner.AddExample(view->objects_W, PoseFromJson(g.at("X_WH")),
-                                 g.at("opening_m").get<double>());
-      }
-    }
-  });
-  std::fprintf(stderr, "grasp: exploration: %d of %d grasps stable, %d prototype examples\n",
-               stable, tried, learner.num_examples());
-  if (learner.num_examples() < ctx.config.num_prototypes) {
-    throw InputError("exploration gave " + std::to_string(learner.num_examples()) +
-                     " successful grasps with a shape, fewer than prototypes.count = " +
-                     std::to_string(ctx.config.num_prototypes) +
-                     ": raise training.exploration_grasps or the number of training objects");
-  }
-  Rng rng(DeriveSeed(ctx.config.base_seed, "prototypes", 0));
-  PrototypeDictionary dictionary = learner.Learn(ctx.config.num_prototypes, rng).dictionary;
-  dictionary.Save(path);
-  return dictionary;
 }
 
 }  // namespace grasp::cli

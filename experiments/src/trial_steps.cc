@@ -1,0 +1,43 @@
+#include "trial_steps.h"
+
+#include "grasp/common/random.h"
+
+namespace grasp::cli {
+
+std::uint64_t StageSeed(const PipelineContext& ctx, const std::string& stage, const TrialKey& key) {
+  return DeriveSeed(ctx.config.base_seed, stage + "/" + key.object,
+                    static_cast<std::uint64_t>(key.seed_index));
+}
+
+PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene) {
+  const DepthImage image = scene.Observe();
+  Rng rng(DeriveSeed(scene.seed(), "perception", 0));
+  return PerceiveScene(image, ctx.perception, rng);
+}
+
+nlohmann::json TrialLineHeader(const TrialKey& key, std::uint64_t seed) {
+  return {{"key", key.key},
+          {"object", key.object},
+          {"seed_index", key.seed_index},
+          {"seed", seed},
+          {"status", "ok"}};
+}
+
+void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line) {
+  line["plan_status"] = std::string(ToString(plan.status));
+  line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
+                              {"object_points", plan.num_object_points},
+                              {"score", plan.score}};
+}
+
+bool ClosedOnObject(const sim::GraspOutcome& closing) {
+  return closing.status == sim::GraspStatus::kStable;
+}
+
+sim::GraspOutcome LiftIfHeld(sim::GraspScene& scene, const sim::GraspOutcome& closing) {
+  return ClosedOnObject(closing) ? scene.Lift() : closing;
+}
+
+std::string OutcomeName(const sim::GraspOutcome& outcome) { return sim::ToString(outcome.status); }
+
+}  // namespace grasp::cli

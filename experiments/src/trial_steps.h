@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// The steps every stage's trial shares (exploration, experience and paired test trials): the
+/// trial's seed, the single view, the line header, the planner's diagnostics, and the lift that
+/// ends a branch.
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "batch_runner.h"
+#include "grasp/perception/scene_perception.h"
+#include "grasp/planner/grasp_planner.h"
+#include "grasp_sim/scene/grasp_scene.h"
+#include "pipeline_context.h"
+
+namespace grasp::cli {
+
+/// Seed of a trial of `stage` ("explore", "experience", "test") on `key`.
+std::uint64_t StageSeed(const PipelineContext& ctx, const std::string& stage, const TrialKey& key);
+
+/// The segmented view of a scene: render with the seed's camera stream, then PerceiveScene with
+/// Rng(DeriveSeed(seed, "perception", 0)). Deterministic per seed.
+PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene);
+
+/// The first fields of every stage's line: key, object, seed_index, seed and status "ok".
+nlohmann::json TrialLineHeader(const TrialKey& key, std::uint64_t seed);
+
+/// Writes the planner's status into `line`: "plan_status" (ToString of the plan's status) and
+/// "plan_diagnostics" {candidates, object_points, score}.
+void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line);
+
+/// True when the closing (a grasp or an action) ended with the hand on the object.
+bool ClosedOnObject(const sim::GraspOutcome& closing);
+
+/// Every branch ends the same way: a closing that touched the object is lifted and judged
+/// (docs/protocol.md); any other keeps its own outcome (no contact, a simulation fault) without
+/// a lift. Returns the branch's outcome.
+sim::GraspOutcome LiftIfHeld(sim::GraspScene& scene, const sim::GraspOutcome& closing);
+
+/// "stable", "slipped", ... of a grasp outcome in the summary's vocabulary.
+std::string OutcomeName(const sim::GraspOutcome& outcome);
+
+}  // namespace grasp::cli
