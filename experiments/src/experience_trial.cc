@@ -25,19 +25,19 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
 
   const sim::GraspAttempt initial = first.Grasp(X_WH, ctx.planner_hand.max_opening_m);
   line["x0"] = initial.reading;
-  line["label0"] = OutcomeName(LiftIfHeld(first, initial.outcome));
+  line["label0"] = sim::ToString(LiftIfHeld(first, initial.closing));
 
   // From the identical state: the same grasp, then one random corrective action.
   Rng action_rng(DeriveSeed(seed, "action", 0));
   const int a = static_cast<int>(action_rng.UniformInt(ctx.actions.size()));
   sim::GraspScene second(ctx.assets, model, seed);
   const sim::GraspAttempt again = second.Grasp(X_WH, ctx.planner_hand.max_opening_m);
-  line["closed0"] = ClosedOnObject(initial.outcome);
-  if (!ClosedOnObject(again.outcome)) return line;
+  line["closed0"] = initial.closing.touching();
+  if (!again.closing.touching()) return line;
   const sim::GraspAttempt moved = second.ExecuteAction(ctx.actions[a].p_H);
   line["action"] = ctx.actions[a].name;
   line["x1"] = moved.reading;
-  line["label1"] = OutcomeName(LiftIfHeld(second, moved.outcome));
+  line["label1"] = sim::ToString(LiftIfHeld(second, moved.closing));
   return line;
 }
 

@@ -32,10 +32,10 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
     const auto& c = candidates[i];
     const sim::GraspAttempt attempt =
         scene.Grasp(PlannerToHandFrame(c.X_WH, ctx.palm_face_m), ctx.planner_hand.max_opening_m);
-    const sim::GraspOutcome outcome = LiftIfHeld(scene, attempt.outcome);
+    const sim::GraspStatus outcome = LiftIfHeld(scene, attempt.closing);
     grasps.push_back({{"X_WH", PoseJson(c.X_WH)},
                       {"opening_m", c.opening_m},
-                      {"outcome", OutcomeName(outcome)}});
+                      {"outcome", sim::ToString(outcome)}});
   }
   line["grasps"] = std::move(grasps);
   return line;

@@ -14,8 +14,8 @@ namespace grasp::cli {
 namespace {
 
 // The outcome name of a branch that ends with `last_grasp` (trial_steps.h).
-std::string LiftOutcome(sim::GraspScene& scene, const sim::GraspOutcome& last_grasp) {
-  return OutcomeName(LiftIfHeld(scene, last_grasp));
+std::string LiftOutcome(sim::GraspScene& scene, const sim::ClosingResult& last_grasp) {
+  return sim::ToString(LiftIfHeld(scene, last_grasp));
 }
 
 double Estimate(const StabilityEstimator& classifier, const TactileReading& reading) {
@@ -90,7 +90,7 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   if (snapshots != nullptr) {
     snapshots->Take(scene, "final", "with: final grasp", &last.reading, result.final_p);
   }
-  const std::string outcome = LiftOutcome(scene, last.outcome);
+  const std::string outcome = LiftOutcome(scene, last.closing);
   if (snapshots != nullptr) snapshots->Take(scene, "with_lift", "with: lift " + outcome, nullptr);
   nlohmann::json branch = {
       {"outcome", outcome},
@@ -118,7 +118,7 @@ nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator
     p = Estimate(classifier, attempt.reading);
     ++iterations;
   }
-  return {{"outcome", LiftOutcome(scene, attempt.outcome)},
+  return {{"outcome", LiftOutcome(scene, attempt.closing)},
           {"num_iterations", iterations},
           {"final_p", p}};
 }
@@ -132,7 +132,7 @@ nlohmann::json OracleBranch(const PipelineContext& ctx, const sim::ObjectModel& 
     sim::GraspScene scene(ctx.assets, model, seed);
     scene.Grasp(start.X_WH, start.opening_m);
     const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
-    const std::string outcome = LiftOutcome(scene, moved.outcome);
+    const std::string outcome = LiftOutcome(scene, moved.closing);
     any = any || outcome == "stable";
     tried[action.name] = outcome;
   }
@@ -179,13 +179,13 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   const double p0 = Estimate(classifier, initial.reading);
   TrialSnapshots snapshots(snapshot_dir, key.object, /*columns=*/4);
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
-  const std::string without = LiftOutcome(scene, initial.outcome);
+  const std::string without = LiftOutcome(scene, initial.closing);
   snapshots.Take(scene, "without_lift", "without: lift " + without, nullptr);
   line["prototype"] = plan.prototype_id;
   line["plan"] = {
       {"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)}, {"opening_m", plan.preshape_opening_m}};
   line["initial"] = {{"p", p0},
-                     {"closed", ClosedOnObject(initial.outcome)},
+                     {"closed", initial.closing.touching()},
                      {"pad_sums", {initial.reading.PadSum(0), initial.reading.PadSum(1)}}};
   line["without"] = {{"outcome", without}};
   if (p0 > ctx.config.adaption.stable_threshold) {

@@ -196,22 +196,27 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   line["X_WH_commanded"] = PoseToJson(attempt.X_WH_commanded);
   line["preshape_rad"] = assets.ActuatorForOpening(grasp.opening_m);
   line["reading"] = ReadingSummary(attempt.reading);
-  line["stalled"] = attempt.outcome.stalled;
-  line["contact_links"] = attempt.outcome.contact_links_at_reading;
+  line["stalled"] = attempt.closing.stalled;
+  line["contact_links"] = attempt.closing.contact_links_at_reading;
   if (!o.dump_tactile.empty()) DumpTactile(o.dump_tactile, attempt.reading);
-  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.outcome.status),
+  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.closing.status),
                  &attempt.reading);
-  nlohmann::json phases = PhasesJson(attempt.outcome.phases);
-  sim::GraspOutcome outcome = attempt.outcome;
-  if (attempt.outcome.status == sim::GraspStatus::kStable) {
-    line["timing"]["lift_s"] = Seconds([&] { outcome = scene.Lift(); });
-    for (const auto& p : PhasesJson(outcome.phases)) phases.push_back(p);
-    snapshots.Take(scene, "lift", "lift: " + sim::ToString(outcome.status), nullptr);
+  nlohmann::json phases = PhasesJson(attempt.closing.phases);
+  if (attempt.closing.touching()) {
+    sim::LiftResult lift;
+    line["timing"]["lift_s"] = Seconds([&] { lift = scene.Lift(); });
+    for (const auto& p : PhasesJson(lift.phases)) phases.push_back(p);
+    snapshots.Take(scene, "lift", "lift: " + sim::ToString(lift.status), nullptr);
+    line["status"] = sim::ToString(lift.status);
+    line["sim_status"] = sim::ToString(lift.sim_status);
+    line["displacement_in_hand_m"] = lift.displacement_m;
+    line["rotation_in_hand_rad"] = lift.rotation_rad;
+  } else {
+    line["status"] = sim::ToString(attempt.closing.UnliftedOutcome());
+    line["sim_status"] = sim::ToString(attempt.closing.sim_status);
+    line["displacement_in_hand_m"] = 0.0;
+    line["rotation_in_hand_rad"] = 0.0;
   }
-  line["status"] = sim::ToString(outcome.status);
-  line["sim_status"] = sim::ToString(outcome.sim_status);
-  line["displacement_in_hand_m"] = outcome.displacement_m;
-  line["rotation_in_hand_rad"] = outcome.rotation_rad;
   line["timing"]["phases"] = phases;
 }
 

@@ -30,14 +30,8 @@ void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line) {
                               {"score", plan.score}};
 }
 
-bool ClosedOnObject(const sim::GraspOutcome& closing) {
-  return closing.status == sim::GraspStatus::kStable;
+sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing) {
+  return closing.touching() ? scene.Lift().status : closing.UnliftedOutcome();
 }
-
-sim::GraspOutcome LiftIfHeld(sim::GraspScene& scene, const sim::GraspOutcome& closing) {
-  return ClosedOnObject(closing) ? scene.Lift() : closing;
-}
-
-std::string OutcomeName(const sim::GraspOutcome& outcome) { return sim::ToString(outcome.status); }
 
 }  // namespace grasp::cli

@@ -31,15 +31,9 @@ nlohmann::json TrialLineHeader(const TrialKey& key, std::uint64_t seed);
 /// "plan_diagnostics" {candidates, object_points, score}.
 void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line);
 
-/// True when the closing (a grasp or an action) ended with the hand on the object.
-bool ClosedOnObject(const sim::GraspOutcome& closing);
-
-/// Every branch ends the same way: a closing that touched the object is lifted and judged
+/// Every branch ends the same way: a closing that touches the object is lifted and judged
 /// (docs/protocol.md); any other keeps its own outcome (no contact, a simulation fault) without
 /// a lift. Returns the branch's outcome.
-sim::GraspOutcome LiftIfHeld(sim::GraspScene& scene, const sim::GraspOutcome& closing);
-
-/// "stable", "slipped", ... of a grasp outcome in the summary's vocabulary.
-std::string OutcomeName(const sim::GraspOutcome& outcome);
+sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing);
 
 }  // namespace grasp::cli

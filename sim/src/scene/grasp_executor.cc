@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -20,6 +21,24 @@ std::string ToString(GraspStatus status) {
     case GraspStatus::kSimFault: return "sim_fault";
   }
   return "unknown";
+}
+
+std::string ToString(ClosingStatus status) {
+  switch (status) {
+    case ClosingStatus::kTouching: return "touching";
+    case ClosingStatus::kNoContact: return "no_contact";
+    case ClosingStatus::kSimFault: return "sim_fault";
+  }
+  return "unknown";
+}
+
+GraspStatus ClosingResult::UnliftedOutcome() const {
+  switch (status) {
+    case ClosingStatus::kNoContact: return GraspStatus::kNoContact;
+    case ClosingStatus::kSimFault: return GraspStatus::kSimFault;
+    case ClosingStatus::kTouching: break;
+  }
+  throw std::logic_error("ClosingResult::UnliftedOutcome: a touching closing must be lifted");
 }
 
 Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
@@ -124,7 +143,15 @@ SimStatus GraspExecutor::Shake() {
   return SimStatus::kOk;
 }
 
-SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
+namespace {
+
+void MarkFault(ClosingResult& result) { result.status = ClosingStatus::kSimFault; }
+void MarkFault(LiftResult& result) { result.status = GraspStatus::kSimFault; }
+
+}  // namespace
+
+template <typename Result>
+SimStatus GraspExecutor::Timed(const std::string& name, Result& outcome,
                                const std::function<SimStatus()>& phase) {
   const long steps0 = world_.num_steps();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -134,7 +161,7 @@ SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
                             static_cast<double>(world_.num_steps() - steps0) * world_.time_step_s(),
                             wall.count()});
   if (status != SimStatus::kOk) {
-    outcome.status = GraspStatus::kSimFault;
+    MarkFault(outcome);
     outcome.sim_status = status;
   }
   return status;
@@ -161,18 +188,18 @@ bool GraspExecutor::HeldBetweenFingers() const {
   return fingers.size() >= 2;
 }
 
-GraspOutcome GraspExecutor::FinishReach(GraspOutcome outcome) {
+ClosingResult GraspExecutor::FinishReach(ClosingResult outcome) {
   outcome.contact_links_at_reading =
       hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
-  outcome.status =
-      outcome.contact_links_at_reading.empty() ? GraspStatus::kNoContact : GraspStatus::kStable;
+  outcome.status = outcome.contact_links_at_reading.empty() ? ClosingStatus::kNoContact
+                                                            : ClosingStatus::kTouching;
   X_HO_reading_ = ObjectInHand();
-  outcome.X_HO_reading = outcome.X_HO_final = X_HO_reading_;
+  outcome.X_HO_reading = X_HO_reading_;
   return outcome;
 }
 
-GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad) {
-  GraspOutcome out;
+ClosingResult GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad) {
+  ClosingResult out;
   const double preshape_s = config_.preshape_time_s;
   auto place = [&] {
     hand_.CommandPosition(preshape_rad);
@@ -189,8 +216,8 @@ GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double pr
   return FinishReach(std::move(out));
 }
 
-GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_rad) {
-  GraspOutcome out;
+ClosingResult GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_rad) {
+  ClosingResult out;
   auto open = [&] {
     hand_.CommandPosition(preshape_rad);
     return Hold(config_.preshape_time_s);
@@ -206,8 +233,8 @@ GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_ra
   return FinishReach(std::move(out));
 }
 
-GraspOutcome GraspExecutor::LiftAndEvaluate() {
-  GraspOutcome out;
+LiftResult GraspExecutor::LiftAndEvaluate() {
+  LiftResult out;
   out.X_HO_reading = X_HO_reading_;
   Eigen::Isometry3d lifted = hand_.pose_target();
   lifted.translation().z() += config_.lift_height_m;
@@ -233,17 +260,14 @@ GraspOutcome GraspExecutor::LiftAndEvaluate() {
   return out;
 }
 
-GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
-                                const ReadingHook& hook) {
-  GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad);
-  if (reach.status != GraspStatus::kStable) return reach;
+GraspTrialResult GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                    const ReadingHook& hook) {
+  GraspTrialResult trial;
+  trial.closing = Grasp(X_WH_grasp, preshape_rad);
+  if (!trial.closing.touching()) return trial;
   if (hook) hook(world_, hand_);
-  GraspOutcome lift = LiftAndEvaluate();
-  reach.phases.insert(reach.phases.end(), lift.phases.begin(), lift.phases.end());
-  lift.phases = std::move(reach.phases);
-  lift.stalled = reach.stalled;
-  lift.contact_links_at_reading = reach.contact_links_at_reading;
-  return lift;
+  trial.lift = LiftAndEvaluate();
+  return trial;
 }
 
 }  // namespace grasp::sim

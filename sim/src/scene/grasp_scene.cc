@@ -181,16 +181,16 @@ GraspAttempt GraspScene::Grasp(const Eigen::Isometry3d& X_WH_planned, double ope
   s.preshape_rad = s.assets.ActuatorForOpening(opening_m);
   s.grasped = true;
   if (s.placement_status != SimStatus::kOk) {  // the object faulted while settling
-    attempt.outcome.status = GraspStatus::kSimFault;
-    attempt.outcome.sim_status = s.placement_status;
+    attempt.closing.status = ClosingStatus::kSimFault;
+    attempt.closing.sim_status = s.placement_status;
     attempt.reading = TactileReading::Zero(s.assets.tactile_layout());
     return attempt;
   }
   // The move from the park pose through free space is not simulated: the hand is rebuilt at
   // the pre-grasp pose, already at the preshape (docs/protocol.md).
   s.BuildHand(s.executor->PregraspPose(attempt.X_WH_commanded), s.preshape_rad);
-  attempt.outcome = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad);
-  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+  attempt.closing = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad);
+  attempt.reading = attempt.closing.status == ClosingStatus::kSimFault
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();
   return attempt;
@@ -201,15 +201,15 @@ GraspAttempt GraspScene::ExecuteAction(const Eigen::Vector3d& p_H) {
   if (!s.grasped) throw std::invalid_argument("GraspScene::ExecuteAction: called before Grasp()");
   if (!p_H.allFinite()) throw std::invalid_argument("GraspScene::ExecuteAction: p_H is not finite");
   GraspAttempt attempt;
-  attempt.outcome = s.executor->Adapt(p_H, s.preshape_rad);
+  attempt.closing = s.executor->Adapt(p_H, s.preshape_rad);
   attempt.X_WH_commanded = s.hand->pose_target();
-  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+  attempt.reading = attempt.closing.status == ClosingStatus::kSimFault
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();
   return attempt;
 }
 
-GraspOutcome GraspScene::Lift() {
+LiftResult GraspScene::Lift() {
   if (!impl_->grasped) throw std::invalid_argument("GraspScene::Lift: called before Grasp()");
   return impl_->executor->LiftAndEvaluate();
 }

@@ -47,8 +47,8 @@ Eigen::Isometry3d SettledPose(World& world, ObjectHandle object) {
 }
 
 // One whole trial (place, approach, close, settle, lift, hold, shake) of `grasp` on a fresh world.
-GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
-                          const HandDescription& description, const ScriptedGrasp& grasp) {
+GraspTrialResult RunCandidate(const ObjectModel& model, const SimConfig& config,
+                              const HandDescription& description, const ScriptedGrasp& grasp) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   SettledPose(world, object);
@@ -94,9 +94,9 @@ ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id,
     const std::vector<ScriptedGrasp> candidates = ScriptedGraspsFor(model, config, description);
     r.num_candidates = static_cast<int>(candidates.size());
     for (const ScriptedGrasp& c : candidates) {
-      const GraspOutcome out = RunCandidate(model, config, description, c);
-      r.tried.push_back(c.name + ":" + ToString(out.status));
-      if (out.status == GraspStatus::kStable) {
+      const GraspTrialResult out = RunCandidate(model, config, description, c);
+      r.tried.push_back(c.name + ":" + ToString(out.status()));
+      if (out.status() == GraspStatus::kStable) {
         r.first_stable = c.name;
         break;
       }
@@ -179,8 +179,8 @@ TEST(Acceptance, TopAndSideCandidatesLiftABox) {
   const std::vector<ScriptedGrasp> c = ScriptedGraspsFor(box, config, description);
   ASSERT_GE(c.size(), 2u);
   for (int i : {0, 1}) {  // top@0, side@0+
-    const GraspOutcome out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
-    EXPECT_EQ(ToString(out.status), "stable") << c[static_cast<size_t>(i)].name;
+    const GraspTrialResult out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
+    EXPECT_EQ(ToString(out.status()), "stable") << c[static_cast<size_t>(i)].name;
   }
 }
 

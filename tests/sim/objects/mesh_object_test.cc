@@ -186,8 +186,8 @@ Eigen::Isometry3d RimGraspPose(const ObjectModel& mug, const Eigen::Isometry3d& 
 }
 
 struct RimGraspResult {
-  GraspStatus grasp = GraspStatus::kSimFault;
-  GraspStatus lift = GraspStatus::kSimFault;
+  ClosingStatus grasp = ClosingStatus::kSimFault;
+  GraspStatus lift = GraspStatus::kSimFault;  // of the lift, or why there was none
   double pad_sum[2] = {0.0, 0.0};
   double displacement_m = 0.0;  // of the mug in the hand from the reading to the decision
 };
@@ -199,14 +199,15 @@ RimGraspResult GraspTheRim(const ObjectModel& mug, std::uint64_t seed) {
   const GraspAttempt attempt =
       scene.Grasp(RimGraspPose(mug, scene.X_WO_true(), assets.hand), kOpening_m);
   RimGraspResult r;
-  r.grasp = attempt.outcome.status;
+  r.grasp = attempt.closing.status;
   r.pad_sum[0] = attempt.reading.PadSum(0);
   r.pad_sum[1] = attempt.reading.PadSum(1);
-  r.lift = r.grasp;
-  if (r.grasp == GraspStatus::kStable) {
-    const GraspOutcome lifted = scene.Lift();
+  if (attempt.closing.touching()) {
+    const LiftResult lifted = scene.Lift();
     r.lift = lifted.status;
     r.displacement_m = lifted.displacement_m;
+  } else {
+    r.lift = attempt.closing.UnliftedOutcome();
   }
   return r;
 }

@@ -29,7 +29,7 @@ struct Scene {
                                   description.actuator.open_position_rad);
     executor = std::make_unique<GraspExecutor>(world, *hand, object, config.executor);
   }
-  GraspOutcome Run() {
+  GraspTrialResult Run() {
     return executor->Run(X_WH_grasp, hand->description().actuator.open_position_rad);
   }
 
@@ -47,18 +47,20 @@ Eigen::Isometry3d Shift(double x, double y, double z) {
 
 TEST(GraspExecutor, CentredGraspLiftsABox) {
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
-  const GraspOutcome out = scene.Run();
-  EXPECT_EQ(ToString(out.status), "stable");
-  EXPECT_TRUE(out.stalled);
-  EXPECT_EQ(out.contact_links_at_reading.size(), 2u);
-  EXPECT_LT(out.displacement_m, scene.config.executor.success_max_displacement_m);
+  const GraspTrialResult out = scene.Run();
+  EXPECT_EQ(ToString(out.status()), "stable");
+  EXPECT_TRUE(out.closing.stalled);
+  EXPECT_EQ(out.closing.contact_links_at_reading.size(), 2u);
+  ASSERT_TRUE(out.lift.has_value());
+  EXPECT_LT(out.lift->displacement_m, scene.config.executor.success_max_displacement_m);
   // The object really went up with the hand: 15 cm lift, less the slip allowed.
   const double lifted = scene.world.object_pose(scene.object).translation().z() - 0.05;
   EXPECT_GT(lifted,
             scene.config.executor.lift_height_m - scene.config.executor.success_max_displacement_m);
-  ASSERT_EQ(out.phases.size(), 7u);
-  EXPECT_EQ(out.phases[0].name, "place");
-  EXPECT_EQ(out.phases[6].name, "shake");
+  ASSERT_EQ(out.closing.phases.size(), 4u);
+  EXPECT_EQ(out.closing.phases[0].name, "place");
+  ASSERT_EQ(out.lift->phases.size(), 3u);
+  EXPECT_EQ(out.lift->phases[2].name, "shake");
 }
 
 TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeFails) {
@@ -68,18 +70,35 @@ TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeFails) {
   // the box's top edge.
   constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, -kBackOffM));
-  const GraspOutcome out = scene.Run();
-  EXPECT_TRUE(out.status == GraspStatus::kDropped || out.status == GraspStatus::kSlipped)
-      << ToString(out.status);
-  EXPECT_FALSE(out.contact_links_at_reading.empty());  // it did catch the edge
+  const GraspTrialResult out = scene.Run();
+  EXPECT_TRUE(out.status() == GraspStatus::kDropped || out.status() == GraspStatus::kSlipped)
+      << ToString(out.status());
+  EXPECT_FALSE(out.closing.contact_links_at_reading.empty());  // it did catch the edge
 }
 
 TEST(GraspExecutor, GraspOnEmptyAirReportsNoContact) {
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.25, 0));
-  const GraspOutcome out = scene.Run();
-  EXPECT_EQ(out.status, GraspStatus::kNoContact);
-  EXPECT_TRUE(out.contact_links_at_reading.empty());
-  EXPECT_EQ(out.phases.size(), 4u);  // stops at the reading point
+  const GraspTrialResult out = scene.Run();
+  EXPECT_EQ(out.status(), GraspStatus::kNoContact);
+  EXPECT_EQ(out.closing.status, ClosingStatus::kNoContact);
+  EXPECT_FALSE(out.lift.has_value());  // nothing to lift
+  EXPECT_TRUE(out.closing.contact_links_at_reading.empty());
+  EXPECT_EQ(out.closing.phases.size(), 4u);  // stops at the reading point
+}
+
+TEST(GraspExecutor, ClosingAndLiftResultsKeepTheirOwnVocabularies) {
+  EXPECT_EQ(ToString(ClosingStatus::kTouching), "touching");
+  EXPECT_EQ(ToString(ClosingStatus::kNoContact), "no_contact");
+  ClosingResult closing;
+  closing.status = ClosingStatus::kNoContact;
+  EXPECT_EQ(closing.UnliftedOutcome(), GraspStatus::kNoContact);
+  closing.status = ClosingStatus::kSimFault;
+  EXPECT_EQ(closing.UnliftedOutcome(), GraspStatus::kSimFault);
+  closing.status = ClosingStatus::kTouching;  // only the lift test can tell this one's outcome
+  EXPECT_THROW((void)closing.UnliftedOutcome(), std::logic_error);
+  GraspTrialResult trial{closing, LiftResult{}};
+  trial.lift->status = GraspStatus::kSlipped;
+  EXPECT_EQ(trial.status(), GraspStatus::kSlipped);
 }
 
 // Object pose and hand joints every step of a whole trial plus an adaption action.
@@ -107,10 +126,10 @@ TEST(GraspExecutor, SameCommandsGiveABitIdenticalTrajectory) {
 
 TEST(GraspExecutor, AdaptionTranslatesTheHandInItsOwnFrame) {
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8));
-  ASSERT_EQ(scene.executor->Grasp(scene.X_WH_grasp, 0.0).status, GraspStatus::kStable);
+  ASSERT_EQ(scene.executor->Grasp(scene.X_WH_grasp, 0.0).status, ClosingStatus::kTouching);
   const Eigen::Isometry3d X_HO_before = scene.executor->ObjectInHand();
-  const GraspOutcome out = scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
-  EXPECT_EQ(out.status, GraspStatus::kStable);
+  const ClosingResult out = scene.executor->Adapt(Eigen::Vector3d(0, 0.008, 0), 0.0);
+  EXPECT_EQ(out.status, ClosingStatus::kTouching);
   EXPECT_TRUE(out.stalled);
   const Eigen::Vector3d moved = out.X_HO_reading.translation() - X_HO_before.translation();
   constexpr double kRegraspSlopM = 0.002;  // the object shifts a little when released and regrasped

@@ -76,7 +76,7 @@ TEST(GraspScene, ObserveSeesTheObjectAndTheTable) {
 TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
   GraspScene scene(Assets(), Box(), 5);
   const GraspAttempt attempt = TopDownGrasp(scene, Box(), kBoxOpeningM);
-  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable) << ToString(attempt.outcome.status);
+  ASSERT_EQ(attempt.closing.status, ClosingStatus::kTouching) << ToString(attempt.closing.status);
   const TactileReading& r = attempt.reading;
   const TactileLayout layout = Assets().tactile_layout();
   ASSERT_EQ(r.pads.size(), 2u);
@@ -99,8 +99,8 @@ TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
 
 TEST(GraspScene, LiftOfACentredTopDownGraspIsStable) {
   GraspScene scene(Assets(), Box(), 5);
-  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
-  const GraspOutcome lift = scene.Lift();
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).closing.status, ClosingStatus::kTouching);
+  const LiftResult lift = scene.Lift();
   EXPECT_EQ(ToString(lift.status), "stable");
   // The object went up with the hand: 15 cm, less the 2 cm slip the success rule allows.
   EXPECT_GT(scene.X_WO_true().translation().z() - scene.X_WO_initial().translation().z(),
@@ -109,11 +109,11 @@ TEST(GraspScene, LiftOfACentredTopDownGraspIsStable) {
 
 TEST(GraspScene, ExecuteActionMovesTheHandByTheOffset) {
   GraspScene scene(Assets(), Box(), 5);
-  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).closing.status, ClosingStatus::kTouching);
   const Eigen::Isometry3d X_WH_before = scene.X_WH();
   const Eigen::Vector3d p_H(0.0, 0.008, -0.011);  // 8 mm along y_H, 11 mm back along z_H
   const GraspAttempt action = scene.ExecuteAction(p_H);
-  EXPECT_EQ(action.outcome.status, GraspStatus::kStable);
+  EXPECT_EQ(action.closing.status, ClosingStatus::kTouching);
   const Eigen::Vector3d moved_H = X_WH_before.inverse() * scene.X_WH().translation();
   // The palm follows its force-limited motion constraint; contact forces on the closed fingers
   // leave it within about a millimetre of the target.
@@ -135,7 +135,7 @@ TEST(GraspScene, SameSeedGivesIdenticalReadingsAndOutcomes) {
     EXPECT_TRUE(ga.reading.X_HP[k].matrix() == gb.reading.X_HP[k].matrix());
   }
   EXPECT_TRUE(ga.reading.proprioception == gb.reading.proprioception);
-  const GraspOutcome la = a.Lift(), lb = b.Lift();
+  const LiftResult la = a.Lift(), lb = b.Lift();
   EXPECT_EQ(la.status, lb.status);
   EXPECT_EQ(la.displacement_m, lb.displacement_m);
   EXPECT_TRUE(la.X_HO_final.matrix() == lb.X_HO_final.matrix());
@@ -198,7 +198,7 @@ TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   EXPECT_GT(scene.X_WO_initial().linear()(2, 2), kUprightCos);
   // The scripted top-down grasp closes across the box's 6 cm depth, opened to 10 cm.
   const GraspAttempt attempt = TopDownGrasp(scene, box, 0.1);
-  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable);
+  ASSERT_EQ(attempt.closing.status, ClosingStatus::kTouching);
   EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
 }
 

@@ -17,6 +17,7 @@
 /// bit-identical trajectory. Wall times are recorded but never feed back into the simulation.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,17 +31,27 @@
 
 namespace grasp::sim {
 
-/// Outcome of a grasp trial.
+/// Outcome of a grasp trial: the lift test's verdict, or why nothing was lifted.
 enum class GraspStatus {
   kStable,     ///< held through lift, hold and shake, moved < success_max_displacement_m in H
   kSlipped,    ///< still between the fingers but moved too far relative to the hand
   kDropped,    ///< no longer between the fingers
-  kNoContact,  ///< the closed fingers touched nothing (a grasp on empty air)
+  kNoContact,  ///< the closed fingers touched nothing (a grasp on empty air): nothing lifted
   kSimFault,   ///< the simulation faulted (NaN, explosion, tunnelling): never count the trial
 };
 
 /// "stable", "slipped", "dropped", "no_contact", "sim_fault".
 std::string ToString(GraspStatus status);
+
+/// How closing the hand (a grasp or an adaption action) ended.
+enum class ClosingStatus {
+  kTouching,   ///< the hand touches the object at the reading point: the grasp can be lifted
+  kNoContact,  ///< the closed fingers touched nothing
+  kSimFault,   ///< the simulation faulted
+};
+
+/// "touching", "no_contact", "sim_fault".
+std::string ToString(ClosingStatus status);
 
 /// Simulated and wall-clock duration of one phase.
 struct PhaseTiming {
@@ -49,17 +60,41 @@ struct PhaseTiming {
   double wall_time_s = 0.0;
 };
 
-/// What a grasp (or an adaption action) produced.
-struct GraspOutcome {
-  GraspStatus status = GraspStatus::kSimFault;
+/// What placing (or opening and translating) and closing the hand produced: Grasp(), Adapt().
+/// The hand ends at the reading point.
+struct ClosingResult {
+  ClosingStatus status = ClosingStatus::kSimFault;
   SimStatus sim_status = SimStatus::kOk;  ///< the fault when status == kSimFault
   std::vector<PhaseTiming> phases;
   bool stalled = false;                       ///< closing ended in a stall (not a timeout/limit)
   std::vector<int> contact_links_at_reading;  ///< hand links touching the object at the reading
   Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
+
+  /// True when the hand touches the object (kTouching): the grasp can be lifted.
+  bool touching() const { return status == ClosingStatus::kTouching; }
+  /// The trial's outcome when this closing is not lifted: kNoContact or kSimFault. Throws
+  /// std::logic_error for a touching closing, whose outcome only the lift test can tell.
+  GraspStatus UnliftedOutcome() const;
+};
+
+/// What the lift test produced: LiftAndEvaluate().
+struct LiftResult {
+  GraspStatus status = GraspStatus::kSimFault;  ///< kStable, kSlipped, kDropped or kSimFault
+  SimStatus sim_status = SimStatus::kOk;        ///< the fault when status == kSimFault
+  std::vector<PhaseTiming> phases;
+  Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
   Eigen::Isometry3d X_HO_final = Eigen::Isometry3d::Identity();    ///< object in H at the decision
   double displacement_m = 0.0;  ///< |p_HO_final - p_HO_reading| [m]
   double rotation_rad = 0.0;    ///< rotation of the object in H since the reading [rad]
+};
+
+/// One whole trial (GraspExecutor::Run): the closing and, when it touched the object, the lift.
+struct GraspTrialResult {
+  ClosingResult closing;
+  std::optional<LiftResult> lift;  ///< absent when the closing did not touch the object
+
+  /// The lift's status, else the closing's UnliftedOutcome().
+  GraspStatus status() const { return lift ? lift->status : closing.UnliftedOutcome(); }
 };
 
 /// The default grasp of `model` resting at `X_WO`: top down (z_H = -z_W), x_H along the object's
@@ -80,17 +115,16 @@ class GraspExecutor {
   /// The pre-grasp pose of `X_WH_grasp`: backed off by pregrasp_distance_m along -z_H.
   Eigen::Isometry3d PregraspPose(const Eigen::Isometry3d& X_WH_grasp) const;
 
-  /// Place, approach, close, settle: the hand ends at the reading point. Returns kStable as
-  /// "grasp in place" when the object is touched, else kNoContact or kSimFault.
-  GraspOutcome Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad);
+  /// Place, approach, close, settle: the hand ends at the reading point.
+  ClosingResult Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad);
   /// The adaption action from the current grasp: open to `preshape_rad`, translate by `p_H`
-  /// (in the current hand frame H), close, settle. Same status convention as Grasp().
-  GraspOutcome Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
+  /// (in the current hand frame H), close, settle.
+  ClosingResult Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
   /// Lift, hold, shake and decide, from the reading point of the last Grasp()/Adapt().
-  GraspOutcome LiftAndEvaluate();
-  /// Grasp(), the hook, then LiftAndEvaluate(): one whole trial with all phases.
-  GraspOutcome Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
-                   const ReadingHook& hook = {});
+  LiftResult LiftAndEvaluate();
+  /// Grasp(), then, if it touches the object, the hook and LiftAndEvaluate(): one whole trial.
+  GraspTrialResult Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                       const ReadingHook& hook = {});
 
   // Phase primitives (each steps the world; returns the first fault or kOk).
   /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`.
@@ -106,9 +140,9 @@ class GraspExecutor {
   bool HeldBetweenFingers() const;
 
  private:
-  SimStatus Timed(const std::string& name, GraspOutcome& outcome,
-                  const std::function<SimStatus()>& phase);
-  GraspOutcome FinishReach(GraspOutcome outcome);
+  template <typename Result>
+  SimStatus Timed(const std::string& name, Result& result, const std::function<SimStatus()>& phase);
+  ClosingResult FinishReach(ClosingResult result);
   SimStatus Shake();
   int FingerOf(int hand_link) const;
 

@@ -36,7 +36,7 @@ namespace grasp::sim {
 
 /// The result of placing the hand and closing it (a grasp or an adaption action).
 struct GraspAttempt {
-  GraspOutcome outcome;    ///< kStable here means "closed on the object"
+  ClosingResult closing;   ///< touching() when the hand closed on the object
   TactileReading reading;  ///< the reading at the reading point
   Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();  ///< with calibration error
 };
@@ -64,7 +64,7 @@ class GraspScene {
   GraspAttempt ExecuteAction(const Eigen::Vector3d& p_H);
 
   /// Lift 15 cm, hold, shake, decide (from the current reading point).
-  GraspOutcome Lift();
+  LiftResult Lift();
 
   /// A fresh tactile + proprioceptive reading of the current state (next tactile stream).
   TactileReading Read();
