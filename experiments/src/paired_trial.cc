@@ -5,6 +5,7 @@
 
 #include "grasp/adaption/grasp_adapter.h"
 #include "grasp/adaption/prediction_metrics.h"
+#include "grasp/adaption/random_action_chooser.h"
 #include "grasp/common/random.h"
 #include "trial_functions.h"
 #include "trial_snapshots.h"
@@ -102,25 +103,26 @@ nlohmann::json AdaptBranch(const PipelineContext& ctx, const TestMethod& method,
   return branch;
 }
 
-// Baseline: a uniformly random action each iteration, with the same stop rules on the estimate.
-nlohmann::json RandomBranch(const PipelineContext& ctx, const StabilityEstimator& classifier,
-                            const sim::ObjectModel& model, std::uint64_t seed, const Start& start) {
+// Baseline: a uniformly random action each iteration (RandomActionChooser), with the adapter's
+// stop rules on the estimate.
+nlohmann::json RandomBranch(const PipelineContext& ctx, const TestMethod& method,
+                            const StabilityEstimator& classifier, const sim::ObjectModel& model,
+                            std::uint64_t seed, const Start& start) {
   sim::GraspScene scene(ctx.assets, model, seed);
   sim::GraspAttempt attempt = scene.Grasp(start.X_WH, start.opening_m);
-  Rng rng(DeriveSeed(seed, "random-actions", 0));
-  const auto& s = ctx.config.adaption;
-  int iterations = 0;
-  double p = Estimate(classifier, attempt.reading);
-  while (p <= s.stable_threshold && attempt.reading.AnyPadInContact(s.contact_threshold) &&
-         iterations < s.max_iterations) {
-    const Action& action = ctx.actions[static_cast<int>(rng.UniformInt(ctx.actions.size()))];
-    attempt = scene.ExecuteAction(action.p_H);
-    p = Estimate(classifier, attempt.reading);
-    ++iterations;
-  }
+  const GraspAdapter adapter(ctx.actions, method.predictor, classifier, ctx.config.adaption);
+  const ChooseAction random =
+      RandomActionChooser(ctx.actions.size(), DeriveSeed(seed, "random-actions", 0));
+  const AdaptionResult result = adapter.Run(
+      attempt.reading,
+      [&](const Action& action) {
+        attempt = scene.ExecuteAction(action.p_H);
+        return attempt.reading;
+      },
+      random);
   return {{"outcome", LiftOutcome(scene, attempt.closing)},
-          {"num_iterations", iterations},
-          {"final_p", p}};
+          {"num_iterations", result.num_iterations()},
+          {"final_p", result.final_p}};
 }
 
 // Upper bound that costs real grasps: try every action physically from the identical state.
@@ -203,7 +205,7 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   snapshots.WriteSheet();
   if (ctx.config.baselines) {
     line["baselines"] = {
-        {"random", RandomBranch(ctx, classifier, model, seed, start)},
+        {"random", RandomBranch(ctx, method, classifier, model, seed, start)},
         {"naive", AdaptBranch(ctx, method, classifier, method.naive, false, model, seed, start)},
         {"oracle", OracleBranch(ctx, model, seed, start, without == "stable")}};
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -75,8 +76,28 @@ AdaptionDecision GraspAdapter::Decide(const TactileReading& current, Rng& rng) c
   return decision;
 }
 
+ActionChoice GraspAdapter::ChooseBestPredicted(const TactileReading& current, double p,
+                                               int n) const {
+  Rng rng(DeriveSeed(settings_.seed, "adaption", static_cast<std::uint64_t>(n)));
+  AdaptionDecision decision = Decide(current, rng);
+  ActionChoice choice;
+  if (decision.best_p > p) {
+    choice.action_index = decision.best;
+    choice.predicted_p = decision.best_p;
+  }
+  choice.predicted_p_all = std::move(decision.predicted_p);
+  return choice;
+}
+
 AdaptionResult GraspAdapter::Run(const TactileReading& initial,
                                  const ExecuteAction& execute) const {
+  return Run(initial, execute, [this](const TactileReading& current, double p, int n) {
+    return ChooseBestPredicted(current, p, n);
+  });
+}
+
+AdaptionResult GraspAdapter::Run(const TactileReading& initial, const ExecuteAction& execute,
+                                 const ChooseAction& choose) const {
   AdaptionResult result;
   result.seed = settings_.seed;
   TactileReading reading = initial;
@@ -96,20 +117,24 @@ AdaptionResult GraspAdapter::Run(const TactileReading& initial,
       result.stop = AdaptionStop::kIterationCap;
       break;
     }
-    Rng rng(DeriveSeed(settings_.seed, "adaption", static_cast<std::uint64_t>(n)));
-    const AdaptionDecision decision = Decide(reading, rng);
-    if (!(decision.best_p > p)) {
+    ActionChoice choice = choose(reading, p, n);
+    if (choice.action_index < 0) {
       result.stop = AdaptionStop::kNoImprovingAction;
-      result.rejected_predicted_p = decision.predicted_p;
+      result.rejected_predicted_p = std::move(choice.predicted_p_all);
       break;
     }
-    const Action& action = actions_[decision.best];
+    if (choice.action_index >= actions_.size()) {
+      throw std::invalid_argument("GraspAdapter::Run: the chooser returned action " +
+                                  std::to_string(choice.action_index) + " of " +
+                                  std::to_string(actions_.size()));
+    }
+    const Action& action = actions_[choice.action_index];
     TactileReading next = execute(action);
     CheckReadingLayout(next, predictor_.layout(),
                        "GraspAdapter::Run: reading after '" + action.name + "'");
     const double p_next = classifier_.ProbabilityStable(next.ToFeatureVector());
-    result.steps.push_back(
-        {p, decision.best, action, decision.best_p, p_next, decision.predicted_p});
+    result.steps.push_back({p, choice.action_index, action, choice.predicted_p, p_next,
+                            std::move(choice.predicted_p_all)});
     reading = std::move(next);
     p = p_next;
   }

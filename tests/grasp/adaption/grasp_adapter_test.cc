@@ -163,6 +163,43 @@ TEST(GraspAdapter, SameSeedGivesSameDecisions) {
   EXPECT_EQ(nlohmann::json(back).dump(), first);
 }
 
+TEST(GraspAdapter, AnotherChooserKeepsTheStopRules) {
+  const CentredContactClassifier classifier;
+  const GraspAdapter adapter(Actions(), Predictor(), classifier, Settings(3));
+  // The default chooser is eq. 5: the same run as with ChooseBestPredicted passed explicitly.
+  BlobWorld w1(0.020, 0.003, 8), w2(0.020, 0.003, 8);
+  const AdaptionResult by_default = RunInWorld(w1, classifier, Settings(3));
+  const AdaptionResult explicit_eq5 = adapter.Run(
+      w2.Read(), [&](const Action& a) { return w2.Execute(a); },
+      [&](const TactileReading& x, double p, int n) {
+        return adapter.ChooseBestPredicted(x, p, n);
+      });
+  EXPECT_EQ(nlohmann::json(explicit_eq5).dump(), nlohmann::json(by_default).dump());
+  // A chooser that declines stops the loop by rule 4 before anything is executed.
+  BlobWorld world(0.020, 0.003, 8);
+  int calls = 0;
+  const AdaptionResult declined = adapter.Run(
+      world.Read(),
+      [&](const Action& a) {
+        ++calls;
+        return world.Execute(a);
+      },
+      [](const TactileReading&, double, int) { return ActionChoice{}; });
+  EXPECT_EQ(declined.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_EQ(calls, 0);
+  // Always the first action: the iteration cap (rule 3) ends it.
+  const AdaptionResult capped = adapter.Run(
+      world.Read(), [&](const Action& a) { return world.Execute(a); },
+      [](const TactileReading&, double, int) { return ActionChoice{0}; });
+  EXPECT_EQ(capped.stop, AdaptionStop::kIterationCap);
+  EXPECT_EQ(capped.num_iterations(), 3);
+  GRASP_EXPECT_THROW_MESSAGE(
+      adapter.Run(
+          world.Read(), [&](const Action& a) { return world.Execute(a); },
+          [](const TactileReading&, double, int) { return ActionChoice{7}; }),
+      std::invalid_argument, "returned action 7 of 4");
+}
+
 TEST(GraspAdapter, BadInputIsReported) {
   const CentredContactClassifier classifier;
   GraspAdapterSettings bad = Settings();

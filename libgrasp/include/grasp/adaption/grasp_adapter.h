@@ -10,13 +10,18 @@
 ///   2. no pad has a taxel above contact_threshold (the grasp lost the object; one pad in
 ///      contact can still be corrected)                          (kLostContact),
 ///   3. max_iterations actions have been executed                 (kIterationCap),
-///   4. no action's score beats the current estimate              (kNoImprovingAction).
+///   4. the action chooser executes none: with eq. 5, no action's score beats the current
+///      estimate                                                  (kNoImprovingAction).
 /// All actions of one decision share the same standard normal draws (common random numbers), so
 /// their scores differ by the actions, not by sampling luck; the draws of decision n come from
 /// Rng(DeriveSeed(seed, "adaption", n)), so the same seed gives the same decisions.
+///
+/// The stop rules exist once, here: a baseline that chooses its actions otherwise (e.g.
+/// RandomActionChooser) passes its own ChooseAction to Run and keeps rules 1-3.
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -91,6 +96,18 @@ void to_json(nlohmann::json& j, const GraspAdapterSettings& settings);
 /// Throws InputError on an unknown key, a wrong type or a value Validate() rejects.
 void from_json(const nlohmann::json& j, GraspAdapterSettings& settings);
 
+/// What an action chooser decided at one step of the loop.
+struct ActionChoice {
+  int action_index = -1;  ///< the action to execute (index in the ActionSet); -1: none (stop 4)
+  /// The chooser's prediction of p(stable) after the action (b1, eq. 4); NaN when it makes none.
+  double predicted_p = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> predicted_p_all;  ///< every action's score (eq. 4), empty when none
+};
+
+/// Chooses the action of decision `n` (0, 1, ...) from the current reading x_n and its estimate
+/// p = p(stable | x_n). GraspAdapter::Run calls it only when stop rules 1-3 let the loop go on.
+using ChooseAction = std::function<ActionChoice(const TactileReading& current, double p, int n)>;
+
 /// Executes an action on the world (open to the preshape, translate by p_H, close) and returns
 /// the reading of the new grasp.
 using ExecuteAction = std::function<TactileReading(const Action&)>;
@@ -108,9 +125,19 @@ class GraspAdapter {
   /// Throws std::invalid_argument if `current` does not have the predictor's layout.
   AdaptionDecision Decide(const TactileReading& current, Rng& rng) const;
 
-  /// The loop from `initial`; `execute` is called once per executed action.
-  /// Throws std::invalid_argument if a reading does not have the predictor's layout.
+  /// Eq. 5 at decision `n`: the action of the best eq. 4 score (draws from
+  /// Rng(DeriveSeed(seed, "adaption", n))) if that score beats `p`, else none.
+  ActionChoice ChooseBestPredicted(const TactileReading& current, double p, int n) const;
+
+  /// The loop from `initial` with eq. 5 (ChooseBestPredicted); `execute` is called once per
+  /// executed action. Throws std::invalid_argument if a reading does not have the predictor's
+  /// layout.
   AdaptionResult Run(const TactileReading& initial, const ExecuteAction& execute) const;
+  /// The same loop and stop rules with another action chooser (a baseline): stop 4 when `choose`
+  /// returns no action. Throws std::invalid_argument as above, or if `choose` returns an index
+  /// outside the action set.
+  AdaptionResult Run(const TactileReading& initial, const ExecuteAction& execute,
+                     const ChooseAction& choose) const;
 
   const GraspAdapterSettings& settings() const { return settings_; }
 
