@@ -11,6 +11,7 @@
 #include <string>
 
 #include "batch_runner.h"
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/random.h"
 
 namespace grasp::testing {
@@ -35,10 +36,7 @@ class ScratchDir {
 
 /// The bytes of a file ("" if missing).
 inline std::string ReadBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  return text.str();
+  return std::filesystem::exists(path) ? ReadWholeFile(path) : std::string();
 }
 
 /// A deterministic trial: seeded draws from the key, plus a wall-clock timing field that must

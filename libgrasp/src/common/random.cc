@@ -70,8 +70,8 @@ Eigen::VectorXd Rng::NormalVector(int size) {
   return v;
 }
 
-std::uint64_t HashString(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+std::uint64_t HashString(std::string_view text, std::uint64_t hash) {
+  std::uint64_t h = hash;
   for (const char c : text) {
     h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ULL;

@@ -1,9 +1,9 @@
 // LoadHandDescription: the hand YAML (actuator, pads) on top of its URDF.
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "common/yaml_fields.h"
+#include "grasp/common/atomic_file.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
 
 namespace grasp::sim {
@@ -12,14 +12,6 @@ namespace {
 using internal::Field;
 using internal::FieldOr;
 using internal::PositiveField;
-
-std::string ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the URDF file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 ActuatorSpec ReadActuator(const YAML::Node& node, const HandDescription& hand,
                           const std::filesystem::path& file) {
@@ -90,7 +82,7 @@ HandDescription LoadHandDescription(const std::filesystem::path& yaml_file) {
   const YAML::Node root = internal::LoadYamlFile(yaml_file);
   const std::filesystem::path urdf =
       yaml_file.parent_path() / Field<std::string>(root, "urdf", yaml_file, "");
-  HandDescription hand = ParseHandUrdf(ReadText(urdf), urdf.string());
+  HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string());
   hand.urdf_file = urdf;
   hand.actuator = ReadActuator(root["actuator"], hand, yaml_file);
   const YAML::Node pads = root["pads"];

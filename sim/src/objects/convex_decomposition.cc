@@ -16,7 +16,9 @@
 #include <system_error>
 
 #include "common/yaml_fields.h"
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
+#include "grasp/common/random.h"
 #include "grasp_sim/objects/mass_properties.h"
 
 namespace grasp::sim {
@@ -165,14 +167,6 @@ std::vector<Eigen::Matrix3Xd> PartsFromPartition(const Eigen::Matrix3Xd& vertice
   return parts;
 }
 
-std::string FileBytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read mesh file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 [[noreturn]] void FailCacheFile(const fs::path& file, int line, const std::string& problem) {
   throw InputError(file.string() + ":" + std::to_string(line) + ": " + problem);
 }
@@ -279,14 +273,6 @@ fs::path DefaultDecompositionCacheDir() {
   return fs::temp_directory_path() / "grasp" / "decomposition";
 }
 
-std::uint64_t Fnv1a64(const std::string& bytes, std::uint64_t hash) {
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 void ValidateMesh(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles,
                   const std::string& source) {
   if (triangles.cols() == 0) throw InputError(source + ": mesh has no triangles");
@@ -340,7 +326,8 @@ DecompositionCache::DecompositionCache(DecompositionParams params)
 }
 
 fs::path DecompositionCache::CacheFileFor(const fs::path& mesh_file) const {
-  const std::uint64_t hash = Fnv1a64(params_.CanonicalText(), Fnv1a64(FileBytes(mesh_file)));
+  const std::uint64_t hash =
+      HashString(params_.CanonicalText(), HashString(ReadWholeFile(mesh_file)));
   char name[32];
   std::snprintf(name, sizeof(name), "%016llx.parts", static_cast<unsigned long long>(hash));
   return dir_ / name;

@@ -1,10 +1,9 @@
 #include "grasp_sim/scene/sim_config.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "common/yaml_fields.h"
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/random.h"
 
 namespace grasp::sim {
@@ -70,12 +69,9 @@ SimConfig LoadSimConfig(const std::filesystem::path& file) {
   SimConfig config;
   config.physics = ReadPhysics(root["physics"], file);
   config.executor = ReadExecutor(root["executor"], file);
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx",
-                static_cast<unsigned long long>(HashString(bytes.str())));
+                static_cast<unsigned long long>(HashString(ReadWholeFile(file))));
   config.hash = hex;
   return config;
 }

@@ -1,12 +1,12 @@
 #include "grasp_sim/tactile/tactile_pad_config.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 
 namespace grasp::sim {
@@ -185,11 +185,7 @@ std::vector<TactilePadConfig> ParseTactilePadConfigs(std::string_view yaml_text,
 }
 
 std::vector<TactilePadConfig> LoadTactilePadConfigs(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the hand asset file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseTactilePadConfigs(text.str(), file.string());
+  return ParseTactilePadConfigs(ReadWholeFile(file), file.string());
 }
 
 }  // namespace grasp::sim

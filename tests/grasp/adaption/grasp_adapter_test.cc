@@ -163,6 +163,13 @@ TEST(GraspAdapter, SameSeedGivesSameDecisions) {
   EXPECT_EQ(nlohmann::json(back).dump(), first);
 }
 
+// A choice of action `k` without predictions.
+ActionChoice ActionIndex(int k) {
+  ActionChoice choice;
+  choice.action_index = k;
+  return choice;
+}
+
 TEST(GraspAdapter, AnotherChooserKeepsTheStopRules) {
   const CentredContactClassifier classifier;
   const GraspAdapter adapter(Actions(), Predictor(), classifier, Settings(3));
@@ -190,14 +197,13 @@ TEST(GraspAdapter, AnotherChooserKeepsTheStopRules) {
   // Always the first action: the iteration cap (rule 3) ends it.
   const AdaptionResult capped = adapter.Run(
       world.Read(), [&](const Action& a) { return world.Execute(a); },
-      [](const TactileReading&, double, int) { return ActionChoice{0}; });
+      [](const TactileReading&, double, int) { return ActionIndex(0); });
   EXPECT_EQ(capped.stop, AdaptionStop::kIterationCap);
   EXPECT_EQ(capped.num_iterations(), 3);
-  GRASP_EXPECT_THROW_MESSAGE(
-      adapter.Run(
-          world.Read(), [&](const Action& a) { return world.Execute(a); },
-          [](const TactileReading&, double, int) { return ActionChoice{7}; }),
-      std::invalid_argument, "returned action 7 of 4");
+  GRASP_EXPECT_THROW_MESSAGE(adapter.Run(
+                                 world.Read(), [&](const Action& a) { return world.Execute(a); },
+                                 [](const TactileReading&, double, int) { return ActionIndex(7); }),
+                             std::invalid_argument, "returned action 7 of 4");
 }
 
 TEST(GraspAdapter, BadInputIsReported) {

@@ -46,5 +46,14 @@ TEST(DeriveSeed, DependsOnEveryPart) {
   EXPECT_NE(s, DeriveSeed(1, "006_mustard_bottle", 1));
 }
 
+TEST(HashString, IsFnv1a64AndChains) {
+  // Published FNV-1a 64-bit test vectors.
+  EXPECT_EQ(HashString(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(HashString("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(HashString("foobar"), 0x85944171f73967e8ULL);
+  // Continuing from a hash is hashing the concatenation.
+  EXPECT_EQ(HashString("bar", HashString("foo")), HashString("foobar"));
+}
+
 }  // namespace
 }  // namespace grasp

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp_sim/objects/object_library.h"
 #include "test_utilities/decomposition_meshes.h"
 #include "test_utilities/object_test_utilities.h"
@@ -26,13 +27,6 @@ using grasp::testing::WriteTextFile;
 int RunShell(const std::string& command, const fs::path& log) {
   const int status = std::system((command + " 2>>'" + log.string() + "'").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // <mirror>/<id>_google_16k.tgz holding <id>/google_16k/textured.{obj,mtl}: a box of n voxels.
@@ -64,7 +58,7 @@ TEST(DownloadYcb, LaysOutAMirrorTheLibraryLoads) {
                          "' 003_cracker_box 999_thing",
                      log),
             0)
-      << ReadText(log);
+      << ReadWholeFile(log);
   EXPECT_TRUE(fs::is_regular_file(out / "003_cracker_box" / "textured.obj"));
   EXPECT_FALSE(fs::exists(out / "003_cracker_box" / "nontextured.ply"));
   DecompositionParams params =
@@ -85,15 +79,15 @@ TEST(DownloadYcb, LaysOutAMirrorTheLibraryLoads) {
                          "' 003_cracker_box 999_thing",
                      log),
             0)
-      << ReadText(log);
+      << ReadWholeFile(log);
   // An id the mirror does not have: exit 1, naming the URL.
   EXPECT_EQ(
       RunShell("bash '" + script.string() + "' -u '" + url + "' -o '" + out.string() + "' 025_mug",
                log),
       1);
-  EXPECT_NE(ReadText(log).find("cannot download " + url + "/025_mug_google_16k.tgz"),
+  EXPECT_NE(ReadWholeFile(log).find("cannot download " + url + "/025_mug_google_16k.tgz"),
             std::string::npos)
-      << ReadText(log);
+      << ReadWholeFile(log);
   EXPECT_EQ(RunShell("bash '" + script.string() + "' -o '" + out.string() + "' 'bad id'", log), 2);
 }
 

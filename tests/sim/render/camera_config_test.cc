@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
 
@@ -18,12 +19,10 @@ const std::filesystem::path kConfig = "assets/configs/camera.yaml";
 
 std::filesystem::path WriteVariant(const std::string& name, const std::string& from,
                                    const std::string& to) {
-  std::ifstream in(grasp::testing::SourceDir() / kConfig);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadWholeFile(grasp::testing::SourceDir() / kConfig);
   const std::string modified =
-      std::regex_replace(text.str(), std::regex(from), to, std::regex_constants::format_first_only);
-  EXPECT_NE(modified, text.str()) << "pattern " << from << " not found";
+      std::regex_replace(text, std::regex(from), to, std::regex_constants::format_first_only);
+  EXPECT_NE(modified, text) << "pattern " << from << " not found";
   const auto file = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(file) << modified;
   return file;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
 
@@ -13,13 +14,6 @@ namespace {
 
 std::filesystem::path Temp(const std::string& name) {
   return std::filesystem::path(::testing::TempDir()) / name;
-}
-
-std::string ReadBytes(const std::filesystem::path& file) {
-  std::string bytes(std::filesystem::file_size(file), '\0');
-  std::ifstream in(file, std::ios::binary);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  return bytes;
 }
 
 TEST(PngIo, RoundTripIsExact) {
@@ -35,7 +29,7 @@ TEST(PngIo, SameImageGivesSameBytes) {
   const RgbImage image(16, 9, {0.2, 0.4, 0.6});
   WritePng(Temp("a.png"), image);
   WritePng(Temp("b.png"), image);
-  EXPECT_EQ(ReadBytes(Temp("a.png")), ReadBytes(Temp("b.png")));
+  EXPECT_EQ(ReadWholeFile(Temp("a.png")), ReadWholeFile(Temp("b.png")));
 }
 
 TEST(PngIo, MissingOrCorruptFilesAreInputErrors) {

@@ -48,7 +48,12 @@ std::uint64_t Mix64(std::uint64_t x);
 std::uint64_t DeriveSeed(std::uint64_t base_seed, std::string_view object_id,
                          std::uint64_t trial_index);
 
-/// FNV-1a 64-bit hash of a string (used for config hashes and seeds).
-std::uint64_t HashString(std::string_view text);
+/// The FNV-1a 64-bit offset basis: HashString's starting value.
+inline constexpr std::uint64_t kFnv1aOffsetBasis = 0xcbf29ce484222325ULL;
+
+/// FNV-1a 64-bit hash of `text`, continuing from `hash` (pass one call's result to the next to
+/// hash several pieces as one): the project's one hash, used for seeds, shards, config hashes
+/// and cache file names.
+std::uint64_t HashString(std::string_view text, std::uint64_t hash = kFnv1aOffsetBasis);
 
 }  // namespace grasp

@@ -72,9 +72,6 @@ void CheckObjectExtent(const Eigen::Matrix3Xd& vertices, const DecompositionPara
 /// The default cache folder (see DecompositionParams::cache_dir).
 std::filesystem::path DefaultDecompositionCacheDir();
 
-/// 64-bit FNV-1a of `bytes`, continuing from `hash`.
-std::uint64_t Fnv1a64(const std::string& bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
-
 /// Checks a mesh before it is used for an object: at least one triangle, every vertex finite,
 /// every triangle index in range.
 /// @throws InputError "<source>: ..." naming the first bad vertex or triangle.
