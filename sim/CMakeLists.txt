@@ -17,10 +17,11 @@ target_include_directories(grasp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Private headers (Bullet conversions, the GL context, table readers) sit beside their sources and
-# are included as "<area>/<name>.h" from src/.
+# are included as "<area>/<name>.h" from src/. yaml-cpp is public: grasp_sim/common/yaml_map.h,
+# the one YAML reader, is also the experiments' one.
 target_include_directories(grasp_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(grasp_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(grasp_sim
-  PUBLIC grasp::grasp PkgConfig::BULLET
-  PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG yaml-cpp Threads::Threads ${GRASP_HACD_LIBRARY})
+  PUBLIC grasp::grasp PkgConfig::BULLET yaml-cpp
+  PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG Threads::Threads ${GRASP_HACD_LIBRARY})
 grasp_set_warnings(grasp_sim)

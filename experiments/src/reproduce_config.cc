@@ -1,6 +1,6 @@
 #include "reproduce_config.h"
 
-#include <set>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -8,34 +8,12 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
+#include "grasp_sim/common/yaml_map.h"
 
 namespace grasp::cli {
 namespace {
 
-// Reads scalar `key` of `node` into `value` if present; `where` names file and block.
-template <typename T>
-void Read(const YAML::Node& node, const char* key, const std::string& where, T& value) {
-  if (!node) return;  // the block is absent: keep the defaults
-  const YAML::Node v = node[key];
-  if (!v) return;
-  try {
-    value = v.as<T>();
-  } catch (const YAML::Exception&) {
-    throw InputError(where + "." + key + ": expected a " +
-                     (std::is_same_v<T, bool> ? "boolean" : "number") + ", got '" + YAML::Dump(v) +
-                     "'");
-  }
-}
-
-void RejectUnknown(const YAML::Node& node, const std::set<std::string>& known,
-                   const std::string& where) {
-  if (!node) return;
-  if (!node.IsMap()) throw InputError(where + ": expected a mapping");
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    if (!known.count(key)) throw InputError(where + ": unknown key '" + key + "'");
-  }
-}
+using sim::YamlMap;
 
 void RequireAtLeast(int value, int lo, const std::string& where) {
   if (value < lo) {
@@ -43,41 +21,40 @@ void RequireAtLeast(int value, int lo, const std::string& where) {
   }
 }
 
-// Applies one block (the top level or `quick:`) to `c`.
-void Apply(const YAML::Node& root, const std::string& where, ReproduceConfig& c) {
-  RejectUnknown(
-      root, {"base_seed", "test", "training", "prototypes", "adaption", "actions", "quick"}, where);
-  Read(root, "base_seed", where, c.base_seed);
-  const auto test = root["test"];
-  RejectUnknown(test, {"seeds", "baselines"}, where + ".test");
-  Read(test, "seeds", where + ".test", c.test_seeds);
-  Read(test, "baselines", where + ".test", c.baselines);
-  const auto tr = root["training"];
-  const std::string wt = where + ".training";
-  RejectUnknown(tr,
-                {"ycb_objects", "procedural_objects", "exploration_placements",
-                 "exploration_grasps", "experience_placements", "holdout_every"},
-                wt);
-  Read(tr, "ycb_objects", wt, c.training_ycb_objects);
-  Read(tr, "procedural_objects", wt, c.procedural_objects);
-  Read(tr, "exploration_placements", wt, c.exploration_placements);
-  Read(tr, "exploration_grasps", wt, c.exploration_grasps);
-  Read(tr, "experience_placements", wt, c.experience_placements);
-  Read(tr, "holdout_every", wt, c.holdout_every);
-  const auto proto = root["prototypes"];
-  RejectUnknown(proto, {"count"}, where + ".prototypes");
-  Read(proto, "count", where + ".prototypes", c.num_prototypes);
-  const auto ad = root["adaption"];
-  const std::string wa = where + ".adaption";
-  RejectUnknown(ad, {"stable_threshold", "samples", "max_iterations", "contact_threshold"}, wa);
-  Read(ad, "stable_threshold", wa, c.adaption.stable_threshold);
-  Read(ad, "samples", wa, c.adaption.num_samples);
-  Read(ad, "max_iterations", wa, c.adaption.max_iterations);
-  Read(ad, "contact_threshold", wa, c.adaption.contact_threshold);
-  const auto ac = root["actions"];
-  RejectUnknown(ac, {"approach_step_m", "lateral_step_m"}, where + ".actions");
-  Read(ac, "approach_step_m", where + ".actions", c.actions.approach_step_m);
-  Read(ac, "lateral_step_m", where + ".actions", c.actions.lateral_step_m);
+// Applies one block (the top level or `quick:`) to `c`; every key is optional (the defaults are
+// ReproduceConfig's) and every unknown one an error.
+void Apply(YamlMap& m, ReproduceConfig& c) {
+  m.Read("base_seed", c.base_seed);
+  if (std::optional<YamlMap> test = m.OptionalMap("test")) {
+    test->Read("seeds", c.test_seeds);
+    test->Read("baselines", c.baselines);
+    test->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> tr = m.OptionalMap("training")) {
+    tr->Read("ycb_objects", c.training_ycb_objects);
+    tr->Read("procedural_objects", c.procedural_objects);
+    tr->Read("exploration_placements", c.exploration_placements);
+    tr->Read("exploration_grasps", c.exploration_grasps);
+    tr->Read("experience_placements", c.experience_placements);
+    tr->Read("holdout_every", c.holdout_every);
+    tr->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> proto = m.OptionalMap("prototypes")) {
+    proto->Read("count", c.num_prototypes);
+    proto->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> ad = m.OptionalMap("adaption")) {
+    ad->Read("stable_threshold", c.adaption.stable_threshold);
+    ad->Read("samples", c.adaption.num_samples);
+    ad->Read("max_iterations", c.adaption.max_iterations);
+    ad->Read("contact_threshold", c.adaption.contact_threshold);
+    ad->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> ac = m.OptionalMap("actions")) {
+    ac->Read("approach_step_m", c.actions.approach_step_m);
+    ac->Read("lateral_step_m", c.actions.lateral_step_m);
+    ac->RejectUnknownKeys();
+  }
 }
 
 void Validate(const ReproduceConfig& c, const std::string& where) {
@@ -158,23 +135,27 @@ std::string ContentForHash(const std::filesystem::path& file) {
 }
 
 ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(ReadWholeFile(file));
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": bad YAML: " + e.what());
-  }
+  YamlMap root = YamlMap::LoadFile(file);
   ReproduceConfig c;
-  const std::string where = file.filename().string();
-  Apply(root, where, c);
-  if (quick) {
-    if (!root["quick"]) throw InputError(where + ": --quick needs a 'quick:' block");
-    Apply(root["quick"], where + ".quick", c);
+  Apply(root, c);
+  // The quick block is read (and so checked) whether or not this run is a quick one.
+  std::optional<YamlMap> quick_block = root.OptionalMap("quick");
+  root.RejectUnknownKeys();
+  ReproduceConfig quick_config = c;
+  if (quick_block) {
+    Apply(*quick_block, quick_config);
+    quick_block->RejectUnknownKeys();
   }
+  if (quick) {
+    if (!quick_block) throw InputError(file.string() + ": --quick needs a 'quick:' block");
+    c = quick_config;
+  }
+  const std::string where = file.string() + (quick ? " (quick)" : "");
   Validate(c, where);
   c.source = file.string() + (quick ? " (quick)" : "");
   std::ostringstream hash;
-  hash << std::hex << HashString(CanonicalYaml(root) + (quick ? "#quick" : "#full"));
+  hash << std::hex
+       << HashString(CanonicalYaml(YAML::Load(ReadWholeFile(file))) + (quick ? "#quick" : "#full"));
   c.text_hash = hash.str();
   return c;
 }

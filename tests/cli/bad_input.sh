@@ -3,7 +3,9 @@
 # URDF, an unknown object id, a YCB directory without a manifest and a bad --mesh object (no
 # triangles, a NaN vertex, 100 m wide at its --scale, a missing file) must each give exactly one
 # error line on stderr naming the file or id, exit status 2, no crash (status < 128), and no
-# result on stdout. `grasp --help` and `grasp trial --help` must exit 0.
+# result on stdout. `grasp --help` and `grasp trial --help` must exit 0. A key that a config file
+# does not know (issue 15: every YAML file the program reads, the reproduce config's quick block
+# included) is an error of the same kind, naming the file and the key.
 #
 # Usage: bash tests/cli/bad_input.sh path/to/grasp   (from the source tree; ctest does this)
 # The missing-mesh case copies an object of the mirror in GRASP_YCB_DIR when it is set; without
@@ -135,6 +137,65 @@ expect_one_error "100 m across"
 begin mesh_missing
 run_trial "" --mesh "$TMP/mesh/no_such_mesh.obj" --mass 0.2 --seed 1
 expect_one_error "no_such_mesh.obj"
+
+# --- an unknown key in every YAML file the program reads -------------------------------------
+# A copy of assets/ with one key added (before the first line starting with ANCHOR, or at the end
+# when ANCHOR is empty); GRASP_ASSETS_DIR points the program at it.
+# unknown_key_assets NAME FILE ANCHOR LINE: makes $TMP/NAME/assets and sets KEY_FILE.
+unknown_key_assets() {
+  local name=$1 file=$2 anchor=$3 line=$4
+  rm -rf "$TMP/$name"; mkdir -p "$TMP/$name"
+  cp -r "$SOURCE_DIR/assets" "$TMP/$name/assets"
+  KEY_FILE="$TMP/$name/assets/$file"
+  if [[ -z $anchor ]]; then
+    printf '%s\n' "$line" >>"$KEY_FILE"
+  else
+    awk -v anchor="$anchor" -v line="$line" \
+      'index($0, anchor) == 1 && !done { print line; done = 1 } { print }' "$KEY_FILE" \
+      >"$KEY_FILE.new" && mv "$KEY_FILE.new" "$KEY_FILE"
+  fi
+}
+
+# run_grasp ARGS...: `grasp ARGS` without a YCB mirror, recording STATUS, OUT and ERR.
+run_grasp() {
+  env -u GRASP_YCB_DIR "$@" >"$TMP/out" 2>"$TMP/err"
+  STATUS=$?
+  OUT=$(cat "$TMP/out")
+  ERR=$(cat "$TMP/err")
+}
+
+# file|anchor|line with the unknown key|its dotted path|how the program reads the file
+while IFS='|' read -r file anchor line key how; do
+  [[ -z $file ]] && continue
+  begin "unknown_key ${file} ${key}"
+  unknown_key_assets unknown_key "$file" "$anchor" "$line"
+  copy="$TMP/unknown_key/assets"
+  case $how in
+    trial) run_grasp env GRASP_ASSETS_DIR="$copy" "$GRASP" trial --object 006_mustard_bottle --seed 1 ;;
+    trial-flags) run_grasp "$GRASP" trial --object box --seed 1 --config "$copy/configs/sim.yaml" \
+      --camera "$copy/configs/camera.yaml" --scene "$copy/configs/scene.yaml" \
+      --hand "$copy/hands/two_finger_adaptive.yaml" ;;
+    reproduce) run_grasp env GRASP_ASSETS_DIR="$copy" "$GRASP" reproduce --out "$TMP/unknown_key/out" ;;
+    reproduce-quick) run_grasp "$GRASP" reproduce --quick --config "$copy/configs/reproduce.yaml" \
+      --out "$TMP/unknown_key/out" ;;
+  esac
+  expect_one_error "$file: unknown key '$key'"
+done <<'CASES'
+configs/sim.yaml||gravity_vector: [0, 0, -9.81]|gravity_vector|trial-flags
+configs/sim.yaml|  time_step_s:|  time_stepp_s: 0.002|physics.time_stepp_s|trial-flags
+configs/camera.yaml|    fy: 525|    skew: 0.0|depth_camera.intrinsics.skew|trial-flags
+configs/scene.yaml|  x_range_m:|  z_range_m: 0.1|placement.z_range_m|trial-flags
+hands/two_finger_adaptive.yaml||fingers: 2|fingers|trial-flags
+hands/two_finger_adaptive.yaml|  closing_speed_rad_s:|  closing_sped_rad_s: 1|actuator.closing_sped_rad_s|trial-flags
+hands/two_finger_adaptive.yaml|    link: finger_0_distal|    colour: red|pads[0].colour|trial-flags
+configs/decomposition.yaml|  grid_cells:|  grid_size: 8|decomposition.grid_size|trial
+objects/materials.yaml||units: si|units|trial
+objects/test_set.yaml|    use: true|    weight_kg: 0.4|objects[0].weight_kg|reproduce
+objects/training_set.yaml|  count: 40|  seed: 1|procedural.seed|reproduce
+configs/reproduce.yaml|  stable_threshold:|  treshold: 0.6|adaption.treshold|reproduce
+configs/reproduce.yaml|    seeds: 1|    sedes: 1|quick.test.sedes|reproduce
+configs/reproduce.yaml|quick:|report: true|report|reproduce-quick
+CASES
 
 if (( FAILURES > 0 )); then
   echo "$FAILURES check(s) failed (ycb dir passed by $([[ $YCB_BY_FLAG == 1 ]] && echo --ycb-dir || echo GRASP_YCB_DIR))"

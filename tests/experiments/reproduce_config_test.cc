@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
@@ -63,6 +64,40 @@ TEST(ReproduceConfig, HashFollowsValuesNotComments) {
   EXPECT_EQ(LoadReproduceConfig(dir.path() / "same.yaml", false).text_hash, base.text_hash);
   EXPECT_NE(LoadReproduceConfig(dir.path() / "other.yaml", false).text_hash, base.text_hash);
   EXPECT_NE(LoadReproduceConfig(dir.path() / "same.yaml", true).text_hash, base.text_hash);
+}
+
+TEST(LoadReproduceConfig, AnUnknownKeyIsAnErrorNamingFileAndKey) {
+  const ScopedTempDir dir;
+  const std::string text =
+      ReadWholeFile(grasp::testing::SourceDir() / "assets/configs/reproduce.yaml");
+  struct Case {
+    std::string anchor, inserted, key;
+  };
+  // The quick block is checked on a run without --quick too.
+  for (const Case& c :
+       std::vector<Case>{{"base_seed:", "base_sed: 1\n", "base_sed"},
+                         {"  seeds:", "  seed: 1\n", "test.seed"},
+                         {"  stable_threshold:", "  treshold: 0.6\n", "adaption.treshold"},
+                         {"    seeds: 1", "    sedes: 1\n", "quick.test.sedes"},
+                         {"\nquick:", "\nreport: true", "report"}}) {
+    SCOPED_TRACE(c.key);
+    std::string variant = text;
+    const std::size_t at = variant.find(c.anchor);
+    ASSERT_NE(at, std::string::npos) << c.anchor;
+    variant.insert(at, c.inserted);
+    const auto file = dir.path() / "reproduce.yaml";
+    WriteTextFile(file, variant);
+    for (const bool quick : {false, true}) {
+      GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(file, quick), InputError,
+                                 file.string() + ": unknown key '" + c.key + "'");
+    }
+  }
+  WriteTextFile(dir.path() / "no_quick.yaml", "base_seed: 1\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(dir.path() / "no_quick.yaml", true), InputError,
+                             "no_quick.yaml: --quick needs a 'quick:' block");
+  WriteTextFile(dir.path() / "bad_value.yaml", "adaption:\n  samples: many\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(dir.path() / "bad_value.yaml", false), InputError,
+                             "bad_value.yaml: field 'adaption.samples' has a bad value 'many'");
 }
 
 }  // namespace

@@ -2,36 +2,34 @@
 #include <cmath>
 #include <sstream>
 
-#include "common/yaml_fields.h"
 #include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
 
 namespace grasp::sim {
 namespace {
 
-using internal::Field;
-using internal::FieldOr;
-using internal::PositiveField;
-
-ActuatorSpec ReadActuator(const YAML::Node& node, const HandDescription& hand,
+ActuatorSpec ReadActuator(YamlMap node, const HandDescription& hand,
                           const std::filesystem::path& file) {
   ActuatorSpec a;
-  const auto joint = Field<std::string>(node, "joint", file, "actuator");
+  const auto joint = node.Get<std::string>("joint");
   a.joint = hand.FindJoint(joint);
   if (a.joint < 0)
     throw InputError(file.string() + ": actuator.joint '" + joint + "' is not a joint of the URDF");
   if (hand.joints[static_cast<size_t>(a.joint)].mimic_leader >= 0) {
     throw InputError(file.string() + ": actuator.joint '" + joint + "' is a <mimic> follower");
   }
-  a.closing_speed_rad_s = PositiveField(node, "closing_speed_rad_s", file, "actuator");
-  a.opening_speed_rad_s = PositiveField(node, "opening_speed_rad_s", file, "actuator");
-  a.force_limit_n = PositiveField(node, "force_limit_n", file, "actuator");
-  a.lever_arm_m = PositiveField(node, "lever_arm_m", file, "actuator");
-  a.stall_speed_rad_s = PositiveField(node, "stall_speed_rad_s", file, "actuator");
-  a.stall_time_s = PositiveField(node, "stall_time_s", file, "actuator");
-  a.position_gain = PositiveField(node, "position_gain", file, "actuator");
-  a.open_position_rad = Field<double>(node, "open_position_rad", file, "actuator");
-  a.closed_position_rad = Field<double>(node, "closed_position_rad", file, "actuator");
+  a.closing_speed_rad_s = node.GetPositive("closing_speed_rad_s");
+  a.opening_speed_rad_s = node.GetPositive("opening_speed_rad_s");
+  a.force_limit_n = node.GetPositive("force_limit_n");
+  a.lever_arm_m = node.GetPositive("lever_arm_m");
+  a.stall_speed_rad_s = node.GetPositive("stall_speed_rad_s");
+  a.stall_time_s = node.GetPositive("stall_time_s");
+  a.position_gain = node.GetPositive("position_gain");
+  a.open_position_rad = node.Get<double>("open_position_rad");
+  a.closed_position_rad = node.Get<double>("closed_position_rad");
+  node.RejectUnknownKeys();
   const HandJoint& j = hand.joints[static_cast<size_t>(a.joint)];
   if (!(j.lower_rad <= a.open_position_rad && a.open_position_rad < a.closed_position_rad &&
         a.closed_position_rad <= j.upper_rad)) {
@@ -49,26 +47,16 @@ ActuatorSpec ReadActuator(const YAML::Node& node, const HandDescription& hand,
   return a;
 }
 
-Eigen::Vector3d Vec3(const YAML::Node& node, const std::string& key,
-                     const std::filesystem::path& file, const std::string& path) {
-  const auto v = Field<std::vector<double>>(node, key, file, path);
-  if (v.size() != 3)
-    throw InputError(file.string() + ": field '" + path + "." + key + "' needs 3 numbers");
-  return {v[0], v[1], v[2]};
-}
-
-PadMount ReadPad(const YAML::Node& node, const HandDescription& hand,
-                 const std::filesystem::path& file, int k) {
-  const std::string path = "pads[" + std::to_string(k) + "]";
+// The pad's mount; its other keys (the taxel layout, ...) are the tactile pad config's
+// (LoadTactilePadConfigs), which also rejects unknown ones.
+PadMount ReadPad(YamlMap node, const HandDescription& hand) {
   PadMount pad;
-  pad.name = Field<std::string>(node, "name", file, path);
-  const auto link = Field<std::string>(node, "link", file, path);
+  pad.name = node.Get<std::string>("name");
+  const auto link = node.Get<std::string>("link");
   pad.link = hand.FindLink(link);
-  if (pad.link < 0)
-    throw InputError(file.string() + ": " + path + ".link '" + link +
-                     "' is not a link of the URDF");
-  const Eigen::Vector3d rpy = Vec3(node, "origin_rpy", file, path);
-  pad.X_LP.translation() = Vec3(node, "origin_xyz", file, path);
+  if (pad.link < 0) node.Fail("link", "'" + link + "' is not a link of the URDF");
+  const Eigen::Vector3d rpy = node.GetVector3("origin_rpy");
+  pad.X_LP.translation() = node.GetVector3("origin_xyz");
   pad.X_LP.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
                        Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                        Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
@@ -79,20 +67,16 @@ PadMount ReadPad(const YAML::Node& node, const HandDescription& hand,
 }  // namespace
 
 HandDescription LoadHandDescription(const std::filesystem::path& yaml_file) {
-  const YAML::Node root = internal::LoadYamlFile(yaml_file);
-  const std::filesystem::path urdf =
-      yaml_file.parent_path() / Field<std::string>(root, "urdf", yaml_file, "");
+  YamlMap root = YamlMap::LoadFile(yaml_file);
+  const std::filesystem::path urdf = yaml_file.parent_path() / root.Get<std::string>("urdf");
   HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string());
   hand.urdf_file = urdf;
-  hand.actuator = ReadActuator(root["actuator"], hand, yaml_file);
-  const YAML::Node pads = root["pads"];
-  if (!pads || !pads.IsSequence() || pads.size() == 0)
-    throw InputError(yaml_file.string() + ": missing list 'pads'");
-  for (size_t k = 0; k < pads.size(); ++k)
-    hand.pads.push_back(ReadPad(pads[k], hand, yaml_file, static_cast<int>(k)));
-  hand.link_friction = FieldOr<double>(root, "link_friction", yaml_file, "", 1.0);
+  hand.actuator = ReadActuator(root.Map("actuator"), hand, yaml_file);
+  for (YamlMap pad : root.MapList("pads")) hand.pads.push_back(ReadPad(pad, hand));
+  hand.link_friction = root.GetOr<double>("link_friction", 1.0);
   if (!(hand.link_friction >= 0))
     throw InputError(yaml_file.string() + ": link_friction must be >= 0");
+  root.RejectUnknownKeys();
   return hand;
 }
 

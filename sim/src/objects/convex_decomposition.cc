@@ -15,17 +15,16 @@
 #include <sstream>
 #include <system_error>
 
-#include "common/yaml_fields.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
+#include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/objects/mass_properties.h"
 
 namespace grasp::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using internal::Field;
 
 constexpr const char* kCacheMagic = "grasp-convex-decomposition 1";
 // HACD normalises the mesh so that its longest edge is this long (hacdHACD.cpp NormalizeData).
@@ -184,25 +183,25 @@ double ParseDouble(const std::string& token, const fs::path& file, int line) {
 }  // namespace
 
 DecompositionParams DecompositionParams::Load(const fs::path& file) {
-  const YAML::Node root = internal::LoadYamlFile(file);
-  const YAML::Node node = root["decomposition"];
-  if (!node || !node.IsMap()) throw InputError(file.string() + ": missing map 'decomposition'");
-  const std::string s = "decomposition";
+  YamlMap root = YamlMap::LoadFile(file);
+  YamlMap node = root.Map("decomposition");
+  root.RejectUnknownKeys();
   DecompositionParams p;
-  p.grid_cells = Field<int>(node, "grid_cells", file, s);
-  p.max_concavity = Field<double>(node, "max_concavity", file, s);
-  p.min_parts = Field<int>(node, "min_parts", file, s);
-  p.max_parts = Field<int>(node, "max_parts", file, s);
-  p.max_hull_vertices = Field<int>(node, "max_hull_vertices", file, s);
-  p.max_part_vertices = Field<int>(node, "max_part_vertices", file, s);
-  p.compacity_weight = Field<double>(node, "compacity_weight", file, s);
-  p.volume_weight = Field<double>(node, "volume_weight", file, s);
-  p.connect_distance = Field<double>(node, "connect_distance", file, s);
-  p.add_extra_distance_points = Field<bool>(node, "add_extra_distance_points", file, s);
-  p.add_face_points = Field<bool>(node, "add_face_points", file, s);
-  p.min_extent_m = internal::PositiveField(node, "min_extent_m", file, s);
-  p.max_extent_m = internal::PositiveField(node, "max_extent_m", file, s);
-  const auto cache = internal::FieldOr<std::string>(node, "cache_dir", file, s, "");
+  p.grid_cells = node.Get<int>("grid_cells");
+  p.max_concavity = node.Get<double>("max_concavity");
+  p.min_parts = node.Get<int>("min_parts");
+  p.max_parts = node.Get<int>("max_parts");
+  p.max_hull_vertices = node.Get<int>("max_hull_vertices");
+  p.max_part_vertices = node.Get<int>("max_part_vertices");
+  p.compacity_weight = node.Get<double>("compacity_weight");
+  p.volume_weight = node.Get<double>("volume_weight");
+  p.connect_distance = node.Get<double>("connect_distance");
+  p.add_extra_distance_points = node.Get<bool>("add_extra_distance_points");
+  p.add_face_points = node.Get<bool>("add_face_points");
+  p.min_extent_m = node.GetPositive("min_extent_m");
+  p.max_extent_m = node.GetPositive("max_extent_m");
+  const auto cache = node.GetOr<std::string>("cache_dir", "");
+  node.RejectUnknownKeys();
   if (!cache.empty())
     p.cache_dir = fs::path(cache).is_absolute() ? fs::path(cache) : file.parent_path() / cache;
   p.Validate(file.string());

@@ -2,85 +2,60 @@
 
 #include <cmath>
 
-#include <yaml-cpp/yaml.h>
-
 #include "grasp/common/error.h"
+#include "grasp_sim/common/yaml_map.h"
 
 namespace grasp::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void Fail(const fs::path& file, const std::string& field, const std::string& problem) {
-  throw InputError(file.string() + ": " + field + ": " + problem);
-}
-
-double PositiveField(const YAML::Node& node, const fs::path& file, const std::string& field) {
-  if (!node || !node.IsScalar()) Fail(file, field, "missing");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(file, field, "value '" + node.Scalar() + "' is not a number");
-  }
+double PositiveDensity(YamlMap& node, const std::string& key, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
-    Fail(file, field, "value '" + node.Scalar() + "' must be > 0");
+    node.Fail(key, "= " + std::to_string(value) + " must be > 0");
   }
   return value;
 }
 
-Material ParseMaterial(const std::string& name, const YAML::Node& node, const fs::path& file) {
-  const std::string where = "materials." + name;
-  if (!node.IsMap()) Fail(file, where, "expected a mapping");
+Material ParseMaterial(const std::string& name, YamlMap node) {
   Material m;
   m.name = name;
-  m.friction = PositiveField(node["friction"], file, where + ".friction");
-  m.density_kg_m3 = PositiveField(node["density_kg_m3"], file, where + ".density_kg_m3");
-  const YAML::Node range = node["plausible_density_kg_m3"];
-  if (!range || !range.IsSequence() || range.size() != 2) {
-    Fail(file, where + ".plausible_density_kg_m3", "expected [min, max]");
-  }
-  m.min_density_kg_m3 = PositiveField(range[0], file, where + ".plausible_density_kg_m3[0]");
-  m.max_density_kg_m3 = PositiveField(range[1], file, where + ".plausible_density_kg_m3[1]");
+  m.friction = node.GetPositive("friction");
+  m.density_kg_m3 = node.GetPositive("density_kg_m3");
+  const auto range = node.Get<std::vector<double>>("plausible_density_kg_m3");
+  if (range.size() != 2) node.Fail("plausible_density_kg_m3", "must be [min, max]");
+  m.min_density_kg_m3 = PositiveDensity(node, "plausible_density_kg_m3", range[0]);
+  m.max_density_kg_m3 = PositiveDensity(node, "plausible_density_kg_m3", range[1]);
   if (m.min_density_kg_m3 > m.max_density_kg_m3 || m.density_kg_m3 < m.min_density_kg_m3 ||
       m.density_kg_m3 > m.max_density_kg_m3) {
-    Fail(file, where, "need min <= density_kg_m3 <= max in plausible_density_kg_m3");
+    node.Fail("plausible_density_kg_m3",
+              "[min, max]: need min <= density_kg_m3 <= max in plausible_density_kg_m3");
   }
+  node.RejectUnknownKeys();
   return m;
 }
 
 }  // namespace
 
 MaterialTable MaterialTable::Load(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file.string() + ": material file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": YAML error: " + e.what());
-  }
+  YamlMap root = YamlMap::LoadFile(file);
   MaterialTable table;
   table.file_ = file;
-  const YAML::Node materials = root["materials"];
-  if (!materials || !materials.IsMap()) Fail(file, "materials", "missing or not a mapping");
-  for (const auto& item : materials) {
-    const std::string name = item.first.as<std::string>();
-    table.materials_[name] = ParseMaterial(name, item.second, file);
+  YamlMap materials = root.Map("materials");
+  for (const std::string& name : materials.Keys()) {
+    table.materials_[name] = ParseMaterial(name, materials.Map(name));
   }
-  const YAML::Node def = root["default_material"];
-  if (!def || !def.IsScalar()) Fail(file, "default_material", "missing");
-  table.default_material_ = def.as<std::string>();
+  table.default_material_ = root.Get<std::string>("default_material");
   table.Get(table.default_material_);
-  const YAML::Node objects = root["objects"];
-  if (!objects || !objects.IsMap()) Fail(file, "objects", "missing or not a mapping");
-  for (const auto& item : objects) {
-    const std::string id = item.first.as<std::string>();
-    const std::string material = item.second.as<std::string>();
+  YamlMap objects = root.Map("objects");
+  for (const std::string& id : objects.Keys()) {
+    const std::string material = objects.Get<std::string>(id);
     if (table.materials_.count(material) == 0) {
-      Fail(file, "objects." + id, "unknown material '" + material + "'");
+      objects.Fail(id, "names an unknown material '" + material + "'");
     }
     table.object_materials_[id] = material;
   }
+  root.RejectUnknownKeys();
   return table;
 }
 

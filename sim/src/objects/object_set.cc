@@ -2,9 +2,8 @@
 
 #include <set>
 
-#include <yaml-cpp/yaml.h>
-
 #include "grasp/common/error.h"
+#include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/objects/procedural_objects.h"
 
 namespace grasp::sim {
@@ -12,57 +11,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void Fail(const fs::path& file, const std::string& where, const std::string& problem) {
-  throw InputError(file.string() + ": " + where + ": " + problem);
+std::string RequiredText(YamlMap& node, const std::string& key) {
+  const std::string text = node.Get<std::string>(key);
+  if (text.empty()) node.Fail(key, "is empty");
+  return text;
 }
 
-std::string RequiredText(const YAML::Node& node, const fs::path& file, const std::string& where) {
-  if (!node || !node.IsScalar() || node.Scalar().empty()) Fail(file, where, "missing or empty");
-  return node.Scalar();
-}
-
-ObjectSetEntry ParseEntry(const YAML::Node& node, const fs::path& file, std::size_t index) {
-  const std::string where = "objects[" + std::to_string(index) + "]";
-  if (!node.IsMap()) Fail(file, where, "expected a mapping with id, use, why");
+ObjectSetEntry ParseEntry(YamlMap node) {
   ObjectSetEntry entry;
-  entry.id = RequiredText(node["id"], file, where + ".id");
-  const std::string at = where + " (id '" + entry.id + "')";
-  entry.why = RequiredText(node["why"], file, at + ".why");
-  const YAML::Node use = node["use"];
-  if (use) {
-    try {
-      entry.use = use.as<bool>();
-    } catch (const YAML::Exception&) {
-      Fail(file, at + ".use", "value '" + use.Scalar() + "' is not true/false");
-    }
-  }
+  entry.id = RequiredText(node, "id");
+  entry.why = RequiredText(node, "why");
+  node.Read("use", entry.use);
+  node.RejectUnknownKeys();
   return entry;
 }
 
-void AppendProcedural(const YAML::Node& node, const fs::path& file,
-                      std::optional<int> count_override, ObjectSet* set) {
-  if (!node.IsMap()) Fail(file, "procedural", "expected a mapping with count, kinds, why");
-  int count = 0;
-  try {
-    count = node["count"].as<int>();
-  } catch (const YAML::Exception&) {
-    Fail(file, "procedural.count", "missing or not an integer");
-  }
+void AppendProcedural(YamlMap node, std::optional<int> count_override, ObjectSet* set) {
+  int count = node.Get<int>("count");
   if (count_override) count = *count_override;
-  if (count < 0) Fail(file, "procedural.count", "must be >= 0, got " + std::to_string(count));
-  const YAML::Node kinds = node["kinds"];
-  if (!kinds || !kinds.IsSequence() || kinds.size() == 0) {
-    Fail(file, "procedural.kinds", "expected a non-empty list");
-  }
+  if (count < 0) node.Fail("count", "must be >= 0, got " + std::to_string(count));
+  const auto kinds = node.Get<std::vector<std::string>>("kinds");
+  if (kinds.empty()) node.Fail("kinds", "must be a non-empty list");
   std::vector<ProceduralKind> parsed;
   for (std::size_t i = 0; i < kinds.size(); ++i) {
     try {
-      parsed.push_back(ParseProceduralKind(kinds[i].Scalar()));
+      parsed.push_back(ParseProceduralKind(kinds[i]));
     } catch (const InputError& e) {
-      Fail(file, "procedural.kinds[" + std::to_string(i) + "]", e.what());
+      throw InputError(node.source() + ": field '" + node.FieldName("kinds") + "[" +
+                       std::to_string(i) + "]': " + e.what());
     }
   }
-  const std::string why = RequiredText(node["why"], file, "procedural.why");
+  const std::string why = RequiredText(node, "why");
+  node.RejectUnknownKeys();
   for (int i = 0; i < count; ++i) {
     const ProceduralKind kind = parsed[static_cast<std::size_t>(i) % parsed.size()];
     set->entries.push_back({ProceduralId(kind, i), true, why, true});
@@ -80,26 +60,24 @@ std::vector<std::string> ObjectSet::ids() const {
 }
 
 ObjectSet LoadObjectSet(const fs::path& file, std::optional<int> procedural_count) {
-  if (!fs::is_regular_file(file)) throw InputError(file.string() + ": object set file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": YAML error: " + e.what());
-  }
-  if (!root.IsMap()) Fail(file, "top level", "expected a mapping");
+  YamlMap root = YamlMap::LoadFile(file);
   ObjectSet set;
-  set.name = RequiredText(root["name"], file, "name");
-  if (root["description"]) set.description = root["description"].Scalar();
-  const YAML::Node objects = root["objects"];
-  if (objects && !objects.IsSequence()) Fail(file, "objects", "expected a list");
-  for (std::size_t i = 0; objects && i < objects.size(); ++i) {
-    set.entries.push_back(ParseEntry(objects[i], file, i));
+  set.name = RequiredText(root, "name");
+  root.Read("description", set.description);
+  if (root.Has("objects")) {
+    for (YamlMap entry : root.MapList("objects", /*non_empty=*/false)) {
+      set.entries.push_back(ParseEntry(entry));
+    }
   }
-  if (root["procedural"]) AppendProcedural(root["procedural"], file, procedural_count, &set);
+  if (std::optional<YamlMap> procedural = root.OptionalMap("procedural")) {
+    AppendProcedural(*procedural, procedural_count, &set);
+  }
+  root.RejectUnknownKeys();
   std::set<std::string> seen;
   for (const ObjectSetEntry& e : set.entries) {
-    if (!seen.insert(e.id).second) Fail(file, "objects", "id '" + e.id + "' listed twice");
+    if (!seen.insert(e.id).second) {
+      throw InputError(file.string() + ": objects: id '" + e.id + "' listed twice");
+    }
   }
   return set;
 }

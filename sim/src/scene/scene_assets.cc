@@ -1,89 +1,53 @@
 // SceneAssets (grasp_scene.h): loading the configs a GraspScene needs, the tactile layout and the
 // opening -> actuator map.
 #include <cmath>
-#include <set>
 #include <stdexcept>
 #include <string>
 
-#include "common/yaml_fields.h"
 #include "grasp/common/error.h"
+#include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/hand.h"
 #include "grasp_sim/scene/grasp_scene.h"
 
 namespace grasp::sim {
 namespace {
 
-using internal::Field;
-
 constexpr double kDegToRad = M_PI / 180.0;
 
-// Throws InputError if `node` (section `section` of `file`) holds a key not in `known`.
-void RejectUnknownKeys(const YAML::Node& node, const std::set<std::string>& known,
-                       const std::filesystem::path& file, const std::string& section) {
-  for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
-    if (known.count(key) == 0) {
-      throw InputError(file.string() + ": unknown field '" + section + "." + key + "'");
-    }
-  }
-}
-
-// A finite number >= 0 (> 0 when `positive`), else InputError naming file, field and value.
-double NonNegative(const YAML::Node& n, const std::string& key, const std::filesystem::path& file,
-                   const std::string& section, bool positive = false) {
-  const double value = Field<double>(n, key, file, section);
-  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
-    throw InputError(file.string() + ": field '" + section + "." + key + "' = " +
-                     std::to_string(value) + (positive ? " must be positive" : " must be >= 0"));
-  }
+// A finite number >= 0, else InputError naming file, field and value.
+double NonNegative(YamlMap& n, const std::string& key) {
+  const double value = n.Get<double>(key);
+  if (!std::isfinite(value) || value < 0.0)
+    n.Fail(key, "= " + std::to_string(value) + " must be >= 0");
   return value;
 }
 
-YAML::Node Section(const YAML::Node& root, const std::string& name,
-                   const std::filesystem::path& file) {
-  if (!root.IsMap() || !root[name] || !root[name].IsMap()) {
-    throw InputError(file.string() + ": missing section '" + name + "'");
-  }
-  return root[name];
-}
-
-PlacementConfig ReadPlacement(const YAML::Node& root, const std::filesystem::path& file) {
-  const std::string s = "placement";
-  const YAML::Node n = Section(root, s, file);
-  RejectUnknownKeys(
-      n,
-      {"x_range_m", "y_range_m", "yaw_range_deg", "drop_height_m", "settle_time_s",
-       "max_settle_time_s", "rest_linear_speed_m_s", "rest_angular_speed_rad_s", "rest_window_s"},
-      file, s);
+PlacementConfig ReadPlacement(YamlMap n) {
   PlacementConfig p;
-  p.x_range_m = NonNegative(n, "x_range_m", file, s);
-  p.y_range_m = NonNegative(n, "y_range_m", file, s);
-  const double yaw_deg = NonNegative(n, "yaw_range_deg", file, s);
-  if (yaw_deg > 180.0) {
-    throw InputError(file.string() + ": field 'placement.yaw_range_deg' = " +
-                     std::to_string(yaw_deg) + " must be <= 180");
-  }
+  p.x_range_m = NonNegative(n, "x_range_m");
+  p.y_range_m = NonNegative(n, "y_range_m");
+  const double yaw_deg = NonNegative(n, "yaw_range_deg");
+  if (yaw_deg > 180.0) n.Fail("yaw_range_deg", "= " + std::to_string(yaw_deg) + " must be <= 180");
   p.yaw_range_rad = yaw_deg * kDegToRad;
-  p.drop_height_m = NonNegative(n, "drop_height_m", file, s);
-  p.settle_time_s = NonNegative(n, "settle_time_s", file, s);
-  p.max_settle_time_s = NonNegative(n, "max_settle_time_s", file, s);
+  p.drop_height_m = NonNegative(n, "drop_height_m");
+  p.settle_time_s = NonNegative(n, "settle_time_s");
+  p.max_settle_time_s = NonNegative(n, "max_settle_time_s");
   if (p.max_settle_time_s < p.settle_time_s) {
-    throw InputError(file.string() + ": field 'placement.max_settle_time_s' = " +
-                     std::to_string(p.max_settle_time_s) + " must be >= settle_time_s");
+    n.Fail("max_settle_time_s",
+           "= " + std::to_string(p.max_settle_time_s) + " must be >= settle_time_s");
   }
-  p.rest_linear_speed_m_s = NonNegative(n, "rest_linear_speed_m_s", file, s);
-  p.rest_angular_speed_rad_s = NonNegative(n, "rest_angular_speed_rad_s", file, s);
-  p.rest_window_s = NonNegative(n, "rest_window_s", file, s);
+  p.rest_linear_speed_m_s = NonNegative(n, "rest_linear_speed_m_s");
+  p.rest_angular_speed_rad_s = NonNegative(n, "rest_angular_speed_rad_s");
+  p.rest_window_s = NonNegative(n, "rest_window_s");
+  n.RejectUnknownKeys();
   return p;
 }
 
-CalibrationErrorConfig ReadCalibration(const YAML::Node& root, const std::filesystem::path& file) {
-  const std::string s = "calibration_error";
-  const YAML::Node n = Section(root, s, file);
-  RejectUnknownKeys(n, {"translation_stddev_m", "rotation_stddev_deg"}, file, s);
+CalibrationErrorConfig ReadCalibration(YamlMap n) {
   CalibrationErrorConfig c;
-  c.translation_stddev_m = NonNegative(n, "translation_stddev_m", file, s);
-  c.rotation_stddev_rad = NonNegative(n, "rotation_stddev_deg", file, s) * kDegToRad;
+  c.translation_stddev_m = NonNegative(n, "translation_stddev_m");
+  c.rotation_stddev_rad = NonNegative(n, "rotation_stddev_deg") * kDegToRad;
+  n.RejectUnknownKeys();
   return c;
 }
 
@@ -126,11 +90,10 @@ SceneAssets SceneAssets::Load(const std::filesystem::path& hand_yaml,
   CheckPadsMatchHand(a, hand_yaml);
   a.sim = LoadSimConfig(sim_yaml);
   a.camera = LoadCameraConfig(camera_yaml);
-  const YAML::Node root = internal::LoadYamlFile(scene_yaml);
-  if (!root.IsMap()) throw InputError(scene_yaml.string() + ": expected a map at the top level");
-  RejectUnknownKeys(root, {"placement", "calibration_error"}, scene_yaml, "");
-  a.placement = ReadPlacement(root, scene_yaml);
-  a.calibration = ReadCalibration(root, scene_yaml);
+  YamlMap root = YamlMap::LoadFile(scene_yaml);
+  a.placement = ReadPlacement(root.Map("placement"));
+  a.calibration = ReadCalibration(root.Map("calibration_error"));
+  root.RejectUnknownKeys();
   return a;
 }
 

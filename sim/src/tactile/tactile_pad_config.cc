@@ -4,90 +4,12 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
+#include "grasp_sim/common/yaml_map.h"
 
 namespace grasp::sim {
 namespace {
-
-const std::set<std::string>& KnownKeys() {
-  static const std::set<std::string> keys = {"name",
-                                             "link",
-                                             "origin_xyz",
-                                             "origin_rpy",
-                                             "rows",
-                                             "cols",
-                                             "pitch_m",
-                                             "layer_thickness_m",
-                                             "pressure_exponent",
-                                             "noise_stddev_counts",
-                                             "deadband_counts",
-                                             "bits",
-                                             "saturation_pressure_pa"};
-  return keys;
-}
-
-// Reads one pad entry; `where` is "<source>: pad '<name>'" for error messages.
-class PadReader {
- public:
-  PadReader(const YAML::Node& node, std::string where) : node_(node), where_(std::move(where)) {}
-
-  [[noreturn]] void Fail(const std::string& key, const std::string& why) const {
-    throw InputError(where_ + ": " + key + ": " + why);
-  }
-
-  template <typename T>
-  void Read(const std::string& key, T* value) const {
-    const YAML::Node v = node_[key];
-    if (!v) return;
-    try {
-      *value = v.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(key, "cannot read '" + Dump(v) + "' as " + TypeName<T>());
-    }
-  }
-
-  Eigen::Vector3d ReadVector3(const std::string& key) const {
-    const YAML::Node v = node_[key];
-    if (!v) Fail(key, "required key is missing");
-    if (!v.IsSequence() || v.size() != 3) Fail(key, "expected a list of 3 numbers, got " + Dump(v));
-    Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        out[i] = v[i].as<double>();
-      } catch (const YAML::Exception&) {
-        Fail(key, "expected a list of 3 numbers, got " + Dump(v));
-      }
-      if (!std::isfinite(out[i])) Fail(key, "non-finite value in " + Dump(v));
-    }
-    return out;
-  }
-
-  void CheckKeys() const {
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
-      if (KnownKeys().count(key) == 0) Fail(key, "unknown key");
-    }
-  }
-
- private:
-  static std::string Dump(const YAML::Node& v) {
-    YAML::Emitter out;
-    out << YAML::Flow << v;
-    return out.c_str();
-  }
-  template <typename T>
-  static std::string TypeName() {
-    if constexpr (std::is_same_v<T, int>) return "an integer";
-    if constexpr (std::is_same_v<T, double>) return "a number";
-    return "a string";
-  }
-
-  YAML::Node node_;
-  std::string where_;
-};
 
 // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
@@ -97,30 +19,24 @@ Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-TactilePadConfig ParsePad(const YAML::Node& node, int index, const std::string& source) {
-  if (!node.IsMap()) {
-    throw InputError(source + ": pads[" + std::to_string(index) + "]: expected a map of keys");
-  }
+TactilePadConfig ParsePad(YamlMap node, int index) {
   TactilePadConfig pad;
-  pad.name = "pad_" + std::to_string(index);
-  PadReader(node, source + ": pads[" + std::to_string(index) + "]").Read("name", &pad.name);
-  const PadReader reader(node, source + ": pad '" + pad.name + "'");
-  reader.CheckKeys();
-  if (!node["link"]) reader.Fail("link", "required key is missing");
-  reader.Read("link", &pad.link);
+  pad.name = node.GetOr<std::string>("name", "pad_" + std::to_string(index));
+  pad.link = node.Get<std::string>("link");
   pad.X_LP.setIdentity();
-  pad.X_LP.translation() = reader.ReadVector3("origin_xyz");
-  pad.X_LP.linear() = RotationFromRpy(reader.ReadVector3("origin_rpy"));
-  reader.Read("rows", &pad.rows);
-  reader.Read("cols", &pad.cols);
-  reader.Read("pitch_m", &pad.pitch_m);
-  reader.Read("layer_thickness_m", &pad.layer_thickness_m);
-  reader.Read("pressure_exponent", &pad.pressure_exponent);
-  reader.Read("noise_stddev_counts", &pad.noise_stddev_counts);
-  reader.Read("deadband_counts", &pad.deadband_counts);
-  reader.Read("bits", &pad.bits);
-  reader.Read("saturation_pressure_pa", &pad.saturation_pressure_pa);
-  pad.Validate(source);
+  pad.X_LP.translation() = node.GetVector3("origin_xyz");
+  pad.X_LP.linear() = RotationFromRpy(node.GetVector3("origin_rpy"));
+  node.Read("rows", pad.rows);
+  node.Read("cols", pad.cols);
+  node.Read("pitch_m", pad.pitch_m);
+  node.Read("layer_thickness_m", pad.layer_thickness_m);
+  node.Read("pressure_exponent", pad.pressure_exponent);
+  node.Read("noise_stddev_counts", pad.noise_stddev_counts);
+  node.Read("deadband_counts", pad.deadband_counts);
+  node.Read("bits", pad.bits);
+  node.Read("saturation_pressure_pa", pad.saturation_pressure_pa);
+  node.RejectUnknownKeys();
+  pad.Validate(node.source());
   return pad;
 }
 
@@ -162,21 +78,14 @@ void TactilePadConfig::Validate(const std::string& context) const {
 
 std::vector<TactilePadConfig> ParseTactilePadConfigs(std::string_view yaml_text,
                                                      const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": malformed YAML: " + e.what());
-  }
-  const YAML::Node pads = root.IsMap() ? root["pads"] : YAML::Node();
-  if (!pads) throw InputError(source + ": pads: required list is missing");
-  if (!pads.IsSequence() || pads.size() == 0) {
-    throw InputError(source + ": pads: expected a non-empty list of pads");
-  }
+  // The hand YAML's other keys (urdf, actuator, ...) are LoadHandDescription's to check; the
+  // keys of every pad entry are checked here.
+  YamlMap root = YamlMap::Parse(yaml_text, source);
   std::vector<TactilePadConfig> out;
   std::set<std::string> names;
+  std::vector<YamlMap> pads = root.MapList("pads");
   for (std::size_t i = 0; i < pads.size(); ++i) {
-    out.push_back(ParsePad(pads[i], static_cast<int>(i), source));
+    out.push_back(ParsePad(pads[i], static_cast<int>(i)));
     if (!names.insert(out.back().name).second) {
       throw InputError(source + ": pad '" + out.back().name + "': name: duplicate pad name");
     }

@@ -78,15 +78,26 @@ TEST(ObjectSet, BadFilesNameTheProblem) {
   const fs::path file = tmp.path() / "set.yaml";
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "not found");
   WriteTextFile(file, "name: x\nobjects:\n  - id: a\n");
-  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "objects[0] (id 'a').why");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "set.yaml: missing field 'objects[0].why'");
   WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, use: maybe}\n");
-  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "'maybe' is not true/false");
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadObjectSet(file), InputError,
+      "field 'objects[0].use' has a bad value 'maybe' (expected true or false)");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, usage: true}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "set.yaml: unknown key 'objects[0].usage'");
+  WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [box], why: w, seed: 3}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "set.yaml: unknown key 'procedural.seed'");
+  WriteTextFile(file, "name: x\nobject: []\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "set.yaml: unknown key 'object'");
   WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w}\n  - {id: a, why: w}\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "id 'a' listed twice");
   WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [box, torus], why: w}\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "procedural.kinds[1]");
   WriteTextFile(file, "name: [unclosed\n");
-  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "YAML error");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "set.yaml: malformed YAML");
 }
 
 }  // namespace

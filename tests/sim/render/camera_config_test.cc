@@ -46,12 +46,20 @@ TEST(CameraConfig, DefaultViewpointLooksAtTheTableFromAbout70cmAt45Degrees) {
 
 TEST(CameraConfig, BadValuesNameTheFileAndField) {
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig("no/such/camera.yaml"), InputError,
-                             "no/such/camera.yaml: camera config not found");
+                             "no/such/camera.yaml: file not found");
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c1.yaml", "fx: 525.0", "fx: abc")),
                              InputError,
-                             "depth_camera.intrinsics.fx: expected a number, got 'abc'");
+                             "c1.yaml: field 'depth_camera.intrinsics.fx' has a bad value 'abc' "
+                             "(expected a number)");
+  // A misspelt required key is missing; a key this version does not know is unknown.
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c2.yaml", "fy: 525.0", "fyy: 525.0")),
-                             InputError, "unknown field 'fyy'");
+                             InputError, "c2.yaml: missing field 'depth_camera.intrinsics.fy'");
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadCameraConfig(WriteVariant("c6.yaml", "fy: 525.0", "fy: 525.0\n    skew: 0.0")),
+      InputError, "c6.yaml: unknown key 'depth_camera.intrinsics.skew'");
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadCameraConfig(WriteVariant("c7.yaml", "depth_camera:", "stereo: true\ndepth_camera:")),
+      InputError, "c7.yaml: unknown key 'stereo'");
   GRASP_EXPECT_THROW_MESSAGE(
       LoadCameraConfig(WriteVariant("c3.yaml", "random_dropout_probability: 0.005",
                                     "random_dropout_probability: 2")),
@@ -60,7 +68,7 @@ TEST(CameraConfig, BadValuesNameTheFileAndField) {
       LoadCameraConfig(WriteVariant("c4.yaml", "supersampling: 3", "supersampling: 12")),
       InputError, "colour_camera: supersampling = 12");
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c5.yaml", "depth_camera:", "[")),
-                             InputError, "c5.yaml: invalid YAML");
+                             InputError, "c5.yaml: malformed YAML");
 }
 
 }  // namespace

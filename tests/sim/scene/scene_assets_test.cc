@@ -99,10 +99,12 @@ TEST(SceneAssets, RejectsAnUnknownField) {
   const fs::path file =
       WriteSceneYaml(dir,
                      "placement:\n  x_range_m: 0.03\n  y_range_m: 0.03\n  yaw_range_deg: 180\n"
-                     "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  z_range_m: 1\n" +
+                     "  drop_height_m: 0.002\n  settle_time_s: 0.5\n  max_settle_time_s: 3\n"
+                     "  rest_linear_speed_m_s: 0.005\n  rest_angular_speed_rad_s: 0.1\n"
+                     "  rest_window_s: 0.1\n  z_range_m: 1\n" +
                          kCalibration);
   GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(file), InputError,
-                             "unknown field 'placement.z_range_m'");
+                             "scene.yaml: unknown key 'placement.z_range_m'");
 }
 
 TEST(SceneAssets, RejectsAMissingFileNamingIt) {

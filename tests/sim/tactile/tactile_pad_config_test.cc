@@ -82,24 +82,24 @@ TEST(TactilePadConfig, ErrorsNameFilePadAndKey) {
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    rows: 0\n"), "h.yaml"), InputError,
                              "h.yaml: pad 'pad_0': rows = 0");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    rows: six\n"), "h.yaml"),
-                             InputError, "h.yaml: pad 'pad_0': rows: cannot read 'six'");
+                             InputError, "h.yaml: field 'pads[0].rows' has a bad value 'six'");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    pitch_m: -1\n"), "h.yaml"),
                              InputError, "pitch_m = -1");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    bits: 24\n"), "h.yaml"), InputError,
                              "bits = 24");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs(OnePad("    colums: 3\n"), "h.yaml"),
-                             InputError, "h.yaml: pad 'pad_0': colums: unknown key");
+                             InputError, "h.yaml: unknown key 'pads[0].colums'");
   GRASP_EXPECT_THROW_MESSAGE(
       ParseTactilePadConfigs("pads:\n  - name: p\n    origin_xyz: [0, 0, 0]\n", "h.yaml"),
-      InputError, "h.yaml: pad 'p': link: required key is missing");
+      InputError, "h.yaml: missing field 'pads[0].link'");
   GRASP_EXPECT_THROW_MESSAGE(
       ParseTactilePadConfigs("pads:\n  - link: l\n    origin_xyz: [0, 0]\n", "h.yaml"), InputError,
-      "h.yaml: pad 'pad_0': origin_xyz: expected a list of 3 numbers");
+      "h.yaml: field 'pads[0].origin_xyz' needs a list of 3 numbers");
   GRASP_EXPECT_THROW_MESSAGE(
       ParseTactilePadConfigs("pads:\n  - link: l\n    origin_xyz: [0, 0, 0]\n", "h.yaml"),
-      InputError, "origin_rpy: required key is missing");
+      InputError, "h.yaml: missing field 'pads[0].origin_rpy'");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs("links: []\n", "h.yaml"), InputError,
-                             "h.yaml: pads: required list is missing");
+                             "h.yaml: missing field 'pads'");
   GRASP_EXPECT_THROW_MESSAGE(ParseTactilePadConfigs("pads: [\n", "h.yaml"), InputError,
                              "h.yaml: malformed YAML");
   const std::string twice = OnePad("    name: a\n") +
