@@ -18,12 +18,12 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
     line["status"] = "no_grasp_planned";
     return line;
   }
-  const Eigen::Isometry3d X_WH = PlannerToHandFrame(plan.X_WH, ctx.palm_face_m);
+  const Eigen::Isometry3d X_WH = ctx.hand_frame.HandPose(plan.X_WA);
   line["prototype"] = plan.prototype_id;
-  line["X_WH"] = PoseJson(plan.X_WH);
+  line["X_WH"] = PoseJson(plan.X_WA);
   line["opening_m"] = plan.preshape_opening_m;
 
-  const sim::GraspAttempt initial = first.Grasp(X_WH, ctx.planner_hand.max_opening_m);
+  const sim::GraspAttempt initial = first.Grasp(X_WH, ctx.planner_hand().max_opening_m);
   line["x0"] = initial.reading;
   line["label0"] = sim::ToString(LiftIfHeld(first, initial.closing));
 
@@ -31,7 +31,7 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   Rng action_rng(DeriveSeed(seed, "action", 0));
   const int a = static_cast<int>(action_rng.UniformInt(ctx.actions.size()));
   sim::GraspScene second(ctx.assets, model, seed);
-  const sim::GraspAttempt again = second.Grasp(X_WH, ctx.planner_hand.max_opening_m);
+  const sim::GraspAttempt again = second.Grasp(X_WH, ctx.planner_hand().max_opening_m);
   line["closed0"] = initial.closing.touching();
   if (!again.closing.touching()) return line;
   const sim::GraspAttempt moved = second.ExecuteAction(ctx.actions[a].p_H);

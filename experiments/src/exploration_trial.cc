@@ -16,7 +16,7 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
     sim::GraspScene scene(ctx.assets, model, seed);
     const PerceivedScene view = ObserveScene(ctx, scene);
     Rng rng(DeriveSeed(seed, "candidates", 0));
-    candidates = CandidateGraspGenerator(ctx.planner_hand)
+    candidates = CandidateGraspGenerator(ctx.planner_hand())
                      .Generate(view.objects_W, view.camera_position_W(), view.table, rng);
     // A seeded Fisher-Yates shuffle: which candidates are tried does not favour one kind.
     for (std::size_t i = candidates.size(); i > 1; --i) {
@@ -31,9 +31,9 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
     sim::GraspScene scene(ctx.assets, model, seed);  // the identical state for every candidate
     const auto& c = candidates[i];
     const sim::GraspAttempt attempt =
-        scene.Grasp(PlannerToHandFrame(c.X_WH, ctx.palm_face_m), ctx.planner_hand.max_opening_m);
+        scene.Grasp(ctx.hand_frame.HandPose(c.X_WA), ctx.planner_hand().max_opening_m);
     const sim::GraspStatus outcome = LiftIfHeld(scene, attempt.closing);
-    grasps.push_back({{"X_WH", PoseJson(c.X_WH)},
+    grasps.push_back({{"X_WH", PoseJson(c.X_WA)},
                       {"opening_m", c.opening_m},
                       {"outcome", sim::ToString(outcome)}});
   }

@@ -171,12 +171,12 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
     snapshots.WriteSheet();
     return NoPlanLine(std::move(line), plan);
   }
-  const Eigen::Isometry3d X_WH = PlannerToHandFrame(plan.X_WH, ctx.palm_face_m);
+  const Eigen::Isometry3d X_WH = ctx.hand_frame.HandPose(plan.X_WA);
 
   // Branch A, "without corrections": estimate, then lift at once.
   // Preshape: the hand fully open (it closes until stall, whatever the prototype's opening).
-  const sim::GraspAttempt initial = scene.Grasp(X_WH, ctx.planner_hand.max_opening_m);
-  const Start start{X_WH, ctx.planner_hand.max_opening_m, initial.reading};
+  const sim::GraspAttempt initial = scene.Grasp(X_WH, ctx.planner_hand().max_opening_m);
+  const Start start{X_WH, ctx.planner_hand().max_opening_m, initial.reading};
   const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
   const double p0 = Estimate(classifier, initial.reading);
   TrialSnapshots snapshots(snapshot_dir, key.object, /*columns=*/4);
@@ -185,7 +185,7 @@ nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
   snapshots.Take(scene, "without_lift", "without: lift " + without, nullptr);
   line["prototype"] = plan.prototype_id;
   line["plan"] = {
-      {"score", plan.score}, {"X_WH", PoseJson(plan.X_WH)}, {"opening_m", plan.preshape_opening_m}};
+      {"score", plan.score}, {"X_WH", PoseJson(plan.X_WA)}, {"opening_m", plan.preshape_opening_m}};
   line["initial"] = {{"p", p0},
                      {"closed", initial.closing.touching()},
                      {"pad_sums", {initial.reading.PadSum(0), initial.reading.PadSum(1)}}};

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
@@ -55,65 +56,21 @@ std::vector<nlohmann::json> RunStage(const PipelineContext& ctx, const std::stri
   return ReadTrialLines(options.canonical_path);
 }
 
-double PalmFaceOffset(const sim::HandDescription& hand) {
-  double face = 0.0;
-  for (const sim::HandBox& box : hand.links.at(0).boxes) {
-    face = std::max(face, box.X_LG.translation().z() + box.half_extents_m.z());
-  }
-  return face;
-}
-
-Eigen::Isometry3d PlannerToHandFrame(const Eigen::Isometry3d& X_WH_planner, double palm_face_m) {
-  return X_WH_planner * Eigen::Translation3d(0.0, 0.0, -palm_face_m);
-}
-
-HandGeometry PlannerHandGeometry(const sim::HandDescription& hand) {
-  const Eigen::VectorXd q = hand.JointPositionsForActuator(hand.actuator.open_position_rad);
-  const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
-  const std::vector<Eigen::Isometry3d> X_HP = hand.PadPosesInHand(q);
-  GRASP_DEMAND(X_HP.size() == 2, "the planner's hand model needs exactly two pads");
-  const double face = PalmFaceOffset(hand);
-  HandGeometry g;
-  const auto& palm = hand.links.at(0).boxes.at(0).half_extents_m;
-  g.palm_half_length_m = palm.x();
-  g.palm_width_m = 2.0 * palm.y();
-  g.palm_depth_m = 2.0 * palm.z();
-  g.max_opening_m = std::abs(X_HP[0].translation().x() - X_HP[1].translation().x());
-  g.pad_center_z_m = X_HP[0].translation().z() - face;
-  double reach = 0.0, width = 0.0, thickness = 0.0;
-  for (std::size_t l = 1; l < hand.links.size(); ++l) {
-    for (const sim::HandBox& box : hand.links[l].boxes) {
-      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
-                                (corner & 4) ? 1 : -1);
-        reach = std::max(reach, (X_HG * box.half_extents_m.cwiseProduct(s)).z() - face);
-      }
-      width = std::max(width, 2.0 * box.half_extents_m.y());
-      thickness = std::max(thickness, 2.0 * box.half_extents_m.x());
-    }
-  }
-  g.finger_reach_m = reach;
-  g.finger_width_m = width;
-  g.finger_thickness_m = thickness;
-  g.Validate();
-  return g;
-}
+PipelineContext::PipelineContext(ReproduceConfig config_in, sim::SceneAssets assets_in)
+    : config(std::move(config_in)), assets(std::move(assets_in)), hand_frame(assets.hand) {}
 
 PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
                                     const std::filesystem::path& config_file, bool quick,
                                     const std::optional<std::filesystem::path>& ycb_dir,
                                     const std::filesystem::path& out_dir,
                                     const BatchOptions& batch) {
-  PipelineContext ctx;
-  ctx.config = LoadReproduceConfig(config_file, quick);
-  ctx.assets = sim::SceneAssets::LoadDefaults(assets_dir);
+  ReproduceConfig config = LoadReproduceConfig(config_file, quick);
+  sim::SceneAssets assets = sim::SceneAssets::LoadDefaults(assets_dir);
+  PipelineContext ctx(std::move(config), std::move(assets));
   std::optional<std::string> flag;
   if (ycb_dir) flag = ycb_dir->string();
   ctx.library =
       std::make_unique<sim::ObjectLibrary>(sim::ResolveYcbDir(flag), assets_dir / "objects");
-  ctx.planner_hand = PlannerHandGeometry(ctx.assets.hand);
-  ctx.palm_face_m = PalmFaceOffset(ctx.assets.hand);
   ctx.actions = ActionSet(ctx.config.actions);
   ctx.out_dir = out_dir;
   ctx.batch = batch;

@@ -20,28 +20,23 @@
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/hand_geometry.h"
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "reproduce_config.h"
 
 namespace grasp::cli {
 
-/// The planner's model of the hand (hand_geometry.h), measured from the hand's description at
-/// its open preshape. The planner's frame has its origin on the palm's face; the simulator's H
-/// on the palm's centre: PlannerToHandFrame converts.
-HandGeometry PlannerHandGeometry(const sim::HandDescription& hand);
-/// Distance from the palm centre (sim H origin) to the palm face along z_H [m].
-double PalmFaceOffset(const sim::HandDescription& hand);
-/// X_WH of the simulator's hand frame for a planner pose X_WH_planner.
-Eigen::Isometry3d PlannerToHandFrame(const Eigen::Isometry3d& X_WH_planner, double palm_face_m);
-
 /// Everything a stage needs; immutable once built, shared by the worker threads.
 struct PipelineContext {
+  /// Holds `config_in` and `assets_in` and measures the planner's hand frame from the hand.
+  PipelineContext(ReproduceConfig config_in, sim::SceneAssets assets_in);
+
   ReproduceConfig config;
   sim::SceneAssets assets;
+  /// The planner's hand frame A and model of the hand, and the one conversion X_WA -> X_WH.
+  sim::PalmFaceFrame hand_frame;
   std::unique_ptr<sim::ObjectLibrary> library;
-  HandGeometry planner_hand;
-  double palm_face_m = 0.0;
   PerceptionSettings perception;
   ActionSet actions;
   std::filesystem::path out_dir;
@@ -50,6 +45,9 @@ struct PipelineContext {
 
   std::vector<std::string> training_objects;
   std::vector<std::string> test_objects;
+
+  /// The planner's model of the hand (hand_frame's).
+  const HandGeometry& planner_hand() const { return hand_frame.planner_geometry(); }
 };
 
 /// Loads configs, assets, the object library and the object sets. `ycb_dir` empty means the

@@ -20,7 +20,7 @@ PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
       [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, false);
   // The learner needs the cloud each successful grasp saw: re-observe the same seed (the image
   // is deterministic per seed, so this is the view the grasp was planned on).
-  PrototypeLearner learner(ctx.planner_hand);
+  PrototypeLearner learner(ctx.planner_hand());
   int stable = 0, tried = 0;
   ReadingStageLines(ctx, "exploration", [&] {
     for (const nlohmann::json& line : lines) {

@@ -21,6 +21,7 @@
 #include "grasp/common/random.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/prototype_dictionary.h"
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_scene.h"
@@ -162,9 +163,9 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
                   {"num_candidates", plan.num_candidates},
                   {"num_object_points", plan.num_object_points}};
   if (plan.status == GraspPlanStatus::kOk) {
-    // The planner's hand frame sits on the palm face, the simulator's on the palm centre.
+    // The planner's pose is of its frame A (on the palm face): the hand's bridge gives X_WH.
     // Opened fully, as in the reproduction (chosen.opening_m's default).
-    chosen.X_WH = PlannerToHandFrame(plan.X_WH, PalmFaceOffset(assets.hand));
+    chosen.X_WH = sim::PalmFaceFrame(assets.hand).HandPose(plan.X_WA);
     line["prototype_id"] = plan.prototype_id;
   }
   return chosen;

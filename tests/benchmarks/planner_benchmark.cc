@@ -13,7 +13,7 @@ namespace {
 
 const PrototypeDictionary& TenPrototypes() {
   static const PrototypeDictionary dictionary = [] {
-    PrototypeLearner learner{HandGeometry{}};
+    PrototypeLearner learner{testing::CompactTestHand()};
     testing::AddSyntheticExperience(learner, 3, 40);
     Rng rng(3);
     return learner.Learn(10, rng).dictionary;
@@ -52,7 +52,7 @@ void BM_PlanOneGrasp(benchmark::State& state) {
     state.counters["score"] = plan.score;
     // Quality of the plan on this scene: closing line to cylinder axis [mm].
     state.counters["axis_offset_mm"] =
-        1e3 * testing::ClosingLineToAxis(plan.X_WH, planner.dictionary().hand(), {0.03, -0.02});
+        1e3 * testing::ClosingLineToAxis(plan.X_WA, planner.dictionary().hand(), {0.03, -0.02});
   }
 }
 BENCHMARK(BM_PlanOneGrasp)->Unit(benchmark::kMillisecond);

@@ -17,12 +17,29 @@
 
 namespace grasp::testing {
 
-/// Distance [m] between the hand's closing line (through the pad centres, along x_H) and the
+/// A compact two-finger hand for the planner's synthetic tests: 140 mm opening, 50 mm fingers,
+/// pads 35 mm from the palm face; smaller than the project's hand (HandGeometry's defaults), so
+/// that parts of a few centimetres fill its closing region. The tests' expectations are worked
+/// out for this hand.
+inline HandGeometry CompactTestHand() {
+  HandGeometry hand;
+  hand.max_opening_m = 0.14;
+  hand.finger_width_m = 0.025;
+  hand.finger_thickness_m = 0.015;
+  hand.finger_reach_m = 0.05;
+  hand.pad_center_z_m = 0.035;
+  hand.palm_half_length_m = 0.09;
+  hand.palm_width_m = 0.05;
+  hand.palm_depth_m = 0.04;
+  return hand;
+}
+
+/// Distance [m] between the hand's closing line (through the pad centres, along x_A) and the
 /// vertical line through `axis_xy`.
-inline double ClosingLineToAxis(const Eigen::Isometry3d& X_WH, const HandGeometry& hand,
+inline double ClosingLineToAxis(const Eigen::Isometry3d& X_WA, const HandGeometry& hand,
                                 const Eigen::Vector2d& axis_xy) {
-  const Eigen::Vector3d o = X_WH * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
-  const Eigen::Vector3d x = X_WH.linear().col(0);
+  const Eigen::Vector3d o = X_WA * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
+  const Eigen::Vector3d x = X_WA.linear().col(0);
   const Eigen::Vector3d n = x.cross(Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d c(axis_xy.x(), axis_xy.y(), o.z());
   if (n.norm() < 1e-9) return (o - c).norm();  // closing along the axis: not across
@@ -54,7 +71,7 @@ inline void AddSyntheticExperience(PrototypeLearner& learner, int per_scene, std
     s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.4, size});
     scenes.push_back(s);
   }
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{CompactTestHand()};
   std::uint64_t k = seed;
   for (const SyntheticScene& s : scenes) {
     for (const double azimuth : {0.0, 2.0}) {
@@ -65,9 +82,9 @@ inline void AddSyntheticExperience(PrototypeLearner& learner, int per_scene, std
            generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng)) {
         if (added >= per_scene) break;
         const bool across =
-            std::abs(c.X_WH.linear().col(0).z()) < std::sin(20.0 * std::numbers::pi / 180);
-        if (!across || ClosingLineToAxis(c.X_WH, generator.hand(), {0.0, 0.0}) > 0.008) continue;
-        if (learner.AddExample(scene.objects_W, c.X_WH, c.opening_m)) ++added;
+            std::abs(c.X_WA.linear().col(0).z()) < std::sin(20.0 * std::numbers::pi / 180);
+        if (!across || ClosingLineToAxis(c.X_WA, generator.hand(), {0.0, 0.0}) > 0.008) continue;
+        if (learner.AddExample(scene.objects_W, c.X_WA, c.opening_m)) ++added;
       }
     }
   }

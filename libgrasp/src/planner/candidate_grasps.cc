@@ -74,10 +74,10 @@ Eigen::Vector3d CandidateGraspGenerator::MinorAxis(const PointCloud& objects_W,
 }
 
 std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
-    const PointCloud& objects_W, const Eigen::Vector3d& seed_W, const Eigen::Matrix3d& R_WH,
+    const PointCloud& objects_W, const Eigen::Vector3d& seed_W, const Eigen::Matrix3d& R_WA,
     const std::optional<Plane>& table) const {
   const double half_open = hand_.max_opening_m / 2;
-  Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_H = 0, in W
+  Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_A = 0, in W
   double z0 = 0.0;
   Extent extent;
   // Each pass re-places the hand around the part found by the previous one.
@@ -86,7 +86,7 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     double z_top = std::numeric_limits<double>::infinity();
     double z_far = -std::numeric_limits<double>::infinity();
     for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
+      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
       if (std::abs(q.x()) <= half_open + hand_.finger_thickness_m &&
           std::abs(q.y()) <= hand_.palm_width_m / 2) {
         z_top = std::min(z_top, q.z());
@@ -97,7 +97,7 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     // The width across the pads of the part within the fingers' reach of its first point.
     Extent front;
     for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
+      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
       if (std::abs(q.y()) <= hand_.finger_width_m / 2 && std::abs(q.x()) <= half_open &&
           q.z() >= z_top && q.z() <= z_top + hand_.finger_reach_m) {
         front.x_min = std::min(front.x_min, q.x());
@@ -111,13 +111,13 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     // palm never comes nearer than palm_clearance_m.
     const double depth = std::max(z_far - z_top, front.x_max - front.x_min) / 2;
     z0 = std::min(z_top - hand_.palm_clearance_m, z_top + depth - hand_.pad_center_z_m);
-    // Centre the closing line on the points between the pads, and along y_H on the part's
+    // Centre the closing line on the points between the pads, and along y_A on the part's
     // extent within half the hand's opening of it.
     extent = Extent{};
     double y_min = std::numeric_limits<double>::infinity();
     double y_max = -std::numeric_limits<double>::infinity();
     for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WH.transpose() * (p - origin);
+      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
       if (std::abs(q.x()) > half_open || q.z() < z0 || q.z() > z0 + hand_.finger_reach_m) continue;
       if (std::abs(q.y()) <= hand_.finger_width_m / 2) {
         extent.x_min = std::min(extent.x_min, q.x());
@@ -131,58 +131,58 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     }
     if (extent.count < settings_.min_points_between) return std::nullopt;
     origin +=
-        R_WH.col(0) * ((extent.x_min + extent.x_max) / 2) + R_WH.col(1) * ((y_min + y_max) / 2);
+        R_WA.col(0) * ((extent.x_min + extent.x_max) / 2) + R_WA.col(1) * ((y_min + y_max) / 2);
   }
   const double opening = extent.x_max - extent.x_min + 2 * hand_.preshape_margin_m;
   if (opening > hand_.max_opening_m) return std::nullopt;
 
   CandidateGrasp grasp;
-  grasp.X_WH.linear() = R_WH;
-  grasp.X_WH.translation() = origin + R_WH.col(2) * z0;
+  grasp.X_WA.linear() = R_WA;
+  grasp.X_WA.translation() = origin + R_WA.col(2) * z0;
   grasp.opening_m = opening;
   if (table) {
-    // A hand below the table slides up along y_H when that axis points up (side approaches),
+    // A hand below the table slides up along y_A when that axis points up (side approaches),
     // else backs off along its approach axis, if that can help.
     const double deficit =
-        settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WH, opening, *table);
+        settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WA, opening, *table);
     if (deficit > 0) {
-      const double rise = R_WH.col(1).dot(table->normal_W);  // height gained per metre along y_H
+      const double rise = R_WA.col(1).dot(table->normal_W);  // height gained per metre along y_A
       const double descent =
-          -R_WH.col(2).dot(table->normal_W);  // height lost per metre of approach
+          -R_WA.col(2).dot(table->normal_W);  // height lost per metre of approach
       if (std::abs(rise) > 0.5) {
-        grasp.X_WH.translation() += R_WH.col(1) * (deficit / rise + std::copysign(1e-6, rise));
+        grasp.X_WA.translation() += R_WA.col(1) * (deficit / rise + std::copysign(1e-6, rise));
       } else if (descent >= 0.1) {
-        grasp.X_WH.translation() -= R_WH.col(2) * (deficit / descent + 1e-6);
+        grasp.X_WA.translation() -= R_WA.col(2) * (deficit / descent + 1e-6);
       } else {
         return std::nullopt;
       }
     }
   }
   for (const auto& p : objects_W.points_W) {
-    grasp.num_points_between += hand_.InClosingRegion(grasp.X_WH.inverse() * p, opening) ? 1 : 0;
+    grasp.num_points_between += hand_.InClosingRegion(grasp.X_WA.inverse() * p, opening) ? 1 : 0;
   }
   if (grasp.num_points_between < settings_.min_points_between) return std::nullopt;
-  if (CountCollisions(objects_W, grasp.X_WH, opening) > settings_.max_collision_points) {
+  if (CountCollisions(objects_W, grasp.X_WA, opening) > settings_.max_collision_points) {
     return std::nullopt;
   }
   return grasp;
 }
 
 int CandidateGraspGenerator::CountCollisions(const PointCloud& objects_W,
-                                             const Eigen::Isometry3d& X_WH,
+                                             const Eigen::Isometry3d& X_WA,
                                              double opening_m) const {
-  const Eigen::Isometry3d X_HW = X_WH.inverse();
+  const Eigen::Isometry3d X_AW = X_WA.inverse();
   int count = 0;
-  for (const auto& p : objects_W.points_W) count += hand_.InHand(X_HW * p, opening_m) ? 1 : 0;
+  for (const auto& p : objects_W.points_W) count += hand_.InHand(X_AW * p, opening_m) ? 1 : 0;
   return count;
 }
 
-double CandidateGraspGenerator::MinHeightAboveTable(const Eigen::Isometry3d& X_WH, double opening_m,
+double CandidateGraspGenerator::MinHeightAboveTable(const Eigen::Isometry3d& X_WA, double opening_m,
                                                     const Plane& table) const {
-  const Eigen::Matrix3Xd corners_H = hand_.OutlineCorners(opening_m);
+  const Eigen::Matrix3Xd corners_A = hand_.OutlineCorners(opening_m);
   double lowest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < corners_H.cols(); ++i) {
-    lowest = std::min(lowest, table.SignedDistance(X_WH * Eigen::Vector3d(corners_H.col(i))));
+  for (int i = 0; i < corners_A.cols(); ++i) {
+    lowest = std::min(lowest, table.SignedDistance(X_WA * Eigen::Vector3d(corners_A.col(i))));
   }
   return lowest;
 }

@@ -70,10 +70,10 @@ GraspPlanner::GraspPlanner(PrototypeDictionary dictionary, GraspPlannerSettings 
 double GraspPlanner::Score(const PerceivedScene& scene, const PointGrid& objects, int prototype_id,
                            const Eigen::Isometry3d& X_WP) const {
   const Prototype& prototype = dictionary_.prototype(prototype_id);
-  const Eigen::Isometry3d X_WH = X_WP * prototype.X_PH;
+  const Eigen::Isometry3d X_WA = X_WP * prototype.X_PA;
   const double opening = prototype.preshape_opening_m;
   if (scene.table &&
-      generator_.MinHeightAboveTable(X_WH, opening, *scene.table) < settings_.table_clearance_m) {
+      generator_.MinHeightAboveTable(X_WA, opening, *scene.table) < settings_.table_clearance_m) {
     return -std::numeric_limits<double>::infinity();
   }
   int explained = 0;
@@ -86,7 +86,7 @@ double GraspPlanner::Score(const PerceivedScene& scene, const PointGrid& objects
       ++empty;
     }
   }
-  const int collisions = generator_.CountCollisions(scene.objects_W, X_WH, opening);
+  const int collisions = generator_.CountCollisions(scene.objects_W, X_WA, opening);
   return (explained - settings_.empty_weight * empty) /
              static_cast<double>(prototype.shape_P.size()) -
          settings_.collision_weight * collisions;
@@ -97,12 +97,12 @@ GraspPlanner::Fit GraspPlanner::FitPrototype(const PerceivedScene& scene, const 
                                              const std::vector<CandidateGrasp>& candidates,
                                              Rng& rng) const {
   const Prototype& prototype = dictionary_.prototype(prototype_id);
-  const Eigen::Isometry3d X_HP = prototype.X_PH.inverse();
+  const Eigen::Isometry3d X_AP = prototype.X_PA.inverse();
   // 1. Every candidate hand pose, taken as this prototype's grasp.
   std::vector<Fit> initial;
   initial.reserve(candidates.size());
   for (const CandidateGrasp& c : candidates) {
-    const Eigen::Isometry3d X_WP = c.X_WH * X_HP;
+    const Eigen::Isometry3d X_WP = c.X_WA * X_AP;
     initial.push_back(Fit{Score(scene, objects, prototype_id, X_WP), X_WP});
   }
   std::vector<int> order(initial.size());
@@ -165,7 +165,7 @@ GraspPlan GraspPlanner::PlanInScene(const PerceivedScene& scene, Rng& rng) const
   const Prototype& prototype = dictionary_.prototype(best_id);
   plan.status = GraspPlanStatus::kOk;
   plan.prototype_id = best_id;
-  plan.X_WH = best.X_WP * prototype.X_PH;
+  plan.X_WA = best.X_WP * prototype.X_PA;
   plan.preshape_opening_m = prototype.preshape_opening_m;
   return plan;
 }

@@ -45,21 +45,21 @@ void HandGeometry::Validate() const {
   }
 }
 
-bool HandGeometry::InClosingRegion(const Eigen::Vector3d& p_H, double opening_m) const {
-  return std::abs(p_H.x()) < opening_m / 2 && std::abs(p_H.y()) <= finger_width_m / 2 &&
-         p_H.z() >= 0 && p_H.z() <= finger_reach_m;
+bool HandGeometry::InClosingRegion(const Eigen::Vector3d& p_A, double opening_m) const {
+  return std::abs(p_A.x()) < opening_m / 2 && std::abs(p_A.y()) <= finger_width_m / 2 &&
+         p_A.z() >= 0 && p_A.z() <= finger_reach_m;
 }
 
-bool HandGeometry::InFingers(const Eigen::Vector3d& p_H, double opening_m) const {
-  const double ax = std::abs(p_H.x());
+bool HandGeometry::InFingers(const Eigen::Vector3d& p_A, double opening_m) const {
+  const double ax = std::abs(p_A.x());
   return ax >= opening_m / 2 && ax <= opening_m / 2 + finger_thickness_m &&
-         std::abs(p_H.y()) <= finger_width_m / 2 && p_H.z() >= 0 && p_H.z() <= finger_reach_m;
+         std::abs(p_A.y()) <= finger_width_m / 2 && p_A.z() >= 0 && p_A.z() <= finger_reach_m;
 }
 
-bool HandGeometry::InPalm(const Eigen::Vector3d& p_H) const {
+bool HandGeometry::InPalm(const Eigen::Vector3d& p_A) const {
   const Eigen::Vector3d hi(palm_half_length_m, palm_width_m / 2, 0.0);
   const Eigen::Vector3d lo(-palm_half_length_m, -palm_width_m / 2, -palm_depth_m);
-  return InBox(p_H, lo, hi);
+  return InBox(p_A, lo, hi);
 }
 
 Eigen::Matrix3Xd HandGeometry::OutlineCorners(double opening_m) const {

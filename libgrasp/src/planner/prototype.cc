@@ -33,7 +33,7 @@ void to_json(nlohmann::json& j, const Prototype& p) {
   j = nlohmann::json{{"id", p.id},
                      {"num_members", p.num_members},
                      {"preshape_opening_m", p.preshape_opening_m},
-                     {"X_PH", PoseToJson(p.X_PH)},
+                     {"X_PH", PoseToJson(p.X_PA)},
                      {"shape_P", std::move(shape)}};
 }
 
@@ -44,7 +44,7 @@ void from_json(const nlohmann::json& j, Prototype& p) {
   if (!opening.is_number()) throw InputError("prototype: 'preshape_opening_m' must be a number");
   p.preshape_opening_m = opening.get<double>();
   try {
-    p.X_PH = PoseFromJson(Field(j, "X_PH"));
+    p.X_PA = PoseFromJson(Field(j, "X_PH"));
   } catch (const InputError& e) {
     throw InputError(std::string("prototype: field 'X_PH': ") + e.what());
   }

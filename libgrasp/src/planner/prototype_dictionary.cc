@@ -28,8 +28,8 @@ void ValidatePrototype(const Prototype& p, int expected_id, const HandGeometry& 
         << hand.max_opening_m << "]";
     throw InputError(msg.str());
   }
-  const Eigen::Matrix3d R = p.X_PH.linear();
-  if (!p.X_PH.matrix().allFinite() ||
+  const Eigen::Matrix3d R = p.X_PA.linear();
+  if (!p.X_PA.matrix().allFinite() ||
       (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0) {
     throw InputError(Describe(p) + ": 'X_PH' is not a rigid transform");
   }

@@ -121,7 +121,7 @@ PrototypeLearner::PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings s
   settings_.Validate();
 }
 
-bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WH,
+bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
                                   double opening_m) {
   objects_W.Validate();
   if (!(opening_m > 0) || opening_m > hand_.max_opening_m) {
@@ -130,28 +130,28 @@ bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isom
         << hand_.max_opening_m << "]";
     throw std::invalid_argument(msg.str());
   }
-  const Eigen::Matrix3d R = X_WH.linear();
-  if (!X_WH.matrix().allFinite() ||
+  const Eigen::Matrix3d R = X_WA.linear();
+  if (!X_WA.matrix().allFinite() ||
       (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6) {
-    throw std::invalid_argument("PrototypeLearner::AddExample: X_WH is not a rigid transform");
+    throw std::invalid_argument("PrototypeLearner::AddExample: X_WA is not a rigid transform");
   }
-  const Eigen::Isometry3d X_HW = X_WH.inverse();
+  const Eigen::Isometry3d X_AW = X_WA.inverse();
   const double half_x = opening_m / 2 + hand_.finger_thickness_m + settings_.shape_margin_x_m;
-  std::vector<Eigen::Vector3d> local_H;
+  std::vector<Eigen::Vector3d> local_A;
   for (const auto& p_W : objects_W.points_W) {
-    const Eigen::Vector3d p_H = X_HW * p_W;
-    if (std::abs(p_H.x()) <= half_x && std::abs(p_H.y()) <= settings_.shape_half_width_y_m &&
-        p_H.z() >= -settings_.shape_margin_z_m &&
-        p_H.z() <= hand_.finger_reach_m + settings_.shape_margin_z_m) {
-      local_H.push_back(p_H);
+    const Eigen::Vector3d p_A = X_AW * p_W;
+    if (std::abs(p_A.x()) <= half_x && std::abs(p_A.y()) <= settings_.shape_half_width_y_m &&
+        p_A.z() >= -settings_.shape_margin_z_m &&
+        p_A.z() <= hand_.finger_reach_m + settings_.shape_margin_z_m) {
+      local_A.push_back(p_A);
     }
   }
-  if (static_cast<int>(local_H.size()) < settings_.min_shape_points) return false;
-  local_H = Downsample(local_H, settings_.shape_voxel_m);
-  const Eigen::Vector3d c_H = Centroid(local_H);
+  if (static_cast<int>(local_A.size()) < settings_.min_shape_points) return false;
+  local_A = Downsample(local_A, settings_.shape_voxel_m);
+  const Eigen::Vector3d c_A = Centroid(local_A);
   PrototypeExample example;
-  for (const auto& p_H : local_H) example.shape_P.push_back(p_H - c_H);
-  example.X_PH = Eigen::Translation3d(-c_H) * Eigen::Isometry3d::Identity();
+  for (const auto& p_A : local_A) example.shape_P.push_back(p_A - c_A);
+  example.X_PA = Eigen::Translation3d(-c_A) * Eigen::Isometry3d::Identity();
   example.opening_m = opening_m;
   grids_.emplace_back(example.shape_P, settings_.chamfer_cap_m);
   examples_.push_back(std::move(example));
@@ -166,7 +166,7 @@ double PrototypeLearner::ExampleDistance(int i, int j) const {
       0.5 * (MeanCappedDistance(a.shape_P, grids_[static_cast<std::size_t>(j)], cap) +
              MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
   const double grasp =
-      (a.X_PH.translation() - b.X_PH.translation()).norm() + std::abs(a.opening_m - b.opening_m);
+      (a.X_PA.translation() - b.X_PA.translation()).norm() + std::abs(a.opening_m - b.opening_m);
   return shape + settings_.grasp_weight * grasp;
 }
 
@@ -188,7 +188,7 @@ Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& mem
   Prototype prototype;
   prototype.id = id;
   for (const auto& p : merged) prototype.shape_P.push_back(p - c);
-  prototype.X_PH = Eigen::Translation3d(-c) * m.X_PH;
+  prototype.X_PA = Eigen::Translation3d(-c) * m.X_PA;
   prototype.preshape_opening_m = m.opening_m;
   prototype.num_members = static_cast<int>(members.size());
   return prototype;

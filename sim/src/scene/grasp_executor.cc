@@ -8,6 +8,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 
 namespace grasp::sim {
@@ -45,18 +46,9 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
                                    const HandDescription& hand, double clearance_m) {
   const Eigen::Vector3d u_O = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
   const double top_z = X_WO.translation().z() + ExtentAlongAxis(model, u_O);
-  // Deepest reach of the hand along z_H at the open preshape, and the palm's face.
-  const auto X_HL =
-      hand.LinkPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
-  double reach = 0.0, palm_face = 0.0;
-  for (size_t l = 0; l < hand.links.size(); ++l) {
-    for (const HandBox& box : hand.links[l].boxes) {
-      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      const double z = X_HG.translation().z() +
-                       box.half_extents_m.dot((X_HG.linear().transpose().col(2)).cwiseAbs());
-      (l == 0 ? palm_face : reach) = std::max(l == 0 ? palm_face : reach, z);
-    }
-  }
+  // The palm's face and the deepest reach of the open fingers along z_H.
+  const PalmFaceFrame frame(hand);
+  const double palm_face = frame.palm_face_m(), reach = frame.fingertip_z_m();
   Eigen::Vector3d x_W = X_WO.linear().col(0);
   x_W.z() = 0.0;
   if (x_W.norm() < 1e-6) x_W = Eigen::Vector3d::UnitX();

@@ -22,7 +22,7 @@ SyntheticScene TestCylinder() {
 
 TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 21);
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{testing::CompactTestHand()};
   Rng rng1(4);
   Rng rng2(4);
   const auto a = generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng1);
@@ -31,13 +31,13 @@ TEST(CandidateGraspGenerator, CandidatesAreFeasibleAndDeterministic) {
   ASSERT_EQ(a.size(), b.size());
   constexpr double kRotationTolerance = 1e-9;  // HandRotation builds an orthonormal frame
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].X_WH.matrix(), b[i].X_WH.matrix());
-    const Eigen::Matrix3d R = a[i].X_WH.linear();
+    EXPECT_EQ(a[i].X_WA.matrix(), b[i].X_WA.matrix());
+    const Eigen::Matrix3d R = a[i].X_WA.linear();
     GRASP_EXPECT_MATRIX_NEAR(R.transpose() * R, Eigen::Matrix3d::Identity(), kRotationTolerance);
     EXPECT_NEAR(R.determinant(), 1.0, kRotationTolerance);
     EXPECT_LE(a[i].opening_m, generator.hand().max_opening_m);
-    EXPECT_EQ(generator.CountCollisions(scene.objects_W, a[i].X_WH, a[i].opening_m), 0);
-    EXPECT_GE(generator.MinHeightAboveTable(a[i].X_WH, a[i].opening_m, *scene.table),
+    EXPECT_EQ(generator.CountCollisions(scene.objects_W, a[i].X_WA, a[i].opening_m), 0);
+    EXPECT_GE(generator.MinHeightAboveTable(a[i].X_WA, a[i].opening_m, *scene.table),
               generator.settings().table_clearance_m - 1e-9);
     EXPECT_GE(a[i].num_points_between, generator.settings().min_points_between);
   }
@@ -48,7 +48,7 @@ TEST(CandidateGraspGenerator, PartWiderThanTheHandIsRejected) {
   SyntheticScene s;
   s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.0, {0.2, 0.2, 0.08}});
   const PerceivedScene scene = PerceiveSynthetic(s, StandardCamera(0.0), 22);
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{testing::CompactTestHand()};
   for (const Eigen::Vector3d& x : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0)}) {
     EXPECT_FALSE(generator
                      .Place(scene.objects_W, {0, 0, 0.08},
@@ -59,7 +59,7 @@ TEST(CandidateGraspGenerator, PartWiderThanTheHandIsRejected) {
 
 TEST(CandidateGraspGenerator, TopGraspOnACylinderFitsItsDiameter) {
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 23);
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{testing::CompactTestHand()};
   const auto grasp = generator.Place(
       scene.objects_W, {0.03, -0.02, 0.14},
       HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()), scene.table);
@@ -68,52 +68,48 @@ TEST(CandidateGraspGenerator, TopGraspOnACylinderFitsItsDiameter) {
   // (4 mm) plus noise of the diameter, and the palm stops 10 mm above the 14 cm top.
   constexpr double kVoxelAndNoise = 0.006;
   EXPECT_NEAR(grasp->opening_m, 0.064 + 0.02, kVoxelAndNoise);
-  EXPECT_NEAR(grasp->X_WH.translation().z(), 0.14 + 0.01, kVoxelAndNoise);
-  EXPECT_LT((grasp->X_WH.translation().head<2>() - Eigen::Vector2d(0.03, -0.02)).norm(),
+  EXPECT_NEAR(grasp->X_WA.translation().z(), 0.14 + 0.01, kVoxelAndNoise);
+  EXPECT_LT((grasp->X_WA.translation().head<2>() - Eigen::Vector2d(0.03, -0.02)).norm(),
             kVoxelAndNoise);
 }
 
 TEST(CandidateGraspGenerator, TopGraspSeededOnTheRimIsCentredOnTheAxis) {
-  // Seeded 28 mm off the axis along y_H (4 mm inside the rim): the closing line still passes
+  // Seeded 28 mm off the axis along y_A (4 mm inside the rim): the closing line still passes
   // the axis, so the pads meet the cylinder square rather than on a chord near its edge.
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 24);
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{testing::CompactTestHand()};
   const auto grasp = generator.Place(
       scene.objects_W, {0.03, -0.02 + 0.028, 0.14},
       HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()), scene.table);
   ASSERT_TRUE(grasp.has_value());
   constexpr double kVoxelAndNoise = 0.006;
-  EXPECT_LT(testing::ClosingLineToAxis(grasp->X_WH, generator.hand(), {0.03, -0.02}),
+  EXPECT_LT(testing::ClosingLineToAxis(grasp->X_WA, generator.hand(), {0.03, -0.02}),
             kVoxelAndNoise);
 }
 
 TEST(CandidateGraspGenerator, SideGraspAimsThePadsAtThePartsMiddle) {
-  // A hand whose pads sit 110 mm from the palm, like the simulated one: from the camera's side
-  // the pads' centre reaches the cylinder's axis (half its width behind the seen surface) while
-  // the palm stays clear of the part.
-  HandGeometry hand;
-  hand.max_opening_m = 0.146;
-  hand.finger_reach_m = 0.14;
-  hand.pad_center_z_m = 0.11;
-  hand.palm_width_m = 0.06;
+  // The project's hand (HandGeometry's defaults), whose pads sit 110 mm from the palm face: from
+  // the camera's side the pads' centre reaches the cylinder's axis (half its width behind the
+  // seen surface) while the palm stays clear of the part.
+  const HandGeometry hand;
   const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.0), 25);
   const CandidateGraspGenerator generator{hand};
   const auto grasp = generator.Place(
       scene.objects_W, {0.03 + 0.032, -0.02, 0.07},
       HandRotation(-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()), scene.table);
   ASSERT_TRUE(grasp.has_value());
-  const Eigen::Vector3d pads_W = grasp->X_WH * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
+  const Eigen::Vector3d pads_W = grasp->X_WA * Eigen::Vector3d(0, 0, hand.pad_center_z_m);
   constexpr double kVoxelAndNoise = 0.008;
   EXPECT_NEAR(pads_W.x(), 0.03, kVoxelAndNoise);
   EXPECT_NEAR(pads_W.y(), -0.02, kVoxelAndNoise);
-  EXPECT_GE(grasp->X_WH.translation().x(), 0.03 + 0.032 + hand.palm_clearance_m - kVoxelAndNoise);
+  EXPECT_GE(grasp->X_WA.translation().x(), 0.03 + 0.032 + hand.palm_clearance_m - kVoxelAndNoise);
 }
 
 TEST(HandGeometry, FrameAndVolumes) {
-  const HandGeometry hand;
+  const HandGeometry hand = testing::CompactTestHand();
   const Eigen::Matrix3d R = HandRotation({0, 0, -1}, {1, 0, 0.3});
   constexpr double kExact = 1e-12;  // orthonormalisation of exact inputs
-  GRASP_EXPECT_MATRIX_NEAR(R.col(1), R.col(2).cross(R.col(0)), kExact);  // y_H = z_H x x_H
+  GRASP_EXPECT_MATRIX_NEAR(R.col(1), R.col(2).cross(R.col(0)), kExact);  // y_A = z_A x x_A
   GRASP_EXPECT_MATRIX_NEAR(R.col(0), Eigen::Vector3d(1, 0, 0), kExact);
   EXPECT_THROW(HandRotation({0, 0, 1}, {0, 0, 2}), std::invalid_argument);
   EXPECT_TRUE(hand.InClosingRegion({0.03, 0.0, 0.02}, 0.08));
@@ -121,7 +117,7 @@ TEST(HandGeometry, FrameAndVolumes) {
   EXPECT_TRUE(hand.InFingers({0.05, 0.0, 0.02}, 0.08));
   EXPECT_FALSE(hand.InFingers({0.05, 0.0, 0.06}, 0.08));  // beyond the fingertips
   EXPECT_TRUE(hand.InPalm({0.0, 0.0, -0.01}));
-  HandGeometry bad;
+  HandGeometry bad = testing::CompactTestHand();
   bad.finger_reach_m = -0.01;
   GRASP_EXPECT_THROW_MESSAGE(bad.Validate(), std::invalid_argument, "finger_reach_m");
 }

@@ -27,7 +27,7 @@ SyntheticScene TestCylinder() {
 
 const PrototypeDictionary& Dictionary() {
   static const PrototypeDictionary dictionary = [] {
-    PrototypeLearner learner{HandGeometry{}};
+    PrototypeLearner learner{testing::CompactTestHand()};
     testing::AddSyntheticExperience(learner, 3, 40);
     Rng rng(3);
     return learner.Learn(4, rng).dictionary;
@@ -50,9 +50,9 @@ TEST(GraspPlanner, GraspOnACylinderIsCentredAndClosesAcrossIt) {
   // The closing line must pass the axis well inside the radius (32 mm) for the pads to squeeze
   // the cylinder rather than its rim; 12 mm is the training label's 8 mm plus fitting error.
   constexpr double kCentringTolerance = 0.012;
-  EXPECT_LT(ClosingLineToAxis(plan.X_WH, planner.dictionary().hand(), kAxis), kCentringTolerance);
+  EXPECT_LT(ClosingLineToAxis(plan.X_WA, planner.dictionary().hand(), kAxis), kCentringTolerance);
   // Across the vertical axis: closing axis within 25 degrees of horizontal.
-  EXPECT_LT(std::abs(plan.X_WH.linear().col(0).z()), std::sin(25.0 * std::numbers::pi / 180));
+  EXPECT_LT(std::abs(plan.X_WA.linear().col(0).z()), std::sin(25.0 * std::numbers::pi / 180));
   EXPECT_GT(plan.preshape_opening_m, 2 * 0.032);  // opens wider than the cylinder
 }
 
@@ -66,7 +66,7 @@ TEST(GraspPlanner, SameSeedSamePlan) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.prototype_id, b.prototype_id);
   EXPECT_EQ(a.score, b.score);
-  EXPECT_EQ(a.X_WH.matrix(), b.X_WH.matrix());
+  EXPECT_EQ(a.X_WA.matrix(), b.X_WA.matrix());
 }
 
 TEST(GraspPlanner, EmptyTableGivesNoCandidate) {

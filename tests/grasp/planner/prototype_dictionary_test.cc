@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/common/error.h"
+#include "test_utilities/planner_training.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp {
@@ -19,12 +20,12 @@ PrototypeDictionary TwoPrototypes() {
   for (int i = 0; i < 2; ++i) {
     prototypes[i].id = i;
     prototypes[i].shape_P = {{0.01 * i, 0.0, 0.0}, {0.0, 0.02, -0.01}, {1.0 / 3.0, 0.0, 0.005}};
-    prototypes[i].X_PH = Eigen::Translation3d(0.0, 0.0, -0.03 - 0.01 * i) *
+    prototypes[i].X_PA = Eigen::Translation3d(0.0, 0.0, -0.03 - 0.01 * i) *
                          Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized());
     prototypes[i].preshape_opening_m = 0.07 + 0.01 * i;
     prototypes[i].num_members = 3 + i;
   }
-  return PrototypeDictionary(prototypes, HandGeometry{});
+  return PrototypeDictionary(prototypes, testing::CompactTestHand());
 }
 
 fs::path TempFile(const std::string& name) {
@@ -49,7 +50,7 @@ TEST(PrototypeDictionary, SaveLoadRoundTrip) {
     EXPECT_EQ(a.shape_P, b.shape_P);  // doubles are written shortest-round-trip: exact
     EXPECT_EQ(a.preshape_opening_m, b.preshape_opening_m);
     EXPECT_EQ(a.num_members, b.num_members);
-    GRASP_EXPECT_MATRIX_NEAR(a.X_PH.matrix(), b.X_PH.matrix(), kQuaternionRoundTrip);
+    GRASP_EXPECT_MATRIX_NEAR(a.X_PA.matrix(), b.X_PA.matrix(), kQuaternionRoundTrip);
   }
 }
 

@@ -22,11 +22,11 @@ void AddTopGrasp(PrototypeLearner& learner, const SyntheticScene& s, double azim
                  const Eigen::Vector3d& top_W, const Eigen::Vector3d& closing_W,
                  std::uint64_t seed) {
   const PerceivedScene scene = PerceiveSynthetic(s, StandardCamera(azimuth), seed);
-  const CandidateGraspGenerator generator{HandGeometry{}};
+  const CandidateGraspGenerator generator{testing::CompactTestHand()};
   const auto grasp = generator.Place(
       scene.objects_W, top_W, HandRotation(-Eigen::Vector3d::UnitZ(), closing_W), scene.table);
   ASSERT_TRUE(grasp.has_value());
-  ASSERT_TRUE(learner.AddExample(scene.objects_W, grasp->X_WH, grasp->opening_m));
+  ASSERT_TRUE(learner.AddExample(scene.objects_W, grasp->X_WA, grasp->opening_m));
 }
 
 SyntheticScene Cylinder(double r) {
@@ -38,7 +38,7 @@ SyntheticScene Cylinder(double r) {
 // Examples 0-2: cylinder r = 30 mm, 3-5: r = 33 mm, 6-8: a 110 x 25 mm slab across its thin side.
 // Built once (nine perceptions) and shared by the tests that only read it.
 PrototypeLearner BuildThreeParts() {
-  PrototypeLearner learner{HandGeometry{}};
+  PrototypeLearner learner{testing::CompactTestHand()};
   SyntheticScene slab;
   slab.boxes.push_back(SceneBox{{0.0, 0.0}, 0.0, {0.025, 0.11, 0.12}});
   std::uint64_t seed = 100;
@@ -81,7 +81,7 @@ TEST(PrototypeLearner, SameSeedSameDictionary) {
 }
 
 TEST(PrototypeLearner, RejectsBadInput) {
-  PrototypeLearner learner{HandGeometry{}};
+  PrototypeLearner learner{testing::CompactTestHand()};
   PointCloud far_away;
   for (int i = 0; i < 50; ++i)
     far_away.Append({5.0 + 0.001 * i, 5.0, 5.0}, Eigen::Vector3d::UnitZ());

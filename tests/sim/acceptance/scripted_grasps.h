@@ -33,6 +33,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_model.h"
@@ -62,6 +63,7 @@ inline OpenHandGeometry MeasureOpenHand(const sim::HandDescription& hand) {
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
   const std::vector<Eigen::Isometry3d> X_HP = hand.PadPosesInHand(q);
   OpenHandGeometry g;
+  g.palm_face_m = sim::PalmFaceFrame(hand).palm_face_m();
   for (size_t l = 0; l < hand.links.size(); ++l) {
     for (const sim::HandBox& box : hand.links[l].boxes) {
       const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
@@ -69,7 +71,6 @@ inline OpenHandGeometry MeasureOpenHand(const sim::HandDescription& hand) {
           X_HG.linear().cwiseAbs() * box.half_extents_m;  // along H's axes
       const double y = std::abs(X_HG.translation().y()) + reach.y();
       g.half_height_m = std::max(g.half_height_m, y);
-      if (l == 0) g.palm_face_m = std::max(g.palm_face_m, X_HG.translation().z() + reach.z());
       if (l != 0) g.finger_half_width_m = std::max(g.finger_half_width_m, y);
     }
   }

@@ -19,7 +19,7 @@ namespace grasp {
 
 /// One hand pose with its preshape.
 struct CandidateGrasp {
-  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();  ///< hand in W (frame H: hand_geometry.h)
+  Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();  ///< hand in W (frame A: hand_geometry.h)
   double opening_m = 0.0;      ///< preshape opening between the pads [m]
   int num_points_between = 0;  ///< cloud points in the closing region at this pose
 };
@@ -28,8 +28,8 @@ struct CandidateGrasp {
 struct CandidateGraspSettings {
   int num_seed_points = 30;          ///< cloud points (drawn with the rng) the grasps centre on
   int num_yaw_angles = 4;            ///< closing axes per approach: the local minor axis + k*pi/n
-  bool approach_from_above = true;   ///< z_H = -up_W
-  bool approach_from_camera = true;  ///< z_H = horizontal direction from the camera to the seed
+  bool approach_from_above = true;   ///< z_A = -up_W
+  bool approach_from_camera = true;  ///< z_A = horizontal direction from the camera to the seed
   double pca_radius_m = 0.04;        ///< neighbourhood whose spread picks the closing axis [m]
   int min_points_between = 8;        ///< fewer cloud points between the pads: rejected
   int max_collision_points = 0;      ///< more cloud points inside palm/fingers: rejected
@@ -52,23 +52,23 @@ class CandidateGraspGenerator {
                                        const Eigen::Vector3d& camera_position_W,
                                        const std::optional<Plane>& table, Rng& rng) const;
 
-  /// Places the hand with orientation R_WH on the part around `seed_W`: the pads' centre line
+  /// Places the hand with orientation R_WA on the part around `seed_W`: the pads' centre line
   /// aims at the part's middle along the approach (half its seen depth or half its width,
   /// whichever is deeper, beyond its first point in the footprint) while the palm stays
   /// palm_clearance_m before that first point; the closing line is centred on the points between
-  /// the pads and, along y_H, on the part's extent within half the opening; the pads open by the
-  /// part's width plus 2 preshape_margin_m. A hand below the table slides up along y_H (side
-  /// approaches) or backs off along z_H. nullopt when the part is wider than the hand, too few
+  /// the pads and, along y_A, on the part's extent within half the opening; the pads open by the
+  /// part's width plus 2 preshape_margin_m. A hand below the table slides up along y_A (side
+  /// approaches) or backs off along z_A. nullopt when the part is wider than the hand, too few
   /// points lie between the pads, the hand would touch the cloud or the table.
   std::optional<CandidateGrasp> Place(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
-                                      const Eigen::Matrix3d& R_WH,
+                                      const Eigen::Matrix3d& R_WA,
                                       const std::optional<Plane>& table) const;
 
-  /// Number of cloud points inside the palm or finger boxes at (X_WH, opening_m).
-  int CountCollisions(const PointCloud& objects_W, const Eigen::Isometry3d& X_WH,
+  /// Number of cloud points inside the palm or finger boxes at (X_WA, opening_m).
+  int CountCollisions(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
                       double opening_m) const;
   /// Lowest height [m] of the hand's outline corners above `table`.
-  double MinHeightAboveTable(const Eigen::Isometry3d& X_WH, double opening_m,
+  double MinHeightAboveTable(const Eigen::Isometry3d& X_WA, double opening_m,
                              const Plane& table) const;
 
   const HandGeometry& hand() const { return hand_; }

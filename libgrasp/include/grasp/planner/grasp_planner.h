@@ -7,7 +7,7 @@
 ///   score = (n_explained - w_empty n_empty) / |S| - w_collision n_collision,
 /// where n_explained counts shape points with an observed object point within match_radius_m,
 /// n_empty counts shape points the camera sees as empty (DepthFreeSpace), and n_collision counts
-/// observed points inside the palm or finger boxes at X_WH = X_WP X_PH with the prototype's
+/// observed points inside the palm or finger boxes at X_WA = X_WP X_PA with the prototype's
 /// preshape. Shape points that are neither (hidden behind the seen surface) are the prototype's
 /// hypothesis about the unseen side and cost nothing. Poses whose hand outline would dip below
 /// the table are infeasible. The search: the geometric candidates (candidate_grasps.h) give
@@ -41,7 +41,7 @@ std::string_view ToString(GraspPlanStatus status);
 /// The planned grasp.
 struct GraspPlan {
   GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
-  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();  ///< hand pose in W (valid when kOk)
+  Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();  ///< hand pose in W (valid when kOk)
   int prototype_id = -1;            ///< the prototype whose fit won (-1 unless kOk)
   double score = 0.0;               ///< its fit score (see file comment), <= 1
   double preshape_opening_m = 0.0;  ///< the prototype's preshape [m]

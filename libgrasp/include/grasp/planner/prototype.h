@@ -4,9 +4,9 @@
 /// and the grasp that worked on it.
 ///
 /// Part frame P: origin at the centroid of the member shapes' points, axes parallel to the hand
-/// axes of the prototype's representative grasp. The grasp is the hand pose X_PH in P plus the
+/// axes of the prototype's representative grasp. The grasp is the hand pose X_PA in P plus the
 /// preshape opening. To grasp a scene, the planner finds the part pose X_WP that fits `shape_P`
-/// to the cloud and executes X_WH = X_WP * X_PH.
+/// to the cloud and executes X_WA = X_WP * X_PA.
 
 #include <vector>
 
@@ -20,7 +20,7 @@ namespace grasp {
 struct Prototype {
   int id = 0;                                              ///< index in its dictionary
   std::vector<Eigen::Vector3d> shape_P;                    ///< part surface points in P [m]
-  Eigen::Isometry3d X_PH = Eigen::Isometry3d::Identity();  ///< the grasp: hand in P
+  Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the grasp: hand in P
   double preshape_opening_m = 0.0;  ///< opening between the pads before closing [m]
   int num_members = 0;              ///< successful grasps merged into it
 };

@@ -18,15 +18,15 @@ namespace grasp {
 
 /// Parameters of the learner. Lengths in metres.
 struct PrototypeLearnerSettings {
-  /// Local shape box in H: |x_H| <= opening/2 + finger_thickness + margin_x,
-  /// |y_H| <= half_width_y, z_H in [-margin_z, finger_reach + margin_z].
+  /// Local shape box in A: |x_A| <= opening/2 + finger_thickness + margin_x,
+  /// |y_A| <= half_width_y, z_A in [-margin_z, finger_reach + margin_z].
   double shape_margin_x_m = 0.01;
   double shape_half_width_y_m = 0.03;
   double shape_margin_z_m = 0.01;
   double shape_voxel_m = 0.005;  ///< shapes are voxel-downsampled to this edge
   int min_shape_points = 10;     ///< fewer points in the box: the example is not kept
   /// Distance between examples: symmetric mean nearest-point distance of the centred shapes
-  /// (each term capped at chamfer_cap_m) + grasp_weight * (|t_PH difference| + |opening diff|).
+  /// (each term capped at chamfer_cap_m) + grasp_weight * (|t_PA difference| + |opening diff|).
   double chamfer_cap_m = 0.03;
   double grasp_weight = 0.5;
   int restarts = 8;               ///< k-medoids runs from different seeded starts; the best is kept
@@ -40,7 +40,7 @@ struct PrototypeLearnerSettings {
 /// One kept example: the local shape in its part frame and its grasp.
 struct PrototypeExample {
   std::vector<Eigen::Vector3d> shape_P;                    ///< points in the example's part frame P
-  Eigen::Isometry3d X_PH = Eigen::Isometry3d::Identity();  ///< hand in P
+  Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< hand in P
   double opening_m = 0.0;                                  ///< preshape opening [m]
 };
 
@@ -58,10 +58,10 @@ class PrototypeLearner {
   explicit PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings = {});
 
   /// Keeps the part of `objects_W` (a segmented cloud) in the hand's shape box at the
-  /// successful grasp (X_WH, opening_m). Returns false (and keeps nothing) when the box holds
+  /// successful grasp (X_WA, opening_m). Returns false (and keeps nothing) when the box holds
   /// fewer than min_shape_points. Throws std::invalid_argument when opening_m is outside
-  /// (0, max_opening_m] or X_WH is not rigid.
-  [[nodiscard]] bool AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WH,
+  /// (0, max_opening_m] or X_WA is not rigid.
+  [[nodiscard]] bool AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
                                 double opening_m);
 
   int num_examples() const { return static_cast<int>(examples_.size()); }
