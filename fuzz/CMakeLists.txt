@@ -19,12 +19,6 @@ grasp_add_fuzzer(stability_model_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_predictor_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_reading_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(action_set_fuzzer LIBS grasp::grasp)
-# The trial-results reader and the summary are compiled in directly (they need only libgrasp
-# and nlohmann_json), not through grasp_experiments, which would pull in CLI11 and the program.
-grasp_add_fuzzer(trial_results_fuzzer LIBS grasp::grasp)
-target_sources(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/trial_log.cc
-               ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc)
-target_include_directories(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
 # Regenerates fuzz/corpus/ from the project's own writers (not a fuzzer: a plain program; the
 # PNG seeds need grasp::sim).
 add_executable(grasp_write_seed_corpus write_seed_corpus.cc)
@@ -34,6 +28,14 @@ set_target_properties(grasp_write_seed_corpus PROPERTIES
 grasp_set_warnings(grasp_write_seed_corpus)
 
 if(GRASP_BUILD_SIM)
+  # The trial-results reader, the trial records and the summary are compiled in directly, not
+  # through grasp_experiments, which would pull in CLI11 and the program; the records' outcome
+  # words are grasp::sim's (GraspStatus), hence the sim block.
+  grasp_add_fuzzer(trial_results_fuzzer LIBS grasp::sim)
+  target_sources(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/trial_log.cc
+                 ${PROJECT_SOURCE_DIR}/experiments/src/paired_trial_record.cc
+                 ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc)
+  target_include_directories(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
   grasp_add_fuzzer(camera_config_fuzzer LIBS grasp::sim)
   grasp_add_fuzzer(png_fuzzer LIBS grasp::sim)
   grasp_add_fuzzer(urdf_fuzzer LIBS grasp::sim)

@@ -5,9 +5,10 @@
 #   fuzz/run_fuzzers.sh [seconds per fuzzer, default 30] [fuzzer names...]
 #
 # Environment: GRASP_FUZZ_BUILD_DIR (default build-fuzz), GRASP_FUZZ_JOBS (build jobs, default 2),
-# GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (camera config, PNG, URDF, YCB manifest) and
-# Bullet/OSMesa; GRASP_FUZZ_STEP=build only configures and builds, GRASP_FUZZ_STEP=run only runs
-# (what the ctest label `fuzz` does: one build test, then one test per fuzzer);
+# GRASP_FUZZ_SIM=OFF leaves out the sim fuzzers (trial results, camera config, PNG, URDF, YCB
+# manifest) and Bullet/OSMesa; GRASP_FUZZ_STEP=build only configures and builds,
+# GRASP_FUZZ_STEP=run only runs (what the ctest label `fuzz` does: one build test, then one test
+# per fuzzer);
 # GRASP_FUZZ_LAUNCHER is passed on as CMAKE_CXX_COMPILER_LAUNCHER (e.g. ccache);
 # GRASP_FUZZ_SEED (default 1) is libFuzzer's -seed, so a finding in CI replays with the same
 # seed; 0 lets libFuzzer pick one per run, for exploratory runs.
@@ -26,8 +27,8 @@ jobs="${GRASP_FUZZ_JOBS:-2}"
 sim="${GRASP_FUZZ_SIM:-ON}"
 step="${GRASP_FUZZ_STEP:-all}"
 
-all=(stability_model tactile_predictor tactile_reading action_set trial_results)
-if [[ "${sim}" == "ON" ]]; then all+=(camera_config png urdf ycb_manifest); fi
+all=(stability_model tactile_predictor tactile_reading action_set)
+if [[ "${sim}" == "ON" ]]; then all+=(trial_results camera_config png urdf ycb_manifest); fi
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then names=("${all[@]}"); fi
 

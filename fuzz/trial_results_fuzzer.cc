@@ -1,6 +1,6 @@
 // libFuzzer harness: a trial-results file (experiments: ReadTrialLines -> ReadTrialLog, the JSON
-// lines reader of trials.jsonl and of every stage log), then ComputeSummary on what it accepted,
-// as `grasp summarize` does.
+// lines reader of trials.jsonl and of every stage log), then the typed trial records
+// (ParsePairedTrialRecords) and ComputeSummary on what it accepted, as `grasp summarize` does.
 //
 // A rejection of the file must be an InputError naming the file; a rejection by the summary must
 // be an InputError (it names the trial key, not the file): `grasp summarize` reports only those
@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    (void)grasp::cli::ComputeSummary(lines).dump();
+    (void)grasp::cli::ComputeSummary(grasp::cli::ParsePairedTrialRecords(lines, 0.5)).dump();
   } catch (const grasp::InputError&) {
     // A clean rejection of a line's content.
   } catch (const std::exception& e) {

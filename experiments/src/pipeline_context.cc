@@ -104,6 +104,12 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   std::ostringstream hash;
   hash << std::hex << HashString(all);
   ctx.config_hash = hash.str();
+  ctx.run.assets_dir = std::filesystem::absolute(assets_dir);
+  ctx.run.config_file = std::filesystem::absolute(config_file);
+  ctx.run.quick = quick;
+  if (ctx.library->manifest()) ctx.run.ycb_dir = ctx.library->manifest()->dir();
+  ctx.run.config_hash = ctx.config_hash;
+  ctx.run.stable_threshold = ctx.config.adaption.stable_threshold;
   return ctx;
 }
 

@@ -24,6 +24,7 @@
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "reproduce_config.h"
+#include "run_settings.h"
 
 namespace grasp::cli {
 
@@ -41,7 +42,9 @@ struct PipelineContext {
   ActionSet actions;
   std::filesystem::path out_dir;
   std::string config_hash;  ///< of every config file that shapes the results
-  BatchOptions batch;       ///< jobs, shard and progress from the command line
+  /// How the context was made (written into <out>/run.json by the commands that run stages).
+  RunSettings run;
+  BatchOptions batch;  ///< jobs, shard and progress from the command line
 
   std::vector<std::string> training_objects;
   std::vector<std::string> test_objects;

@@ -60,6 +60,7 @@ PipelineContext MakeContext(const ReproduceOptions& o) {
   if (!o.ycb_dir.empty()) ycb = o.ycb_dir;
   fs::create_directories(o.out);
   PipelineContext ctx = MakePipelineContext(assets, config, o.quick, ycb, o.out, o.batch);
+  WriteRunSettings(ctx.out_dir, ctx.run);  // for grasp replay and grasp summarize
   std::fprintf(stderr, "grasp: objects: %s\n", ctx.library->SourceDescription().c_str());
   std::fprintf(stderr, "grasp: config %s (hash %s), %zu training objects, %zu test objects\n",
                ctx.config.source.c_str(), ctx.config_hash.c_str(), ctx.training_objects.size(),
@@ -82,7 +83,8 @@ std::optional<std::string> FindPython() {
 }
 
 void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
-  nlohmann::json summary = ComputeSummary(lines);
+  nlohmann::json summary =
+      ComputeSummary(ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold));
   summary["objects_source"] = ctx.library->SourceDescription();
   summary["stand_ins"] = ctx.library->using_stand_ins();
   summary["config"] = {{"source", ctx.config.source},

@@ -2,10 +2,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
 #include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "paired_trial_record.h"
+#include "run_settings.h"
 #include "summary.h"
 #include "trial_log.h"
 
@@ -19,6 +23,7 @@ void RegisterSummarizeCommand(CLI::App& app) {
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto confidence = std::make_shared<double>(0.95);
+  auto threshold = std::make_shared<std::optional<double>>();
   cmd->add_option("trials", *input, "Trials JSONL file (canonical or log)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -26,8 +31,21 @@ void RegisterSummarizeCommand(CLI::App& app) {
   cmd->add_option("--confidence", *confidence, "Two-sided confidence level of the intervals")
       ->check(CLI::Range(0.5, 0.999))
       ->capture_default_str();
-  cmd->callback([input, output, confidence] {
-    const nlohmann::json summary = ComputeSummary(ReadTrialLines(*input), *confidence);
+  cmd->add_option("--stable-threshold", *threshold,
+                  "The run's adaption.stable_threshold (p above it is predicted stable); default: "
+                  "from run.json beside the trials file")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->callback([input, output, confidence, threshold] {
+    // The trials' lines do not carry the threshold they ran with: the run's settings do.
+    const std::filesystem::path run_dir = std::filesystem::path(*input).parent_path();
+    if (!threshold->has_value() && !std::filesystem::exists(RunSettingsPath(run_dir))) {
+      throw InputError(RunSettingsPath(run_dir).string() +
+                       ": missing; give --stable-threshold (the run's adaption.stable_threshold)");
+    }
+    const double stable_threshold =
+        threshold->has_value() ? **threshold : ReadRunSettings(run_dir).stable_threshold;
+    const nlohmann::json summary = ComputeSummary(
+        ParsePairedTrialRecords(ReadTrialLines(*input), stable_threshold), *confidence);
     WriteFileAtomically(*output, summary.dump(2) + "\n");
     std::cerr << "grasp summarize: " << summary["num_counted"] << " counted trials ("
               << summary["excluded"]["count"] << " excluded) into " << *output << "\n";

@@ -9,110 +9,13 @@
 #include "grasp/stats/binomial.h"
 #include "grasp/stats/mcnemar.h"
 #include "grasp/stats/mean_interval.h"
+#include "paired_trial_record.h"
 #include "trial_log.h"
 
 namespace grasp::cli {
 namespace {
 
 using nlohmann::json;
-
-// One adaption step: the estimate before the action (a), its prediction (b1), the estimate
-// after it (b2).
-struct Step {
-  double a{0.0};
-  double b1{0.0};
-  double b2{0.0};
-};
-
-// The parts of a counted trial line that the summary uses.
-struct PairedTrial {
-  std::string key;
-  std::string object;
-  double initial_p{0.0};
-  bool predicted_stable{false};
-  std::string with;     // Outcome with corrections.
-  std::string without;  // Outcome without corrections.
-  std::vector<Step> steps;
-  std::optional<double> final_p;
-  std::string stop;
-  std::map<std::string, std::string> baselines;  // Baseline name -> outcome.
-};
-
-std::string TrialName(const json& line) {
-  return "trial '" + line.at(kKeyField).get<std::string>() + "'";
-}
-
-const json& Member(const json& object, const std::string& name, const std::string& where) {
-  if (!object.is_object() || !object.contains(name)) {
-    throw InputError(where + ": missing field '" + name + "'");
-  }
-  return object.at(name);
-}
-
-double Probability(const json& value, const std::string& where) {
-  if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 1.0)) {
-    throw InputError(where + ": must be a probability in [0, 1], got " + value.dump());
-  }
-  return value.get<double>();
-}
-
-// An optional text field: empty when absent or null, an InputError when it holds anything else.
-std::string OptionalString(const json& object, const std::string& name, const std::string& where) {
-  if (!object.contains(name) || object.at(name).is_null()) return {};
-  const json& value = object.at(name);
-  if (!value.is_string()) {
-    throw InputError(where + "." + name + ": must be a string, got " + value.dump());
-  }
-  return value.get<std::string>();
-}
-
-std::string OutcomeOf(const json& branch, const std::string& where) {
-  const json& outcome = Member(branch, "outcome", where);
-  if (!outcome.is_string() || outcome.get_ref<const std::string&>().empty()) {
-    throw InputError(where + ".outcome: must be a non-empty string, got " + outcome.dump());
-  }
-  return outcome.get<std::string>();
-}
-
-std::vector<Step> StepsOf(const json& with, const std::string& where) {
-  std::vector<Step> steps;
-  if (!with.contains("iterations")) return steps;
-  const json& iterations = with.at("iterations");
-  if (!iterations.is_array()) throw InputError(where + ".iterations: must be an array");
-  for (std::size_t i = 0; i < iterations.size(); ++i) {
-    const std::string at = where + ".iterations[" + std::to_string(i) + "]";
-    steps.push_back({Probability(Member(iterations[i], "a", at), at + ".a"),
-                     Probability(Member(iterations[i], "b1", at), at + ".b1"),
-                     Probability(Member(iterations[i], "b2", at), at + ".b2")});
-  }
-  return steps;
-}
-
-PairedTrial ParsePaired(const json& line) {
-  const std::string where = TrialName(line);
-  PairedTrial trial;
-  trial.key = line.at(kKeyField).get<std::string>();
-  trial.object = OptionalString(line, "object", where);
-  trial.initial_p = Probability(Member(Member(line, "initial", where), "p", where + ".initial"),
-                                where + ".initial.p");
-  trial.predicted_stable = trial.initial_p > kPredictedStableThreshold;
-  trial.without = OutcomeOf(Member(line, "without", where), where + ".without");
-  const json& with = Member(line, "with", where);
-  trial.with = OutcomeOf(with, where + ".with");
-  trial.steps = StepsOf(with, where + ".with");
-  if (with.contains("final_p") && !with.at("final_p").is_null()) {
-    trial.final_p = Probability(with.at("final_p"), where + ".with.final_p");
-  }
-  trial.stop = OptionalString(with, "stop", where + ".with");
-  if (line.contains("baselines")) {
-    const json& baselines = line.at("baselines");
-    if (!baselines.is_object()) throw InputError(where + ".baselines: must be an object");
-    for (const auto& [name, branch] : baselines.items()) {
-      trial.baselines[name] = OutcomeOf(branch, where + ".baselines." + name);
-    }
-  }
-  return trial;
-}
 
 json Interval(const stats::ConfidenceInterval& ci) { return json::array({ci.lower, ci.upper}); }
 
@@ -150,21 +53,23 @@ json McNemarJson(const std::vector<bool>& a, const std::vector<bool>& b, const s
           {"p_value", result.p_value}};
 }
 
-bool IsStable(const std::string& outcome) { return outcome == "stable"; }
+bool IsStable(BranchOutcome outcome) { return outcome == BranchOutcome::kStable; }
 
 // Table 1: one branch's counts, total and split by the initial prediction.
-json Table1Column(const std::vector<PairedTrial>& trials, bool with, double confidence) {
+json Table1Column(const std::vector<PairedTrialRecord>& trials, bool with, double confidence) {
   int n[2] = {0, 0};
   int stable[2] = {0, 0};
   json failures = json::object();
-  for (const PairedTrial& trial : trials) {
-    const std::string& outcome = with ? trial.with : trial.without;
-    const int split = trial.predicted_stable ? 1 : 0;
+  for (const PairedTrialRecord& trial : trials) {
+    const BranchOutcome outcome = with ? trial.with.outcome : trial.without;
+    const int split = trial.predicted_stable() ? 1 : 0;
     ++n[split];
-    if (IsStable(outcome))
+    if (IsStable(outcome)) {
       ++stable[split];
-    else
-      failures[outcome] = failures.value(outcome, 0) + 1;
+    } else {
+      const std::string name = ToString(outcome);
+      failures[name] = failures.value(name, 0) + 1;
+    }
   }
   return {{"total", RateJson(stable[0] + stable[1], n[0] + n[1], confidence)},
           {"predicted_stable", RateJson(stable[1], n[1], confidence)},
@@ -172,52 +77,51 @@ json Table1Column(const std::vector<PairedTrial>& trials, bool with, double conf
           {"failures", failures}};
 }
 
-json McNemarWithWithout(const std::vector<PairedTrial>& trials, bool only_unstable) {
+json McNemarWithWithout(const std::vector<PairedTrialRecord>& trials, bool only_unstable) {
   std::vector<bool> with, without;
-  for (const PairedTrial& trial : trials) {
-    if (only_unstable && trial.predicted_stable) continue;
-    with.push_back(IsStable(trial.with));
+  for (const PairedTrialRecord& trial : trials) {
+    if (only_unstable && trial.predicted_stable()) continue;
+    with.push_back(IsStable(trial.with.outcome));
     without.push_back(IsStable(trial.without));
   }
   return McNemarJson(with, without, "with", "without");
 }
 
-// The estimate after adaption: "final_p" if given, else the last step's b2, else the initial.
-double FinalP(const PairedTrial& trial) {
-  if (trial.final_p) return *trial.final_p;
-  return trial.steps.empty() ? trial.initial_p : trial.steps.back().b2;
+// The name of a branch's stop reason ("no_grasp_planned" when nothing ran).
+std::string StopName(const AdaptedBranchRecord& branch) {
+  return branch.stop ? ToString(*branch.stop) : ToString(BranchOutcome::kNoGraspPlanned);
 }
 
-json AdaptionJson(const std::vector<PairedTrial>& trials, double confidence) {
+json AdaptionJson(const std::vector<PairedTrialRecord>& trials, double confidence) {
   std::vector<double> initial, final, a, b1, b2, gain;
   std::vector<int> histogram;
   int raised = 0;  // executed actions after which the estimate was higher than before (b2 > a)
   json per_trial = json::array();
   json stops = json::object();
-  for (const PairedTrial& trial : trials) {
-    if (trial.predicted_stable) continue;
-    const std::size_t iterations = trial.steps.size();
+  for (const PairedTrialRecord& trial : trials) {
+    if (trial.predicted_stable()) continue;
+    const std::size_t iterations = trial.with.iterations.size();
     if (histogram.size() <= iterations) histogram.resize(iterations + 1, 0);
     ++histogram[iterations];
-    initial.push_back(trial.initial_p);
-    final.push_back(FinalP(trial));
-    for (const Step& step : trial.steps) {
+    initial.push_back(trial.initial.p);
+    final.push_back(trial.with.final_p);
+    for (const StepRecord& step : trial.with.iterations) {
       a.push_back(step.a);
       b1.push_back(step.b1);
       b2.push_back(step.b2);
       gain.push_back(step.b2 - step.a);
       raised += step.b2 > step.a ? 1 : 0;
     }
-    const std::string stop = trial.stop.empty() ? "unknown" : trial.stop;
+    const std::string stop = StopName(trial.with);
     stops[stop] = stops.value(stop, 0) + 1;
     per_trial.push_back({{"key", trial.key},
                          {"object", trial.object},
                          {"iterations", iterations},
-                         {"initial_p", trial.initial_p},
-                         {"final_p", FinalP(trial)},
+                         {"initial_p", trial.initial.p},
+                         {"final_p", trial.with.final_p},
                          {"stop", stop},
-                         {"with", trial.with},
-                         {"without", trial.without}});
+                         {"with", ToString(trial.with.outcome)},
+                         {"without", ToString(trial.without)}});
   }
   return {{"num_adapted", initial.size()},
           {"iterations_histogram", histogram},
@@ -263,14 +167,17 @@ json CalibrationBins(const std::vector<std::pair<double, bool>>& grasps, double 
 
 // The paper's check: every grasp that was predicted stable (the initial ones, and the final
 // ones after adaption) against what happened when it was lifted.
-json CalibrationJson(const std::vector<PairedTrial>& trials, double confidence) {
+json CalibrationJson(const std::vector<PairedTrialRecord>& trials, double confidence) {
+  // Predicted stable: above the trials' threshold (all agree: StableThreshold checks).
+  const double threshold =
+      trials.empty() ? GraspAdapterSettings{}.stable_threshold : trials.front().stable_threshold;
   std::vector<std::pair<double, bool>> predicted_stable, all_initial;
-  for (const PairedTrial& trial : trials) {
-    all_initial.emplace_back(trial.initial_p, IsStable(trial.without));
-    if (trial.predicted_stable) {
-      predicted_stable.emplace_back(trial.initial_p, IsStable(trial.without));
-    } else if (FinalP(trial) > kPredictedStableThreshold) {
-      predicted_stable.emplace_back(FinalP(trial), IsStable(trial.with));
+  for (const PairedTrialRecord& trial : trials) {
+    all_initial.emplace_back(trial.initial.p, IsStable(trial.without));
+    if (trial.predicted_stable()) {
+      predicted_stable.emplace_back(trial.initial.p, IsStable(trial.without));
+    } else if (trial.with.final_p > trial.stable_threshold) {
+      predicted_stable.emplace_back(trial.with.final_p, IsStable(trial.with.outcome));
     }
   }
   std::vector<double> p;
@@ -287,37 +194,42 @@ json CalibrationJson(const std::vector<PairedTrial>& trials, double confidence) 
   summary["expected_failures"] = expected_failures;
   summary["failures"] = n - stable;
   return {{"predicted_stable", summary},
-          {"bins_predicted_stable", CalibrationBins(predicted_stable, 0.5, 1.0, 5)},
+          {"bins_predicted_stable", CalibrationBins(predicted_stable, threshold, 1.0, 5)},
           {"bins_all_initial", CalibrationBins(all_initial, 0.0, 1.0, 10)}};
 }
 
-}  // namespace
-
-namespace {
+// The outcome of baseline `name` in a trial, or nullopt when the trial has no baselines.
+std::optional<BranchOutcome> BaselineOutcome(const PairedTrialRecord& trial,
+                                             const std::string& name) {
+  if (!trial.baselines) return std::nullopt;
+  if (name == "random") return trial.baselines->random.outcome;
+  if (name == "naive") return trial.baselines->naive.outcome;
+  return trial.baselines->oracle.outcome;
+}
 
 // One baseline's row: its outcome where given; for predicted-stable initial grasps, where no
 // method adapts, a missing baseline outcome is the "without" outcome.
-json BaselineJson(const std::vector<PairedTrial>& trials, const std::string& name,
+json BaselineJson(const std::vector<PairedTrialRecord>& trials, const std::string& name,
                   double confidence) {
-  std::vector<PairedTrial> rows;
+  std::vector<PairedTrialRecord> rows;
   std::vector<bool> baseline, with, without;
   int missing = 0, faults = 0;
-  for (const PairedTrial& trial : trials) {
-    const auto it = trial.baselines.find(name);
-    if (it == trial.baselines.end() && !trial.predicted_stable) {
+  for (const PairedTrialRecord& trial : trials) {
+    const std::optional<BranchOutcome> outcome = BaselineOutcome(trial, name);
+    if (!outcome && !trial.predicted_stable()) {
       ++missing;
       continue;
     }
-    PairedTrial row = trial;
-    row.with = it != trial.baselines.end() ? it->second : trial.without;
-    if (row.with == "sim_fault") {
+    PairedTrialRecord row = trial;
+    row.with.outcome = outcome.value_or(trial.without);
+    if (row.with.outcome == BranchOutcome::kSimFault) {
       ++faults;
       continue;
     }
-    rows.push_back(row);
-    baseline.push_back(IsStable(row.with));
-    with.push_back(IsStable(trial.with));
+    baseline.push_back(IsStable(row.with.outcome));
+    with.push_back(IsStable(trial.with.outcome));
     without.push_back(IsStable(trial.without));
+    rows.push_back(std::move(row));
   }
   json column = Table1Column(rows, /*with=*/true, confidence);
   column["missing"] = missing;
@@ -327,54 +239,61 @@ json BaselineJson(const std::vector<PairedTrial>& trials, const std::string& nam
   return column;
 }
 
-// Splits the lines into counted pairs and exclusions (by reason).
-std::vector<PairedTrial> CountedTrials(const std::vector<json>& lines, json& excluded) {
-  std::vector<PairedTrial> trials;
+// Splits the records into counted pairs and exclusions (by reason).
+std::vector<PairedTrialRecord> CountedTrials(const std::vector<PairedTrialRecord>& records,
+                                             json& excluded) {
+  std::vector<PairedTrialRecord> trials;
   json by_reason = json::object();
   int count = 0;
-  for (const json& line : lines) {
-    if (!line.is_object() || !line.contains(kKeyField) || !line.at(kKeyField).is_string()) {
-      throw InputError("summary: a trial line has no string \"key\": " + line.dump().substr(0, 80));
-    }
-    const std::string where = TrialName(line);
-    const json& status = Member(line, "status", where);
+  for (const PairedTrialRecord& record : records) {
     std::string reason;
-    if (!status.is_string())
-      throw InputError(where + ".status: must be a string, got " + status.dump());
-    if (status != "ok") reason = "status:" + status.get<std::string>();
-    std::optional<PairedTrial> trial;
-    if (reason.empty()) {
-      trial = ParsePaired(line);
-      if (trial->with == "sim_fault" || trial->without == "sim_fault") reason = "sim_fault";
+    if (record.status != "ok") {
+      reason = "status:" + record.status;
+    } else if (record.with.outcome == BranchOutcome::kSimFault ||
+               record.without == BranchOutcome::kSimFault) {
+      reason = "sim_fault";
     }
     if (reason.empty()) {
-      trials.push_back(*trial);
+      trials.push_back(record);
     } else {
       ++count;
       by_reason[reason] = by_reason.value(reason, 0) + 1;
     }
   }
   std::sort(trials.begin(), trials.end(),
-            [](const PairedTrial& a, const PairedTrial& b) { return a.key < b.key; });
+            [](const PairedTrialRecord& a, const PairedTrialRecord& b) { return a.key < b.key; });
   excluded = {{"count", count}, {"by_reason", by_reason}};
   return trials;
 }
 
+// The stable threshold of the counted trials (null when none is counted).
+json StableThreshold(const std::vector<PairedTrialRecord>& trials) {
+  if (trials.empty()) return nullptr;
+  for (const PairedTrialRecord& trial : trials) {
+    if (trial.stable_threshold != trials.front().stable_threshold) {
+      throw InputError("summary: trial '" + trial.key + "' ran with stable threshold " +
+                       std::to_string(trial.stable_threshold) + ", trial '" + trials.front().key +
+                       "' with " + std::to_string(trials.front().stable_threshold));
+    }
+  }
+  return trials.front().stable_threshold;
+}
+
 }  // namespace
 
-nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& lines, double confidence) {
+nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, double confidence) {
   json excluded;
-  const std::vector<PairedTrial> trials = CountedTrials(lines, excluded);
+  const std::vector<PairedTrialRecord> trials = CountedTrials(records, excluded);
   std::map<std::string, int> objects;
-  std::map<std::string, bool> baseline_names;
-  for (const PairedTrial& trial : trials) {
+  bool any_baselines = false;
+  for (const PairedTrialRecord& trial : trials) {
     ++objects[trial.object];
-    for (const auto& entry : trial.baselines) baseline_names[entry.first] = true;
+    any_baselines = any_baselines || trial.baselines.has_value();
   }
   json summary = {{"schema", kSummarySchema},
                   {"confidence", confidence},
-                  {"predicted_stable_threshold", kPredictedStableThreshold},
-                  {"num_lines", lines.size()},
+                  {"predicted_stable_threshold", StableThreshold(trials)},
+                  {"num_lines", records.size()},
                   {"num_counted", trials.size()},
                   {"num_objects", objects.size()},
                   {"excluded", excluded}};
@@ -390,8 +309,11 @@ nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& lines, double c
   summary["adaption"] = AdaptionJson(trials, confidence);
   summary["calibration"] = CalibrationJson(trials, confidence);
   json baselines = json::object();
-  for (const auto& entry : baseline_names)
-    baselines[entry.first] = BaselineJson(trials, entry.first, confidence);
+  if (any_baselines) {
+    for (const char* name : {"naive", "oracle", "random"}) {
+      baselines[name] = BaselineJson(trials, name, confidence);
+    }
+  }
   summary["baselines"] = baselines;
   return summary;
 }

@@ -11,20 +11,21 @@
 #include <string>
 #include <vector>
 
+#include "paired_trial_record.h"
+
 namespace grasp::cli {
 
 /// Version tag written into every summary ("schema" field).
 inline constexpr const char* kSummarySchema = "grasp-summary/1";
 
-/// A grasp is predicted stable when its estimate p(stable | x) exceeds this (the paper: > 50%).
-inline constexpr double kPredictedStableThreshold = 0.5;
-
-/// Computes the summary from trial lines (any order; the result does not depend on it).
-/// Lines whose "status" is not "ok", and pairs where either branch ended in "sim_fault", are
-/// excluded from every count and tallied under "excluded".
-/// @throws InputError naming the trial key and the field when a counted line lacks a required
-///         field or has one of the wrong type or range (e.g. "initial.p" outside [0, 1]).
-nlohmann::json ComputeSummary(const std::vector<nlohmann::json>& trials, double confidence = 0.95);
+/// Computes the summary from trial records (any order; the result does not depend on it).
+/// Records whose status is not "ok", and pairs where either branch ended in "sim_fault", are
+/// excluded from every count and tallied under "excluded". A grasp is predicted stable when its
+/// estimate exceeds the stable threshold its trial ran with (PairedTrialRecord::stable_threshold,
+/// written as "predicted_stable_threshold"; the paper: > 50%).
+/// @throws InputError if the counted records ran with different stable thresholds.
+nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& trials,
+                              double confidence = 0.95);
 
 /// Reads a trials JSONL file (a log or a canonical file) into lines sorted by key.
 /// @throws InputError for a missing or malformed file (see ReadTrialLog) or one that ends in a

@@ -181,10 +181,7 @@ nlohmann::json ReadingSummary(const TactileReading& r) {
 
 void DumpTactile(const fs::path& dir, const TactileReading& reading) {
   fs::create_directories(dir);
-  sim::WriteTactilePng(reading, dir / "tactile.png");
-  std::ofstream text(dir / "tactile.txt");
-  text << sim::FormatTactileText(reading);
-  if (!text) throw InputError((dir / "tactile.txt").string() + ": cannot be written");
+  WriteReadingFiles(reading, dir / "tactile");
 }
 
 // Grasp, read, lift; fills the line's outcome fields.

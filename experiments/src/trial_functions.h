@@ -16,13 +16,16 @@
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/stability/prototype_stability_model.h"
+#include "paired_trial_record.h"
 #include "pipeline_context.h"
+#include "trial_snapshots.h"
 
 namespace grasp::cli {
 
 /// Stage 1: candidate grasps from the single view, each executed from the identical state (a
 /// fresh scene of the same seed) and lifted. Line: {"grasps": [{"X_WH", "opening_m", "outcome"}]}
-/// with X_WH in the planner's frame (what the robot believes it commanded).
+/// with X_WH the planner's pose X_WA (frame A, hand_geometry.h: what the robot believes it
+/// commanded).
 nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key);
 
 /// Stage 3: a planned grasp, its reading and lift label; from the identical state again, the
@@ -39,10 +42,15 @@ struct TestMethod {
 };
 
 /// Stage 5: plan, grasp, estimate; branch "without" lifts at once; branch "with" adapts then
-/// lifts, from the identical state; the baselines likewise (trial line schema: docs/batch.md).
-/// With a `snapshot_dir`, also writes the trial's snapshot sheet there (trial_snapshots.h):
-/// initial grasp, branch A's lift, each correction with its action's arrow, the final grasp and
-/// branch B's lift. The returned line is the same with or without snapshots.
+/// lifts, from the identical state; the baselines likewise (paired_trial_record.h). `snapshots`
+/// takes the trial's panels (trial_snapshots.h): initial grasp, branch A's lift, each correction
+/// with its action's arrow, the final grasp and branch B's lift (the caller writes the sheet).
+/// The record is the same whatever `snapshots` records.
+PairedTrialRecord RunPairedTrial(const PipelineContext& ctx, const TestMethod& method,
+                                 const TrialKey& key, TrialSnapshots& snapshots);
+
+/// RunPairedTrial's line (the batch stage's trial function). With a `snapshot_dir`, also writes
+/// the trial's snapshot sheet there; the line is the same with or without snapshots.
 nlohmann::json PairedTrial(const PipelineContext& ctx, const TestMethod& method,
                            const TrialKey& key, const std::filesystem::path& snapshot_dir = {});
 

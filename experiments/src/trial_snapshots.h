@@ -21,29 +21,37 @@
 
 namespace grasp::cli {
 
+/// Writes `reading` as <stem>.png (a heat map of the pads) and <stem>.txt (its counts).
+/// @throws InputError if a file cannot be written.
+void WriteReadingFiles(const TactileReading& reading, const std::filesystem::path& stem);
+
 /// Records the panels of one trial; with an empty `dir` every call does nothing.
 class TrialSnapshots {
  public:
-  /// Creates `dir` (unless empty). `columns`: panels per row of the sheet; 0 = one row.
-  TrialSnapshots(std::filesystem::path dir, std::string object_id, int columns = 0);
+  /// Creates `dir` and `tactile_dir` (unless empty). With a `tactile_dir`, every panel that
+  /// shows a reading also writes it there as <index>_<name>.png and .txt (tactile_image_io.h).
+  TrialSnapshots(std::filesystem::path dir, std::string object_id,
+                 std::filesystem::path tactile_dir = {});
 
-  /// True when snapshots are written.
-  bool enabled() const { return !dir_.empty(); }
+  /// True when snapshots or readings are written.
+  bool enabled() const { return !dir_.empty() || !tactile_dir_.empty(); }
 
   /// Renders `scene` now as panel `<index>_<name>.png` labelled with `phase`, the estimate
   /// `stability` if given, the pads of `reading` if given, and an arrow along `action_p_H`
-  /// (hand frame [m]) if given.
+  /// (hand frame [m]) if given; writes `reading` into the tactile folder if there is one.
   void Take(sim::GraspScene& scene, const std::string& name, const std::string& phase,
             const TactileReading* reading, std::optional<double> stability = std::nullopt,
             const std::optional<Eigen::Vector3d>& action_p_H = std::nullopt);
 
-  /// Writes <dir>/sheet.png from the panels taken so far (nothing if there are none).
-  void WriteSheet() const;
+  /// Writes <dir>/sheet.png from the panels taken so far (nothing if there are none), `columns`
+  /// panels per row (0 = one row).
+  void WriteSheet(int columns = 0) const;
 
  private:
   std::filesystem::path dir_;
   std::string object_;
-  int columns_;
+  std::filesystem::path tactile_dir_;
+  int num_taken_ = 0;
   std::vector<sim::RgbImage> panels_;
 };
 

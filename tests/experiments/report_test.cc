@@ -56,7 +56,7 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   const auto trials = dir.path() / "trials.jsonl";
   const auto summary = dir.path() / "summary.json";
   WriteCanonicalFile(trials, by_key);
-  WriteFileAtomically(summary, ComputeSummary(lines).dump(2));
+  WriteFileAtomically(summary, ComputeSummary(grasp::testing::HandMadeTrialRecords()).dump(2));
   const auto out = dir.path() / "report";
   // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it (beside trials).
   std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
@@ -78,8 +78,8 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   const std::string html = ReadBytes(out / "report.html");
   EXPECT_NE(html.find("<td>37 (88.1%)</td><td>5</td>"), std::string::npos);  // Paper, with.
   EXPECT_NE(html.find("<td>8 (44.4%)</td><td>10</td>"), std::string::npos);  // Paper, without.
-  EXPECT_NE(html.find("<td>3 (50.0%)"), std::string::npos);                  // Ours, with, total.
-  EXPECT_NE(html.find("NOT reproduced"), std::string::npos);  // +16.7 points but p = 1.
+  EXPECT_NE(html.find("<td>3 (42.9%)"), std::string::npos);                  // Ours, with, total.
+  EXPECT_NE(html.find("NOT reproduced"), std::string::npos);  // +14.3 points but p = 1.
   EXPECT_NE(html.find("baseline: oracle"), std::string::npos);
   EXPECT_NE(html.find("C#001"), std::string::npos);  // The per-trial table.
   EXPECT_NE(html.find("<h2>Snapshot sheets</h2>"), std::string::npos);

@@ -1,0 +1,171 @@
+#pragma once
+/// @file
+/// One paired test trial as a typed record: the plan, the initial reading's estimate, the branch
+/// without corrections, the branch with them, the baselines and the stable threshold the trial
+/// ran with. paired_trial.cc fills it, `to_json` writes the trial line (docs/batch.md), and
+/// `from_json` reads a line back for the summary, so the line's vocabulary exists once: outcomes
+/// are BranchOutcome's ToString, stop reasons AdaptionStop's.
+///
+/// `to_json` writes exactly the bytes the lines have always had (key names, value types, which
+/// keys are present when); a line the program did not write (an unknown key, a misspelt outcome,
+/// a probability outside [0, 1]) is an InputError naming the trial key and the field. Only
+/// `timing` (run-dependent, dropped from canonical files) may also stand in a line.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "grasp/adaption/grasp_adapter.h"
+#include "grasp/planner/grasp_planner.h"
+#include "grasp_sim/scene/grasp_executor.h"
+
+namespace grasp::cli {
+
+/// How a branch (or a baseline, or one of the oracle's tries) ended.
+enum class BranchOutcome {
+  kStable,          ///< the lift test held (sim::GraspStatus::kStable)
+  kSlipped,         ///< sim::GraspStatus::kSlipped
+  kDropped,         ///< sim::GraspStatus::kDropped
+  kNoContact,       ///< the last closing touched nothing, so nothing was lifted
+  kSimFault,        ///< the simulation faulted: the pair is never counted
+  kNoGraspPlanned,  ///< the planner found no grasp: both branches fail
+  kNoneStable,      ///< the oracle only: no action of A lifted stable ("unstable")
+};
+
+/// "stable", "slipped", "dropped", "no_contact", "sim_fault" (sim::ToString's words),
+/// "no_grasp_planned", "unstable".
+std::string ToString(BranchOutcome outcome);
+/// Inverse of ToString. Throws InputError naming `name` otherwise.
+BranchOutcome BranchOutcomeFromString(const std::string& name);
+/// The branch outcome of a trial's sim outcome.
+BranchOutcome ToBranchOutcome(sim::GraspStatus status);
+
+/// A pose as a line holds it: position and unit quaternion (w, x, y, z), as PoseToJson writes.
+struct PoseRecord {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+
+  /// The numbers PoseToJson writes for `X`.
+  static PoseRecord Of(const Eigen::Isometry3d& X);
+};
+
+/// The planned grasp ("plan"): the fit's score, the planner's pose X_WA (key "X_WH") and the
+/// prototype's preshape.
+struct PlanRecord {
+  double score = 0.0;
+  PoseRecord X_WA;
+  double opening_m = 0.0;
+};
+
+/// Why no grasp was planned ("plan_status" and "plan_diagnostics" of a line without a plan).
+struct NoPlanRecord {
+  GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
+  int candidates = 0;
+  int object_points = 0;
+  double score = 0.0;
+};
+
+/// The initial grasp ("initial"): its estimate p(stable | x_0), whether the hand closed on the
+/// object, and the two pads' sums (absent on a line without a plan).
+struct InitialRecord {
+  double p = 0.0;
+  bool closed = false;
+  std::optional<std::vector<double>> pad_sums;
+};
+
+/// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.
+struct StepRecord {
+  double a = 0.0;
+  double b1 = 0.0;
+  double b2 = 0.0;
+  std::string action;
+  std::vector<double> predicted_p;  ///< every action's eq. 4 score at this decision
+};
+
+/// One predictor's error against the true next reading (PredictionMetrics); NaN stands for null.
+struct PredictionCheckRecord {
+  double rmse_taxels = 0.0;
+  double log_likelihood_per_feature = 0.0;
+  double p_predicted = 0.0;
+  double p_at_mean = 0.0;
+  double p_truth = 0.0;
+};
+
+/// A branch that runs the adaption loop ("with", "baselines.naive"), or lifts at once when the
+/// initial grasp is predicted stable.
+struct AdaptedBranchRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;
+  std::vector<StepRecord> iterations;
+  double final_p = 0.0;  ///< the estimate of the grasp that was lifted
+  /// Why the loop stopped; nullopt when nothing ran because no grasp was planned (written as
+  /// "no_grasp_planned").
+  std::optional<AdaptionStop> stop;
+  /// Whether the branch's replay of the initial grasp read the same as branch A (when adapted).
+  std::optional<bool> replay_identical;
+  /// Per executed action, each predictor's check by name (the method's branch only).
+  std::optional<std::vector<std::map<std::string, PredictionCheckRecord>>> prediction_checks;
+};
+
+/// The random-action baseline ("baselines.random").
+struct RandomBaselineRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;
+  int num_iterations = 0;
+  double final_p = 0.0;
+};
+
+/// The oracle baseline ("baselines.oracle"): every action tried physically.
+struct OracleBaselineRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< kStable or kNoneStable
+  std::map<std::string, BranchOutcome> tried;        ///< by action name
+};
+
+/// The baselines of an adapted trial (written when the config's test.baselines is on).
+struct BaselinesRecord {
+  RandomBaselineRecord random;
+  AdaptedBranchRecord naive;
+  OracleBaselineRecord oracle;
+};
+
+/// One paired test trial (docs/batch.md, "Trial line schema").
+struct PairedTrialRecord {
+  std::string key;
+  std::string object;
+  int seed_index = 0;
+  std::uint64_t seed = 0;
+  /// "ok" for every trial the program ran; the summary excludes a line of any other status (and
+  /// reads nothing else from it).
+  std::string status = "ok";
+  std::optional<std::string> config_hash;  ///< stamped by the batch runner
+  int prototype = -1;
+  std::optional<PlanRecord> plan;       ///< the planned grasp, or
+  std::optional<NoPlanRecord> no_plan;  ///< why there is none (exactly one of the two is set)
+  InitialRecord initial;
+  BranchOutcome without = BranchOutcome::kSimFault;  ///< "without": {"outcome"}
+  AdaptedBranchRecord with;
+  std::optional<BaselinesRecord> baselines;
+  /// The adaption.stable_threshold the trial ran with: p > it is "predicted stable". Not in the
+  /// line (whose format predates it): PairedTrial sets it, ParsePairedTrialRecords takes it from
+  /// the run's settings.
+  double stable_threshold = GraspAdapterSettings{}.stable_threshold;
+
+  /// True when the initial estimate exceeds stable_threshold.
+  bool predicted_stable() const { return initial.p > stable_threshold; }
+};
+
+/// The trial line of `record`.
+void to_json(nlohmann::json& j, const PairedTrialRecord& record);
+/// Reads a trial line (stable_threshold keeps its value: set it from the run's settings).
+/// @throws InputError "trial '<key>'.<field>: <problem>" for a line the program would not write.
+void from_json(const nlohmann::json& j, PairedTrialRecord& record);
+
+/// Reads every line into a record with the run's `stable_threshold`.
+/// @throws InputError as from_json.
+std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines,
+                                                       double stable_threshold);
+
+}  // namespace grasp::cli
