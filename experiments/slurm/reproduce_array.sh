@@ -45,11 +45,14 @@ array_job=$(sbatch "${common[@]}" \
   --wrap "$(printf '%q' "$bin") reproduce --shard \${SLURM_ARRAY_TASK_ID}/$shards --jobs $cpus \
 --progress log --out $(printf '%q' "$out")/shards/\${SLURM_ARRAY_TASK_ID}$extra_quoted")
 
-# The merge job: canonical trials (rejects disagreeing duplicates), summary, report.
+# The merge job: canonical trials (rejects disagreeing duplicates), the run's settings (every
+# shard ran the same config: grasp summarize takes the stable threshold from run.json), summary,
+# report.
 merge_job=$(sbatch "${common[@]}" \
   --job-name grasp-merge --dependency "afterok:$array_job" \
   --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/merge.out" \
   --wrap "set -e; $(printf '%q' "$bin") merge --out $(printf '%q' "$out")/trials.jsonl $(printf '%q' "$out")/shards/*/trials.jsonl \
+&& cp $(printf '%q' "$out")/shards/0/run.json $(printf '%q' "$out")/run.json \
 && $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
 && $(printf '%q' "$python") experiments/report/make_report.py --summary $(printf '%q' "$out")/summary.json \
 --trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")

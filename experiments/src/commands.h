@@ -25,4 +25,7 @@ void RegisterRegressionCommand(CLI::App& app);
 /// `grasp summarize`: the summary JSON of a trials file (docs/batch.md).
 void RegisterSummarizeCommand(CLI::App& app);
 
+/// `grasp replay`: one paired trial of a finished run again, its line on stdout (docs/batch.md).
+void RegisterReplayCommand(CLI::App& app);
+
 }  // namespace grasp::cli

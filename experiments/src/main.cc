@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   grasp::cli::RegisterRegressionCommand(app);
   grasp::cli::RegisterMergeCommand(app);
   grasp::cli::RegisterSummarizeCommand(app);
+  grasp::cli::RegisterReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

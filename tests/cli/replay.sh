@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# `grasp replay` (issue 15): a trial of a finished run, rerun from the run's saved models and
+# settings, prints the same line as the run's trials.jsonl. A small run (the reduced config of
+# kill_resume.sh, baselines on, one shard of the test objects: about half a minute on 2 cores);
+# then a trial that executed corrections is replayed with its snapshot sheet and readings, and its
+# line compared byte for byte with the canonical one. A key the run does not have, and a run whose
+# config was edited since, are refused as bad input (status 2); `grasp summarize` takes the run's
+# stable threshold from its run.json, or from --stable-threshold, and without either refuses.
+#
+# Usage: bash tests/cli/replay.sh path/to/grasp   (from the source tree; ctest does this)
+# Skipped (exit 77) without GRASP_YCB_DIR, like kill_resume.sh.
+set -u
+
+GRASP=${1:?usage: replay.sh path/to/grasp}
+if [ -z "${GRASP_YCB_DIR:-}" ]; then
+  echo "GRASP_YCB_DIR is not set: skipping"
+  exit 77
+fi
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_replay.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+FAILURES=0
+fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
+
+cat >"$TMP/small.yaml" <<'YAML'
+# A reduced reproduction (keys as in assets/configs/reproduce.yaml), baselines on.
+base_seed: 2016
+test: {seeds: 1, baselines: true}
+training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
+           experience_placements: 2, holdout_every: 3}
+prototypes: {count: 2}
+adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
+actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
+YAML
+"$GRASP" reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none \
+  --out "$TMP/run" >"$TMP/run.out" 2>"$TMP/run.err" || { fail "the run failed:"; cat "$TMP/run.err"; exit 1; }
+
+# The first trial whose "with" branch executed corrections.
+key=$(python3 -c 'import json,sys
+for line in open(sys.argv[1]):
+    trial = json.loads(line)
+    if trial["with"]["iterations"]:
+        print(trial["key"]); break' "$TMP/run/trials.jsonl")
+[ -n "$key" ] || { fail "no trial of the run executed a correction: nothing to replay"; exit 1; }
+echo "replaying $key"
+
+"$GRASP" replay --out "$TMP/run" --key "$key" --snapshots "$TMP/sheet" --dump-tactile "$TMP/tactile" \
+  >"$TMP/replay.out" 2>"$TMP/replay.err"
+status=$?
+(( status == 0 )) || { fail "grasp replay: exit status $status"; cat "$TMP/replay.err"; }
+grep -F "\"key\":\"$key\"" "$TMP/run/trials.jsonl" >"$TMP/canonical.line"
+if cmp -s "$TMP/canonical.line" "$TMP/replay.out"; then
+  echo "ok   the replayed line is byte-identical to the trial's line in trials.jsonl"
+else
+  fail "the replayed line differs from trials.jsonl's:"; diff "$TMP/canonical.line" "$TMP/replay.out"
+fi
+[ -s "$TMP/sheet/sheet.png" ] && echo "ok   snapshot sheet written" || fail "no $TMP/sheet/sheet.png"
+ls "$TMP/sheet" | grep -q '_correction1.png$' && echo "ok   a panel per correction" ||
+  fail "no correction panel in the sheet's folder"
+[ -s "$TMP/tactile/0_initial.png" ] && [ -s "$TMP/tactile/0_initial.txt" ] &&
+  echo "ok   readings dumped" || fail "no initial reading in $TMP/tactile"
+
+# expect_bad_input NEEDLE ARGS...: grasp ARGS exits 2 with an error line naming NEEDLE.
+expect_bad_input() {
+  local needle=$1; shift
+  "$GRASP" "$@" >"$TMP/bad.out" 2>"$TMP/bad.err"
+  local s=$?
+  if (( s == 2 )) && grep -q "^grasp: error: .*$needle" "$TMP/bad.err" && [ ! -s "$TMP/bad.out" ]; then
+    echo "ok   $(tail -n 1 "$TMP/bad.err")"
+  else
+    fail "grasp $*: status $s, want 2 and an error naming '$needle':"; cat "$TMP/bad.err"
+  fi
+}
+expect_bad_input "not a test trial of this run" replay --out "$TMP/run" --key "999_no_such#000"
+# grasp summarize takes the run's stable threshold from run.json beside the trials, else a flag.
+mkdir -p "$TMP/elsewhere" && cp "$TMP/run/trials.jsonl" "$TMP/elsewhere/"
+expect_bad_input "run.json: missing; give --stable-threshold" \
+  summarize "$TMP/elsewhere/trials.jsonl" --out "$TMP/elsewhere/summary.json"
+for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
+            "$TMP/elsewhere/trials.jsonl --stable-threshold 0.5 --out $TMP/b.json"; do
+  # shellcheck disable=SC2086  # the paths hold no blanks (mktemp)
+  "$GRASP" summarize $args 2>/dev/null || fail "grasp summarize $args failed"
+done
+cmp -s "$TMP/a.json" "$TMP/b.json" && echo "ok   summarize: run.json's threshold is the flag's" ||
+  fail "the summaries with run.json and with --stable-threshold 0.5 differ"
+sed -i 's/samples: 20/samples: 21/' "$TMP/small.yaml"
+expect_bad_input "run.json: the run's config hash" replay --out "$TMP/run" --key "$key"
+
+if (( FAILURES > 0 )); then
+  echo "$FAILURES check(s) failed"
+  exit 1
+fi
+echo "all replay checks passed"
