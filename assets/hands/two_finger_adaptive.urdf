@@ -1,18 +1,15 @@
 <?xml version="1.0"?>
-<!-- two_finger_adaptive: an underactuated two-finger adaptive gripper of the Robotiq-2F-140 class,
-     written for this project (docs/hand.md). Hand frame H = the palm link frame: origin at the palm
-     centre, z_H = approach axis (toward the object), x_H = closing axis (finger 0 at +x),
+<!-- two_finger_adaptive: an underactuated two-finger adaptive gripper of the Robotiq-2F-140
+     class, written for this project (docs/hand.md). Hand frame H = the palm link frame: origin at
+     the palm centre, z_H = approach axis (toward the object), x_H = closing axis (finger 0 at +x),
      y_H = z_H x x_H. Each finger: a proximal and a distal phalanx on revolute joints about -y_H
-     (finger 0) / +y_H (finger 1), so a positive angle always closes. One actuator drives
-     finger_0_proximal_joint; every other joint follows it through <mimic>:
-       finger_1_proximal_joint = finger_0_proximal_joint        (symmetric closing)
-       finger_0_distal_joint   = -1.0 * finger_0_proximal_joint (parallel pinch: the pads stay
-                                                                 parallel to the closing plane, as
-                                                                 a 2F-140 does until the proximal
-                                                                 phalanx meets the object)
-       finger_1_distal_joint   = finger_0_distal_joint
-     Collision geometry is boxes only; the distal boxes stand 3 mm proud of the
-     proximal ones on the inner side so that the pads make the contact. Units: m, kg, kg m^2, rad, N m, rad/s. -->
+     (finger 0) / +y_H (finger 1), so a positive angle always closes. What URDF cannot say (one
+     actuator for both fingers, the pre-loaded torsion spring that keeps each distal phalanx
+     parallel in free air, the stop at parallel, the soft skin) is in two_finger_adaptive.yaml.
+     The distal limits are wide: the curl theta = q_proximal + q_distal is held in [0, max_curl]
+     by the hand YAML's finger mechanism. Collision geometry is boxes only; the distal boxes stand
+     3 mm proud of the proximal ones on the inner side so that a pinch touches the distal pads.
+     Units: m, kg, kg m^2, rad, N m, rad/s. -->
 <robot name="two_finger_adaptive">
   <link name="palm">
     <inertial>
@@ -81,23 +78,20 @@
     <child link="finger_0_distal"/>
     <origin xyz="0 0 0.08" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
-    <mimic joint="finger_0_proximal_joint" multiplier="-1.0" offset="0"/>
+    <limit lower="-1.05" upper="1.45" effort="20.0" velocity="4.0"/>
   </joint>
   <joint name="finger_1_proximal_joint" type="revolute">
     <parent link="palm"/>
     <child link="finger_1_proximal"/>
     <origin xyz="-0.08 0 0.025" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0.0" upper="1.0" effort="20.0" velocity="2.0"/>
-    <mimic joint="finger_0_proximal_joint" multiplier="1.0" offset="0"/>
+    <limit lower="0.0" upper="1.0" effort="10.0" velocity="2.0"/>
   </joint>
   <joint name="finger_1_distal_joint" type="revolute">
     <parent link="finger_1_proximal"/>
     <child link="finger_1_distal"/>
     <origin xyz="0 0 0.08" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
-    <mimic joint="finger_0_distal_joint" multiplier="1.0" offset="0"/>
+    <limit lower="-1.05" upper="1.45" effort="20.0" velocity="4.0"/>
   </joint>
 </robot>

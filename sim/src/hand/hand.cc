@@ -13,6 +13,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
+#include "hand/joint_space_constraint.h"
 #include "world/bullet_conversions.h"
 
 namespace grasp::sim {
@@ -21,6 +22,9 @@ namespace {
 // Collision margin of the hand's boxes [m]; btBoxShape keeps the margin inside the box, so the
 // geometry stays exact. 1 mm is well below every link dimension.
 constexpr double kHandMargin = 0.001;
+// Bound of the row that ties the fingers' drive coordinates together [N m]: the gear train of a
+// real gripper is far stiffer than its motor, so several times the motor's torque.
+constexpr double kFingerTieMaxTorqueNm = 100.0;
 
 }  // namespace
 
@@ -37,13 +41,26 @@ struct Hand::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // [0] = palm
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   btMultiBodyFixedConstraint* motion = nullptr;
-  btMultiBodyJointMotor* motor = nullptr;
+  btMultiBodyJointMotor* motor = nullptr;  // mimic hands: the motor on the driven joint
+  // Adaptive hands: the actuator's row on the fingers' mean drive coordinate.
+  internal::JointSpaceConstraint* drive = nullptr;
+
+  // The actuator command, as a target velocity (closing) or position (preshape moves).
+  void Command(double v_target, double kd, double y_target, double kp) {
+    if (drive != nullptr) {
+      drive->SetTargets(v_target, kd, y_target, kp);
+      return;
+    }
+    motor->setVelocityTarget(v_target, kd);
+    motor->setPositionTarget(y_target, kp);
+  }
 };
 
 Hand::Hand(World& world, HandDescription description, const Eigen::Isometry3d& X_WH,
            double actuator_rad)
     : world_(world), description_(std::move(description)), impl_(std::make_unique<Impl>()) {
-  GRASP_DEMAND(description_.actuator.joint >= 0, "hand description without an actuator");
+  GRASP_DEMAND(description_.actuator.joint >= 0 || description_.adaptive(),
+               "hand description without an actuator");
   BuildMultiBody(X_WH, actuator_rad);
   BuildColliders();
   BuildConstraints();
@@ -110,6 +127,15 @@ void Hand::BuildColliders() {
     auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_.get(), bullet_index);
     collider->setCollisionShape(compound.get());
     collider->setFriction(description_.link_friction);
+    const SkinSpec& skin = description_.skin;
+    if (skin.enabled && i > 0) {  // the fingers' links; the palm stays rigid
+      collider->setContactStiffnessAndDamping(skin.contact_stiffness_n_m,
+                                              skin.contact_damping_n_s_m);
+      // Bullet combines spin friction as spin_0 mu_1 + spin_1 mu_0: with the object's spin at 0
+      // this gives mu_hand mu_object 8 sqrt(ab)/15, the soft-finger limit on mu N.
+      collider->setSpinningFriction(description_.link_friction *
+                                    skin.torsional_friction_length_m());
+    }
     if (bullet_index < 0) {
       multibody_->setBaseCollider(collider.get());
     } else {
@@ -124,7 +150,6 @@ void Hand::BuildColliders() {
 }
 
 void Hand::BuildConstraints() {
-  const double dt = world_.time_step_s();
   btMultiBody* mb = multibody_.get();
   auto add = [&](std::unique_ptr<btMultiBodyConstraint> c) {
     c->finalizeMultiDof();
@@ -133,8 +158,29 @@ void Hand::BuildConstraints() {
   };
   for (size_t k = 0; k < description_.joints.size(); ++k) {
     const HandJoint& j = description_.joints[k];
+    add(std::make_unique<btMultiBodyJointLimitConstraint>(mb, static_cast<int>(k), j.lower_rad,
+                                                          j.upper_rad));
+  }
+  if (description_.adaptive()) {
+    BuildFingerConstraints(add);
+  } else {
+    BuildMimicConstraints(add);
+  }
+  const Eigen::Vector3d p_BH = -description_.links[0].p_LLcm;
+  auto motion = std::make_unique<btMultiBodyFixedConstraint>(
+      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(p_BH), btVector3(0, 0, 0),
+      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  impl_->motion = motion.get();
+  add(std::move(motion));
+  SetMotionForceLimit(2000.0);
+}
+
+void Hand::BuildMimicConstraints(const AddConstraint& add) {
+  const double dt = world_.time_step_s();
+  btMultiBody* mb = multibody_.get();
+  for (size_t k = 0; k < description_.joints.size(); ++k) {
+    const HandJoint& j = description_.joints[k];
     const int link = static_cast<int>(k);
-    add(std::make_unique<btMultiBodyJointLimitConstraint>(mb, link, j.lower_rad, j.upper_rad));
     if (j.mimic_leader < 0) continue;
     // Chains of mimics (d1 -> d0 -> p0) are resolved to their root so that every follower is tied
     // directly to the driven joint: a chain of gear rows converges much more slowly in PGS.
@@ -160,13 +206,49 @@ void Hand::BuildConstraints() {
                                                        description_.actuator.max_torque_n_m() * dt);
   impl_->motor = motor.get();
   add(std::move(motor));
-  const Eigen::Vector3d p_BH = -description_.links[0].p_LLcm;
-  auto motion = std::make_unique<btMultiBodyFixedConstraint>(
-      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(p_BH), btVector3(0, 0, 0),
-      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
-  impl_->motion = motion.get();
-  add(std::move(motion));
-  SetMotionForceLimit(2000.0);
+}
+
+// Adaptive fingers (hand_description.h): per finger a stop theta >= 0, an inner stop theta <=
+// max_curl, and a tie y_f = y_0 to the first finger (the fingers share one motor); one drive row
+// on the mean y is the actuator, and a stop ends its stroke. The torsion spring is a joint torque
+// (PreStep).
+void Hand::BuildFingerConstraints(const AddConstraint& add) {
+  using internal::JointSpaceConstraint;
+  const double dt = world_.time_step_s();
+  btMultiBody* mb = multibody_.get();
+  const double c = description_.mechanism.transmission_ratio;
+  const auto& fingers = description_.fingers;
+  const double n = static_cast<double>(fingers.size());
+  std::vector<std::pair<int, double>> mean_drive;
+  for (size_t f = 0; f < fingers.size(); ++f) {
+    const int p = fingers[f].proximal_joint, d = fingers[f].distal_joint;
+    add(std::make_unique<JointSpaceConstraint>(
+        mb, std::vector<std::pair<int, double>>{{p, 1.0}, {d, 1.0}},
+        JointSpaceConstraint::Mode::kLowerStop));
+    add(std::make_unique<JointSpaceConstraint>(
+        mb, std::vector<std::pair<int, double>>{{p, -1.0}, {d, -1.0}},
+        JointSpaceConstraint::Mode::kLowerStop, description_.mechanism.max_curl_rad));
+    mean_drive.push_back({p, (1.0 + c) / n});
+    mean_drive.push_back({d, c / n});
+    if (f == 0) continue;
+    const int p0 = fingers[0].proximal_joint, d0 = fingers[0].distal_joint;
+    auto tie = std::make_unique<JointSpaceConstraint>(
+        mb, std::vector<std::pair<int, double>>{{p0, 1.0 + c}, {d0, c}, {p, -(1.0 + c)}, {d, -c}},
+        JointSpaceConstraint::Mode::kDrive);
+    tie->SetTargets(0.0, 1.0, 0.0, world_.config().mimic_erp * world_.config().erp);
+    tie->SetMaxImpulse(kFingerTieMaxTorqueNm * dt);
+    add(std::move(tie));
+  }
+  // The actuator's stroke ends at closed_position_rad: closed - y_mean >= 0.
+  std::vector<std::pair<int, double>> stroke;
+  for (const auto& [link, coefficient] : mean_drive) stroke.push_back({link, -coefficient});
+  add(std::make_unique<JointSpaceConstraint>(mb, stroke, JointSpaceConstraint::Mode::kLowerStop,
+                                             description_.actuator.closed_position_rad));
+  auto drive = std::make_unique<JointSpaceConstraint>(mb, mean_drive,
+                                                      JointSpaceConstraint::Mode::kDrive);
+  drive->SetMaxImpulse(description_.actuator.max_torque_n_m() * dt);
+  impl_->drive = drive.get();
+  add(std::move(drive));
 }
 
 void Hand::SetPoseTarget(const Eigen::Isometry3d& X_WH_target) {
@@ -183,17 +265,15 @@ void Hand::SetMotionForceLimit(double max_force_n) {
 
 void Hand::CommandClose(double speed_rad_s) {
   position_mode_ = false;
-  impl_->motor->setPositionTarget(0.0, 0.0);
-  impl_->motor->setVelocityTarget(speed_rad_s, 1.0);
+  impl_->Command(speed_rad_s, 1.0, 0.0, 0.0);
 }
 
 void Hand::CommandPosition(double actuator_rad) {
   const ActuatorSpec& a = description_.actuator;
   if (!position_mode_) position_now_rad_ = actuator_position();
   position_mode_ = true;
-  position_goal_rad_ =
-      std::clamp(actuator_rad, description_.joints[static_cast<size_t>(a.joint)].lower_rad,
-                 description_.joints[static_cast<size_t>(a.joint)].upper_rad);
+  // The loader checks lower <= open < closed <= upper of every driven joint.
+  position_goal_rad_ = std::clamp(actuator_rad, a.open_position_rad, a.closed_position_rad);
 }
 
 void Hand::PreStep() {
@@ -201,8 +281,19 @@ void Hand::PreStep() {
     const ActuatorSpec& a = description_.actuator;
     const double max_step = a.opening_speed_rad_s * world_.time_step_s();
     position_now_rad_ += std::clamp(position_goal_rad_ - position_now_rad_, -max_step, max_step);
-    impl_->motor->setVelocityTarget(0.0, 1.0);
-    impl_->motor->setPositionTarget(position_now_rad_, a.position_gain);
+    impl_->Command(0.0, 1.0, position_now_rad_, a.position_gain);
+  }
+  // The fingers' torsion springs: a torque k (preload + theta) against each distal curl theta =
+  // q_p + q_d, i.e. a generalized force -tau on both joints (the virtual work of -tau dtheta).
+  if (description_.adaptive()) {
+    const Eigen::VectorXd q = joint_positions();
+    for (size_t f = 0; f < description_.fingers.size(); ++f) {
+      const AdaptiveFinger& finger = description_.fingers[f];
+      const double tau =
+          description_.mechanism.SpringTorque(description_.FingerCurl(static_cast<int>(f), q));
+      multibody_->addJointTorque(finger.proximal_joint, -tau);
+      multibody_->addJointTorque(finger.distal_joint, -tau);
+    }
   }
   // Gravity compensation: cancel the weight the world adds to every hand link this step.
   const btVector3 g = world_.bullet_world()->getGravity();
@@ -229,10 +320,11 @@ Eigen::VectorXd Hand::joint_velocities() const {
 }
 
 double Hand::actuator_position() const {
-  return multibody_->getJointPos(description_.actuator.joint);
+  return description_.ActuatorPosition(joint_positions());
 }
 double Hand::actuator_velocity() const {
-  return multibody_->getJointVel(description_.actuator.joint);
+  return description_.adaptive() ? impl_->drive->Velocity()
+                                 : multibody_->getJointVel(description_.actuator.joint);
 }
 
 double Hand::opening_m() const {

@@ -1,5 +1,6 @@
 #include "grasp_sim/hand/hand_description.h"
 
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -41,10 +42,54 @@ std::vector<Eigen::Isometry3d> HandDescription::PadPosesInHand(const Eigen::Vect
   return X_HP;
 }
 
+double SkinSpec::torsional_friction_length_m() const {
+  return 8.0 * std::sqrt(patch_semi_axis_a_m * patch_semi_axis_b_m) / 15.0;
+}
+
+double HandDescription::FingerCurl(int f, const Eigen::VectorXd& q) const {
+  const AdaptiveFinger& finger = fingers.at(static_cast<size_t>(f));
+  return q[finger.proximal_joint] + q[finger.distal_joint];
+}
+
+double HandDescription::FingerDrive(int f, const Eigen::VectorXd& q) const {
+  const AdaptiveFinger& finger = fingers.at(static_cast<size_t>(f));
+  return q[finger.proximal_joint] + mechanism.transmission_ratio * FingerCurl(f, q);
+}
+
+double HandDescription::ActuatorPosition(const Eigen::VectorXd& q) const {
+  if (!adaptive()) return q[actuator.joint];
+  double sum = 0.0;
+  for (size_t f = 0; f < fingers.size(); ++f) sum += FingerDrive(static_cast<int>(f), q);
+  return sum / static_cast<double>(fingers.size());
+}
+
+double HandDescription::FingertipJointDepth(const Eigen::VectorXd& q) const {
+  std::vector<bool> has_child(links.size(), false);
+  for (const HandJoint& j : joints) has_child[static_cast<size_t>(j.parent_link)] = true;
+  const std::vector<Eigen::Isometry3d> X_HL = LinkPosesInHand(q);
+  double sum = 0.0;
+  int count = 0;
+  for (size_t l = 1; l < links.size(); ++l) {
+    if (has_child[l]) continue;
+    sum += X_HL[l].translation().z();
+    ++count;
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+double HandDescription::ProximalLength(int f) const {
+  const AdaptiveFinger& finger = fingers.at(static_cast<size_t>(f));
+  return joints[static_cast<size_t>(finger.distal_joint)].X_PJ.translation().norm();
+}
+
 Eigen::VectorXd HandDescription::JointPositionsForActuator(double actuator_rad) const {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(joints.size()));
   std::function<double(int)> value = [&](int k) -> double {
     if (k == actuator.joint) return actuator_rad;
+    for (const AdaptiveFinger& finger : fingers) {
+      if (k == finger.proximal_joint) return actuator_rad;
+      if (k == finger.distal_joint) return -actuator_rad;
+    }
     const HandJoint& j = joints[static_cast<size_t>(k)];
     if (j.mimic_leader < 0) return 0.0;
     return j.mimic_multiplier * value(j.mimic_leader) + j.mimic_offset_rad;

@@ -23,7 +23,9 @@ std::string ToString(GraspStatus status) {
 }
 
 Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
-                                   const HandDescription& hand, double clearance_m) {
+                                   const HandDescription& hand, double clearance_m,
+                                   double tip_clearance_m) {
+  if (tip_clearance_m < 0.0) tip_clearance_m = clearance_m;
   const Eigen::Vector3d u_O = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
   const double top_z = X_WO.translation().z() + ExtentAlongAxis(model, u_O);
   // Deepest reach of the hand along z_H at the open preshape, and the palm's face.
@@ -46,7 +48,7 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
   const Eigen::Vector3d z_W = -Eigen::Vector3d::UnitZ();
   X_WH.linear() << x_W, z_W.cross(x_W), z_W;
   X_WH.translation() = X_WO.translation();
-  X_WH.translation().z() = std::max(top_z + palm_face + clearance_m, reach + clearance_m);
+  X_WH.translation().z() = std::max(top_z + palm_face + clearance_m, reach + tip_clearance_m);
   return X_WH;
 }
 
@@ -60,7 +62,8 @@ Eigen::Isometry3d GraspExecutor::PregraspPose(const Eigen::Isometry3d& X_WH_gras
   return X_WH_grasp * Eigen::Translation3d(0, 0, -config_.pregrasp_distance_m);
 }
 
-SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s) {
+SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s,
+                                     bool guard_table) {
   const Eigen::Isometry3d start = hand_.pose_target();
   const double distance = (X_WH_goal.translation() - start.translation()).norm();
   // Rotations move at 1 rad per metre-equivalent of the speed (an arbitrary but fixed scale).
@@ -76,6 +79,7 @@ SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double s
     hand_.SetPoseTarget(X);
     const SimStatus status = world_.Step();
     if (status != SimStatus::kOk) return status;
+    if (guard_table && TouchingTable()) return SimStatus::kOk;  // the target stays where it is
   }
   return SimStatus::kOk;
 }
@@ -88,12 +92,22 @@ SimStatus GraspExecutor::Close(bool& stalled) {
   const ActuatorSpec& a = hand_.description().actuator;
   hand_.CommandClose(a.closing_speed_rad_s);
   stalled = false;
+  // Wrist compensation: follow the fingertips' rise along z_H, up to max_wrist_travel_m_.
+  const Eigen::Isometry3d X_WH_start = hand_.pose_target();
+  const HandDescription& d = hand_.description();
+  const double depth_start = d.FingertipJointDepth(hand_.joint_positions());
+  double travel = 0.0;
   const long max_steps = std::lround(config_.close_timeout_s / world_.time_step_s());
   const long stall_steps = std::max(1L, std::lround(a.stall_time_s / world_.time_step_s()));
   long slow_steps = 0;
   for (long i = 0; i < max_steps; ++i) {
     const SimStatus status = world_.Step();
     if (status != SimStatus::kOk) return status;
+    if (max_wrist_travel_m_ > 0.0 && !TouchingTable()) {
+      const double rise = depth_start - d.FingertipJointDepth(hand_.joint_positions());
+      travel = std::clamp(std::max(travel, rise), 0.0, max_wrist_travel_m_);
+      hand_.SetPoseTarget(X_WH_start * Eigen::Translation3d(0, 0, travel));
+    }
     if (hand_.actuator_position() >= a.closed_position_rad - 1e-3)
       return SimStatus::kOk;  // at the limit
     slow_steps = std::abs(hand_.actuator_velocity()) < a.stall_speed_rad_s ? slow_steps + 1 : 0;
@@ -153,6 +167,10 @@ int GraspExecutor::FingerOf(int hand_link) const {
   return link;
 }
 
+bool GraspExecutor::TouchingTable() const {
+  return !hand_.LinksTouching(world_.table(), config_.contact_distance_m).empty();
+}
+
 bool GraspExecutor::HeldBetweenFingers() const {
   std::set<int> fingers;
   for (int link : hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m)) {
@@ -171,8 +189,10 @@ GraspOutcome GraspExecutor::FinishReach(GraspOutcome outcome) {
   return outcome;
 }
 
-GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad) {
+GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                  double max_wrist_travel_m) {
   GraspOutcome out;
+  max_wrist_travel_m_ = max_wrist_travel_m;
   const double preshape_s = config_.preshape_time_s;
   auto place = [&] {
     hand_.CommandPosition(preshape_rad);
@@ -180,8 +200,8 @@ GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double pr
     return s != SimStatus::kOk ? s : Hold(preshape_s);
   };
   if (Timed("place", out, place) != SimStatus::kOk) return out;
-  if (Timed("approach", out, [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s); }) !=
-      SimStatus::kOk)
+  auto approach = [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s, true); };
+  if (Timed("approach", out, approach) != SimStatus::kOk)
     return out;
   if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
   if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
@@ -230,12 +250,13 @@ GraspOutcome GraspExecutor::LiftAndEvaluate() {
     out.status = out.displacement_m < config_.success_max_displacement_m ? GraspStatus::kStable
                                                                          : GraspStatus::kSlipped;
   }
+  out.max_table_penetration_m = world_.max_table_penetration_m();
   return out;
 }
 
 GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
-                                const ReadingHook& hook) {
-  GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad);
+                                const ReadingHook& hook, double max_wrist_travel_m) {
+  GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad, max_wrist_travel_m);
   if (reach.status != GraspStatus::kStable) return reach;
   if (hook) hook(world_, hand_);
   GraspOutcome lift = LiftAndEvaluate();

@@ -94,6 +94,22 @@ Eigen::Isometry3d ParkPose() {
 
 }  // namespace
 
+SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig& p) {
+  const double dt = world.time_step_s();
+  const long min_steps = std::lround(p.settle_time_s / dt);
+  const long max_steps = std::max(min_steps, std::lround(p.max_settle_time_s / dt));
+  const long window = std::max(1L, std::lround(p.rest_window_s / dt));
+  long steps_at_rest = 0;
+  for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
+    const SimStatus status = world.Step();
+    if (status != SimStatus::kOk) return status;
+    const bool at_rest = world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
+                         world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
+    steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
+  }
+  return SimStatus::kOk;
+}
+
 struct GraspScene::Impl {
   Impl(const SceneAssets& a, const ObjectModel& m, std::uint64_t seed)
       : assets(a),
@@ -120,25 +136,6 @@ struct GraspScene::Impl {
     }
   }
 
-  // Lets the dropped object come to rest: at least settle_time_s, then until it has been at rest
-  // for rest_window_s (or max_settle_time_s has passed).
-  SimStatus Settle(const PlacementConfig& p) {
-    const double dt = world.time_step_s();
-    const long min_steps = std::lround(p.settle_time_s / dt);
-    const long max_steps = std::max(min_steps, std::lround(p.max_settle_time_s / dt));
-    const long window = std::max(1L, std::lround(p.rest_window_s / dt));
-    long steps_at_rest = 0;
-    for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
-      const SimStatus status = world.Step();
-      if (status != SimStatus::kOk) return status;
-      const bool at_rest =
-          world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
-          world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
-      steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
-    }
-    return SimStatus::kOk;
-  }
-
   const SceneAssets& assets;
   const ObjectModel& model;
   World world;  // declared before the hand: destroyed after it
@@ -161,7 +158,7 @@ GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object, std
   Rng placement(DeriveSeed(seed, "placement", 0));
   impl_->object =
       impl_->world.AddObject(object, DrawPlacement(object, assets.placement, placement));
-  impl_->placement_status = impl_->Settle(assets.placement);
+  impl_->placement_status = SettleObject(impl_->world, impl_->object, assets.placement);
   impl_->X_WO_initial = impl_->world.object_pose(impl_->object);
   impl_->BuildHand(ParkPose(), assets.hand.actuator.open_position_rad);
 }

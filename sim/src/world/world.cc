@@ -9,6 +9,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
@@ -227,8 +228,27 @@ SimStatus World::Step() {
   // maxSubSteps = 0: exactly one step of exactly time_step_s, no interpolation or accumulation.
   impl_->world->stepSimulation(config_.time_step_s, 0, config_.time_step_s);
   ++num_steps_;
+  TrackTablePenetration();
   return CheckHealth();
 }
+
+void World::TrackTablePenetration() {
+  const btCollisionObject* table_body = table();
+  btDispatcher* dispatcher = impl_->world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* other = manifold->getBody0() == table_body ? manifold->getBody1()
+                                     : manifold->getBody1() == table_body ? manifold->getBody0()
+                                                                          : nullptr;
+    if (other == nullptr || btMultiBodyLinkCollider::upcast(other) == nullptr) continue;
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      max_table_penetration_m_ =
+          std::max(max_table_penetration_m_, -manifold->getContactPoint(i).getDistance());
+    }
+  }
+}
+
+const btCollisionObject* World::table() const { return impl_->bodies.front().get(); }
 
 SimStatus World::StepN(long n) {
   SimStatus status = SimStatus::kOk;

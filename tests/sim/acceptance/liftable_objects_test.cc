@@ -18,6 +18,7 @@
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/objects/object_set.h"
 #include "grasp_sim/scene/grasp_executor.h"
+#include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/scene/sim_config.h"
 #include "scripted_grasps.h"
 #include "test_utilities/hand_scene.h"
@@ -28,21 +29,25 @@ namespace {
 using grasp::testing::ScriptedGrasp;
 using grasp::testing::ScriptedGrasps;
 
-// The object is dropped from its lowest point touching the table and left to settle this long
-// before the hand is added: the poses are built from where it really rests [s].
-constexpr double kSettleTimeS = 0.5;
 // Free space wanted between each open pad and the object: narrower gaps make the approach brush
 // the object [m].
 constexpr double kFingerMarginM = 0.005;
 // Gap between the hand and the object's top or near side, and between fingertips and table: small,
 // so that flat objects (screwdrivers, scissors) are reached low on the pads [m].
 constexpr double kClearanceM = 0.005;
+// Gap between the open fingertips and the table in a top grasp: a pinch from the table takes
+// objects a few millimetres thick only this low (the approach stops at the table anyway) [m].
+constexpr double kTipClearanceM = 0.0015;
 // The bar: this many of the 42 test objects must lift.
 constexpr int kRequiredLiftable = 30;
 
-// The object resting on the table at the origin, after kSettleTimeS.
+// The object dropped from its lowest point touching the table and left until it is at rest, as a
+// GraspScene does (scene.yaml's placement settings): the poses are built from where it really
+// rests (a standing 022_windex_bottle topples within the first second).
 Eigen::Isometry3d SettledPose(World& world, ObjectHandle object) {
-  world.StepN(std::lround(kSettleTimeS / world.time_step_s()));
+  static const PlacementConfig placement =
+      SceneAssets::LoadDefaults(grasp::testing::SourceDir() / "assets").placement;
+  SettleObject(world, object, placement);
   return world.object_pose(object);
 }
 
@@ -52,12 +57,11 @@ GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   SettledPose(world, object);
-  const double open = description.actuator.open_position_rad;
   const Eigen::Isometry3d X_WH_pre =
       grasp.X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
-  Hand hand(world, description, X_WH_pre, open);
+  Hand hand(world, description, X_WH_pre, grasp.preshape_rad);
   GraspExecutor executor(world, hand, object, config.executor);
-  return executor.Run(grasp.X_WH, open);
+  return executor.Run(grasp.X_WH, grasp.preshape_rad, {}, grasp.max_wrist_travel_m);
 }
 
 // The candidates of `model` from the pose it settles in (the same settling as RunCandidate's, so
@@ -67,7 +71,7 @@ std::vector<ScriptedGrasp> ScriptedGraspsFor(const ObjectModel& model, const Sim
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM,
-                        kClearanceM);
+                        kClearanceM, kTipClearanceM);
 }
 
 // What the search found for one object.
@@ -152,7 +156,7 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
   const Eigen::Isometry3d X_WO = grasp::testing::RestingPose(box, 0, 0);
   const std::vector<ScriptedGrasp> c =
-      ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
+      ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM, kTipClearanceM);
   ASSERT_EQ(c.size(), 12u);  // all four axes fit: 50 mm and 71 mm (diagonal) < 146 - 10 mm
   EXPECT_EQ(c[0].name, "top@0");
   EXPECT_EQ(c[1].name, "side@0+");
@@ -168,7 +172,7 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   // Too wide for the open hand along every axis: no candidate.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
   EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description,
-                             kFingerMarginM, kClearanceM)
+                             kFingerMarginM, kClearanceM, kTipClearanceM)
                   .empty());
 }
 

@@ -14,7 +14,9 @@
 /// for each one, in that order:
 ///
 ///   top   z_H = -z_W, x_H = u; height from sim::TopDownGraspPose (palm face above the object's
-///         top, fingertips above the table, by `clearance_m`).
+///         top, fingertips above the table, by `clearance_m`); the wrist may follow the
+///         fingertips' rise while closing by the room left above the object (a pinch of a flat
+///         object from the table).
 ///   side  z_H = d = +-(z_W x u) (two approach directions), x_H = u, at the object's mid height
 ///         (raised so the hand clears the table); the pads, once closed to the object's width,
 ///         level with the centre of mass along d (else gravity twists the object about the
@@ -45,6 +47,10 @@ struct ScriptedGrasp {
   std::string name;  ///< e.g. "top@90", "side@0+" (kind, yaw of x_H in deg, sign of d)
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
   double width_m = 0.0;  ///< local width of the object along the closing axis x_H [m]
+  /// How far the wrist may follow the fingertips' rise while closing (GraspExecutor::Grasp):
+  /// the room between the palm face and the object's top, less the clearance [m].
+  double max_wrist_travel_m = 0.0;
+  double preshape_rad = 0.0;  ///< actuator position to open to before the approach [rad]
 };
 
 /// Dimensions of the open hand that the poses need, from its description (all in H).
@@ -94,6 +100,32 @@ inline double PadDepthAtWidth(const sim::HandDescription& hand, double width_m) 
   }
   const auto X_HP = pads_at(lo);
   return 0.5 * (X_HP[0].translation().z() + X_HP[1].translation().z());
+}
+
+/// Deepest z_H of any finger link at actuator position `actuator_rad` [m].
+inline double FingerReach(const sim::HandDescription& hand, double actuator_rad) {
+  const std::vector<Eigen::Isometry3d> X_HL =
+      hand.LinkPosesInHand(hand.JointPositionsForActuator(actuator_rad));
+  double reach = 0.0;
+  for (size_t l = 1; l < hand.links.size(); ++l) {
+    for (const sim::HandBox& box : hand.links[l].boxes) {
+      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
+      reach = std::max(reach, X_HG.translation().z() +
+                                  (X_HG.linear().cwiseAbs() * box.half_extents_m).z());
+    }
+  }
+  return reach;
+}
+
+/// The actuator position at which the pads are `width_m` apart (bisection, as PadDepthAtWidth).
+inline double ActuatorAtWidth(const sim::HandDescription& hand, double width_m) {
+  double lo = hand.actuator.open_position_rad, hi = hand.actuator.closed_position_rad;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const auto X_HP = hand.PadPosesInHand(hand.JointPositionsForActuator(mid));
+    (std::abs(X_HP[0].translation().x() - X_HP[1].translation().x()) > width_m ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 /// Support of the object at X_WO along the world direction `u_W` from its centre of mass [m].
@@ -176,14 +208,16 @@ inline Eigen::Isometry3d HandFrame(const Eigen::Vector3d& x_W_axis, const Eigen:
 
 /// The scripted poses of `model` resting at X_WO, most likely first (see the file comment).
 /// `margin_m`: free space wanted between each open pad and the object; `clearance_m`: gap kept
-/// between the hand and the object's top / near side and between the hand and the table.
+/// between the hand and the object's top / near side and between the hand and the table;
+/// `tip_clearance_m`: gap between the open fingertips and the table in a top grasp.
 inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model,
                                                  const Eigen::Isometry3d& X_WO,
                                                  const sim::HandDescription& hand, double margin_m,
-                                                 double clearance_m) {
+                                                 double clearance_m, double tip_clearance_m) {
   const OpenHandGeometry g = MeasureOpenHand(hand);
   const Eigen::Vector3d z_W = Eigen::Vector3d::UnitZ(), p_WO = X_WO.translation();
-  const double top_z = sim::TopDownGraspPose(model, X_WO, hand, clearance_m).translation().z();
+  const double top_z =
+      sim::TopDownGraspPose(model, X_WO, hand, clearance_m, tip_clearance_m).translation().z();
   const double mid_z =
       p_WO.z() + 0.5 * (SupportAlong(model, X_WO, z_W) - SupportAlong(model, X_WO, -z_W));
   const Eigen::Vector3d p_side(p_WO.x(), p_WO.y(), std::max(mid_z, g.half_height_m + clearance_m));
@@ -206,11 +240,25 @@ inline std::vector<ScriptedGrasp> ScriptedGrasps(const sim::ObjectModel& model,
                    [](const Axis& a, const Axis& b) { return a.top_width < b.top_width; });
 
   std::vector<ScriptedGrasp> out;
+  const double object_top = p_WO.z() + SupportAlong(model, X_WO, z_W);
+  const double open = hand.actuator.open_position_rad;
   for (const Axis& a : axes) {
     const std::string yaw = std::to_string(a.yaw_deg);
     if (std::isfinite(a.top_width) && a.top_width <= max_width) {
       const Eigen::Vector3d c = p_WO + a.top_mid * a.u;
-      out.push_back({"top@" + yaw, HandFrame(a.u, -z_W, {c.x(), c.y(), top_z}), a.top_width});
+      const double room = top_z - g.palm_face_m - object_top;
+      out.push_back({"top@" + yaw, HandFrame(a.u, -z_W, {c.x(), c.y(), top_z}), a.top_width,
+                     std::max(0.0, room - clearance_m), open});
+    } else if (std::isfinite(a.top_width)) {
+      // Too wide for the hand: a rim grasp, one finger inside the rim at the +u edge (an open
+      // container), the pads kRimOpeningM apart, the fingertips kRimDepthM below the top.
+      constexpr double kRimOpeningM = 0.04, kRimDepthM = 0.015, kRimWallM = 0.006;
+      const double preshape = ActuatorAtWidth(hand, kRimOpeningM);
+      const Eigen::Vector3d c = p_WO + (a.top_mid + 0.5 * a.top_width - 0.5 * kRimWallM) * a.u;
+      const double z = object_top - kRimDepthM + FingerReach(hand, preshape);
+      const double room = z - g.palm_face_m - object_top;
+      out.push_back({"rim@" + yaw, HandFrame(a.u, -z_W, {c.x(), c.y(), z}), kRimWallM,
+                     std::max(0.0, room - clearance_m), preshape});
     }
     if (!std::isfinite(a.side_width) || a.side_width > max_width) continue;
     for (double sign : {1.0, -1.0}) {

@@ -17,6 +17,7 @@
 ///
 /// The Hand must be destroyed before its World.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "grasp_sim/world/world.h"
 
 class btMultiBody;
+class btMultiBodyConstraint;
 class btMultiBodyLinkCollider;
 class btCollisionObject;
 
@@ -93,9 +95,12 @@ class Hand {
 
  private:
   struct Impl;
+  using AddConstraint = std::function<void(std::unique_ptr<btMultiBodyConstraint>)>;
   void BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad);
   void BuildColliders();
   void BuildConstraints();
+  void BuildMimicConstraints(const AddConstraint& add);
+  void BuildFingerConstraints(const AddConstraint& add);
   void PreStep();
 
   World& world_;

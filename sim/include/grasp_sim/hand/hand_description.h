@@ -1,8 +1,21 @@
 #pragma once
 /// @file
-/// A hand as the rest of the simulator sees it, without Bullet: links, revolute joints (with
-/// `<mimic>` couplings), the tactile pads' mounts and the actuator. Read from the hand's URDF and
-/// hand YAML by `urdf_hand_loader.h`.
+/// A hand as the rest of the simulator sees it, without Bullet: links, revolute joints, how the
+/// one actuator moves them, the tactile pads' mounts and the fingers' skin. Read from the hand's
+/// URDF and hand YAML by `urdf_hand_loader.h`.
+///
+/// Two ways for one actuator to move several joints (docs/hand.md):
+/// - `<mimic>` couplings (a rigid linkage): q_follower = multiplier q_leader + offset, the
+///   actuator drives `ActuatorSpec::joint`.
+/// - Adaptive fingers (`HandDescription::fingers`, the Robotiq 2F kind): each finger has a
+///   proximal joint q_p and a distal joint q_d about parallel axes; theta = q_p + q_d is the
+///   distal phalanx's tilt from parallel (its "curl"). The actuator moves every finger's drive
+///   coordinate y = q_p + c theta (c = FingerMechanism::transmission_ratio) together; a
+///   pre-loaded torsion spring resists theta and a stop holds theta >= 0. In free air the spring
+///   and the stop keep theta = 0 (a parallel pinch, y = q_p); once an object blocks the proximal
+///   phalanx, the rest of the actuator's travel curls the distal phalanx (an encompassing
+///   grasp). A contact on the distal phalanx at a height h above its joint keeps the pinch when
+///   h >= c L_p cos(q_p) (the "equilibrium line", L_p the proximal phalanx length).
 
 #include <filesystem>
 #include <string>
@@ -51,13 +64,15 @@ struct PadMount {
   Eigen::Isometry3d X_LP = Eigen::Isometry3d::Identity();
 };
 
-/// Hand-level parameters of the single actuator (hand YAML, section `actuator`).
+/// Hand-level parameters of the single actuator (hand YAML, section `actuator`). Its position is
+/// the driven joint's angle (mimic hands) or the fingers' common drive coordinate y (adaptive
+/// hands) [rad].
 struct ActuatorSpec {
-  int joint = -1;                    ///< the driven joint
+  int joint = -1;                    ///< the driven joint (mimic hands); -1 for adaptive hands
   double closing_speed_rad_s = 0.6;  ///< commanded speed while closing [rad/s]
   double opening_speed_rad_s = 1.5;  ///< speed limit while opening [rad/s]
   double force_limit_n = 40.0;       ///< nominal normal force per pad at stall [N]
-  double lever_arm_m = 0.11;         ///< joint axis to pad centre [m]
+  double lever_arm_m = 0.11;  ///< mimic hands: joint axis to pad centre; adaptive: L_p [m]
   double stall_speed_rad_s = 0.02;   ///< stall when |speed| stays below this [rad/s]
   double stall_time_s = 0.08;        ///< ... for this long [s]
   double position_gain = 0.3;        ///< Bullet motor position gain for preshape moves [-]
@@ -65,7 +80,42 @@ struct ActuatorSpec {
   double closed_position_rad = 1.0;  ///< closing limit
 
   /// Motor torque limit [N m]: two pads share the one motor, 2 * force_limit_n * lever_arm_m.
+  /// (Adaptive hands: the pinch force of straight fingers is force_limit_n.)
   double max_torque_n_m() const { return 2.0 * force_limit_n * lever_arm_m; }
+};
+
+/// One underactuated finger (hand YAML `fingers:`): see the file comment.
+struct AdaptiveFinger {
+  int proximal_joint = -1;  ///< driven through the transmission
+  int distal_joint = -1;    ///< sprung; the phalanx is parallel to the palm at q_d = -q_p
+};
+
+/// The mechanism all adaptive fingers share (hand YAML `finger_mechanism:`).
+struct FingerMechanism {
+  double transmission_ratio = 0.125;   ///< c: drive coordinate y = q_p + c theta [-]
+  double spring_rate_n_m_rad = 0.039;  ///< torsion spring stiffness on theta [N m/rad]
+  double spring_preload_rad = 1.5707963267948966;  ///< spring wind-up at theta = 0 [rad]
+  double max_curl_rad = 1.4;  ///< theta <= this: the distal phalanx's inner stop [rad]
+
+  /// Spring torque opposing the curl at `theta_rad` [N m]: k (preload + theta).
+  double SpringTorque(double theta_rad) const {
+    return spring_rate_n_m_rad * (spring_preload_rad + theta_rad);
+  }
+};
+
+/// The compliant skin of the finger links (hand YAML `skin:`): a soft contact and torsional
+/// friction from the contact patch (the soft-finger model of Ciocarlie, Lackner and Allen 2007,
+/// as in GraspIt!: the largest torsional moment over mu N is 8 sqrt(a b) / 15 for a patch with
+/// semi-axes a, b).
+struct SkinSpec {
+  bool enabled = false;                    ///< false: rigid links without torsional friction
+  double contact_stiffness_n_m = 1.0e4;    ///< normal stiffness of one contact point [N/m]
+  double contact_damping_n_s_m = 40.0;     ///< normal damping of one contact point [N s/m]
+  double patch_semi_axis_a_m = 0.005;   ///< nominal contact patch, semi-axis a [m]
+  double patch_semi_axis_b_m = 0.005;   ///< ... and b [m]
+
+  /// Torsional friction length 8 sqrt(a b) / 15 [m]: the largest spin moment is it x mu N.
+  double torsional_friction_length_m() const;
 };
 
 /// Everything needed to build and reason about the hand, without Bullet.
@@ -76,7 +126,25 @@ struct HandDescription {
   std::vector<HandJoint> joints;    ///< joints[k].child_link == k + 1
   std::vector<PadMount> pads;
   ActuatorSpec actuator;
+  std::vector<AdaptiveFinger> fingers;  ///< empty: the joints follow the actuator by <mimic>
+  FingerMechanism mechanism;            ///< used when `fingers` is not empty
+  SkinSpec skin;
   double link_friction = 1.0;  ///< Coulomb friction of all hand links [-]
+
+  /// True for a hand of adaptive fingers (see the file comment).
+  bool adaptive() const { return !fingers.empty(); }
+  /// Drive coordinate y = q_p + c (q_p + q_d) of adaptive finger `f` at joint positions `q`.
+  double FingerDrive(int f, const Eigen::VectorXd& q) const;
+  /// Curl theta = q_p + q_d of adaptive finger `f` at joint positions `q` [rad].
+  double FingerCurl(int f, const Eigen::VectorXd& q) const;
+  /// The actuator position at joint positions `q`: the driven joint's angle, or the mean drive
+  /// coordinate of the adaptive fingers [rad].
+  double ActuatorPosition(const Eigen::VectorXd& q) const;
+  /// Mean z_H of the frames of the fingertip links (links without children, at their joints) at
+  /// joint positions `q`: how deep the fingertips reach along the approach axis [m].
+  double FingertipJointDepth(const Eigen::VectorXd& q) const;
+  /// Length of adaptive finger `f`'s proximal phalanx, joint axis to joint axis [m].
+  double ProximalLength(int f) const;
 
   /// Index of the link or joint with this name, or -1.
   int FindLink(const std::string& link_name) const;
@@ -87,8 +155,9 @@ struct HandDescription {
   std::vector<Eigen::Isometry3d> LinkPosesInHand(const Eigen::VectorXd& q) const;
   /// X_HP of every pad for joint positions `q`.
   std::vector<Eigen::Isometry3d> PadPosesInHand(const Eigen::VectorXd& q) const;
-  /// Joint positions implied by the actuator position through the mimic relations (the
-  /// kinematic ideal; the simulation measures its own).
+  /// Joint positions implied by the actuator position in free air (the kinematic ideal; the
+  /// simulation measures its own): mimic relations, or adaptive fingers at a parallel pinch
+  /// (q_p = actuator_rad, q_d = -q_p).
   Eigen::VectorXd JointPositionsForActuator(double actuator_rad) const;
 };
 

@@ -3,8 +3,12 @@
 /// The grasp protocol on a simulated hand and object (docs/protocol.md):
 ///
 ///   place   open to the preshape at the pre-grasp pose (grasp pose backed off along -z_H)
-///   approach along z_H to the grasp pose
-///   close   actuator velocity control until the fingers stall at the torque limit
+///   approach along z_H to the grasp pose; a finger touching the table stops it (a guarded move,
+///           as a robot with a wrist force sensor does)
+///   close   actuator velocity control until the fingers stall at the torque limit; with a wrist
+///           travel > 0 the wrist moves along z_H by as much as the fingertips rise (the
+///           proximal phalanges swing them back toward the palm), up to that travel and never
+///           while a finger touches the table, so a pinch from the table keeps its height
 ///   settle  hold still                             <- reading point (the tactile hook runs here)
 ///   lift    15 cm along +z_W, hold 2 s, shake (x_W then y_W), hold
 ///   decide  stable if the object is still between the fingers (touching both) and moved less
@@ -60,14 +64,16 @@ struct GraspOutcome {
   Eigen::Isometry3d X_HO_final = Eigen::Isometry3d::Identity();    ///< object in H at the decision
   double displacement_m = 0.0;  ///< |p_HO_final - p_HO_reading| [m]
   double rotation_rad = 0.0;    ///< rotation of the object in H since the reading [rad]
+  double max_table_penetration_m = 0.0;  ///< deepest hand link penetration of the table [m]
 };
 
 /// The default grasp of `model` resting at `X_WO`: top down (z_H = -z_W), x_H along the object's
 /// x axis projected on the table, the palm centred above the object's centre at the height where
 /// its face clears the object's top by `clearance_m` and the open fingertips clear the table by
-/// `clearance_m`, whichever is higher.
+/// `tip_clearance_m` (negative: `clearance_m`), whichever is higher.
 Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
-                                   const HandDescription& hand, double clearance_m = 0.015);
+                                   const HandDescription& hand, double clearance_m = 0.015,
+                                   double tip_clearance_m = -1.0);
 
 /// Runs at the reading point with the settled world and hand (e.g. to take a tactile reading).
 using ReadingHook = std::function<void(const World&, const Hand&)>;
@@ -82,7 +88,10 @@ class GraspExecutor {
 
   /// Place, approach, close, settle: the hand ends at the reading point. Returns kStable as
   /// "grasp in place" when the object is touched, else kNoContact or kSimFault.
-  GraspOutcome Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad);
+  /// `max_wrist_travel_m`: how far the wrist may follow the fingertips' rise while closing (0:
+  /// it stays); kept for the adaption actions of this grasp.
+  GraspOutcome Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                     double max_wrist_travel_m = 0.0);
   /// The adaption action from the current grasp: open to `preshape_rad`, translate by `p_H`
   /// (in the current hand frame H), close, settle. Same status convention as Grasp().
   GraspOutcome Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
@@ -90,11 +99,13 @@ class GraspExecutor {
   GraspOutcome LiftAndEvaluate();
   /// Grasp(), the hook, then LiftAndEvaluate(): one whole trial with all phases.
   GraspOutcome Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
-                   const ReadingHook& hook = {});
+                   const ReadingHook& hook = {}, double max_wrist_travel_m = 0.0);
 
   // Phase primitives (each steps the world; returns the first fault or kOk).
-  /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`.
-  SimStatus MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s);
+  /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`; with
+  /// `guard_table`, stops where a hand link first touches the table.
+  SimStatus MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s,
+                       bool guard_table = false);
   /// Keeps the current targets for `duration_s`.
   SimStatus Hold(double duration_s);
   /// Closes until stall, the closing limit or the timeout; sets `stalled`.
@@ -104,6 +115,8 @@ class GraspExecutor {
   Eigen::Isometry3d ObjectInHand() const;
   /// True if the object touches links of at least two different fingers.
   bool HeldBetweenFingers() const;
+  /// True if a hand link is within contact_distance_m of the table.
+  bool TouchingTable() const;
 
  private:
   SimStatus Timed(const std::string& name, GraspOutcome& outcome,
@@ -117,6 +130,7 @@ class GraspExecutor {
   ObjectHandle object_;
   ExecutorConfig config_;
   Eigen::Isometry3d X_HO_reading_ = Eigen::Isometry3d::Identity();
+  double max_wrist_travel_m_ = 0.0;
 };
 
 }  // namespace grasp::sim

@@ -34,6 +34,11 @@
 
 namespace grasp::sim {
 
+/// Lets a dropped object come to rest: at least p.settle_time_s, then until it has been at rest
+/// (both speeds below p's thresholds) for p.rest_window_s, or p.max_settle_time_s has passed.
+/// Returns the first fault, else kOk.
+SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig& p);
+
 /// The result of placing the hand and closing it (a grasp or an adaption action).
 struct GraspAttempt {
   GraspOutcome outcome;    ///< kStable here means "closed on the object"

@@ -17,6 +17,7 @@
 
 #include "grasp_sim/objects/object_model.h"
 
+class btCollisionObject;
 class btMultiBodyDynamicsWorld;
 class btRigidBody;
 
@@ -108,6 +109,12 @@ class World {
 
   /// The underlying Bullet world (for the hand, sensors and renderer inside grasp::sim).
   btMultiBodyDynamicsWorld* bullet_world() const;
+  /// The table's collision object.
+  const btCollisionObject* table() const;
+  /// Deepest penetration of a multibody link (the hand) into the table over the steps since
+  /// construction or the last ResetTablePenetration() [m, >= 0].
+  double max_table_penetration_m() const { return max_table_penetration_m_; }
+  void ResetTablePenetration() { max_table_penetration_m_ = 0.0; }
 
  private:
   struct Impl;
@@ -121,6 +128,9 @@ class World {
   std::vector<std::pair<int, std::function<void()>>> pre_step_;
   int next_callback_id_ = 0;
   long num_steps_ = 0;
+  double max_table_penetration_m_ = 0.0;
+
+  void TrackTablePenetration();
 
   const ObjectEntry& entry(ObjectHandle handle) const;
 };

@@ -1,0 +1,103 @@
+<?xml version="1.0"?>
+<!-- two_finger_adaptive: an underactuated two-finger adaptive gripper of the Robotiq-2F-140 class,
+     written for this project (docs/hand.md). Hand frame H = the palm link frame: origin at the palm
+     centre, z_H = approach axis (toward the object), x_H = closing axis (finger 0 at +x),
+     y_H = z_H x x_H. Each finger: a proximal and a distal phalanx on revolute joints about -y_H
+     (finger 0) / +y_H (finger 1), so a positive angle always closes. One actuator drives
+     finger_0_proximal_joint; every other joint follows it through <mimic>:
+       finger_1_proximal_joint = finger_0_proximal_joint        (symmetric closing)
+       finger_0_distal_joint   = -1.0 * finger_0_proximal_joint (parallel pinch: the pads stay
+                                                                 parallel to the closing plane, as
+                                                                 a 2F-140 does until the proximal
+                                                                 phalanx meets the object)
+       finger_1_distal_joint   = finger_0_distal_joint
+     Collision geometry is boxes only; the distal boxes stand 3 mm proud of the
+     proximal ones on the inner side so that the pads make the contact. Units: m, kg, kg m^2, rad, N m, rad/s. -->
+<robot name="two_finger_parallel">
+  <link name="palm">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.6"/>
+      <inertia ixx="3.050000e-04" ixy="0" ixz="0" iyy="2.125000e-03" iyz="0" izz="2.180000e-03"/>
+    </inertial>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.06 0.05"/></geometry>
+    </collision>
+  </link>
+  <link name="finger_0_proximal">
+    <inertial>
+      <origin xyz="0.004 0 0.04" rpy="0 0 0"/>
+      <mass value="0.08"/>
+      <inertia ixx="4.866667e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="7.706667e-06"/>
+    </inertial>
+    <collision>
+      <origin xyz="0.004 0 0.04" rpy="0 0 0"/>
+      <geometry><box size="0.016 0.03 0.08"/></geometry>
+    </collision>
+  </link>
+  <link name="finger_0_distal">
+    <inertial>
+      <origin xyz="-0.001 0 0.03" rpy="0 0 0"/>
+      <mass value="0.06"/>
+      <inertia ixx="2.250000e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="5.220000e-06"/>
+    </inertial>
+    <collision>
+      <origin xyz="-0.001 0 0.03" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.03 0.06"/></geometry>
+    </collision>
+  </link>
+  <link name="finger_1_proximal">
+    <inertial>
+      <origin xyz="-0.004 0 0.04" rpy="0 0 0"/>
+      <mass value="0.08"/>
+      <inertia ixx="4.866667e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="7.706667e-06"/>
+    </inertial>
+    <collision>
+      <origin xyz="-0.004 0 0.04" rpy="0 0 0"/>
+      <geometry><box size="0.016 0.03 0.08"/></geometry>
+    </collision>
+  </link>
+  <link name="finger_1_distal">
+    <inertial>
+      <origin xyz="0.001 0 0.03" rpy="0 0 0"/>
+      <mass value="0.06"/>
+      <inertia ixx="2.250000e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="5.220000e-06"/>
+    </inertial>
+    <collision>
+      <origin xyz="0.001 0 0.03" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.03 0.06"/></geometry>
+    </collision>
+  </link>
+  <joint name="finger_0_proximal_joint" type="revolute">
+    <parent link="palm"/>
+    <child link="finger_0_proximal"/>
+    <origin xyz="0.08 0 0.025" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="0.0" upper="1.0" effort="10.0" velocity="2.0"/>
+  </joint>
+  <joint name="finger_0_distal_joint" type="revolute">
+    <parent link="finger_0_proximal"/>
+    <child link="finger_0_distal"/>
+    <origin xyz="0 0 0.08" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
+    <mimic joint="finger_0_proximal_joint" multiplier="-1.0" offset="0"/>
+  </joint>
+  <joint name="finger_1_proximal_joint" type="revolute">
+    <parent link="palm"/>
+    <child link="finger_1_proximal"/>
+    <origin xyz="-0.08 0 0.025" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0.0" upper="1.0" effort="20.0" velocity="2.0"/>
+    <mimic joint="finger_0_proximal_joint" multiplier="1.0" offset="0"/>
+  </joint>
+  <joint name="finger_1_distal_joint" type="revolute">
+    <parent link="finger_1_proximal"/>
+    <child link="finger_1_distal"/>
+    <origin xyz="0 0 0.08" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.05" upper="0.05" effort="20.0" velocity="2.0"/>
+    <mimic joint="finger_0_distal_joint" multiplier="1.0" offset="0"/>
+  </joint>
+</robot>
