@@ -9,6 +9,10 @@ physics:
                                       # step; 1.0 left 0.8 deg under a 40 N grip, 2.0 leaves 0.4 deg
   table_half_extents_m: [0.5, 0.5, 0.05]  # static table box; its top face is z_W = 0 [m]
   table_friction: 0.8                 # table Coulomb friction coefficient [-]
+  table_spinning_friction_m: 0.001    # torsional friction length of table contacts [m]: spin
+                                      # moment <= this x mu N (a ~2 mm rigid contact patch)
+  object_rolling_friction_m: 0.0001   # rolling resistance length of every object [m]; Bullet
+                                      # solves rigid-rigid spinning friction only when it is > 0
   fault_max_speed_m_s: 20.0           # an object or hand faster than this is a simulation fault [m/s]
   fault_min_z_m: -0.02                # an object centre below this z_W fell through the table [m]
 

@@ -18,6 +18,10 @@ namespace grasp::testing {
 inline std::filesystem::path HandYaml() {
   return SourceDir() / "assets/hands/two_finger_adaptive.yaml";
 }
+/// The earlier hand of rigid parallel fingers (<mimic>), kept as the mimic example.
+inline std::filesystem::path ParallelHandYaml() {
+  return SourceDir() / "assets/hands/two_finger_parallel.yaml";
+}
 /// The project's simulation config file.
 inline std::filesystem::path SimYaml() { return SourceDir() / "assets/configs/sim.yaml"; }
 

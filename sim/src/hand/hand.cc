@@ -69,10 +69,14 @@ Hand::Hand(World& world, HandDescription description, const Eigen::Isometry3d& X
   position_goal_rad_ = position_now_rad_ = actuator_rad;
   CommandPosition(actuator_rad);
   callback_id_ = world_.AddPreStepCallback([this] { PreStep(); });
+  if (description_.skin.enabled) {
+    pre_solve_id_ = world_.AddPreSolveCallback([this] { SizeTorsionalFriction(); });
+  }
 }
 
 Hand::~Hand() {
   world_.RemovePreStepCallback(callback_id_);
+  if (pre_solve_id_ >= 0) world_.RemovePreSolveCallback(pre_solve_id_);
   btMultiBodyDynamicsWorld* w = world_.bullet_world();
   for (auto& c : impl_->constraints) w->removeMultiBodyConstraint(c.get());
   for (auto& c : impl_->colliders) w->removeCollisionObject(c.get());
@@ -131,10 +135,6 @@ void Hand::BuildColliders() {
     if (skin.enabled && i > 0) {  // the fingers' links; the palm stays rigid
       collider->setContactStiffnessAndDamping(skin.contact_stiffness_n_m,
                                               skin.contact_damping_n_s_m);
-      // Bullet combines spin friction as spin_0 mu_1 + spin_1 mu_0: with the object's spin at 0
-      // this gives mu_hand mu_object 8 sqrt(ab)/15, the soft-finger limit on mu N.
-      collider->setSpinningFriction(description_.link_friction *
-                                    skin.torsional_friction_length_m());
     }
     if (bullet_index < 0) {
       multibody_->setBaseCollider(collider.get());
@@ -300,6 +300,41 @@ void Hand::PreStep() {
   multibody_->addBaseForce(-g * multibody_->getBaseMass());
   for (int i = 0; i < multibody_->getNumLinks(); ++i)
     multibody_->addLinkForce(i, -g * multibody_->getLinkMass(i));
+}
+
+// The soft-finger torsional friction of every finger-link contact, set on its manifold points
+// before each solve. A patch of semi-axes a, b resists a spin moment of up to mu N 8 sqrt(ab)/15
+// (SkinSpec). Bullet's points of one manifold already resist spin through their lateral friction
+// at their distance r_i from the centre, about mu N mean(r_i): only the rest of the patch's
+// moment is given to them as spinning friction, so a point contact (a sphere) gets all of it and
+// a face contact, whose points span the patch, none.
+void Hand::SizeTorsionalFriction() {
+  const double patch_length = description_.skin.torsional_friction_length_m();
+  btDispatcher* dispatcher = world_.bullet_world()->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int n = manifold->getNumContacts();
+    if (n == 0) continue;
+    const auto* c0 = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* c1 = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    const bool on_a = c0 != nullptr && c0->m_multiBody == multibody_.get() && c0->m_link >= 0;
+    const bool on_b = c1 != nullptr && c1->m_multiBody == multibody_.get() && c1->m_link >= 0;
+    if (on_a == on_b) continue;  // not a finger contact, or the hand against itself
+    btVector3 centre(0, 0, 0);
+    for (int i = 0; i < n; ++i) centre += manifold->getContactPoint(i).getPositionWorldOnB();
+    centre /= static_cast<double>(n);
+    double spread = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const btManifoldPoint& point = manifold->getContactPoint(i);
+      const btVector3 d = point.getPositionWorldOnB() - centre;
+      spread += (d - d.dot(point.m_normalWorldOnB) * point.m_normalWorldOnB).length() / n;
+    }
+    const double length = std::max(0.0, patch_length - spread);
+    for (int i = 0; i < n; ++i) {
+      btManifoldPoint& point = manifold->getContactPoint(i);
+      point.m_combinedSpinningFriction = point.m_combinedFriction * length;
+    }
+  }
 }
 
 Eigen::Isometry3d Hand::X_WH() const {

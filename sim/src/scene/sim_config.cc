@@ -26,6 +26,8 @@ PhysicsConfig ReadPhysics(const YAML::Node& n, const std::filesystem::path& file
     throw InputError(file.string() + ": field 'physics.table_half_extents_m' needs 3 numbers");
   p.table_half_extents_m = Eigen::Vector3d(half[0], half[1], half[2]);
   p.table_friction = Field<double>(n, "table_friction", file, s);
+  p.table_spinning_friction_m = Field<double>(n, "table_spinning_friction_m", file, s);
+  p.object_rolling_friction_m = Field<double>(n, "object_rolling_friction_m", file, s);
   p.fault_max_speed_m_s = PositiveField(n, "fault_max_speed_m_s", file, s);
   p.fault_min_z_m = Field<double>(n, "fault_min_z_m", file, s);
   try {

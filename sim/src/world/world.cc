@@ -10,6 +10,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
@@ -97,16 +98,63 @@ void PhysicsConfig::Validate() const {
   if (!((table_half_extents_m.array() > 0).all()))
     bad("table_half_extents_m", table_half_extents_m.minCoeff());
   if (!(table_friction >= 0)) bad("table_friction", table_friction);
+  if (!(table_spinning_friction_m >= 0 && table_spinning_friction_m < 0.1))
+    bad("table_spinning_friction_m (needs [0, 0.1))", table_spinning_friction_m);
+  if (!(object_rolling_friction_m >= 0 && object_rolling_friction_m < 0.1))
+    bad("object_rolling_friction_m (needs [0, 0.1))", object_rolling_friction_m);
   if (!(fault_max_speed_m_s > 0)) bad("fault_max_speed_m_s", fault_max_speed_m_s);
   if (!std::isfinite(fault_min_z_m)) bad("fault_min_z_m", fault_min_z_m);
 }
 
+// Convex-convex contacts without Bullet's perturbed multi-point generation between a true sphere
+// (btSphereShape) and a collider with its own contact stiffness (the hand's skin), with it for
+// every other pair. The perturbation rotates one shape by up to 22 degrees and keeps the points it
+// then finds: a sphere on a pad always touches in one point, and the extra points (measured: 3,
+// 11-14 mm around it) would resist spin like a patch of that size whatever the load. There the
+// skin's torsional friction (sized from the patch, Hand) holds the spin instead. Polyhedra (the
+// YCB hulls) keep the multi-point manifold: their facets do touch over an area.
+class SkinAwareConvexConvexCreateFunc : public btCollisionAlgorithmCreateFunc {
+ public:
+  explicit SkinAwareConvexConvexCreateFunc(btConvexConvexAlgorithm::CreateFunc* multipoint)
+      : multipoint_(multipoint), single_point_(multipoint->m_pdSolver) {}
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& info,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override {
+    const int skin = btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING;
+    const auto soft = [&](const btCollisionObjectWrapper* w) {
+      return (w->getCollisionObject()->getCollisionFlags() & skin) != 0;
+    };
+    const auto sphere = [](const btCollisionObjectWrapper* w) {
+      return w->getCollisionShape()->getShapeType() == SPHERE_SHAPE_PROXYTYPE;
+    };
+    const bool point = (soft(body0) && sphere(body1)) || (soft(body1) && sphere(body0));
+    return (point ? &single_point_ : multipoint_)->CreateCollisionAlgorithm(info, body0, body1);
+  }
+
+ private:
+  btConvexConvexAlgorithm::CreateFunc* multipoint_;
+  btConvexConvexAlgorithm::CreateFunc single_point_;
+};
+
+// The Bullet world with one hook: callbacks that run after collision detection and before the
+// solve, when this step's contact points exist (e.g. to size their torsional friction).
+class HookedMultiBodyWorld : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  void solveConstraints(btContactSolverInfo& info) override {
+    for (auto& [id, callback] : pre_solve) callback();
+    btMultiBodyDynamicsWorld::solveConstraints(info);
+  }
+  std::vector<std::pair<int, std::function<void()>>> pre_solve;
+};
+
 struct World::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
+  std::unique_ptr<SkinAwareConvexConvexCreateFunc> convex_convex;
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<HookedMultiBodyWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
 };
@@ -120,7 +168,18 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
                                                               kMultipointThreshold);
   impl_->collision_config.setPlaneConvexMultipointIterations(kMultipointIterations,
                                                              kMultipointThreshold);
-  impl_->world = std::make_unique<btMultiBodyDynamicsWorld>(
+  auto* multipoint = static_cast<btConvexConvexAlgorithm::CreateFunc*>(
+      impl_->collision_config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE,
+                                                             CONVEX_HULL_SHAPE_PROXYTYPE));
+  impl_->convex_convex = std::make_unique<SkinAwareConvexConvexCreateFunc>(multipoint);
+  for (int i = 0; i < MAX_BROADPHASE_COLLISION_TYPES; ++i) {
+    for (int j = 0; j < MAX_BROADPHASE_COLLISION_TYPES; ++j) {
+      if (impl_->collision_config.getCollisionAlgorithmCreateFunc(i, j) == multipoint) {
+        impl_->dispatcher.registerCollisionCreateFunc(i, j, impl_->convex_convex.get());
+      }
+    }
+  }
+  impl_->world = std::make_unique<HookedMultiBodyWorld>(
       &impl_->dispatcher, &impl_->broadphase, &impl_->solver, &impl_->collision_config);
   auto* w = impl_->world.get();
   w->setGravity(btVector3(0, 0, config_.gravity_m_s2));
@@ -137,6 +196,7 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
   X_WT.setOrigin(btVector3(0, 0, -config_.table_half_extents_m.z()));
   table->setWorldTransform(X_WT);
   table->setFriction(config_.table_friction);
+  table->setSpinningFriction(config_.table_spinning_friction_m);
   w->addRigidBody(table.get(), collision_group::kStatic,
                   collision_group::kObject | collision_group::kHand);
   impl_->shapes.push_back(std::move(table_shape));
@@ -175,6 +235,10 @@ ObjectHandle World::AddObject(const ObjectModel& model, const Eigen::Isometry3d&
   auto body = std::make_unique<btRigidBody>(ci);
   body->setWorldTransform(ToBullet(Eigen::Isometry3d(X_WO * X_OB)));
   body->setFriction(model.friction);
+  // Bullet combines rolling friction as r_0 mu_1 + r_1 mu_0 and spinning friction likewise; on
+  // rigid-rigid contacts (object on table) it solves the spinning row only when the combined
+  // rolling friction is > 0, hence a small rolling resistance on every object.
+  body->setRollingFriction(config_.object_rolling_friction_m);
   body->setActivationState(DISABLE_DEACTIVATION);
   impl_->world->addRigidBody(
       body.get(), collision_group::kObject,
@@ -221,6 +285,15 @@ int World::AddPreStepCallback(std::function<void()> callback) {
 
 void World::RemovePreStepCallback(int id) {
   std::erase_if(pre_step_, [id](const auto& entry_) { return entry_.first == id; });
+}
+
+int World::AddPreSolveCallback(std::function<void()> callback) {
+  impl_->world->pre_solve.emplace_back(next_callback_id_, std::move(callback));
+  return next_callback_id_++;
+}
+
+void World::RemovePreSolveCallback(int id) {
+  std::erase_if(impl_->world->pre_solve, [id](const auto& entry_) { return entry_.first == id; });
 }
 
 SimStatus World::Step() {

@@ -169,11 +169,13 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   EXPECT_NEAR(c[0].X_WH.linear().col(2).z(), -1.0, kGeometryTolM);  // top: z_H = -z_W
   EXPECT_NEAR(c[1].X_WH.linear().col(2).z(), 0.0, kGeometryTolM);   // side: z_H horizontal
   EXPECT_GT(c[0].X_WH.translation().z(), 0.10);                     // palm above the box top
-  // Too wide for the open hand along every axis: no candidate.
+  // Too wide for the open hand along every axis: only rim grasps, one per axis.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
-  EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description,
-                             kFingerMarginM, kClearanceM, kTipClearanceM)
-                  .empty());
+  const std::vector<ScriptedGrasp> rims = ScriptedGrasps(
+      slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM, kClearanceM,
+      kTipClearanceM);
+  ASSERT_EQ(rims.size(), 4u);
+  for (const ScriptedGrasp& rim : rims) EXPECT_EQ(rim.name.substr(0, 4), "rim@");
 }
 
 TEST(Acceptance, TopAndSideCandidatesLiftABox) {

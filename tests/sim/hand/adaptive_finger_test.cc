@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp_sim/hand/hand.h"
+#include "grasp_sim/objects/builtin_shapes.h"
 #include "test_utilities/hand_scene.h"
 #include "world/bullet_conversions.h"
 
@@ -92,6 +93,28 @@ TEST(Adaptive, DistalPhalanxCurlsAroundACylinderAgainstTheProximalPhalanx) {
   // The proximal phalanx stopped at the cylinder: it moved little after the curl began.
   constexpr double kStoppedRad = 0.05;
   EXPECT_LT(proximal_end - proximal_at_contact, kStoppedRad);
+}
+
+// A pinch on a box face at the distal pads: the contact sits above the equilibrium line (c L_p =
+// 10 mm above the distal joint), so the stop holds the distal phalanges parallel under the grip.
+TEST(Adaptive, PinchOnABoxFaceStaysParallel) {
+  World world;
+  const ObjectModel box = BuiltInObject("box");  // 50 x 50 x 100 mm, 0.3 kg
+  const ObjectHandle handle = world.AddObject(box, grasp::testing::RestingPose(box, 0, 0));
+  Hand hand(world, LoadHandDescription(HandYaml()), TopDownPose({0, 0, 0.175}), 0.0);
+  hand.CommandClose(hand.description().actuator.closing_speed_rad_s);
+  double worst = 0.0;
+  for (int i = 0; i < 720; ++i) {
+    ASSERT_EQ(world.Step(), SimStatus::kOk);
+    for (int f = 0; f < 2; ++f) worst = std::max(worst, std::abs(Curl(hand, f)));
+  }
+  std::printf("pinch: worst |theta| %.3f deg, opening %.4f m\n", worst / kOneDegree,
+              hand.opening_m());
+  EXPECT_LT(worst, 1.0 * kOneDegree);
+  // The skin lets the pads sink into the faces by about a millimetre each at the 40 N grip.
+  constexpr double kPadGapTolerance = 0.004;
+  EXPECT_NEAR(hand.opening_m(), 0.05, kPadGapTolerance);
+  EXPECT_EQ(hand.LinksTouching(world.object_body(handle), 0.002).size(), 2u);
 }
 
 }  // namespace

@@ -19,11 +19,42 @@ using grasp::testing::TopDownPose;
 
 constexpr double kOneDegree = M_PI / 180.0;
 
-TEST(Hand, LoadsJointsLimitsAndCoupling) {
+// The project hand: two adaptive fingers, a pad on every phalanx, no <mimic>.
+TEST(Hand, LoadsTheAdaptiveFingersAndTheirPads) {
   const HandDescription hand = LoadHandDescription(HandYaml());
   ASSERT_EQ(hand.links.size(), 5u);
   ASSERT_EQ(hand.joints.size(), 4u);
   EXPECT_EQ(hand.links[0].name, "palm");
+  ASSERT_TRUE(hand.adaptive());
+  ASSERT_EQ(hand.fingers.size(), 2u);
+  EXPECT_EQ(hand.actuator.joint, -1);
+  for (int f = 0; f < 2; ++f) {
+    const std::string prefix = "finger_" + std::to_string(f);
+    EXPECT_EQ(hand.joints[static_cast<size_t>(hand.fingers[f].proximal_joint)].name,
+              prefix + "_proximal_joint");
+    EXPECT_EQ(hand.joints[static_cast<size_t>(hand.fingers[f].distal_joint)].name,
+              prefix + "_distal_joint");
+  }
+  for (const HandJoint& j : hand.joints) EXPECT_EQ(j.mimic_leader, -1) << j.name;
+  // The 2F-140's spring: 0.00068 N m/deg pre-loaded 90 deg holds 0.0612 N m at parallel.
+  constexpr double kParsed = 1e-12;  // decimal text to double and deg to rad
+  EXPECT_NEAR(hand.mechanism.SpringTorque(0.0), 0.00068 * 90.0, kParsed);
+  EXPECT_NEAR(hand.ProximalLength(0), 0.08, kParsed);
+  EXPECT_NEAR(hand.actuator.lever_arm_m, 0.08, kParsed);
+  EXPECT_TRUE(hand.skin.enabled);
+  ASSERT_EQ(hand.pads.size(), 4u);
+  const char* links[] = {"finger_0_distal", "finger_1_distal", "finger_0_proximal",
+                         "finger_1_proximal"};
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(hand.links[static_cast<size_t>(hand.pads[k].link)].name, links[k]);
+  }
+}
+
+// The earlier hand keeps rigid parallel fingers through <mimic> (the coupling other hands use).
+TEST(Hand, LoadsMimicCouplingOfTheParallelHand) {
+  const HandDescription hand =
+      LoadHandDescription(grasp::testing::ParallelHandYaml());
+  EXPECT_FALSE(hand.adaptive());
   const int p0 = hand.FindJoint("finger_0_proximal_joint");
   const int d0 = hand.FindJoint("finger_0_distal_joint");
   const int p1 = hand.FindJoint("finger_1_proximal_joint");
@@ -35,12 +66,9 @@ TEST(Hand, LoadsJointsLimitsAndCoupling) {
   EXPECT_EQ(hand.joints[static_cast<size_t>(d0)].mimic_leader, p0);
   EXPECT_EQ(hand.joints[static_cast<size_t>(d1)].mimic_leader, d0);
   EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(d0)].mimic_multiplier, -1.0);
-  EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].lower_rad, 0.0);
   EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].upper_rad, 1.0);
-  EXPECT_DOUBLE_EQ(hand.joints[static_cast<size_t>(p0)].effort_n_m, 10.0);
+  EXPECT_FALSE(hand.skin.enabled);
   ASSERT_EQ(hand.pads.size(), 2u);
-  EXPECT_EQ(hand.links[static_cast<size_t>(hand.pads[0].link)].name, "finger_0_distal");
-  EXPECT_EQ(hand.links[static_cast<size_t>(hand.pads[1].link)].name, "finger_1_distal");
 }
 
 TEST(Hand, OpensAtLeast140MmAndPadsFaceEachOther) {
@@ -137,7 +165,8 @@ TEST(Hand, MimicJointsTrackWithinOneDegreeWhileClosingOnABox) {
   World world;
   const ObjectModel box = BuiltInObject("box");
   const ObjectHandle handle = world.AddObject(box, grasp::testing::RestingPose(box, 0, 0));
-  Hand hand(world, LoadHandDescription(HandYaml()), TopDownPose({0, 0, 0.175}), 0.0);
+  Hand hand(world, LoadHandDescription(grasp::testing::ParallelHandYaml()),
+            TopDownPose({0, 0, 0.175}), 0.0);
   hand.CommandClose(hand.description().actuator.closing_speed_rad_s);
   double worst = 0.0;
   for (int i = 0; i < 720; ++i) {

@@ -194,7 +194,9 @@ struct RimGraspResult {
 
 RimGraspResult GraspTheRim(const ObjectModel& mug, std::uint64_t seed) {
   static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
-  constexpr double kOpening_m = 0.12;  // the 93 mm cup plus 13 mm on each side
+  // The 93 mm cup plus 23 mm on each side: at 12 cm the open fingertips of the adaptive hand land
+  // on the rim while approaching (seed 1: the distal phalanx curls on it and knocks the mug away).
+  constexpr double kOpening_m = 0.14;
   GraspScene scene(assets, mug, seed);
   const GraspAttempt attempt =
       scene.Grasp(RimGraspPose(mug, scene.X_WO_true(), assets.hand), kOpening_m);

@@ -27,6 +27,12 @@ const ObjectModel& Box() {
   return box;
 }
 
+// True if both distal pads (0 and 1: the fingertips, which pinch) read a taxel above `threshold`.
+bool DistalPadsInContact(const TactileReading& r, double threshold) {
+  return r.pads.size() >= 2 && r.pads[0].maxCoeff() > threshold &&
+         r.pads[1].maxCoeff() > threshold;
+}
+
 // Pad opening for the box: its 5 cm width plus 1 cm on each side [m].
 constexpr double kBoxOpeningM = 0.07;
 
@@ -79,17 +85,19 @@ TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
   ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable) << ToString(attempt.outcome.status);
   const TactileReading& r = attempt.reading;
   const TactileLayout layout = Assets().tactile_layout();
-  ASSERT_EQ(r.pads.size(), 2u);
+  ASSERT_EQ(r.pads.size(), 4u);  // distal pads 0, 1 and proximal pads 2, 3
   EXPECT_EQ(r.layout(layout.pitch_m), layout);
   EXPECT_EQ(r.proprioception.size(), layout.num_proprioception);
-  // Contact on both pads: a flat face presses a patch of many taxels.
+  // Contact on both distal pads: a flat face presses a patch of many taxels. The proximal pads
+  // stand 3 mm behind the distal ones and do not touch a box in a pinch.
   constexpr double kContactTaxel = 0.01;  // above the noise floor (deadband 10 of 4095 counts)
-  EXPECT_TRUE(r.AllPadsInContact(kContactTaxel));
+  EXPECT_TRUE(DistalPadsInContact(r, kContactTaxel));
   EXPECT_GT(r.PadSum(0), 1.0);
   EXPECT_GT(r.PadSum(1), 1.0);
+  EXPECT_EQ(r.PadSum(2) + r.PadSum(3), 0.0);
   // Pad poses from forward kinematics: the normals face each other (closed on a box the distal
   // phalanges stay within a few degrees of parallel) and the opening is the box's width.
-  ASSERT_EQ(r.X_HP.size(), 2u);
+  ASSERT_EQ(r.X_HP.size(), 4u);
   const Eigen::Vector3d n0 = r.X_HP[0].linear().col(2), n1 = r.X_HP[1].linear().col(2);
   EXPECT_LT(n0.dot(n1), -std::cos(0.1));
   EXPECT_GT((r.X_HP[1].translation() - r.X_HP[0].translation()).dot(n0), 0.0);
@@ -119,7 +127,7 @@ TEST(GraspScene, ExecuteActionMovesTheHandByTheOffset) {
   // leave it within about a millimetre of the target.
   constexpr double kHandTrackingM = 0.0015;
   EXPECT_LT((moved_H - p_H).norm(), kHandTrackingM) << moved_H.transpose();
-  EXPECT_TRUE(action.reading.AllPadsInContact(0.01));
+  EXPECT_TRUE(DistalPadsInContact(action.reading, 0.01));
 }
 
 TEST(GraspScene, SameSeedGivesIdenticalReadingsAndOutcomes) {
@@ -199,7 +207,7 @@ TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   // The scripted top-down grasp closes across the box's 6 cm depth, opened to 10 cm.
   const GraspAttempt attempt = TopDownGrasp(scene, box, 0.1);
   ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable);
-  EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
+  EXPECT_TRUE(DistalPadsInContact(attempt.reading, 0.01));
 }
 
 // 022_windex_bottle's scan frame does not stand: it topples after the drop. The scene waits until

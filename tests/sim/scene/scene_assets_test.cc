@@ -39,7 +39,7 @@ TEST(SceneAssets, LoadsTheProjectDefaults) {
   EXPECT_GT(a.placement.yaw_range_rad, 0.0);
   EXPECT_GT(a.calibration.translation_stddev_m, 0.0);
   const TactileLayout layout = a.tactile_layout();
-  EXPECT_EQ(layout.num_pads, 2);
+  EXPECT_EQ(layout.num_pads, 4);  // a pad on every phalanx
   EXPECT_EQ(layout.rows, 6);
   EXPECT_EQ(layout.cols, 14);
   EXPECT_EQ(layout.num_proprioception, static_cast<int>(HandProprioceptionNames(a.hand).size()));

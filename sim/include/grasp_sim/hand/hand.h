@@ -102,6 +102,7 @@ class Hand {
   void BuildMimicConstraints(const AddConstraint& add);
   void BuildFingerConstraints(const AddConstraint& add);
   void PreStep();
+  void SizeTorsionalFriction();
 
   World& world_;
   HandDescription description_;
@@ -112,6 +113,7 @@ class Hand {
   double position_goal_rad_ = 0.0;
   double position_now_rad_ = 0.0;
   int callback_id_ = -1;
+  int pre_solve_id_ = -1;
 };
 
 }  // namespace grasp::sim

@@ -32,6 +32,12 @@ struct PhysicsConfig {
   double mimic_erp = 2.0;            ///< position feedback of the mimic gear constraints [-]
   Eigen::Vector3d table_half_extents_m{0.5, 0.5, 0.05};  ///< table box; top at z_W = 0 [m]
   double table_friction = 0.8;                           ///< table Coulomb friction [-]
+  /// Torsional friction length of the table's contacts [m]: the largest spin moment is it x mu N
+  /// (a rigid-rigid contact patch of about 2 mm).
+  double table_spinning_friction_m = 0.001;
+  /// Rolling resistance length of every object [m] (a ball on the table: about 0.1 mm). Bullet
+  /// solves spinning friction of rigid-rigid contacts only when their rolling friction is > 0.
+  double object_rolling_friction_m = 0.0001;
   double fault_max_speed_m_s = 20.0;  ///< faster than this is a simulation fault [m/s]
   double fault_min_z_m = -0.02;       ///< an object centre below this z_W fell through [m]
 
@@ -99,6 +105,11 @@ class World {
   /// e.g. gravity compensation). Returns an id for RemovePreStepCallback.
   int AddPreStepCallback(std::function<void()> callback);
   void RemovePreStepCallback(int id);
+  /// Registers `callback` to run in every step after collision detection and before the
+  /// constraint solve, when this step's contact points exist (e.g. to set their friction).
+  /// Returns an id for RemovePreSolveCallback.
+  int AddPreSolveCallback(std::function<void()> callback);
+  void RemovePreSolveCallback(int id);
 
   /// Advances exactly one fixed time step and returns the health of the scene afterwards.
   SimStatus Step();
