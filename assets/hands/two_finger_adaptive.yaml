@@ -40,9 +40,15 @@ skin:                             # compliant skin of the phalanges (soft finger
   patch_semi_axes_m: [0.005, 0.005]  # nominal contact patch (a, b) for torsional friction: the
                                   # spin moment is at most mu N 8 sqrt(ab) / 15 = 2.7 mm x mu N
 
+# Each pad: 6 x 14 taxels at 3.4 mm (47.6 x 20.4 mm), 12 bits, noise and deadband as
+# tactile_pad_config.h documents. The skin is the collider: the object sinks into it by Bullet's
+# contact stiffness, and a taxel's pressure is proportional to the depth it sinks there (a Winkler
+# layer of the same stiffness), scaled so that the pad's total is the solver's normal force.
 pads:                             # one pad on the inner face of every phalanx; reading order
   - name: pad_0                   # distal pad of finger 0 (+x side), reaching the fingertip
     link: finger_0_distal
+    layer_thickness_m: 0.0        # no layer outside the collider: the collider is the skin
+    skin_depth_m: 0.006           # deepest penetration read (a point contact at 60 N) [m]
     origin_xyz: [-0.007, 0.0, 0.0362]  # pad frame P in the link frame: centre of the sensing
                                        # surface (60 mm phalanx, 47.6 mm area ending 0.2 mm short
                                        # of the tip) [m]
@@ -50,14 +56,20 @@ pads:                             # one pad on the inner face of every phalanx; 
                                                  # the finger toward the tip
   - name: pad_1                   # distal pad of finger 1 (-x side)
     link: finger_1_distal
+    layer_thickness_m: 0.0
+    skin_depth_m: 0.006
     origin_xyz: [0.007, 0.0, 0.0362]
     origin_rpy: [0.0, -1.5707963267948966, 3.141592653589793]
   - name: pad_2                   # proximal pad of finger 0, centred on the 80 mm phalanx
     link: finger_0_proximal
+    layer_thickness_m: 0.0
+    skin_depth_m: 0.006
     origin_xyz: [-0.004, 0.0, 0.04]
     origin_rpy: [0.0, -1.5707963267948966, 0.0]
   - name: pad_3                   # proximal pad of finger 1
     link: finger_1_proximal
+    layer_thickness_m: 0.0
+    skin_depth_m: 0.006
     origin_xyz: [0.004, 0.0, 0.04]
     origin_rpy: [0.0, -1.5707963267948966, 3.141592653589793]
 

@@ -74,7 +74,8 @@ HandGeometry PlannerHandGeometry(const sim::HandDescription& hand) {
   const Eigen::VectorXd q = hand.JointPositionsForActuator(hand.actuator.open_position_rad);
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
   const std::vector<Eigen::Isometry3d> X_HP = hand.PadPosesInHand(q);
-  GRASP_DEMAND(X_HP.size() == 2, "the planner's hand model needs exactly two pads");
+  // Pads 0 and 1 are the fingertip pads (a hand may add pads on other phalanges after them).
+  GRASP_DEMAND(X_HP.size() >= 2, "the planner's hand model needs two fingertip pads");
   const double face = PalmFaceOffset(hand);
   HandGeometry g;
   const auto& palm = hand.links.at(0).boxes.at(0).half_extents_m;

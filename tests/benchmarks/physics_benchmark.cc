@@ -23,7 +23,8 @@ constexpr double kDt = 1.0 / 480.0;  // the project's time step (assets/configs/
 constexpr int kIterations = 100;     // its solver iterations
 constexpr double kClosedQ = 0.65;    // proximal angle closed on the 5 cm box [rad]
 
-void BM_ProjectHandOnBox(benchmark::State& state) {
+// The project hand of `hand_yaml` closed on the 5 x 5 x 10 cm box, stepped through World/Hand.
+void StepHandOnBox(benchmark::State& state, const char* hand_yaml) {
   grasp::sim::World world;
   const auto box = grasp::sim::BuiltInObject("box");
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
@@ -32,8 +33,7 @@ void BM_ProjectHandOnBox(benchmark::State& state) {
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
   X_WH.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   X_WH.translation() = Eigen::Vector3d(0, 0, 0.18);
-  grasp::sim::Hand hand(
-      world, grasp::sim::LoadHandDescription("assets/hands/two_finger_adaptive.yaml"), X_WH, 0.0);
+  grasp::sim::Hand hand(world, grasp::sim::LoadHandDescription(hand_yaml), X_WH, 0.0);
   hand.CommandClose(0.6);
   world.StepN(720);  // closed and stalled on the box
   for (auto _ : state) world.Step();
@@ -41,7 +41,18 @@ void BM_ProjectHandOnBox(benchmark::State& state) {
   state.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+// The project's adaptive hand (two_finger_adaptive: soft skin, four pads, finger rows).
+void BM_ProjectHandOnBox(benchmark::State& state) {
+  StepHandOnBox(state, "assets/hands/two_finger_adaptive.yaml");
+}
 BENCHMARK(BM_ProjectHandOnBox)->Unit(benchmark::kMicrosecond);
+
+// The earlier hand of rigid parallel fingers (<mimic> gears), for the step cost of the change.
+void BM_ParallelHandOnBox(benchmark::State& state) {
+  StepHandOnBox(state, "assets/hands/two_finger_parallel.yaml");
+}
+BENCHMARK(BM_ParallelHandOnBox)->Unit(benchmark::kMicrosecond);
 
 // The same scene written against Bullet directly: table, box, 5-link hand with the same boxes,
 // three gear constraints, a motor and a fixed constraint holding the palm.

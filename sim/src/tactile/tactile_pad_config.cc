@@ -21,6 +21,7 @@ const std::set<std::string>& KnownKeys() {
                                              "cols",
                                              "pitch_m",
                                              "layer_thickness_m",
+                                             "skin_depth_m",
                                              "pressure_exponent",
                                              "noise_stddev_counts",
                                              "deadband_counts",
@@ -115,6 +116,8 @@ TactilePadConfig ParsePad(const YAML::Node& node, int index, const std::string& 
   reader.Read("cols", &pad.cols);
   reader.Read("pitch_m", &pad.pitch_m);
   reader.Read("layer_thickness_m", &pad.layer_thickness_m);
+  pad.skin_depth_m = pad.layer_thickness_m;  // a rigid collider under the layer by default
+  reader.Read("skin_depth_m", &pad.skin_depth_m);
   reader.Read("pressure_exponent", &pad.pressure_exponent);
   reader.Read("noise_stddev_counts", &pad.noise_stddev_counts);
   reader.Read("deadband_counts", &pad.deadband_counts);
@@ -146,7 +149,15 @@ void TactilePadConfig::Validate(const std::string& context) const {
   if (rows < 1 || rows > 256) fail("rows", rows, "must be in [1, 256]");
   if (cols < 1 || cols > 256) fail("cols", cols, "must be in [1, 256]");
   positive("pitch_m", pitch_m);
-  positive("layer_thickness_m", layer_thickness_m);
+  if (!(layer_thickness_m >= 0.0 && layer_thickness_m < 0.05)) {
+    fail("layer_thickness_m", layer_thickness_m, "must be in [0, 0.05)");
+  }
+  if (!(skin_depth_m >= 0.0 && skin_depth_m < 0.05)) {
+    fail("skin_depth_m", skin_depth_m, "must be in [0, 0.05)");
+  }
+  if (!(layer_thickness_m + skin_depth_m > 0.0)) {
+    fail("layer_thickness_m", layer_thickness_m, "layer_thickness_m + skin_depth_m must be > 0");
+  }
   positive("saturation_pressure_pa", saturation_pressure_pa);
   if (!(pressure_exponent >= 0.5 && pressure_exponent <= 4.0)) {
     fail("pressure_exponent", pressure_exponent, "must be in [0.5, 4]");

@@ -70,11 +70,11 @@ double TactileSensor::MeasureNormalForce() const {
 }
 
 Eigen::MatrixXd TactileSensor::ComputeCompression() const {
-  const double t = config_.layer_thickness_m;
+  const double t_out = config_.layer_thickness_m, t_in = config_.skin_depth_m;
   Eigen::ArrayXd d = Eigen::ArrayXd::Zero(taxel_x_P_.size());
   if (target_) {
-    const Eigen::ArrayXd g = target_->FirstEntry(X_WP(), taxel_x_P_, taxel_y_P_, -t, t);
-    d = (t - g).max(0.0).min(2.0 * t);  // g = +inf (a miss) gives 0
+    const Eigen::ArrayXd g = target_->FirstEntry(X_WP(), taxel_x_P_, taxel_y_P_, -t_in, t_out);
+    d = (t_out - g).max(0.0).min(t_out + t_in);  // g = +inf (a miss) gives 0
   }
   // d is indexed r * cols + c: a row-major rows x cols matrix.
   return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(

@@ -12,7 +12,9 @@
 ///     rows: 6                        # taxel rows along y_P
 ///     cols: 14                       # taxel columns along x_P
 ///     pitch_m: 0.0034                # centre-to-centre taxel distance [m]
-///     layer_thickness_m: 0.002       # compliant layer thickness [m]
+///     layer_thickness_m: 0.002       # compliant layer modelled outside the collider [m]
+///     skin_depth_m: 0.002            # how far into the collider the object may sink (default:
+///                                    # layer_thickness_m) [m]
 ///     pressure_exponent: 1.0         # pressure ~ compression^exponent (1: Winkler foundation)
 ///     noise_stddev_counts: 2.0       # additive Gaussian noise before quantisation [counts]
 ///     deadband_counts: 10            # readings at or below this are reported as 0 [counts]
@@ -42,7 +44,11 @@ struct TactilePadConfig {
   int rows = 6;                                            ///< taxel rows (along y_P)
   int cols = 14;                                           ///< taxel columns (along x_P)
   double pitch_m = 0.0034;                                 ///< taxel pitch [m]
-  double layer_thickness_m = 0.002;                        ///< compliant layer thickness [m]
+  double layer_thickness_m = 0.002;  ///< compliant layer outside the collider, t_out [m]
+  /// Depth into the collider the object may sink, t_in [m]: a rigid collider under a layer has
+  /// t_in = t_out; a soft collider (the hand's skin: Bullet lets the object penetrate it) has
+  /// t_out = 0 and t_in the deepest penetration expected.
+  double skin_depth_m = 0.002;
   double pressure_exponent = 1.0;                          ///< p ~ compression^exponent, >= 0.5
   double noise_stddev_counts = 2.0;                        ///< Gaussian noise [counts], >= 0
   double deadband_counts = 10.0;                           ///< counts <= this read 0, >= 0

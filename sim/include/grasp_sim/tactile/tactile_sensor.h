@@ -3,11 +3,13 @@
 /// Simulated tactile pad on a Bullet link collider.
 ///
 /// The model, per sensing step (docs/tactile.md):
-/// 1. Geometry. From every taxel centre a ray runs along the pad normal z_P, from z_P = -t to
-///    z_P = +t (t = compliant layer thickness), against the object's collision geometry only. The
-///    first entry z_P = g gives the layer's compression at that taxel, d = clamp(t - g, 0, 2t):
-///    the layer is modelled as lying on the rigid collider, so a surface in rigid contact
-///    (g ~ 0) compresses it fully and a surface curving away within t compresses it less.
+/// 1. Geometry. From every taxel centre a ray runs along the pad normal z_P, from z_P = -t_in to
+///    z_P = +t_out, against the object's collision geometry only. The first entry z_P = g gives
+///    the compression at that taxel, d = clamp(t_out - g, 0, t_out + t_in). Two cases of one rule:
+///    a layer of thickness t_out modelled on a rigid collider (t_in = t_out: a surface in rigid
+///    contact, g ~ 0, compresses it by t_out), or a soft collider that the object really sinks
+///    into (the hand's skin: t_out = 0, d = the penetration -g, what Bullet's contact stiffness
+///    produces).
 /// 2. Pressure shape. w = d^n (n = pressure_exponent; n = 1 is a Winkler foundation).
 /// 3. Scale. F_n is the normal force the solver applied between the pad's link and the object in
 ///    the last step: the sum over their manifold points of the applied impulse / dt, projected on
