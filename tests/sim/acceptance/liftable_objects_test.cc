@@ -1,5 +1,5 @@
-// Acceptance of the hand and the objects (issue 2, docs/acceptance.md): at least 30 of the 42 test
-// objects can each be lifted by at least one hand pose from a small fixed set built from the
+// Acceptance of the hand and the objects (issues 2 and 16, docs/acceptance.md): at least 40 of the 42
+// test objects can each be lifted by at least one hand pose from a small fixed set built from the
 // object's true pose and geometry (scripted_grasps.h). Run alone with
 //   ctest --test-dir build -R Acceptance --output-on-failure
 // or build/tests/sim_acceptance_tests (from the source tree, GRASP_YCB_DIR set).
@@ -38,8 +38,8 @@ constexpr double kClearanceM = 0.005;
 // Gap between the open fingertips and the table in a top grasp: a pinch from the table takes
 // objects a few millimetres thick only this low (the approach stops at the table anyway) [m].
 constexpr double kTipClearanceM = 0.0015;
-// The issue's bar: this many of the 42 test objects must lift.
-constexpr int kRequiredLiftable = 30;
+// The bar (issue 16): this many of the 42 test objects must lift.
+constexpr int kRequiredLiftable = 40;
 
 // The object dropped from its lowest point touching the table and left until it is at rest, as a
 // GraspScene does (scene.yaml's placement settings): the poses are built from where it really
@@ -128,7 +128,7 @@ void PrintRow(const ObjectResult& r) {
   std::fflush(stdout);
 }
 
-TEST(Acceptance, AtLeast30Of42TestObjectsCanBeLifted) {
+TEST(Acceptance, AtLeast40Of42TestObjectsCanBeLifted) {
   const auto ycb = grasp::testing::YcbDir();
   if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set (or has no manifest.tsv)";
   const ObjectSet set = LoadObjectSet(grasp::testing::SourceDir() / "assets/objects/test_set.yaml");
