@@ -244,8 +244,8 @@ void Hand::BuildFingerConstraints(const AddConstraint& add) {
   for (const auto& [link, coefficient] : mean_drive) stroke.push_back({link, -coefficient});
   add(std::make_unique<JointSpaceConstraint>(mb, stroke, JointSpaceConstraint::Mode::kLowerStop,
                                              description_.actuator.closed_position_rad));
-  auto drive = std::make_unique<JointSpaceConstraint>(mb, mean_drive,
-                                                      JointSpaceConstraint::Mode::kDrive);
+  auto drive =
+      std::make_unique<JointSpaceConstraint>(mb, mean_drive, JointSpaceConstraint::Mode::kDrive);
   drive->SetMaxImpulse(description_.actuator.max_torque_n_m() * dt);
   impl_->drive = drive.get();
   add(std::move(drive));
@@ -354,9 +354,7 @@ Eigen::VectorXd Hand::joint_velocities() const {
   return v;
 }
 
-double Hand::actuator_position() const {
-  return description_.ActuatorPosition(joint_positions());
-}
+double Hand::actuator_position() const { return description_.ActuatorPosition(joint_positions()); }
 double Hand::actuator_velocity() const {
   return description_.adaptive() ? impl_->drive->Velocity()
                                  : multibody_->getJointVel(description_.actuator.joint);

@@ -57,8 +57,10 @@ void CheckActuatorRange(const HandDescription& hand, const std::filesystem::path
     const HandJoint& j = hand.joints[static_cast<size_t>(k)];
     if (!(j.lower_rad <= a.open_position_rad && a.open_position_rad < a.closed_position_rad &&
           a.closed_position_rad <= j.upper_rad)) {
-      throw InputError(file.string() + ": actuator open/closed positions must satisfy lower <= "
-                       "open < closed <= upper of joint '" + j.name + "'");
+      throw InputError(file.string() +
+                       ": actuator open/closed positions must satisfy lower <= "
+                       "open < closed <= upper of joint '" +
+                       j.name + "'");
     }
     const double torque = hand.adaptive() ? a.force_limit_n * a.lever_arm_m : a.max_torque_n_m();
     if (torque > j.effort_n_m) {
@@ -120,8 +122,7 @@ FingerMechanism ReadMechanism(const YAML::Node& node, const std::filesystem::pat
   if (!node || !node.IsMap()) throw InputError(file.string() + ": missing section '" + s + "'");
   FingerMechanism m;
   m.transmission_ratio = PositiveField(node, "transmission_ratio", file, s);
-  m.spring_rate_n_m_rad =
-      PositiveField(node, "spring_rate_n_m_per_deg", file, s) * 180.0 / M_PI;
+  m.spring_rate_n_m_rad = PositiveField(node, "spring_rate_n_m_per_deg", file, s) * 180.0 / M_PI;
   m.spring_preload_rad = Field<double>(node, "spring_preload_deg", file, s) * M_PI / 180.0;
   if (!(m.spring_preload_rad >= 0.0) || !std::isfinite(m.spring_preload_rad))
     throw InputError(file.string() + ": field '" + s + ".spring_preload_deg' must be >= 0");

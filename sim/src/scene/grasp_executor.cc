@@ -63,7 +63,7 @@ Eigen::Isometry3d GraspExecutor::PregraspPose(const Eigen::Isometry3d& X_WH_gras
 }
 
 SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s,
-                                     bool guard_table) {
+                                    bool guard_table) {
   const Eigen::Isometry3d start = hand_.pose_target();
   const double distance = (X_WH_goal.translation() - start.translation()).norm();
   // Rotations move at 1 rad per metre-equivalent of the speed (an arbitrary but fixed scale).
@@ -201,8 +201,7 @@ GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double pr
   };
   if (Timed("place", out, place) != SimStatus::kOk) return out;
   auto approach = [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s, true); };
-  if (Timed("approach", out, approach) != SimStatus::kOk)
-    return out;
+  if (Timed("approach", out, approach) != SimStatus::kOk) return out;
   if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
   if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
     return out;

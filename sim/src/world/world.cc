@@ -6,11 +6,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
@@ -170,7 +170,7 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
                                                              kMultipointThreshold);
   auto* multipoint = static_cast<btConvexConvexAlgorithm::CreateFunc*>(
       impl_->collision_config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE,
-                                                             CONVEX_HULL_SHAPE_PROXYTYPE));
+                                                              CONVEX_HULL_SHAPE_PROXYTYPE));
   impl_->convex_convex = std::make_unique<SkinAwareConvexConvexCreateFunc>(multipoint);
   for (int i = 0; i < MAX_BROADPHASE_COLLISION_TYPES; ++i) {
     for (int j = 0; j < MAX_BROADPHASE_COLLISION_TYPES; ++j) {
@@ -179,8 +179,8 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
       }
     }
   }
-  impl_->world = std::make_unique<HookedMultiBodyWorld>(
-      &impl_->dispatcher, &impl_->broadphase, &impl_->solver, &impl_->collision_config);
+  impl_->world = std::make_unique<HookedMultiBodyWorld>(&impl_->dispatcher, &impl_->broadphase,
+                                                        &impl_->solver, &impl_->collision_config);
   auto* w = impl_->world.get();
   w->setGravity(btVector3(0, 0, config_.gravity_m_s2));
   btContactSolverInfo& info = w->getSolverInfo();
@@ -310,7 +310,7 @@ void World::TrackTablePenetration() {
   btDispatcher* dispatcher = impl_->world->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const btCollisionObject* other = manifold->getBody0() == table_body ? manifold->getBody1()
+    const btCollisionObject* other = manifold->getBody0() == table_body   ? manifold->getBody1()
                                      : manifold->getBody1() == table_body ? manifold->getBody0()
                                                                           : nullptr;
     if (other == nullptr || btMultiBodyLinkCollider::upcast(other) == nullptr) continue;

@@ -1,6 +1,6 @@
-// Acceptance of the hand and the objects (issues 2 and 16, docs/acceptance.md): at least 40 of the 42
-// test objects can each be lifted by at least one hand pose from a small fixed set built from the
-// object's true pose and geometry (scripted_grasps.h). Run alone with
+// Acceptance of the hand and the objects (issues 2 and 16, docs/acceptance.md): at least 40 of the
+// 42 test objects can each be lifted by at least one hand pose from a small fixed set built from
+// the object's true pose and geometry (scripted_grasps.h). Run alone with
 //   ctest --test-dir build -R Acceptance --output-on-failure
 // or build/tests/sim_acceptance_tests (from the source tree, GRASP_YCB_DIR set).
 #include <chrono>
@@ -70,8 +70,8 @@ std::vector<ScriptedGrasp> ScriptedGraspsFor(const ObjectModel& model, const Sim
                                              const HandDescription& description) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM,
-                        kClearanceM, kTipClearanceM);
+  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM,
+                        kTipClearanceM);
 }
 
 // What the search found for one object.
@@ -171,9 +171,9 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   EXPECT_GT(c[0].X_WH.translation().z(), 0.10);                     // palm above the box top
   // Too wide for the open hand along every axis: only rim grasps, one per axis.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
-  const std::vector<ScriptedGrasp> rims = ScriptedGrasps(
-      slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM, kClearanceM,
-      kTipClearanceM);
+  const std::vector<ScriptedGrasp> rims =
+      ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
+                     kClearanceM, kTipClearanceM);
   ASSERT_EQ(rims.size(), 4u);
   for (const ScriptedGrasp& rim : rims) EXPECT_EQ(rim.name.substr(0, 4), "rim@");
 }

@@ -110,8 +110,8 @@ inline double FingerReach(const sim::HandDescription& hand, double actuator_rad)
   for (size_t l = 1; l < hand.links.size(); ++l) {
     for (const sim::HandBox& box : hand.links[l].boxes) {
       const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      reach = std::max(reach, X_HG.translation().z() +
-                                  (X_HG.linear().cwiseAbs() * box.half_extents_m).z());
+      reach = std::max(
+          reach, X_HG.translation().z() + (X_HG.linear().cwiseAbs() * box.half_extents_m).z());
     }
   }
   return reach;

@@ -52,8 +52,7 @@ TEST(Hand, LoadsTheAdaptiveFingersAndTheirPads) {
 
 // The earlier hand keeps rigid parallel fingers through <mimic> (the coupling other hands use).
 TEST(Hand, LoadsMimicCouplingOfTheParallelHand) {
-  const HandDescription hand =
-      LoadHandDescription(grasp::testing::ParallelHandYaml());
+  const HandDescription hand = LoadHandDescription(grasp::testing::ParallelHandYaml());
   EXPECT_FALSE(hand.adaptive());
   const int p0 = hand.FindJoint("finger_0_proximal_joint");
   const int d0 = hand.FindJoint("finger_0_distal_joint");

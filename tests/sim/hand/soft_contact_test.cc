@@ -130,7 +130,8 @@ double SpinLeftAfterOneSecond(double rolling_friction_m) {
 }
 
 TEST(Soft, TableSpinningFrictionActsOnlyWithRollingFriction) {
-  const double with = SpinLeftAfterOneSecond(LoadSimConfig(SimYaml()).physics.object_rolling_friction_m);
+  const double with =
+      SpinLeftAfterOneSecond(LoadSimConfig(SimYaml()).physics.object_rolling_friction_m);
   const double without = SpinLeftAfterOneSecond(0.0);
   std::printf("spin after 1 s: %.3f rad/s with rolling friction, %.3f without\n", with, without);
   EXPECT_LT(with, 1.0);

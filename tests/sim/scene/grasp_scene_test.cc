@@ -29,8 +29,7 @@ const ObjectModel& Box() {
 
 // True if both distal pads (0 and 1: the fingertips, which pinch) read a taxel above `threshold`.
 bool DistalPadsInContact(const TactileReading& r, double threshold) {
-  return r.pads.size() >= 2 && r.pads[0].maxCoeff() > threshold &&
-         r.pads[1].maxCoeff() > threshold;
+  return r.pads.size() >= 2 && r.pads[0].maxCoeff() > threshold && r.pads[1].maxCoeff() > threshold;
 }
 
 // Pad opening for the box: its 5 cm width plus 1 cm on each side [m].

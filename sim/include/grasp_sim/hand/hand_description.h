@@ -72,7 +72,7 @@ struct ActuatorSpec {
   double closing_speed_rad_s = 0.6;  ///< commanded speed while closing [rad/s]
   double opening_speed_rad_s = 1.5;  ///< speed limit while opening [rad/s]
   double force_limit_n = 40.0;       ///< nominal normal force per pad at stall [N]
-  double lever_arm_m = 0.11;  ///< mimic hands: joint axis to pad centre; adaptive: L_p [m]
+  double lever_arm_m = 0.11;         ///< mimic hands: joint axis to pad centre; adaptive: L_p [m]
   double stall_speed_rad_s = 0.02;   ///< stall when |speed| stays below this [rad/s]
   double stall_time_s = 0.08;        ///< ... for this long [s]
   double position_gain = 0.3;        ///< Bullet motor position gain for preshape moves [-]
@@ -92,8 +92,8 @@ struct AdaptiveFinger {
 
 /// The mechanism all adaptive fingers share (hand YAML `finger_mechanism:`).
 struct FingerMechanism {
-  double transmission_ratio = 0.125;   ///< c: drive coordinate y = q_p + c theta [-]
-  double spring_rate_n_m_rad = 0.039;  ///< torsion spring stiffness on theta [N m/rad]
+  double transmission_ratio = 0.125;               ///< c: drive coordinate y = q_p + c theta [-]
+  double spring_rate_n_m_rad = 0.039;              ///< torsion spring stiffness on theta [N m/rad]
   double spring_preload_rad = 1.5707963267948966;  ///< spring wind-up at theta = 0 [rad]
   double max_curl_rad = 1.4;  ///< theta <= this: the distal phalanx's inner stop [rad]
 
@@ -108,11 +108,11 @@ struct FingerMechanism {
 /// as in GraspIt!: the largest torsional moment over mu N is 8 sqrt(a b) / 15 for a patch with
 /// semi-axes a, b).
 struct SkinSpec {
-  bool enabled = false;                    ///< false: rigid links without torsional friction
-  double contact_stiffness_n_m = 1.0e4;    ///< normal stiffness of one contact point [N/m]
-  double contact_damping_n_s_m = 40.0;     ///< normal damping of one contact point [N s/m]
-  double patch_semi_axis_a_m = 0.005;   ///< nominal contact patch, semi-axis a [m]
-  double patch_semi_axis_b_m = 0.005;   ///< ... and b [m]
+  bool enabled = false;                  ///< false: rigid links without torsional friction
+  double contact_stiffness_n_m = 1.0e4;  ///< normal stiffness of one contact point [N/m]
+  double contact_damping_n_s_m = 40.0;   ///< normal damping of one contact point [N s/m]
+  double patch_semi_axis_a_m = 0.005;    ///< nominal contact patch, semi-axis a [m]
+  double patch_semi_axis_b_m = 0.005;    ///< ... and b [m]
 
   /// Torsional friction length 8 sqrt(a b) / 15 [m]: the largest spin moment is it x mu N.
   double torsional_friction_length_m() const;

@@ -62,8 +62,8 @@ struct GraspOutcome {
   std::vector<int> contact_links_at_reading;  ///< hand links touching the object at the reading
   Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
   Eigen::Isometry3d X_HO_final = Eigen::Isometry3d::Identity();    ///< object in H at the decision
-  double displacement_m = 0.0;  ///< |p_HO_final - p_HO_reading| [m]
-  double rotation_rad = 0.0;    ///< rotation of the object in H since the reading [rad]
+  double displacement_m = 0.0;           ///< |p_HO_final - p_HO_reading| [m]
+  double rotation_rad = 0.0;             ///< rotation of the object in H since the reading [rad]
   double max_table_penetration_m = 0.0;  ///< deepest hand link penetration of the table [m]
 };
 

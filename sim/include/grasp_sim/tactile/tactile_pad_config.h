@@ -49,11 +49,11 @@ struct TactilePadConfig {
   /// t_in = t_out; a soft collider (the hand's skin: Bullet lets the object penetrate it) has
   /// t_out = 0 and t_in the deepest penetration expected.
   double skin_depth_m = 0.002;
-  double pressure_exponent = 1.0;                          ///< p ~ compression^exponent, >= 0.5
-  double noise_stddev_counts = 2.0;                        ///< Gaussian noise [counts], >= 0
-  double deadband_counts = 10.0;                           ///< counts <= this read 0, >= 0
-  int bits = 12;                                           ///< ADC bits, 1..16
-  double saturation_pressure_pa = 250e3;                   ///< full-scale pressure [Pa]
+  double pressure_exponent = 1.0;         ///< p ~ compression^exponent, >= 0.5
+  double noise_stddev_counts = 2.0;       ///< Gaussian noise [counts], >= 0
+  double deadband_counts = 10.0;          ///< counts <= this read 0, >= 0
+  int bits = 12;                          ///< ADC bits, 1..16
+  double saturation_pressure_pa = 250e3;  ///< full-scale pressure [Pa]
 
   /// Largest count, 2^bits - 1 (4095 for 12 bits).
   int max_count() const { return (1 << bits) - 1; }
