@@ -81,11 +81,26 @@ RgbImage ComposeSnapshot(const RgbImage& scene, const SnapshotLabels& labels,
     }
   }
   if (tactile == nullptr || tactile->pads.empty()) return out;
-  // Insets along the bottom-right, pad 0 leftmost, each at most a quarter of the scene wide.
+  // Insets along the bottom-right, pad 0 leftmost, each at most a quarter of the scene wide,
+  // after a colour scale at the far right: the "hot" map from 0 (no pressure) to 1 (saturation).
   const int n = static_cast<int>(tactile->pads.size());
   const int margin = 6 * scale;
-  const int max_width = std::max(8, (scene.width / 2 - margin * (n + 1)) / n);
-  int u = scene.width - margin;
+  const int bar_width = 6 * scale, bar_height = 40 * scale;
+  const int max_width = std::max(8, (scene.width / 2 - margin * (n + 2) - bar_width) / n);
+  int u = scene.width - margin - bar_width;
+  {
+    const int v0 = scene.height - margin - bar_height;
+    const int label_width = TextWidth("1", scale);
+    BlendRect(u - 2 - label_width - 2, v0 - TextHeight(scale) - 4, bar_width + label_width + 6,
+              bar_height + 2 * TextHeight(scale) + 8, kPanel, 0.8, &out);
+    for (int y = 0; y < bar_height; ++y) {
+      const Eigen::Vector3d rgb = HotColour(1.0 - static_cast<double>(y) / (bar_height - 1));
+      for (int x = 0; x < bar_width; ++x) out.Set(u + x, v0 + y, rgb);
+    }
+    DrawText("1", u - label_width - 2, v0, kInk, scale, &out);
+    DrawText("0", u - label_width - 2, v0 + bar_height - TextHeight(scale), kInk, scale, &out);
+    u -= margin + label_width + 2;
+  }
   for (int k = n - 1; k >= 0; --k) {
     const Eigen::MatrixXd& pad = tactile->pads[static_cast<std::size_t>(k)];
     const int cell = std::max(

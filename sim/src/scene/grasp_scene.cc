@@ -221,12 +221,16 @@ TactileReading GraspScene::Read() {
   return reading;
 }
 
-RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+// The scene of a colour view: table, object, hand (touching links green) and the action arrow.
+RenderScene GraspScene::ColourScene(const std::optional<Eigen::Vector3d>& arrow_p_H) const {
   const Impl& s = *impl_;
   RenderScene scene = internal::TableAndObject(s.meshes, X_WO_true());
   const Eigen::Isometry3d X_WH_now = X_WH();
+  const std::vector<int> touching = s.hand->LinksTouching(s.world.object_body(s.object),
+                                                          s.assets.sim.executor.contact_distance_m);
   internal::AddHandLinks(s.meshes, X_WH_now,
-                         s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), &scene);
+                         s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), touching,
+                         &scene);
   if (arrow_p_H.has_value() && arrow_p_H->norm() > 0.0) {
     // Actions are ~1 cm: drawn at their true length they would be a few pixels.
     constexpr double kMinArrowLength_m = 0.05;
@@ -234,7 +238,40 @@ RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_
         arrow_p_H->normalized() * std::max(arrow_p_H->norm(), kMinArrowLength_m);
     AddActionArrow(&scene, X_WH_now.translation(), X_WH_now * p_H);
   }
-  return ThreadRenderer().Render(scene, s.assets.camera.colour);
+  return scene;
+}
+
+RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+  return ThreadRenderer().Render(ColourScene(arrow_p_H), impl_->assets.camera.colour);
+}
+
+RgbImage GraspScene::RenderCloseUp(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+  const Impl& s = *impl_;
+  const Eigen::Isometry3d X_WH_now = X_WH();
+  const std::vector<Eigen::Isometry3d> X_HP = s.hand->PadPosesInHand();
+  // The view spans from the palm centre (top) to kBelowPadsM below the fingertip pads' middle
+  // (pads 0 and 1) and across their opening plus kMarginM on each side.
+  constexpr double kBelowPadsM = 0.07, kMarginM = 0.05;
+  const Eigen::Vector3d p_HPads = 0.5 * (X_HP[0].translation() + X_HP[1].translation());
+  const double down = p_HPads.z() + kBelowPadsM;
+  const Eigen::Vector3d p_HA(p_HPads.x(), p_HPads.y(), 0.5 * down);
+  // The camera sits on the side of +-y_H that points up in W (never under the table), looks back
+  // along y_H; image down (y_C) is +z_H (the palm at the top), x_C = y_C x z_C.
+  const double side = (X_WH_now.linear() * Eigen::Vector3d::UnitY()).z() >= 0.0 ? 1.0 : -1.0;
+  Eigen::Matrix3d R_HC;
+  R_HC.col(1) = Eigen::Vector3d::UnitZ();
+  R_HC.col(2) = -side * Eigen::Vector3d::UnitY();
+  R_HC.col(0) = R_HC.col(1).cross(R_HC.col(2));
+  const double across =
+      std::abs(X_HP[0].translation().x() - X_HP[1].translation().x()) + 2.0 * kMarginM;
+  ColorCameraConfig camera = s.assets.camera.colour;
+  const CameraIntrinsics& k = camera.intrinsics;
+  const double distance = std::max(across * k.fx / k.width, down * k.fy / k.height);
+  Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
+  X_HC.linear() = R_HC;
+  X_HC.translation() = p_HA + side * distance * Eigen::Vector3d::UnitY();
+  camera.X_WC = X_WH_now * X_HC;
+  return ThreadRenderer().Render(ColourScene(arrow_p_H), camera);
 }
 
 Eigen::Isometry3d GraspScene::X_WO_true() const { return impl_->world.object_pose(impl_->object); }

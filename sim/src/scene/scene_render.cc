@@ -1,6 +1,7 @@
 // Meshes of the GraspScene views (scene_render.h).
 #include "scene/scene_render.h"
 
+#include <algorithm>
 #include <string>
 
 #include "grasp_sim/objects/mass_properties.h"
@@ -9,9 +10,10 @@
 namespace grasp::sim::internal {
 namespace {
 
-const Eigen::Vector3d kTableRgb{0.62, 0.5, 0.38};    // wood-like table top, in [0, 1]
-const Eigen::Vector3d kPalmRgb{0.35, 0.37, 0.42};    // dark grey palm
-const Eigen::Vector3d kFingerRgb{0.55, 0.58, 0.64};  // lighter grey fingers
+const Eigen::Vector3d kTableRgb{0.62, 0.5, 0.38};     // wood-like table top, in [0, 1]
+const Eigen::Vector3d kPalmRgb{0.35, 0.37, 0.42};     // dark grey palm
+const Eigen::Vector3d kFingerRgb{0.55, 0.58, 0.64};   // lighter grey fingers
+const Eigen::Vector3d kTouchingRgb{0.2, 0.75, 0.35};  // a link that touches the object: green
 
 TriangleMesh PartMesh(const ConvexPart& part) {
   switch (part.kind) {
@@ -53,6 +55,7 @@ SceneMeshes MakeSceneMeshes(const ObjectModel& model, const HandDescription& han
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
     if (hand.links[l].boxes.empty()) {
       out.hand_links.push_back(nullptr);
+      out.hand_links_touching.push_back(nullptr);
       continue;
     }
     TriangleMesh link;
@@ -65,7 +68,10 @@ SceneMeshes MakeSceneMeshes(const ObjectModel& model, const HandDescription& han
       AppendMesh(piece, box.X_LG, &link);
     }
     link.uv.resize(2, 0);
+    TriangleMesh touching = link;
+    touching.rgb = kTouchingRgb;
     out.hand_links.push_back(std::make_shared<const TriangleMesh>(std::move(link)));
+    out.hand_links_touching.push_back(std::make_shared<const TriangleMesh>(std::move(touching)));
   }
   return out;
 }
@@ -78,10 +84,14 @@ RenderScene TableAndObject(const SceneMeshes& meshes, const Eigen::Isometry3d& X
 }
 
 void AddHandLinks(const SceneMeshes& meshes, const Eigen::Isometry3d& X_WH,
-                  const std::vector<Eigen::Isometry3d>& X_HL, RenderScene* scene) {
+                  const std::vector<Eigen::Isometry3d>& X_HL, const std::vector<int>& touching,
+                  RenderScene* scene) {
   for (std::size_t l = 0; l < meshes.hand_links.size() && l < X_HL.size(); ++l) {
     if (meshes.hand_links[l] == nullptr) continue;
-    scene->AddItem("hand_link_" + std::to_string(l), meshes.hand_links[l], X_WH * X_HL[l]);
+    const bool touches =
+        std::find(touching.begin(), touching.end(), static_cast<int>(l)) != touching.end();
+    scene->AddItem("hand_link_" + std::to_string(l),
+                   touches ? meshes.hand_links_touching[l] : meshes.hand_links[l], X_WH * X_HL[l]);
   }
 }
 

@@ -21,6 +21,7 @@ struct SceneMeshes {
   Eigen::Isometry3d X_WTable = Eigen::Isometry3d::Identity();
   std::shared_ptr<const TriangleMesh> object;
   std::vector<std::shared_ptr<const TriangleMesh>> hand_links;
+  std::vector<std::shared_ptr<const TriangleMesh>> hand_links_touching;  ///< the contact colour
 };
 
 /// The object's visual mesh, or, when it has none (built-in primitives), a mesh of its collision
@@ -34,8 +35,10 @@ SceneMeshes MakeSceneMeshes(const ObjectModel& model, const HandDescription& han
 /// A scene of the table and the object at `X_WO` (what the depth camera sees).
 RenderScene TableAndObject(const SceneMeshes& meshes, const Eigen::Isometry3d& X_WO);
 
-/// Adds every hand link at X_WH X_HL[l] (X_HL from forward kinematics) to `scene`.
+/// Adds every hand link at X_WH X_HL[l] (X_HL from forward kinematics) to `scene`, the links
+/// listed in `touching` (description indices) in the contact colour.
 void AddHandLinks(const SceneMeshes& meshes, const Eigen::Isometry3d& X_WH,
-                  const std::vector<Eigen::Isometry3d>& X_HL, RenderScene* scene);
+                  const std::vector<Eigen::Isometry3d>& X_HL, const std::vector<int>& touching,
+                  RenderScene* scene);
 
 }  // namespace grasp::sim::internal

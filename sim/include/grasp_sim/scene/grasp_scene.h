@@ -28,6 +28,7 @@
 #include "grasp/perception/depth_image.h"
 #include "grasp/tactile/tactile_reading.h"
 #include "grasp_sim/objects/object_model.h"
+#include "grasp_sim/render/render_scene.h"
 #include "grasp_sim/render/rgb_image.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/scene_assets.h"
@@ -77,7 +78,14 @@ class GraspScene {
   /// A colour snapshot of the current scene (object, table, hand) from the colour camera, with
   /// an optional action arrow from the palm centre along `arrow_p_H` (hand frame, metres), drawn
   /// at least 5 cm long and on top of the scene so that it shows over the palm.
+  /// Hand links touching the object are drawn green.
   RgbImage RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
+  /// A close-up of the grasp with the colour camera's intrinsics, from a camera placed by the
+  /// hand pose: it looks along y_H at the point between the fingertip pads, from the side where
+  /// the palm does not hide the contact, with the palm at the top of the image and the distance
+  /// chosen so that the opening, the fingers and the object's part between them fill the view.
+  /// Touching links green, the action arrow as in RenderColour.
+  RgbImage RenderCloseUp(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
 
   /// True pose of the object: for logs and pictures only, never for the method.
   Eigen::Isometry3d X_WO_true() const;
@@ -89,6 +97,7 @@ class GraspScene {
 
  private:
   struct Impl;
+  RenderScene ColourScene(const std::optional<Eigen::Vector3d>& arrow_p_H) const;
   std::unique_ptr<Impl> impl_;
   std::uint64_t seed_;
 };
