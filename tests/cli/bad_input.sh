@@ -185,7 +185,7 @@ configs/sim.yaml||gravity_vector: [0, 0, -9.81]|gravity_vector|trial-flags
 configs/sim.yaml|  time_step_s:|  time_stepp_s: 0.002|physics.time_stepp_s|trial-flags
 configs/camera.yaml|    fy: 525|    skew: 0.0|depth_camera.intrinsics.skew|trial-flags
 configs/scene.yaml|  x_range_m:|  z_range_m: 0.1|placement.z_range_m|trial-flags
-hands/two_finger_adaptive.yaml||fingers: 2|fingers|trial-flags
+hands/two_finger_adaptive.yaml||thumbs: 2|thumbs|trial-flags
 hands/two_finger_adaptive.yaml|  closing_speed_rad_s:|  closing_sped_rad_s: 1|actuator.closing_sped_rad_s|trial-flags
 hands/two_finger_adaptive.yaml|    link: finger_0_distal|    colour: red|pads[0].colour|trial-flags
 configs/decomposition.yaml|  grid_cells:|  grid_size: 8|decomposition.grid_size|trial

@@ -22,13 +22,14 @@ FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 
 cat >"$TMP/small.yaml" <<'YAML'
-# A reduced reproduction (keys as in assets/configs/reproduce.yaml), baselines on.
+# A reduced reproduction (keys as in assets/configs/reproduce.yaml), baselines on; a high
+# stable threshold so that most grasps are adapted and some trial executes corrections.
 base_seed: 2016
 test: {seeds: 1, baselines: true}
 training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
            experience_placements: 2, holdout_every: 3}
 prototypes: {count: 2}
-adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
+adaption: {stable_threshold: 0.9, samples: 20, max_iterations: 3, contact_threshold: 0.02}
 actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
 YAML
 "$GRASP" reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none \

@@ -1,6 +1,7 @@
-// LoadHandDescription: the hand YAML (actuator, pads) on top of its URDF.
+// LoadHandDescription: the hand YAML (actuator, adaptive fingers, skin, pads) on top of its URDF.
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
@@ -10,41 +11,147 @@
 namespace grasp::sim {
 namespace {
 
-ActuatorSpec ReadActuator(YamlMap node, const HandDescription& hand,
-                          const std::filesystem::path& file) {
-  ActuatorSpec a;
-  const auto joint = node.Get<std::string>("joint");
-  a.joint = hand.FindJoint(joint);
-  if (a.joint < 0)
-    throw InputError(file.string() + ": actuator.joint '" + joint + "' is not a joint of the URDF");
-  if (hand.joints[static_cast<size_t>(a.joint)].mimic_leader >= 0) {
-    throw InputError(file.string() + ": actuator.joint '" + joint + "' is a <mimic> follower");
+constexpr double kDegToRad = M_PI / 180.0;
+
+// A joint of the URDF named by `key`, not a <mimic> follower.
+int JointByName(YamlMap& node, const std::string& key, const HandDescription& hand) {
+  const auto name = node.Get<std::string>(key);
+  const int k = hand.FindJoint(name);
+  if (k < 0) node.Fail(key, "'" + name + "' is not a joint of the URDF");
+  if (hand.joints[static_cast<size_t>(k)].mimic_leader >= 0) {
+    node.Fail(key, "'" + name + "' is a <mimic> follower");
   }
+  return k;
+}
+
+// `actuator:`. Its `joint` is the driven joint of a mimic hand; an adaptive hand (with
+// `fingers:`) drives its fingers' transmissions instead and takes no `joint` nor `lever_arm_m`
+// (the proximal length comes from the URDF).
+ActuatorSpec ReadActuator(YamlMap node, const HandDescription& hand) {
+  ActuatorSpec a;
+  if (node.Has("joint")) a.joint = JointByName(node, "joint", hand);
   a.closing_speed_rad_s = node.GetPositive("closing_speed_rad_s");
   a.opening_speed_rad_s = node.GetPositive("opening_speed_rad_s");
   a.force_limit_n = node.GetPositive("force_limit_n");
-  a.lever_arm_m = node.GetPositive("lever_arm_m");
+  if (a.joint >= 0) a.lever_arm_m = node.GetPositive("lever_arm_m");
   a.stall_speed_rad_s = node.GetPositive("stall_speed_rad_s");
   a.stall_time_s = node.GetPositive("stall_time_s");
   a.position_gain = node.GetPositive("position_gain");
   a.open_position_rad = node.Get<double>("open_position_rad");
   a.closed_position_rad = node.Get<double>("closed_position_rad");
   node.RejectUnknownKeys();
-  const HandJoint& j = hand.joints[static_cast<size_t>(a.joint)];
-  if (!(j.lower_rad <= a.open_position_rad && a.open_position_rad < a.closed_position_rad &&
-        a.closed_position_rad <= j.upper_rad)) {
-    throw InputError(
-        file.string() +
-        ": actuator open/closed positions must satisfy lower <= open < closed <= upper");
-  }
-  if (a.max_torque_n_m() > j.effort_n_m) {
-    std::ostringstream os;
-    os << file.string()
-       << ": actuator torque 2 * force_limit_n * lever_arm_m = " << a.max_torque_n_m()
-       << " N m exceeds the URDF effort limit " << j.effort_n_m << " of '" << j.name << "'";
-    throw InputError(os.str());
-  }
   return a;
+}
+
+// The actuator's range must lie within the driven joint's (mimic) or every proximal joint's
+// (adaptive) limits, and its torque within their effort.
+void CheckActuatorRange(const HandDescription& hand, const std::filesystem::path& file) {
+  const ActuatorSpec& a = hand.actuator;
+  std::vector<int> driven;
+  if (a.joint >= 0) driven.push_back(a.joint);
+  for (const AdaptiveFinger& f : hand.fingers) driven.push_back(f.proximal_joint);
+  for (int k : driven) {
+    const HandJoint& j = hand.joints[static_cast<size_t>(k)];
+    if (!(j.lower_rad <= a.open_position_rad && a.open_position_rad < a.closed_position_rad &&
+          a.closed_position_rad <= j.upper_rad)) {
+      throw InputError(file.string() +
+                       ": actuator open/closed positions must satisfy lower <= open < closed <= "
+                       "upper of joint '" +
+                       j.name + "'");
+    }
+    const double torque = hand.adaptive() ? a.force_limit_n * a.lever_arm_m : a.max_torque_n_m();
+    if (torque > j.effort_n_m) {
+      std::ostringstream os;
+      os << file.string() << ": actuator torque " << torque
+         << " N m (from force_limit_n) exceeds the URDF effort limit " << j.effort_n_m << " of '"
+         << j.name << "'";
+      throw InputError(os.str());
+    }
+  }
+}
+
+// `fingers:` (adaptive hands): each a proximal joint on the palm and a distal joint on it, about
+// parallel axes.
+std::vector<AdaptiveFinger> ReadFingers(YamlMap& root, const HandDescription& hand) {
+  std::vector<AdaptiveFinger> fingers;
+  if (!root.Has("fingers")) return fingers;
+  for (YamlMap node : root.MapList("fingers")) {
+    AdaptiveFinger f;
+    f.proximal_joint = JointByName(node, "proximal_joint", hand);
+    f.distal_joint = JointByName(node, "distal_joint", hand);
+    node.RejectUnknownKeys();
+    const HandJoint& p = hand.joints[static_cast<size_t>(f.proximal_joint)];
+    const HandJoint& d = hand.joints[static_cast<size_t>(f.distal_joint)];
+    if (p.parent_link != 0 || d.parent_link != p.child_link) {
+      node.Fail("distal_joint",
+                "'" + d.name + "' must join the child link of '" + p.name + "', which joins the palm");
+    }
+    // theta = q_p + q_d is the distal tilt only when both axes are the same direction in the
+    // proximal link frame (1e-9: axes are parsed from decimal text).
+    const Eigen::Vector3d axis_d_in_p = d.X_PJ.linear() * d.axis_J;
+    if ((axis_d_in_p - p.axis_J).norm() > 1e-9) {
+      node.Fail("distal_joint", "the axes of '" + p.name + "' and '" + d.name +
+                                    "' must be parallel and of the same sense");
+    }
+    fingers.push_back(f);
+  }
+  return fingers;
+}
+
+FingerMechanism ReadMechanism(YamlMap node) {
+  FingerMechanism m;
+  m.transmission_ratio = node.GetPositive("transmission_ratio");
+  m.spring_rate_n_m_rad = node.GetPositive("spring_rate_n_m_per_deg") / kDegToRad;
+  const double preload_deg = node.Get<double>("spring_preload_deg");
+  if (!(preload_deg >= 0.0) || !std::isfinite(preload_deg)) {
+    node.Fail("spring_preload_deg", "must be >= 0 and finite");
+  }
+  m.spring_preload_rad = preload_deg * kDegToRad;
+  m.max_curl_rad = node.GetPositive("max_curl_rad");
+  node.RejectUnknownKeys();
+  return m;
+}
+
+SkinSpec ReadSkin(YamlMap node) {
+  SkinSpec skin;
+  skin.enabled = true;
+  skin.contact_stiffness_n_m = node.GetPositive("contact_stiffness_n_m");
+  skin.contact_damping_n_s_m = node.GetPositive("contact_damping_n_s_m");
+  const auto axes = node.Get<std::vector<double>>("patch_semi_axes_m");
+  if (axes.size() != 2 || !(axes[0] > 0) || !(axes[1] > 0) || !std::isfinite(axes[0] * axes[1])) {
+    node.Fail("patch_semi_axes_m", "needs 2 positive numbers");
+  }
+  skin.patch_semi_axis_a_m = axes[0];
+  skin.patch_semi_axis_b_m = axes[1];
+  node.RejectUnknownKeys();
+  return skin;
+}
+
+// Every joint must be moved by something: the actuator, a <mimic> leader, or an adaptive
+// finger's transmission (proximal) or spring (distal). A joint left out would swing freely.
+void CheckEveryJointIsMoved(const HandDescription& hand, const std::filesystem::path& file) {
+  if ((hand.actuator.joint >= 0) == hand.adaptive()) {
+    throw InputError(file.string() + (hand.adaptive()
+                                          ? ": a hand with 'fingers' takes no 'actuator.joint'"
+                                          : ": 'actuator.joint' or a 'fingers' list is needed"));
+  }
+  std::vector<int> claimed(hand.joints.size(), 0);
+  if (hand.actuator.joint >= 0) ++claimed[static_cast<size_t>(hand.actuator.joint)];
+  for (const AdaptiveFinger& f : hand.fingers) {
+    ++claimed[static_cast<size_t>(f.proximal_joint)];
+    ++claimed[static_cast<size_t>(f.distal_joint)];
+  }
+  for (size_t k = 0; k < hand.joints.size(); ++k) {
+    const HandJoint& j = hand.joints[k];
+    if (j.mimic_leader >= 0) ++claimed[k];
+    if (claimed[k] == 0) {
+      throw InputError(file.string() + ": joint '" + j.name +
+                       "' is neither driven (actuator.joint, a finger's proximal_joint), coupled "
+                       "(<mimic>) nor sprung (a finger's distal_joint)");
+    }
+    if (claimed[k] > 1)
+      throw InputError(file.string() + ": joint '" + j.name + "' is claimed more than once");
+  }
 }
 
 // The pad's mount; its other keys (the taxel layout, ...) are the tactile pad config's
@@ -71,7 +178,15 @@ HandDescription LoadHandDescription(const std::filesystem::path& yaml_file) {
   const std::filesystem::path urdf = yaml_file.parent_path() / root.Get<std::string>("urdf");
   HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string());
   hand.urdf_file = urdf;
-  hand.actuator = ReadActuator(root.Map("actuator"), hand, yaml_file);
+  hand.actuator = ReadActuator(root.Map("actuator"), hand);
+  hand.fingers = ReadFingers(root, hand);
+  if (hand.adaptive()) {
+    hand.mechanism = ReadMechanism(root.Map("finger_mechanism"));
+    hand.actuator.lever_arm_m = hand.ProximalLength(0);
+  }
+  CheckEveryJointIsMoved(hand, yaml_file);
+  CheckActuatorRange(hand, yaml_file);
+  if (std::optional<YamlMap> skin = root.OptionalMap("skin")) hand.skin = ReadSkin(*skin);
   for (YamlMap pad : root.MapList("pads")) hand.pads.push_back(ReadPad(pad, hand));
   hand.link_friction = root.GetOr<double>("link_friction", 1.0);
   if (!(hand.link_friction >= 0))

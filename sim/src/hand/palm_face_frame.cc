@@ -14,10 +14,11 @@ PalmFaceFrame::PalmFaceFrame(const HandDescription& hand) {
   const Eigen::VectorXd q = hand.JointPositionsForActuator(hand.actuator.open_position_rad);
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
   const std::vector<Eigen::Isometry3d> X_HP = hand.PadPosesInHand(q);
-  if (X_HP.size() != 2) {
+  // Pads 0 and 1 are the fingertip pads; a hand may add pads on other phalanges after them.
+  if (X_HP.size() < 2) {
     throw std::invalid_argument(
-        "PalmFaceFrame: the planner's hand model needs exactly two pads, '" + hand.name + "' has " +
-        std::to_string(X_HP.size()));
+        "PalmFaceFrame: the planner's hand model needs two fingertip pads, '" + hand.name +
+        "' has " + std::to_string(X_HP.size()));
   }
   // The palm link's frame is H itself (its boxes are not rotated in the project's hands).
   for (const HandBox& box : hand.links[0].boxes) {

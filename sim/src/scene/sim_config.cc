@@ -19,6 +19,8 @@ PhysicsConfig ReadPhysics(YamlMap n) {
   p.mimic_erp = n.Get<double>("mimic_erp");
   p.table_half_extents_m = n.GetVector3("table_half_extents_m");
   p.table_friction = n.Get<double>("table_friction");
+  p.table_spinning_friction_m = n.Get<double>("table_spinning_friction_m");
+  p.object_rolling_friction_m = n.Get<double>("object_rolling_friction_m");
   p.fault_max_speed_m_s = n.GetPositive("fault_max_speed_m_s");
   p.fault_min_z_m = n.Get<double>("fault_min_z_m");
   n.RejectUnknownKeys();

@@ -54,8 +54,9 @@ TEST(PalmFaceFrame, ConvertsThePlannersPoseToTheHandsOnce) {
 
 TEST(PalmFaceFrame, RejectsAHandWithoutTwoPads) {
   HandDescription one_pad = ProjectHand();
-  one_pad.pads.pop_back();
-  GRASP_EXPECT_THROW_MESSAGE(PalmFaceFrame{one_pad}, std::invalid_argument, "exactly two pads");
+  one_pad.pads.resize(1);
+  GRASP_EXPECT_THROW_MESSAGE(PalmFaceFrame{one_pad}, std::invalid_argument,
+                             "needs two fingertip pads");
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ struct HandGeometry {
   double finger_width_m = 0.03;       ///< finger (pad) extent along y_A
   double finger_thickness_m = 0.016;  ///< finger extent along x_A, outward from the pad
   double finger_reach_m = 0.14;       ///< fingertip distance from the palm along z_A
-  double pad_center_z_m = 0.11;       ///< z_A of the pads' centres (where the closing line runs)
+  double pad_center_z_m = 0.1162;     ///< z_A of the pads' centres (where the closing line runs)
   double palm_clearance_m = 0.01;     ///< gap kept between the palm and the object at preshape
   double preshape_margin_m = 0.01;    ///< opening beyond the object's width, per side
   double palm_half_length_m = 0.1;    ///< palm half extent along x_A

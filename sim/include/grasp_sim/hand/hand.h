@@ -17,6 +17,7 @@
 ///
 /// The Hand must be destroyed before its World.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "grasp_sim/world/world.h"
 
 class btMultiBody;
+class btMultiBodyConstraint;
 class btMultiBodyLinkCollider;
 class btCollisionObject;
 
@@ -93,10 +95,14 @@ class Hand {
 
  private:
   struct Impl;
+  using AddConstraint = std::function<void(std::unique_ptr<btMultiBodyConstraint>)>;
   void BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad);
   void BuildColliders();
   void BuildConstraints();
+  void BuildMimicConstraints(const AddConstraint& add);
+  void BuildFingerConstraints(const AddConstraint& add);
   void PreStep();
+  void SizeTorsionalFriction();
 
   World& world_;
   HandDescription description_;
@@ -107,6 +113,7 @@ class Hand {
   double position_goal_rad_ = 0.0;
   double position_now_rad_ = 0.0;
   int callback_id_ = -1;
+  int pre_solve_id_ = -1;
 };
 
 }  // namespace grasp::sim

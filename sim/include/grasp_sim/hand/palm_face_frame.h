@@ -21,8 +21,9 @@ namespace grasp::sim {
 class PalmFaceFrame {
  public:
   /// Measures `hand` at its open preshape (actuator.open_position_rad).
-  /// Throws std::invalid_argument if the hand has no palm box or not exactly two pads (the
-  /// planner models a two-finger gripper), or if the measured model is not valid.
+  /// Throws std::invalid_argument if the hand has no palm box or fewer than two pads (pads 0 and 1
+  /// are the fingertip pads: the planner models a two-finger gripper), or if the measured model is
+  /// not valid.
   explicit PalmFaceFrame(const HandDescription& hand);
 
   /// z_H of the palm's face: the highest z_H of the palm link's boxes [m].

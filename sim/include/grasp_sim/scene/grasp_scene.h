@@ -28,11 +28,17 @@
 #include "grasp/perception/depth_image.h"
 #include "grasp/tactile/tactile_reading.h"
 #include "grasp_sim/objects/object_model.h"
+#include "grasp_sim/render/render_scene.h"
 #include "grasp_sim/render/rgb_image.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/scene_assets.h"
 
 namespace grasp::sim {
+
+/// Lets a dropped object come to rest: at least p.settle_time_s, then until it has been at rest
+/// (both speeds below p's thresholds) for p.rest_window_s, or p.max_settle_time_s has passed.
+/// Returns the first fault, else kOk.
+SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig& p);
 
 /// The result of placing the hand and closing it (a grasp or an adaption action).
 struct GraspAttempt {
@@ -72,7 +78,14 @@ class GraspScene {
   /// A colour snapshot of the current scene (object, table, hand) from the colour camera, with
   /// an optional action arrow from the palm centre along `arrow_p_H` (hand frame, metres), drawn
   /// at least 5 cm long and on top of the scene so that it shows over the palm.
+  /// Hand links touching the object are drawn green.
   RgbImage RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
+  /// A close-up of the grasp with the colour camera's intrinsics, from a camera placed by the
+  /// hand pose: it looks along y_H at the point between the fingertip pads, from the side where
+  /// the palm does not hide the contact, with the palm at the top of the image and the distance
+  /// chosen so that the opening, the fingers and the object's part between them fill the view.
+  /// Touching links green, the action arrow as in RenderColour.
+  RgbImage RenderCloseUp(const std::optional<Eigen::Vector3d>& arrow_p_H = std::nullopt);
 
   /// True pose of the object: for logs and pictures only, never for the method.
   Eigen::Isometry3d X_WO_true() const;
@@ -84,6 +97,7 @@ class GraspScene {
 
  private:
   struct Impl;
+  RenderScene ColourScene(const std::optional<Eigen::Vector3d>& arrow_p_H) const;
   std::unique_ptr<Impl> impl_;
   std::uint64_t seed_;
 };
