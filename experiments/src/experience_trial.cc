@@ -13,7 +13,7 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   sim::GraspScene first(ctx.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = planner.PlanInScene(ObserveScene(ctx, first), plan_rng);
-  AddPlanStatus(plan, line);
+  AddPlanStatus(PlanStatusRecord::Of(plan), line);
   if (plan.status != GraspPlanStatus::kOk) {
     line["status"] = "no_grasp_planned";
     return line;

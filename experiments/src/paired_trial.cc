@@ -136,8 +136,7 @@ OracleBaselineRecord OracleBranch(const PipelineContext& ctx, const sim::ObjectM
 
 // Failing to plan fails both branches: the trial counts, it is not excluded.
 void NoPlan(const GraspPlan& plan, PairedTrialRecord& record) {
-  record.no_plan =
-      NoPlanRecord{plan.status, plan.num_candidates, plan.num_object_points, plan.score};
+  record.plan_status = PlanStatusRecord::Of(plan);
   record.prototype = -1;
   record.initial = {0.0, false, std::nullopt};
   record.without = BranchOutcome::kNoGraspPlanned;

@@ -247,7 +247,7 @@ void ReadPlanned(const Field& line, PairedTrialRecord& r) {
 
 void ReadUnplanned(const Field& line, PairedTrialRecord& r) {
   const std::string status = line.At("plan_status").String();
-  NoPlanRecord no_plan;
+  PlanStatusRecord no_plan;
   bool known = false;
   for (const GraspPlanStatus s : {GraspPlanStatus::kEmptyCloud, GraspPlanStatus::kNoCandidate}) {
     if (ToString(s) == status) {
@@ -261,7 +261,7 @@ void ReadUnplanned(const Field& line, PairedTrialRecord& r) {
   no_plan.candidates = static_cast<int>(d.At("candidates").Integer(0, 1LL << 31));
   no_plan.object_points = static_cast<int>(d.At("object_points").Integer(0, 1LL << 31));
   no_plan.score = d.At("score").Number();
-  r.no_plan = no_plan;
+  r.plan_status = no_plan;
   line.At("initial").OnlyKeys({"p", "closed"});
 }
 
@@ -302,12 +302,29 @@ PoseRecord PoseRecord::Of(const Eigen::Isometry3d& X) {
   return {X.translation(), Eigen::Quaterniond(X.rotation())};
 }
 
+PlanStatusRecord PlanStatusRecord::Of(const GraspPlan& plan) {
+  return {plan.status, plan.num_candidates, plan.num_object_points, plan.score};
+}
+
+nlohmann::json TrialLineHeader(const std::string& key, const std::string& object, int seed_index,
+                               std::uint64_t seed) {
+  return {{"key", key},
+          {"object", object},
+          {"seed_index", seed_index},
+          {"seed", seed},
+          {"status", "ok"}};
+}
+
+void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line) {
+  line["plan_status"] = std::string(ToString(plan.status));
+  line["plan_diagnostics"] = {{"candidates", plan.candidates},
+                              {"object_points", plan.object_points},
+                              {"score", plan.score}};
+}
+
 void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
-  j = {{"key", r.key},
-       {"object", r.object},
-       {"seed_index", r.seed_index},
-       {"seed", r.seed},
-       {"status", r.status}};
+  j = TrialLineHeader(r.key, r.object, r.seed_index, r.seed);
+  j["status"] = r.status;
   if (r.config_hash) j["config_hash"] = *r.config_hash;
   j["prototype"] = r.prototype;
   if (r.plan) {
@@ -315,12 +332,7 @@ void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
                  {"X_WH", PoseJson(r.plan->X_WA)},
                  {"opening_m", r.plan->opening_m}};
   }
-  if (r.no_plan) {
-    j["plan_status"] = std::string(ToString(r.no_plan->status));
-    j["plan_diagnostics"] = {{"candidates", r.no_plan->candidates},
-                             {"object_points", r.no_plan->object_points},
-                             {"score", r.no_plan->score}};
-  }
+  if (r.plan_status) AddPlanStatus(*r.plan_status, j);
   j["initial"] = {{"p", r.initial.p}, {"closed", r.initial.closed}};
   if (r.initial.pad_sums) j["initial"]["pad_sums"] = *r.initial.pad_sums;
   j["without"] = {{"outcome", ToString(r.without)}};

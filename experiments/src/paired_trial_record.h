@@ -62,13 +62,24 @@ struct PlanRecord {
   double opening_m = 0.0;
 };
 
-/// Why no grasp was planned ("plan_status" and "plan_diagnostics" of a line without a plan).
-struct NoPlanRecord {
+/// The planner's status and diagnostics ("plan_status" and "plan_diagnostics"): written by the
+/// experience lines, and by a paired trial's line when no grasp was planned.
+struct PlanStatusRecord {
   GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
   int candidates = 0;
   int object_points = 0;
   double score = 0.0;
+
+  /// The status and diagnostics of `plan`.
+  static PlanStatusRecord Of(const GraspPlan& plan);
 };
+
+/// The first fields of every stage's line (exploration, experience, test): key, object,
+/// seed_index, seed and status "ok".
+nlohmann::json TrialLineHeader(const std::string& key, const std::string& object, int seed_index,
+                               std::uint64_t seed);
+/// Writes "plan_status" and "plan_diagnostics" {candidates, object_points, score} into `line`.
+void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line);
 
 /// The initial grasp ("initial"): its estimate p(stable | x_0), whether the hand closed on the
 /// object, and the two pads' sums (absent on a line without a plan).
@@ -142,8 +153,8 @@ struct PairedTrialRecord {
   std::string status = "ok";
   std::optional<std::string> config_hash;  ///< stamped by the batch runner
   int prototype = -1;
-  std::optional<PlanRecord> plan;       ///< the planned grasp, or
-  std::optional<NoPlanRecord> no_plan;  ///< why there is none (exactly one of the two is set)
+  std::optional<PlanRecord> plan;               ///< the planned grasp, or
+  std::optional<PlanStatusRecord> plan_status;  ///< why there is none (exactly one is set)
   InitialRecord initial;
   BranchOutcome without = BranchOutcome::kSimFault;  ///< "without": {"outcome"}
   AdaptedBranchRecord with;

@@ -16,18 +16,7 @@ PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene) 
 }
 
 nlohmann::json TrialLineHeader(const TrialKey& key, std::uint64_t seed) {
-  return {{"key", key.key},
-          {"object", key.object},
-          {"seed_index", key.seed_index},
-          {"seed", seed},
-          {"status", "ok"}};
-}
-
-void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line) {
-  line["plan_status"] = std::string(ToString(plan.status));
-  line["plan_diagnostics"] = {{"candidates", plan.num_candidates},
-                              {"object_points", plan.num_object_points},
-                              {"score", plan.score}};
+  return TrialLineHeader(key.key, key.object, key.seed_index, seed);
 }
 
 sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing) {

@@ -13,6 +13,7 @@
 #include "grasp/perception/scene_perception.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp_sim/scene/grasp_scene.h"
+#include "paired_trial_record.h"
 #include "pipeline_context.h"
 
 namespace grasp::cli {
@@ -24,12 +25,8 @@ std::uint64_t StageSeed(const PipelineContext& ctx, const std::string& stage, co
 /// Rng(DeriveSeed(seed, "perception", 0)). Deterministic per seed.
 PerceivedScene ObserveScene(const PipelineContext& ctx, sim::GraspScene& scene);
 
-/// The first fields of every stage's line: key, object, seed_index, seed and status "ok".
+/// The first fields of every stage's line (paired_trial_record.h's TrialLineHeader) of `key`.
 nlohmann::json TrialLineHeader(const TrialKey& key, std::uint64_t seed);
-
-/// Writes the planner's status into `line`: "plan_status" (ToString of the plan's status) and
-/// "plan_diagnostics" {candidates, object_points, score}.
-void AddPlanStatus(const GraspPlan& plan, nlohmann::json& line);
 
 /// Every branch ends the same way: a closing that touches the object is lifted and judged
 /// (docs/protocol.md); any other keeps its own outcome (no contact, a simulation fault) without

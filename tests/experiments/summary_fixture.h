@@ -83,7 +83,7 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
   cli::PairedTrialRecord none = trial("E#000", 0.0, BranchOutcome::kNoGraspPlanned);
   none.prototype = -1;
   none.plan.reset();
-  none.no_plan = cli::NoPlanRecord{GraspPlanStatus::kNoCandidate, 0, 120, 0.0};
+  none.plan_status = cli::PlanStatusRecord{GraspPlanStatus::kNoCandidate, 0, 120, 0.0};
   none.initial = {0.0, false, std::nullopt};
   none.with.outcome = BranchOutcome::kNoGraspPlanned;
   none.with.final_p = 0.0;
