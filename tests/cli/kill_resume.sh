@@ -5,9 +5,9 @@
 # models and the training report byte for byte equal, and no finished trial logged twice. Then a
 # stage log edited by hand must be refused as bad input (status 2, the file named).
 #
-# To stay small (about a minute per run on 2 cores) it uses a reduced config (below; same keys as
-# assets/configs/reproduce.yaml) and one shard of the test trials (`--shard 1/6`: 7 of the 42 test
-# objects). The kill points are drawn at random: after 1..4 exploration lines and after
+# To stay small (about a minute per run on 2 cores) it uses a reduced config
+# (tests/cli/small_reproduce.yaml) and one shard of the test trials (`--shard 1/6`: 7 of the 42
+# test objects). The kill points are drawn at random: after 1..4 exploration lines and after
 # 1..(shard size - 1) test trial lines, so repeated runs cover different moments.
 #
 # Usage: bash tests/cli/kill_resume.sh path/to/grasp   (from the source tree; ctest does this)
@@ -25,16 +25,7 @@ trap 'rm -rf "$TMP"' EXIT
 FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 
-cat >"$TMP/small.yaml" <<'EOF'
-# A reduced reproduction for the kill-and-resume test (keys as in assets/configs/reproduce.yaml).
-base_seed: 2016
-test: {seeds: 1, baselines: false}
-training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
-           experience_placements: 2, holdout_every: 3}
-prototypes: {count: 2}
-adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
-actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
-EOF
+cp tests/cli/small_reproduce.yaml "$TMP/small.yaml"
 ARGS=(reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none)
 
 lines() { if [ -f "$1" ]; then wc -l <"$1"; else echo 0; fi; }

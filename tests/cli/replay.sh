@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `grasp replay` (issue 15): a trial of a finished run, rerun from the run's saved models and
-# settings, prints the same line as the run's trials.jsonl. A small run (the reduced config of
-# kill_resume.sh, baselines on, one shard of the test objects: about half a minute on 2 cores);
+# settings, prints the same line as the run's trials.jsonl. A small run (tests/cli/
+# small_reproduce.yaml, baselines on, one shard of the test objects: about half a minute on 2
+# cores);
 # then a trial that executed corrections is replayed with its snapshot sheet and readings, and its
 # line compared byte for byte with the canonical one. A key the run does not have, and a run whose
 # config was edited since, are refused as bad input (status 2); `grasp summarize` takes the run's
@@ -21,16 +22,8 @@ trap 'rm -rf "$TMP"' EXIT
 FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 
-cat >"$TMP/small.yaml" <<'YAML'
-# A reduced reproduction (keys as in assets/configs/reproduce.yaml), baselines on.
-base_seed: 2016
-test: {seeds: 1, baselines: true}
-training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
-           experience_placements: 2, holdout_every: 3}
-prototypes: {count: 2}
-adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
-actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
-YAML
+sed 's/baselines: false/baselines: true/' tests/cli/small_reproduce.yaml >"$TMP/small.yaml"
+grep -q 'baselines: true' "$TMP/small.yaml" || { fail "could not turn the baselines on"; exit 1; }
 "$GRASP" reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none \
   --out "$TMP/run" >"$TMP/run.out" 2>"$TMP/run.err" || { fail "the run failed:"; cat "$TMP/run.err"; exit 1; }
 

@@ -4,6 +4,7 @@
 
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/common/error.h"
+#include "adapter_fixture.h"
 #include "synthetic_world.h"
 #include "test_utilities/test_utilities.h"
 
@@ -13,16 +14,8 @@ namespace {
 using testing::BlobWorld;
 using testing::CentredContactClassifier;
 
-const ActionSet& Actions() {
-  static const ActionSet actions;
-  return actions;
-}
-
-const TactilePredictor& Predictor() {
-  static const TactilePredictor predictor =
-      TactilePredictor::Train(testing::WorldLayout(), testing::BlobTransitions(Actions(), 150, 7));
-  return predictor;
-}
+const ActionSet& Actions() { return testing::PaperActions(); }
+const TactilePredictor& Predictor() { return testing::BlobAdapterPredictor(); }
 
 GraspAdapterSettings Settings(int max_iterations = 5) {
   GraspAdapterSettings s;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp/adaption/tactile_predictor.h"
+#include "adapter_fixture.h"
 #include "synthetic_world.h"
 #include "test_utilities/test_utilities.h"
 
@@ -14,16 +15,8 @@ namespace {
 using testing::BlobWorld;
 using testing::CentredContactClassifier;
 
-const ActionSet& Actions() {
-  static const ActionSet actions;
-  return actions;
-}
-
-const TactilePredictor& Predictor() {
-  static const TactilePredictor predictor =
-      TactilePredictor::Train(testing::WorldLayout(), testing::BlobTransitions(Actions(), 150, 7));
-  return predictor;
-}
+const ActionSet& Actions() { return testing::PaperActions(); }
+const TactilePredictor& Predictor() { return testing::BlobAdapterPredictor(); }
 
 // The random baseline as it was written before it became an action chooser (its own copy of the
 // stop rules): the names of the actions it executes.
