@@ -19,6 +19,12 @@ function(_grasp_add_area_tests root label libs)
 endfunction()
 
 _grasp_add_area_tests(grasp unit grasp::grasp)
+
+# lint_clang_format (label unit): every tracked C++ file is clean under .clang-format (skipped, 77,
+# without clang-format or git).
+add_test(NAME lint_clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint_clang_format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 if(GRASP_BUILD_SIM)
   # sim's private headers (world/bullet_conversions.h, ...) are reachable from its tests.
   add_library(grasp_sim_internals INTERFACE)

@@ -2,9 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapter_fixture.h"
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/common/error.h"
-#include "adapter_fixture.h"
 #include "synthetic_world.h"
 #include "test_utilities/test_utilities.h"
 

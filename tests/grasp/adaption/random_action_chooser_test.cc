@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp/adaption/tactile_predictor.h"
 #include "adapter_fixture.h"
+#include "grasp/adaption/tactile_predictor.h"
 #include "synthetic_world.h"
 #include "test_utilities/test_utilities.h"
 
