@@ -47,8 +47,8 @@ BranchOutcome ToBranchOutcome(sim::GraspStatus status);
 
 /// A pose as a line holds it: position and unit quaternion (w, x, y, z), as PoseToJson writes.
 struct PoseRecord {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            ///< position [m]
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< orientation
 
   /// The numbers PoseToJson writes for `X`.
   static PoseRecord Of(const Eigen::Isometry3d& X);
@@ -57,18 +57,18 @@ struct PoseRecord {
 /// The planned grasp ("plan"): the fit's score, the planner's pose X_WA (key "X_WH") and the
 /// prototype's preshape.
 struct PlanRecord {
-  double score = 0.0;
-  PoseRecord X_WA;
-  double opening_m = 0.0;
+  double score = 0.0;      ///< the winning prototype's fit score (grasp_planner.h)
+  PoseRecord X_WA;         ///< the planned pose of the planner's hand frame A in W
+  double opening_m = 0.0;  ///< the prototype's preshape opening [m]
 };
 
 /// The planner's status and diagnostics ("plan_status" and "plan_diagnostics"): written by the
 /// experience lines, and by a paired trial's line when no grasp was planned.
 struct PlanStatusRecord {
   GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
-  int candidates = 0;
-  int object_points = 0;
-  double score = 0.0;
+  int candidates = 0;     ///< geometric candidate poses searched
+  int object_points = 0;  ///< segmented object points the fit used
+  double score = 0.0;     ///< the best fit's score
 
   /// The status and diagnostics of `plan`.
   static PlanStatusRecord Of(const GraspPlan& plan);
@@ -84,35 +84,35 @@ void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line);
 /// The initial grasp ("initial"): its estimate p(stable | x_0), whether the hand closed on the
 /// object, and the two pads' sums (absent on a line without a plan).
 struct InitialRecord {
-  double p = 0.0;
-  bool closed = false;
-  std::optional<std::vector<double>> pad_sums;
+  double p = 0.0;                               ///< p(stable | x_0)
+  bool closed = false;                          ///< the closing touched the object
+  std::optional<std::vector<double>> pad_sums;  ///< each pad's sum of taxel values
 };
 
 /// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.
 struct StepRecord {
-  double a = 0.0;
-  double b1 = 0.0;
-  double b2 = 0.0;
-  std::string action;
+  double a = 0.0;                   ///< p(stable | x_n) before the action
+  double b1 = 0.0;                  ///< the chooser's prediction of it after the action (eq. 4)
+  double b2 = 0.0;                  ///< p(stable | x_{n+1}) on the reading after it
+  std::string action;               ///< the action's name (action_set.h)
   std::vector<double> predicted_p;  ///< every action's eq. 4 score at this decision
 };
 
 /// One predictor's error against the true next reading (PredictionMetrics); NaN stands for null.
 struct PredictionCheckRecord {
-  double rmse_taxels = 0.0;
-  double log_likelihood_per_feature = 0.0;
-  double p_predicted = 0.0;
-  double p_at_mean = 0.0;
-  double p_truth = 0.0;
+  double rmse_taxels = 0.0;                 ///< of the predicted mean against the truth
+  double log_likelihood_per_feature = 0.0;  ///< of the truth under the prediction
+  double p_predicted = 0.0;                 ///< eq. 4 on the prediction
+  double p_at_mean = 0.0;                   ///< the estimate at the predicted mean
+  double p_truth = 0.0;                     ///< the estimate on the true next reading
 };
 
 /// A branch that runs the adaption loop ("with", "baselines.naive"), or lifts at once when the
 /// initial grasp is predicted stable.
 struct AdaptedBranchRecord {
-  BranchOutcome outcome = BranchOutcome::kSimFault;
-  std::vector<StepRecord> iterations;
-  double final_p = 0.0;  ///< the estimate of the grasp that was lifted
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
+  std::vector<StepRecord> iterations;                ///< the executed actions, in order
+  double final_p = 0.0;                              ///< the estimate of the grasp that was lifted
   /// Why the loop stopped; nullopt when nothing ran because no grasp was planned (written as
   /// "no_grasp_planned").
   std::optional<AdaptionStop> stop;
@@ -124,9 +124,9 @@ struct AdaptedBranchRecord {
 
 /// The random-action baseline ("baselines.random").
 struct RandomBaselineRecord {
-  BranchOutcome outcome = BranchOutcome::kSimFault;
-  int num_iterations = 0;
-  double final_p = 0.0;
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
+  int num_iterations = 0;                            ///< random actions executed
+  double final_p = 0.0;                              ///< the estimate of the lifted grasp
 };
 
 /// The oracle baseline ("baselines.oracle"): every action tried physically.
@@ -137,17 +137,17 @@ struct OracleBaselineRecord {
 
 /// The baselines of an adapted trial (written when the config's test.baselines is on).
 struct BaselinesRecord {
-  RandomBaselineRecord random;
-  AdaptedBranchRecord naive;
-  OracleBaselineRecord oracle;
+  RandomBaselineRecord random;  ///< random actions, the adapter's stop rules
+  AdaptedBranchRecord naive;    ///< eq. 4 with the naive predictor
+  OracleBaselineRecord oracle;  ///< every action tried physically
 };
 
 /// One paired test trial (docs/batch.md, "Trial line schema").
 struct PairedTrialRecord {
-  std::string key;
-  std::string object;
-  int seed_index = 0;
-  std::uint64_t seed = 0;
+  std::string key;         ///< "<object>#<seed index>" (batch_runner.h)
+  std::string object;      ///< the test object's id
+  int seed_index = 0;      ///< which of the object's seeds
+  std::uint64_t seed = 0;  ///< the trial's seed (StageSeed "test")
   /// "ok" for every trial the program ran; the summary excludes a line of any other status (and
   /// reads nothing else from it).
   std::string status = "ok";
