@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `grasp replay` (issue 15): a trial of a finished run, rerun from the run's saved models and
-# settings, prints the same line as the run's trials.jsonl. A small run (the reduced config of
-# kill_resume.sh, baselines on, one shard of the test objects: about half a minute on 2 cores);
+# settings, prints the same line as the run's trials.jsonl. A small run (tests/cli/
+# small_reproduce.yaml, baselines on, one shard of the test objects: about half a minute on 2
+# cores);
 # then a trial that executed corrections is replayed with its snapshot sheet and readings, and its
 # line compared byte for byte with the canonical one. A key the run does not have, and a run whose
 # config was edited since, are refused as bad input (status 2); `grasp summarize` takes the run's
@@ -21,28 +22,26 @@ trap 'rm -rf "$TMP"' EXIT
 FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 
-cat >"$TMP/small.yaml" <<'YAML'
-# A reduced reproduction (keys as in assets/configs/reproduce.yaml), baselines on; a high
-# stable threshold so that most grasps are adapted and some trial executes corrections.
-base_seed: 2016
-test: {seeds: 1, baselines: true}
-training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
-           experience_placements: 2, holdout_every: 3}
-prototypes: {count: 2}
-adaption: {stable_threshold: 0.9, samples: 20, max_iterations: 3, contact_threshold: 0.02}
-actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
-YAML
+# Baselines on, and a stable threshold above this small model's saturated estimates (about
+# 0.997), so that grasps are adapted and some branch executes corrections.
+sed -e 's/baselines: false/baselines: true/' -e 's/stable_threshold: 0.5/stable_threshold: 0.999/' \
+  tests/cli/small_reproduce.yaml >"$TMP/small.yaml"
+grep -q 'baselines: true' "$TMP/small.yaml" && grep -q 'stable_threshold: 0.999' "$TMP/small.yaml" ||
+  { fail "could not turn the baselines on and raise the threshold"; exit 1; }
 "$GRASP" reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none \
   --out "$TMP/run" >"$TMP/run.out" 2>"$TMP/run.err" || { fail "the run failed:"; cat "$TMP/run.err"; exit 1; }
 
-# The first trial whose "with" branch executed corrections.
-key=$(python3 -c 'import json,sys
-for line in open(sys.argv[1]):
-    trial = json.loads(line)
-    if trial["with"]["iterations"]:
-        print(trial["key"]); break' "$TMP/run/trials.jsonl")
+# The first trial whose "with" branch executed corrections, else the first whose baseline did
+# (this small model often finds no improving action of its own); "with" if the key ends in " with".
+read -r key branch < <(python3 -c 'import json,sys
+trials = [json.loads(line) for line in open(sys.argv[1])]
+def corrected(branch): return bool(branch and branch.get("iterations"))
+hit = next(((t["key"], "with") for t in trials if corrected(t["with"])), None) or next(
+    ((t["key"], "baseline") for t in trials
+     if any(corrected(b) for b in t.get("baselines", {}).values())), None)
+print(*hit) if hit else print()' "$TMP/run/trials.jsonl")
 [ -n "$key" ] || { fail "no trial of the run executed a correction: nothing to replay"; exit 1; }
-echo "replaying $key"
+echo "replaying $key (corrections in its $branch branch)"
 
 "$GRASP" replay --out "$TMP/run" --key "$key" --snapshots "$TMP/sheet" --dump-tactile "$TMP/tactile" \
   >"$TMP/replay.out" 2>"$TMP/replay.err"
@@ -55,8 +54,10 @@ else
   fail "the replayed line differs from trials.jsonl's:"; diff "$TMP/canonical.line" "$TMP/replay.out"
 fi
 [ -s "$TMP/sheet/sheet.png" ] && echo "ok   snapshot sheet written" || fail "no $TMP/sheet/sheet.png"
-ls "$TMP/sheet" | grep -q '_correction1.png$' && echo "ok   a panel per correction" ||
-  fail "no correction panel in the sheet's folder"
+if [ "$branch" = with ]; then
+  ls "$TMP/sheet" | grep -q '_correction1.png$' && echo "ok   a panel per correction" ||
+    fail "no correction panel in the sheet's folder"
+fi
 [ -s "$TMP/tactile/0_initial.png" ] && [ -s "$TMP/tactile/0_initial.txt" ] &&
   echo "ok   readings dumped" || fail "no initial reading in $TMP/tactile"
 
@@ -77,12 +78,12 @@ mkdir -p "$TMP/elsewhere" && cp "$TMP/run/trials.jsonl" "$TMP/elsewhere/"
 expect_bad_input "run.json: missing; give --stable-threshold" \
   summarize "$TMP/elsewhere/trials.jsonl" --out "$TMP/elsewhere/summary.json"
 for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
-            "$TMP/elsewhere/trials.jsonl --stable-threshold 0.5 --out $TMP/b.json"; do
+            "$TMP/elsewhere/trials.jsonl --stable-threshold 0.999 --out $TMP/b.json"; do
   # shellcheck disable=SC2086  # the paths hold no blanks (mktemp)
   "$GRASP" summarize $args 2>/dev/null || fail "grasp summarize $args failed"
 done
 cmp -s "$TMP/a.json" "$TMP/b.json" && echo "ok   summarize: run.json's threshold is the flag's" ||
-  fail "the summaries with run.json and with --stable-threshold 0.5 differ"
+  fail "the summaries with run.json and with --stable-threshold 0.999 differ"
 sed -i 's/samples: 20/samples: 21/' "$TMP/small.yaml"
 expect_bad_input "run.json: the run's config hash" replay --out "$TMP/run" --key "$key"
 
