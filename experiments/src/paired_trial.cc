@@ -180,8 +180,11 @@ PairedTrialRecord RunPairedTrial(const PipelineContext& ctx, const TestMethod& m
   snapshots.Take(scene, "without_lift", "without: lift " + ToString(record.without), nullptr);
   record.prototype = plan.prototype_id;
   record.plan = PlanRecord{plan.score, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m};
-  record.initial = {p0, initial.closing.touching(),
-                    std::vector<double>{initial.reading.PadSum(0), initial.reading.PadSum(1)}};
+  record.initial = {p0, initial.closing.touching(), std::vector<double>{}, {}};
+  for (std::size_t k = 0; k < initial.reading.pads.size(); ++k)
+    record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));
+  for (int link : initial.closing.contact_links_at_reading)
+    record.initial.touching_links.push_back(ctx.assets.hand.links.at(link).name);
   if (record.predicted_stable()) {
     // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
     record.with.outcome = record.without;

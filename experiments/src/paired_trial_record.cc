@@ -239,10 +239,12 @@ void ReadPlanned(const Field& line, PairedTrialRecord& r) {
   r.plan = PlanRecord{plan.At("score").Number(), ReadPose(plan.At("X_WH")),
                       plan.At("opening_m").Number()};
   const Field initial = line.At("initial");
-  initial.OnlyKeys({"p", "closed", "pad_sums"});
+  initial.OnlyKeys({"p", "closed", "pad_sums", "touching_links"});
   r.initial.pad_sums.emplace();
   for (const Field& sum : initial.At("pad_sums").Items())
     r.initial.pad_sums->push_back(sum.Number());
+  for (const Field& link : initial.At("touching_links").Items())
+    r.initial.touching_links.push_back(link.String());
 }
 
 void ReadUnplanned(const Field& line, PairedTrialRecord& r) {
@@ -334,7 +336,10 @@ void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
   }
   if (r.plan_status) AddPlanStatus(*r.plan_status, j);
   j["initial"] = {{"p", r.initial.p}, {"closed", r.initial.closed}};
-  if (r.initial.pad_sums) j["initial"]["pad_sums"] = *r.initial.pad_sums;
+  if (r.initial.pad_sums) {
+    j["initial"]["pad_sums"] = *r.initial.pad_sums;
+    j["initial"]["touching_links"] = r.initial.touching_links;
+  }
   j["without"] = {{"outcome", ToString(r.without)}};
   j["with"] = BranchJson(r.with);
   if (r.baselines) j["baselines"] = BaselinesJson(*r.baselines);

@@ -82,11 +82,13 @@ nlohmann::json TrialLineHeader(const std::string& key, const std::string& object
 void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line);
 
 /// The initial grasp ("initial"): its estimate p(stable | x_0), whether the hand closed on the
-/// object, and the two pads' sums (absent on a line without a plan).
+/// object, every pad's sum and the hand links that touch the object (both absent on a line
+/// without a plan). A grasp with touching links but only zero sums touches with no pad.
 struct InitialRecord {
   double p = 0.0;                               ///< p(stable | x_0)
   bool closed = false;                          ///< the closing touched the object
-  std::optional<std::vector<double>> pad_sums;  ///< each pad's sum of taxel values
+  std::optional<std::vector<double>> pad_sums;  ///< each pad's sum of taxel values, hand YAML order
+  std::vector<std::string> touching_links;      ///< hand links touching the object at the reading
 };
 
 /// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.

@@ -279,6 +279,30 @@ json StableThreshold(const std::vector<PairedTrialRecord>& trials) {
   return trials.front().stable_threshold;
 }
 
+// Where the initial grasps touch the object (issue 16's pad coverage): planned grasps, those
+// touching with some pad, with hand links but no pad, and with nothing.
+json ContactsJson(const std::vector<PairedTrialRecord>& trials) {
+  int planned = 0, with_pad = 0, no_pad = 0, nothing = 0;
+  for (const PairedTrialRecord& trial : trials) {
+    if (!trial.initial.pad_sums) continue;
+    ++planned;
+    const std::vector<double>& sums = *trial.initial.pad_sums;
+    if (std::any_of(sums.begin(), sums.end(), [](double sum) { return sum > 0.0; })) {
+      ++with_pad;
+    } else if (!trial.initial.touching_links.empty()) {
+      ++no_pad;
+    } else {
+      ++nothing;
+    }
+  }
+  return {
+      {"planned", planned},
+      {"touching_with_pad", with_pad},
+      {"touching_no_pad", no_pad},
+      {"touching_no_pad_fraction", planned > 0 ? json(double(no_pad) / planned) : json(nullptr)},
+      {"no_contact", nothing}};
+}
+
 }  // namespace
 
 nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, double confidence) {
@@ -308,6 +332,7 @@ nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, dou
   summary["mcnemar_predicted_unstable"] = McNemarWithWithout(trials, true);
   summary["adaption"] = AdaptionJson(trials, confidence);
   summary["calibration"] = CalibrationJson(trials, confidence);
+  summary["contacts"] = ContactsJson(trials);
   json baselines = json::object();
   if (any_baselines) {
     for (const char* name : {"naive", "oracle", "random"}) {

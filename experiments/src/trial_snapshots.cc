@@ -35,6 +35,11 @@ void TrialSnapshots::Take(sim::GraspScene& scene, const std::string& name, const
       sim::ComposeSnapshot(scene.RenderColour(action_p_H), {object_, phase, stability}, reading);
   sim::WritePng(dir_ / (stem + ".png"), image);
   panels_.push_back(image);
+  if (reading != nullptr) {
+    sim::WritePng(dir_ / (stem + "_closeup.png"),
+                  sim::ComposeSnapshot(scene.RenderCloseUp(action_p_H),
+                                       {object_, phase + " (close-up)", stability}, reading));
+  }
 }
 
 void TrialSnapshots::WriteSheet(int columns) const {

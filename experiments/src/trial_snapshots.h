@@ -3,7 +3,9 @@
 /// The snapshot sheet of one trial (grasp_sim/render/snapshot.h), shared by `grasp trial
 /// --snapshots` and `grasp reproduce --snapshots`: each Take renders the scene's current state into
 /// a panel (object id, phase, estimated stability, tactile insets, the next action's arrow), writes
-/// it as <dir>/<index>_<name>.png, and WriteSheet tiles the panels into <dir>/sheet.png.
+/// it as <dir>/<index>_<name>.png, and WriteSheet tiles the panels into <dir>/sheet.png. A panel
+/// with a reading also gets <dir>/<index>_<name>_closeup.png: the camera at the hand, looking
+/// between the fingers (GraspScene::RenderCloseUp), with the same insets; it is not in the sheet.
 ///
 /// Rendering only reads the scene (poses, joint angles) and draws no random numbers, so taking
 /// snapshots never changes a trial's result.

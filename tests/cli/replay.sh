@@ -54,6 +54,8 @@ else
   fail "the replayed line differs from trials.jsonl's:"; diff "$TMP/canonical.line" "$TMP/replay.out"
 fi
 [ -s "$TMP/sheet/sheet.png" ] && echo "ok   snapshot sheet written" || fail "no $TMP/sheet/sheet.png"
+ls "$TMP/sheet" | grep -q '_initial_closeup.png$' && echo "ok   a close-up of the initial grasp" ||
+  fail "no close-up of the initial grasp in the sheet's folder"
 if [ "$branch" = with ]; then
   ls "$TMP/sheet" | grep -q '_correction1.png$' && echo "ok   a panel per correction" ||
     fail "no correction panel in the sheet's folder"

@@ -83,8 +83,8 @@ std::vector<AdaptiveFinger> ReadFingers(YamlMap& root, const HandDescription& ha
     const HandJoint& p = hand.joints[static_cast<size_t>(f.proximal_joint)];
     const HandJoint& d = hand.joints[static_cast<size_t>(f.distal_joint)];
     if (p.parent_link != 0 || d.parent_link != p.child_link) {
-      node.Fail("distal_joint",
-                "'" + d.name + "' must join the child link of '" + p.name + "', which joins the palm");
+      node.Fail("distal_joint", "'" + d.name + "' must join the child link of '" + p.name +
+                                    "', which joins the palm");
     }
     // theta = q_p + q_d is the distal tilt only when both axes are the same direction in the
     // proximal link frame (1e-9: axes are parsed from decimal text).
