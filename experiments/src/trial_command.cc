@@ -21,12 +21,13 @@
 #include "grasp/common/random.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/prototype_dictionary.h"
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/tactile/tactile_image_io.h"
 #include "mesh_object_flags.h"
-#include "pipeline.h"
+#include "pipeline_context.h"
 #include "trial_snapshots.h"
 
 namespace grasp::cli {
@@ -162,9 +163,9 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
                   {"num_candidates", plan.num_candidates},
                   {"num_object_points", plan.num_object_points}};
   if (plan.status == GraspPlanStatus::kOk) {
-    // The planner's hand frame sits on the palm face, the simulator's on the palm centre.
+    // The planner's pose is of its frame A (on the palm face): the hand's bridge gives X_WH.
     // Opened fully, as in the reproduction (chosen.opening_m's default).
-    chosen.X_WH = PlannerToHandFrame(plan.X_WH, PalmFaceOffset(assets.hand));
+    chosen.X_WH = sim::PalmFaceFrame(assets.hand).HandPose(plan.X_WA);
     line["prototype_id"] = plan.prototype_id;
   }
   return chosen;
@@ -180,10 +181,7 @@ nlohmann::json ReadingSummary(const TactileReading& r) {
 
 void DumpTactile(const fs::path& dir, const TactileReading& reading) {
   fs::create_directories(dir);
-  sim::WriteTactilePng(reading, dir / "tactile.png");
-  std::ofstream text(dir / "tactile.txt");
-  text << sim::FormatTactileText(reading);
-  if (!text) throw InputError((dir / "tactile.txt").string() + ": cannot be written");
+  WriteReadingFiles(reading, dir / "tactile");
 }
 
 // Grasp, read, lift; fills the line's outcome fields.
@@ -196,22 +194,27 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   line["X_WH_commanded"] = PoseToJson(attempt.X_WH_commanded);
   line["preshape_rad"] = assets.ActuatorForOpening(grasp.opening_m);
   line["reading"] = ReadingSummary(attempt.reading);
-  line["stalled"] = attempt.outcome.stalled;
-  line["contact_links"] = attempt.outcome.contact_links_at_reading;
+  line["stalled"] = attempt.closing.stalled;
+  line["contact_links"] = attempt.closing.contact_links_at_reading;
   if (!o.dump_tactile.empty()) DumpTactile(o.dump_tactile, attempt.reading);
-  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.outcome.status),
+  snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.closing.status),
                  &attempt.reading);
-  nlohmann::json phases = PhasesJson(attempt.outcome.phases);
-  sim::GraspOutcome outcome = attempt.outcome;
-  if (attempt.outcome.status == sim::GraspStatus::kStable) {
-    line["timing"]["lift_s"] = Seconds([&] { outcome = scene.Lift(); });
-    for (const auto& p : PhasesJson(outcome.phases)) phases.push_back(p);
-    snapshots.Take(scene, "lift", "lift: " + sim::ToString(outcome.status), nullptr);
+  nlohmann::json phases = PhasesJson(attempt.closing.phases);
+  if (attempt.closing.touching()) {
+    sim::LiftResult lift;
+    line["timing"]["lift_s"] = Seconds([&] { lift = scene.Lift(); });
+    for (const auto& p : PhasesJson(lift.phases)) phases.push_back(p);
+    snapshots.Take(scene, "lift", "lift: " + sim::ToString(lift.status), nullptr);
+    line["status"] = sim::ToString(lift.status);
+    line["sim_status"] = sim::ToString(lift.sim_status);
+    line["displacement_in_hand_m"] = lift.displacement_m;
+    line["rotation_in_hand_rad"] = lift.rotation_rad;
+  } else {
+    line["status"] = sim::ToString(attempt.closing.UnliftedOutcome());
+    line["sim_status"] = sim::ToString(attempt.closing.sim_status);
+    line["displacement_in_hand_m"] = 0.0;
+    line["rotation_in_hand_rad"] = 0.0;
   }
-  line["status"] = sim::ToString(outcome.status);
-  line["sim_status"] = sim::ToString(outcome.sim_status);
-  line["displacement_in_hand_m"] = outcome.displacement_m;
-  line["rotation_in_hand_rad"] = outcome.rotation_rad;
   line["timing"]["phases"] = phases;
 }
 

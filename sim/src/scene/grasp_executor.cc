@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
+#include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 
 namespace grasp::sim {
@@ -22,22 +24,33 @@ std::string ToString(GraspStatus status) {
   return "unknown";
 }
 
+std::string ToString(ClosingStatus status) {
+  switch (status) {
+    case ClosingStatus::kTouching: return "touching";
+    case ClosingStatus::kNoContact: return "no_contact";
+    case ClosingStatus::kSimFault: return "sim_fault";
+  }
+  return "unknown";
+}
+
+GraspStatus ClosingResult::UnliftedOutcome() const {
+  switch (status) {
+    case ClosingStatus::kNoContact: return GraspStatus::kNoContact;
+    case ClosingStatus::kSimFault: return GraspStatus::kSimFault;
+    case ClosingStatus::kTouching: break;
+  }
+  throw std::logic_error("ClosingResult::UnliftedOutcome: a touching closing must be lifted");
+}
+
 Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
-                                   const HandDescription& hand, double clearance_m) {
+                                   const HandDescription& hand, double clearance_m,
+                                   double tip_clearance_m) {
+  if (tip_clearance_m < 0.0) tip_clearance_m = clearance_m;
   const Eigen::Vector3d u_O = X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
   const double top_z = X_WO.translation().z() + ExtentAlongAxis(model, u_O);
-  // Deepest reach of the hand along z_H at the open preshape, and the palm's face.
-  const auto X_HL =
-      hand.LinkPosesInHand(hand.JointPositionsForActuator(hand.actuator.open_position_rad));
-  double reach = 0.0, palm_face = 0.0;
-  for (size_t l = 0; l < hand.links.size(); ++l) {
-    for (const HandBox& box : hand.links[l].boxes) {
-      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      const double z = X_HG.translation().z() +
-                       box.half_extents_m.dot((X_HG.linear().transpose().col(2)).cwiseAbs());
-      (l == 0 ? palm_face : reach) = std::max(l == 0 ? palm_face : reach, z);
-    }
-  }
+  // The palm's face and the deepest reach of the open fingers along z_H.
+  const PalmFaceFrame frame(hand);
+  const double palm_face = frame.palm_face_m(), reach = frame.fingertip_z_m();
   Eigen::Vector3d x_W = X_WO.linear().col(0);
   x_W.z() = 0.0;
   if (x_W.norm() < 1e-6) x_W = Eigen::Vector3d::UnitX();
@@ -46,7 +59,7 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
   const Eigen::Vector3d z_W = -Eigen::Vector3d::UnitZ();
   X_WH.linear() << x_W, z_W.cross(x_W), z_W;
   X_WH.translation() = X_WO.translation();
-  X_WH.translation().z() = std::max(top_z + palm_face + clearance_m, reach + clearance_m);
+  X_WH.translation().z() = std::max(top_z + palm_face + clearance_m, reach + tip_clearance_m);
   return X_WH;
 }
 
@@ -60,7 +73,8 @@ Eigen::Isometry3d GraspExecutor::PregraspPose(const Eigen::Isometry3d& X_WH_gras
   return X_WH_grasp * Eigen::Translation3d(0, 0, -config_.pregrasp_distance_m);
 }
 
-SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s) {
+SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s,
+                                    bool guard_table) {
   const Eigen::Isometry3d start = hand_.pose_target();
   const double distance = (X_WH_goal.translation() - start.translation()).norm();
   // Rotations move at 1 rad per metre-equivalent of the speed (an arbitrary but fixed scale).
@@ -76,6 +90,7 @@ SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double s
     hand_.SetPoseTarget(X);
     const SimStatus status = world_.Step();
     if (status != SimStatus::kOk) return status;
+    if (guard_table && TouchingTable()) return SimStatus::kOk;  // the target stays where it is
   }
   return SimStatus::kOk;
 }
@@ -88,12 +103,22 @@ SimStatus GraspExecutor::Close(bool& stalled) {
   const ActuatorSpec& a = hand_.description().actuator;
   hand_.CommandClose(a.closing_speed_rad_s);
   stalled = false;
+  // Wrist compensation: follow the fingertips' rise along z_H, up to max_wrist_travel_m_.
+  const Eigen::Isometry3d X_WH_start = hand_.pose_target();
+  const HandDescription& d = hand_.description();
+  const double depth_start = d.FingertipJointDepth(hand_.joint_positions());
+  double travel = 0.0;
   const long max_steps = std::lround(config_.close_timeout_s / world_.time_step_s());
   const long stall_steps = std::max(1L, std::lround(a.stall_time_s / world_.time_step_s()));
   long slow_steps = 0;
   for (long i = 0; i < max_steps; ++i) {
     const SimStatus status = world_.Step();
     if (status != SimStatus::kOk) return status;
+    if (max_wrist_travel_m_ > 0.0 && !TouchingTable()) {
+      const double rise = depth_start - d.FingertipJointDepth(hand_.joint_positions());
+      travel = std::clamp(std::max(travel, rise), 0.0, max_wrist_travel_m_);
+      hand_.SetPoseTarget(X_WH_start * Eigen::Translation3d(0, 0, travel));
+    }
     if (hand_.actuator_position() >= a.closed_position_rad - 1e-3)
       return SimStatus::kOk;  // at the limit
     slow_steps = std::abs(hand_.actuator_velocity()) < a.stall_speed_rad_s ? slow_steps + 1 : 0;
@@ -124,7 +149,15 @@ SimStatus GraspExecutor::Shake() {
   return SimStatus::kOk;
 }
 
-SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
+namespace {
+
+void MarkFault(ClosingResult& result) { result.status = ClosingStatus::kSimFault; }
+void MarkFault(LiftResult& result) { result.status = GraspStatus::kSimFault; }
+
+}  // namespace
+
+template <typename Result>
+SimStatus GraspExecutor::Timed(const std::string& name, Result& outcome,
                                const std::function<SimStatus()>& phase) {
   const long steps0 = world_.num_steps();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -134,7 +167,7 @@ SimStatus GraspExecutor::Timed(const std::string& name, GraspOutcome& outcome,
                             static_cast<double>(world_.num_steps() - steps0) * world_.time_step_s(),
                             wall.count()});
   if (status != SimStatus::kOk) {
-    outcome.status = GraspStatus::kSimFault;
+    MarkFault(outcome);
     outcome.sim_status = status;
   }
   return status;
@@ -153,6 +186,10 @@ int GraspExecutor::FingerOf(int hand_link) const {
   return link;
 }
 
+bool GraspExecutor::TouchingTable() const {
+  return !hand_.LinksTouching(world_.table(), config_.contact_distance_m).empty();
+}
+
 bool GraspExecutor::HeldBetweenFingers() const {
   std::set<int> fingers;
   for (int link : hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m)) {
@@ -161,18 +198,20 @@ bool GraspExecutor::HeldBetweenFingers() const {
   return fingers.size() >= 2;
 }
 
-GraspOutcome GraspExecutor::FinishReach(GraspOutcome outcome) {
+ClosingResult GraspExecutor::FinishReach(ClosingResult outcome) {
   outcome.contact_links_at_reading =
       hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
-  outcome.status =
-      outcome.contact_links_at_reading.empty() ? GraspStatus::kNoContact : GraspStatus::kStable;
+  outcome.status = outcome.contact_links_at_reading.empty() ? ClosingStatus::kNoContact
+                                                            : ClosingStatus::kTouching;
   X_HO_reading_ = ObjectInHand();
-  outcome.X_HO_reading = outcome.X_HO_final = X_HO_reading_;
+  outcome.X_HO_reading = X_HO_reading_;
   return outcome;
 }
 
-GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad) {
-  GraspOutcome out;
+ClosingResult GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                   double max_wrist_travel_m) {
+  ClosingResult out;
+  max_wrist_travel_m_ = max_wrist_travel_m;
   const double preshape_s = config_.preshape_time_s;
   auto place = [&] {
     hand_.CommandPosition(preshape_rad);
@@ -180,17 +219,16 @@ GraspOutcome GraspExecutor::Grasp(const Eigen::Isometry3d& X_WH_grasp, double pr
     return s != SimStatus::kOk ? s : Hold(preshape_s);
   };
   if (Timed("place", out, place) != SimStatus::kOk) return out;
-  if (Timed("approach", out, [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s); }) !=
-      SimStatus::kOk)
-    return out;
+  auto approach = [&] { return MoveHandTo(X_WH_grasp, config_.approach_speed_m_s, true); };
+  if (Timed("approach", out, approach) != SimStatus::kOk) return out;
   if (Timed("close", out, [&] { return Close(out.stalled); }) != SimStatus::kOk) return out;
   if (Timed("settle", out, [&] { return Hold(config_.settle_time_s); }) != SimStatus::kOk)
     return out;
   return FinishReach(std::move(out));
 }
 
-GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_rad) {
-  GraspOutcome out;
+ClosingResult GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_rad) {
+  ClosingResult out;
   auto open = [&] {
     hand_.CommandPosition(preshape_rad);
     return Hold(config_.preshape_time_s);
@@ -206,8 +244,8 @@ GraspOutcome GraspExecutor::Adapt(const Eigen::Vector3d& p_H, double preshape_ra
   return FinishReach(std::move(out));
 }
 
-GraspOutcome GraspExecutor::LiftAndEvaluate() {
-  GraspOutcome out;
+LiftResult GraspExecutor::LiftAndEvaluate() {
+  LiftResult out;
   out.X_HO_reading = X_HO_reading_;
   Eigen::Isometry3d lifted = hand_.pose_target();
   lifted.translation().z() += config_.lift_height_m;
@@ -230,20 +268,18 @@ GraspOutcome GraspExecutor::LiftAndEvaluate() {
     out.status = out.displacement_m < config_.success_max_displacement_m ? GraspStatus::kStable
                                                                          : GraspStatus::kSlipped;
   }
+  out.max_table_penetration_m = world_.max_table_penetration_m();
   return out;
 }
 
-GraspOutcome GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
-                                const ReadingHook& hook) {
-  GraspOutcome reach = Grasp(X_WH_grasp, preshape_rad);
-  if (reach.status != GraspStatus::kStable) return reach;
+GraspTrialResult GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
+                                    const ReadingHook& hook, double max_wrist_travel_m) {
+  GraspTrialResult trial;
+  trial.closing = Grasp(X_WH_grasp, preshape_rad, max_wrist_travel_m);
+  if (!trial.closing.touching()) return trial;
   if (hook) hook(world_, hand_);
-  GraspOutcome lift = LiftAndEvaluate();
-  reach.phases.insert(reach.phases.end(), lift.phases.begin(), lift.phases.end());
-  lift.phases = std::move(reach.phases);
-  lift.stalled = reach.stalled;
-  lift.contact_links_at_reading = reach.contact_links_at_reading;
-  return lift;
+  trial.lift = LiftAndEvaluate();
+  return trial;
 }
 
 }  // namespace grasp::sim

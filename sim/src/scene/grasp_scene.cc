@@ -94,6 +94,22 @@ Eigen::Isometry3d ParkPose() {
 
 }  // namespace
 
+SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig& p) {
+  const double dt = world.time_step_s();
+  const long min_steps = std::lround(p.settle_time_s / dt);
+  const long max_steps = std::max(min_steps, std::lround(p.max_settle_time_s / dt));
+  const long window = std::max(1L, std::lround(p.rest_window_s / dt));
+  long steps_at_rest = 0;
+  for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
+    const SimStatus status = world.Step();
+    if (status != SimStatus::kOk) return status;
+    const bool at_rest = world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
+                         world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
+    steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
+  }
+  return SimStatus::kOk;
+}
+
 struct GraspScene::Impl {
   Impl(const SceneAssets& a, const ObjectModel& m, std::uint64_t seed)
       : assets(a),
@@ -120,25 +136,6 @@ struct GraspScene::Impl {
     }
   }
 
-  // Lets the dropped object come to rest: at least settle_time_s, then until it has been at rest
-  // for rest_window_s (or max_settle_time_s has passed).
-  SimStatus Settle(const PlacementConfig& p) {
-    const double dt = world.time_step_s();
-    const long min_steps = std::lround(p.settle_time_s / dt);
-    const long max_steps = std::max(min_steps, std::lround(p.max_settle_time_s / dt));
-    const long window = std::max(1L, std::lround(p.rest_window_s / dt));
-    long steps_at_rest = 0;
-    for (long i = 0; i < max_steps && (i < min_steps || steps_at_rest < window); ++i) {
-      const SimStatus status = world.Step();
-      if (status != SimStatus::kOk) return status;
-      const bool at_rest =
-          world.object_linear_velocity(object).norm() < p.rest_linear_speed_m_s &&
-          world.object_angular_velocity(object).norm() < p.rest_angular_speed_rad_s;
-      steps_at_rest = at_rest ? steps_at_rest + 1 : 0;
-    }
-    return SimStatus::kOk;
-  }
-
   const SceneAssets& assets;
   const ObjectModel& model;
   World world;  // declared before the hand: destroyed after it
@@ -161,7 +158,7 @@ GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object, std
   Rng placement(DeriveSeed(seed, "placement", 0));
   impl_->object =
       impl_->world.AddObject(object, DrawPlacement(object, assets.placement, placement));
-  impl_->placement_status = impl_->Settle(assets.placement);
+  impl_->placement_status = SettleObject(impl_->world, impl_->object, assets.placement);
   impl_->X_WO_initial = impl_->world.object_pose(impl_->object);
   impl_->BuildHand(ParkPose(), assets.hand.actuator.open_position_rad);
 }
@@ -181,16 +178,16 @@ GraspAttempt GraspScene::Grasp(const Eigen::Isometry3d& X_WH_planned, double ope
   s.preshape_rad = s.assets.ActuatorForOpening(opening_m);
   s.grasped = true;
   if (s.placement_status != SimStatus::kOk) {  // the object faulted while settling
-    attempt.outcome.status = GraspStatus::kSimFault;
-    attempt.outcome.sim_status = s.placement_status;
+    attempt.closing.status = ClosingStatus::kSimFault;
+    attempt.closing.sim_status = s.placement_status;
     attempt.reading = TactileReading::Zero(s.assets.tactile_layout());
     return attempt;
   }
   // The move from the park pose through free space is not simulated: the hand is rebuilt at
   // the pre-grasp pose, already at the preshape (docs/protocol.md).
   s.BuildHand(s.executor->PregraspPose(attempt.X_WH_commanded), s.preshape_rad);
-  attempt.outcome = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad);
-  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+  attempt.closing = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad);
+  attempt.reading = attempt.closing.status == ClosingStatus::kSimFault
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();
   return attempt;
@@ -201,15 +198,15 @@ GraspAttempt GraspScene::ExecuteAction(const Eigen::Vector3d& p_H) {
   if (!s.grasped) throw std::invalid_argument("GraspScene::ExecuteAction: called before Grasp()");
   if (!p_H.allFinite()) throw std::invalid_argument("GraspScene::ExecuteAction: p_H is not finite");
   GraspAttempt attempt;
-  attempt.outcome = s.executor->Adapt(p_H, s.preshape_rad);
+  attempt.closing = s.executor->Adapt(p_H, s.preshape_rad);
   attempt.X_WH_commanded = s.hand->pose_target();
-  attempt.reading = attempt.outcome.status == GraspStatus::kSimFault
+  attempt.reading = attempt.closing.status == ClosingStatus::kSimFault
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();
   return attempt;
 }
 
-GraspOutcome GraspScene::Lift() {
+LiftResult GraspScene::Lift() {
   if (!impl_->grasped) throw std::invalid_argument("GraspScene::Lift: called before Grasp()");
   return impl_->executor->LiftAndEvaluate();
 }
@@ -224,12 +221,16 @@ TactileReading GraspScene::Read() {
   return reading;
 }
 
-RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+// The scene of a colour view: table, object, hand (touching links green) and the action arrow.
+RenderScene GraspScene::ColourScene(const std::optional<Eigen::Vector3d>& arrow_p_H) const {
   const Impl& s = *impl_;
   RenderScene scene = internal::TableAndObject(s.meshes, X_WO_true());
   const Eigen::Isometry3d X_WH_now = X_WH();
+  const std::vector<int> touching = s.hand->LinksTouching(s.world.object_body(s.object),
+                                                          s.assets.sim.executor.contact_distance_m);
   internal::AddHandLinks(s.meshes, X_WH_now,
-                         s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), &scene);
+                         s.assets.hand.LinkPosesInHand(s.hand->joint_positions()), touching,
+                         &scene);
   if (arrow_p_H.has_value() && arrow_p_H->norm() > 0.0) {
     // Actions are ~1 cm: drawn at their true length they would be a few pixels.
     constexpr double kMinArrowLength_m = 0.05;
@@ -237,7 +238,40 @@ RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_
         arrow_p_H->normalized() * std::max(arrow_p_H->norm(), kMinArrowLength_m);
     AddActionArrow(&scene, X_WH_now.translation(), X_WH_now * p_H);
   }
-  return ThreadRenderer().Render(scene, s.assets.camera.colour);
+  return scene;
+}
+
+RgbImage GraspScene::RenderColour(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+  return ThreadRenderer().Render(ColourScene(arrow_p_H), impl_->assets.camera.colour);
+}
+
+RgbImage GraspScene::RenderCloseUp(const std::optional<Eigen::Vector3d>& arrow_p_H) {
+  const Impl& s = *impl_;
+  const Eigen::Isometry3d X_WH_now = X_WH();
+  const std::vector<Eigen::Isometry3d> X_HP = s.hand->PadPosesInHand();
+  // The view spans from the palm centre (top) to kBelowPadsM below the fingertip pads' middle
+  // (pads 0 and 1) and across their opening plus kMarginM on each side.
+  constexpr double kBelowPadsM = 0.07, kMarginM = 0.05;
+  const Eigen::Vector3d p_HPads = 0.5 * (X_HP[0].translation() + X_HP[1].translation());
+  const double down = p_HPads.z() + kBelowPadsM;
+  const Eigen::Vector3d p_HA(p_HPads.x(), p_HPads.y(), 0.5 * down);
+  // The camera sits on the side of +-y_H that points up in W (never under the table), looks back
+  // along y_H; image down (y_C) is +z_H (the palm at the top), x_C = y_C x z_C.
+  const double side = (X_WH_now.linear() * Eigen::Vector3d::UnitY()).z() >= 0.0 ? 1.0 : -1.0;
+  Eigen::Matrix3d R_HC;
+  R_HC.col(1) = Eigen::Vector3d::UnitZ();
+  R_HC.col(2) = -side * Eigen::Vector3d::UnitY();
+  R_HC.col(0) = R_HC.col(1).cross(R_HC.col(2));
+  const double across =
+      std::abs(X_HP[0].translation().x() - X_HP[1].translation().x()) + 2.0 * kMarginM;
+  ColorCameraConfig camera = s.assets.camera.colour;
+  const CameraIntrinsics& k = camera.intrinsics;
+  const double distance = std::max(across * k.fx / k.width, down * k.fy / k.height);
+  Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
+  X_HC.linear() = R_HC;
+  X_HC.translation() = p_HA + side * distance * Eigen::Vector3d::UnitY();
+  camera.X_WC = X_WH_now * X_HC;
+  return ThreadRenderer().Render(ColourScene(arrow_p_H), camera);
 }
 
 Eigen::Isometry3d GraspScene::X_WO_true() const { return impl_->world.object_pose(impl_->object); }

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adapter_fixture.h"
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/common/error.h"
 #include "synthetic_world.h"
@@ -13,16 +14,8 @@ namespace {
 using testing::BlobWorld;
 using testing::CentredContactClassifier;
 
-const ActionSet& Actions() {
-  static const ActionSet actions;
-  return actions;
-}
-
-const TactilePredictor& Predictor() {
-  static const TactilePredictor predictor =
-      TactilePredictor::Train(testing::WorldLayout(), testing::BlobTransitions(Actions(), 150, 7));
-  return predictor;
-}
+const ActionSet& Actions() { return testing::PaperActions(); }
+const TactilePredictor& Predictor() { return testing::BlobAdapterPredictor(); }
 
 GraspAdapterSettings Settings(int max_iterations = 5) {
   GraspAdapterSettings s;
@@ -161,6 +154,49 @@ TEST(GraspAdapter, SameSeedGivesSameDecisions) {
   EXPECT_EQ(first, second);
   const AdaptionResult back = nlohmann::json::parse(first).get<AdaptionResult>();
   EXPECT_EQ(nlohmann::json(back).dump(), first);
+}
+
+// A choice of action `k` without predictions.
+ActionChoice ActionIndex(int k) {
+  ActionChoice choice;
+  choice.action_index = k;
+  return choice;
+}
+
+TEST(GraspAdapter, AnotherChooserKeepsTheStopRules) {
+  const CentredContactClassifier classifier;
+  const GraspAdapter adapter(Actions(), Predictor(), classifier, Settings(3));
+  // The default chooser is eq. 5: the same run as with ChooseBestPredicted passed explicitly.
+  BlobWorld w1(0.020, 0.003, 8), w2(0.020, 0.003, 8);
+  const AdaptionResult by_default = RunInWorld(w1, classifier, Settings(3));
+  const AdaptionResult explicit_eq5 = adapter.Run(
+      w2.Read(), [&](const Action& a) { return w2.Execute(a); },
+      [&](const TactileReading& x, double p, int n) {
+        return adapter.ChooseBestPredicted(x, p, n);
+      });
+  EXPECT_EQ(nlohmann::json(explicit_eq5).dump(), nlohmann::json(by_default).dump());
+  // A chooser that declines stops the loop by rule 4 before anything is executed.
+  BlobWorld world(0.020, 0.003, 8);
+  int calls = 0;
+  const AdaptionResult declined = adapter.Run(
+      world.Read(),
+      [&](const Action& a) {
+        ++calls;
+        return world.Execute(a);
+      },
+      [](const TactileReading&, double, int) { return ActionChoice{}; });
+  EXPECT_EQ(declined.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_EQ(calls, 0);
+  // Always the first action: the iteration cap (rule 3) ends it.
+  const AdaptionResult capped = adapter.Run(
+      world.Read(), [&](const Action& a) { return world.Execute(a); },
+      [](const TactileReading&, double, int) { return ActionIndex(0); });
+  EXPECT_EQ(capped.stop, AdaptionStop::kIterationCap);
+  EXPECT_EQ(capped.num_iterations(), 3);
+  GRASP_EXPECT_THROW_MESSAGE(adapter.Run(
+                                 world.Read(), [&](const Action& a) { return world.Execute(a); },
+                                 [](const TactileReading&, double, int) { return ActionIndex(7); }),
+                             std::invalid_argument, "returned action 7 of 4");
 }
 
 TEST(GraspAdapter, BadInputIsReported) {

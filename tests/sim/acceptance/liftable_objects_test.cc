@@ -1,6 +1,6 @@
-// Acceptance of the hand and the objects (issue 2, docs/acceptance.md): at least 30 of the 42 test
-// objects can each be lifted by at least one hand pose from a small fixed set built from the
-// object's true pose and geometry (scripted_grasps.h). Run alone with
+// Acceptance of the hand and the objects (issues 2 and 16, docs/acceptance.md): at least 40 of the
+// 42 test objects can each be lifted by at least one hand pose from a small fixed set built from
+// the object's true pose and geometry (scripted_grasps.h). Run alone with
 //   ctest --test-dir build -R Acceptance --output-on-failure
 // or build/tests/sim_acceptance_tests (from the source tree, GRASP_YCB_DIR set).
 #include <chrono>
@@ -18,6 +18,7 @@
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/objects/object_set.h"
 #include "grasp_sim/scene/grasp_executor.h"
+#include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/scene/sim_config.h"
 #include "scripted_grasps.h"
 #include "test_utilities/hand_scene.h"
@@ -28,36 +29,39 @@ namespace {
 using grasp::testing::ScriptedGrasp;
 using grasp::testing::ScriptedGrasps;
 
-// The object is dropped from its lowest point touching the table and left to settle this long
-// before the hand is added: the poses are built from where it really rests [s].
-constexpr double kSettleTimeS = 0.5;
 // Free space wanted between each open pad and the object: narrower gaps make the approach brush
 // the object [m].
 constexpr double kFingerMarginM = 0.005;
 // Gap between the hand and the object's top or near side, and between fingertips and table: small,
 // so that flat objects (screwdrivers, scissors) are reached low on the pads [m].
 constexpr double kClearanceM = 0.005;
-// The issue's bar: this many of the 42 test objects must lift.
-constexpr int kRequiredLiftable = 30;
+// Gap between the open fingertips and the table in a top grasp: a pinch from the table takes
+// objects a few millimetres thick only this low (the approach stops at the table anyway) [m].
+constexpr double kTipClearanceM = 0.0015;
+// The bar (issue 16): this many of the 42 test objects must lift.
+constexpr int kRequiredLiftable = 40;
 
-// The object resting on the table at the origin, after kSettleTimeS.
+// The object dropped from its lowest point touching the table and left until it is at rest, as a
+// GraspScene does (scene.yaml's placement settings): the poses are built from where it really
+// rests (a standing 022_windex_bottle topples within the first second).
 Eigen::Isometry3d SettledPose(World& world, ObjectHandle object) {
-  world.StepN(std::lround(kSettleTimeS / world.time_step_s()));
+  static const PlacementConfig placement =
+      SceneAssets::LoadDefaults(grasp::testing::SourceDir() / "assets").placement;
+  SettleObject(world, object, placement);
   return world.object_pose(object);
 }
 
 // One whole trial (place, approach, close, settle, lift, hold, shake) of `grasp` on a fresh world.
-GraspOutcome RunCandidate(const ObjectModel& model, const SimConfig& config,
-                          const HandDescription& description, const ScriptedGrasp& grasp) {
+GraspTrialResult RunCandidate(const ObjectModel& model, const SimConfig& config,
+                              const HandDescription& description, const ScriptedGrasp& grasp) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
   SettledPose(world, object);
-  const double open = description.actuator.open_position_rad;
   const Eigen::Isometry3d X_WH_pre =
       grasp.X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m);
-  Hand hand(world, description, X_WH_pre, open);
+  Hand hand(world, description, X_WH_pre, grasp.preshape_rad);
   GraspExecutor executor(world, hand, object, config.executor);
-  return executor.Run(grasp.X_WH, open);
+  return executor.Run(grasp.X_WH, grasp.preshape_rad, {}, grasp.max_wrist_travel_m);
 }
 
 // The candidates of `model` from the pose it settles in (the same settling as RunCandidate's, so
@@ -66,8 +70,8 @@ std::vector<ScriptedGrasp> ScriptedGraspsFor(const ObjectModel& model, const Sim
                                              const HandDescription& description) {
   World world(config.physics);
   const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM,
-                        kClearanceM);
+  return ScriptedGrasps(model, SettledPose(world, object), description, kFingerMarginM, kClearanceM,
+                        kTipClearanceM);
 }
 
 // What the search found for one object.
@@ -94,9 +98,9 @@ ObjectResult SearchObject(const ObjectLibrary& library, const std::string& id,
     const std::vector<ScriptedGrasp> candidates = ScriptedGraspsFor(model, config, description);
     r.num_candidates = static_cast<int>(candidates.size());
     for (const ScriptedGrasp& c : candidates) {
-      const GraspOutcome out = RunCandidate(model, config, description, c);
-      r.tried.push_back(c.name + ":" + ToString(out.status));
-      if (out.status == GraspStatus::kStable) {
+      const GraspTrialResult out = RunCandidate(model, config, description, c);
+      r.tried.push_back(c.name + ":" + ToString(out.status()));
+      if (out.status() == GraspStatus::kStable) {
         r.first_stable = c.name;
         break;
       }
@@ -124,7 +128,7 @@ void PrintRow(const ObjectResult& r) {
   std::fflush(stdout);
 }
 
-TEST(Acceptance, AtLeast30Of42TestObjectsCanBeLifted) {
+TEST(Acceptance, AtLeast40Of42TestObjectsCanBeLifted) {
   const auto ycb = grasp::testing::YcbDir();
   if (!ycb) GTEST_SKIP() << "GRASP_YCB_DIR is not set (or has no manifest.tsv)";
   const ObjectSet set = LoadObjectSet(grasp::testing::SourceDir() / "assets/objects/test_set.yaml");
@@ -152,7 +156,7 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
   const Eigen::Isometry3d X_WO = grasp::testing::RestingPose(box, 0, 0);
   const std::vector<ScriptedGrasp> c =
-      ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM);
+      ScriptedGrasps(box, X_WO, description, kFingerMarginM, kClearanceM, kTipClearanceM);
   ASSERT_EQ(c.size(), 12u);  // all four axes fit: 50 mm and 71 mm (diagonal) < 146 - 10 mm
   EXPECT_EQ(c[0].name, "top@0");
   EXPECT_EQ(c[1].name, "side@0+");
@@ -165,11 +169,13 @@ TEST(Acceptance, CandidatesOfABoxAreNarrowestFirstTopBeforeSide) {
   EXPECT_NEAR(c[0].X_WH.linear().col(2).z(), -1.0, kGeometryTolM);  // top: z_H = -z_W
   EXPECT_NEAR(c[1].X_WH.linear().col(2).z(), 0.0, kGeometryTolM);   // side: z_H horizontal
   EXPECT_GT(c[0].X_WH.translation().z(), 0.10);                     // palm above the box top
-  // Too wide for the open hand along every axis: no candidate.
+  // Too wide for the open hand along every axis: only rim grasps, one per axis.
   const ObjectModel slab = MakeBoxModel("slab", {0.20, 0.20, 0.03}, 0.3, 0.8);
-  EXPECT_TRUE(ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description,
-                             kFingerMarginM, kClearanceM)
-                  .empty());
+  const std::vector<ScriptedGrasp> rims =
+      ScriptedGrasps(slab, grasp::testing::RestingPose(slab, 0, 0), description, kFingerMarginM,
+                     kClearanceM, kTipClearanceM);
+  ASSERT_EQ(rims.size(), 4u);
+  for (const ScriptedGrasp& rim : rims) EXPECT_EQ(rim.name.substr(0, 4), "rim@");
 }
 
 TEST(Acceptance, TopAndSideCandidatesLiftABox) {
@@ -179,8 +185,8 @@ TEST(Acceptance, TopAndSideCandidatesLiftABox) {
   const std::vector<ScriptedGrasp> c = ScriptedGraspsFor(box, config, description);
   ASSERT_GE(c.size(), 2u);
   for (int i : {0, 1}) {  // top@0, side@0+
-    const GraspOutcome out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
-    EXPECT_EQ(ToString(out.status), "stable") << c[static_cast<size_t>(i)].name;
+    const GraspTrialResult out = RunCandidate(box, config, description, c[static_cast<size_t>(i)]);
+    EXPECT_EQ(ToString(out.status()), "stable") << c[static_cast<size_t>(i)].name;
   }
 }
 

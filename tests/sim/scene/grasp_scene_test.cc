@@ -27,6 +27,11 @@ const ObjectModel& Box() {
   return box;
 }
 
+// True if both distal pads (0 and 1: the fingertips, which pinch) read a taxel above `threshold`.
+bool DistalPadsInContact(const TactileReading& r, double threshold) {
+  return r.pads.size() >= 2 && r.pads[0].maxCoeff() > threshold && r.pads[1].maxCoeff() > threshold;
+}
+
 // Pad opening for the box: its 5 cm width plus 1 cm on each side [m].
 constexpr double kBoxOpeningM = 0.07;
 
@@ -76,20 +81,22 @@ TEST(GraspScene, ObserveSeesTheObjectAndTheTable) {
 TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
   GraspScene scene(Assets(), Box(), 5);
   const GraspAttempt attempt = TopDownGrasp(scene, Box(), kBoxOpeningM);
-  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable) << ToString(attempt.outcome.status);
+  ASSERT_EQ(attempt.closing.status, ClosingStatus::kTouching) << ToString(attempt.closing.status);
   const TactileReading& r = attempt.reading;
   const TactileLayout layout = Assets().tactile_layout();
-  ASSERT_EQ(r.pads.size(), 2u);
+  ASSERT_EQ(r.pads.size(), 4u);  // distal pads 0, 1 and proximal pads 2, 3
   EXPECT_EQ(r.layout(layout.pitch_m), layout);
   EXPECT_EQ(r.proprioception.size(), layout.num_proprioception);
-  // Contact on both pads: a flat face presses a patch of many taxels.
+  // Contact on both distal pads: a flat face presses a patch of many taxels. The proximal pads
+  // stand 3 mm behind the distal ones and do not touch a box in a pinch.
   constexpr double kContactTaxel = 0.01;  // above the noise floor (deadband 10 of 4095 counts)
-  EXPECT_TRUE(r.AllPadsInContact(kContactTaxel));
+  EXPECT_TRUE(DistalPadsInContact(r, kContactTaxel));
   EXPECT_GT(r.PadSum(0), 1.0);
   EXPECT_GT(r.PadSum(1), 1.0);
+  EXPECT_EQ(r.PadSum(2) + r.PadSum(3), 0.0);
   // Pad poses from forward kinematics: the normals face each other (closed on a box the distal
   // phalanges stay within a few degrees of parallel) and the opening is the box's width.
-  ASSERT_EQ(r.X_HP.size(), 2u);
+  ASSERT_EQ(r.X_HP.size(), 4u);
   const Eigen::Vector3d n0 = r.X_HP[0].linear().col(2), n1 = r.X_HP[1].linear().col(2);
   EXPECT_LT(n0.dot(n1), -std::cos(0.1));
   EXPECT_GT((r.X_HP[1].translation() - r.X_HP[0].translation()).dot(n0), 0.0);
@@ -99,8 +106,8 @@ TEST(GraspScene, TopDownGraspReadsBothPadsFacingEachOther) {
 
 TEST(GraspScene, LiftOfACentredTopDownGraspIsStable) {
   GraspScene scene(Assets(), Box(), 5);
-  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
-  const GraspOutcome lift = scene.Lift();
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).closing.status, ClosingStatus::kTouching);
+  const LiftResult lift = scene.Lift();
   EXPECT_EQ(ToString(lift.status), "stable");
   // The object went up with the hand: 15 cm, less the 2 cm slip the success rule allows.
   EXPECT_GT(scene.X_WO_true().translation().z() - scene.X_WO_initial().translation().z(),
@@ -109,17 +116,17 @@ TEST(GraspScene, LiftOfACentredTopDownGraspIsStable) {
 
 TEST(GraspScene, ExecuteActionMovesTheHandByTheOffset) {
   GraspScene scene(Assets(), Box(), 5);
-  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).outcome.status, GraspStatus::kStable);
+  ASSERT_EQ(TopDownGrasp(scene, Box(), kBoxOpeningM).closing.status, ClosingStatus::kTouching);
   const Eigen::Isometry3d X_WH_before = scene.X_WH();
   const Eigen::Vector3d p_H(0.0, 0.008, -0.011);  // 8 mm along y_H, 11 mm back along z_H
   const GraspAttempt action = scene.ExecuteAction(p_H);
-  EXPECT_EQ(action.outcome.status, GraspStatus::kStable);
+  EXPECT_EQ(action.closing.status, ClosingStatus::kTouching);
   const Eigen::Vector3d moved_H = X_WH_before.inverse() * scene.X_WH().translation();
   // The palm follows its force-limited motion constraint; contact forces on the closed fingers
   // leave it within about a millimetre of the target.
   constexpr double kHandTrackingM = 0.0015;
   EXPECT_LT((moved_H - p_H).norm(), kHandTrackingM) << moved_H.transpose();
-  EXPECT_TRUE(action.reading.AllPadsInContact(0.01));
+  EXPECT_TRUE(DistalPadsInContact(action.reading, 0.01));
 }
 
 TEST(GraspScene, SameSeedGivesIdenticalReadingsAndOutcomes) {
@@ -135,7 +142,7 @@ TEST(GraspScene, SameSeedGivesIdenticalReadingsAndOutcomes) {
     EXPECT_TRUE(ga.reading.X_HP[k].matrix() == gb.reading.X_HP[k].matrix());
   }
   EXPECT_TRUE(ga.reading.proprioception == gb.reading.proprioception);
-  const GraspOutcome la = a.Lift(), lb = b.Lift();
+  const LiftResult la = a.Lift(), lb = b.Lift();
   EXPECT_EQ(la.status, lb.status);
   EXPECT_EQ(la.displacement_m, lb.displacement_m);
   EXPECT_TRUE(la.X_HO_final.matrix() == lb.X_HO_final.matrix());
@@ -198,8 +205,8 @@ TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {
   EXPECT_GT(scene.X_WO_initial().linear()(2, 2), kUprightCos);
   // The scripted top-down grasp closes across the box's 6 cm depth, opened to 10 cm.
   const GraspAttempt attempt = TopDownGrasp(scene, box, 0.1);
-  ASSERT_EQ(attempt.outcome.status, GraspStatus::kStable);
-  EXPECT_TRUE(attempt.reading.AllPadsInContact(0.01));
+  ASSERT_EQ(attempt.closing.status, ClosingStatus::kTouching);
+  EXPECT_TRUE(DistalPadsInContact(attempt.reading, 0.01));
 }
 
 // 022_windex_bottle's scan frame does not stand: it topples after the drop. The scene waits until
