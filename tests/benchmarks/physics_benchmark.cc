@@ -1,6 +1,14 @@
 // Physics steps per second of the hand + box scene while the hand is closed on the box, through
-// the project's World/Hand and through a bare-Bullet loop stepping the same shapes.
+// the project's World/Hand, through a bare-Bullet loop stepping the same shapes and, when MuJoCo is
+// found (cmake/GraspMujoco.cmake), through MuJoCo on the same hand and box built from the hand
+// files (mujoco_hand_scene.h).
 // Run: build/benchmarks/physics_benchmark (from the source tree, which holds assets/).
+//
+// Counters of every row: steps_per_s; rtf, the real-time factor (simulated seconds per CPU
+// second); drive_rad, the fingers' drive coordinate when timing starts (how far they closed); and
+// held, from a lift after the timed steps (not timed): the hand rises kLiftM in kLiftSteps steps
+// and holds kLiftSteps more, held = the box's rise / kLiftM (1: held, 0: left on the table).
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -16,30 +24,61 @@
 
 #include "grasp_sim/hand/hand.h"
 #include "grasp_sim/objects/builtin_shapes.h"
+#ifdef GRASP_HAVE_MUJOCO
+#include "mujoco_hand_scene.h"
+#endif
 
 namespace {
 
 constexpr double kDt = 1.0 / 480.0;  // the project's time step (assets/configs/sim.yaml)
 constexpr int kIterations = 100;     // its solver iterations
 constexpr double kClosedQ = 0.65;    // proximal angle closed on the 5 cm box [rad]
+constexpr int kCloseSteps = 720;     // 1.5 s: closed and stalled on the box
+constexpr double kLiftM = 0.05;      // the lift check's rise [m] ...
+constexpr int kLiftSteps = 240;      // ... in 0.5 s (0.1 m/s), then held as long
+
+// The counters every row reports (file comment).
+void SetCounters(benchmark::State& state, double drive_rad, double box_rise_m) {
+  state.SetItemsProcessed(state.iterations());
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["rtf"] = benchmark::Counter(static_cast<double>(state.iterations()) * kDt,
+                                             benchmark::Counter::kIsRate);
+  state.counters["drive_rad"] = drive_rad;
+  state.counters["held"] = box_rise_m / kLiftM;
+}
+
+// The 5 x 5 x 10 cm box standing on the table, and the hand above it (z_H down).
+Eigen::Isometry3d BoxPose() {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation().z() = 0.05;
+  return X_WO;
+}
+Eigen::Isometry3d HandPose() {
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  X_WH.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X_WH.translation() = Eigen::Vector3d(0, 0, 0.18);
+  return X_WH;
+}
 
 // The project hand of `hand_yaml` closed on the 5 x 5 x 10 cm box, stepped through World/Hand.
 void StepHandOnBox(benchmark::State& state, const char* hand_yaml) {
   grasp::sim::World world;
   const auto box = grasp::sim::BuiltInObject("box");
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.translation().z() = 0.05;
-  world.AddObject(box, X_WO);
-  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
-  X_WH.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  X_WH.translation() = Eigen::Vector3d(0, 0, 0.18);
-  grasp::sim::Hand hand(world, grasp::sim::LoadHandDescription(hand_yaml), X_WH, 0.0);
+  const grasp::sim::ObjectHandle handle = world.AddObject(box, BoxPose());
+  grasp::sim::Hand hand(world, grasp::sim::LoadHandDescription(hand_yaml), HandPose(), 0.0);
   hand.CommandClose(0.6);
-  world.StepN(720);  // closed and stalled on the box
+  world.StepN(kCloseSteps);
+  const double drive_rad = hand.actuator_position();
   for (auto _ : state) world.Step();
-  state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const double z0 = world.object_pose(handle).translation().z();
+  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
+    Eigen::Isometry3d X_WH = HandPose();
+    X_WH.translation().z() += kLiftM * std::min(1.0, static_cast<double>(i) / kLiftSteps);
+    hand.SetPoseTarget(X_WH);
+    world.Step();
+  }
+  SetCounters(state, drive_rad, world.object_pose(handle).translation().z() - z0);
 }
 
 // The project's adaptive hand (two_finger_adaptive: soft skin, four pads, finger rows).
@@ -66,6 +105,9 @@ struct BareScene {
   std::vector<std::unique_ptr<btCollisionObject>> objects;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::unique_ptr<btMultiBody> hand;
+  btMultiBodyFixedConstraint* fixed = nullptr;  // holds the palm
+
+  btRigidBody* box() const { return static_cast<btRigidBody*>(objects[1].get()); }
 
   btCollisionShape* Box(double x, double y, double z) {
     shapes.push_back(std::make_unique<btBoxShape>(btVector3(x, y, z)));
@@ -133,16 +175,17 @@ struct BareScene {
       constraints.push_back(std::move(gear));
     }
     constraints.push_back(std::make_unique<btMultiBodyJointMotor>(hand.get(), 0, 0.6, 8.8 * kDt));
-    auto fixed = std::make_unique<btMultiBodyFixedConstraint>(
+    auto palm_hold = std::make_unique<btMultiBodyFixedConstraint>(
         hand.get(), -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0),
         btVector3(0, 0, 0.18), btMatrix3x3::getIdentity(), btMatrix3x3(flip));
-    fixed->setMaxAppliedImpulse(2000.0 * kDt);
-    constraints.push_back(std::move(fixed));
+    palm_hold->setMaxAppliedImpulse(2000.0 * kDt);
+    fixed = palm_hold.get();
+    constraints.push_back(std::move(palm_hold));
     for (auto& c : constraints) {
       c->finalizeMultiDof();
       world.addMultiBodyConstraint(c.get());
     }
-    for (int i = 0; i < 720; ++i) world.stepSimulation(kDt, 0, kDt);
+    for (int i = 0; i < kCloseSteps; ++i) world.stepSimulation(kDt, 0, kDt);
   }
   ~BareScene() {
     for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
@@ -153,11 +196,38 @@ struct BareScene {
 
 void BM_BareBulletHandOnBox(benchmark::State& state) {
   BareScene scene;
+  const double drive_rad = scene.hand->getJointPos(0);
   for (auto _ : state) scene.world.stepSimulation(kDt, 0, kDt);
-  state.SetItemsProcessed(state.iterations());
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const double z0 = scene.box()->getWorldTransform().getOrigin().z();
+  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
+    const double dz = kLiftM * std::min(1.0, static_cast<double>(i) / kLiftSteps);
+    scene.fixed->setPivotInB(btVector3(0, 0, 0.18 + dz));
+    scene.world.stepSimulation(kDt, 0, kDt);
+  }
+  SetCounters(state, drive_rad, scene.box()->getWorldTransform().getOrigin().z() - z0);
 }
 BENCHMARK(BM_BareBulletHandOnBox)->Unit(benchmark::kMicrosecond);
+
+#ifdef GRASP_HAVE_MUJOCO
+// The same adaptive hand and box in MuJoCo (mujoco_hand_scene.h): elliptic cones, Newton solver,
+// the project's time step.
+void BM_MuJoCoHandOnBox(benchmark::State& state) {
+  const auto hand = grasp::sim::LoadHandDescription("assets/hands/two_finger_adaptive.yaml");
+  grasp::bench::MujocoHandScene scene(hand, HandPose(), grasp::sim::BuiltInObject("box"), BoxPose(),
+                                      grasp::sim::PhysicsConfig{});
+  scene.CommandClose(0.6);
+  for (int i = 0; i < kCloseSteps; ++i) scene.Step();
+  const double drive_rad = scene.actuator_position();
+  for (auto _ : state) scene.Step();
+  const double z0 = scene.object_position().z();
+  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
+    if (i <= kLiftSteps) scene.MovePalm(kLiftM / kLiftSteps);
+    scene.Step();
+  }
+  SetCounters(state, drive_rad, scene.object_position().z() - z0);
+  state.counters["penetration_mm"] = 1e3 * scene.max_penetration_m();
+}
+BENCHMARK(BM_MuJoCoHandOnBox)->Unit(benchmark::kMicrosecond);
+#endif
 
 }  // namespace
