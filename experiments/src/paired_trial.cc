@@ -138,7 +138,7 @@ OracleBaselineRecord OracleBranch(const PipelineContext& ctx, const sim::ObjectM
 void NoPlan(const GraspPlan& plan, PairedTrialRecord& record) {
   record.plan_status = PlanStatusRecord::Of(plan);
   record.prototype = -1;
-  record.initial = {0.0, false, std::nullopt};
+  record.initial = {0.0, false, std::nullopt, {}};
   record.without = BranchOutcome::kNoGraspPlanned;
   record.with.outcome = BranchOutcome::kNoGraspPlanned;
   record.with.final_p = 0.0;
