@@ -24,7 +24,10 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
     r.seed = 7;
     r.prototype = 3;
     r.plan = cli::PlanRecord{0.6, cli::PoseRecord::Of(Eigen::Isometry3d::Identity()), 0.07};
-    r.initial = {p, without != BranchOutcome::kNoContact, std::vector<double>{2.0, 3.0}};
+    r.initial = {p,
+                 without != BranchOutcome::kNoContact,
+                 std::vector<double>{2.0, 3.0},
+                 {"finger_0_distal", "finger_1_distal"}};
     r.without = without;
     r.with.final_p = p;
     r.with.stop = AdaptionStop::kStable;
@@ -84,7 +87,7 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
   none.prototype = -1;
   none.plan.reset();
   none.plan_status = cli::PlanStatusRecord{GraspPlanStatus::kNoCandidate, 0, 120, 0.0};
-  none.initial = {0.0, false, std::nullopt};
+  none.initial = {0.0, false, std::nullopt, {}};
   none.with.outcome = BranchOutcome::kNoGraspPlanned;
   none.with.final_p = 0.0;
   none.with.stop.reset();
