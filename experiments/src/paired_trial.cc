@@ -183,7 +183,7 @@ PairedTrialRecord RunPairedTrial(const PipelineContext& ctx, const TestMethod& m
   record.initial = {p0, initial.closing.touching(), std::vector<double>{}, {}};
   for (std::size_t k = 0; k < initial.reading.pads.size(); ++k)
     record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));
-  for (int link : initial.closing.contact_links_at_reading)
+  for (int link : initial.closing.pressing_links_at_reading)
     record.initial.touching_links.push_back(ctx.assets.hand.links.at(link).name);
   if (record.predicted_stable()) {
     // Predicted stable: the paper lifts at once in both procedures; the branches are identical.

@@ -88,7 +88,8 @@ struct InitialRecord {
   double p = 0.0;                               ///< p(stable | x_0)
   bool closed = false;                          ///< the closing touched the object
   std::optional<std::vector<double>> pad_sums;  ///< each pad's sum of taxel values, hand YAML order
-  std::vector<std::string> touching_links;      ///< hand links touching the object at the reading
+  std::vector<std::string> touching_links;      ///< hand links in contact with the object at the
+                                                ///< reading (a solver normal force on them)
 };
 
 /// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.

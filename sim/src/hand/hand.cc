@@ -403,6 +403,18 @@ btMultiBodyLinkCollider* Hand::collider(int hand_link) const {
 }
 
 std::vector<int> Hand::LinksTouching(const btCollisionObject* body, double distance_m) const {
+  return LinksWhere(body, [distance_m](const btManifoldPoint& point) {
+    return point.getDistance() < distance_m;
+  });
+}
+
+std::vector<int> Hand::LinksPressing(const btCollisionObject* body) const {
+  return LinksWhere(body,
+                    [](const btManifoldPoint& point) { return point.getAppliedImpulse() > 0.0; });
+}
+
+std::vector<int> Hand::LinksWhere(const btCollisionObject* body,
+                                  const std::function<bool(const btManifoldPoint&)>& pick) const {
   std::vector<int> touching;
   btDispatcher* dispatcher = world_.bullet_world()->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
@@ -415,7 +427,7 @@ std::vector<int> Hand::LinksTouching(const btCollisionObject* body, double dista
     if (col == nullptr || col->m_multiBody != multibody_.get()) continue;
     bool close = false;
     for (int p = 0; p < manifold->getNumContacts(); ++p)
-      close |= manifold->getContactPoint(p).getDistance() < distance_m;
+      close |= pick(manifold->getContactPoint(p));
     const int hand_link = col->m_link + 1;
     if (close && std::find(touching.begin(), touching.end(), hand_link) == touching.end())
       touching.push_back(hand_link);

@@ -201,6 +201,7 @@ bool GraspExecutor::HeldBetweenFingers() const {
 ClosingResult GraspExecutor::FinishReach(ClosingResult outcome) {
   outcome.contact_links_at_reading =
       hand_.LinksTouching(world_.object_body(object_), config_.contact_distance_m);
+  outcome.pressing_links_at_reading = hand_.LinksPressing(world_.object_body(object_));
   outcome.status = outcome.contact_links_at_reading.empty() ? ClosingStatus::kNoContact
                                                             : ClosingStatus::kTouching;
   X_HO_reading_ = ObjectInHand();

@@ -1,6 +1,8 @@
 #include "grasp_sim/hand/hand.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -177,6 +179,32 @@ TEST(Hand, MimicJointsTrackWithinOneDegreeWhileClosingOnABox) {
                                               // outside the contact line at the tips
   EXPECT_NEAR(hand.opening_m(), 0.05, kPadGapTolerance);
   EXPECT_EQ(hand.LinksTouching(world.object_body(handle), 0.002).size(), 2u);
+}
+
+TEST(Hand, LinksPressingAreTheLinksInContactNotTheOnesNearby) {
+  World world;
+  const ObjectModel box = BuiltInObject("box");  // 50 x 50 x 100 mm, 0.3 kg
+  const ObjectHandle handle = world.AddObject(box, grasp::testing::RestingPose(box, 0, 0));
+  const btCollisionObject* body = world.object_body(handle);
+  Hand hand(world, LoadHandDescription(HandYaml()), TopDownPose({0, 0, 0.175}), 0.0);
+  hand.CommandClose(hand.description().actuator.closing_speed_rad_s);
+  for (int i = 0; i < 720; ++i) ASSERT_EQ(world.Step(), SimStatus::kOk);
+  // The pinch: both distal phalanges press on the box faces.
+  const std::vector<int> distal = {hand.description().FindLink("finger_0_distal"),
+                                   hand.description().FindLink("finger_1_distal")};
+  std::vector<int> expected = distal;
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(hand.LinksPressing(body), expected);
+  // Opening: for some steps the pads are off the faces but still within 2 mm of them.
+  constexpr double kNear_m = 0.002;  // the executor's contact_distance_m
+  hand.CommandPosition(hand.description().actuator.open_position_rad);
+  bool near_but_not_pressing = false;
+  for (int i = 0; i < 120 && !near_but_not_pressing; ++i) {
+    ASSERT_EQ(world.Step(), SimStatus::kOk);
+    near_but_not_pressing =
+        hand.LinksPressing(body).empty() && !hand.LinksTouching(body, kNear_m).empty();
+  }
+  EXPECT_TRUE(near_but_not_pressing);
 }
 
 }  // namespace

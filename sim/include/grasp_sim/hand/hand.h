@@ -32,6 +32,7 @@ class btMultiBody;
 class btMultiBodyConstraint;
 class btMultiBodyLinkCollider;
 class btCollisionObject;
+class btManifoldPoint;
 
 namespace grasp::sim {
 
@@ -88,12 +89,19 @@ class Hand {
 
   /// Hand links (description indices) that touch `body` closer than `distance_m`.
   std::vector<int> LinksTouching(const btCollisionObject* body, double distance_m) const;
+  /// Hand links (description indices) in contact with `body`: the solver applied a normal
+  /// impulse between them in the last step (the force that scales a pad's image,
+  /// docs/tactile.md). Unlike LinksTouching, a link merely near `body` is not in it.
+  std::vector<int> LinksPressing(const btCollisionObject* body) const;
 
   btMultiBody* multibody() const { return multibody_.get(); }
   /// Collider of description link `hand_link` (0 = palm).
   btMultiBodyLinkCollider* collider(int hand_link) const;
 
  private:
+  // Hand links with a manifold point against `body` for which `pick` holds, sorted.
+  std::vector<int> LinksWhere(const btCollisionObject* body,
+                              const std::function<bool(const btManifoldPoint&)>& pick) const;
   struct Impl;
   using AddConstraint = std::function<void(std::unique_ptr<btMultiBodyConstraint>)>;
   void BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad);

@@ -70,8 +70,11 @@ struct ClosingResult {
   ClosingStatus status = ClosingStatus::kSimFault;
   SimStatus sim_status = SimStatus::kOk;  ///< the fault when status == kSimFault
   std::vector<PhaseTiming> phases;
-  bool stalled = false;                       ///< closing ended in a stall (not a timeout/limit)
-  std::vector<int> contact_links_at_reading;  ///< hand links touching the object at the reading
+  bool stalled = false;                        ///< closing ended in a stall (not a timeout/limit)
+  std::vector<int> contact_links_at_reading;   ///< hand links within contact_distance_m of the
+                                               ///< object at the reading
+  std::vector<int> pressing_links_at_reading;  ///< hand links the object pushes on at the
+                                               ///< reading (Hand::LinksPressing)
   Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();  ///< object in H at the reading
 
   /// True when the hand touches the object (kTouching): the grasp can be lifted.
