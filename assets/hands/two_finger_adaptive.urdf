@@ -9,6 +9,8 @@
      The distal limits are wide: the curl theta = q_proximal + q_distal is held in [0, max_curl]
      by the hand YAML's finger mechanism. Collision geometry is boxes only; the distal boxes stand
      3 mm proud of the proximal ones on the inner side so that a pinch touches the distal pads.
+     The phalanges are 20.4 mm wide (y_H), the width of their 6-row tactile pads (6 x 3.4 mm), so
+     the pads cover the inner faces across their whole width (docs/tactile.md, "Pad coverage").
      Units: m, kg, kg m^2, rad, N m, rad/s. -->
 <robot name="two_finger_adaptive">
   <link name="palm">
@@ -26,44 +28,44 @@
     <inertial>
       <origin xyz="0.004 0 0.04" rpy="0 0 0"/>
       <mass value="0.08"/>
-      <inertia ixx="4.866667e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="7.706667e-06"/>
+      <inertia ixx="4.544107e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="4.481067e-06"/>
     </inertial>
     <collision>
       <origin xyz="0.004 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.016 0.03 0.08"/></geometry>
+      <geometry><box size="0.016 0.0204 0.08"/></geometry>
     </collision>
   </link>
   <link name="finger_0_distal">
     <inertial>
       <origin xyz="-0.001 0 0.03" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="2.250000e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="5.220000e-06"/>
+      <inertia ixx="2.008080e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="2.800800e-06"/>
     </inertial>
     <collision>
       <origin xyz="-0.001 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.06"/></geometry>
+      <geometry><box size="0.012 0.0204 0.06"/></geometry>
     </collision>
   </link>
   <link name="finger_1_proximal">
     <inertial>
       <origin xyz="-0.004 0 0.04" rpy="0 0 0"/>
       <mass value="0.08"/>
-      <inertia ixx="4.866667e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="7.706667e-06"/>
+      <inertia ixx="4.544107e-05" ixy="0" ixz="0" iyy="4.437333e-05" iyz="0" izz="4.481067e-06"/>
     </inertial>
     <collision>
       <origin xyz="-0.004 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.016 0.03 0.08"/></geometry>
+      <geometry><box size="0.016 0.0204 0.08"/></geometry>
     </collision>
   </link>
   <link name="finger_1_distal">
     <inertial>
       <origin xyz="0.001 0 0.03" rpy="0 0 0"/>
       <mass value="0.06"/>
-      <inertia ixx="2.250000e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="5.220000e-06"/>
+      <inertia ixx="2.008080e-05" ixy="0" ixz="0" iyy="1.872000e-05" iyz="0" izz="2.800800e-06"/>
     </inertial>
     <collision>
       <origin xyz="0.001 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.06"/></geometry>
+      <geometry><box size="0.012 0.0204 0.06"/></geometry>
     </collision>
   </link>
   <joint name="finger_0_proximal_joint" type="revolute">

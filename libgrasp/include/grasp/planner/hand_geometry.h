@@ -23,7 +23,7 @@ namespace grasp {
 /// Planner-side hand model. All lengths in metres.
 struct HandGeometry {
   double max_opening_m = 0.146;       ///< largest distance between the pads
-  double finger_width_m = 0.03;       ///< finger (pad) extent along y_A
+  double finger_width_m = 0.0204;     ///< finger (pad) extent along y_A
   double finger_thickness_m = 0.016;  ///< finger extent along x_A, outward from the pad
   double finger_reach_m = 0.14;       ///< fingertip distance from the palm along z_A
   double pad_center_z_m = 0.1162;     ///< z_A of the pads' centres (where the closing line runs)
