@@ -28,18 +28,19 @@ set_target_properties(grasp_write_seed_corpus PROPERTIES
 grasp_set_warnings(grasp_write_seed_corpus)
 
 if(GRASP_BUILD_SIM)
+  # The sim harnesses link grasp_sim_fuzz: the simulator files they reach (sim/CMakeLists.txt).
   # The trial-results reader, the trial records and the summary are compiled in directly, not
   # through grasp_experiments, which would pull in CLI11 and the program; the records' outcome
   # words are grasp::sim's (GraspStatus), hence the sim block.
-  grasp_add_fuzzer(trial_results_fuzzer LIBS grasp::sim)
+  grasp_add_fuzzer(trial_results_fuzzer LIBS grasp_sim_fuzz)
   target_sources(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/trial_log.cc
                  ${PROJECT_SOURCE_DIR}/experiments/src/paired_trial_record.cc
                  ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc)
   target_include_directories(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
-  grasp_add_fuzzer(camera_config_fuzzer LIBS grasp::sim)
-  grasp_add_fuzzer(png_fuzzer LIBS grasp::sim)
-  grasp_add_fuzzer(urdf_fuzzer LIBS grasp::sim)
-  grasp_add_fuzzer(ycb_manifest_fuzzer LIBS grasp::sim)
+  grasp_add_fuzzer(camera_config_fuzzer LIBS grasp_sim_fuzz)
+  grasp_add_fuzzer(png_fuzzer LIBS grasp_sim_fuzz)
+  grasp_add_fuzzer(urdf_fuzzer LIBS grasp_sim_fuzz)
+  grasp_add_fuzzer(ycb_manifest_fuzzer LIBS grasp_sim_fuzz)
   target_link_libraries(grasp_write_seed_corpus PRIVATE grasp::sim)
   target_compile_definitions(grasp_write_seed_corpus PRIVATE GRASP_CORPUS_WITH_SIM=1)
 else()

@@ -10,18 +10,41 @@ find_package(Threads REQUIRED)
 # Bullet's HACD convex decomposition (libbullet-extras-dev); double-precision build like Bullet.
 find_library(GRASP_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
+# grasp_sim_library(NAME SOURCES...): a library of simulator sources with grasp_sim's headers,
+# include paths and dependencies.
+function(grasp_sim_library name)
+  add_library(${name} ${ARGN})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(${name} SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(${name}
+    PUBLIC grasp::grasp PkgConfig::BULLET yaml-cpp
+    PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG Threads::Threads
+            ${GRASP_HACD_LIBRARY})
+  grasp_set_warnings(${name})
+endfunction()
+
 file(GLOB_RECURSE _sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-add_library(grasp_sim ${_sim_sources})
+grasp_sim_library(grasp_sim ${_sim_sources})
 add_library(grasp::sim ALIAS grasp_sim)
-target_include_directories(grasp_sim PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Private headers (Bullet conversions, the GL context, table readers) sit beside their sources and
-# are included as "<area>/<name>.h" from src/. yaml-cpp is public: grasp_sim/common/yaml_map.h,
-# the one YAML reader, is also the experiments' one.
-target_include_directories(grasp_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(grasp_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(grasp_sim
-  PUBLIC grasp::grasp PkgConfig::BULLET yaml-cpp
-  PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG Threads::Threads ${GRASP_HACD_LIBRARY})
-grasp_set_warnings(grasp_sim)
+
+if(GRASP_BUILD_FUZZERS)
+  # The fuzz build (fuzz/) compiles everything with ASan, UBSan and coverage, about three times
+  # as slowly as the normal build; its harnesses reach only these files of the simulator (the
+  # parsers, what they call, and the trial-record vocabulary of grasp_executor), so it compiles
+  # them alone instead of all of grasp_sim. A harness that comes to need another file fails to
+  # link, naming the missing symbol: add the file here.
+  set(_fuzz_sim_sources
+    common/yaml_map.cc
+    hand/hand.cc hand/hand_description.cc hand/joint_space_constraint.cc hand/palm_face_frame.cc
+    hand/urdf_hand_loader.cc
+    objects/builtin_shapes.cc objects/tsv_table.cc objects/ycb_manifest.cc
+    render/camera_config.cc render/camera_pose.cc render/depth_camera.cc render/gl_context.cc
+    render/gl_draw.cc render/png_io.cc render/renderer.cc render/rgb_image.cc
+    scene/grasp_executor.cc
+    world/world.cc)
+  list(TRANSFORM _fuzz_sim_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
+  grasp_sim_library(grasp_sim_fuzz ${_fuzz_sim_sources})
+endif()
