@@ -53,10 +53,14 @@ grep -q 'convex parts (decomposed now, cached), mass 0.2 kg (given)' "$TMP/err" 
 grep -o '"status":"[a-z_]*"' "$TMP/out" >"$TMP/status1"
 (( FAILURES == 0 )) && echo "ok   $CASE: $(grep 'convex parts' "$TMP/err")"
 
-CASE=second_run_hits_the_cache
+CASE=second_run_hits_the_cache_and_pictures_the_grasp
 BEFORE=$FAILURES
-run --mesh "$TMP/block.obj" --mass 0.2 --scale 0.001 --seed 3
+run --mesh "$TMP/block.obj" --mass 0.2 --scale 0.001 --seed 3 --snapshots "$TMP/snapshots"
 (( STATUS == 0 )) || fail "exit status $STATUS"
+# The grasp's panel, and its close-up from the hand (GraspScene::RenderCloseUp), both PNG files.
+for png in 1_grasp.png 1_grasp_closeup.png sheet.png; do
+  head -c 8 "$TMP/snapshots/$png" 2>/dev/null | grep -q PNG || fail "no PNG $TMP/snapshots/$png"
+done
 grep -q 'convex parts (from the cache)' "$TMP/err" || fail "not from the cache: $(cat "$TMP/err")"
 grep -o '"status":"[a-z_]*"' "$TMP/out" >"$TMP/status2"
 cmp -s "$TMP/status1" "$TMP/status2" || fail "same seed, another outcome: $(cat "$TMP/status1" "$TMP/status2")"
