@@ -64,17 +64,17 @@ TEST(GraspExecutor, CentredGraspLiftsABox) {
 }
 
 TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeTurnsTheBox) {
-  // The fingers are 30 mm wide along y_H; shifting the hand by 25 + 15 - 5 mm along y_H leaves
-  // 5 mm of the 50 mm box face between the pads. Backing the hand off along -z_H by kBackOffM
+  // The fingers are 20.4 mm wide along y_H (as wide as their pads); shifting the hand by
+  // 25 + 10.2 - 5 mm along y_H leaves 5 mm of the 50 mm box face between the pads. Backing the hand off along -z_H by kBackOffM
   // leaves only the top 5 mm of the box between the fingertips: the pads hold a 5 x 5 mm patch at
   // the box's top edge. Its points span little of the soft-finger patch, so spinning friction
   // carries most of the torque of the box's weight about the closing axis, and the box turns.
   constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
-  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.035, -kBackOffM));
+  Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.0302, -kBackOffM));
   const GraspTrialResult out = scene.Run();
   EXPECT_FALSE(out.closing.contact_links_at_reading.empty());  // it did catch the edge
   ASSERT_TRUE(out.lift.has_value());
-  // Measured 0.33 rad (a centred grasp: below 0.01 rad, CentredGraspLiftsABox).
+  // Measured 0.30 rad (a centred grasp: below 0.01 rad, CentredGraspLiftsABox).
   constexpr double kTurnedRad = 0.15;
   EXPECT_GT(out.lift->rotation_rad, kTurnedRad) << ToString(out.status());
 }
