@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Runs the paper reproduction as a Slurm job array: one shard per array task, then a merge job
-# that builds the canonical results file, the summary and the report. See docs/batch.md.
+# Runs the paper reproduction on Slurm in three stages: one training job (`grasp train`:
+# exploration, prototypes, experience, the models) into <out>/train; then the test trials as a job
+# array, one shard per task, each starting from a copy of the trained files (`grasp reproduce`
+# resumes after them); then a merge job that builds the canonical results file, the summary and
+# the report. Training runs once, not once per shard. See docs/batch.md.
 #
 #   experiments/slurm/reproduce_array.sh [shards] [output dir] [extra `grasp reproduce` flags...]
 #
 # Run it on the login node from the repository root (it submits the jobs and returns). Each task
 # appends to its own log, so a task that is preempted or killed can simply be resubmitted
 # (`sbatch --array=<i> ...`, or rerun this script): it resumes where it stopped. The merge job
-# runs only if every task succeeded (afterok).
+# runs only if every task succeeded (afterok), the array only if training did.
 #
 # Environment: GRASP_BIN (default build/bin/grasp), GRASP_YCB_DIR (the YCB mirror),
 # GRASP_PYTHON (a python3 with matplotlib, default python3),
@@ -36,17 +39,45 @@ common=(--parsable --export=ALL)
 [ -n "${SLURM_PARTITION:-}" ] && common+=(--partition "$SLURM_PARTITION")
 [ -n "${SLURM_ACCOUNT:-}" ] && common+=(--account "$SLURM_ACCOUNT")
 
-# printf %q keeps the extra flags intact inside the --wrap command lines.
+# printf %q keeps the extra flags intact inside the --wrap command lines. The training job gets
+# them without --snapshots, which only the test stage has.
 extra_quoted=$(printf ' %q' "${extra[@]+"${extra[@]}"}")
+train_extra=()
+for (( i = 0; i < ${#extra[@]}; i++ )); do
+  case "${extra[$i]}" in
+    --snapshots) i=$((i + 1)) ;;
+    --snapshots=*) ;;
+    *) train_extra+=("${extra[$i]}") ;;
+  esac
+done
+train_extra_quoted=$(printf ' %q' "${train_extra[@]+"${train_extra[@]}"}")
+q_bin=$(printf '%q' "$bin")
+q_out=$(printf '%q' "$out")
 
-# Shard i of N writes $out/shards/<i>/ (its trial log and canonical trials file); `grasp
-# reproduce --shard` runs only the keys of that shard (stable hash rule, docs/batch.md).
+# Stage 1-4: the training job writes <out>/train (stage logs, canonical files, models, run.json).
+train_job=$(sbatch "${common[@]}" \
+  --job-name grasp-train --cpus-per-task "$cpus" --time "$time_limit" \
+  --output "$out/slurm/train.out" \
+  --wrap "$q_bin train --jobs $cpus --progress log --out $q_out/train$train_extra_quoted")
+
+# What a shard copies from the training job: the canonical stage files and the models, not the
+# stage logs, so that a shard's logs hold only its own work.
+trained=(exploration.jsonl prototypes.json experience.jsonl stability_model.json predictor.json
+         naive_predictor.json training_report.json run.json)
+copy_trained="mkdir -p $q_out/shards/\${SLURM_ARRAY_TASK_ID}"
+for f in "${trained[@]}"; do
+  copy_trained+=" && cp $q_out/train/$f $q_out/shards/\${SLURM_ARRAY_TASK_ID}/"
+done
+
+# Stage 5: shard i of N writes $out/shards/<i>/ (its trial log and canonical trials file); `grasp
+# reproduce --shard` runs only the keys of that shard (stable hash rule, docs/batch.md) and, with
+# the trained files in place, only the test stage (the config hash must match: same flags).
 array_job=$(sbatch "${common[@]}" \
-  --job-name grasp-reproduce --array "0-$((shards - 1))" \
+  --job-name grasp-reproduce --array "0-$((shards - 1))" --dependency "afterok:$train_job" \
   --cpus-per-task "$cpus" --time "$time_limit" \
   --output "$out/slurm/shard-%a.out" \
-  --wrap "$(printf '%q' "$bin") reproduce --shard \${SLURM_ARRAY_TASK_ID}/$shards --jobs $cpus \
---progress log --out $(printf '%q' "$out")/shards/\${SLURM_ARRAY_TASK_ID}$extra_quoted")
+  --wrap "set -e; $copy_trained && $q_bin reproduce --shard \${SLURM_ARRAY_TASK_ID}/$shards \
+--jobs $cpus --progress log --out $q_out/shards/\${SLURM_ARRAY_TASK_ID}$extra_quoted")
 
 # The merge job: canonical trials (rejects disagreeing duplicates), the run's settings (every
 # shard ran the same config: grasp summarize takes the stable threshold from run.json), summary,
@@ -60,4 +91,4 @@ merge_job=$(sbatch "${common[@]}" \
 && $(printf '%q' "$python") $(printf '%q' "$report_script") --summary $(printf '%q' "$out")/summary.json \
 --trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")
 
-echo "submitted array job $array_job ($shards shards) and merge job $merge_job; results in $out/"
+echo "submitted training job $train_job, array job $array_job ($shards shards) and merge job $merge_job; results in $out/"

@@ -10,8 +10,8 @@
 #    one-machine `grasp reproduce` with the same config, and the merge job must have written the
 #    summary and the report.
 #
-# It also prints how often each training stage ran (today every shard repeats exploration,
-# prototypes, experience and training; the per-stage submit script will run each once).
+# It also prints how often each training stage ran, and fails if a shard ran one again: the
+# training job runs them once, the shards only the test trials.
 #
 # Usage: bash tests/cluster/reproduce_array.sh path/to/grasp   (from the source tree; ctest does
 # this). Skipped (exit 77) when not root or slurm-wlm / munge are not installed (`./dev setup`
@@ -102,8 +102,8 @@ submitted=$(cd "$SOURCE_DIR" && GRASP_BIN="$GRASP" GRASP_PYTHON="$python" GRASP_
 echo "ok   $submitted"
 slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not finish"
 echo "ok   queue drained in $((SECONDS - started)) s"
-# Whatever the submit script's jobs are (today 3 shards and a merge), all must have completed.
-expect_completed $((smoke_jobs + 3 + 1))
+# The submit script's jobs (a training job, 3 shards and a merge) must all have completed.
+expect_completed $((smoke_jobs + 1 + 3 + 1))
 echo "     $((RECORDED_JOBS - smoke_jobs)) reproduction jobs recorded: $(slurm_cluster_jobs | tail -n +$((smoke_jobs + 1)) |
   awk '{printf "%s%s %s %s (%s .. %s)", sep, $1, $2, $3, substr($5, 12), substr($6, 12); sep="; "}')"
 
@@ -124,13 +124,21 @@ lines = [json.loads(l) for l in open(sys.argv[1])]
 seconds = sum(l.get("timing", {}).get("wall_s", 0) for l in lines)
 print("%d trials, %.0f s" % (len(lines), seconds))' "$1"
 }
+work_of() { if [ -f "$1" ]; then stage_work "$1"; else echo "none"; fi; }
 for stage in exploration experience trials; do
-  shards=$(for i in 0 1 2; do
-    if [ -f "$TMP/array/shards/$i/$stage.log.jsonl" ]; then stage_work "$TMP/array/shards/$i/$stage.log.jsonl"; else echo "none"; fi
-  done | paste -sd';' | sed 's/;/; /g')
-  echo "note $stage: one machine $(stage_work "$TMP/one/$stage.log.jsonl"); shards 0, 1, 2: $shards"
+  shards=$(for i in 0 1 2; do work_of "$TMP/array/shards/$i/$stage.log.jsonl"; done |
+    paste -sd';' | sed 's/;/; /g')
+  echo "note $stage: one machine $(stage_work "$TMP/one/$stage.log.jsonl"); training job" \
+    "$(work_of "$TMP/array/train/$stage.log.jsonl"); shards 0, 1, 2: $shards"
 done
-echo "note prototypes.json and the models were learned in $(ls "$TMP"/array/shards/*/stability_model.json 2>/dev/null | wc -l) of 3 shards"
+# Training ran once: no shard logged exploration or experience of its own.
+for i in 0 1 2; do
+  for stage in exploration experience; do
+    [ -f "$TMP/array/shards/$i/$stage.log.jsonl" ] && fail "shard $i ran the $stage stage again"
+  done
+done
+[ -s "$TMP/array/train/stability_model.json" ] && echo "ok   the models were learned once, in the training job" ||
+  fail "the training job wrote no stability_model.json"
 
 if (( FAILURES > 0 )); then
   for f in "$TMP"/array/slurm/*.out; do echo "--- $f (last lines)"; tail -5 "$f"; done
