@@ -65,10 +65,11 @@ TEST(GraspExecutor, CentredGraspLiftsABox) {
 
 TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeTurnsTheBox) {
   // The fingers are 20.4 mm wide along y_H (as wide as their pads); shifting the hand by
-  // 25 + 10.2 - 5 mm along y_H leaves 5 mm of the 50 mm box face between the pads. Backing the hand off along -z_H by kBackOffM
-  // leaves only the top 5 mm of the box between the fingertips: the pads hold a 5 x 5 mm patch at
-  // the box's top edge. Its points span little of the soft-finger patch, so spinning friction
-  // carries most of the torque of the box's weight about the closing axis, and the box turns.
+  // 25 + 10.2 - 5 mm along y_H leaves 5 mm of the 50 mm box face between the pads. Backing the
+  // hand off along -z_H by kBackOffM leaves only the top 5 mm of the box between the fingertips:
+  // the pads hold a 5 x 5 mm patch at the box's top edge. Its points span little of the
+  // soft-finger patch, so spinning friction carries most of the torque of the box's weight about
+  // the closing axis, and the box turns.
   constexpr double kBackOffM = 0.0636;  // tips at 148.6 mm below the palm when closed on 50 mm
   Scene scene(MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8), Shift(0, 0.0302, -kBackOffM));
   const GraspTrialResult out = scene.Run();
