@@ -101,16 +101,8 @@ else
 fi
 
 # 2. The report of a real small run.
-cat >"$TMP/small.yaml" <<'EOF'
-# A reduced reproduction for the browser test (keys as in assets/configs/reproduce.yaml).
-base_seed: 2016
-test: {seeds: 1, baselines: false}
-training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
-           experience_placements: 2, holdout_every: 3}
-prototypes: {count: 2}
-adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
-actions: {approach_step_m: 0.011, lateral_step_m: 0.008}
-EOF
+# The reduced reproduction the shell tests share (tests/cli/small_reproduce.yaml).
+cp "$SOURCE_DIR/tests/cli/small_reproduce.yaml" "$TMP/small.yaml"
 run=$TMP/run
 "$GRASP" reproduce --config "$TMP/small.yaml" --shard 0/14 --snapshots all --jobs "$(nproc)" \
   --progress none --out "$run" >"$TMP/run.out" 2>"$TMP/run.err" ||
