@@ -30,11 +30,13 @@ nlohmann::json ExplorationTrial(const PipelineContext& ctx, const TrialKey& key)
   for (std::size_t i = 0; i < n; ++i) {
     sim::GraspScene scene(ctx.assets, model, seed);  // the identical state for every candidate
     const auto& c = candidates[i];
-    const sim::GraspAttempt attempt =
-        scene.Grasp(ctx.hand_frame.HandPose(c.X_WA), ctx.planner_hand().max_opening_m);
+    const sim::GraspAttempt attempt = scene.Grasp(
+        ctx.hand_frame.HandPose(c.X_WA), ctx.planner_hand().max_opening_m, c.max_wrist_travel_m);
     const sim::GraspStatus outcome = LiftIfHeld(scene, attempt.closing);
     grasps.push_back({{"X_WH", PoseJson(c.X_WA)},
                       {"opening_m", c.opening_m},
+                      {"grasp_type", ToString(c.type)},
+                      {"wrist_travel_m", c.max_wrist_travel_m},
                       {"outcome", sim::ToString(outcome)}});
   }
   line["grasps"] = std::move(grasps);

@@ -29,6 +29,7 @@ double Estimate(const StabilityEstimator& classifier, const TactileReading& read
 struct Start {
   Eigen::Isometry3d X_WH;
   double opening_m = 0.0;
+  double wrist_travel_m = 0.0;
   TactileReading reading;  ///< branch A's reading: every replay must reproduce it bit for bit
 };
 
@@ -57,7 +58,7 @@ AdaptedBranchRecord AdaptBranch(const PipelineContext& ctx, const TestMethod& me
                                 const sim::ObjectModel& model, std::uint64_t seed,
                                 const Start& start, TrialSnapshots* snapshots = nullptr) {
   sim::GraspScene scene(ctx.assets, model, seed);
-  const sim::GraspAttempt initial = scene.Grasp(start.X_WH, start.opening_m);
+  const sim::GraspAttempt initial = scene.Grasp(start.X_WH, start.opening_m, start.wrist_travel_m);
   GraspAdapterSettings settings = ctx.config.adaption;
   settings.seed = DeriveSeed(seed, "adaption/" + predictor.name(), 0);
   const GraspAdapter adapter(ctx.actions, predictor, classifier, settings);
@@ -103,7 +104,7 @@ RandomBaselineRecord RandomBranch(const PipelineContext& ctx, const TestMethod& 
                                   const sim::ObjectModel& model, std::uint64_t seed,
                                   const Start& start) {
   sim::GraspScene scene(ctx.assets, model, seed);
-  sim::GraspAttempt attempt = scene.Grasp(start.X_WH, start.opening_m);
+  sim::GraspAttempt attempt = scene.Grasp(start.X_WH, start.opening_m, start.wrist_travel_m);
   const GraspAdapter adapter(ctx.actions, method.predictor, classifier, ctx.config.adaption);
   const ChooseAction random =
       RandomActionChooser(ctx.actions.size(), DeriveSeed(seed, "random-actions", 0));
@@ -124,7 +125,7 @@ OracleBaselineRecord OracleBranch(const PipelineContext& ctx, const sim::ObjectM
   bool any = without_stable;
   for (const Action& action : ctx.actions.actions()) {
     sim::GraspScene scene(ctx.assets, model, seed);
-    scene.Grasp(start.X_WH, start.opening_m);
+    scene.Grasp(start.X_WH, start.opening_m, start.wrist_travel_m);
     const sim::GraspAttempt moved = scene.ExecuteAction(action.p_H);
     const BranchOutcome outcome = LiftOutcome(scene, moved.closing);
     any = any || outcome == BranchOutcome::kStable;
@@ -171,15 +172,16 @@ PairedTrialRecord RunPairedTrial(const PipelineContext& ctx, const TestMethod& m
   // Branch A, "without corrections": estimate, then lift at once.
   // Preshape: the hand fully open (it closes until stall, whatever the prototype's opening).
   const double opening_m = ctx.planner_hand().max_opening_m;
-  const sim::GraspAttempt initial = scene.Grasp(X_WH, opening_m);
-  const Start start{X_WH, opening_m, initial.reading};
+  const sim::GraspAttempt initial = scene.Grasp(X_WH, opening_m, plan.max_wrist_travel_m);
+  const Start start{X_WH, opening_m, plan.max_wrist_travel_m, initial.reading};
   const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
   const double p0 = Estimate(classifier, initial.reading);
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
   record.without = LiftOutcome(scene, initial.closing);
   snapshots.Take(scene, "without_lift", "without: lift " + ToString(record.without), nullptr);
   record.prototype = plan.prototype_id;
-  record.plan = PlanRecord{plan.score, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m};
+  record.plan = PlanRecord{plan.score, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m,
+                           plan.grasp_type, plan.max_wrist_travel_m};
   record.initial = {p0, initial.closing.touching(), std::vector<double>{}, {}};
   for (std::size_t k = 0; k < initial.reading.pads.size(); ++k)
     record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));

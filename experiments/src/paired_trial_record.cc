@@ -235,9 +235,11 @@ BaselinesRecord ReadBaselines(const Field& f) {
 
 void ReadPlanned(const Field& line, PairedTrialRecord& r) {
   const Field plan = line.At("plan");
-  plan.OnlyKeys({"score", "X_WH", "opening_m"});
+  plan.OnlyKeys({"score", "X_WH", "opening_m", "grasp_type", "wrist_travel_m"});
   r.plan = PlanRecord{plan.At("score").Number(), ReadPose(plan.At("X_WH")),
-                      plan.At("opening_m").Number()};
+                      plan.At("opening_m").Number(),
+                      GraspTypeFromString(plan.At("grasp_type").String()),
+                      plan.At("wrist_travel_m").Number()};
   const Field initial = line.At("initial");
   initial.OnlyKeys({"p", "closed", "pad_sums", "touching_links"});
   r.initial.pad_sums.emplace();
@@ -332,7 +334,9 @@ void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
   if (r.plan) {
     j["plan"] = {{"score", r.plan->score},
                  {"X_WH", PoseJson(r.plan->X_WA)},
-                 {"opening_m", r.plan->opening_m}};
+                 {"opening_m", r.plan->opening_m},
+                 {"grasp_type", ToString(r.plan->grasp_type)},
+                 {"wrist_travel_m", r.plan->wrist_travel_m}};
   }
   if (r.plan_status) AddPlanStatus(*r.plan_status, j);
   j["initial"] = {{"p", r.initial.p}, {"closed", r.initial.closed}};

@@ -60,6 +60,8 @@ struct PlanRecord {
   double score = 0.0;      ///< the winning prototype's fit score (grasp_planner.h)
   PoseRecord X_WA;         ///< the planned pose of the planner's hand frame A in W
   double opening_m = 0.0;  ///< the prototype's preshape opening [m]
+  GraspType grasp_type = GraspType::kPinch;  ///< the prototype's kind of grasp
+  double wrist_travel_m = 0.0;  ///< how far the wrist may follow the fingertips while closing [m]
 };
 
 /// The planner's status and diagnostics ("plan_status" and "plan_diagnostics"): written by the

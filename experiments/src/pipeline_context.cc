@@ -2,6 +2,7 @@
 // stage runner (pipeline_context.h).
 #include "pipeline_context.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -111,6 +112,18 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   ctx.run.config_hash = ctx.config_hash;
   ctx.run.stable_threshold = ctx.config.adaption.stable_threshold;
   return ctx;
+}
+
+std::set<std::string> PipelineContext::HeldOutObjects() const {
+  std::vector<std::string> sorted = training_objects;
+  std::sort(sorted.begin(), sorted.end());
+  std::set<std::string> held;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (static_cast<int>(i % config.holdout_every) == config.holdout_every - 1) {
+      held.insert(sorted[i]);
+    }
+  }
+  return held;
 }
 
 }  // namespace grasp::cli

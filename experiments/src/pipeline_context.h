@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct PipelineContext {
 
   /// The planner's model of the hand (hand_frame's).
   const HandGeometry& planner_hand() const { return hand_frame.planner_geometry(); }
+  /// Every holdout_every-th training object in sorted order: neither the prototypes nor the
+  /// held-out evaluation's classifiers learn from them, so their planned grasps (experience) and
+  /// readings measure the method on objects it has not seen.
+  std::set<std::string> HeldOutObjects() const;
 };
 
 /// Loads configs, assets, the object library and the object sets. `ycb_dir` empty means the

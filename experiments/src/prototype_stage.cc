@@ -2,6 +2,8 @@
 // dictionary (pipeline.h).
 #include <cstdio>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
@@ -20,11 +22,15 @@ PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
       [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, false);
   // The learner needs the cloud each successful grasp saw: re-observe the same seed (the image
   // is deterministic per seed, so this is the view the grasp was planned on).
+  // The held-out training objects stay novel to the planner (PipelineContext::HeldOutObjects).
+  const std::set<std::string> held_out = ctx.HeldOutObjects();
   PrototypeLearner learner(ctx.planner_hand());
   int stable = 0, tried = 0;
   ReadingStageLines(ctx, "exploration", [&] {
     for (const nlohmann::json& line : lines) {
-      if (line.at("status") != "ok") continue;
+      if (line.at("status") != "ok" || held_out.count(line.at("object").get<std::string>())) {
+        continue;
+      }
       std::optional<PerceivedScene> view;
       for (const nlohmann::json& g : line.at("grasps")) {
         ++tried;
@@ -36,7 +42,8 @@ PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
           view = ObserveScene(ctx, scene);
         }
         (void)learner.AddExample(view->objects_W, PoseFromJson(g.at("X_WH")),
-                                 g.at("opening_m").get<double>());
+                                 g.at("opening_m").get<double>(),
+                                 GraspTypeFromString(g.at("grasp_type").get<std::string>()));
       }
     }
   });

@@ -48,19 +48,6 @@ Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohm
   return e;
 }
 
-// Every holdout_every-th training object (in sorted order) is held out.
-std::set<std::string> HeldOutObjects(const PipelineContext& ctx) {
-  std::vector<std::string> sorted = ctx.training_objects;
-  std::sort(sorted.begin(), sorted.end());
-  std::set<std::string> held;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    if (static_cast<int>(i % ctx.config.holdout_every) == ctx.config.holdout_every - 1) {
-      held.insert(sorted[i]);
-    }
-  }
-  return held;
-}
-
 // The predictors count contact as the adapter does.
 PredictorSettings PredictorSettingsOf(const PipelineContext& ctx) {
   PredictorSettings s;
@@ -76,7 +63,7 @@ PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx) {
 
 // Trains on the objects not held out and reports metrics on the held-out ones.
 nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e) {
-  const std::set<std::string> held = HeldOutObjects(ctx);
+  const std::set<std::string> held = ctx.HeldOutObjects();
   std::vector<StabilitySample> train;
   std::vector<const StabilitySample*> test;
   for (std::size_t i = 0; i < e.samples.size(); ++i) {

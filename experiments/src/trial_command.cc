@@ -134,6 +134,7 @@ nlohmann::json PhasesJson(const std::vector<sim::PhaseTiming>& phases) {
 struct ChosenGrasp {
   std::optional<Eigen::Isometry3d> X_WH;  // nullopt when the planner found nothing
   double opening_m = 1.0;                 // clamped to fully open by ActuatorForOpening
+  double wrist_travel_m = 0.0;            // the plan's (GraspPlan::max_wrist_travel_m)
 };
 
 ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>& planner,
@@ -166,7 +167,10 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
     // The planner's pose is of its frame A (on the palm face): the hand's bridge gives X_WH.
     // Opened fully, as in the reproduction (chosen.opening_m's default).
     chosen.X_WH = sim::PalmFaceFrame(assets.hand).HandPose(plan.X_WA);
+    chosen.wrist_travel_m = plan.max_wrist_travel_m;
     line["prototype_id"] = plan.prototype_id;
+    line["plan"]["grasp_type"] = ToString(plan.grasp_type);
+    line["plan"]["wrist_travel_m"] = plan.max_wrist_travel_m;
   }
   return chosen;
 }
@@ -189,7 +193,8 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
                      const sim::SceneAssets& assets, TrialSnapshots& snapshots,
                      nlohmann::json& line) {
   sim::GraspAttempt attempt;
-  line["timing"]["grasp_s"] = Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m); });
+  line["timing"]["grasp_s"] = Seconds(
+      [&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m, grasp.wrist_travel_m); });
   line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
   line["X_WH_commanded"] = PoseToJson(attempt.X_WH_commanded);
   line["preshape_rad"] = assets.ActuatorForOpening(grasp.opening_m);

@@ -75,7 +75,7 @@ Eigen::Vector3d CandidateGraspGenerator::MinorAxis(const PointCloud& objects_W,
 
 std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     const PointCloud& objects_W, const Eigen::Vector3d& seed_W, const Eigen::Matrix3d& R_WA,
-    const std::optional<Plane>& table) const {
+    const std::optional<Plane>& table, GraspType type) const {
   const double half_open = hand_.max_opening_m / 2;
   Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_A = 0, in W
   double z0 = 0.0;
@@ -110,7 +110,9 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     // width (the far side of a part seen from the front is missing), whichever is deeper; the
     // palm never comes nearer than palm_clearance_m.
     const double depth = std::max(z_far - z_top, front.x_max - front.x_min) / 2;
-    z0 = std::min(z_top - hand_.palm_clearance_m, z_top + depth - hand_.pad_center_z_m);
+    z0 = type == GraspType::kEncompass
+             ? z_top - hand_.palm_clearance_m
+             : std::min(z_top - hand_.palm_clearance_m, z_top + depth - hand_.pad_center_z_m);
     // Centre the closing line on the points between the pads, and along y_A on the part's
     // extent within half the hand's opening of it.
     extent = Extent{};
@@ -145,6 +147,7 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
     // else backs off along its approach axis, if that can help.
     const double deficit =
         settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WA, opening, *table);
+    if (deficit > 0 && type == GraspType::kEncompass) return std::nullopt;
     if (deficit > 0) {
       const double rise = R_WA.col(1).dot(table->normal_W);  // height gained per metre along y_A
       const double descent =
@@ -165,7 +168,24 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
   if (CountCollisions(objects_W, grasp.X_WA, opening) > settings_.max_collision_points) {
     return std::nullopt;
   }
+  grasp.type = type;
+  grasp.max_wrist_travel_m = WristTravel(objects_W, grasp.X_WA, opening);
   return grasp;
+}
+
+double CandidateGraspGenerator::WristTravel(const PointCloud& objects_W,
+                                            const Eigen::Isometry3d& X_WA, double opening_m) const {
+  const Eigen::Isometry3d X_AW = X_WA.inverse();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& p : objects_W.points_W) {
+    const Eigen::Vector3d q = X_AW * p;
+    if (std::abs(q.x()) <= opening_m / 2 + hand_.finger_thickness_m &&
+        std::abs(q.y()) <= hand_.palm_width_m / 2 && q.z() >= 0) {
+      nearest = std::min(nearest, q.z());
+    }
+  }
+  if (!std::isfinite(nearest)) return 0.0;
+  return std::max(0.0, nearest - hand_.palm_clearance_m);
 }
 
 int CandidateGraspGenerator::CountCollisions(const PointCloud& objects_W,
@@ -208,8 +228,14 @@ std::vector<CandidateGrasp> CandidateGraspGenerator::Generate(
       for (int k = 0; k < settings_.num_yaw_angles; ++k) {
         const double yaw = std::numbers::pi * k / settings_.num_yaw_angles;
         const Eigen::Vector3d x = Eigen::AngleAxisd(yaw, z) * minor;
-        const auto grasp = Place(objects_W, seed, HandRotation(z, x), table);
-        if (grasp) out.push_back(*grasp);
+        const Eigen::Matrix3d R_WA = HandRotation(z, x);
+        const auto pinch = Place(objects_W, seed, R_WA, table, GraspType::kPinch);
+        if (pinch) out.push_back(*pinch);
+        const auto encompass = Place(objects_W, seed, R_WA, table, GraspType::kEncompass);
+        // Where the pinch already has the palm at the part, the two are the same grasp.
+        if (encompass && !(pinch && pinch->X_WA.isApprox(encompass->X_WA, 1e-9))) {
+          out.push_back(*encompass);
+        }
       }
     }
   }

@@ -167,6 +167,9 @@ GraspPlan GraspPlanner::PlanInScene(const PerceivedScene& scene, Rng& rng) const
   plan.prototype_id = best_id;
   plan.X_WA = best.X_WP * prototype.X_PA;
   plan.preshape_opening_m = prototype.preshape_opening_m;
+  plan.grasp_type = prototype.grasp_type;
+  plan.max_wrist_travel_m =
+      generator_.WristTravel(scene.objects_W, plan.X_WA, prototype.preshape_opening_m);
   return plan;
 }
 

@@ -32,6 +32,7 @@ void to_json(nlohmann::json& j, const Prototype& p) {
   for (const auto& q : p.shape_P) shape.push_back({q.x(), q.y(), q.z()});
   j = nlohmann::json{{"id", p.id},
                      {"num_members", p.num_members},
+                     {"grasp_type", ToString(p.grasp_type)},
                      {"preshape_opening_m", p.preshape_opening_m},
                      {"X_PH", PoseToJson(p.X_PA)},
                      {"shape_P", std::move(shape)}};
@@ -43,6 +44,13 @@ void from_json(const nlohmann::json& j, Prototype& p) {
   const auto& opening = Field(j, "preshape_opening_m");
   if (!opening.is_number()) throw InputError("prototype: 'preshape_opening_m' must be a number");
   p.preshape_opening_m = opening.get<double>();
+  const auto& type = Field(j, "grasp_type");
+  if (!type.is_string()) throw InputError("prototype: 'grasp_type' must be a string");
+  try {
+    p.grasp_type = GraspTypeFromString(type.get<std::string>());
+  } catch (const InputError& e) {
+    throw InputError(std::string("prototype: field 'grasp_type': ") + e.what());
+  }
   try {
     p.X_PA = PoseFromJson(Field(j, "X_PH"));
   } catch (const InputError& e) {

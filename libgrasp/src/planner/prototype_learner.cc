@@ -109,6 +109,7 @@ void PrototypeLearnerSettings::Validate() const {
   Require(min_shape_points >= 3, "min_shape_points", min_shape_points);
   Require(chamfer_cap_m > 0, "chamfer_cap_m", chamfer_cap_m);
   Require(grasp_weight >= 0, "grasp_weight", grasp_weight);
+  Require(type_distance_m >= 0, "type_distance_m", type_distance_m);
   Require(restarts >= 1, "restarts", restarts);
   Require(max_iterations >= 1, "max_iterations", max_iterations);
   Require(merge_icp_iterations >= 0, "merge_icp_iterations", merge_icp_iterations);
@@ -122,7 +123,7 @@ PrototypeLearner::PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings s
 }
 
 bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
-                                  double opening_m) {
+                                  double opening_m, GraspType type) {
   objects_W.Validate();
   if (!(opening_m > 0) || opening_m > hand_.max_opening_m) {
     std::ostringstream msg;
@@ -153,6 +154,7 @@ bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isom
   for (const auto& p_A : local_A) example.shape_P.push_back(p_A - c_A);
   example.X_PA = Eigen::Translation3d(-c_A) * Eigen::Isometry3d::Identity();
   example.opening_m = opening_m;
+  example.type = type;
   grids_.emplace_back(example.shape_P, settings_.chamfer_cap_m);
   examples_.push_back(std::move(example));
   return true;
@@ -167,7 +169,7 @@ double PrototypeLearner::ExampleDistance(int i, int j) const {
              MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
   const double grasp =
       (a.X_PA.translation() - b.X_PA.translation()).norm() + std::abs(a.opening_m - b.opening_m);
-  return shape + settings_.grasp_weight * grasp;
+  return shape + settings_.grasp_weight * grasp + (a.type != b.type ? settings_.type_distance_m : 0);
 }
 
 Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& members,
@@ -190,6 +192,7 @@ Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& mem
   for (const auto& p : merged) prototype.shape_P.push_back(p - c);
   prototype.X_PA = Eigen::Translation3d(-c) * m.X_PA;
   prototype.preshape_opening_m = m.opening_m;
+  prototype.grasp_type = m.type;
   prototype.num_members = static_cast<int>(members.size());
   return prototype;
 }

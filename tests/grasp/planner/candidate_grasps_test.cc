@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "grasp/common/error.h"
+
 #include "test_utilities/planner_training.h"
 #include "test_utilities/test_utilities.h"
 
@@ -103,6 +105,72 @@ TEST(CandidateGraspGenerator, SideGraspAimsThePadsAtThePartsMiddle) {
   EXPECT_NEAR(pads_W.x(), 0.03, kVoxelAndNoise);
   EXPECT_NEAR(pads_W.y(), -0.02, kVoxelAndNoise);
   EXPECT_GE(grasp->X_WA.translation().x(), 0.03 + 0.032 + hand.palm_clearance_m - kVoxelAndNoise);
+}
+
+TEST(CandidateGraspGenerator, PinchOfALowPartGoesDownToTheTableWithTheWristFreeToFollow) {
+  // A 20 mm high bar, 40 mm across, under the project's hand (HandGeometry's defaults: pads
+  // 116 mm below the palm face): the pads cannot reach its middle without the fingertips going
+  // below the table, so the hand backs off until they clear it by table_clearance_m, and the
+  // wrist may follow the fingertips' rise by the room above the bar less the palm clearance.
+  SyntheticScene s;
+  s.boxes.push_back(SceneBox{{0.0, 0.0}, 0.0, {0.04, 0.15, 0.02}});
+  const PerceivedScene scene = PerceiveSynthetic(s, StandardCamera(0.8), 26);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  const Eigen::Matrix3d R = HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  const auto pinch = generator.Place(scene.objects_W, {0, 0, 0.02}, R, scene.table);
+  ASSERT_TRUE(pinch.has_value());
+  EXPECT_EQ(pinch->type, GraspType::kPinch);
+  constexpr double kCorners = 1e-5;  // the back-off lands on the clearance (plus 1 um)
+  EXPECT_NEAR(generator.MinHeightAboveTable(pinch->X_WA, pinch->opening_m, *scene.table),
+              generator.settings().table_clearance_m, kCorners + 2e-3);  // table plane fit
+  constexpr double kVoxelAndNoise = 0.006;
+  const double room = pinch->X_WA.translation().z() - 0.02;  // palm face to the bar's top
+  EXPECT_NEAR(pinch->max_wrist_travel_m, room - generator.hand().palm_clearance_m,
+              kVoxelAndNoise);
+  EXPECT_GT(pinch->max_wrist_travel_m, 0.08);
+  // No encompassing grasp: the palm at the bar would put the fingers through the table.
+  EXPECT_FALSE(
+      generator.Place(scene.objects_W, {0, 0, 0.02}, R, scene.table, GraspType::kEncompass));
+}
+
+TEST(CandidateGraspGenerator, EncompassingGraspKeepsThePalmAtThePart) {
+  // The 140 mm cylinder from above: the pinch aims the pads at the part's middle (half its seen
+  // depth below the top), far from the palm; the encompassing grasp puts the palm 10 mm
+  // above the top, leaving the wrist no room to follow.
+  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 27);
+  const CandidateGraspGenerator generator{HandGeometry{}};
+  const Eigen::Matrix3d R = HandRotation(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d seed(0.03, -0.02, 0.14);
+  const auto pinch = generator.Place(scene.objects_W, seed, R, scene.table, GraspType::kPinch);
+  const auto wrap = generator.Place(scene.objects_W, seed, R, scene.table, GraspType::kEncompass);
+  ASSERT_TRUE(pinch.has_value());
+  ASSERT_TRUE(wrap.has_value());
+  EXPECT_EQ(wrap->type, GraspType::kEncompass);
+  constexpr double kVoxelAndNoise = 0.006;
+  const HandGeometry& hand = generator.hand();
+  EXPECT_NEAR(wrap->X_WA.translation().z(), 0.14 + hand.palm_clearance_m, kVoxelAndNoise);
+  EXPECT_NEAR(wrap->max_wrist_travel_m, 0.0, kVoxelAndNoise);
+  // The pinch's palm is far above the top (how far depends on the seen depth of the side), and
+  // its wrist may travel by that room less the clearance.
+  EXPECT_GT(pinch->X_WA.translation().z(), wrap->X_WA.translation().z() + 0.03);
+  EXPECT_NEAR(pinch->max_wrist_travel_m,
+              pinch->X_WA.translation().z() - 0.14 - hand.palm_clearance_m, kVoxelAndNoise);
+  // Generate offers both kinds.
+  Rng rng(5);
+  int pinches = 0, wraps = 0;
+  for (const CandidateGrasp& c :
+       generator.Generate(scene.objects_W, scene.camera_position_W(), scene.table, rng)) {
+    (c.type == GraspType::kPinch ? pinches : wraps)++;
+  }
+  EXPECT_GT(pinches, 0);
+  EXPECT_GT(wraps, 0);
+}
+
+TEST(GraspType, NamesRoundTripAndUnknownNamesAreErrors) {
+  for (const GraspType t : {GraspType::kPinch, GraspType::kEncompass}) {
+    EXPECT_EQ(GraspTypeFromString(ToString(t)), t);
+  }
+  GRASP_EXPECT_THROW_MESSAGE(GraspTypeFromString("power"), InputError, "'power'");
 }
 
 TEST(HandGeometry, FrameAndVolumes) {

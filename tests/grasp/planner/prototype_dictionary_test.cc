@@ -24,6 +24,7 @@ PrototypeDictionary TwoPrototypes() {
                          Eigen::AngleAxisd(0.3 + i, Eigen::Vector3d(1, 2, 3).normalized());
     prototypes[i].preshape_opening_m = 0.07 + 0.01 * i;
     prototypes[i].num_members = 3 + i;
+    prototypes[i].grasp_type = i == 0 ? GraspType::kPinch : GraspType::kEncompass;
   }
   return PrototypeDictionary(prototypes, testing::CompactTestHand());
 }
@@ -50,6 +51,7 @@ TEST(PrototypeDictionary, SaveLoadRoundTrip) {
     EXPECT_EQ(a.shape_P, b.shape_P);  // doubles are written shortest-round-trip: exact
     EXPECT_EQ(a.preshape_opening_m, b.preshape_opening_m);
     EXPECT_EQ(a.num_members, b.num_members);
+    EXPECT_EQ(a.grasp_type, b.grasp_type);
     GRASP_EXPECT_MATRIX_NEAR(a.X_PA.matrix(), b.X_PA.matrix(), kQuaternionRoundTrip);
   }
 }
@@ -94,6 +96,12 @@ TEST(PrototypeDictionary, CorruptContentsAreClearErrors) {
       "hand.json", [](auto& j) { j["hand"].erase("finger_reach_m"); }, "'finger_reach_m' missing");
   ExpectCorruptionReported(
       "type.json", [](auto& j) { j["prototypes"][0]["X_PH"]["p"][0] = "x"; }, "field 'X_PH'");
+  ExpectCorruptionReported(
+      "grasp_type.json", [](auto& j) { j["prototypes"][1]["grasp_type"] = "power"; },
+      "field 'grasp_type': unknown grasp type 'power'");
+  ExpectCorruptionReported(
+      "no_grasp_type.json", [](auto& j) { j["prototypes"][0].erase("grasp_type"); },
+      "missing field 'grasp_type'");
   ExpectCorruptionReported(
       "empty.json", [](auto& j) { j["prototypes"] = nlohmann::json::array(); }, "no prototypes");
 }

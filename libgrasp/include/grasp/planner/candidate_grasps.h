@@ -13,6 +13,7 @@
 #include "grasp/common/random.h"
 #include "grasp/perception/plane_segmentation.h"
 #include "grasp/perception/point_cloud.h"
+#include "grasp/planner/grasp_type.h"
 #include "grasp/planner/hand_geometry.h"
 
 namespace grasp {
@@ -20,8 +21,11 @@ namespace grasp {
 /// One hand pose with its preshape.
 struct CandidateGrasp {
   Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();  ///< hand in W (frame A: hand_geometry.h)
-  double opening_m = 0.0;      ///< preshape opening between the pads [m]
+  double opening_m = 0.0;      ///< the part's width across the pads plus two preshape margins [m]
   int num_points_between = 0;  ///< cloud points in the closing region at this pose
+  GraspType type = GraspType::kPinch;
+  /// How far the wrist may follow the fingertips' rise while closing (WristTravel) [m].
+  double max_wrist_travel_m = 0.0;
 };
 
 /// Parameters of the generator.
@@ -33,7 +37,10 @@ struct CandidateGraspSettings {
   double pca_radius_m = 0.04;        ///< neighbourhood whose spread picks the closing axis [m]
   int min_points_between = 8;        ///< fewer cloud points between the pads: rejected
   int max_collision_points = 0;      ///< more cloud points inside palm/fingers: rejected
-  double table_clearance_m = 0.005;  ///< every hand corner stays this high above the table [m]
+  /// Every hand corner stays this high above the table [m]. The acceptance test's top pinch of
+  /// the flat tools leaves 1.5 mm under the open fingertips (docs/acceptance.md); the approach is
+  /// a guarded move, so a lower table stops the hand instead of pushing it through.
+  double table_clearance_m = 0.002;
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  ///< gravity-up in W
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;
@@ -46,8 +53,8 @@ class CandidateGraspGenerator {
   CandidateGraspGenerator(HandGeometry hand, CandidateGraspSettings settings = {});
 
   /// Candidates around `num_seed_points` seeds drawn from `objects_W` with `rng`, for each
-  /// enabled approach and yaw; infeasible ones (too wide, too few points, collision, table) are
-  /// left out. `camera_position_W` is the viewpoint, `table` the support plane if known.
+  /// enabled approach and yaw, a pinch and (where it differs and fits) an encompassing grasp;
+  /// infeasible ones (too wide, too few points, collision, table) are left out. `camera_position_W` is the viewpoint, `table` the support plane if known.
   std::vector<CandidateGrasp> Generate(const PointCloud& objects_W,
                                        const Eigen::Vector3d& camera_position_W,
                                        const std::optional<Plane>& table, Rng& rng) const;
@@ -60,9 +67,20 @@ class CandidateGraspGenerator {
   /// part's width plus 2 preshape_margin_m. A hand below the table slides up along y_A (side
   /// approaches) or backs off along z_A. nullopt when the part is wider than the hand, too few
   /// points lie between the pads, the hand would touch the cloud or the table.
+  /// An encompassing grasp (`type` kEncompass) keeps the palm palm_clearance_m before the part's
+  /// first point instead of aiming the pads at its middle, and is nullopt where the table would
+  /// push it back.
   std::optional<CandidateGrasp> Place(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
                                       const Eigen::Matrix3d& R_WA,
-                                      const std::optional<Plane>& table) const;
+                                      const std::optional<Plane>& table,
+                                      GraspType type = GraspType::kPinch) const;
+
+  /// How far the wrist may follow the fingertips' rise while closing at (X_WA, opening_m): the
+  /// room between the palm's face and the nearest cloud point in the hand's footprint (|x_A| <=
+  /// opening/2 + finger thickness, |y_A| <= palm width/2), less palm_clearance_m; 0 when no point
+  /// lies in the footprint or the room is smaller. The robot knows it from the cloud alone.
+  double WristTravel(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
+                     double opening_m) const;
 
   /// Number of cloud points inside the palm or finger boxes at (X_WA, opening_m).
   int CountCollisions(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,

@@ -45,6 +45,10 @@ struct GraspPlan {
   int prototype_id = -1;            ///< the prototype whose fit won (-1 unless kOk)
   double score = 0.0;               ///< its fit score (see file comment), <= 1
   double preshape_opening_m = 0.0;  ///< the prototype's preshape [m]
+  GraspType grasp_type = GraspType::kPinch;  ///< the prototype's kind of grasp
+  /// How far the wrist may follow the fingertips' rise while closing, from the cloud at X_WA
+  /// (CandidateGraspGenerator::WristTravel) [m].
+  double max_wrist_travel_m = 0.0;
   int num_candidates = 0;           ///< geometric candidate poses searched
   int num_object_points = 0;        ///< segmented object points the fit used
 };
@@ -58,7 +62,7 @@ struct GraspPlannerSettings {
   double match_radius_m = 0.006;      ///< a shape point is explained by a point this close
   double empty_weight = 1.0;          ///< w_empty: cost of a shape point in seen-empty space
   double collision_weight = 0.02;     ///< w_collision: cost per observed point inside the hand
-  double table_clearance_m = 0.003;   ///< hand outline must stay this high above the table
+  double table_clearance_m = 0.001;   ///< hand outline must stay this high above the table
   int num_refined = 3;                ///< best initial poses per prototype refined by ICP
   int icp_iterations = 6;             ///< ICP rounds per refinement
   double icp_max_distance_m = 0.015;  ///< ICP pairs farther apart are ignored

@@ -14,6 +14,8 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json_fwd.hpp>
 
+#include "grasp/planner/grasp_type.h"
+
 namespace grasp {
 
 /// One prototype of a PrototypeDictionary.
@@ -22,10 +24,12 @@ struct Prototype {
   std::vector<Eigen::Vector3d> shape_P;                    ///< part surface points in P [m]
   Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the grasp: hand in P
   double preshape_opening_m = 0.0;  ///< opening between the pads before closing [m]
-  int num_members = 0;              ///< successful grasps merged into it
+  GraspType grasp_type = GraspType::kPinch;  ///< the medoid's kind of grasp
+  int num_members = 0;                       ///< successful grasps merged into it
 };
 
-/// JSON: {"id", "num_members", "preshape_opening_m", "X_PH": pose, "shape_P": [[x,y,z], ...]}.
+/// JSON: {"id", "num_members", "grasp_type", "preshape_opening_m", "X_PH": pose,
+/// "shape_P": [[x,y,z], ...]}.
 void to_json(nlohmann::json& j, const Prototype& prototype);
 /// Throws InputError naming the missing or malformed field.
 void from_json(const nlohmann::json& j, Prototype& prototype);

@@ -15,11 +15,11 @@ namespace grasp {
 
 /// K prototypes learned for one hand. Immutable after construction; share it across threads.
 ///
-/// File format (JSON): {"format": "grasp.prototype_dictionary", "version": 1,
+/// File format (JSON): {"format": "grasp.prototype_dictionary", "version": 2,
 /// "hand": HandGeometry, "prototypes": [Prototype, ...]} with prototype ids 0..K-1 in order.
 class PrototypeDictionary {
  public:
-  static constexpr int kFormatVersion = 1;  ///< written and accepted
+  static constexpr int kFormatVersion = 2;  ///< written and accepted (2: "grasp_type")
   static constexpr const char* kFormatName = "grasp.prototype_dictionary";
 
   /// Validates and takes the prototypes. Throws InputError when there are none, ids are not

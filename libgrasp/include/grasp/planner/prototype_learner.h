@@ -11,6 +11,7 @@
 #include "grasp/common/random.h"
 #include "grasp/perception/point_cloud.h"
 #include "grasp/perception/point_grid.h"
+#include "grasp/planner/grasp_type.h"
 #include "grasp/planner/hand_geometry.h"
 #include "grasp/planner/prototype_dictionary.h"
 
@@ -27,8 +28,11 @@ struct PrototypeLearnerSettings {
   int min_shape_points = 10;     ///< fewer points in the box: the example is not kept
   /// Distance between examples: symmetric mean nearest-point distance of the centred shapes
   /// (each term capped at chamfer_cap_m) + grasp_weight * (|t_PA difference| + |opening diff|).
+  /// + type_distance_m when the two grasps are of different types (grasp_type.h), so that a
+  /// prototype's members share its medoid's type.
   double chamfer_cap_m = 0.03;
   double grasp_weight = 0.5;
+  double type_distance_m = 0.1;
   int restarts = 8;               ///< k-medoids runs from different seeded starts; the best is kept
   int max_iterations = 50;        ///< assignment/update rounds per run
   int merge_icp_iterations = 10;  ///< ICP of each member's shape onto the medoid's
@@ -42,6 +46,7 @@ struct PrototypeExample {
   std::vector<Eigen::Vector3d> shape_P;                    ///< points in the example's part frame P
   Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< hand in P
   double opening_m = 0.0;                                  ///< preshape opening [m]
+  GraspType type = GraspType::kPinch;
 };
 
 /// Result of PrototypeLearner::Learn.
@@ -58,11 +63,11 @@ class PrototypeLearner {
   explicit PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings = {});
 
   /// Keeps the part of `objects_W` (a segmented cloud) in the hand's shape box at the
-  /// successful grasp (X_WA, opening_m). Returns false (and keeps nothing) when the box holds
+  /// successful grasp (X_WA, opening_m) of kind `type`. Returns false (and keeps nothing) when the box holds
   /// fewer than min_shape_points. Throws std::invalid_argument when opening_m is outside
   /// (0, max_opening_m] or X_WA is not rigid.
   [[nodiscard]] bool AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
-                                double opening_m);
+                                double opening_m, GraspType type = GraspType::kPinch);
 
   int num_examples() const { return static_cast<int>(examples_.size()); }
   const std::vector<PrototypeExample>& examples() const { return examples_; }

@@ -62,8 +62,10 @@ class GraspScene {
   DepthImage Observe();
 
   /// Moves the hand to the planned grasp `X_WH_planned` (plus the calibration error), opened to
-  /// `opening_m`, approaches, closes, settles and reads the pads.
-  GraspAttempt Grasp(const Eigen::Isometry3d& X_WH_planned, double opening_m);
+  /// `opening_m`, approaches, closes (the wrist following the fingertips' rise by up to
+  /// `max_wrist_travel_m`, GraspExecutor::Grasp), settles and reads the pads.
+  GraspAttempt Grasp(const Eigen::Isometry3d& X_WH_planned, double opening_m,
+                     double max_wrist_travel_m = 0.0);
 
   /// The adaption action: open to the last grasp's opening, translate by `p_H` in the hand
   /// frame, close, settle, read.
