@@ -5,7 +5,8 @@
 # error line on stderr naming the file or id, exit status 2, no crash (status < 128), and no
 # result on stdout. `grasp --help` and `grasp trial --help` must exit 0. A key that a config file
 # does not know (issue 15: every YAML file the program reads, the reproduce config's quick block
-# included) is an error of the same kind, naming the file and the key.
+# included) is an error of the same kind, naming the file and the key, and so is an object class
+# that is not one of the five, naming the file and the object.
 #
 # Usage: bash tests/cli/bad_input.sh path/to/grasp   (from the source tree; ctest does this)
 # The missing-mesh case copies an object of the mirror in GRASP_YCB_DIR when it is set; without
@@ -196,6 +197,14 @@ configs/reproduce.yaml|  stable_threshold:|  treshold: 0.6|adaption.treshold|rep
 configs/reproduce.yaml|    seeds: 1|    sedes: 1|quick.test.sedes|reproduce
 configs/reproduce.yaml|quick:|report: true|report|reproduce-quick
 CASES
+
+# --- an object class that is not one of the five (object_set.h) -------------------------------
+begin unknown_object_class
+rm -rf "$TMP/bad_class"; mkdir -p "$TMP/bad_class"
+cp -r "$SOURCE_DIR/assets" "$TMP/bad_class/assets"
+sed -i '0,/^    class: cylinder$/s//    class: can/' "$TMP/bad_class/assets/objects/test_set.yaml"
+run_grasp env GRASP_ASSETS_DIR="$TMP/bad_class/assets" "$GRASP" reproduce --out "$TMP/bad_class/out"
+expect_one_error "objects/test_set.yaml: field 'objects[0].class' of object '002_master_chef_can': unknown object class 'can'"
 
 if (( FAILURES > 0 )); then
   echo "$FAILURES check(s) failed (ycb dir passed by $([[ $YCB_BY_FLAG == 1 ]] && echo --ycb-dir || echo GRASP_YCB_DIR))"

@@ -22,6 +22,13 @@ ObjectSetEntry ParseEntry(YamlMap node) {
   entry.id = RequiredText(node, "id");
   entry.why = RequiredText(node, "why");
   node.Read("use", entry.use);
+  if (!node.Has("class")) node.Fail("class", "is missing for object '" + entry.id + "'");
+  const std::string object_class = node.Get<std::string>("class");
+  try {
+    entry.object_class = ParseObjectClass(object_class);
+  } catch (const InputError& e) {
+    node.Fail("class", "of object '" + entry.id + "': " + e.what());
+  }
   node.RejectUnknownKeys();
   return entry;
 }
@@ -45,11 +52,40 @@ void AppendProcedural(YamlMap node, std::optional<int> count_override, ObjectSet
   node.RejectUnknownKeys();
   for (int i = 0; i < count; ++i) {
     const ProceduralKind kind = parsed[static_cast<std::size_t>(i) % parsed.size()];
-    set->entries.push_back({ProceduralId(kind, i), true, why, true});
+    set->entries.push_back({ProceduralId(kind, i), true, why, true, ClassOfKind(kind)});
   }
 }
 
 }  // namespace
+
+std::string ToString(ObjectClass c) {
+  switch (c) {
+    case ObjectClass::kBox: return "box";
+    case ObjectClass::kCylinder: return "cylinder";
+    case ObjectClass::kSphereFruit: return "sphere_fruit";
+    case ObjectClass::kFlatTool: return "flat_tool";
+    case ObjectClass::kOpenContainer: return "open_container";
+  }
+  return "?";
+}
+
+ObjectClass ParseObjectClass(std::string_view text) {
+  for (ObjectClass c : kObjectClasses) {
+    if (ToString(c) == text) return c;
+  }
+  throw InputError("unknown object class '" + std::string(text) +
+                   "' (expected box, cylinder, sphere_fruit, flat_tool or open_container)");
+}
+
+ObjectClass ClassOfKind(ProceduralKind kind) {
+  switch (kind) {
+    case ProceduralKind::kBox: return ObjectClass::kBox;
+    case ProceduralKind::kCylinder: return ObjectClass::kCylinder;
+    case ProceduralKind::kSphere:
+    case ProceduralKind::kEllipsoid: return ObjectClass::kSphereFruit;
+  }
+  return ObjectClass::kBox;
+}
 
 std::vector<std::string> ObjectSet::ids() const {
   std::vector<std::string> out;
@@ -91,6 +127,26 @@ void CheckDisjoint(const ObjectSet& a, const ObjectSet& b) {
                        b.name + "'");
     }
   }
+}
+
+std::optional<ObjectClass> FindObjectClass(const std::vector<ObjectSet>& sets,
+                                           std::string_view id) {
+  if (IsProceduralId(id)) {
+    // "proc_<kind>_<index>": the kind lies between the prefix and the last underscore.
+    const std::size_t underscore = id.rfind('_');
+    const std::string_view kind = underscore > 5 ? id.substr(5, underscore - 5) : id.substr(5);
+    try {
+      return ClassOfKind(ParseProceduralKind(kind));
+    } catch (const InputError& e) {
+      throw InputError("object '" + std::string(id) + "': " + e.what());
+    }
+  }
+  for (const ObjectSet& set : sets) {
+    for (const ObjectSetEntry& e : set.entries) {
+      if (e.id == id) return e.object_class;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace grasp::sim

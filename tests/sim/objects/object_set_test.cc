@@ -73,6 +73,31 @@ TEST(ObjectSet, TrainingSetListsEveryOtherMirrorObject) {
   EXPECT_EQ(listed, mirror);
 }
 
+TEST(ObjectSet, EveryObjectHasAClass) {
+  const std::vector<ObjectSet> sets = {LoadObjectSet(SetFile("test_set.yaml")),
+                                       LoadObjectSet(SetFile("training_set.yaml"), 8)};
+  EXPECT_EQ(FindObjectClass(sets, "003_cracker_box"), ObjectClass::kBox);
+  EXPECT_EQ(FindObjectClass(sets, "021_bleach_cleanser"), ObjectClass::kCylinder);  // a bottle
+  EXPECT_EQ(FindObjectClass(sets, "013_apple"), ObjectClass::kSphereFruit);
+  EXPECT_EQ(FindObjectClass(sets, "056_tennis_ball"), ObjectClass::kSphereFruit);
+  EXPECT_EQ(FindObjectClass(sets, "048_hammer"), ObjectClass::kFlatTool);
+  EXPECT_EQ(FindObjectClass(sets, "025_mug"), ObjectClass::kOpenContainer);
+  EXPECT_EQ(FindObjectClass(sets, "029_plate"), ObjectClass::kOpenContainer);  // use: false
+  EXPECT_EQ(FindObjectClass(sets, "031_spoon"), ObjectClass::kFlatTool);
+  EXPECT_EQ(FindObjectClass(sets, "no_such_object"), std::nullopt);
+  // Procedural ids by their kind, also beyond the set's count.
+  EXPECT_EQ(FindObjectClass(sets, "proc_box_0000"), ObjectClass::kBox);
+  EXPECT_EQ(FindObjectClass(sets, "proc_cylinder_0001"), ObjectClass::kCylinder);
+  EXPECT_EQ(FindObjectClass(sets, "proc_sphere_0002"), ObjectClass::kSphereFruit);
+  EXPECT_EQ(FindObjectClass(sets, "proc_ellipsoid_0035"), ObjectClass::kSphereFruit);
+  EXPECT_EQ(sets[1].entries.back().id, "proc_ellipsoid_0007");
+  EXPECT_EQ(sets[1].entries.back().object_class, ObjectClass::kSphereFruit);
+  GRASP_EXPECT_THROW_MESSAGE(FindObjectClass(sets, "proc_torus_0004"), InputError,
+                             "object 'proc_torus_0004': unknown procedural shape kind 'torus'");
+  for (ObjectClass c : kObjectClasses) EXPECT_EQ(ParseObjectClass(ToString(c)), c);
+  GRASP_EXPECT_THROW_MESSAGE(ParseObjectClass("ball"), InputError, "unknown object class 'ball'");
+}
+
 TEST(ObjectSet, BadFilesNameTheProblem) {
   ScopedTempDir tmp;
   const fs::path file = tmp.path() / "set.yaml";
@@ -80,11 +105,11 @@ TEST(ObjectSet, BadFilesNameTheProblem) {
   WriteTextFile(file, "name: x\nobjects:\n  - id: a\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
                              "set.yaml: missing field 'objects[0].why'");
-  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, use: maybe}\n");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, class: box, use: maybe}\n");
   GRASP_EXPECT_THROW_MESSAGE(
       LoadObjectSet(file), InputError,
       "field 'objects[0].use' has a bad value 'maybe' (expected true or false)");
-  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, usage: true}\n");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, class: box, usage: true}\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
                              "set.yaml: unknown key 'objects[0].usage'");
   WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [box], why: w, seed: 3}\n");
@@ -92,10 +117,19 @@ TEST(ObjectSet, BadFilesNameTheProblem) {
                              "set.yaml: unknown key 'procedural.seed'");
   WriteTextFile(file, "name: x\nobject: []\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "set.yaml: unknown key 'object'");
-  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w}\n  - {id: a, why: w}\n");
+  WriteTextFile(
+      file,
+      "name: x\nobjects:\n  - {id: a, why: w, class: box}\n  - {id: a, why: w, class: box}\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "id 'a' listed twice");
   WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [box, torus], why: w}\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "procedural.kinds[1]");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "set.yaml: field 'objects[0].class' is missing for object 'a'");
+  WriteTextFile(file, "name: x\nobjects:\n  - {id: a, why: w, class: bottle}\n");
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadObjectSet(file), InputError,
+      "set.yaml: field 'objects[0].class' of object 'a': unknown object class 'bottle'");
   WriteTextFile(file, "name: [unclosed\n");
   GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "set.yaml: malformed YAML");
 }

@@ -10,25 +10,48 @@
 ///     - id: 026_sponge
 ///       use: true                  # false: listed for the record but not used
 ///       why: "19 mm thin, graspable across its 79 mm width"
+///       class: box                 # the shape class (ObjectClass), for per-class tables
 ///   procedural:                    # optional: generated shapes appended after the objects
 ///     count: 40                    # how many (overridable by the caller)
 ///     kinds: [box, cylinder, sphere, ellipsoid]   # cycled: entry i has kind kinds[i % n]
 ///     why: "..."
-/// Procedural entry i gets the id ProceduralId(kinds[i % n], i).
+/// Procedural entry i gets the id ProceduralId(kinds[i % n], i) and the class of its kind
+/// (ClassOfKind).
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "grasp_sim/objects/procedural_objects.h"
+
 namespace grasp::sim {
+
+/// The shape class of an object, for results per class: boxes (and bricks, cubes), cylinders
+/// (cans, bottles), spheres and fruit, flat or long tools (cutlery, screwdrivers, clamps, ...)
+/// and open containers (bowl, mug, cups, pitcher, plate, lid).
+enum class ObjectClass { kBox, kCylinder, kSphereFruit, kFlatTool, kOpenContainer };
+
+/// Every class, in the order tables list them.
+inline constexpr ObjectClass kObjectClasses[] = {ObjectClass::kBox, ObjectClass::kCylinder,
+                                                 ObjectClass::kSphereFruit, ObjectClass::kFlatTool,
+                                                 ObjectClass::kOpenContainer};
+
+/// "box", "cylinder", "sphere_fruit", "flat_tool", "open_container" (the set files' words).
+std::string ToString(ObjectClass c);
+/// Inverse of ToString. @throws InputError naming the text and the allowed words.
+ObjectClass ParseObjectClass(std::string_view text);
+/// The class of a procedural kind: box, cylinder; spheres and ellipsoids are kSphereFruit.
+ObjectClass ClassOfKind(ProceduralKind kind);
 
 /// One object of a set.
 struct ObjectSetEntry {
   std::string id;
-  bool use = true;          ///< false: listed with the reason it is excluded
-  std::string why;          ///< the reason it is (or is not) in the set
-  bool procedural = false;  ///< generated from the `procedural` block
+  bool use = true;                               ///< false: listed with the reason it is excluded
+  std::string why;                               ///< the reason it is (or is not) in the set
+  bool procedural = false;                       ///< generated from the `procedural` block
+  ObjectClass object_class = ObjectClass::kBox;  ///< `class` (procedural: ClassOfKind)
 };
 
 /// A loaded object set.
@@ -42,12 +65,19 @@ struct ObjectSet {
 };
 
 /// Reads a set file; `procedural_count` replaces the file's procedural count when given.
-/// @throws InputError naming the file and entry on a missing file, YAML error, missing id or why,
-///   a non-boolean `use`, a repeated id, a bad procedural kind or a negative count.
+/// @throws InputError naming the file and entry on a missing file, YAML error, missing id, why or
+///   class, a class not of ObjectClass, a non-boolean `use`, a repeated id, a bad procedural kind
+///   or a negative count.
 ObjectSet LoadObjectSet(const std::filesystem::path& file,
                         std::optional<int> procedural_count = std::nullopt);
 
 /// @throws InputError naming both sets and the id when a used id of `a` is also used in `b`.
 void CheckDisjoint(const ObjectSet& a, const ObjectSet& b);
+
+/// The class of object `id`: for a procedural id ("proc_box_0003") the class of its kind, whether
+/// or not a set lists it; else the class of its entry in the first of `sets` that lists it (used
+/// or not). nullopt when no set lists it.
+/// @throws InputError naming the id for a "proc_" id without a known kind.
+std::optional<ObjectClass> FindObjectClass(const std::vector<ObjectSet>& sets, std::string_view id);
 
 }  // namespace grasp::sim
