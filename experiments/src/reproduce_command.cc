@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "class_summary.h"
 #include "commands.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
@@ -83,8 +84,10 @@ std::optional<std::string> FindPython() {
 }
 
 void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
-  nlohmann::json summary =
-      ComputeSummary(ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold));
+  const std::vector<PairedTrialRecord> records =
+      ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold);
+  nlohmann::json summary = ComputeSummary(records);
+  AddClassSummary(records, ctx.out_dir, LoadObjectClasses(ctx.run.assets_dir / "objects"), summary);
   summary["objects_source"] = ctx.library->SourceDescription();
   summary["stand_ins"] = ctx.library->using_stand_ins();
   summary["config"] = {{"source", ctx.config.source},

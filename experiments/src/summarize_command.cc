@@ -1,14 +1,18 @@
-// `grasp summarize`: computes the summary JSON (docs/batch.md) from a trials JSONL file.
+// `grasp summarize`: computes the summary JSON (docs/batch.md) from a trials JSONL file, with the
+// per-object and per-class blocks from the stage files beside it, and prints the per-class table.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "class_summary.h"
 #include "commands.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "paired_trial_record.h"
+#include "pipeline_context.h"
 #include "run_settings.h"
 #include "summary.h"
 #include "trial_log.h"
@@ -19,7 +23,8 @@ void RegisterSummarizeCommand(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("summarize",
                          "Compute the summary JSON (Table 1, McNemar, Figs. 4-6 data, calibration, "
-                         "baselines) from a trials JSONL file");
+                         "baselines, per object and per class) from a trials JSONL file; prints "
+                         "the per-class table");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto confidence = std::make_shared<double>(0.95);
@@ -44,9 +49,12 @@ void RegisterSummarizeCommand(CLI::App& app) {
     }
     const double stable_threshold =
         threshold->has_value() ? **threshold : ReadRunSettings(run_dir).stable_threshold;
-    const nlohmann::json summary = ComputeSummary(
-        ParsePairedTrialRecords(ReadTrialLines(*input), stable_threshold), *confidence);
+    const std::vector<PairedTrialRecord> records =
+        ParsePairedTrialRecords(ReadTrialLines(*input), stable_threshold);
+    nlohmann::json summary = ComputeSummary(records, *confidence);
+    AddClassSummary(records, run_dir, LoadObjectClasses(FindAssetsDir() / "objects"), summary);
     WriteFileAtomically(*output, summary.dump(2) + "\n");
+    std::cout << FormatClassTable(summary);
     std::cerr << "grasp summarize: " << summary["num_counted"] << " counted trials ("
               << summary["excluded"]["count"] << " excluded) into " << *output << "\n";
   });

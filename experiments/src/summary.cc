@@ -246,19 +246,13 @@ std::vector<PairedTrialRecord> CountedTrials(const std::vector<PairedTrialRecord
   json by_reason = json::object();
   int count = 0;
   for (const PairedTrialRecord& record : records) {
-    std::string reason;
-    if (record.status != "ok") {
-      reason = "status:" + record.status;
-    } else if (record.with.outcome == BranchOutcome::kSimFault ||
-               record.without == BranchOutcome::kSimFault) {
-      reason = "sim_fault";
-    }
-    if (reason.empty()) {
+    if (IsCountedTrial(record)) {
       trials.push_back(record);
-    } else {
-      ++count;
-      by_reason[reason] = by_reason.value(reason, 0) + 1;
+      continue;
     }
+    const std::string reason = record.status != "ok" ? "status:" + record.status : "sim_fault";
+    ++count;
+    by_reason[reason] = by_reason.value(reason, 0) + 1;
   }
   std::sort(trials.begin(), trials.end(),
             [](const PairedTrialRecord& a, const PairedTrialRecord& b) { return a.key < b.key; });
@@ -304,6 +298,11 @@ json ContactsJson(const std::vector<PairedTrialRecord>& trials) {
 }
 
 }  // namespace
+
+bool IsCountedTrial(const PairedTrialRecord& trial) {
+  return trial.status == "ok" && trial.with.outcome != BranchOutcome::kSimFault &&
+         trial.without != BranchOutcome::kSimFault;
+}
 
 nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, double confidence) {
   json excluded;

@@ -27,6 +27,10 @@ inline constexpr const char* kSummarySchema = "grasp-summary/1";
 nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& trials,
                               double confidence = 0.95);
 
+/// True when ComputeSummary counts `trial`: its status is "ok" and neither branch ended in
+/// "sim_fault".
+bool IsCountedTrial(const PairedTrialRecord& trial);
+
 /// Reads a trials JSONL file (a log or a canonical file) into lines sorted by key.
 /// @throws InputError for a missing or malformed file (see ReadTrialLog) or one that ends in a
 ///         partial line (an unfinished run).

@@ -76,7 +76,12 @@ expect_bad_input() {
 }
 expect_bad_input "not a test trial of this run" replay --out "$TMP/run" --key "999_no_such#000"
 # grasp summarize takes the run's stable threshold from run.json beside the trials, else a flag.
+# The stage files go along: summarize reads the held-out and exploration counts from beside the
+# trials, and the two summaries are compared byte for byte.
 mkdir -p "$TMP/elsewhere" && cp "$TMP/run/trials.jsonl" "$TMP/elsewhere/"
+for f in experience.jsonl exploration.jsonl training_report.json; do
+  [ -f "$TMP/run/$f" ] && cp "$TMP/run/$f" "$TMP/elsewhere/"
+done
 expect_bad_input "run.json: missing; give --stable-threshold" \
   summarize "$TMP/elsewhere/trials.jsonl" --out "$TMP/elsewhere/summary.json"
 for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \

@@ -1,0 +1,199 @@
+#include "class_summary.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/batch_test_utilities.h"
+#include "experiments/summary_fixture.h"
+#include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "summary.h"
+#include "test_utilities/test_utilities.h"
+#include "trial_log.h"
+
+namespace grasp::cli {
+namespace {
+
+using grasp::testing::HandMadeTrialRecords;
+using grasp::testing::ScratchDir;
+using nlohmann::json;
+
+// Rates of a few counts: one division, far below 1e-12.
+constexpr double kRateTolerance = 1e-12;
+
+// Classes of the hand-made objects; E is in no set.
+std::string HandMadeClass(const std::string& id) {
+  const std::map<std::string, std::string> classes = {{"A", "box"},
+                                                      {"B", "box"},
+                                                      {"C", "flat_tool"},
+                                                      {"D", "cylinder"},
+                                                      {"031_spoon", "flat_tool"},
+                                                      {"proc_box_0012", "box"},
+                                                      {"073-e_lego_duplo", "box"}};
+  const auto it = classes.find(id);
+  return it == classes.end() ? std::string(kUnknownClass) : it->second;
+}
+
+// An experience line as experience_trial.cc writes it (the fields the summary reads).
+json ExperienceLine(const std::string& object, int index, const std::string& label0) {
+  json line = {{"key", object + "#00" + std::to_string(index)},
+               {"object", object},
+               {"seed_index", index},
+               {"status", label0.empty() ? "no_grasp_planned" : "ok"}};
+  if (!label0.empty()) line["label0"] = label0;
+  return line;
+}
+
+std::vector<json> HandMadeExperience() {
+  return {ExperienceLine("031_spoon", 0, "stable"),
+          ExperienceLine("031_spoon", 1, "dropped"),
+          ExperienceLine("proc_box_0012", 0, "stable"),
+          ExperienceLine("proc_box_0012", 1, ""),
+          ExperienceLine("proc_box_0012", 2, "sim_fault"),
+          ExperienceLine("026_sponge", 0, "stable")};  // trained on, not held out
+}
+
+std::vector<json> HandMadeExploration() {
+  json a = {{"key", "031_spoon#000"}, {"object", "031_spoon"}, {"status", "ok"}};
+  a["grasps"] = {{{"outcome", "stable"}}, {{"outcome", "no_contact"}}, {{"outcome", "sim_fault"}}};
+  json b = {{"key", "proc_box_0012#000"}, {"object", "proc_box_0012"}, {"status", "ok"}};
+  b["grasps"] = {{{"outcome", "stable"}}, {{"outcome", "stable"}}};
+  json c = {{"key", "proc_box_0013#000"}, {"object", "proc_box_0013"}, {"status", "error"}};
+  return {a, b, c};
+}
+
+// The line of `table` that starts with `name` and a blank ("" when none does).
+std::string RowOf(const std::string& table, const std::string& name) {
+  std::istringstream in(table);
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with(name + " ")) return line;
+  }
+  return "";
+}
+
+TEST(ClassSummary, CountsPerObjectAsTable1Does) {
+  const json per_object = PerObjectJson(HandMadeTrialRecords(), HandMadeClass);
+  ASSERT_EQ(per_object.size(), 5u);  // A..E; D's only trial faulted, so n = 0
+  EXPECT_EQ(per_object["A"],
+            json({{"class", "box"}, {"n", 2}, {"stable_without", 1}, {"stable_with", 1}}));
+  EXPECT_EQ(per_object["B"]["stable_without"], 0);
+  EXPECT_EQ(per_object["B"]["stable_with"], 2);
+  EXPECT_EQ(per_object["C"]["stable_without"], 1);
+  EXPECT_EQ(per_object["C"]["stable_with"], 0);
+  EXPECT_EQ(per_object["D"]["n"], 0);
+  EXPECT_EQ(per_object["E"]["class"], kUnknownClass);
+  EXPECT_EQ(per_object["E"]["n"], 1);
+}
+
+TEST(ClassSummary, PerClassSumsToTable1) {
+  const json summary = ComputeSummary(HandMadeTrialRecords());
+  const json per_class = PerClassJson(PerObjectJson(HandMadeTrialRecords(), HandMadeClass));
+  const json& box = per_class["box"];
+  EXPECT_EQ(box["objects"], 2);
+  EXPECT_EQ(box["n"], 4);
+  EXPECT_EQ(box["stable_without"], 1);
+  EXPECT_EQ(box["stable_with"], 3);
+  EXPECT_NEAR(box["rate_without"].get<double>(), 0.25, kRateTolerance);
+  EXPECT_NEAR(box["rate_with"].get<double>(), 0.75, kRateTolerance);
+  EXPECT_EQ(per_class["cylinder"]["objects"], 1);
+  EXPECT_TRUE(per_class["cylinder"]["rate_with"].is_null());  // n = 0
+  EXPECT_EQ(per_class["open_container"]["objects"], 0);       // every class has a row
+  EXPECT_EQ(per_class[kUnknownClass]["n"], 1);
+  int n = 0, with = 0, without = 0;
+  for (const auto& [name, c] : per_class.items()) {
+    n += c["n"].get<int>();
+    with += c["stable_with"].get<int>();
+    without += c["stable_without"].get<int>();
+  }
+  EXPECT_EQ(n, summary["num_counted"]);
+  EXPECT_EQ(with, summary["table1"]["with"]["total"]["stable"]);
+  EXPECT_EQ(without, summary["table1"]["without"]["total"]["stable"]);
+  // Without an "unknown" object there is no "unknown" row.
+  EXPECT_FALSE(PerClassJson(json::object()).contains(kUnknownClass));
+  EXPECT_EQ(PerClassJson(json::object()).size(), 5u);
+}
+
+TEST(ClassSummary, HeldOutTrainingCountsPlannedGrasps) {
+  const json held = HeldOutTrainingJson({"031_spoon", "073-e_lego_duplo", "proc_box_0012"},
+                                        HandMadeExperience(), HandMadeClass);
+  EXPECT_EQ(held["per_object"]["031_spoon"],
+            json({{"class", "flat_tool"}, {"n", 2}, {"stable", 1}, {"not_counted", 0}}));
+  // No plan and a sim fault are not counted.
+  EXPECT_EQ(held["per_object"]["proc_box_0012"]["n"], 1);
+  EXPECT_EQ(held["per_object"]["proc_box_0012"]["not_counted"], 2);
+  EXPECT_EQ(held["per_object"]["073-e_lego_duplo"]["n"], 0);  // held out, no lines
+  EXPECT_FALSE(held["per_object"].contains("026_sponge"));
+  EXPECT_EQ(held["per_class"]["box"],
+            json({{"objects", 2}, {"n", 1}, {"stable", 1}, {"rate", 1.0}}));
+  EXPECT_EQ(held["per_class"]["flat_tool"]["stable"], 1);
+  EXPECT_EQ(held["total"]["objects"], 3);
+  EXPECT_EQ(held["total"]["n"], 3);
+  EXPECT_EQ(held["total"]["stable"], 2);
+}
+
+TEST(ClassSummary, ExplorationByClass) {
+  const json by_class = ExplorationByClassJson(HandMadeExploration(), HandMadeClass);
+  EXPECT_EQ(by_class["flat_tool"],
+            json({{"objects", 1}, {"grasps", 2}, {"stable", 1}, {"rate", 0.5}, {"sim_fault", 1}}));
+  EXPECT_EQ(by_class["box"]["grasps"], 2);  // proc_box_0013's line errored: not counted
+  EXPECT_EQ(by_class["box"]["objects"], 1);
+  EXPECT_FALSE(by_class.contains("cylinder"));  // nothing explored
+}
+
+TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
+  ScratchDir dir;
+  const std::vector<PairedTrialRecord> records = HandMadeTrialRecords();
+  json summary = ComputeSummary(records);
+  const json before = summary;
+  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  // A folder of trials only: the stage blocks are marked absent, nothing else changes.
+  EXPECT_TRUE(summary["held_out_training"].contains("absent"));
+  EXPECT_TRUE(summary["exploration_by_class"].contains("absent"));
+  EXPECT_EQ(summary["per_class"]["box"]["n"], 4);
+  for (const auto& [key, value] : before.items()) EXPECT_EQ(summary[key], value) << key;
+  EXPECT_NE(FormatClassTable(summary).find("total"), std::string::npos);
+
+  std::map<std::string, json> experience, exploration;
+  for (const json& line : HandMadeExperience()) experience[line["key"]] = line;
+  for (const json& line : HandMadeExploration()) exploration[line["key"]] = line;
+  WriteCanonicalFile(dir.path() / "experience.jsonl", experience);
+  WriteCanonicalFile(dir.path() / "exploration.jsonl", exploration);
+  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  EXPECT_TRUE(summary["held_out_training"].contains("absent"));  // no training_report.json
+  EXPECT_EQ(summary["exploration_by_class"]["box"]["stable"], 2);
+
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      json({{"held_out_objects", {"031_spoon", "proc_box_0012"}}}).dump());
+  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  EXPECT_EQ(summary["held_out_training"]["total"]["n"], 3);
+  const std::string table = FormatClassTable(summary);
+  const std::string box = RowOf(table, "box");
+  EXPECT_NE(box.find(" 2       4 "), std::string::npos) << table;  // objects, trials
+  EXPECT_NE(box.find(" 1 (25%) "), std::string::npos) << table;
+  EXPECT_NE(box.find(" 3 (75%) "), std::string::npos) << table;
+  EXPECT_TRUE(box.ends_with(" 1/1")) << table;  // held out: 1 of 1 planned grasps stable
+  EXPECT_TRUE(RowOf(table, "flat_tool").ends_with(" 1/2")) << table;
+  EXPECT_TRUE(RowOf(table, "total").ends_with(" 2/3")) << table;
+  EXPECT_TRUE(RowOf(table, "sphere_fruit").ends_with(" -")) << table;  // no trials
+
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      json({{"held_out_objects", "031_spoon"}}).dump());
+  GRASP_EXPECT_THROW_MESSAGE(AddClassSummary(records, dir.path(), HandMadeClass, summary),
+                             InputError, "training_report.json: field 'held_out_objects'");
+}
+
+TEST(ClassSummary, LoadsTheClassesOfTheAssets) {
+  const ObjectClassOf class_of =
+      LoadObjectClasses(grasp::testing::SourceDir() / "assets" / "objects");
+  EXPECT_EQ(class_of("002_master_chef_can"), "cylinder");
+  EXPECT_EQ(class_of("065-c_cups"), "open_container");
+  EXPECT_EQ(class_of("proc_ellipsoid_0003"), "sphere_fruit");
+  EXPECT_EQ(class_of("A"), kUnknownClass);
+}
+
+}  // namespace
+}  // namespace grasp::cli
