@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Writes the reproduction report: report.html with Table 1 beside the paper's numbers, and the
-PNG figures (Fig. 4 iterations, Fig. 5 initial vs final estimate, Fig. 6 a/b1/b2, calibration).
+"""Writes the reproduction report: report.html with Table 1 beside the paper's numbers, the grasp
+success per object class and per object, and the PNG figures (Fig. 4 iterations, Fig. 5 initial vs
+final estimate, Fig. 6 a/b1/b2, calibration).
 
     make_report.py --summary summary.json --trials trials.jsonl --out-dir report/ [--snapshots DIR]
 
@@ -301,6 +302,85 @@ def baselines_html(summary):
             "<th>McNemar p vs without</th><th>vs method</th></tr>" + "".join(rows) + "</table>")
 
 
+CLASSES = ("box", "cylinder", "sphere_fruit", "flat_tool", "open_container", "unknown")
+
+
+def count_rate(stable, n):
+    return "&ndash;" if not n else f"{stable} ({pct(stable / n)})"
+
+
+def held_out_block(summary):
+    """The summary's held_out_training block, or None when it is absent (no training files)."""
+    held = summary.get("held_out_training")
+    return None if not isinstance(held, dict) or "absent" in held else held
+
+
+def class_row(name_html, row, held_row):
+    """A row of the per-class table: the test trials' counts and the held-out planned grasps."""
+    held_cell = "&ndash;"
+    if held_row and held_row["n"]:
+        objects = held_row["objects"]
+        held_cell = (f"{held_row['stable']}/{held_row['n']} "
+                     f"({objects} object{'' if objects == 1 else 's'})")
+    return (f"<tr><td>{name_html}</td><td>{row['objects']}</td><td>{row['n']}</td>"
+            f"<td>{count_rate(row['stable_without'], row['n'])}</td>"
+            f"<td>{count_rate(row['stable_with'], row['n'])}</td><td>{held_cell}</td></tr>")
+
+
+def per_class_html(summary):
+    per_class = summary.get("per_class")
+    if not isinstance(per_class, dict):
+        return "<p>This summary has no per-class counts (written before they existed).</p>"
+    held = held_out_block(summary)
+    rows = []
+    for name in [c for c in CLASSES if c in per_class]:
+        row = per_class[name]
+        held_row = (held or {}).get("per_class", {}).get(name)
+        rows.append(class_row(html.escape(name), row, held_row))
+    totals = {k: sum(per_class[c][k] for c in per_class)
+              for k in ("objects", "n", "stable_without", "stable_with")}
+    rows.append(class_row("<b>total</b>", totals, (held or {}).get("total")))
+    note = "" if held else (
+        "<p>No held-out training objects in this summary: "
+        f"{html.escape(str((summary.get('held_out_training') or {}).get('absent', 'not computed')))}.</p>")
+    return ("<table><tr><th>class</th><th>test objects</th><th>trials</th>"
+            "<th>stable without corrections</th><th>stable with corrections</th>"
+            "<th>held-out training objects: planned grasps stable/n</th></tr>" + "".join(rows) +
+            "</table>" + note + exploration_html(summary))
+
+
+def exploration_html(summary):
+    by_class = summary.get("exploration_by_class")
+    if not isinstance(by_class, dict) or "absent" in by_class or not by_class:
+        return ""
+    rows = "".join(f"<tr><td>{html.escape(name)}</td><td>{row['objects']}</td><td>{row['grasps']}</td>"
+                   f"<td>{count_rate(row['stable'], row['grasps'])}</td></tr>"
+                   for name, row in ((c, by_class[c]) for c in CLASSES if c in by_class))
+    return ("<p>Exploration grasps on the training objects (random candidates, lifted at once):</p>"
+            "<table><tr><th>class</th><th>training objects</th><th>grasps tried</th>"
+            "<th>lifted and held</th></tr>" + rows + "</table>")
+
+
+def per_object_html(summary):
+    per_object = summary.get("per_object")
+    if not isinstance(per_object, dict):
+        return ""
+    rows = []
+    for object_id, row in sorted(per_object.items()):
+        rows.append(f"<tr><td>{html.escape(object_id)}</td><td>{html.escape(row['class'])}</td>"
+                    f"<td>test</td><td>{row['n']}</td>"
+                    f"<td>{count_rate(row['stable_without'], row['n'])}</td>"
+                    f"<td>{count_rate(row['stable_with'], row['n'])}</td></tr>")
+    held = held_out_block(summary)
+    for object_id, row in sorted((held or {}).get("per_object", {}).items()):
+        rows.append(f"<tr><td>{html.escape(object_id)}</td><td>{html.escape(row['class'])}</td>"
+                    f"<td>held-out training</td><td>{row['n']}</td>"
+                    f"<td>{count_rate(row['stable'], row['n'])}</td><td>&ndash;</td></tr>")
+    return ("<table class=small><tr><th>object</th><th>class</th><th>set</th>"
+            "<th>trials (held out: planned grasps)</th><th>stable without corrections</th>"
+            "<th>stable with corrections</th></tr>" + "".join(rows) + "</table>")
+
+
 def snapshot_sheets(trials, snapshots_dir, out_dir):
     """{trial key: path of its sheet relative to out_dir} for the sheets that exist."""
     sheets = {}
@@ -371,6 +451,12 @@ two-sided; a grasp is predicted stable when p &gt; {summary['predicted_stable_th
 {calibration_html(summary)}
 <h2>Baselines (same paired design)</h2>
 {baselines_html(summary)}
+<h2>Grasp success per object class</h2>
+{per_class_html(summary)}
+<h2>Grasp success per object</h2>
+<p>Test objects, then the held-out training objects, whose row counts the planned grasps of the
+experience stage lifted at once (no corrections).</p>
+{per_object_html(summary)}
 <h2>Figures</h2><div class=figs>{images}</div>
 {sheets_html(sheets)}
 <h2>Trials</h2>

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "class_summary.h"
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
@@ -56,7 +57,19 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   const auto trials = dir.path() / "trials.jsonl";
   const auto summary = dir.path() / "summary.json";
   WriteCanonicalFile(trials, by_key);
-  WriteFileAtomically(summary, ComputeSummary(grasp::testing::HandMadeTrialRecords()).dump(2));
+  // The per-class blocks, with one held-out training object of one planned, stable grasp.
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      nlohmann::json({{"held_out_objects", {"proc_box_0004"}}}).dump());
+  WriteCanonicalFile(dir.path() / "experience.jsonl", {{"proc_box_0004#000",
+                                                        {{"key", "proc_box_0004#000"},
+                                                         {"object", "proc_box_0004"},
+                                                         {"status", "ok"},
+                                                         {"label0", "stable"}}}});
+  nlohmann::json computed = ComputeSummary(grasp::testing::HandMadeTrialRecords());
+  AddClassSummary(
+      grasp::testing::HandMadeTrialRecords(), dir.path(),
+      [](const std::string& id) { return id == "C" ? "flat_tool" : "box"; }, computed);
+  WriteFileAtomically(summary, computed.dump(2));
   const auto out = dir.path() / "report";
   // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it (beside trials).
   std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
@@ -85,6 +98,16 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   EXPECT_NE(html.find("<h2>Snapshot sheets</h2>"), std::string::npos);
   EXPECT_NE(html.find("<a href='../snapshots/C_001/sheet.png'>sheet</a>"), std::string::npos);
   EXPECT_EQ(html.find("snapshots/C_000"), std::string::npos);  // no sheet, no link
+  // Per class: A, B, D and E are boxes (5 counted trials), C a flat tool; the held-out box 1/1.
+  EXPECT_NE(html.find("<h2>Grasp success per object class</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>box</td><td>4</td><td>5</td><td>1 (20.0%)</td><td>3 (60.0%)</td>"
+                      "<td>1/1 (1 object)</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>flat_tool</td><td>1</td><td>2</td><td>1 (50.0%)</td><td>0 (0.0%)"
+                      "</td><td>&ndash;</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>proc_box_0004</td><td>box</td><td>held-out training</td><td>1</td>"),
+            std::string::npos);
 
   std::ofstream(summary) << "{\"schema\": \"something-else\"}";
   EXPECT_EQ(RunScript(*python, summary, trials, out), 2);
