@@ -25,7 +25,8 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   line["grasp_type"] = ToString(plan.grasp_type);
   line["wrist_travel_m"] = plan.max_wrist_travel_m;
 
-  const sim::GraspAttempt initial = first.Grasp(X_WH, ctx.planner_hand().max_opening_m, plan.max_wrist_travel_m);
+  const sim::GraspAttempt initial =
+      first.Grasp(X_WH, ctx.planner_hand().max_opening_m, plan.max_wrist_travel_m);
   line["x0"] = initial.reading;
   line["label0"] = sim::ToString(LiftIfHeld(first, initial.closing));
 
@@ -33,7 +34,8 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
   Rng action_rng(DeriveSeed(seed, "action", 0));
   const int a = static_cast<int>(action_rng.UniformInt(ctx.actions.size()));
   sim::GraspScene second(ctx.assets, model, seed);
-  const sim::GraspAttempt again = second.Grasp(X_WH, ctx.planner_hand().max_opening_m, plan.max_wrist_travel_m);
+  const sim::GraspAttempt again =
+      second.Grasp(X_WH, ctx.planner_hand().max_opening_m, plan.max_wrist_travel_m);
   line["closed0"] = initial.closing.touching();
   if (!again.closing.touching()) return line;
   const sim::GraspAttempt moved = second.ExecuteAction(ctx.actions[a].p_H);

@@ -236,10 +236,9 @@ BaselinesRecord ReadBaselines(const Field& f) {
 void ReadPlanned(const Field& line, PairedTrialRecord& r) {
   const Field plan = line.At("plan");
   plan.OnlyKeys({"score", "X_WH", "opening_m", "grasp_type", "wrist_travel_m"});
-  r.plan = PlanRecord{plan.At("score").Number(), ReadPose(plan.At("X_WH")),
-                      plan.At("opening_m").Number(),
-                      GraspTypeFromString(plan.At("grasp_type").String()),
-                      plan.At("wrist_travel_m").Number()};
+  r.plan = PlanRecord{
+      plan.At("score").Number(), ReadPose(plan.At("X_WH")), plan.At("opening_m").Number(),
+      GraspTypeFromString(plan.At("grasp_type").String()), plan.At("wrist_travel_m").Number()};
   const Field initial = line.At("initial");
   initial.OnlyKeys({"p", "closed", "pad_sums", "touching_links"});
   r.initial.pad_sums.emplace();

@@ -193,8 +193,8 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
                      const sim::SceneAssets& assets, TrialSnapshots& snapshots,
                      nlohmann::json& line) {
   sim::GraspAttempt attempt;
-  line["timing"]["grasp_s"] = Seconds(
-      [&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m, grasp.wrist_travel_m); });
+  line["timing"]["grasp_s"] =
+      Seconds([&] { attempt = scene.Grasp(*grasp.X_WH, grasp.opening_m, grasp.wrist_travel_m); });
   line["X_WH_planned"] = PoseToJson(*grasp.X_WH);
   line["X_WH_commanded"] = PoseToJson(attempt.X_WH_commanded);
   line["preshape_rad"] = assets.ActuatorForOpening(grasp.opening_m);

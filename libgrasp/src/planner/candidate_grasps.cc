@@ -73,9 +73,11 @@ Eigen::Vector3d CandidateGraspGenerator::MinorAxis(const PointCloud& objects_W,
   return minor.x() * e1 + minor.y() * e2;
 }
 
-std::optional<CandidateGrasp> CandidateGraspGenerator::Place(
-    const PointCloud& objects_W, const Eigen::Vector3d& seed_W, const Eigen::Matrix3d& R_WA,
-    const std::optional<Plane>& table, GraspType type) const {
+std::optional<CandidateGrasp> CandidateGraspGenerator::Place(const PointCloud& objects_W,
+                                                             const Eigen::Vector3d& seed_W,
+                                                             const Eigen::Matrix3d& R_WA,
+                                                             const std::optional<Plane>& table,
+                                                             GraspType type) const {
   const double half_open = hand_.max_opening_m / 2;
   Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_A = 0, in W
   double z0 = 0.0;

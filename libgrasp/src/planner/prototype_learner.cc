@@ -169,7 +169,8 @@ double PrototypeLearner::ExampleDistance(int i, int j) const {
              MeanCappedDistance(b.shape_P, grids_[static_cast<std::size_t>(i)], cap));
   const double grasp =
       (a.X_PA.translation() - b.X_PA.translation()).norm() + std::abs(a.opening_m - b.opening_m);
-  return shape + settings_.grasp_weight * grasp + (a.type != b.type ? settings_.type_distance_m : 0);
+  return shape + settings_.grasp_weight * grasp +
+         (a.type != b.type ? settings_.type_distance_m : 0);
 }
 
 Prototype PrototypeLearner::MergeCluster(int medoid, const std::vector<int>& members,

@@ -171,7 +171,7 @@ DepthImage GraspScene::Observe() {
 }
 
 GraspAttempt GraspScene::Grasp(const Eigen::Isometry3d& X_WH_planned, double opening_m,
-                              double max_wrist_travel_m) {
+                               double max_wrist_travel_m) {
   Impl& s = *impl_;
   Rng calibration(DeriveSeed(seed_, "calibration", s.num_placements++));
   GraspAttempt attempt;
@@ -187,8 +187,7 @@ GraspAttempt GraspScene::Grasp(const Eigen::Isometry3d& X_WH_planned, double ope
   // The move from the park pose through free space is not simulated: the hand is rebuilt at
   // the pre-grasp pose, already at the preshape (docs/protocol.md).
   s.BuildHand(s.executor->PregraspPose(attempt.X_WH_commanded), s.preshape_rad);
-  attempt.closing =
-      s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad, max_wrist_travel_m);
+  attempt.closing = s.executor->Grasp(attempt.X_WH_commanded, s.preshape_rad, max_wrist_travel_m);
   attempt.reading = attempt.closing.status == ClosingStatus::kSimFault
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();

@@ -125,8 +125,7 @@ TEST(CandidateGraspGenerator, PinchOfALowPartGoesDownToTheTableWithTheWristFreeT
               generator.settings().table_clearance_m, kCorners + 2e-3);  // table plane fit
   constexpr double kVoxelAndNoise = 0.006;
   const double room = pinch->X_WA.translation().z() - 0.02;  // palm face to the bar's top
-  EXPECT_NEAR(pinch->max_wrist_travel_m, room - generator.hand().palm_clearance_m,
-              kVoxelAndNoise);
+  EXPECT_NEAR(pinch->max_wrist_travel_m, room - generator.hand().palm_clearance_m, kVoxelAndNoise);
   EXPECT_GT(pinch->max_wrist_travel_m, 0.08);
   // No encompassing grasp: the palm at the bar would put the fingers through the table.
   EXPECT_FALSE(

@@ -54,7 +54,8 @@ class CandidateGraspGenerator {
 
   /// Candidates around `num_seed_points` seeds drawn from `objects_W` with `rng`, for each
   /// enabled approach and yaw, a pinch and (where it differs and fits) an encompassing grasp;
-  /// infeasible ones (too wide, too few points, collision, table) are left out. `camera_position_W` is the viewpoint, `table` the support plane if known.
+  /// infeasible ones (too wide, too few points, collision, table) are left out. `camera_position_W`
+  /// is the viewpoint, `table` the support plane if known.
   std::vector<CandidateGrasp> Generate(const PointCloud& objects_W,
                                        const Eigen::Vector3d& camera_position_W,
                                        const std::optional<Plane>& table, Rng& rng) const;

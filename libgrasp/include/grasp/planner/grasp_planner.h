@@ -42,15 +42,15 @@ std::string_view ToString(GraspPlanStatus status);
 struct GraspPlan {
   GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
   Eigen::Isometry3d X_WA = Eigen::Isometry3d::Identity();  ///< hand pose in W (valid when kOk)
-  int prototype_id = -1;            ///< the prototype whose fit won (-1 unless kOk)
-  double score = 0.0;               ///< its fit score (see file comment), <= 1
-  double preshape_opening_m = 0.0;  ///< the prototype's preshape [m]
+  int prototype_id = -1;                     ///< the prototype whose fit won (-1 unless kOk)
+  double score = 0.0;                        ///< its fit score (see file comment), <= 1
+  double preshape_opening_m = 0.0;           ///< the prototype's preshape [m]
   GraspType grasp_type = GraspType::kPinch;  ///< the prototype's kind of grasp
   /// How far the wrist may follow the fingertips' rise while closing, from the cloud at X_WA
   /// (CandidateGraspGenerator::WristTravel) [m].
   double max_wrist_travel_m = 0.0;
-  int num_candidates = 0;           ///< geometric candidate poses searched
-  int num_object_points = 0;        ///< segmented object points the fit used
+  int num_candidates = 0;     ///< geometric candidate poses searched
+  int num_object_points = 0;  ///< segmented object points the fit used
 };
 
 /// Planner parameters. Lengths in metres, angles in radians.

@@ -23,7 +23,7 @@ struct Prototype {
   int id = 0;                                              ///< index in its dictionary
   std::vector<Eigen::Vector3d> shape_P;                    ///< part surface points in P [m]
   Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the grasp: hand in P
-  double preshape_opening_m = 0.0;  ///< opening between the pads before closing [m]
+  double preshape_opening_m = 0.0;           ///< opening between the pads before closing [m]
   GraspType grasp_type = GraspType::kPinch;  ///< the medoid's kind of grasp
   int num_members = 0;                       ///< successful grasps merged into it
 };

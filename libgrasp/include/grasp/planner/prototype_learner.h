@@ -63,8 +63,8 @@ class PrototypeLearner {
   explicit PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings = {});
 
   /// Keeps the part of `objects_W` (a segmented cloud) in the hand's shape box at the
-  /// successful grasp (X_WA, opening_m) of kind `type`. Returns false (and keeps nothing) when the box holds
-  /// fewer than min_shape_points. Throws std::invalid_argument when opening_m is outside
+  /// successful grasp (X_WA, opening_m) of kind `type`. Returns false (and keeps nothing) when the
+  /// box holds fewer than min_shape_points. Throws std::invalid_argument when opening_m is outside
   /// (0, max_opening_m] or X_WA is not rigid.
   [[nodiscard]] bool AddExample(const PointCloud& objects_W, const Eigen::Isometry3d& X_WA,
                                 double opening_m, GraspType type = GraspType::kPinch);
