@@ -24,6 +24,7 @@
 #include "grasp/adaption/naive_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/planner/prototype_dictionary.h"
+#include "grasp/planner/prototype_learner.h"
 #include "grasp/stability/prototype_stability_model.h"
 #include "pipeline_context.h"
 
@@ -40,6 +41,35 @@ struct MethodModels {
 /// Stage 1+2: exploration on the training objects and the prototype dictionary
 /// (<out>/prototypes.json). Returns the dictionary.
 PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx);
+
+/// Stage 1 alone: the exploration trials (<out>/exploration.jsonl). Returns the canonical lines.
+std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx);
+
+/// A stable exploration grasp with the segmented cloud it was planned on.
+struct ExplorationSuccess {
+  PointCloud objects_W;
+  Eigen::Isometry3d X_WA;
+  double opening_m = 0.0;
+  GraspType type = GraspType::kPinch;
+};
+/// The stable grasps of exploration `lines` on the training objects that are not held out, each
+/// with its view re-observed from the trial's seed.
+std::vector<ExplorationSuccess> SuccessfulExplorationGrasps(
+    const PipelineContext& ctx, const std::vector<nlohmann::json>& lines);
+/// Stage 2: the dictionary of `num_prototypes` prototypes learned from `successes` with
+/// `settings` and the base seed's "prototypes" stream. Throws InputError for too few examples.
+PrototypeDictionary LearnDictionary(const PipelineContext& ctx,
+                                    const std::vector<ExplorationSuccess>& successes,
+                                    int num_prototypes, const PrototypeLearnerSettings& settings);
+/// The planner's settings on the held-out training objects (`grasp validate-planner`): from the
+/// folder's exploration, a dictionary per row of a one-at-a-time grid around the run's settings
+/// (K, empty_weight, collision_weight, the part box's width), each planned and executed once per
+/// experience placement of every held-out object (the experience trials' seeds), resumable as
+/// <out>/validation_<row>.jsonl. Prints the table; writes <out>/planner_validation.json. `rows`
+/// (names as printed, e.g. "default", "K=4") selects rows; empty: all. Throws InputError for an
+/// unknown name.
+nlohmann::json ValidatePlanner(const PipelineContext& ctx, const std::vector<std::string>& rows);
+
 /// Stage 3+4: experience with the dictionary, then the classifiers and predictors
 /// (<out>/stability_model.json, predictor.json, naive_predictor.json, training_report.json).
 MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& dictionary);

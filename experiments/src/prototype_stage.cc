@@ -7,56 +7,75 @@
 
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
-#include "grasp/planner/prototype_learner.h"
 #include "pipeline.h"
 #include "trial_functions.h"
 #include "trial_steps.h"
 
 namespace grasp::cli {
 
-PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
-  const auto path = ctx.out_dir / "prototypes.json";
-  if (std::filesystem::exists(path)) return PrototypeDictionary::Load(path);
-  const auto lines = RunStage(
+std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx) {
+  return RunStage(
       ctx, "exploration", MakeTrialKeys(ctx.training_objects, ctx.config.exploration_placements),
       [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, false);
-  // The learner needs the cloud each successful grasp saw: re-observe the same seed (the image
-  // is deterministic per seed, so this is the view the grasp was planned on).
+}
+
+std::vector<ExplorationSuccess> SuccessfulExplorationGrasps(
+    const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
   // The held-out training objects stay novel to the planner (PipelineContext::HeldOutObjects).
   const std::set<std::string> held_out = ctx.HeldOutObjects();
-  PrototypeLearner learner(ctx.planner_hand());
-  int stable = 0, tried = 0;
+  std::vector<ExplorationSuccess> out;
+  int tried = 0;
   ReadingStageLines(ctx, "exploration", [&] {
     for (const nlohmann::json& line : lines) {
       if (line.at("status") != "ok" || held_out.count(line.at("object").get<std::string>())) {
         continue;
       }
-      std::optional<PerceivedScene> view;
+      // The learner needs the cloud each successful grasp saw: re-observe the same seed (the
+      // image is deterministic per seed, so this is the view the grasp was planned on).
+      std::optional<PointCloud> view;
       for (const nlohmann::json& g : line.at("grasps")) {
         ++tried;
         if (g.at("outcome") != "stable") continue;
-        ++stable;
         if (!view) {
           const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
           sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
-          view = ObserveScene(ctx, scene);
+          view = ObserveScene(ctx, scene).objects_W;
         }
-        (void)learner.AddExample(view->objects_W, PoseFromJson(g.at("X_WH")),
-                                 g.at("opening_m").get<double>(),
-                                 GraspTypeFromString(g.at("grasp_type").get<std::string>()));
+        out.push_back({*view, PoseFromJson(g.at("X_WH")), g.at("opening_m").get<double>(),
+                       GraspTypeFromString(g.at("grasp_type").get<std::string>())});
       }
     }
   });
-  std::fprintf(stderr, "grasp: exploration: %d of %d grasps stable, %d prototype examples\n",
-               stable, tried, learner.num_examples());
-  if (learner.num_examples() < ctx.config.num_prototypes) {
+  std::fprintf(stderr,
+               "grasp: exploration: %zu of %d grasps stable on the %zu training objects not held "
+               "out\n",
+               out.size(), tried, ctx.training_objects.size() - held_out.size());
+  return out;
+}
+
+PrototypeDictionary LearnDictionary(const PipelineContext& ctx,
+                                    const std::vector<ExplorationSuccess>& successes,
+                                    int num_prototypes, const PrototypeLearnerSettings& settings) {
+  PrototypeLearner learner(ctx.planner_hand(), settings);
+  for (const ExplorationSuccess& s : successes) {
+    (void)learner.AddExample(s.objects_W, s.X_WA, s.opening_m, s.type);
+  }
+  if (learner.num_examples() < num_prototypes) {
     throw InputError("exploration gave " + std::to_string(learner.num_examples()) +
                      " successful grasps with a shape, fewer than prototypes.count = " +
-                     std::to_string(ctx.config.num_prototypes) +
+                     std::to_string(num_prototypes) +
                      ": raise training.exploration_grasps or the number of training objects");
   }
   Rng rng(DeriveSeed(ctx.config.base_seed, "prototypes", 0));
-  PrototypeDictionary dictionary = learner.Learn(ctx.config.num_prototypes, rng).dictionary;
+  return learner.Learn(num_prototypes, rng).dictionary;
+}
+
+PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx) {
+  const auto path = ctx.out_dir / "prototypes.json";
+  if (std::filesystem::exists(path)) return PrototypeDictionary::Load(path);
+  const std::vector<ExplorationSuccess> successes =
+      SuccessfulExplorationGrasps(ctx, ExplorationStage(ctx));
+  PrototypeDictionary dictionary = LearnDictionary(ctx, successes, ctx.config.num_prototypes, {});
   dictionary.Save(path);
   return dictionary;
 }

@@ -182,6 +182,20 @@ void RegisterReproduceCommands(CLI::App& app) {
     const auto report = ReadJsonFile(ctx.out_dir / "training_report.json");
     std::printf("%s\n", report.dump().c_str());
   });
+
+  auto validate_options = std::make_shared<ReproduceOptions>();
+  auto* validate = app.add_subcommand(
+      "validate-planner",
+      "Choose the planner's settings on the held-out training objects: from --out's exploration, "
+      "one dictionary per setting of a grid (K, score weights, part box), each planned and "
+      "executed on every held-out object's experience placements; prints the table and writes "
+      "<out>/planner_validation.json (docs/planner.md)");
+  AddCommonOptions(validate, *validate_options);
+  auto rows = std::make_shared<std::vector<std::string>>();
+  validate->add_option("--rows", *rows, "only these settings, e.g. default,K=4 (default: all)")
+      ->delimiter(',');
+  validate->callback(
+      [validate_options, rows] { ValidatePlanner(MakeContext(*validate_options), *rows); });
 }
 
 }  // namespace grasp::cli

@@ -75,6 +75,30 @@ expect_bad_input() {
   fi
 }
 expect_bad_input "not a test trial of this run" replay --out "$TMP/run" --key "999_no_such#000"
+
+# grasp validate-planner (docs/planner.md): its "default" row plans with the run's own settings
+# on the held-out training objects from the experience trials' seeds, so it must give the
+# experience stage's outcome for every one of them.
+"$GRASP" validate-planner --config "$TMP/small.yaml" --out "$TMP/run" --rows default --jobs 2 \
+  --progress none >"$TMP/validate.out" 2>"$TMP/validate.err" ||
+  { fail "grasp validate-planner failed:"; cat "$TMP/validate.err"; }
+python3 - "$TMP/run" <<'PY' && echo "ok   validate-planner's default row is the experience stage's" || fail "validate-planner's default row differs from the experience stage"
+import json, sys
+run = sys.argv[1]
+held = set(json.load(open(run + "/training_report.json"))["held_out_objects"])
+experience = {}
+for line in open(run + "/experience.jsonl"):
+    e = json.loads(line)
+    if e["object"] in held:
+        experience[e["key"]] = e.get("label0", "no_grasp_planned")
+validation = {json.loads(l)["key"]: json.loads(l)["outcome"] for l in open(run + "/validation_default.jsonl")}
+row = json.load(open(run + "/planner_validation.json"))["rows"][0]
+stable = sum(o == "stable" for o in experience.values())
+print("held-out planned grasps:", len(experience), "stable:", stable, "row:", row)
+sys.exit(0 if experience and validation == experience and row["stable"] == stable else 1)
+PY
+expect_bad_input "--rows: no setting 'K=0'" validate-planner --config "$TMP/small.yaml" \
+  --out "$TMP/run" --rows K=0 --progress none
 # grasp summarize takes the run's stable threshold from run.json beside the trials, else a flag.
 # The stage files go along: summarize reads the held-out and exploration counts from beside the
 # trials, and the two summaries are compared byte for byte.
