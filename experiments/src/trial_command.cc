@@ -45,8 +45,9 @@ struct TrialOptions {
   std::string snapshots;     // directory for the snapshot PNGs, or empty
   std::string config;        // sim config, or empty for <assets>/configs/sim.yaml
   std::string hand;          // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
-  std::string camera;        // camera config, or empty for <assets>/configs/camera.yaml
-  std::string scene;         // scene config, or empty for <assets>/configs/scene.yaml
+  std::vector<std::string> package_path;  // roots for the hand URDF's package:// meshes
+  std::string camera;  // camera config, or empty for <assets>/configs/camera.yaml
+  std::string scene;   // scene config, or empty for <assets>/configs/scene.yaml
 };
 
 Eigen::Isometry3d ParsePose(const std::string& text) {
@@ -230,7 +231,8 @@ void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
       sim::SceneAssets::Load(OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
                              OrDefault(o.config, assets_dir / "configs/sim.yaml"),
                              OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
-                             OrDefault(o.scene, assets_dir / "configs/scene.yaml"));
+                             OrDefault(o.scene, assets_dir / "configs/scene.yaml"),
+                             {o.package_path.begin(), o.package_path.end()});
   const LoadedObject object = LoadObject(o, mesh, assets_dir);
   const std::string object_id = mesh.given() ? object.model.id : o.object;
   std::optional<GraspPlanner> planner;
@@ -296,6 +298,10 @@ void RegisterTrialCommand(CLI::App& app) {
                   "Simulation config YAML (default: assets/configs/sim.yaml)");
   cmd->add_option("--hand", options->hand,
                   "Hand YAML (default: assets/hands/two_finger_adaptive.yaml)");
+  cmd->add_option("--package-path", options->package_path,
+                  "Folders holding the packages of the hand URDF's package://NAME/... meshes, "
+                  "':'-separated or repeated (default: $GRASP_PACKAGE_PATH)")
+      ->delimiter(':');
   cmd->add_option("--camera", options->camera,
                   "Camera config YAML (default: assets/configs/camera.yaml)");
   cmd->add_option("--scene", options->scene,

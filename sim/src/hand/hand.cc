@@ -15,6 +15,7 @@
 #include "grasp/common/error.h"
 #include "hand/joint_space_constraint.h"
 #include "world/bullet_conversions.h"
+#include "world/part_shape.h"
 
 namespace grasp::sim {
 namespace {
@@ -125,6 +126,13 @@ void Hand::BuildColliders() {
       shape->setMargin(kHandMargin);
       const Eigen::Isometry3d X_CmG = Eigen::Translation3d(-link.p_LLcm) * box.X_LG;
       compound->addChildShape(ToBullet(X_CmG), shape.get());
+      impl_->shapes.push_back(std::move(shape));
+    }
+    for (std::size_t p = 0; p < link.parts.size(); ++p) {
+      auto shape = MakePartShape(link.parts[p], kHandMargin,
+                                 "hand link '" + link.name + "' part " + std::to_string(p));
+      const Eigen::Isometry3d X_CmP = Eigen::Translation3d(-link.p_LLcm) * link.parts[p].X_OP;
+      compound->addChildShape(ToBullet(X_CmP), shape.get());
       impl_->shapes.push_back(std::move(shape));
     }
     const int bullet_index = BulletLinkIndex(static_cast<int>(i));

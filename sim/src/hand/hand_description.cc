@@ -4,8 +4,56 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace grasp::sim {
+
+Eigen::Matrix3Xd HandLink::CollisionPoints_L() const {
+  std::vector<Eigen::Vector3d> points;
+  for (const HandBox& box : boxes) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+      points.push_back(box.X_LG * box.half_extents_m.cwiseProduct(s));
+    }
+  }
+  constexpr int kRim = 16;  // points per cylinder rim
+  for (const ConvexPart& part : parts) {
+    switch (part.kind) {
+      case ConvexPart::Kind::kHull:
+        for (int i = 0; i < part.points_P.cols(); ++i) {
+          points.push_back(part.X_OP * Eigen::Vector3d(part.points_P.col(i)));
+        }
+        break;
+      case ConvexPart::Kind::kBox:
+        for (int corner = 0; corner < 8; ++corner) {
+          const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
+                                  (corner & 4) ? 1 : -1);
+          points.push_back(part.X_OP * part.half_extents_m.cwiseProduct(s));
+        }
+        break;
+      case ConvexPart::Kind::kSphere:
+        for (int axis = 0; axis < 3; ++axis) {
+          for (const double sign : {1.0, -1.0}) {
+            points.push_back(part.X_OP.translation() +
+                             sign * part.radius_m * Eigen::Vector3d::Unit(axis));
+          }
+        }
+        break;
+      case ConvexPart::Kind::kCylinder:
+        for (int k = 0; k < kRim; ++k) {
+          const double a = 2.0 * M_PI * k / kRim;
+          for (const double z : {part.half_height_m, -part.half_height_m}) {
+            points.push_back(part.X_OP * Eigen::Vector3d(part.radius_m * std::cos(a),
+                                                         part.radius_m * std::sin(a), z));
+          }
+        }
+        break;
+    }
+  }
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points[i];
+  return out;
+}
 
 int HandDescription::FindLink(const std::string& link_name) const {
   for (size_t i = 0; i < links.size(); ++i) {

@@ -1,5 +1,7 @@
 // LoadHandDescription: the hand YAML (actuator, adaptive fingers, skin, pads) on top of its URDF.
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -7,6 +9,8 @@
 #include "grasp/common/error.h"
 #include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
+#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/mesh_loading.h"
 
 namespace grasp::sim {
 namespace {
@@ -173,10 +177,76 @@ PadMount ReadPad(YamlMap node, const HandDescription& hand) {
 
 }  // namespace
 
-HandDescription LoadHandDescription(const std::filesystem::path& yaml_file) {
+std::vector<std::filesystem::path> PackagePathFromEnvironment() {
+  std::vector<std::filesystem::path> roots;
+  const char* env = std::getenv("GRASP_PACKAGE_PATH");
+  std::stringstream list(env != nullptr ? env : "");
+  for (std::string entry; std::getline(list, entry, ':');) {
+    if (!entry.empty()) roots.emplace_back(entry);
+  }
+  return roots;
+}
+
+std::filesystem::path ResolveMeshFilename(const std::string& filename,
+                                          const std::filesystem::path& base_dir,
+                                          const std::vector<std::filesystem::path>& package_path) {
+  namespace fs = std::filesystem;
+  const std::string kPackage = "package://", kFile = "file://";
+  if (filename.rfind(kPackage, 0) == 0) {
+    const std::string rest = filename.substr(kPackage.size());
+    const std::size_t slash = rest.find('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size()) {
+      throw InputError("mesh '" + filename + "': expected package://NAME/PATH");
+    }
+    const std::string package = rest.substr(0, slash), inside = rest.substr(slash + 1);
+    std::string searched;
+    for (const fs::path& root : package_path) {
+      for (const fs::path& candidate :
+           {root / package / inside, root.filename() == package ? root / inside : fs::path()}) {
+        if (!candidate.empty() && fs::is_regular_file(candidate)) return candidate;
+      }
+      searched += (searched.empty() ? "" : ":") + root.string();
+    }
+    throw InputError("mesh '" + filename + "': package '" + package + "' not found on the " +
+                     "package path (" + (searched.empty() ? "empty" : searched) +
+                     "; give --package-path or GRASP_PACKAGE_PATH)");
+  }
+  const fs::path file =
+      filename.rfind(kFile, 0) == 0 ? fs::path(filename.substr(kFile.size())) : base_dir / filename;
+  if (!fs::is_regular_file(file)) {
+    throw InputError("mesh '" + filename + "': no such file " + file.string());
+  }
+  return file;
+}
+
+HandDescription LoadHandDescription(const std::filesystem::path& yaml_file,
+                                    const std::vector<std::filesystem::path>& package_path) {
   YamlMap root = YamlMap::LoadFile(yaml_file);
   const std::filesystem::path urdf = yaml_file.parent_path() / root.Get<std::string>("urdf");
-  HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string());
+  const std::vector<std::filesystem::path> roots =
+      package_path.empty() ? PackagePathFromEnvironment() : package_path;
+  std::optional<DecompositionCache> cache;  // made on the first mesh
+  const HandMeshLoader load_mesh = [&](const std::string& filename, const Eigen::Vector3d& scale,
+                                       const std::string& where) {
+    std::filesystem::path file;
+    try {
+      file = ResolveMeshFilename(filename, urdf.parent_path(), roots);
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
+    const TriangleMesh mesh = LoadVisualMesh(file);
+    if (!cache) cache.emplace(DecompositionParams{});
+    // The cache is keyed by the file's bytes: decompose in the file's units, then scale.
+    std::vector<ConvexPart> parts;
+    for (const Eigen::Matrix3Xd& points : cache->Parts(file, mesh.vertices_O, mesh.triangles)) {
+      ConvexPart part;
+      part.kind = ConvexPart::Kind::kHull;
+      part.points_P = scale.asDiagonal() * points;
+      parts.push_back(std::move(part));
+    }
+    return parts;
+  };
+  HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string(), load_mesh);
   hand.urdf_file = urdf;
   hand.actuator = ReadActuator(root.Map("actuator"), hand);
   hand.fingers = ReadFingers(root, hand);

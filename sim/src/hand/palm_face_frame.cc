@@ -8,8 +8,9 @@
 namespace grasp::sim {
 
 PalmFaceFrame::PalmFaceFrame(const HandDescription& hand) {
-  if (hand.links.empty() || hand.links[0].boxes.empty()) {
-    throw std::invalid_argument("PalmFaceFrame: hand '" + hand.name + "' has no palm box");
+  if (hand.links.empty() || (hand.links[0].boxes.empty() && hand.links[0].parts.empty())) {
+    throw std::invalid_argument("PalmFaceFrame: hand '" + hand.name +
+                                "' has no palm collision geometry");
   }
   const Eigen::VectorXd q = hand.JointPositionsForActuator(hand.actuator.open_position_rad);
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
@@ -20,29 +21,40 @@ PalmFaceFrame::PalmFaceFrame(const HandDescription& hand) {
         "PalmFaceFrame: the planner's hand model needs two fingertip pads, '" + hand.name +
         "' has " + std::to_string(X_HP.size()));
   }
-  // The palm link's frame is H itself (its boxes are not rotated in the project's hands).
-  for (const HandBox& box : hand.links[0].boxes) {
-    palm_face_m_ = std::max(palm_face_m_, box.X_LG.translation().z() + box.half_extents_m.z());
-  }
-  // The fingers at the open preshape: the deepest corner along z_H, the widest and thickest box.
+  // The palm link's frame is H itself: its face is the highest point of its geometry.
+  const Eigen::Matrix3Xd palm_points = hand.links[0].CollisionPoints_L();
+  palm_face_m_ = std::max(0.0, palm_points.row(2).maxCoeff());
+  // The fingers at the open preshape: the deepest point along z_H, the widest and thickest box
+  // (or, for other geometry, link's extent along y_L and x_L).
   double width = 0.0, thickness = 0.0;
   for (std::size_t l = 1; l < hand.links.size(); ++l) {
-    for (const HandBox& box : hand.links[l].boxes) {
-      const Eigen::Isometry3d X_HG = X_HL[l] * box.X_LG;
-      for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
-                                (corner & 4) ? 1 : -1);
-        fingertip_z_m_ = std::max(fingertip_z_m_, (X_HG * box.half_extents_m.cwiseProduct(s)).z());
-      }
+    const HandLink& link = hand.links[l];
+    const Eigen::Matrix3Xd p_L = link.CollisionPoints_L();
+    if (p_L.cols() > 0)
+      fingertip_z_m_ = std::max(fingertip_z_m_, (X_HL[l] * p_L).row(2).maxCoeff());
+    for (const HandBox& box : link.boxes) {
       width = std::max(width, 2.0 * box.half_extents_m.y());
       thickness = std::max(thickness, 2.0 * box.half_extents_m.x());
     }
+    if (!link.parts.empty()) {
+      HandLink parts_only;
+      parts_only.parts = link.parts;
+      const Eigen::Matrix3Xd q = parts_only.CollisionPoints_L();
+      width = std::max(width, q.row(1).maxCoeff() - q.row(1).minCoeff());
+      thickness = std::max(thickness, q.row(0).maxCoeff() - q.row(0).minCoeff());
+    }
   }
   HandGeometry& g = planner_geometry_;
-  const Eigen::Vector3d& palm = hand.links[0].boxes[0].half_extents_m;
-  g.palm_half_length_m = palm.x();
-  g.palm_width_m = 2.0 * palm.y();
-  g.palm_depth_m = 2.0 * palm.z();
+  if (!hand.links[0].boxes.empty()) {
+    const Eigen::Vector3d& palm = hand.links[0].boxes[0].half_extents_m;
+    g.palm_half_length_m = palm.x();
+    g.palm_width_m = 2.0 * palm.y();
+    g.palm_depth_m = 2.0 * palm.z();
+  } else {  // the palm's extent in H, symmetric about its centre
+    g.palm_half_length_m = palm_points.row(0).cwiseAbs().maxCoeff();
+    g.palm_width_m = 2.0 * palm_points.row(1).cwiseAbs().maxCoeff();
+    g.palm_depth_m = palm_face_m_ - palm_points.row(2).minCoeff();
+  }
   g.max_opening_m = std::abs(X_HP[0].translation().x() - X_HP[1].translation().x());
   g.pad_center_z_m = X_HP[0].translation().z() - palm_face_m_;
   g.finger_reach_m = fingertip_z_m_ - palm_face_m_;

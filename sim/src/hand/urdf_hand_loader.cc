@@ -102,7 +102,8 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-HandLink ConvertLink(const urdf::Link& link, const std::string& source) {
+HandLink ConvertLink(const urdf::Link& link, const std::string& source,
+                     const HandMeshLoader& load_mesh) {
   const std::string where = source + ": link '" + link.name + "'";
   HandLink out;
   out.name = link.name;
@@ -122,14 +123,46 @@ HandLink ConvertLink(const urdf::Link& link, const std::string& source) {
   out.p_LLcm = Eigen::Vector3d(in.origin.position.x, in.origin.position.y, in.origin.position.z);
   out.inertia_diag = Eigen::Vector3d(in.ixx, in.iyy, in.izz);
   for (const auto& collision : link.collision_array) {
-    auto box = std::dynamic_pointer_cast<urdf::Box>(collision->geometry);
-    if (!box) throw InputError(where + ": only <box> collision geometry is supported");
-    if (!(box->dim.x > 0 && box->dim.y > 0 && box->dim.z > 0))
-      throw InputError(where + ": box size must be positive");
-    out.boxes.push_back(
-        {ToIsometry(collision->origin), 0.5 * Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z)});
+    if (!collision->geometry) throw InputError(where + ": <collision> without <geometry>");
+    const Eigen::Isometry3d X_LG = ToIsometry(collision->origin);
+    const urdf::Geometry& geometry = *collision->geometry;
+    if (const auto* box = dynamic_cast<const urdf::Box*>(&geometry)) {
+      if (!(box->dim.x > 0 && box->dim.y > 0 && box->dim.z > 0))
+        throw InputError(where + ": box size must be positive");
+      out.boxes.push_back({X_LG, 0.5 * Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z)});
+    } else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(&geometry)) {
+      if (!(sphere->radius > 0)) throw InputError(where + ": sphere radius must be positive");
+      ConvexPart part;
+      part.kind = ConvexPart::Kind::kSphere;
+      part.X_OP = X_LG;
+      part.radius_m = sphere->radius;
+      out.parts.push_back(part);
+    } else if (const auto* cylinder = dynamic_cast<const urdf::Cylinder*>(&geometry)) {
+      if (!(cylinder->radius > 0 && cylinder->length > 0))
+        throw InputError(where + ": cylinder radius and length must be positive");
+      ConvexPart part;
+      part.kind = ConvexPart::Kind::kCylinder;
+      part.X_OP = X_LG;
+      part.radius_m = cylinder->radius;
+      part.half_height_m = 0.5 * cylinder->length;
+      out.parts.push_back(part);
+    } else if (const auto* mesh = dynamic_cast<const urdf::Mesh*>(&geometry)) {
+      const Eigen::Vector3d scale(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+      if (!((scale.array() > 0).all() && scale.allFinite()))
+        throw InputError(where + ": mesh scale must be positive");
+      if (!load_mesh) {
+        throw InputError(where + ": mesh '" + mesh->filename +
+                         "': mesh collision geometry needs a mesh loader (LoadHandDescription)");
+      }
+      for (ConvexPart part : load_mesh(mesh->filename, scale, where)) {
+        part.X_OP = X_LG * part.X_OP;
+        out.parts.push_back(std::move(part));
+      }
+    } else {
+      throw InputError(where + ": unsupported <collision> geometry");
+    }
   }
-  if (out.boxes.empty()) throw InputError(where + ": no <collision> box");
+  if (out.boxes.empty() && out.parts.empty()) throw InputError(where + ": no <collision> geometry");
   return out;
 }
 
@@ -181,14 +214,15 @@ void ResolveMimics(const urdf::ModelInterface& model, HandDescription& hand,
 
 }  // namespace
 
-HandDescription ParseHandUrdf(const std::string& urdf_text, const std::string& source) {
+HandDescription ParseHandUrdf(const std::string& urdf_text, const std::string& source,
+                              const HandMeshLoader& load_mesh) {
   urdf::ModelInterfaceSharedPtr model = ParseWithMessages(urdf_text, source);
   HandDescription hand;
   hand.name = model->getName();
   hand.urdf_file = source;
   urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) throw InputError(source + ": URDF has no root link");
-  hand.links.push_back(ConvertLink(*root, source));
+  hand.links.push_back(ConvertLink(*root, source, load_mesh));
   std::function<void(const urdf::Link&, int)> visit = [&](const urdf::Link& link, int index) {
     for (const auto& child_joint : link.child_joints) {
       HandJoint joint = ConvertJoint(*child_joint, source);
@@ -196,7 +230,7 @@ HandDescription ParseHandUrdf(const std::string& urdf_text, const std::string& s
       joint.parent_link = index;
       joint.child_link = static_cast<int>(hand.links.size());
       hand.joints.push_back(joint);
-      hand.links.push_back(ConvertLink(*child, source));
+      hand.links.push_back(ConvertLink(*child, source, load_mesh));
       visit(*child, joint.child_link);
     }
   };

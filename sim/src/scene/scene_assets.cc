@@ -83,9 +83,10 @@ double OpeningAt(const HandDescription& hand, double actuator_rad) {
 SceneAssets SceneAssets::Load(const std::filesystem::path& hand_yaml,
                               const std::filesystem::path& sim_yaml,
                               const std::filesystem::path& camera_yaml,
-                              const std::filesystem::path& scene_yaml) {
+                              const std::filesystem::path& scene_yaml,
+                              const std::vector<std::filesystem::path>& package_path) {
   SceneAssets a;
-  a.hand = LoadHandDescription(hand_yaml);
+  a.hand = LoadHandDescription(hand_yaml, package_path);
   a.pads = LoadTactilePadConfigs(hand_yaml);
   CheckPadsMatchHand(a, hand_yaml);
   a.sim = LoadSimConfig(sim_yaml);

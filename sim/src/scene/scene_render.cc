@@ -53,7 +53,7 @@ SceneMeshes MakeSceneMeshes(const ObjectModel& model, const HandDescription& han
   out.X_WTable = Eigen::Translation3d(0, 0, -table_half_extents_m.z());
   out.object = std::make_shared<const TriangleMesh>(ObjectRenderMesh(model));
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
-    if (hand.links[l].boxes.empty()) {
+    if (hand.links[l].boxes.empty() && hand.links[l].parts.empty()) {
       out.hand_links.push_back(nullptr);
       out.hand_links_touching.push_back(nullptr);
       continue;
@@ -66,6 +66,11 @@ SceneMeshes MakeSceneMeshes(const ObjectModel& model, const HandDescription& han
       TriangleMesh piece = MakeBoxMesh(box.half_extents_m);
       piece.uv.resize(2, 0);
       AppendMesh(piece, box.X_LG, &link);
+    }
+    for (const ConvexPart& part : hand.links[l].parts) {
+      TriangleMesh piece = PartMesh(part);
+      piece.uv.resize(2, 0);
+      AppendMesh(piece, part.X_OP, &link);
     }
     link.uv.resize(2, 0);
     TriangleMesh touching = link;

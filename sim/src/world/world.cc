@@ -15,6 +15,7 @@
 
 #include "grasp/common/error.h"
 #include "world/bullet_conversions.h"
+#include "world/part_shape.h"
 
 namespace grasp::sim {
 namespace {
@@ -30,7 +31,14 @@ void Require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
 }
 
-std::unique_ptr<btCollisionShape> MakePartShape(const ConvexPart& part, const std::string& where) {
+bool Finite(const btVector3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+}  // namespace
+
+std::unique_ptr<btCollisionShape> MakePartShape(const ConvexPart& part, double margin_m,
+                                                const std::string& where) {
   std::unique_ptr<btCollisionShape> shape;
   switch (part.kind) {
     case ConvexPart::Kind::kHull: {
@@ -62,15 +70,9 @@ std::unique_ptr<btCollisionShape> MakePartShape(const ConvexPart& part, const st
           btVector3(part.radius_m, part.radius_m, part.half_height_m));
       break;
   }
-  if (part.kind != ConvexPart::Kind::kSphere) shape->setMargin(kShapeMargin);
+  if (part.kind != ConvexPart::Kind::kSphere) shape->setMargin(margin_m);
   return shape;
 }
-
-bool Finite(const btVector3& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
-
-}  // namespace
 
 std::string ToString(SimStatus status) {
   switch (status) {
@@ -225,7 +227,7 @@ ObjectHandle World::AddObject(const ObjectModel& model, const Eigen::Isometry3d&
 
   auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(model.parts.size()));
   for (size_t i = 0; i < model.parts.size(); ++i) {
-    auto child = MakePartShape(model.parts[i], where + " part " + std::to_string(i));
+    auto child = MakePartShape(model.parts[i], kShapeMargin, where + " part " + std::to_string(i));
     const Eigen::Isometry3d X_BP = X_OB.inverse() * model.parts[i].X_OP;
     compound->addChildShape(ToBullet(X_BP), child.get());
     impl_->shapes.push_back(std::move(child));

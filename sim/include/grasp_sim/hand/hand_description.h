@@ -24,6 +24,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "grasp_sim/objects/object_model.h"
+
 namespace grasp::sim {
 
 /// A collision box of a link, posed in the link frame L.
@@ -39,6 +41,14 @@ struct HandLink {
   Eigen::Vector3d p_LLcm{0, 0, 0};        ///< centre of mass in the link frame [m]
   Eigen::Vector3d inertia_diag{0, 0, 0};  ///< principal inertia about the COM, axes of L [kg m^2]
   std::vector<HandBox> boxes;
+  /// The other collision geometry, each part posed in L by its X_OP: the convex parts of a mesh
+  /// (kHull, from the objects' decomposition and its cache), spheres and cylinders (along z_P, as
+  /// URDF has them).
+  std::vector<ConvexPart> parts;
+
+  /// Points whose convex hull is the link's collision geometry, in L: the boxes' corners, the
+  /// hulls' points, 6 points per sphere and 32 per cylinder (its rims; within 0.5% of its radius).
+  Eigen::Matrix3Xd CollisionPoints_L() const;
 };
 
 /// A revolute joint; joint k moves link k + 1 (so it is also Bullet multibody link k).

@@ -46,12 +46,14 @@ struct SceneAssets {
   PlacementConfig placement;
   CalibrationErrorConfig calibration;
 
-  /// Loads the hand (YAML + URDF), sim, camera and scene configs. Throws InputError naming the
-  /// file and field on any problem.
+  /// Loads the hand (YAML + URDF; package:// meshes on `package_path`, else GRASP_PACKAGE_PATH:
+  /// LoadHandDescription), sim, camera and scene configs. Throws InputError naming the file and
+  /// field on any problem.
   static SceneAssets Load(const std::filesystem::path& hand_yaml,
                           const std::filesystem::path& sim_yaml,
                           const std::filesystem::path& camera_yaml,
-                          const std::filesystem::path& scene_yaml);
+                          const std::filesystem::path& scene_yaml,
+                          const std::vector<std::filesystem::path>& package_path = {});
   /// The project's defaults from an assets directory (assets/hands/two_finger_adaptive.yaml,
   /// assets/configs/{sim,camera,scene}.yaml).
   static SceneAssets LoadDefaults(const std::filesystem::path& assets_dir);
