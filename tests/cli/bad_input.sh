@@ -95,6 +95,15 @@ head -c 1500 "$SOURCE_DIR/assets/hands/two_finger_adaptive.urdf" >"$TMP/hand/bro
 run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/hand.yaml"
 expect_one_error "broken.urdf"
 
+# --- a hand mesh behind a package:// URI that no package root holds ---------------------------
+begin unresolved_package_uri
+sed 's/^urdf:.*/urdf: mesh_palm.urdf/' "$SOURCE_DIR/assets/hands/two_finger_adaptive.yaml" >"$TMP/hand/mesh.yaml"
+# The palm's box becomes a mesh of package 'userhand'; the package path has no such package.
+sed '0,/<box size="[^"]*"\/>/s//<mesh filename="package:\/\/userhand\/meshes\/palm.stl"\/>/' \
+  "$SOURCE_DIR/assets/hands/two_finger_adaptive.urdf" >"$TMP/hand/mesh_palm.urdf"
+run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/mesh.yaml" --package-path "$TMP/hand"
+expect_one_error "package://userhand/meshes/palm.stl"
+
 # --- an unknown object id ---------------------------------------------------------------------
 begin unknown_object_stand_ins
 run_trial "" --object 999_no_such_object --seed 1
