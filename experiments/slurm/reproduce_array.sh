@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Runs the paper reproduction on Slurm in three stages: one training job (`grasp train`:
-# exploration, prototypes, experience, the models) into <out>/train; then the test trials as a job
-# array, one shard per task, each starting from a copy of the trained files (`grasp reproduce`
-# resumes after them); then a merge job that builds the canonical results file, the summary and
-# the report. Training runs once, not once per shard. See docs/batch.md.
+# Runs the paper reproduction on Slurm, a job per stage, each once and after the one before it:
+# the exploration trials as a job array (`grasp explore --shard`); a prototype job that merges
+# their logs and learns the dictionary; the experience trials as a job array (`grasp experience
+# --shard`); a training job that merges their logs and trains the models into <out>/train; the
+# test trials as a job array, each task starting from a copy of the trained files (`grasp
+# reproduce` resumes after them); then a merge job that builds the canonical results file, the
+# summary and the report. See docs/batch.md.
 #
 #   experiments/slurm/reproduce_array.sh [shards] [output dir] [extra `grasp reproduce` flags...]
 #
@@ -54,11 +56,37 @@ train_extra_quoted=$(printf ' %q' "${train_extra[@]+"${train_extra[@]}"}")
 q_bin=$(printf '%q' "$bin")
 q_out=$(printf '%q' "$out")
 
-# Stage 1-4: the training job writes <out>/train (stage logs, canonical files, models, run.json).
+# Every stage once, each after the one before it (afterok). The training folder <out>/train ends
+# up as a one-machine `grasp train` leaves it: the array stages' logs are merged into its stage
+# logs, so the single jobs find every trial done and only learn (docs/batch.md).
+array_task=\${SLURM_ARRAY_TASK_ID}
+# Stage 1: exploration, shard i of N into <out>/explore/<i>.
+explore_job=$(sbatch "${common[@]}" \
+  --job-name grasp-explore --array "0-$((shards - 1))" \
+  --cpus-per-task "$cpus" --time "$time_limit" --output "$out/slurm/explore-%a.out" \
+  --wrap "$q_bin explore --shard $array_task/$shards --jobs $cpus --progress log \
+--out $q_out/explore/$array_task$train_extra_quoted")
+# Stage 2: the exploration logs merged into <out>/train, then the prototype dictionary.
+prototypes_job=$(sbatch "${common[@]}" \
+  --job-name grasp-prototypes --dependency "afterok:$explore_job" \
+  --cpus-per-task 1 --time "$time_limit" --output "$out/slurm/prototypes.out" \
+  --wrap "set -e; mkdir -p $q_out/train && $q_bin merge --out $q_out/train/exploration.log.jsonl \
+$q_out/explore/*/exploration.log.jsonl && $q_bin learn-prototypes --progress log \
+--out $q_out/train$train_extra_quoted")
+# Stage 3: experience with the dictionary, shard i of N into <out>/experience/<i>.
+experience_job=$(sbatch "${common[@]}" \
+  --job-name grasp-experience --array "0-$((shards - 1))" --dependency "afterok:$prototypes_job" \
+  --cpus-per-task "$cpus" --time "$time_limit" --output "$out/slurm/experience-%a.out" \
+  --wrap "set -e; mkdir -p $q_out/experience/$array_task && cp $q_out/train/prototypes.json \
+$q_out/experience/$array_task/ && $q_bin experience --shard $array_task/$shards --jobs $cpus \
+--progress log --out $q_out/experience/$array_task$train_extra_quoted")
+# Stage 4: the experience logs merged into <out>/train, then the classifiers and predictors.
 train_job=$(sbatch "${common[@]}" \
-  --job-name grasp-train --cpus-per-task "$cpus" --time "$time_limit" \
-  --output "$out/slurm/train.out" \
-  --wrap "$q_bin train --jobs $cpus --progress log --out $q_out/train$train_extra_quoted")
+  --job-name grasp-train --dependency "afterok:$experience_job" \
+  --cpus-per-task "$cpus" --time "$time_limit" --output "$out/slurm/train.out" \
+  --wrap "set -e; $q_bin merge --out $q_out/train/experience.log.jsonl \
+$q_out/experience/*/experience.log.jsonl && $q_bin train --jobs $cpus --progress log \
+--out $q_out/train$train_extra_quoted")
 
 # What a shard copies from the training job: the canonical stage files and the models, not the
 # stage logs, so that a shard's logs hold only its own work.
@@ -86,9 +114,11 @@ merge_job=$(sbatch "${common[@]}" \
   --job-name grasp-merge --dependency "afterok:$array_job" \
   --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/merge.out" \
   --wrap "set -e; $(printf '%q' "$bin") merge --out $(printf '%q' "$out")/trials.jsonl $(printf '%q' "$out")/shards/*/trials.jsonl \
-&& cp $(printf '%q' "$out")/shards/0/run.json $(printf '%q' "$out")/run.json \
+&& cp $(printf '%q' "$out")/shards/0/run.json $(printf '%q' "$out")/train/exploration.jsonl \
+$(printf '%q' "$out")/train/experience.jsonl $(printf '%q' "$out")/train/training_report.json \
+$(printf '%q' "$out")/ \
 && $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
 && $(printf '%q' "$python") $(printf '%q' "$report_script") --summary $(printf '%q' "$out")/summary.json \
 --trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")
 
-echo "submitted training job $train_job, array job $array_job ($shards shards) and merge job $merge_job; results in $out/"
+echo "submitted exploration array $explore_job, prototype job $prototypes_job, experience array $experience_job, training job $train_job, test array $array_job ($shards shards each) and merge job $merge_job; results in $out/"

@@ -13,8 +13,8 @@ void RegisterTrialCommand(CLI::App& app);
 /// `grasp merge`: merge shard trial files into one canonical results file (docs/batch.md).
 void RegisterMergeCommand(CLI::App& app);
 
-/// `grasp reproduce`, `grasp learn-prototypes`, `grasp train`, `grasp validate-planner`: the paper
-/// reproduction's stages.
+/// `grasp reproduce`, `grasp explore`, `grasp learn-prototypes`, `grasp experience`,
+/// `grasp train`, `grasp validate-planner`: the paper reproduction's stages.
 void RegisterReproduceCommands(CLI::App& app);
 
 /// `grasp evaluate`: prints the held-out classifier evaluation of a train/reproduce folder.

@@ -43,7 +43,8 @@ struct MethodModels {
 PrototypeDictionary LearnPrototypesStage(const PipelineContext& ctx);
 
 /// Stage 1 alone: the exploration trials (<out>/exploration.jsonl). Returns the canonical lines.
-std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx);
+/// `sharded`: only the command line's --shard of them (`grasp explore`, a Slurm array task).
+std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx, bool sharded = false);
 
 /// A stable exploration grasp with the segmented cloud it was planned on.
 struct ExplorationSuccess {
@@ -69,6 +70,11 @@ PrototypeDictionary LearnDictionary(const PipelineContext& ctx,
 /// (names as printed, e.g. "default", "K=4") selects rows; empty: all. Throws InputError for an
 /// unknown name.
 nlohmann::json ValidatePlanner(const PipelineContext& ctx, const std::vector<std::string>& rows);
+
+/// Stage 3 alone: the experience trials with `dictionary` (<out>/experience.jsonl); `sharded` as
+/// ExplorationStage's (`grasp experience`). Returns the canonical lines.
+std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
+                                            const PrototypeDictionary& dictionary, bool sharded);
 
 /// Stage 3+4: experience with the dictionary, then the classifiers and predictors
 /// (<out>/stability_model.json, predictor.json, naive_predictor.json, training_report.json).

@@ -13,10 +13,10 @@
 
 namespace grasp::cli {
 
-std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx) {
+std::vector<nlohmann::json> ExplorationStage(const PipelineContext& ctx, bool sharded) {
   return RunStage(
       ctx, "exploration", MakeTrialKeys(ctx.training_objects, ctx.config.exploration_placements),
-      [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, false);
+      [&ctx](const TrialKey& key) { return ExplorationTrial(ctx, key); }, sharded);
 }
 
 std::vector<ExplorationSuccess> SuccessfulExplorationGrasps(

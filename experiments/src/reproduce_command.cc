@@ -183,6 +183,33 @@ void RegisterReproduceCommands(CLI::App& app) {
     std::printf("%s\n", report.dump().c_str());
   });
 
+  // The two training stages that are batches of trials, alone and shardable (a Slurm array
+  // task each, experiments/slurm/reproduce_array.sh): `--shard i/N` runs that shard's trials.
+  auto explore_options = std::make_shared<ReproduceOptions>();
+  auto* explore = app.add_subcommand(
+      "explore",
+      "Stage 1 alone: the exploration trials on the training objects (<out>/exploration.jsonl), "
+      "only --shard's with --shard");
+  AddCommonOptions(explore, *explore_options);
+  explore->callback([explore_options] {
+    const PipelineContext ctx = MakeContext(*explore_options);
+    ExplorationStage(ctx, true);
+  });
+  auto experience_options = std::make_shared<ReproduceOptions>();
+  auto* experience =
+      app.add_subcommand("experience",
+                         "Stage 3 alone: the experience trials with <out>/prototypes.json "
+                         "(<out>/experience.jsonl), only --shard's with --shard");
+  AddCommonOptions(experience, *experience_options);
+  experience->callback([experience_options] {
+    const PipelineContext ctx = MakeContext(*experience_options);
+    const auto path = ctx.out_dir / "prototypes.json";
+    if (!fs::exists(path)) {
+      throw InputError(path.string() + ": missing; run grasp learn-prototypes first");
+    }
+    ExperienceStage(ctx, PrototypeDictionary::Load(path), true);
+  });
+
   auto validate_options = std::make_shared<ReproduceOptions>();
   auto* validate = app.add_subcommand(
       "validate-planner",

@@ -112,6 +112,14 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
 
 }  // namespace
 
+std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
+                                            const PrototypeDictionary& dictionary, bool sharded) {
+  const GraspPlanner planner(dictionary, PlannerSettings());
+  return RunStage(
+      ctx, "experience", MakeTrialKeys(ctx.training_objects, ctx.config.experience_placements),
+      [&](const TrialKey& key) { return ExperienceTrial(ctx, planner, key); }, sharded);
+}
+
 MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& dictionary) {
   const auto stability_path = ctx.out_dir / "stability_model.json";
   const auto predictor_path = ctx.out_dir / "predictor.json";
@@ -125,10 +133,7 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
     models.naive = NaivePredictor::Load(naive_path);
     return models;
   }
-  const GraspPlanner planner(dictionary, PlannerSettings());
-  const auto lines = RunStage(
-      ctx, "experience", MakeTrialKeys(ctx.training_objects, ctx.config.experience_placements),
-      [&](const TrialKey& key) { return ExperienceTrial(ctx, planner, key); }, false);
+  const auto lines = ExperienceStage(ctx, dictionary, false);
   const Experience e =
       ReadingStageLines(ctx, "experience", [&] { return CollectExperience(ctx, lines); });
   std::fprintf(stderr, "grasp: experience: %zu classifier samples, %zu transitions\n",

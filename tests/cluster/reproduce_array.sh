@@ -10,8 +10,10 @@
 #    one-machine `grasp reproduce` with the same config, and the merge job must have written the
 #    summary and the report.
 #
-# It also prints how often each training stage ran, and fails if a shard ran one again: the
-# training job runs them once, the shards only the test trials.
+# It also prints how often each stage ran, and fails if one ran twice: the exploration and
+# experience trials each once, in their array's tasks (every key in exactly one task); the
+# prototype and training jobs only merge those logs and learn; the test shards run only the test
+# trials.
 #
 # Usage: bash tests/cluster/reproduce_array.sh path/to/grasp   (from the source tree; ctest does
 # this). Skipped (exit 77) when not root or slurm-wlm / munge are not installed (`./dev setup`
@@ -94,8 +96,9 @@ submitted=$(cd "$SOURCE_DIR" && GRASP_BIN="$GRASP" GRASP_PYTHON="$python" GRASP_
 echo "ok   $submitted"
 slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not finish"
 echo "ok   queue drained in $((SECONDS - started)) s"
-# The submit script's jobs (a training job, 3 shards and a merge) must all have completed.
-expect_completed $((smoke_jobs + 1 + 3 + 1))
+# The submit script's jobs (3 exploration tasks, the prototype job, 3 experience tasks, the
+# training job, 3 test shards and the merge) must all have completed.
+expect_completed $((smoke_jobs + 3 + 1 + 3 + 1 + 3 + 1))
 echo "     $((RECORDED_JOBS - smoke_jobs)) reproduction jobs recorded: $(slurm_cluster_jobs | tail -n +$((smoke_jobs + 1)) |
   awk '{printf "%s%s %s %s (%s .. %s)", sep, $1, $2, $3, substr($5, 12), substr($6, 12); sep="; "}')"
 
@@ -117,16 +120,35 @@ seconds = sum(l.get("timing", {}).get("wall_s", 0) for l in lines)
 print("%d trials, %.0f s" % (len(lines), seconds))' "$1"
 }
 work_of() { if [ -f "$1" ]; then stage_work "$1"; else echo "none"; fi; }
-for stage in exploration experience trials; do
-  shards=$(for i in 0 1 2; do work_of "$TMP/array/shards/$i/$stage.log.jsonl"; done |
-    paste -sd';' | sed 's/;/; /g')
-  echo "note $stage: one machine $(stage_work "$TMP/one/$stage.log.jsonl"); training job" \
-    "$(work_of "$TMP/array/train/$stage.log.jsonl"); shards 0, 1, 2: $shards"
+note_stage() {  # note_stage STAGE TASK_DIR: one machine, the array's tasks, <array>/train
+  local tasks
+  tasks=$(for i in 0 1 2; do work_of "$TMP/array/$2/$i/$1.log.jsonl"; done | paste -sd';' |
+    sed 's/;/; /g')
+  echo "note $1: one machine $(stage_work "$TMP/one/$1.log.jsonl"); tasks 0, 1, 2 ($2/): $tasks;" \
+    "train/ $(work_of "$TMP/array/train/$1.log.jsonl")"
+}
+note_stage exploration explore
+note_stage experience experience
+note_stage trials shards
+# Each stage ran once: every exploration and experience key in exactly one task of its array,
+# none run again by the job that merged them (its log holds the merged lines, without timings)
+# nor by a test shard.
+for pair in exploration:explore experience:experience; do
+  stage=${pair%%:*} dir=${pair##*:}
+  python3 - "$TMP/one/$stage.log.jsonl" "$TMP/array/train/$stage.log.jsonl" \
+    "$TMP"/array/"$dir"/*/"$stage".log.jsonl <<'PY' && echo "ok   $stage ran once: each key in one task of its array" || fail "$stage did not run exactly once"
+import json, sys
+one = [json.loads(l)["key"] for l in open(sys.argv[1])]
+merged = [json.loads(l) for l in open(sys.argv[2])]
+tasks = [json.loads(l)["key"] for f in sys.argv[3:] for l in open(f)]
+rerun = [l["key"] for l in merged if "timing" in l]
+sys.exit(0 if sorted(tasks) == sorted(one) and sorted(l["key"] for l in merged) == sorted(one)
+         and not rerun else 1)
+PY
 done
-# Training ran once: no shard logged exploration or experience of its own.
 for i in 0 1 2; do
   for stage in exploration experience; do
-    [ -f "$TMP/array/shards/$i/$stage.log.jsonl" ] && fail "shard $i ran the $stage stage again"
+    [ -f "$TMP/array/shards/$i/$stage.log.jsonl" ] && fail "test shard $i ran the $stage stage again"
   done
 done
 [ -s "$TMP/array/train/stability_model.json" ] && echo "ok   the models were learned once, in the training job" ||
