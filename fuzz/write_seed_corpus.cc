@@ -45,7 +45,8 @@ void StabilityModel(const fs::path& dir) {
   std::vector<grasp::StabilitySample> samples;
   const auto add = [&](int id, const grasp::testing::LabelledData& d) {
     for (Eigen::Index i = 0; i < d.X.rows(); ++i) {
-      samples.push_back({id, grasp::testing::Row(d.X, i), d.stable[static_cast<std::size_t>(i)]});
+      samples.push_back(
+          {id, grasp::testing::Row(d.X, i), d.stable[static_cast<std::size_t>(i)], ""});
     }
   };
   add(1, grasp::testing::CircleData(24, 1));

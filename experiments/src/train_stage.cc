@@ -19,7 +19,6 @@ namespace {
 // The classifier and predictor data of the experience lines.
 struct Experience {
   std::vector<StabilitySample> samples;
-  std::vector<std::string> sample_objects;  // object of each sample (for the held-out split)
   std::vector<Transition> transitions;
   std::vector<std::string> transition_objects;
 };
@@ -28,8 +27,7 @@ void AddSample(Experience& e, const nlohmann::json& line, const char* x, const c
   if (!line.contains(x) || !line.contains(label) || line[label] == "sim_fault") return;
   e.samples.push_back({line.at("prototype").get<int>(),
                        line.at(x).get<TactileReading>().ToFeatureVector(),
-                       line.at(label) == "stable"});
-  e.sample_objects.push_back(line.at("object").get<std::string>());
+                       line.at(label) == "stable", line.at("object").get<std::string>()});
 }
 
 Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
@@ -55,25 +53,90 @@ PredictorSettings PredictorSettingsOf(const PipelineContext& ctx) {
   return s;
 }
 
-PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx) {
+// The classifiers' inputs phi(x) of `set`, the median rule for the kernel width (its grid is of
+// multiples of the median distance) and folds that hold out whole objects (docs/stability.md).
+PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx, TactileFeatureSet set) {
   PrototypeStabilitySettings s;
   s.seed = DeriveSeed(ctx.config.base_seed, "klr", 0);
+  s.klr.fit.width_rule = KernelWidthRule::kMedianDistance;
+  s.features =
+      TactileFeatureMap(set, ctx.assets.tactile_layout(), ctx.config.adaption.contact_threshold);
   return s;
 }
 
-// Trains on the objects not held out and reports metrics on the held-out ones.
-nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e) {
+// The feature set used when there are no held-out samples to choose by.
+constexpr TactileFeatureSet kDefaultFeatures = TactileFeatureSet::kPadSummary;
+
+// A reading touches when some pad has a taxel above 0 (trial_stats.py's "touching" grasps).
+bool Touches(const Eigen::VectorXd& x, const TactileLayout& layout) {
+  return x.head(layout.num_pads * layout.taxels_per_pad()).maxCoeff() > 0.0;
+}
+
+// The estimates of the held-out samples by `model`, all and touching only.
+nlohmann::json HeldOutFigures(const PrototypeStabilityModel& model,
+                              const std::vector<const StabilitySample*>& test,
+                              const TactileLayout& layout) {
+  std::vector<double> p, p_touch;
+  std::vector<bool> y, y_touch;
+  for (const StabilitySample* s : test) {
+    p.push_back(model.ForPrototype(s->prototype_id).ProbabilityStable(s->x));
+    y.push_back(s->stable);
+    if (Touches(s->x, layout)) {
+      p_touch.push_back(p.back());
+      y_touch.push_back(s->stable);
+    }
+  }
+  nlohmann::json j = {{"all", stats::Summarize(p, y)}};
+  j["touching"] =
+      p_touch.empty() ? nlohmann::json() : nlohmann::json(stats::Summarize(p_touch, y_touch));
+  return j;
+}
+
+// Chooses the classifiers' inputs by the held-out log loss of the touching samples (all samples
+// when none touches): models trained on the objects not held out, scored on the held-out ones.
+TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
+                                 const std::vector<StabilitySample>& train,
+                                 const std::vector<const StabilitySample*>& test,
+                                 nlohmann::json& report) {
+  const TactileLayout layout = ctx.assets.tactile_layout();
+  TactileFeatureSet best = kDefaultFeatures;
+  double best_loss = 0.0;
+  for (TactileFeatureSet set : {TactileFeatureSet::kPadSummary, TactileFeatureSet::kRawTaxels}) {
+    const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, set));
+    nlohmann::json figures = HeldOutFigures(model, test, layout);
+    const nlohmann::json& scored =
+        figures["touching"].is_null() ? figures["all"] : figures["touching"];
+    const double loss = scored["log_loss"].get<double>();
+    if (report["feature_selection"]["candidates"].empty() || loss < best_loss) {
+      best = set;
+      best_loss = loss;
+    }
+    report["feature_selection"]["candidates"][ToString(set)] = std::move(figures);
+  }
+  report["feature_selection"]["criterion"] = "held-out log loss of the touching samples";
+  report["feature_selection"]["chosen"] = ToString(best);
+  std::fprintf(stderr, "grasp: classifier inputs chosen on held-out training objects: %s\n",
+               ToString(best).c_str());
+  return best;
+}
+
+// Trains on the objects not held out and reports metrics on the held-out ones; sets `features`
+// to the inputs chosen there.
+nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e,
+                                 TactileFeatureSet& features) {
   const std::set<std::string> held = ctx.HeldOutObjects();
   std::vector<StabilitySample> train;
   std::vector<const StabilitySample*> test;
   for (std::size_t i = 0; i < e.samples.size(); ++i) {
-    (held.count(e.sample_objects[i]) ? test.push_back(&e.samples[i]),
-     void()                          : train.push_back(e.samples[i]));
+    (held.count(e.samples[i].group) ? test.push_back(&e.samples[i]),
+     void()                         : train.push_back(e.samples[i]));
   }
   nlohmann::json report = {
       {"held_out_objects", held}, {"train_samples", train.size()}, {"test_samples", test.size()}};
+  features = kDefaultFeatures;
   if (train.empty() || test.empty()) return report;
-  const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx));
+  features = SelectFeatures(ctx, train, test, report);
+  const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, features));
   std::vector<double> p;
   std::vector<bool> y;
   std::map<int, std::pair<std::vector<double>, std::vector<bool>>> per_prototype;
@@ -143,8 +206,9 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
         "the experience stage produced no usable samples or transitions; "
         "raise training.experience_placements or the number of training objects");
   }
-  nlohmann::json report = HeldOutEvaluation(ctx, e);
-  models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx));
+  TactileFeatureSet features = kDefaultFeatures;
+  nlohmann::json report = HeldOutEvaluation(ctx, e, features);
+  models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx, features));
   const TactileLayout layout = ctx.assets.tactile_layout();
   models.predictor = TactilePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   models.naive = NaivePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -124,6 +125,26 @@ std::vector<int> AssignFolds(const std::vector<bool>& stable, int k, std::uint64
   return fold;
 }
 
+// Group folds: the distinct groups, shuffled, dealt round-robin to k folds.
+std::vector<int> AssignGroupFolds(const std::vector<int>& groups, int k, std::uint64_t seed) {
+  std::vector<int> distinct(groups);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  Rng rng(DeriveSeed(seed, "klr-group-folds", 0));
+  Shuffle(distinct, rng);
+  std::map<int, int> fold_of;
+  for (std::size_t g = 0; g < distinct.size(); ++g)
+    fold_of[distinct[g]] = static_cast<int>(g % static_cast<std::size_t>(k));
+  std::vector<int> fold(groups.size());
+  for (std::size_t i = 0; i < groups.size(); ++i) fold[i] = fold_of.at(groups[i]);
+  return fold;
+}
+
+int CountDistinct(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return static_cast<int>(std::unique(v.begin(), v.end()) - v.begin());
+}
+
 std::vector<int> Where(const std::vector<int>& values, const std::vector<int>& of, int fold,
                        bool equal) {
   std::vector<int> out;
@@ -156,6 +177,11 @@ class KlrTrainer {
     Standardize(X);
     import_ = ChooseImportPoints(stable, o.max_import_points, o.seed);
     D_ = internal::SquaredDistances(Xs_, Xs_(import_, Eigen::all));
+    scale_ = std::sqrt(static_cast<double>(std::max(1, d_active_)));
+    if (o.width_rule == KernelWidthRule::kMedianDistance) {
+      const double median = MedianDistance();
+      if (median > 0.0) scale_ = median;  // else every example is the same point
+    }
   }
 
   static KlrClassifier Constant(const Eigen::MatrixXd& X, const std::vector<bool>& stable,
@@ -175,13 +201,12 @@ class KlrTrainer {
     return c;
   }
 
-  double Sigma(double kernel_width) const {
-    return kernel_width * std::sqrt(static_cast<double>(std::max(1, d_active_)));
-  }
+  double Sigma(double kernel_width) const { return kernel_width * scale_; }
 
-  // Held-out mean log loss of every grid point; widths outer, lambdas inner.
-  std::vector<KlrCrossValidationEntry> CrossValidate(const KlrTrainingSettings& s, int k) const {
-    const std::vector<int> fold = AssignFolds(stable_, k, options_.seed);
+  // Held-out mean log loss of every grid point (widths outer, lambdas inner) over the k folds
+  // `fold` (each example's fold in [0, k)).
+  std::vector<KlrCrossValidationEntry> CrossValidate(const KlrTrainingSettings& s,
+                                                     const std::vector<int>& fold, int k) const {
     std::vector<int> all(stable_.size());
     std::iota(all.begin(), all.end(), 0);
     std::vector<KlrCrossValidationEntry> table;
@@ -229,11 +254,27 @@ class KlrTrainer {
     c.report_.num_import_points = static_cast<int>(import_.size());
     c.report_.iterations = r.iterations;
     c.report_.converged = r.converged;
+    c.report_.kernel_scale = scale_;
     c.FinishLoading();
     return c;
   }
 
  private:
+  // The median of the distances between examples and import points, self-pairs left out.
+  double MedianDistance() const {
+    std::vector<double> d;
+    d.reserve(static_cast<std::size_t>(D_.size()));
+    for (Eigen::Index j = 0; j < D_.cols(); ++j) {
+      for (Eigen::Index i = 0; i < D_.rows(); ++i) {
+        if (i != import_[static_cast<std::size_t>(j)]) d.push_back(D_(i, j));
+      }
+    }
+    if (d.empty()) return 0.0;
+    const auto mid = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+    std::nth_element(d.begin(), mid, d.end());
+    return std::sqrt(std::max(0.0, *mid));
+  }
+
   void Standardize(const Eigen::MatrixXd& X) {
     const double n = static_cast<double>(X.rows());
     mean_ = X.colwise().mean().transpose();
@@ -253,6 +294,7 @@ class KlrTrainer {
   KlrFitOptions options_;
   Eigen::VectorXd mean_, inv_scale_;
   int d_active_ = 0;
+  double scale_ = 1.0;  // sigma / kernel_width
   Eigen::MatrixXd Xs_;
   std::vector<int> import_;
   Eigen::MatrixXd D_;  // squared distances, examples x import points
@@ -269,8 +311,13 @@ KlrClassifier KlrClassifier::Fit(const Eigen::MatrixXd& X, const std::vector<boo
 }
 
 KlrClassifier KlrClassifier::Train(const Eigen::MatrixXd& X, const std::vector<bool>& stable,
-                                   const KlrTrainingSettings& s) {
+                                   const KlrTrainingSettings& s, const std::vector<int>& groups) {
   ValidateData(X, stable, "KlrClassifier::Train");
+  if (!groups.empty() && groups.size() != stable.size()) {
+    throw std::invalid_argument("KlrClassifier::Train: groups has " +
+                                std::to_string(groups.size()) + " entries for " +
+                                std::to_string(stable.size()) + " examples");
+  }
   ValidateOptions(s.fit, "KlrClassifier::Train");
   if (s.kernel_widths.empty() || s.regularizations.empty())
     throw std::invalid_argument("KlrClassifier::Train: the hyper-parameter grid is empty");
@@ -288,15 +335,20 @@ KlrClassifier KlrClassifier::Train(const Eigen::MatrixXd& X, const std::vector<b
   const int n = static_cast<int>(stable.size()), n1 = CountStable(stable);
   if (n1 == 0 || n1 == n) return KlrTrainer::Constant(X, stable, s.fit.hyper);
   const KlrTrainer trainer(X, stable, s.fit);
-  const int k = std::min(s.folds, std::min(n1, n - n1));
+  const int num_groups = groups.empty() ? 0 : CountDistinct(groups);
+  const bool grouped = num_groups >= 2;
+  const int k = grouped ? std::min(s.folds, num_groups) : std::min(s.folds, std::min(n1, n - n1));
   if (k < 2) return trainer.FitAll(s.fit.hyper);
-  auto table = trainer.CrossValidate(s, k);
+  const std::vector<int> fold =
+      grouped ? AssignGroupFolds(groups, k, s.fit.seed) : AssignFolds(stable, k, s.fit.seed);
+  auto table = trainer.CrossValidate(s, fold, k);
   std::size_t best = 0;
   for (std::size_t i = 1; i < table.size(); ++i) {
     if (table[i].mean_log_loss < table[best].mean_log_loss) best = i;
   }
   KlrClassifier c = trainer.FitAll(table[best].hyper);
   c.report_.folds_used = k;
+  c.report_.grouped_folds = grouped;
   c.report_.cross_validation = std::move(table);
   return c;
 }
@@ -356,6 +408,8 @@ nlohmann::json ReportJson(const KlrTrainingReport& r) {
           {"iterations", r.iterations},
           {"converged", r.converged},
           {"folds_used", r.folds_used},
+          {"grouped_folds", r.grouped_folds},
+          {"kernel_scale", r.kernel_scale},
           {"cross_validation", cv}};
 }
 
@@ -368,6 +422,9 @@ KlrTrainingReport ReportFromJson(const nlohmann::json& j, const std::string& whe
   r.iterations = static_cast<int>(Integer(j, "iterations", where));
   r.converged = Boolean(j, "converged", where);
   r.folds_used = static_cast<int>(Integer(j, "folds_used", where));
+  // Absent in files written before the grouped folds and the median rule.
+  if (j.contains("grouped_folds")) r.grouped_folds = Boolean(j, "grouped_folds", where);
+  if (j.contains("kernel_scale")) r.kernel_scale = Number(j, "kernel_scale", where);
   const auto& cv = Field(j, "cross_validation", where);
   if (!cv.is_array()) FieldError(where, "cross_validation", "expected an array");
   for (std::size_t i = 0; i < cv.size(); ++i) {

@@ -205,7 +205,8 @@ std::filesystem::path ResolveMeshFilename(const std::string& filename,
            {root / package / inside, root.filename() == package ? root / inside : fs::path()}) {
         if (!candidate.empty() && fs::is_regular_file(candidate)) return candidate;
       }
-      searched += (searched.empty() ? "" : ":") + root.string();
+      if (!searched.empty()) searched += ':';
+      searched += root.string();
     }
     throw InputError("mesh '" + filename + "': package '" + package + "' not found on the " +
                      "package path (" + (searched.empty() ? "empty" : searched) +

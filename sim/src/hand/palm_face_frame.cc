@@ -39,9 +39,10 @@ PalmFaceFrame::PalmFaceFrame(const HandDescription& hand) {
     if (!link.parts.empty()) {
       HandLink parts_only;
       parts_only.parts = link.parts;
-      const Eigen::Matrix3Xd q = parts_only.CollisionPoints_L();
-      width = std::max(width, q.row(1).maxCoeff() - q.row(1).minCoeff());
-      thickness = std::max(thickness, q.row(0).maxCoeff() - q.row(0).minCoeff());
+      const Eigen::Matrix3Xd part_points = parts_only.CollisionPoints_L();
+      width = std::max(width, part_points.row(1).maxCoeff() - part_points.row(1).minCoeff());
+      thickness =
+          std::max(thickness, part_points.row(0).maxCoeff() - part_points.row(0).minCoeff());
     }
   }
   HandGeometry& g = planner_geometry_;

@@ -1,8 +1,10 @@
 #include "grasp/stability/klr_classifier.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
@@ -263,6 +265,90 @@ TEST(KlrClassifier, ConcurrentEvaluationAgrees) {
   }
   for (auto& th : threads) th.join();
   EXPECT_EQ(serial, parallel);
+}
+
+}  // namespace
+}  // namespace grasp
+
+namespace grasp {
+namespace {
+
+// 20 tight clusters ("objects") of 10 examples with one label each, alternating: an example's
+// own object tells its label, the other objects tell nothing.
+struct GroupedData {
+  LabelledData data;
+  std::vector<int> groups;
+};
+GroupedData ObjectClusters() {
+  Rng rng(5);
+  GroupedData g{{Eigen::MatrixXd(200, 2), std::vector<bool>(200)}, std::vector<int>(200)};
+  for (int object = 0; object < 20; ++object) {
+    const double cx = rng.Uniform(-1.0, 1.0), cy = rng.Uniform(-1.0, 1.0);
+    for (int k = 0; k < 10; ++k) {
+      const int i = object * 10 + k;
+      g.data.X(i, 0) = cx + 0.01 * rng.Normal();
+      g.data.X(i, 1) = cy + 0.01 * rng.Normal();
+      g.data.stable[static_cast<std::size_t>(i)] = object % 2 == 0;
+      g.groups[static_cast<std::size_t>(i)] = object;
+    }
+  }
+  return g;
+}
+
+double BestLoss(const KlrClassifier& c) {
+  double best = 1e300;
+  for (const auto& e : c.training_report().cross_validation) best = std::min(best, e.mean_log_loss);
+  return best;
+}
+
+TEST(KlrClassifier, GroupedFoldsHoldOutWholeObjects) {
+  const GroupedData g = ObjectClusters();
+  KlrTrainingSettings s = SmallGrid();
+  s.kernel_widths = {0.05, 0.3, 1.0};
+  const KlrClassifier stratified = KlrClassifier::Train(g.data.X, g.data.stable, s);
+  const KlrClassifier grouped = KlrClassifier::Train(g.data.X, g.data.stable, s, g.groups);
+  EXPECT_FALSE(stratified.training_report().grouped_folds);
+  EXPECT_TRUE(grouped.training_report().grouped_folds);
+  EXPECT_EQ(grouped.training_report().folds_used, 3);
+  // Stratified folds score each example beside its own object's: they look almost perfect.
+  EXPECT_LT(BestLoss(stratified), 0.2);
+  // Folds of whole objects see no object twice: no better than a coin.
+  EXPECT_GT(BestLoss(grouped), 0.6);
+  GRASP_EXPECT_THROW_MESSAGE(
+      KlrClassifier::Train(g.data.X, g.data.stable, s, std::vector<int>(3, 0)),
+      std::invalid_argument, "groups has 3 entries for 200 examples");
+  // One group only: the folds fall back to stratified ones.
+  EXPECT_FALSE(KlrClassifier::Train(g.data.X, g.data.stable, s, std::vector<int>(200, 4))
+                   .training_report()
+                   .grouped_folds);
+}
+
+TEST(KlrClassifier, MedianRuleScalesTheKernelByTheMedianDistance) {
+  const LabelledData train = CircleData(30, 17);
+  KlrFitOptions o;
+  o.width_rule = KernelWidthRule::kMedianDistance;
+  o.hyper.kernel_width = 0.5;
+  const KlrClassifier c = KlrClassifier::Fit(train.X, train.stable, o);
+  // The median over every ordered pair i != j of the standardised distances (exact KLR: every
+  // example is an import point), taken as the implementation does (element n/2).
+  const Eigen::RowVectorXd mean = train.X.colwise().mean();
+  const Eigen::MatrixXd centred = train.X.rowwise() - mean;
+  const Eigen::RowVectorXd sd = (centred.array().square().colwise().sum() / 30.0).sqrt();
+  const Eigen::MatrixXd Z = centred.array().rowwise() / sd.array();
+  std::vector<double> d;
+  for (int i = 0; i < 30; ++i) {
+    for (int j = 0; j < 30; ++j) {
+      if (i != j) d.push_back((Z.row(i) - Z.row(j)).squaredNorm());
+    }
+  }
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  const double median = std::sqrt(d[d.size() / 2]);
+  EXPECT_NEAR(c.training_report().kernel_scale, median, 1e-12);
+  EXPECT_NEAR(c.kernel_sigma(), 0.5 * median, 1e-12);
+  // The per-dimension rule: sqrt(2) for two features.
+  o.width_rule = KernelWidthRule::kPerDimension;
+  EXPECT_NEAR(KlrClassifier::Fit(train.X, train.stable, o).kernel_sigma(), 0.5 * std::sqrt(2.0),
+              1e-12);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ const json& ValidModel() {
     std::vector<StabilitySample> samples;
     const auto add = [&](int id, const testing::LabelledData& d) {
       for (Eigen::Index i = 0; i < d.X.rows(); ++i) {
-        samples.push_back({id, testing::Row(d.X, i), d.stable[static_cast<std::size_t>(i)]});
+        samples.push_back({id, testing::Row(d.X, i), d.stable[static_cast<std::size_t>(i)], ""});
       }
     };
     add(1, testing::CircleData(24, 1));
@@ -79,8 +79,8 @@ TEST(PrototypeStabilityModelBadInput, WrongFormatOrVersion) {
   j["format"] = "grasp.tactile_predictor";
   ExpectRejected(j, "'format'");
   j = ValidModel();
-  j["version"] = 2;
-  ExpectRejected(j, "unsupported version 2");
+  j["version"] = 3;
+  ExpectRejected(j, "unsupported version 3");
   j = ValidModel();
   j.erase("version");
   ExpectRejected(j, "'version': missing");

@@ -23,7 +23,7 @@ std::vector<StabilitySample> Samples() {
   const auto add = [&](int id, const testing::LabelledData& d, bool force_stable) {
     for (Eigen::Index i = 0; i < d.X.rows(); ++i) {
       samples.push_back(
-          {id, testing::Row(d.X, i), force_stable || d.stable[static_cast<std::size_t>(i)]});
+          {id, testing::Row(d.X, i), force_stable || d.stable[static_cast<std::size_t>(i)], ""});
     }
   };
   add(1, testing::CircleData(40, 1), false);
@@ -68,7 +68,7 @@ TEST(PrototypeStabilityModel, RuleChoosesPooledForScarceOrOneClassPrototypes) {
   EXPECT_TRUE(model.UsesPooled(99));  // never seen
   EXPECT_EQ(&model.ForPrototype(2), &model.pooled());
   EXPECT_NE(&model.ForPrototype(1), &model.pooled());
-  EXPECT_EQ(model.pooled().training_report().num_examples, 90);
+  EXPECT_EQ(model.pooled().klr().training_report().num_examples, 90);
   const auto infos = model.prototypes();
   ASSERT_EQ(infos.size(), 3u);
   EXPECT_EQ(infos[2].num_stable, 40);
@@ -140,6 +140,69 @@ TEST(PrototypeStabilityModel, WrongFeatureSizeIsAClearError) {
   samples[3].x = Eigen::VectorXd::Zero(5);
   GRASP_EXPECT_THROW_MESSAGE(PrototypeStabilityModel::Train(samples, FastSettings()),
                              std::invalid_argument, "samples[3].x has size 5, expected 2");
+}
+
+// Readings of a 3 x 4 two-pad layout on 12 objects: a blob of random strength at a random place;
+// stable iff the blob is strong. The pad summary sees the strength wherever the blob sits.
+std::vector<StabilitySample> ReadingSamples(const TactileLayout& layout) {
+  Rng rng(21);
+  std::vector<StabilitySample> samples;
+  for (int i = 0; i < 120; ++i) {
+    TactileReading r = TactileReading::Zero(layout);
+    const double strength = rng.Uniform();
+    const int row = static_cast<int>(rng.UniformInt(3)), col = static_cast<int>(rng.UniformInt(4));
+    for (int k = 0; k < 2; ++k) r.pads[static_cast<std::size_t>(k)](row, col) = strength;
+    r.proprioception << rng.Uniform();
+    samples.push_back({1, r.ToFeatureVector(), strength > 0.5, "object" + std::to_string(i % 12)});
+  }
+  return samples;
+}
+
+TEST(PrototypeStabilityModel, PadSummaryModelReadsRawReadingsAndRoundTrips) {
+  TactileLayout layout;
+  layout.rows = 3;
+  layout.cols = 4;
+  layout.num_proprioception = 1;
+  PrototypeStabilitySettings s = FastSettings();
+  s.klr.fit.width_rule = KernelWidthRule::kMedianDistance;
+  s.features = TactileFeatureMap(TactileFeatureSet::kPadSummary, layout);
+  const auto samples = ReadingSamples(layout);
+  const auto model = PrototypeStabilityModel::Train(samples, s);
+  EXPECT_EQ(model.feature_dim(), layout.feature_dim());
+  EXPECT_EQ(model.pooled().klr().feature_dim(), 2 * TactileFeatureMap::kPerPad + 1);
+  EXPECT_TRUE(model.pooled().klr().training_report().grouped_folds);
+  EXPECT_EQ(model.settings_json()["features"], "pad_summary");
+  // A strong and a weak blob.
+  TactileReading strong = TactileReading::Zero(layout), weak = strong;
+  strong.pads[0](1, 2) = strong.pads[1](1, 2) = 0.93;
+  weak.pads[0](1, 2) = weak.pads[1](1, 2) = 0.07;
+  EXPECT_GT(model.ForPrototype(1).ProbabilityStable(strong.ToFeatureVector()), 0.7);
+  EXPECT_LT(model.ForPrototype(1).ProbabilityStable(weak.ToFeatureVector()), 0.3);
+  const auto back = PrototypeStabilityModel::FromJson(model.ToJson(), "m.json");
+  EXPECT_EQ(back.ToJson().dump(), model.ToJson().dump());
+  for (const auto& sample : samples) {
+    ASSERT_EQ(back.ForPrototype(1).ProbabilityStable(sample.x),
+              model.ForPrototype(1).ProbabilityStable(sample.x));
+  }
+  GRASP_EXPECT_THROW_MESSAGE(model.ForPrototype(1).ProbabilityStable(Eigen::VectorXd::Zero(3)),
+                             std::invalid_argument, "expected 25");
+  auto wrong = Samples();  // 2 features, the map expects 25
+  GRASP_EXPECT_THROW_MESSAGE(PrototypeStabilityModel::Train(wrong, s), std::invalid_argument,
+                             "the feature map expects 25");
+}
+
+TEST(PrototypeStabilityModel, VersionOneFilesLoadAsRawTaxels) {
+  const auto model = PrototypeStabilityModel::Train(Samples(), FastSettings());
+  nlohmann::json j = model.ToJson();
+  j["version"] = 1;
+  j.erase("features");
+  const auto old = PrototypeStabilityModel::FromJson(j, "old.json");
+  EXPECT_EQ(old.features().set(), TactileFeatureSet::kRawTaxels);
+  const Eigen::Vector2d x(0.1, -0.2);
+  EXPECT_EQ(old.ForPrototype(1).ProbabilityStable(x), model.ForPrototype(1).ProbabilityStable(x));
+  j["version"] = 2;
+  GRASP_EXPECT_THROW_MESSAGE(PrototypeStabilityModel::FromJson(j, "new.json"), InputError,
+                             "new.json: field 'features': missing");
 }
 
 }  // namespace

@@ -11,8 +11,11 @@
 ///     f(x) = b + sum_j alpha_j k(s(x), z_j),   k(u, v) = exp(-|u - v|^2 / (2 sigma^2)),
 ///     p(stable | x) = 1 / (1 + exp(-f(x))),
 ///
-/// with sigma = kernel_width * sqrt(d_active) (d_active: the non-constant features), so that
-/// kernel_width is independent of the feature dimension.
+/// with sigma = kernel_width * scale. The scale follows KlrFitOptions::width_rule: sqrt(d_active)
+/// (d_active: the non-constant features), so that kernel_width is independent of the feature
+/// dimension; or the median heuristic, the median distance between the standardised training
+/// examples and the import points (self-pairs left out), so that kernel_width is a multiple of
+/// the data's typical distance.
 ///
 /// Training minimises the penalised mean negative log-likelihood over the n training examples
 ///
@@ -32,9 +35,12 @@
 /// Degenerate data. With a single class in the training data (including n = 1) the model is the
 /// constant p = (n_stable + 1) / (n + 2) (Laplace's rule of succession: never exactly 0 or 1).
 ///
-/// Hyper-parameters (kernel_width, lambda) are chosen by stratified k-fold cross-validation over a
-/// grid, minimising the held-out mean log loss (Train()). A trained classifier is immutable;
-/// ProbabilityStable is const, allocation-local and safe to call from many threads.
+/// Hyper-parameters (kernel_width, lambda) are chosen by k-fold cross-validation over a grid,
+/// minimising the held-out mean log loss (Train()). The folds are stratified by class, or, when
+/// every example names its group (the object it was grasped on), whole groups: then no fold
+/// scores an example whose object was also trained on, as on a novel test object. A trained
+/// classifier is immutable; ProbabilityStable is const, allocation-local and safe to call from many
+/// threads.
 
 #include <cstdint>
 #include <string>
@@ -53,13 +59,17 @@ struct KlrHyperParameters {
   double regularization = 1e-3;  ///< lambda of the L2 penalty (per example, see J); > 0
 };
 
+/// What kernel_width multiplies (see the file comment).
+enum class KernelWidthRule { kPerDimension, kMedianDistance };
+
 /// How one fit is done (hyper-parameters fixed).
 struct KlrFitOptions {
-  KlrHyperParameters hyper;     ///< the hyper-parameters of this fit
-  int max_import_points = 300;  ///< m >= 2; n <= m means exact KLR
-  int max_iterations = 50;      ///< Newton iterations at most
-  double tolerance = 1e-10;     ///< relative change of J at which Newton stops
-  std::uint64_t seed = 1;       ///< seeds the import-point subset (m < n) and the CV folds
+  KlrHyperParameters hyper;  ///< the hyper-parameters of this fit
+  KernelWidthRule width_rule = KernelWidthRule::kPerDimension;  ///< sigma = kernel_width * scale
+  int max_import_points = 300;                                  ///< m >= 2; n <= m means exact KLR
+  int max_iterations = 50;                                      ///< Newton iterations at most
+  double tolerance = 1e-10;  ///< relative change of J at which Newton stops
+  std::uint64_t seed = 1;    ///< seeds the import-point subset (m < n) and the CV folds
 };
 
 /// Training with cross-validated hyper-parameters.
@@ -80,12 +90,14 @@ struct KlrCrossValidationEntry {
 
 /// What happened in training (saved with the model for the record).
 struct KlrTrainingReport {
-  int num_examples = 0;       ///< n
-  int num_stable = 0;         ///< examples labelled stable
-  int num_import_points = 0;  ///< m (0 for a constant model)
-  int iterations = 0;         ///< Newton iterations of the final fit
-  bool converged = true;      ///< the convergence rule was met within max_iterations
-  int folds_used = 0;         ///< 0 when no cross-validation was run
+  int num_examples = 0;        ///< n
+  int num_stable = 0;          ///< examples labelled stable
+  int num_import_points = 0;   ///< m (0 for a constant model)
+  int iterations = 0;          ///< Newton iterations of the final fit
+  bool converged = true;       ///< the convergence rule was met within max_iterations
+  int folds_used = 0;          ///< 0 when no cross-validation was run
+  bool grouped_folds = false;  ///< the folds held out whole groups (objects)
+  double kernel_scale = 1.0;   ///< sigma / kernel_width (sqrt(d_active) or the median distance)
   std::vector<KlrCrossValidationEntry> cross_validation;  ///< in grid order (widths outer)
 };
 
@@ -99,9 +111,13 @@ class KlrClassifier final : public StabilityEstimator {
                            const KlrFitOptions& options);
 
   /// Chooses (kernel_width, lambda) on the grid by k-fold CV (held-out log loss, first minimum in
-  /// grid order wins ties), then fits on all data. Same errors as Fit, plus empty grids.
+  /// grid order wins ties), then fits on all data. `groups` (empty, or one id per example) makes
+  /// the folds hold out whole groups: k = min(folds, number of groups), the groups shuffled
+  /// (seeded) and dealt round-robin; with fewer than two groups the folds are stratified. Same
+  /// errors as Fit, plus empty grids and a `groups` of the wrong size.
   static KlrClassifier Train(const Eigen::MatrixXd& X, const std::vector<bool>& stable,
-                             const KlrTrainingSettings& settings);
+                             const KlrTrainingSettings& settings,
+                             const std::vector<int>& groups = {});
 
   /// p(stable | x) in [0, 1]. Throws std::invalid_argument if x.size() != feature_dim() or x has a
   /// non-finite entry.

@@ -9,14 +9,21 @@
 /// pooled classifier. A per-prototype classifier on a handful of grasps, or on one class only,
 /// would be a constant or an over-fitted guess; the pooled one has seen every shape.
 ///
+/// Inputs: every classifier sees phi(x), the settings' TactileFeatureMap of the raw reading x
+/// (tactile_features.h); ForPrototype returns a StabilityEstimator of the raw x, so the adapter
+/// and the predictors stay in the reading's space. Folds: when every sample names its group (the
+/// object), cross-validation holds out whole objects (KlrClassifier::Train).
+///
 /// Seeds: the classifier of prototype rho is trained with seed DeriveSeed(seed, "klr-prototype",
 /// rho), the pooled one with DeriveSeed(seed, "klr-pooled", 0) (the seed in settings.klr.fit is
 /// replaced), so results do not depend on the order of the samples' prototypes.
 ///
-/// File format (JSON, versioned): {"format": "grasp.prototype_stability_model", "version": 1,
-/// "feature_dim", "settings", "pooled": <classifier>, "prototypes": [{"id", "num_examples",
-/// "num_stable", "uses_pooled", "classifier": <classifier> | null}, ...]}. Doubles are written in
-/// shortest round-trip form, so probabilities after Load are bit-identical to those before Save.
+/// File format (JSON, versioned): {"format": "grasp.prototype_stability_model", "version": 2,
+/// "feature_dim" (of x), "features": <TactileFeatureMap>, "settings", "pooled": <classifier>,
+/// "prototypes": [{"id", "num_examples", "num_stable", "uses_pooled", "classifier": <classifier> |
+/// null}, ...]}. Doubles are written in shortest round-trip form, so probabilities after Load are
+/// bit-identical to those before Save. Version 1 files (before the feature maps) load as raw
+/// taxels.
 
 #include <cstdint>
 #include <filesystem>
@@ -30,6 +37,7 @@
 
 #include "grasp/stability/klr_classifier.h"
 #include "grasp/stability/stability_estimator.h"
+#include "grasp/tactile/tactile_features.h"
 
 namespace grasp {
 
@@ -39,14 +47,36 @@ struct StabilitySample {
   int prototype_id = 0;
   Eigen::VectorXd x;
   bool stable = false;
+  std::string group;  ///< the object grasped; empty when unknown (then the folds are stratified)
+};
+
+/// A KLR classifier of phi(x): p(stable | x) = klr(phi(x)). Immutable and thread-safe.
+class FeatureClassifier final : public StabilityEstimator {
+ public:
+  FeatureClassifier(TactileFeatureMap features, KlrClassifier klr)
+      : features_(std::move(features)), klr_(std::move(klr)) {}
+  /// Throws std::invalid_argument if x has the wrong size or a non-finite entry.
+  double ProbabilityStable(const Eigen::VectorXd& x) const override {
+    return klr_.ProbabilityStable(features_(x));
+  }
+  int feature_dim() const override {
+    return features_.input_dim() >= 0 ? features_.input_dim() : klr_.feature_dim();
+  }
+  const TactileFeatureMap& features() const { return features_; }
+  const KlrClassifier& klr() const { return klr_; }
+
+ private:
+  TactileFeatureMap features_;
+  KlrClassifier klr_;
 };
 
 /// Settings of PrototypeStabilityModel::Train.
 struct PrototypeStabilitySettings {
-  KlrTrainingSettings klr;  ///< grid, folds, import points, Newton options of every classifier
-  int min_examples = 30;    ///< a prototype needs at least this many examples for its own model
-  int min_per_class = 5;    ///< ... and at least this many of each class
-  std::uint64_t seed = 1;   ///< base seed (CV folds, import points)
+  KlrTrainingSettings klr;     ///< grid, folds, import points, Newton options of every classifier
+  TactileFeatureMap features;  ///< phi, the classifiers' inputs (default: x itself)
+  int min_examples = 30;       ///< a prototype needs at least this many examples for its own model
+  int min_per_class = 5;       ///< ... and at least this many of each class
+  std::uint64_t seed = 1;      ///< base seed (CV folds, import points)
 };
 
 /// What the model knows about one prototype seen in training.
@@ -61,7 +91,7 @@ struct PrototypeStabilityInfo {
 class PrototypeStabilityModel {
  public:
   /// File format version written by Save and accepted by Load.
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;  ///< 2: the feature map
 
   /// Trains the pooled classifier and one per prototype that passes the rule. Throws
   /// std::invalid_argument on no samples, feature vectors of differing sizes (naming the sample
@@ -72,10 +102,11 @@ class PrototypeStabilityModel {
   /// The classifier to use for prototype `id`: its own, or the pooled one (see the rule above).
   const StabilityEstimator& ForPrototype(int id) const;
   /// The same, as the concrete type.
-  const KlrClassifier& ClassifierFor(int id) const;
+  const FeatureClassifier& ClassifierFor(int id) const;
   /// True when ForPrototype(id) is the pooled classifier.
   bool UsesPooled(int id) const;
-  const KlrClassifier& pooled() const { return pooled_; }
+  const FeatureClassifier& pooled() const { return pooled_; }
+  const TactileFeatureMap& features() const { return pooled_.features(); }
   /// The prototypes seen in training, by increasing id.
   std::vector<PrototypeStabilityInfo> prototypes() const;
   int feature_dim() const { return pooled_.feature_dim(); }
@@ -97,11 +128,11 @@ class PrototypeStabilityModel {
  private:
   struct Entry {
     PrototypeStabilityInfo info;
-    std::optional<KlrClassifier> classifier;  // empty when the pooled one is used
+    std::optional<FeatureClassifier> classifier;  // empty when the pooled one is used
   };
-  explicit PrototypeStabilityModel(KlrClassifier pooled) : pooled_(std::move(pooled)) {}
+  explicit PrototypeStabilityModel(FeatureClassifier pooled) : pooled_(std::move(pooled)) {}
 
-  KlrClassifier pooled_;
+  FeatureClassifier pooled_;
   std::map<int, Entry> entries_;
   nlohmann::json settings_json_;
 };
