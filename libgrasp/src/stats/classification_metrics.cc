@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -39,20 +40,20 @@ void CheckBins(int num_bins, const char* where) {
 std::vector<ReliabilityBin> Table(const std::vector<double>& p, const std::vector<bool>& stable,
                                   int num_bins) {
   std::vector<ReliabilityBin> bins(static_cast<std::size_t>(num_bins));
-  std::vector<double> sum_p(bins.size(), 0.0), sum_y(bins.size(), 0.0);
+  std::vector<double> sum_p(bins.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int b = std::min(num_bins - 1, static_cast<int>(std::floor(p[i] * num_bins)));
     const auto k = static_cast<std::size_t>(b);
     ++bins[k].count;
     sum_p[k] += p[i];
-    sum_y[k] += stable[i] ? 1.0 : 0.0;
+    bins[k].num_stable += stable[i] ? 1 : 0;
   }
   for (std::size_t k = 0; k < bins.size(); ++k) {
     bins[k].lower = static_cast<double>(k) / num_bins;
     bins[k].upper = static_cast<double>(k + 1) / num_bins;
     if (bins[k].count > 0) {
       bins[k].mean_predicted = sum_p[k] / bins[k].count;
-      bins[k].observed_rate = sum_y[k] / bins[k].count;
+      bins[k].observed_rate = static_cast<double>(bins[k].num_stable) / bins[k].count;
     }
   }
   return bins;
@@ -139,6 +140,28 @@ double ExpectedCalibrationError(const std::vector<double>& p, const std::vector<
   return Ece(Table(p, stable, num_bins), p.size());
 }
 
+int CountClustered(const std::vector<double>& p, int decimals, int min_shared) {
+  if (decimals < 0 || decimals > 17) {
+    throw std::invalid_argument("CountClustered: decimals = " + std::to_string(decimals) +
+                                " is not in [0, 17]");
+  }
+  if (min_shared < 1) {
+    throw std::invalid_argument("CountClustered: min_shared = " + std::to_string(min_shared) +
+                                " must be >= 1");
+  }
+  // The printed form is correctly rounded (half to even on the exact binary value), as Python's
+  // round(p, decimals) is; p * 10^decimals would round twice.
+  std::map<std::string, int> shared;
+  char text[64];
+  for (double value : p) {
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    ++shared[text];
+  }
+  int clustered = 0;
+  for (const auto& [value, count] : shared) clustered += count >= min_shared ? count : 0;
+  return clustered;
+}
+
 ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<bool>& stable,
                                 int num_bins) {
   Check(p, stable, "Summarize");
@@ -152,6 +175,7 @@ ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<
   s.log_loss = LogLoss(p, stable);
   s.reliability = Table(p, stable, num_bins);
   s.expected_calibration_error = Ece(s.reliability, p.size());
+  s.num_clustered = CountClustered(p);
   return s;
 }
 
@@ -182,11 +206,13 @@ void to_json(nlohmann::json& j, const ClassificationSummary& s) {
                      {"brier_score", s.brier_score},
                      {"log_loss", s.log_loss},
                      {"expected_calibration_error", s.expected_calibration_error}};
+  if (s.num_clustered) j["num_clustered"] = *s.num_clustered;
   nlohmann::json bins = nlohmann::json::array();
   for (const auto& b : s.reliability) {
     bins.push_back({{"lower", b.lower},
                     {"upper", b.upper},
                     {"count", b.count},
+                    {"num_stable", b.num_stable},
                     {"mean_predicted", b.mean_predicted},
                     {"observed_rate", b.observed_rate}});
   }
@@ -206,6 +232,9 @@ ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string
   s.brier_score = Number(j, "brier_score", where);
   s.log_loss = Number(j, "log_loss", where);
   s.expected_calibration_error = Number(j, "expected_calibration_error", where);
+  if (j.contains("num_clustered")) {
+    s.num_clustered = static_cast<int>(Integer(j, "num_clustered", where));
+  }
   const nlohmann::json& bins = internal::Field(j, "reliability", where);
   if (!bins.is_array()) FieldError(where, "reliability", "expected an array of bins");
   int total = 0;
@@ -217,6 +246,14 @@ ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string
     b.count = static_cast<int>(Integer(bins[k], "count", w));
     b.mean_predicted = Number(bins[k], "mean_predicted", w);
     b.observed_rate = Number(bins[k], "observed_rate", w);
+    b.num_stable = bins[k].contains("num_stable")
+                       ? static_cast<int>(Integer(bins[k], "num_stable", w))
+                       : static_cast<int>(std::lround(b.observed_rate * b.count));
+    if (b.num_stable < 0 || b.num_stable > b.count) {
+      FieldError(
+          w, "num_stable",
+          std::to_string(b.num_stable) + " is not in [0, count = " + std::to_string(b.count) + "]");
+    }
     total += b.count;
     s.reliability.push_back(b);
   }

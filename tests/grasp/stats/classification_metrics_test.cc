@@ -50,6 +50,42 @@ TEST(ClassificationMetrics, ReliabilityTableAndEce) {
   EXPECT_NEAR(ExpectedCalibrationError({0.5, 1.0, 0.0}, {true, true, false}, 2), 1.0 / 6, kExact);
 }
 
+TEST(ClassificationMetrics, TenBinEceCountsEachBinsStableGrasps) {
+  // Ten bins: 0.1 -> [0.1, 0.2), 0.35 -> [0.3, 0.4), 0.4 -> [0.4, 0.5), 0.8 -> [0.8, 0.9), each
+  // alone, so ECE = (0.1 + 0.65 + 0.4 + 0.2) / 4.
+  EXPECT_NEAR(ExpectedCalibrationError(kP, kY), 1.35 / 4, kExact);
+  const auto table = ReliabilityTable(kP, kY);
+  ASSERT_EQ(table.size(), 10u);
+  EXPECT_EQ(table[3].count, 1);
+  EXPECT_EQ(table[3].num_stable, 1);  // 0.35 was stable
+  EXPECT_EQ(table[4].num_stable, 0);  // 0.4 was not
+  // p = 1 falls in the last bin [0.9, 1.0] with 0.95: mean 0.975, observed 1/2.
+  const auto last = ReliabilityTable({1.0, 0.95, 0.05}, {true, false, false});
+  EXPECT_EQ(last[9].count, 2);
+  EXPECT_EQ(last[9].num_stable, 1);
+  EXPECT_NEAR(last[9].mean_predicted, 0.975, kExact);
+  EXPECT_NEAR(ExpectedCalibrationError({1.0, 0.95, 0.05}, {true, false, false}),
+              (2 * 0.475 + 0.05) / 3, kExact);
+}
+
+TEST(ClassificationMetrics, CountClusteredCountsValuesSharedByThreeOrMore) {
+  EXPECT_EQ(CountClustered({0.5, 0.5, 0.5}), 3);
+  EXPECT_EQ(CountClustered({0.5, 0.5, 0.7}), 0);  // two equal values are no cluster
+  EXPECT_EQ(CountClustered({}), 0);
+  // 0.1234, 0.1231 and 0.1229 all round to 0.123; 0.1236 rounds to 0.124.
+  EXPECT_EQ(CountClustered({0.1234, 0.1231, 0.1229, 0.1236}), 3);
+  // Four of one value and two of another: 4.
+  EXPECT_EQ(CountClustered({0.2, 0.2, 0.2, 0.2, 0.9, 0.9}), 4);
+  // 0.0625 is exact in binary and rounds half to even, to 0.062 (as Python's round does).
+  EXPECT_EQ(CountClustered({0.0625, 0.0624, 0.0616}), 3);
+  EXPECT_EQ(CountClustered({0.0625, 0.063, 0.0631}), 0);
+  // Other rules: exact to 1 decimal, pairs.
+  EXPECT_EQ(CountClustered({0.31, 0.29, 0.7}, 1, 2), 2);
+  GRASP_EXPECT_THROW_MESSAGE(CountClustered({0.5}, -1), std::invalid_argument, "decimals = -1");
+  GRASP_EXPECT_THROW_MESSAGE(CountClustered({0.5}, 3, 0), std::invalid_argument, "min_shared = 0");
+  EXPECT_EQ(Summarize({0.5, 0.5, 0.5, 0.2}, {true, false, true, true}).num_clustered, 3);
+}
+
 TEST(ClassificationMetrics, SummaryPrintsAndSerialises) {
   const ClassificationSummary s = Summarize(kP, kY, 4);
   EXPECT_EQ(s.num_examples, 4);
@@ -71,6 +107,19 @@ TEST(ClassificationMetrics, SummaryReadsBackFromJson) {
   EXPECT_EQ(back.ToString("t"), s.ToString("t"));
   EXPECT_EQ(nlohmann::json(back), nlohmann::json(s));
   EXPECT_FALSE(SummaryFromJson(nlohmann::json(Summarize({0.3}, {true})), "t").roc_auc.has_value());
+  EXPECT_EQ(back.num_clustered, 0);
+  EXPECT_EQ(back.reliability[1].num_stable, 1);  // 0.35 (stable) and 0.4 in [0.25, 0.5)
+  // A report written before num_clustered and num_stable: nullopt, and the rate times the count.
+  nlohmann::json older = s;
+  older.erase("num_clustered");
+  for (auto& bin : older["reliability"]) bin.erase("num_stable");
+  const ClassificationSummary old_back = SummaryFromJson(older, "old");
+  EXPECT_FALSE(old_back.num_clustered.has_value());
+  EXPECT_EQ(old_back.reliability[1].num_stable, 1);
+  nlohmann::json too_many = s;
+  too_many["reliability"][1]["num_stable"] = 3;
+  GRASP_EXPECT_THROW_MESSAGE(SummaryFromJson(too_many, "r"), InputError,
+                             "r: reliability[1]: field 'num_stable': 3 is not in [0, count = 2]");
 
   nlohmann::json missing = s;
   missing.erase("brier_score");

@@ -15,6 +15,9 @@
 /// - Reliability table: B equal-width bins over [0, 1]; bin b holds [b/B, (b+1)/B) (the last bin
 ///   also holds p = 1); per bin the count, mean predicted probability and observed stable rate.
 /// - Expected calibration error (ECE): sum over bins of (count / n) |mean predicted - observed|.
+/// - Clustered estimates: how many of the p share their value, rounded to `decimals` decimals,
+///   with at least `min_shared` - 1 others (default: 3 decimals, 3 or more equal values). Many
+///   clustered estimates mean the classifier answers the same far from its data (its bias).
 
 #include <optional>
 #include <string>
@@ -43,6 +46,7 @@ struct ReliabilityBin {
   double lower = 0.0;           ///< inclusive lower edge of the bin
   double upper = 0.0;           ///< upper edge (exclusive, inclusive for the last bin)
   int count = 0;                ///< number of predictions in the bin
+  int num_stable = 0;           ///< how many of them were stable
   double mean_predicted = 0.0;  ///< mean p of those predictions (0 when count == 0)
   double observed_rate = 0.0;   ///< fraction of them that were stable (0 when count == 0)
 };
@@ -55,6 +59,12 @@ std::vector<ReliabilityBin> ReliabilityTable(const std::vector<double>& p,
 double ExpectedCalibrationError(const std::vector<double>& p, const std::vector<bool>& stable,
                                 int num_bins = 10);
 
+/// The number of estimates in `p` whose value rounded to `decimals` >= 0 decimals (correctly
+/// rounded, as printf's "%.*f") is shared by at least `min_shared` >= 1 estimates; 0 for an
+/// empty `p`. With the defaults, three equal values count 3 and two count 0.
+/// Throws std::invalid_argument for a bad `decimals` (> 17) or `min_shared`.
+int CountClustered(const std::vector<double>& p, int decimals = 3, int min_shared = 3);
+
 /// All of the above for one set of predictions.
 struct ClassificationSummary {
   int num_examples = 0;           ///< n
@@ -65,6 +75,8 @@ struct ClassificationSummary {
   double log_loss = 0.0;
   double expected_calibration_error = 0.0;
   std::vector<ReliabilityBin> reliability;
+  /// CountClustered with its defaults; nullopt when read from a report written before it existed.
+  std::optional<int> num_clustered;
 
   /// A human-readable multi-line block: headline figures, then the reliability table. `title`
   /// heads the block (e.g. "prototype 3").
@@ -75,13 +87,16 @@ struct ClassificationSummary {
 ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<bool>& stable,
                                 int num_bins = 10);
 
-/// JSON form of a summary (roc_auc is null when undefined).
+/// JSON form of a summary (roc_auc is null when undefined; num_clustered and each bin's num_stable
+/// are written when known).
 void to_json(nlohmann::json& j, const ClassificationSummary& summary);
 
 /// The inverse of to_json: a summary read back from its JSON form (e.g. a block of
 /// training_report.json). `where` names the source in messages ("report.json: classifier").
 /// Throws InputError "<where>: field '<key>': <problem>" for a missing or mistyped field, a
-/// non-finite number or a reliability table whose counts do not add up to num_examples.
+/// non-finite number or a reliability table whose counts do not add up to num_examples. A report
+/// written before num_clustered and the bins' num_stable existed reads with num_clustered
+/// nullopt and num_stable = round(observed_rate * count).
 ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string& where);
 
 }  // namespace grasp::stats
