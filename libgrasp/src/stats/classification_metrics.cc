@@ -42,7 +42,11 @@ std::vector<ReliabilityBin> Table(const std::vector<double>& p, const std::vecto
   std::vector<ReliabilityBin> bins(static_cast<std::size_t>(num_bins));
   std::vector<double> sum_p(bins.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const int b = std::min(num_bins - 1, static_cast<int>(std::floor(p[i] * num_bins)));
+    // Bin b holds b / B <= p < (b + 1) / B with the edges as doubles: p * B may round across an
+    // edge, so the bin is checked against the edges themselves.
+    int b = std::min(num_bins - 1, static_cast<int>(std::floor(p[i] * num_bins)));
+    if (b > 0 && p[i] < static_cast<double>(b) / num_bins) --b;
+    if (b + 1 < num_bins && p[i] >= static_cast<double>(b + 1) / num_bins) ++b;
     const auto k = static_cast<std::size_t>(b);
     ++bins[k].count;
     sum_p[k] += p[i];

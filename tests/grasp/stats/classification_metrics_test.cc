@@ -66,6 +66,10 @@ TEST(ClassificationMetrics, TenBinEceCountsEachBinsStableGrasps) {
   EXPECT_NEAR(last[9].mean_predicted, 0.975, kExact);
   EXPECT_NEAR(ExpectedCalibrationError({1.0, 0.95, 0.05}, {true, false, false}),
               (2 * 0.475 + 0.05) / 3, kExact);
+  // The largest double below 0.9 belongs in [0.8, 0.9) although 10 times it rounds to 9.
+  const double below = std::nextafter(0.9, 0.0);
+  EXPECT_EQ(ReliabilityTable({below}, {true})[8].count, 1);
+  EXPECT_EQ(ReliabilityTable({0.9}, {true})[9].count, 1);
 }
 
 TEST(ClassificationMetrics, CountClusteredCountsValuesSharedByThreeOrMore) {
