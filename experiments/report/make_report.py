@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the reproduction report: report.html with Table 1 beside the paper's numbers, the grasp
 success per object class and per object, and the PNG figures (Fig. 4 iterations, Fig. 5 initial vs
-final estimate, Fig. 6 a/b1/b2, calibration).
+final estimate, Fig. 6 a/b1/b2, calibration, and the reliability diagram of the estimate on novel
+objects: the test objects' touching initial grasps beside the held-out training objects').
 
     make_report.py --summary summary.json --trials trials.jsonl --out-dir report/ [--snapshots DIR]
 
@@ -214,6 +215,95 @@ def figure_calibration(summary, path, plt):
     fit_title(fig, ax, "Calibration of the stability estimate")
     save(fig, path)
     plt.close(fig)
+
+
+# The reliability diagrams of reliability.png and the rows of the table beside it: the summary's
+# calibration blocks (docs/experiment.md), by where they sit in summary["calibration"].
+NOVEL_SETS = (("test objects, touching initial grasps", ("initial_touching",)),
+              ("test objects, all initial grasps", ("initial_all",)),
+              ("held-out training objects, touching samples", ("held_out_training", "touching")),
+              ("held-out training objects, all samples", ("held_out_training", "all")))
+
+
+def calibration_block(summary, path):
+    """The calibration block at `path` under summary["calibration"], or None when the summary has
+    none there (written before it existed, or no training report beside the trials)."""
+    block = summary["calibration"]
+    for key in path:
+        if not isinstance(block, dict) or key not in block:
+            return None
+        block = block[key]
+    return block if isinstance(block, dict) and "n" in block else None
+
+
+def draw_reliability(ax, block, title, fig):
+    """One reliability diagram: each non-empty bin's mean estimate against its observed stable
+    rate with the Wilson interval, the diagonal, and each bin's count in a strip below rate 0
+    (the legend has its own strip above rate 1, so neither hides a point)."""
+    ax.plot([0, 1], [0, 1], "--", color="#999999", label="perfect calibration")
+    ax.axhline(1.0, color="#cccccc", linewidth=0.8)
+    bins = [b for b in (block or {}).get("reliability", []) if b.get("count")]
+    if bins:
+        xs = [b["mean_p"] for b in bins]
+        ys = [b["rate"] for b in bins]
+        yerr = [[max(0.0, y - b["wilson"][0]) for y, b in zip(ys, bins)],
+                [max(0.0, b["wilson"][1] - y) for y, b in zip(ys, bins)]]
+        ax.errorbar(xs, ys, yerr=yerr, fmt="o-", capsize=3, color="#4477aa",
+                    label="observed (95% Wilson)")
+        for b in bins:
+            ax.text((b["lower"] + b["upper"]) / 2, -0.06, str(b["count"]), ha="center",
+                    va="center", fontsize=7, color="#555555")
+    else:
+        ax.text(0.5, 0.5, "no estimates" if block else "not in this summary", ha="center",
+                va="center", transform=ax.transAxes, color="#aa3333")
+    ax.axhline(0.0, color="#cccccc", linewidth=0.8)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(-0.12, 1.24)  # a strip below 0 for the counts, one above 1 for the legend
+    ax.set_yticks([0, 0.2, 0.4, 0.6, 0.8, 1.0])
+    ax.set_xlabel("estimated p(stable) (bin counts below rate 0)")
+    ax.set_ylabel("observed stable rate")
+    ax.legend(loc="upper center", ncol=2, fontsize=8)
+    n = "" if not block else f" (n = {block['n']})"
+    fit_title(fig, ax, title + n)
+
+
+def figure_reliability(summary, path, plt):
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4.5))
+    for ax, (title, where) in zip(axes, (NOVEL_SETS[0], NOVEL_SETS[2])):
+        draw_reliability(ax, calibration_block(summary, where), title[0].upper() + title[1:], fig)
+    save(fig, path)
+    plt.close(fig)
+
+
+def novel_calibration_html(summary):
+    def number(block, key, digits=3):
+        value = None if block is None else block.get(key)
+        return "n/a" if value is None else f"{value:.{digits}f}"
+
+    rows = []
+    for title, where in NOVEL_SETS:
+        block = calibration_block(summary, where)
+        if block is None:
+            rows.append(f"<tr><td>{html.escape(title)}</td><td colspan=5>&ndash;</td></tr>")
+            continue
+        clustered = (f"{block['num_clustered']} ({pct(block['clustered_share'])})"
+                     if block.get("clustered_share") is not None else "0")
+        rows.append(f"<tr><td>{html.escape(title)}</td><td>{block['n']}</td>"
+                    f"<td>{number(block, 'roc_auc')}</td>"
+                    f"<td>{number(block, 'expected_calibration_error')}</td>"
+                    f"<td>{number(block, 'brier_score')}</td><td>{clustered}</td></tr>")
+    held = summary["calibration"].get("held_out_training")
+    note = ""
+    if isinstance(held, dict) and "absent" in held:
+        note = f"<p>No held-out training figures: {html.escape(str(held['absent']))}.</p>"
+    return ("<p>The initial estimate p(stable | x<sub>0</sub>) against the outcome without "
+            "corrections (test objects) and the held-out classifier on the experience samples "
+            "of the training objects it was not trained on; touching: some pad has a taxel "
+            "above 0. Clustered: estimates whose value to 3 decimals is shared by 3 or more "
+            "(the classifier answering alike far from its data). ECE over 10 equal-width bins; "
+            "the diagrams are reliability.png.</p>"
+            "<table><tr><th></th><th>n</th><th>ROC AUC</th><th>ECE</th><th>Brier</th>"
+            "<th>clustered</th></tr>" + "".join(rows) + "</table>" + note)
 
 
 def cell_counts(row):
@@ -449,6 +539,8 @@ two-sided; a grasp is predicted stable when p &gt; {summary['predicted_stable_th
 {adaption_html(summary)}
 <h2>Calibration of predicted-stable grasps</h2>
 {calibration_html(summary)}
+<h2>Calibration on novel objects</h2>
+{novel_calibration_html(summary)}
 <h2>Baselines (same paired design)</h2>
 {baselines_html(summary)}
 <h2>Grasp success per object class</h2>
@@ -486,7 +578,8 @@ def main(argv):
             return 3
         os.makedirs(args.out_dir, exist_ok=True)
         figures = {"fig4_iterations.png": figure_iterations, "fig5_estimates.png": figure_estimates,
-                   "fig6_a_b1_b2.png": figure_steps, "calibration.png": figure_calibration}
+                   "fig6_a_b1_b2.png": figure_steps, "calibration.png": figure_calibration,
+                   "reliability.png": figure_reliability}
         for name, draw in figures.items():
             draw(summary, os.path.join(args.out_dir, name), plt)
         path = os.path.join(args.out_dir, "report.html")

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "calibration_summary.h"
 #include "class_summary.h"
 #include "commands.h"
 #include "grasp/common/atomic_file.h"
@@ -88,6 +89,7 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
       ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold);
   nlohmann::json summary = ComputeSummary(records);
   AddClassSummary(records, ctx.out_dir, LoadObjectClasses(ctx.run.assets_dir / "objects"), summary);
+  AddHeldOutCalibration(ctx.out_dir, summary);
   summary["objects_source"] = ctx.library->SourceDescription();
   summary["stand_ins"] = ctx.library->using_stand_ins();
   summary["config"] = {{"source", ctx.config.source},
@@ -102,6 +104,7 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
   const fs::path summary_path = ctx.out_dir / "summary.json";
   WriteFileAtomically(summary_path, summary.dump(2) + "\n");
   std::fprintf(stderr, "grasp: wrote %s\n", summary_path.string().c_str());
+  std::fprintf(stderr, "grasp: %s", FormatCalibrationLine(summary).c_str());
   const fs::path script =
       FindAssetsDir().parent_path() / "experiments" / "report" / "make_report.py";
   const auto python = FindPython();

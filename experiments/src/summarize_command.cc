@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration_summary.h"
 #include "class_summary.h"
 #include "commands.h"
 #include "grasp/common/atomic_file.h"
@@ -53,8 +54,10 @@ void RegisterSummarizeCommand(CLI::App& app) {
         ParsePairedTrialRecords(ReadTrialLines(*input), stable_threshold);
     nlohmann::json summary = ComputeSummary(records, *confidence);
     AddClassSummary(records, run_dir, LoadObjectClasses(FindAssetsDir() / "objects"), summary);
+    AddHeldOutCalibration(run_dir, summary);
     WriteFileAtomically(*output, summary.dump(2) + "\n");
     std::cout << FormatClassTable(summary);
+    std::cout << FormatCalibrationLine(summary);
     std::cerr << "grasp summarize: " << summary["num_counted"] << " counted trials ("
               << summary["excluded"]["count"] << " excluded) into " << *output << "\n";
   });

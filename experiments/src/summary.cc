@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 
+#include "calibration_summary.h"
 #include "grasp/common/error.h"
 #include "grasp/stats/binomial.h"
 #include "grasp/stats/mcnemar.h"
@@ -331,6 +332,7 @@ nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, dou
   summary["mcnemar_predicted_unstable"] = McNemarWithWithout(trials, true);
   summary["adaption"] = AdaptionJson(trials, confidence);
   summary["calibration"] = CalibrationJson(trials, confidence);
+  summary["calibration"].update(InitialCalibrationJson(records, confidence));
   summary["contacts"] = ContactsJson(trials);
   json baselines = json::object();
   if (any_baselines) {

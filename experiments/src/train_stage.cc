@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "calibration_summary.h"
 #include "grasp/adaption/prediction_metrics.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
@@ -20,6 +21,7 @@ namespace {
 struct Experience {
   std::vector<StabilitySample> samples;
   std::vector<std::string> sample_objects;  // object of each sample (for the held-out split)
+  std::vector<bool> sample_touching;        // a taxel > 0 on some pad of the sample's reading
   std::vector<Transition> transitions;
   std::vector<std::string> transition_objects;
 };
@@ -30,6 +32,7 @@ void AddSample(Experience& e, const nlohmann::json& line, const char* x, const c
                        line.at(x).get<TactileReading>().ToFeatureVector(),
                        line.at(label) == "stable"});
   e.sample_objects.push_back(line.at("object").get<std::string>());
+  e.sample_touching.push_back(line.at(x).get<TactileReading>().AnyPadInContact(0.0));
 }
 
 Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
@@ -61,6 +64,15 @@ PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx) {
   return s;
 }
 
+// Whether each of the `test` samples (pointers into e.samples) touches with some pad.
+std::vector<bool> TouchingOf(const Experience& e, const std::vector<const StabilitySample*>& test) {
+  std::vector<bool> touching;
+  for (const StabilitySample* s : test) {
+    touching.push_back(e.sample_touching[static_cast<std::size_t>(s - e.samples.data())]);
+  }
+  return touching;
+}
+
 // Trains on the objects not held out and reports metrics on the held-out ones.
 nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e) {
   const std::set<std::string> held = ctx.HeldOutObjects();
@@ -87,6 +99,7 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
   std::fprintf(stderr, "%s\n",
                overall.ToString("held-out classifier (objects not trained on)").c_str());
   report["classifier"] = overall;
+  report["calibration"] = CalibrationSetsJson(p, y, TouchingOf(e, test));
   for (const auto& [id, py] : per_prototype) {
     report["per_prototype"][std::to_string(id)] = stats::Summarize(py.first, py.second);
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration_summary.h"
 #include "class_summary.h"
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
@@ -57,9 +58,15 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   const auto trials = dir.path() / "trials.jsonl";
   const auto summary = dir.path() / "summary.json";
   WriteCanonicalFile(trials, by_key);
-  // The per-class blocks, with one held-out training object of one planned, stable grasp.
-  WriteFileAtomically(dir.path() / "training_report.json",
-                      nlohmann::json({{"held_out_objects", {"proc_box_0004"}}}).dump());
+  // The per-class blocks, with one held-out training object of one planned, stable grasp, and
+  // the held-out classifier's calibration on four samples, three touching.
+  WriteFileAtomically(
+      dir.path() / "training_report.json",
+      nlohmann::json(
+          {{"held_out_objects", {"proc_box_0004"}},
+           {"calibration", CalibrationSetsJson({0.1, 0.8, 0.8, 0.8}, {false, true, true, false},
+                                               {false, true, true, true})}})
+          .dump());
   WriteCanonicalFile(dir.path() / "experience.jsonl", {{"proc_box_0004#000",
                                                         {{"key", "proc_box_0004#000"},
                                                          {"object", "proc_box_0004"},
@@ -69,6 +76,7 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   AddClassSummary(
       grasp::testing::HandMadeTrialRecords(), dir.path(),
       [](const std::string& id) { return id == "C" ? "flat_tool" : "box"; }, computed);
+  AddHeldOutCalibration(dir.path(), computed);
   WriteFileAtomically(summary, computed.dump(2));
   const auto out = dir.path() / "report";
   // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it (beside trials).
@@ -84,8 +92,8 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
     break;
   }
   if (!python) GTEST_SKIP() << "no python3 with matplotlib found (set GRASP_PYTHON)";
-  for (const char* figure :
-       {"fig4_iterations.png", "fig5_estimates.png", "fig6_a_b1_b2.png", "calibration.png"}) {
+  for (const char* figure : {"fig4_iterations.png", "fig5_estimates.png", "fig6_a_b1_b2.png",
+                             "calibration.png", "reliability.png"}) {
     EXPECT_EQ(ReadBytes(out / figure).substr(1, 3), "PNG") << figure;
   }
   const std::string html = ReadBytes(out / "report.html");
@@ -107,6 +115,11 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
                       "</td><td>&ndash;</td></tr>"),
             std::string::npos);
   EXPECT_NE(html.find("<td>proc_box_0004</td><td>box</td><td>held-out training</td><td>1</td>"),
+            std::string::npos);
+  // Calibration on novel objects: the held-out touching samples 0.8 x 3, two stable.
+  EXPECT_NE(html.find("<h2>Calibration on novel objects</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>held-out training objects, touching samples</td><td>3</td>"
+                      "<td>0.500</td><td>0.133</td><td>0.240</td><td>3 (100.0%)</td></tr>"),
             std::string::npos);
 
   std::ofstream(summary) << "{\"schema\": \"something-else\"}";
