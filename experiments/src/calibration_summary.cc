@@ -111,10 +111,16 @@ json CalibrationSetsJson(const std::vector<double>& p, const std::vector<bool>& 
 }
 
 json InitialCalibrationJson(const std::vector<PairedTrialRecord>& records, double confidence) {
+  // In key order, so that the sums (and their last bits) do not depend on the lines' order.
+  std::vector<const PairedTrialRecord*> ok;
+  for (const PairedTrialRecord& trial : records) {
+    if (trial.status == "ok") ok.push_back(&trial);
+  }
+  std::sort(ok.begin(), ok.end(), [](const auto* a, const auto* b) { return a->key < b->key; });
   std::vector<double> p;
   std::vector<bool> stable, touching;
-  for (const PairedTrialRecord& trial : records) {
-    if (trial.status != "ok") continue;
+  for (const PairedTrialRecord* record : ok) {
+    const PairedTrialRecord& trial = *record;
     p.push_back(trial.initial.p);
     stable.push_back(trial.without == BranchOutcome::kStable);
     const auto& sums = trial.initial.pad_sums;

@@ -60,8 +60,8 @@ TEST(CalibrationSummary, TouchingAndAllInitialGrasps) {
   const json& touching = calibration.at("initial_touching");
   EXPECT_EQ(touching["n"], 5);
   EXPECT_EQ(touching["num_stable"], 2);  // A#0, B#0
-  // Stable {0.2, 0.6} against unstable {0.2, 0.2, 0.95}: pairs won 0.5 + 0 + 0 + 1 + 1 + 0.
-  EXPECT_NEAR(touching["roc_auc"].get<double>(), 2.5 / 6, kSumTolerance);
+  // Stable {0.2, 0.6} against unstable {0.2, 0.2, 0.95}: pairs won 0.5 + 0.5 + 0 + 1 + 1 + 0.
+  EXPECT_NEAR(touching["roc_auc"].get<double>(), 3.0 / 6, kSumTolerance);
   // Bins: [0.2, 0.3) 3 at mean 0.2, rate 1/3; [0.6, 0.7) 0.6 stable; [0.9, 1.0] 0.95 not.
   EXPECT_NEAR(touching["expected_calibration_error"].get<double>(),
               (3 * (1.0 / 3 - 0.2) + 0.4 + 0.95) / 5, kSumTolerance);
@@ -128,7 +128,7 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
   EXPECT_EQ(summary["calibration"]["held_out_training"], sets);
   EXPECT_EQ(sets["touching"]["n"], 3);
   EXPECT_EQ(FormatCalibrationLine(summary),
-            "calibration, touching initial grasps: n 5, AUC 0.417, ECE 0.350, clustered 60.0%; "
+            "calibration, touching initial grasps: n 5, AUC 0.500, ECE 0.350, clustered 60.0%; "
             "held-out training: n 3, AUC 0.500, ECE 0.133, clustered 100.0%\n");
 
   json broken = sets;
