@@ -2,9 +2,11 @@
 // classifiers and predictors with their held-out evaluation (pipeline.h).
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "calibration_summary.h"
 #include "grasp/adaption/prediction_metrics.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
@@ -72,25 +74,31 @@ bool Touches(const Eigen::VectorXd& x, const TactileLayout& layout) {
   return x.head(layout.num_pads * layout.taxels_per_pad()).maxCoeff() > 0.0;
 }
 
-// The estimates of the held-out samples by `model`, all and touching only.
-nlohmann::json HeldOutFigures(const PrototypeStabilityModel& model,
-                              const std::vector<const StabilitySample*>& test,
-                              const TactileLayout& layout) {
-  std::vector<double> p, p_touch;
-  std::vector<bool> y, y_touch;
-  for (const StabilitySample* s : test) {
-    p.push_back(model.ForPrototype(s->prototype_id).ProbabilityStable(s->x));
-    y.push_back(s->stable);
-    if (Touches(s->x, layout)) {
-      p_touch.push_back(p.back());
-      y_touch.push_back(s->stable);
+// The estimates of the held-out samples by a model, their labels and whether they touch.
+struct HeldOutEstimates {
+  std::vector<double> p;
+  std::vector<bool> stable, touching;
+
+  HeldOutEstimates(const PrototypeStabilityModel& model,
+                   const std::vector<const StabilitySample*>& test, const TactileLayout& layout) {
+    for (const StabilitySample* s : test) {
+      p.push_back(model.ForPrototype(s->prototype_id).ProbabilityStable(s->x));
+      stable.push_back(s->stable);
+      touching.push_back(Touches(s->x, layout));
     }
   }
-  nlohmann::json j = {{"all", stats::Summarize(p, y)}};
-  j["touching"] =
-      p_touch.empty() ? nlohmann::json() : nlohmann::json(stats::Summarize(p_touch, y_touch));
-  return j;
-}
+  // The log loss over the touching samples, or over all when none touches.
+  double TouchingLogLoss() const {
+    std::vector<double> pt;
+    std::vector<bool> yt;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!touching[i]) continue;
+      pt.push_back(p[i]);
+      yt.push_back(stable[i]);
+    }
+    return pt.empty() ? stats::LogLoss(p, stable) : stats::LogLoss(pt, yt);
+  }
+};
 
 // Chooses the classifiers' inputs by the held-out log loss of the touching samples (all samples
 // when none touches): models trained on the objects not held out, scored on the held-out ones.
@@ -98,23 +106,23 @@ TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
                                  const std::vector<StabilitySample>& train,
                                  const std::vector<const StabilitySample*>& test,
                                  nlohmann::json& report) {
-  const TactileLayout layout = ctx.assets.tactile_layout();
+  nlohmann::json& selection = report["feature_selection"];
   TactileFeatureSet best = kDefaultFeatures;
-  double best_loss = 0.0;
+  double best_loss = std::numeric_limits<double>::infinity();
   for (TactileFeatureSet set : {TactileFeatureSet::kPadSummary, TactileFeatureSet::kRawTaxels}) {
     const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, set));
-    nlohmann::json figures = HeldOutFigures(model, test, layout);
-    const nlohmann::json& scored =
-        figures["touching"].is_null() ? figures["all"] : figures["touching"];
-    const double loss = scored["log_loss"].get<double>();
-    if (report["feature_selection"]["candidates"].empty() || loss < best_loss) {
+    const HeldOutEstimates held(model, test, ctx.assets.tactile_layout());
+    const double loss = held.TouchingLogLoss();
+    if (loss < best_loss) {
       best = set;
       best_loss = loss;
     }
-    report["feature_selection"]["candidates"][ToString(set)] = std::move(figures);
+    selection["candidates"][ToString(set)] =
+        CalibrationSetsJson(held.p, held.stable, held.touching);
+    selection["candidates"][ToString(set)]["touching_log_loss"] = loss;
   }
-  report["feature_selection"]["criterion"] = "held-out log loss of the touching samples";
-  report["feature_selection"]["chosen"] = ToString(best);
+  selection["criterion"] = "held-out log loss of the touching samples";
+  selection["chosen"] = ToString(best);
   std::fprintf(stderr, "grasp: classifier inputs chosen on held-out training objects: %s\n",
                ToString(best).c_str());
   return best;
@@ -137,19 +145,19 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
   if (train.empty() || test.empty()) return report;
   features = SelectFeatures(ctx, train, test, report);
   const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, features));
-  std::vector<double> p;
-  std::vector<bool> y;
+  const HeldOutEstimates estimates(model, test, ctx.assets.tactile_layout());
+  const std::vector<double>& p = estimates.p;
+  const std::vector<bool>& y = estimates.stable;
   std::map<int, std::pair<std::vector<double>, std::vector<bool>>> per_prototype;
-  for (const StabilitySample* s : test) {
-    p.push_back(model.ForPrototype(s->prototype_id).ProbabilityStable(s->x));
-    y.push_back(s->stable);
-    per_prototype[s->prototype_id].first.push_back(p.back());
-    per_prototype[s->prototype_id].second.push_back(s->stable);
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    per_prototype[test[i]->prototype_id].first.push_back(p[i]);
+    per_prototype[test[i]->prototype_id].second.push_back(y[i]);
   }
   const stats::ClassificationSummary overall = stats::Summarize(p, y);
   std::fprintf(stderr, "%s\n",
                overall.ToString("held-out classifier (objects not trained on)").c_str());
   report["classifier"] = overall;
+  report["calibration"] = CalibrationSetsJson(p, y, estimates.touching);
   for (const auto& [id, py] : per_prototype) {
     report["per_prototype"][std::to_string(id)] = stats::Summarize(py.first, py.second);
   }
