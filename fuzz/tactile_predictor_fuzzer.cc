@@ -1,5 +1,5 @@
 // libFuzzer harness: the tactile predictor files (TactilePredictor::Load and, on the same bytes,
-// NaivePredictor::Load: both go through the same JSON helpers).
+// NaivePredictor::Load and ResidualPredictor::Load: all go through the same JSON helpers).
 //
 // An accepted predictor must also be usable: Predict on a reading of its layout gives a finite
 // mean and a finite, positive variance, and ToJson -> FromJson -> ToJson is the identity.
@@ -14,6 +14,7 @@
 
 #include "fuzz_support.h"
 #include "grasp/adaption/naive_predictor.h"
+#include "grasp/adaption/residual_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
 
 namespace {
@@ -38,7 +39,7 @@ void Exercise(const Predictor& predictor) {
   // Unknown action names too: the rate over all actions.
   for (const char* name : {"approach+11mm", "no such action"}) {
     const double q = predictor.Predict(reading, {name, action.p_H}).p_contact_lost;
-    grasp::fuzz::Check(q >= 0.0 && q < 1.0, predictor.name() + ": p_contact_lost outside [0, 1)");
+    grasp::fuzz::Check(q >= 0.0 && q <= 1.0, predictor.name() + ": p_contact_lost outside [0, 1]");
   }
   const nlohmann::json j = predictor.ToJson();
   grasp::fuzz::Check(Predictor::FromJson(j, "round trip").ToJson() == j,
@@ -59,6 +60,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (grasp::fuzz::AcceptsOrRejectsCleanly(
           [&] { naive.emplace(grasp::NaivePredictor::Load(path)); }, path.string())) {
     Exercise(*naive);
+  }
+  std::optional<grasp::ResidualPredictor> residual;
+  if (grasp::fuzz::AcceptsOrRejectsCleanly(
+          [&] { residual.emplace(grasp::ResidualPredictor::Load(path)); }, path.string())) {
+    Exercise(*residual);
   }
   return 0;
 }

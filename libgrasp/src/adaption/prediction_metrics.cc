@@ -59,6 +59,7 @@ PredictionSummary EvaluatePredictor(const ReadingPredictor& predictor,
     s.mean_log_likelihood_per_feature += metrics.log_likelihood_per_feature;
     s.mean_p_predicted += metrics.p_predicted;
     s.mean_p_truth += metrics.p_truth;
+    s.mean_p_error += metrics.p_predicted - metrics.p_truth;
     s.mean_abs_p_error += std::abs(metrics.p_predicted - metrics.p_truth);
     s.mean_abs_p_at_mean_error += std::abs(metrics.p_at_mean - metrics.p_truth);
     b1.push_back(metrics.p_predicted);
@@ -71,6 +72,7 @@ PredictionSummary EvaluatePredictor(const ReadingPredictor& predictor,
   s.mean_log_likelihood_per_feature /= n;
   s.mean_p_predicted /= n;
   s.mean_p_truth /= n;
+  s.mean_p_error /= n;
   s.mean_abs_p_error /= n;
   s.mean_abs_p_at_mean_error /= n;
   s.corr_p_predicted_truth = stats::PearsonCorrelation(b1, b2);
@@ -95,6 +97,7 @@ void to_json(nlohmann::json& j, const PredictionSummary& s) {
        {"mean_log_likelihood_per_feature", s.mean_log_likelihood_per_feature},
        {"mean_p_predicted", s.mean_p_predicted},
        {"mean_p_truth", s.mean_p_truth},
+       {"mean_p_error", s.mean_p_error},
        {"mean_abs_p_error", s.mean_abs_p_error},
        {"mean_abs_p_at_mean_error", s.mean_abs_p_at_mean_error},
        {"corr_p_predicted_truth", s.corr_p_predicted_truth},

@@ -54,6 +54,10 @@ double ReadingPrediction::ExpectedStability(const StabilityEstimator& classifier
   double kept = 0.0;
   if (z.cols() == 0) {
     kept = classifier.ProbabilityStable(mean);
+  } else if (has_draws()) {
+    for (Eigen::Index j = 0; j < draws.cols(); ++j)
+      kept += classifier.ProbabilityStable(draws.col(j));
+    kept /= static_cast<double>(draws.cols());
   } else {
     const Eigen::MatrixXd x = SampleFeatures(z);
     for (Eigen::Index j = 0; j < x.cols(); ++j) kept += classifier.ProbabilityStable(x.col(j));
@@ -76,6 +80,11 @@ Eigen::MatrixXd ReadingPrediction::SampleFeatures(const Eigen::MatrixXd& z) cons
                                 std::to_string(z.rows()) + " rows, the prediction " +
                                 std::to_string(mean.size()));
   }
+  if (has_draws()) {
+    Eigen::MatrixXd x(draws.rows(), z.cols());
+    for (Eigen::Index j = 0; j < z.cols(); ++j) x.col(j) = draws.col(j % draws.cols());
+    return x;
+  }
   const Eigen::VectorXd stddev = variance.cwiseSqrt();
   Eigen::MatrixXd x = (z.array().colwise() * stddev.array()).colwise() + mean.array();
   const Eigen::Index num_taxels = layout.num_pads * layout.taxels_per_pad();
@@ -87,6 +96,14 @@ Eigen::MatrixXd ReadingPrediction::SampleFeatures(int m, Rng& rng) const {
   if (m < 1) {
     throw std::invalid_argument("ReadingPrediction::Sample: m = " + std::to_string(m) +
                                 " must be >= 1");
+  }
+  if (has_draws()) {
+    Eigen::MatrixXd x(draws.rows(), m);
+    for (int j = 0; j < m; ++j) {
+      x.col(j) = draws.col(
+          static_cast<Eigen::Index>(rng.UniformInt(static_cast<std::uint64_t>(draws.cols()))));
+    }
+    return x;
   }
   return SampleFeatures(StandardNormals(static_cast<int>(mean.size()), m, rng));
 }

@@ -44,6 +44,7 @@ struct PredictionSummary {
   double mean_log_likelihood_per_feature = 0.0;
   double mean_p_predicted = 0.0;          ///< mean b1
   double mean_p_truth = 0.0;              ///< mean b2
+  double mean_p_error = 0.0;              ///< mean b1 - b2 (> 0: the estimate is optimistic)
   double mean_abs_p_error = 0.0;          ///< mean |b1 - b2|
   double mean_abs_p_at_mean_error = 0.0;  ///< mean |p_at_mean - b2|
   /// Pearson correlation over the transitions of b1 with b2, and of p_at_mean with b2: whether
