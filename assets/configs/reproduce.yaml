@@ -24,6 +24,7 @@ adaption:
   samples: 100             # m, samples of the predicted reading per action (eq. 4)
   max_iterations: 5        # cap on corrective actions per trial
   contact_threshold: 0.02  # a pad is in contact if one taxel exceeds this (normalised counts)
+  predictor: residual      # g(x, alpha) of the "with" branch: residual | shift (docs/prediction.md)
 
 actions:
   approach_step_m: 0.011   # +/- translation along the approach axis z_H (paper: 11 mm)

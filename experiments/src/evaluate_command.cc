@@ -77,6 +77,35 @@ std::vector<std::pair<int, stats::ClassificationSummary>> PerPrototype(const nlo
   return rows;
 }
 
+// The held-out predictor block (b1: eq. 4's estimate, b2: the classifier on the true next
+// reading), one row per predictor; empty when the report has none.
+std::string PredictorTable(const nlohmann::json& report, const std::string& where) {
+  if (!report.contains("predictor")) return "";
+  const nlohmann::json& block = report.at("predictor");
+  if (!block.is_object()) throw InputError(where + ": field 'predictor': expected an object");
+  std::string out = "\nheld-out transitions: predicted (b1) against true (b2) estimate\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "%-10s %5s %8s %8s %10s %10s %12s\n", "predictor", "n",
+                "mean b1", "mean b2", "b1 - b2", "|b1 - b2|", "corr(b1,b2)");
+  out += line;
+  for (const auto& entry : block.items()) {
+    const std::string& name = entry.key();
+    const nlohmann::json& s = entry.value();
+    const auto number = [&](const char* key) {
+      if (!s.is_object() || !s.contains(key) || !s[key].is_number()) {
+        throw InputError(where + ": predictor." + name + "." + key + ": missing or not a number");
+      }
+      return s[key].get<double>();
+    };
+    std::snprintf(line, sizeof line, "%-10s %5.0f %8.3f %8.3f %+10.3f %10.3f %12.3f\n",
+                  name.c_str(), number("count"), number("mean_p_predicted"), number("mean_p_truth"),
+                  number("mean_p_error"), number("mean_abs_p_error"),
+                  number("corr_p_predicted_truth"));
+    out += line;
+  }
+  return out;
+}
+
 void Evaluate(const EvaluateOptions& o) {
   const fs::path out_dir(o.out);
   const nlohmann::json report = ReadReport(out_dir);
@@ -102,6 +131,7 @@ void Evaluate(const EvaluateOptions& o) {
     overall = stats::SummaryFromJson(report.at("classifier"), where + ": classifier");
   }
   const auto per = PerPrototype(report, where);
+  const std::string predictors = PredictorTable(report, where);
   std::printf("held-out evaluation of the stability classifiers (%s)\n", where.c_str());
   std::printf("trained on %zu samples; tested on %zu samples of the held-out objects: %s\n", train,
               test, held.empty() ? "(none)" : held.c_str());
@@ -122,6 +152,7 @@ void Evaluate(const EvaluateOptions& o) {
       std::printf("\n%s", s.ToString("reliability, prototype " + std::to_string(id)).c_str());
     }
   }
+  std::printf("%s", predictors.c_str());
 }
 
 }  // namespace

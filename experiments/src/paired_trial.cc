@@ -38,8 +38,9 @@ std::map<std::string, PredictionCheckRecord> PredictionCheck(
     const TestMethod& method, const StabilityEstimator& classifier, const TactileReading& before,
     const Action& action, const TactileReading& after, std::uint64_t seed, int m) {
   std::map<std::string, PredictionCheckRecord> checks;
-  for (const ReadingPredictor* p :
-       std::initializer_list<const ReadingPredictor*>{&method.predictor, &method.naive}) {
+  for (const ReadingPredictor* p : std::initializer_list<const ReadingPredictor*>{
+           &method.predictor, &method.shift, &method.naive}) {
+    if (p == &method.shift && &method.predictor == &method.shift) continue;
     Rng rng(DeriveSeed(seed, "prediction-check/" + p->name(), 0));
     const PredictionMetrics metrics =
         EvaluatePrediction(p->Predict(before, action), after, classifier, m, rng);

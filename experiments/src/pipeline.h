@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/adaption/naive_predictor.h"
+#include "grasp/adaption/residual_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/planner/prototype_dictionary.h"
 #include "grasp/planner/prototype_learner.h"
@@ -34,8 +35,13 @@ namespace grasp::cli {
 struct MethodModels {
   std::optional<PrototypeDictionary> dictionary;
   std::optional<PrototypeStabilityModel> stability;
-  std::optional<TactilePredictor> predictor;
+  std::optional<TactilePredictor> predictor;  ///< the shift model (predictor.json)
+  std::optional<ResidualPredictor> residual;  ///< residual_predictor.json
   std::optional<NaivePredictor> naive;
+
+  /// The predictor of the method's "with" branch, by name (adaption.predictor: "residual" or
+  /// "shift"). Aborts if that model is not loaded.
+  const ReadingPredictor& MethodPredictor(const std::string& name) const;
 };
 
 /// Stage 1+2: exploration on the training objects and the prototype dictionary
@@ -77,7 +83,8 @@ std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
                                             const PrototypeDictionary& dictionary, bool sharded);
 
 /// Stage 3+4: experience with the dictionary, then the classifiers and predictors
-/// (<out>/stability_model.json, predictor.json, naive_predictor.json, training_report.json).
+/// (<out>/stability_model.json, predictor.json, residual_predictor.json, naive_predictor.json,
+/// training_report.json).
 MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& dictionary);
 /// Stage 5: the paired test trials (<out>/trials.jsonl). Returns the canonical lines.
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models);

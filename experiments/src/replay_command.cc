@@ -33,8 +33,8 @@ struct ReplayOptions {
 
 // The run's models, which replay never trains.
 MethodModels LoadModels(const fs::path& out) {
-  for (const char* f :
-       {"prototypes.json", "stability_model.json", "predictor.json", "naive_predictor.json"}) {
+  for (const char* f : {"prototypes.json", "stability_model.json", "predictor.json",
+                        "residual_predictor.json", "naive_predictor.json"}) {
     if (!fs::exists(out / f)) {
       throw InputError((out / f).string() + ": missing; replay needs a run that got past training");
     }
@@ -43,6 +43,7 @@ MethodModels LoadModels(const fs::path& out) {
   models.dictionary = PrototypeDictionary::Load(out / "prototypes.json");
   models.stability = PrototypeStabilityModel::Load(out / "stability_model.json");
   models.predictor = TactilePredictor::Load(out / "predictor.json");
+  models.residual = ResidualPredictor::Load(out / "residual_predictor.json");
   models.naive = NaivePredictor::Load(out / "naive_predictor.json");
   return models;
 }
@@ -81,7 +82,9 @@ void Replay(const ReplayOptions& o) {
   const TrialKey key = FindTestKey(ctx, o.key);
   const MethodModels models = LoadModels(out);
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
+  const TestMethod method{planner, *models.stability,
+                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
+                          *models.naive};
   TrialSnapshots snapshots(o.snapshots, key.object, o.dump_tactile);
   PairedTrialRecord record = RunPairedTrial(ctx, method, key, snapshots);
   snapshots.WriteSheet(record.plan ? 4 : 0);

@@ -48,6 +48,7 @@ void Apply(YamlMap& m, ReproduceConfig& c) {
     ad->Read("samples", c.adaption.num_samples);
     ad->Read("max_iterations", c.adaption.max_iterations);
     ad->Read("contact_threshold", c.adaption.contact_threshold);
+    ad->Read("predictor", c.method_predictor);
     ad->RejectUnknownKeys();
   }
   if (std::optional<YamlMap> ac = m.OptionalMap("actions")) {
@@ -66,6 +67,10 @@ void Validate(const ReproduceConfig& c, const std::string& where) {
   RequireAtLeast(c.experience_placements, 1, where + ": training.experience_placements");
   RequireAtLeast(c.holdout_every, 2, where + ": training.holdout_every");
   RequireAtLeast(c.num_prototypes, 1, where + ": prototypes.count");
+  if (c.method_predictor != "residual" && c.method_predictor != "shift") {
+    throw InputError(where + ": adaption.predictor = '" + c.method_predictor +
+                     "': must be residual or shift");
+  }
   try {
     c.adaption.Validate();
     c.actions.Validate();

@@ -26,6 +26,8 @@ struct ReproduceConfig {
   // method
   int num_prototypes = 8;
   GraspAdapterSettings adaption;
+  /// The method's predictor g (docs/prediction.md): "residual" or "shift".
+  std::string method_predictor = "residual";
   ActionSetSettings actions;
 
   std::string source;     ///< the file it came from (and "+quick")

@@ -11,11 +11,19 @@
 
 namespace grasp::cli {
 
+const ReadingPredictor& MethodModels::MethodPredictor(const std::string& name) const {
+  if (name == "shift" && predictor) return *predictor;
+  GRASP_DEMAND(name == "residual" && residual, "MethodPredictor: model not loaded");
+  return *residual;
+}
+
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models) {
   GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
                "TestStage needs every model");
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
+  const TestMethod method{planner, *models.stability,
+                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
+                          *models.naive};
   return RunStage(
       ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
       [&](const TrialKey& key) { return PairedTrial(ctx, method, key); }, true);
@@ -34,7 +42,9 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
   if (count >= 0 && static_cast<std::size_t>(count) < keys.size()) keys.resize(count);
   if (keys.empty()) return 0;
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability, *models.predictor, *models.naive};
+  const TestMethod method{planner, *models.stability,
+                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
+                          *models.naive};
   const auto replayed = RunStage(
       ctx, "snapshots", keys,
       [&](const TrialKey& key) { return PairedTrial(ctx, method, key, SnapshotDir(ctx, key.key)); },

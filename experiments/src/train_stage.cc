@@ -101,11 +101,26 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
     const TactileLayout layout = ctx.assets.tactile_layout();
     const auto shift = TactilePredictor::Train(layout, train_t, PredictorSettingsOf(ctx));
     const auto naive = NaivePredictor::Train(layout, train_t, PredictorSettingsOf(ctx));
+    const auto residual = ResidualPredictor::Train(layout, train_t, PredictorSettingsOf(ctx));
     const StabilityEstimator& pooled = model.ForPrototype(-1);
     const std::uint64_t seed = DeriveSeed(ctx.config.base_seed, "predictor-eval", 0);
-    report["predictor"] = {
-        {"shift", EvaluatePredictor(shift, test_t, pooled, ctx.config.adaption.num_samples, seed)},
-        {"naive", EvaluatePredictor(naive, test_t, pooled, ctx.config.adaption.num_samples, seed)}};
+    const int m = ctx.config.adaption.num_samples;
+    report["predictor"] = {{"shift", EvaluatePredictor(shift, test_t, pooled, m, seed)},
+                           {"naive", EvaluatePredictor(naive, test_t, pooled, m, seed)},
+                           {"residual", EvaluatePredictor(residual, test_t, pooled, m, seed)}};
+    // The residual predictor's settings on the same held-out transitions (docs/prediction.md).
+    for (const int k : {5, 10, 20}) {
+      for (const double w : {0.0, 2.0, 8.0}) {
+        const auto r = ResidualPredictor::Train(layout, train_t, PredictorSettingsOf(ctx), {k, w});
+        const PredictionSummary s = EvaluatePredictor(r, test_t, pooled, m, seed);
+        report["residual_settings"].push_back(
+            {{"num_neighbours", k},
+             {"loss_prior_weight", w},
+             {"mean_p_error", s.mean_p_error},
+             {"mean_abs_p_error", s.mean_abs_p_error},
+             {"corr_p_predicted_truth", s.corr_p_predicted_truth}});
+      }
+    }
   }
   return report;
 }
@@ -124,12 +139,14 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const auto stability_path = ctx.out_dir / "stability_model.json";
   const auto predictor_path = ctx.out_dir / "predictor.json";
   const auto naive_path = ctx.out_dir / "naive_predictor.json";
+  const auto residual_path = ctx.out_dir / "residual_predictor.json";
   MethodModels models;
   models.dictionary = dictionary;
   if (std::filesystem::exists(stability_path) && std::filesystem::exists(predictor_path) &&
-      std::filesystem::exists(naive_path)) {
+      std::filesystem::exists(naive_path) && std::filesystem::exists(residual_path)) {
     models.stability = PrototypeStabilityModel::Load(stability_path);
     models.predictor = TactilePredictor::Load(predictor_path);
+    models.residual = ResidualPredictor::Load(residual_path);
     models.naive = NaivePredictor::Load(naive_path);
     return models;
   }
@@ -147,12 +164,14 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   models.stability = PrototypeStabilityModel::Train(e.samples, StabilitySettings(ctx));
   const TactileLayout layout = ctx.assets.tactile_layout();
   models.predictor = TactilePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
+  models.residual = ResidualPredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   models.naive = NaivePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   report["final_samples"] = e.samples.size();
   report["final_transitions"] = e.transitions.size();
   WriteFileAtomically(ctx.out_dir / "training_report.json", report.dump(2) + "\n");
   models.stability->Save(stability_path);
   models.predictor->Save(predictor_path);
+  models.residual->Save(residual_path);
   models.naive->Save(naive_path);
   return models;
 }

@@ -37,7 +37,8 @@ nlohmann::json ExperienceTrial(const PipelineContext& ctx, const GraspPlanner& p
 struct TestMethod {
   const GraspPlanner& planner;
   const PrototypeStabilityModel& stability;
-  const TactilePredictor& predictor;
+  const ReadingPredictor& predictor;  ///< the method's g (MethodModels::MethodPredictor)
+  const TactilePredictor& shift;      ///< the shift baseline, for the prediction checks
   const NaivePredictor& naive;
 };
 

@@ -58,7 +58,7 @@ run_until_killed "$TMP/run" trials.log.jsonl $((1 + RANDOM % (num_trials - 1)))
   { fail "resumed run failed:"; cat "$TMP/run.err"; exit 1; }
 
 for f in exploration.jsonl experience.jsonl trials.jsonl prototypes.json stability_model.json \
-         predictor.json naive_predictor.json training_report.json; do
+         predictor.json residual_predictor.json naive_predictor.json training_report.json; do
   cmp -s "$TMP/ref/$f" "$TMP/run/$f" && echo "ok   $f identical" ||
     fail "$f differs from the uninterrupted run's"
 done
@@ -72,7 +72,7 @@ done
 # A stage log edited by hand is bad input, not an internal error: a resumed run that must retrain
 # from an experience line whose prototype is text stops with status 2, naming the file.
 cp -r "$TMP/run" "$TMP/edited"
-rm "$TMP/edited"/{stability_model,predictor,naive_predictor}.json "$TMP/edited/training_report.json"
+rm "$TMP/edited"/{stability_model,predictor,residual_predictor,naive_predictor}.json "$TMP/edited/training_report.json"
 python3 - "$TMP/edited/experience.log.jsonl" <<'EOF'
 import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]

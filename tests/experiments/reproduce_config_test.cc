@@ -100,5 +100,16 @@ TEST(LoadReproduceConfig, AnUnknownKeyIsAnErrorNamingFileAndKey) {
                              "bad_value.yaml: field 'adaption.samples' has a bad value 'many'");
 }
 
+TEST(LoadReproduceConfig, ChoosesTheMethodPredictor) {
+  const ScopedTempDir dir;
+  WriteTextFile(dir.path() / "none.yaml", "base_seed: 1\n");
+  EXPECT_EQ(LoadReproduceConfig(dir.path() / "none.yaml", false).method_predictor, "residual");
+  WriteTextFile(dir.path() / "shift.yaml", "adaption:\n  predictor: shift\n");
+  EXPECT_EQ(LoadReproduceConfig(dir.path() / "shift.yaml", false).method_predictor, "shift");
+  WriteTextFile(dir.path() / "bad.yaml", "adaption:\n  predictor: gaussian\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(dir.path() / "bad.yaml", false), InputError,
+                             "adaption.predictor = 'gaussian': must be residual or shift");
+}
+
 }  // namespace
 }  // namespace grasp::cli
