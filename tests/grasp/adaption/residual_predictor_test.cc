@@ -47,9 +47,11 @@ std::vector<Transition> SlippingTransitions(int count, std::uint64_t seed) {
   return data;
 }
 
+// k = 10 neighbours, 2 pseudo-counts toward the global rate (not the defaults, which were chosen
+// on the simulator's data): the bounds below are computed for these.
 const ResidualPredictor& SlippingPredictor() {
   static const ResidualPredictor predictor =
-      ResidualPredictor::Train(WorldLayout(), SlippingTransitions(300, 11));
+      ResidualPredictor::Train(WorldLayout(), SlippingTransitions(300, 11), {}, {10, 2.0});
   return predictor;
 }
 
@@ -66,8 +68,8 @@ TEST(ResidualPredictor, ContactAtThePadEndMovingOutwardsIsLost) {
   BlobWorld centred(0.0, 0.0, 4);
   const double p_end = predictor.Predict(at_end.Read(), ApproachPlus()).p_contact_lost;
   const double p_centre = predictor.Predict(centred.Read(), ApproachPlus()).p_contact_lost;
-  // k = 10 neighbours, 2 pseudo-counts toward the global rate (~0.15): all 10 lost gives 0.86,
-  // none lost 0.03.
+  // With the global rate q ~ 0.15: all 10 neighbours lost gives (10 + 2 q) / 12 = 0.86, none
+  // lost 0.03.
   EXPECT_GT(p_end, 0.7);
   EXPECT_LT(p_centre, 0.15);
   // The same contact at the other end moves inwards and keeps contact.

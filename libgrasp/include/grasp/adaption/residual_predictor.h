@@ -32,8 +32,9 @@ namespace grasp {
 
 /// Settings of the neighbour search and the contact-loss smoothing.
 struct ResidualPredictorSettings {
-  int num_neighbours = 10;         ///< k
-  double loss_prior_weight = 2.0;  ///< w, pseudo-counts toward the global contact-loss rate
+  // Defaults chosen on held-out training transitions (docs/prediction.md).
+  int num_neighbours = 20;         ///< k
+  double loss_prior_weight = 8.0;  ///< w, pseudo-counts toward the global contact-loss rate
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
