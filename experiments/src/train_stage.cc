@@ -1,6 +1,7 @@
 // Stages 3 and 4 of the reproduction: experience trials on the training objects, then the
 // classifiers and predictors with their held-out evaluation (pipeline.h).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -87,21 +88,21 @@ struct HeldOutEstimates {
       touching.push_back(Touches(s->x, layout));
     }
   }
-  // The log loss over the touching samples, or over all when none touches.
-  double TouchingLogLoss() const {
-    std::vector<double> pt;
-    std::vector<bool> yt;
+  // The touching samples' estimates and labels.
+  std::pair<std::vector<double>, std::vector<bool>> Touching() const {
+    std::pair<std::vector<double>, std::vector<bool>> t;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!touching[i]) continue;
-      pt.push_back(p[i]);
-      yt.push_back(stable[i]);
+      t.first.push_back(p[i]);
+      t.second.push_back(stable[i]);
     }
-    return pt.empty() ? stats::LogLoss(p, stable) : stats::LogLoss(pt, yt);
+    return t;
   }
 };
 
-// Chooses the classifiers' inputs by the held-out log loss of the touching samples (all samples
-// when none touches): models trained on the objects not held out, scored on the held-out ones.
+// Chooses the classifiers' inputs by the held-out log loss of the touching samples: models
+// trained on the objects not held out, scored on the held-out ones. With one class among those
+// samples the log loss rewards confidence, not discrimination, so the default set stays.
 TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
                                  const std::vector<StabilitySample>& train,
                                  const std::vector<const StabilitySample*>& test,
@@ -109,22 +110,28 @@ TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
   nlohmann::json& selection = report["feature_selection"];
   TactileFeatureSet best = kDefaultFeatures;
   double best_loss = std::numeric_limits<double>::infinity();
+  bool both_classes = false;
   for (TactileFeatureSet set : {TactileFeatureSet::kPadSummary, TactileFeatureSet::kRawTaxels}) {
     const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, set));
     const HeldOutEstimates held(model, test, ctx.assets.tactile_layout());
-    const double loss = held.TouchingLogLoss();
-    if (loss < best_loss) {
+    const auto [p, y] = held.Touching();
+    const long stable = std::count(y.begin(), y.end(), true);
+    both_classes = stable > 0 && stable < static_cast<long>(y.size());
+    const double loss = y.empty() ? std::numeric_limits<double>::quiet_NaN() : stats::LogLoss(p, y);
+    if (both_classes && loss < best_loss) {
       best = set;
       best_loss = loss;
     }
     selection["candidates"][ToString(set)] =
         CalibrationSetsJson(held.p, held.stable, held.touching);
-    selection["candidates"][ToString(set)]["touching_log_loss"] = loss;
+    selection["candidates"][ToString(set)]["touching_log_loss"] =
+        std::isfinite(loss) ? nlohmann::json(loss) : nlohmann::json();
   }
-  selection["criterion"] = "held-out log loss of the touching samples";
+  selection["criterion"] = both_classes ? "held-out log loss of the touching samples"
+                                        : "default (the held-out touching samples have one class)";
   selection["chosen"] = ToString(best);
-  std::fprintf(stderr, "grasp: classifier inputs chosen on held-out training objects: %s\n",
-               ToString(best).c_str());
+  std::fprintf(stderr, "grasp: classifier inputs (%s): %s\n",
+               selection["criterion"].get<std::string>().c_str(), ToString(best).c_str());
   return best;
 }
 
