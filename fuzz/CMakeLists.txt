@@ -35,7 +35,8 @@ if(GRASP_BUILD_SIM)
   grasp_add_fuzzer(trial_results_fuzzer LIBS grasp_sim_fuzz)
   target_sources(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/trial_log.cc
                  ${PROJECT_SOURCE_DIR}/experiments/src/paired_trial_record.cc
-                 ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc)
+                 ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc
+                 ${PROJECT_SOURCE_DIR}/experiments/src/calibration_summary.cc)
   target_include_directories(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
   grasp_add_fuzzer(camera_config_fuzzer LIBS grasp_sim_fuzz)
   grasp_add_fuzzer(png_fuzzer LIBS grasp_sim_fuzz)
