@@ -103,16 +103,20 @@ struct HeldOutEstimates {
 // Chooses the classifiers' inputs by the held-out log loss of the touching samples: models
 // trained on the objects not held out, scored on the held-out ones. With one class among those
 // samples the log loss rewards confidence, not discrimination, so the default set stays.
-TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
-                                 const std::vector<StabilitySample>& train,
-                                 const std::vector<const StabilitySample*>& test,
-                                 nlohmann::json& report) {
+// Returns the chosen set's model (trained on the objects not held out).
+PrototypeStabilityModel SelectFeatures(const PipelineContext& ctx,
+                                       const std::vector<StabilitySample>& train,
+                                       const std::vector<const StabilitySample*>& test,
+                                       TactileFeatureSet& best, nlohmann::json& report) {
   nlohmann::json& selection = report["feature_selection"];
-  TactileFeatureSet best = kDefaultFeatures;
+  std::map<TactileFeatureSet, PrototypeStabilityModel> models;
+  best = kDefaultFeatures;
   double best_loss = std::numeric_limits<double>::infinity();
   bool both_classes = false;
   for (TactileFeatureSet set : {TactileFeatureSet::kPadSummary, TactileFeatureSet::kRawTaxels}) {
-    const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, set));
+    const auto& model =
+        models.emplace(set, PrototypeStabilityModel::Train(train, StabilitySettings(ctx, set)))
+            .first->second;
     const HeldOutEstimates held(model, test, ctx.assets.tactile_layout());
     const auto [p, y] = held.Touching();
     const long stable = std::count(y.begin(), y.end(), true);
@@ -132,7 +136,7 @@ TactileFeatureSet SelectFeatures(const PipelineContext& ctx,
   selection["chosen"] = ToString(best);
   std::fprintf(stderr, "grasp: classifier inputs (%s): %s\n",
                selection["criterion"].get<std::string>().c_str(), ToString(best).c_str());
-  return best;
+  return std::move(models.at(best));
 }
 
 // Trains on the objects not held out and reports metrics on the held-out ones; sets `features`
@@ -150,8 +154,7 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
       {"held_out_objects", held}, {"train_samples", train.size()}, {"test_samples", test.size()}};
   features = kDefaultFeatures;
   if (train.empty() || test.empty()) return report;
-  features = SelectFeatures(ctx, train, test, report);
-  const auto model = PrototypeStabilityModel::Train(train, StabilitySettings(ctx, features));
+  const PrototypeStabilityModel model = SelectFeatures(ctx, train, test, features, report);
   const HeldOutEstimates estimates(model, test, ctx.assets.tactile_layout());
   const std::vector<double>& p = estimates.p;
   const std::vector<bool>& y = estimates.stable;

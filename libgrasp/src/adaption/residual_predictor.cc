@@ -100,6 +100,11 @@ void ResidualPredictor::Finish() {
   for (Eigen::Index i = 0; i < dim; ++i) {
     if (!(descriptor_scale_[i] > kMinScale)) descriptor_scale_[i] = 1.0;
   }
+  standardized_.resize(dim, static_cast<Eigen::Index>(entries_.size()));
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    standardized_.col(static_cast<Eigen::Index>(i)) =
+        (entries_[i].descriptor - descriptor_mean_).cwiseQuotient(descriptor_scale_);
+  }
 }
 
 double ResidualPredictor::GlobalContactLossRate() const {
@@ -128,9 +133,8 @@ ReadingPrediction ResidualPredictor::Predict(const TactileReading& current,
   std::vector<std::pair<double, std::size_t>> by_distance;
   by_distance.reserve(candidates.size());
   for (const std::size_t i : candidates) {
-    const Eigen::VectorXd z =
-        (entries_[i].descriptor - descriptor_mean_).cwiseQuotient(descriptor_scale_);
-    by_distance.emplace_back((z - d).squaredNorm(), i);
+    by_distance.emplace_back((standardized_.col(static_cast<Eigen::Index>(i)) - d).squaredNorm(),
+                             i);
   }
   const std::size_t k = std::min(k_wanted, by_distance.size());
   std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(k),

@@ -103,6 +103,8 @@ class ResidualPredictor final : public ReadingPredictor {
   double min_variance_ = 1e-6;
   std::vector<ResidualEntry> entries_;
   Eigen::VectorXd descriptor_mean_, descriptor_scale_;
+  Eigen::MatrixXd
+      standardized_;  // derived in Finish: column i is entry i's standardised descriptor
 };
 
 void to_json(nlohmann::json& j, const ResidualPredictorSettings& settings);
