@@ -1,7 +1,10 @@
 # Physics and grasp-executor parameters (docs/hand.md, docs/protocol.md). SI units throughout.
 physics:
   time_step_s: 0.0020833333333333333  # fixed step, 480 Hz [s] (sweep and reason in docs/hand.md)
-  solver_iterations: 100              # sequential-impulse iterations per step [-]
+  solver_iterations: 60               # sequential-impulse iterations per step [-] (chosen on
+                                      # training objects: docs/performance.md)
+  articulated_warmstarting: 1.0       # share of the last step's impulse the fingers' contact
+                                      # rows start from (Bullet's articulated warm starting; 0 off)
   gravity_m_s2: -9.81                 # along z_W [m/s^2]
   erp: 0.2                            # contact/joint error reduction per step [-]
   mimic_erp: 2.0                      # position feedback gain of the <mimic> gear constraints [-]:
@@ -13,6 +16,7 @@ physics:
                                       # moment <= this x mu N (a ~2 mm rigid contact patch)
   object_rolling_friction_m: 0.0001   # rolling resistance length of every object [m]; Bullet
                                       # solves rigid-rigid spinning friction only when it is > 0
+                                      # (on the table; the skin's contacts drop it, docs/hand.md)
   fault_max_speed_m_s: 20.0           # an object or hand faster than this is a simulation fault [m/s]
   fault_min_z_m: -0.02                # an object centre below this z_W fell through the table [m]
 

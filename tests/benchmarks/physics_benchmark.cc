@@ -2,13 +2,16 @@
 // the project's World/Hand, through a bare-Bullet loop stepping the same shapes and, when MuJoCo is
 // found (cmake/GraspMujoco.cmake), through MuJoCo on the same hand and box built from the hand
 // files (mujoco_hand_scene.h).
-// Run: build/benchmarks/physics_benchmark (from the source tree, which holds assets/).
+// Run: build/benchmarks/physics_benchmark (from the source tree, which holds assets/). Every row
+// steps at the project's physics settings (assets/configs/sim.yaml: time step, solver iterations,
+// friction of the table and of the objects), so a change of those settings shows in all rows.
 //
 // Counters of every row: steps_per_s; rtf, the real-time factor (simulated seconds per CPU
 // second); drive_rad, the fingers' drive coordinate when timing starts (how far they closed); and
-// held, from a lift after the timed steps (not timed): the hand rises kLiftM in kLiftSteps steps
-// and holds kLiftSteps more, held = the box's rise / kLiftM (1: held, 0: left on the table).
+// held, from a lift after the timed steps (not timed): the hand rises kLiftM in kLiftS seconds
+// and holds as long, held = the box's rise / kLiftM (1: held, 0: left on the table).
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -24,25 +27,33 @@
 
 #include "grasp_sim/hand/hand.h"
 #include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/scene/sim_config.h"
 #ifdef GRASP_HAVE_MUJOCO
 #include "mujoco_hand_scene.h"
 #endif
 
 namespace {
 
-constexpr double kDt = 1.0 / 480.0;  // the project's time step (assets/configs/sim.yaml)
-constexpr int kIterations = 100;     // its solver iterations
-constexpr double kClosedQ = 0.65;    // proximal angle closed on the 5 cm box [rad]
-constexpr int kCloseSteps = 720;     // 1.5 s: closed and stalled on the box
-constexpr double kLiftM = 0.05;      // the lift check's rise [m] ...
-constexpr int kLiftSteps = 240;      // ... in 0.5 s (0.1 m/s), then held as long
+constexpr double kClosedQ = 0.65;  // proximal angle closed on the 5 cm box [rad]
+constexpr double kCloseS = 1.5;    // closing time: closed and stalled on the box [s]
+constexpr double kLiftM = 0.05;    // the lift check's rise [m] ...
+constexpr double kLiftS = 0.5;     // ... in this time (0.1 m/s), then held as long [s]
+
+// The project's physics settings, read once.
+const grasp::sim::PhysicsConfig& Physics() {
+  static const grasp::sim::PhysicsConfig physics =
+      grasp::sim::LoadSimConfig("assets/configs/sim.yaml").physics;
+  return physics;
+}
+double Dt() { return Physics().time_step_s; }
+int Steps(double seconds) { return static_cast<int>(std::lround(seconds / Dt())); }
 
 // The counters every row reports (file comment).
 void SetCounters(benchmark::State& state, double drive_rad, double box_rise_m) {
   state.SetItemsProcessed(state.iterations());
   state.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["rtf"] = benchmark::Counter(static_cast<double>(state.iterations()) * kDt,
+  state.counters["rtf"] = benchmark::Counter(static_cast<double>(state.iterations()) * Dt(),
                                              benchmark::Counter::kIsRate);
   state.counters["drive_rad"] = drive_rad;
   state.counters["held"] = box_rise_m / kLiftM;
@@ -63,18 +74,19 @@ Eigen::Isometry3d HandPose() {
 
 // The project hand of `hand_yaml` closed on the 5 x 5 x 10 cm box, stepped through World/Hand.
 void StepHandOnBox(benchmark::State& state, const char* hand_yaml) {
-  grasp::sim::World world;
+  grasp::sim::World world(Physics());
   const auto box = grasp::sim::BuiltInObject("box");
   const grasp::sim::ObjectHandle handle = world.AddObject(box, BoxPose());
   grasp::sim::Hand hand(world, grasp::sim::LoadHandDescription(hand_yaml), HandPose(), 0.0);
   hand.CommandClose(0.6);
-  world.StepN(kCloseSteps);
+  world.StepN(Steps(kCloseS));
   const double drive_rad = hand.actuator_position();
   for (auto _ : state) world.Step();
   const double z0 = world.object_pose(handle).translation().z();
-  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
+  const int lift_steps = Steps(kLiftS);
+  for (int i = 1; i <= 2 * lift_steps; ++i) {
     Eigen::Isometry3d X_WH = HandPose();
-    X_WH.translation().z() += kLiftM * std::min(1.0, static_cast<double>(i) / kLiftSteps);
+    X_WH.translation().z() += kLiftM * std::min(1.0, static_cast<double>(i) / lift_steps);
     hand.SetPoseTarget(X_WH);
     world.Step();
   }
@@ -137,7 +149,12 @@ struct BareScene {
   }
   BareScene() {
     world.setGravity(btVector3(0, 0, -9.81));
-    world.getSolverInfo().m_numIterations = kIterations;
+    btContactSolverInfo& info = world.getSolverInfo();
+    info.m_numIterations = Physics().solver_iterations;
+    if (Physics().articulated_warmstarting > 0) {  // the project's solver settings (World)
+      info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+      info.m_articulatedWarmstartingFactor = Physics().articulated_warmstarting;
+    }
     AddRigid(0, Box(0.5, 0.5, 0.05), btVector3(0, 0, -0.05));
     AddRigid(0.3, Box(0.025, 0.025, 0.05), btVector3(0, 0, 0.05));
     hand =
@@ -171,21 +188,21 @@ struct BareScene {
           btVector3(0, 0, 0), btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(ratios[i]);
       gear->setErp(2.0);
-      gear->setMaxAppliedImpulse(20.0 * kDt);
+      gear->setMaxAppliedImpulse(20.0 * Dt());
       constraints.push_back(std::move(gear));
     }
-    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(hand.get(), 0, 0.6, 8.8 * kDt));
+    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(hand.get(), 0, 0.6, 8.8 * Dt()));
     auto palm_hold = std::make_unique<btMultiBodyFixedConstraint>(
         hand.get(), -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0),
         btVector3(0, 0, 0.18), btMatrix3x3::getIdentity(), btMatrix3x3(flip));
-    palm_hold->setMaxAppliedImpulse(2000.0 * kDt);
+    palm_hold->setMaxAppliedImpulse(2000.0 * Dt());
     fixed = palm_hold.get();
     constraints.push_back(std::move(palm_hold));
     for (auto& c : constraints) {
       c->finalizeMultiDof();
       world.addMultiBodyConstraint(c.get());
     }
-    for (int i = 0; i < kCloseSteps; ++i) world.stepSimulation(kDt, 0, kDt);
+    for (int i = 0; i < Steps(kCloseS); ++i) world.stepSimulation(Dt(), 0, Dt());
   }
   ~BareScene() {
     for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
@@ -197,12 +214,13 @@ struct BareScene {
 void BM_BareBulletHandOnBox(benchmark::State& state) {
   BareScene scene;
   const double drive_rad = scene.hand->getJointPos(0);
-  for (auto _ : state) scene.world.stepSimulation(kDt, 0, kDt);
+  for (auto _ : state) scene.world.stepSimulation(Dt(), 0, Dt());
   const double z0 = scene.box()->getWorldTransform().getOrigin().z();
-  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
-    const double dz = kLiftM * std::min(1.0, static_cast<double>(i) / kLiftSteps);
+  const int lift_steps = Steps(kLiftS);
+  for (int i = 1; i <= 2 * lift_steps; ++i) {
+    const double dz = kLiftM * std::min(1.0, static_cast<double>(i) / lift_steps);
     scene.fixed->setPivotInB(btVector3(0, 0, 0.18 + dz));
-    scene.world.stepSimulation(kDt, 0, kDt);
+    scene.world.stepSimulation(Dt(), 0, Dt());
   }
   SetCounters(state, drive_rad, scene.box()->getWorldTransform().getOrigin().z() - z0);
 }
@@ -214,14 +232,15 @@ BENCHMARK(BM_BareBulletHandOnBox)->Unit(benchmark::kMicrosecond);
 void BM_MuJoCoHandOnBox(benchmark::State& state) {
   const auto hand = grasp::sim::LoadHandDescription("assets/hands/two_finger_adaptive.yaml");
   grasp::bench::MujocoHandScene scene(hand, HandPose(), grasp::sim::BuiltInObject("box"), BoxPose(),
-                                      grasp::sim::PhysicsConfig{});
+                                      Physics());
   scene.CommandClose(0.6);
-  for (int i = 0; i < kCloseSteps; ++i) scene.Step();
+  for (int i = 0; i < Steps(kCloseS); ++i) scene.Step();
   const double drive_rad = scene.actuator_position();
   for (auto _ : state) scene.Step();
   const double z0 = scene.object_position().z();
-  for (int i = 1; i <= 2 * kLiftSteps; ++i) {
-    if (i <= kLiftSteps) scene.MovePalm(kLiftM / kLiftSteps);
+  const int lift_steps = Steps(kLiftS);
+  for (int i = 1; i <= 2 * lift_steps; ++i) {
+    if (i <= lift_steps) scene.MovePalm(kLiftM / lift_steps);
     scene.Step();
   }
   SetCounters(state, drive_rad, scene.object_position().z() - z0);

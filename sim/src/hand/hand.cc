@@ -316,6 +316,10 @@ void Hand::PreStep() {
 // at their distance r_i from the centre, about mu N mean(r_i): only the rest of the patch's
 // moment is given to them as spinning friction, so a point contact (a sphere) gets all of it and
 // a face contact, whose points span the patch, none.
+// The skin's contacts get no rolling resistance: Bullet would add two rolling rows per finger
+// manifold for the object's rolling_friction (0.1 mm, there only so that the table solves its
+// spinning friction), a moment of 0.1 mm x mu N that the skin's patch dwarfs, and they were a
+// third of the step's solver time (docs/performance.md).
 void Hand::SizeTorsionalFriction() {
   const double patch_length = description_.skin.torsional_friction_length_m();
   btDispatcher* dispatcher = world_.bullet_world()->getDispatcher();
@@ -341,6 +345,7 @@ void Hand::SizeTorsionalFriction() {
     for (int i = 0; i < n; ++i) {
       btManifoldPoint& point = manifold->getContactPoint(i);
       point.m_combinedSpinningFriction = point.m_combinedFriction * length;
+      point.m_combinedRollingFriction = 0.0;
     }
   }
 }

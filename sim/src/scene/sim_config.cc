@@ -14,6 +14,7 @@ PhysicsConfig ReadPhysics(YamlMap n) {
   PhysicsConfig p;
   p.time_step_s = n.GetPositive("time_step_s");
   p.solver_iterations = n.Get<int>("solver_iterations");
+  p.articulated_warmstarting = n.Get<double>("articulated_warmstarting");
   p.gravity_m_s2 = n.Get<double>("gravity_m_s2");
   p.erp = n.GetPositive("erp");
   p.mimic_erp = n.Get<double>("mimic_erp");

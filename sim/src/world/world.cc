@@ -94,6 +94,8 @@ void PhysicsConfig::Validate() const {
     bad("time_step_s (needs (0, 1/240])", time_step_s);
   if (solver_iterations < 1 || solver_iterations > 10000)
     bad("solver_iterations", solver_iterations);
+  if (!(articulated_warmstarting >= 0 && articulated_warmstarting <= 1))
+    bad("articulated_warmstarting (needs [0, 1])", articulated_warmstarting);
   if (!std::isfinite(gravity_m_s2)) bad("gravity_m_s2", gravity_m_s2);
   if (!(erp > 0 && erp <= 1)) bad("erp (needs (0, 1])", erp);
   if (!(mimic_erp >= 0 && mimic_erp <= 10)) bad("mimic_erp (needs [0, 10])", mimic_erp);
@@ -190,6 +192,12 @@ World::World(const PhysicsConfig& config) : config_(config), impl_(std::make_uni
   info.m_erp = config_.erp;
   info.m_erp2 = config_.erp;
   info.m_timeStep = config_.time_step_s;
+  if (config_.articulated_warmstarting > 0) {
+    // Or-ed in: assigning m_solverMode would drop the flags the spinning friction needs
+    // (docs/hand.md).
+    info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+    info.m_articulatedWarmstartingFactor = config_.articulated_warmstarting;
+  }
 
   auto table_shape = std::make_unique<btBoxShape>(ToBullet(config_.table_half_extents_m));
   btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, table_shape.get());

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
@@ -65,6 +66,22 @@ TEST(World, RejectsBadObjects) {
   PhysicsConfig slow;
   slow.time_step_s = 0.01;
   GRASP_EXPECT_THROW_MESSAGE(World{slow}, InputError, "time_step_s");
+}
+
+// The fingers' contact rows start from the last step's impulse (docs/performance.md): the solver
+// mode gains the flag (or-ed in: the friction flags stay), and 0 leaves it off.
+TEST(World, ArticulatedWarmStartingIsOrEdIntoTheSolverMode) {
+  const World warm;
+  const btContactSolverInfo& info = warm.bullet_world()->getSolverInfo();
+  EXPECT_TRUE(info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING);
+  EXPECT_TRUE(info.m_solverMode & SOLVER_USE_WARMSTARTING);
+  EXPECT_DOUBLE_EQ(info.m_articulatedWarmstartingFactor, 1.0);
+  PhysicsConfig cold;
+  cold.articulated_warmstarting = 0.0;
+  EXPECT_FALSE(World{cold}.bullet_world()->getSolverInfo().m_solverMode &
+               SOLVER_USE_ARTICULATED_WARMSTARTING);
+  cold.articulated_warmstarting = 1.5;
+  GRASP_EXPECT_THROW_MESSAGE(World{cold}, InputError, "articulated_warmstarting");
 }
 
 }  // namespace

@@ -26,10 +26,14 @@ namespace grasp::sim {
 /// Physical parameters of the world (assets/configs/sim.yaml, section `physics`).
 struct PhysicsConfig {
   double time_step_s = 1.0 / 480.0;  ///< fixed step [s]
-  int solver_iterations = 100;       ///< sequential-impulse iterations per step
+  int solver_iterations = 60;        ///< sequential-impulse iterations per step
   double gravity_m_s2 = -9.81;       ///< gravity along z_W [m/s^2]
   double erp = 0.2;                  ///< contact/joint error reduction per step [-]
   double mimic_erp = 2.0;            ///< position feedback of the mimic gear constraints [-]
+  /// Share of the last step's impulse that every multibody contact row (the fingers' contacts)
+  /// starts from, Bullet's articulated warm starting; 0 turns it off [0, 1]. Without it the
+  /// grip is rebuilt from zero in every step and takes about 100 iterations (docs/performance.md).
+  double articulated_warmstarting = 1.0;
   Eigen::Vector3d table_half_extents_m{0.5, 0.5, 0.05};  ///< table box; top at z_W = 0 [m]
   double table_friction = 0.8;                           ///< table Coulomb friction [-]
   /// Torsional friction length of the table's contacts [m]: the largest spin moment is it x mu N
