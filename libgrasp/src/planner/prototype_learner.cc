@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "grasp/common/error.h"
+#include "grasp/common/parallel_for.h"
 #include "grasp/planner/shape_matching.h"
 
 namespace grasp {
@@ -78,14 +79,18 @@ double RunKMedoids(const Matrix& D, std::vector<int>& medoids, std::vector<int>&
       }
       cost += D[i][medoids[assign[i]]];
     }
+    // The medoid of each cluster: the member with the least sum of distances to the members.
+    // Summing over the members only, in index order, gives the same doubles as summing over all
+    // examples with 0 for the others (x + 0.0 == x), in 1/k of the time.
+    std::vector<std::vector<int>> members(static_cast<std::size_t>(k));
+    for (int i = 0; i < n; ++i) members[static_cast<std::size_t>(assign[i])].push_back(i);
     bool changed = false;
     for (int c = 0; c < k; ++c) {
       int best = medoids[c];
       double best_sum = std::numeric_limits<double>::infinity();
-      for (int m = 0; m < n; ++m) {
-        if (assign[m] != c) continue;
+      for (const int m : members[static_cast<std::size_t>(c)]) {
         double sum = 0.0;
-        for (int i = 0; i < n; ++i) sum += assign[i] == c ? D[i][m] : 0.0;
+        for (const int i : members[static_cast<std::size_t>(c)]) sum += D[i][m];
         if (sum < best_sum) {
           best_sum = sum;
           best = m;
@@ -114,6 +119,7 @@ void PrototypeLearnerSettings::Validate() const {
   Require(max_iterations >= 1, "max_iterations", max_iterations);
   Require(merge_icp_iterations >= 0, "merge_icp_iterations", merge_icp_iterations);
   Require(merge_icp_max_distance_m > 0, "merge_icp_max_distance_m", merge_icp_max_distance_m);
+  Require(num_threads >= 0, "num_threads", num_threads);
 }
 
 PrototypeLearner::PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings)
@@ -205,23 +211,33 @@ LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
         "PrototypeLearner::Learn: num_prototypes = " + std::to_string(num_prototypes) +
         " must be in [1, " + std::to_string(n) + "] (the number of examples)");
   }
+  // Every entry is independent: rows in parallel (row i holds j > i), then mirrored.
+  const int threads = settings_.num_threads;
   Matrix D(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  ParallelFor(n, threads, [&](int i) {
+    for (int j = i + 1; j < n; ++j) D[i][j] = ExampleDistance(i, j);
+  });
   for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) D[i][j] = D[j][i] = ExampleDistance(i, j);
+    for (int j = i + 1; j < n; ++j) D[j][i] = D[i][j];
   }
-  std::vector<int> best_medoids;
-  std::vector<int> best_assign;
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < settings_.restarts; ++r) {
-    std::vector<int> medoids = SeedMedoids(D, num_prototypes, rng);
-    std::vector<int> assign;
-    const double cost = RunKMedoids(D, medoids, assign, settings_.max_iterations);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best_medoids = medoids;
-      best_assign = assign;
-    }
+  // The starts draw from `rng` in restart order; the runs are independent, and the first run of
+  // least cost wins as in a serial loop.
+  const int restarts = settings_.restarts;
+  std::vector<std::vector<int>> medoids(static_cast<std::size_t>(restarts));
+  for (auto& m : medoids) m = SeedMedoids(D, num_prototypes, rng);
+  std::vector<std::vector<int>> assign(static_cast<std::size_t>(restarts));
+  std::vector<double> cost(static_cast<std::size_t>(restarts));
+  ParallelFor(restarts, threads, [&](int r) {
+    const auto s = static_cast<std::size_t>(r);
+    cost[s] = RunKMedoids(D, medoids[s], assign[s], settings_.max_iterations);
+  });
+  std::size_t best = 0;
+  for (std::size_t r = 1; r < cost.size(); ++r) {
+    if (cost[r] < cost[best]) best = r;
   }
+  const std::vector<int>& best_medoids = medoids[best];
+  const std::vector<int>& best_assign = assign[best];
+  const double best_cost = cost[best];
   // Prototype ids in the order of their medoids' example index.
   std::vector<int> order(static_cast<std::size_t>(num_prototypes));
   for (int c = 0; c < num_prototypes; ++c) order[c] = c;
@@ -229,13 +245,13 @@ LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
             [&](int a, int b) { return best_medoids[a] < best_medoids[b]; });
   std::vector<int> id_of_cluster(static_cast<std::size_t>(num_prototypes));
   for (int id = 0; id < num_prototypes; ++id) id_of_cluster[order[id]] = id;
-  std::vector<Prototype> prototypes;
-  for (int id = 0; id < num_prototypes; ++id) {
+  std::vector<Prototype> prototypes(static_cast<std::size_t>(num_prototypes));
+  ParallelFor(num_prototypes, threads, [&](int id) {
     std::vector<int> members;
     for (int i = 0; i < n; ++i)
       if (best_assign[i] == order[id]) members.push_back(i);
-    prototypes.push_back(MergeCluster(best_medoids[order[id]], members, id));
-  }
+    prototypes[static_cast<std::size_t>(id)] = MergeCluster(best_medoids[order[id]], members, id);
+  });
   std::vector<int> example_prototype;
   for (int i = 0; i < n; ++i) example_prototype.push_back(id_of_cluster[best_assign[i]]);
   return LearnedPrototypes{PrototypeDictionary(std::move(prototypes), hand_),

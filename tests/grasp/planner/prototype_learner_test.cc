@@ -80,6 +80,33 @@ TEST(PrototypeLearner, SameSeedSameDictionary) {
             learner.Learn(3, rng2).dictionary.ToJson().dump());
 }
 
+// ThreeParts' examples again, through AddExample on a learner of `threads` threads: each shape
+// in its part frame P, as a cloud grasped at X_PA, lies in its own shape box.
+PrototypeLearner CopyOfThreeParts(int threads) {
+  PrototypeLearnerSettings settings;
+  settings.num_threads = threads;
+  PrototypeLearner learner(testing::CompactTestHand(), settings);
+  for (const PrototypeExample& e : ThreeParts().examples()) {
+    PointCloud cloud;
+    for (const Eigen::Vector3d& p : e.shape_P) cloud.Append(p, Eigen::Vector3d::UnitZ());
+    EXPECT_TRUE(learner.AddExample(cloud, e.X_PA, e.opening_m, e.type));
+  }
+  return learner;
+}
+
+TEST(PrototypeLearner, ThreadsDoNotChangeTheDictionary) {
+  Rng rng(9);
+  const LearnedPrototypes expected = CopyOfThreeParts(1).Learn(3, rng);
+  for (const int threads : {2, 4, 0}) {
+    Rng again(9);
+    const LearnedPrototypes learned = CopyOfThreeParts(threads).Learn(3, again);
+    EXPECT_EQ(learned.dictionary.ToJson().dump(), expected.dictionary.ToJson().dump())
+        << threads << " threads";
+    EXPECT_EQ(learned.example_prototype, expected.example_prototype);
+    EXPECT_EQ(learned.total_cost, expected.total_cost);
+  }
+}
+
 TEST(PrototypeLearner, RejectsBadInput) {
   PrototypeLearner learner{testing::CompactTestHand()};
   PointCloud far_away;

@@ -37,6 +37,9 @@ struct PrototypeLearnerSettings {
   int max_iterations = 50;        ///< assignment/update rounds per run
   int merge_icp_iterations = 10;  ///< ICP of each member's shape onto the medoid's
   double merge_icp_max_distance_m = 0.02;
+  /// Threads for the distance matrix, the k-medoids restarts and the merges (0: all cores). The
+  /// dictionary is the same bytes whatever the number (common/parallel_for.h).
+  int num_threads = 1;
   /// Throws std::invalid_argument naming the bad field.
   void Validate() const;
 };
