@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/parallel_for.h"
 #include "grasp/common/random.h"
 #include "json_fields.h"
 #include "klr_solver.h"
@@ -204,33 +205,58 @@ class KlrTrainer {
   double Sigma(double kernel_width) const { return kernel_width * scale_; }
 
   // Held-out mean log loss of every grid point (widths outer, lambdas inner) over the k folds
-  // `fold` (each example's fold in [0, k)).
+  // `fold` (each example's fold in [0, k)). The (width, fold) fits are independent: they run on
+  // s.num_threads threads, each keeping its held-out logits, and the losses are then summed in
+  // the serial loop's order (widths, folds, examples), so the table does not depend on threads.
   std::vector<KlrCrossValidationEntry> CrossValidate(const KlrTrainingSettings& s,
                                                      const std::vector<int>& fold, int k) const {
     std::vector<int> all(stable_.size());
     std::iota(all.begin(), all.end(), 0);
+    struct Fold {
+      std::vector<int> train, test, cols, import_rows;
+    };
+    std::vector<Fold> folds(static_cast<std::size_t>(k));
+    for (int f = 0; f < k; ++f) {
+      Fold& d = folds[static_cast<std::size_t>(f)];
+      d.train = Where(all, fold, f, false);
+      d.test = Where(all, fold, f, true);
+      d.cols = Positions(import_, fold, f);
+      for (int c : d.cols) d.import_rows.push_back(import_[static_cast<std::size_t>(c)]);
+    }
+    const std::size_t num_widths = s.kernel_widths.size(), num_lambdas = s.regularizations.size();
+    std::vector<Eigen::MatrixXd> kernels(num_widths);
+    for (std::size_t w = 0; w < num_widths; ++w) kernels[w] = Kernel(D_, Sigma(s.kernel_widths[w]));
+    // logits[(w k + f) L + l]: the held-out logits of fold f at width w and lambda l.
+    std::vector<Eigen::VectorXd> logits(num_widths * static_cast<std::size_t>(k) * num_lambdas);
+    ParallelFor(static_cast<int>(num_widths) * k, s.num_threads, [&](int task) {
+      const auto w = static_cast<std::size_t>(task / k);
+      const Fold& d = folds[static_cast<std::size_t>(task % k)];
+      const Eigen::MatrixXd& K = kernels[w];
+      const Eigen::MatrixXd K_tm = K(d.train, d.cols), K_mm = K(d.import_rows, d.cols);
+      const Eigen::MatrixXd K_vm = K(d.test, d.cols);
+      const Eigen::VectorXd y_t = y_(d.train);
+      for (std::size_t l = 0; l < num_lambdas; ++l) {
+        const auto r = internal::SolveKlrIrls(K_tm, K_mm, y_t, s.regularizations[l],
+                                              options_.max_iterations, options_.tolerance);
+        logits[static_cast<std::size_t>(task) * num_lambdas + l] =
+            (K_vm * r.alpha).array() + r.bias;
+      }
+    });
     std::vector<KlrCrossValidationEntry> table;
-    for (double width : s.kernel_widths) {
-      const Eigen::MatrixXd K = Kernel(D_, Sigma(width));
-      std::vector<double> loss(s.regularizations.size(), 0.0);
+    for (std::size_t w = 0; w < num_widths; ++w) {
+      std::vector<double> loss(num_lambdas, 0.0);
       for (int f = 0; f < k; ++f) {
-        const std::vector<int> train = Where(all, fold, f, false), test = Where(all, fold, f, true);
-        const std::vector<int> cols = Positions(import_, fold, f);
-        std::vector<int> import_rows;
-        for (int c : cols) import_rows.push_back(import_[static_cast<std::size_t>(c)]);
-        const Eigen::MatrixXd K_tm = K(train, cols), K_mm = K(import_rows, cols);
-        const Eigen::MatrixXd K_vm = K(test, cols);
-        const Eigen::VectorXd y_t = y_(train), y_v = y_(test);
-        for (std::size_t l = 0; l < s.regularizations.size(); ++l) {
-          const auto r = internal::SolveKlrIrls(K_tm, K_mm, y_t, s.regularizations[l],
-                                                options_.max_iterations, options_.tolerance);
-          const Eigen::VectorXd logit = (K_vm * r.alpha).array() + r.bias;
+        const Eigen::VectorXd y_v = y_(folds[static_cast<std::size_t>(f)].test);
+        const std::size_t task = w * static_cast<std::size_t>(k) + static_cast<std::size_t>(f);
+        for (std::size_t l = 0; l < num_lambdas; ++l) {
+          const Eigen::VectorXd& logit = logits[task * num_lambdas + l];
           for (Eigen::Index i = 0; i < logit.size(); ++i)
             loss[l] += internal::Softplus(logit[i]) - y_v[i] * logit[i];
         }
       }
       for (std::size_t l = 0; l < loss.size(); ++l) {
-        table.push_back({{width, s.regularizations[l]}, loss[l] / static_cast<double>(y_.size())});
+        table.push_back({{s.kernel_widths[w], s.regularizations[l]},
+                         loss[l] / static_cast<double>(y_.size())});
       }
     }
     return table;
@@ -332,6 +358,9 @@ KlrClassifier KlrClassifier::Train(const Eigen::MatrixXd& X, const std::vector<b
   if (s.folds < 2)
     throw std::invalid_argument("KlrClassifier::Train: folds = " + std::to_string(s.folds) +
                                 " must be >= 2");
+  if (s.num_threads < 0)
+    throw std::invalid_argument("KlrClassifier::Train: num_threads = " +
+                                std::to_string(s.num_threads) + " must be >= 0 (0: all cores)");
   const int n = static_cast<int>(stable.size()), n1 = CountStable(stable);
   if (n1 == 0 || n1 == n) return KlrTrainer::Constant(X, stable, s.fit.hyper);
   const KlrTrainer trainer(X, stable, s.fit);

@@ -30,6 +30,19 @@ double HeldOutAccuracy(const KlrClassifier& c, const LabelledData& test) {
   return static_cast<double>(correct) / static_cast<double>(test.X.rows());
 }
 
+// Circle data in 6 groups (for grouped folds).
+struct GroupedDataForThreads {
+  Eigen::MatrixXd X;
+  std::vector<bool> stable;
+  std::vector<int> groups;
+};
+GroupedDataForThreads GroupedCircle() {
+  const LabelledData d = CircleData(90, 33);
+  GroupedDataForThreads g{d.X, d.stable, {}};
+  for (Eigen::Index i = 0; i < d.X.rows(); ++i) g.groups.push_back(static_cast<int>(i % 6));
+  return g;
+}
+
 KlrTrainingSettings SmallGrid() {
   KlrTrainingSettings s;
   s.kernel_widths = {0.1, 0.3, 1.0};  // 3 x 2 grid keeps the test fast
@@ -248,6 +261,21 @@ TEST(KlrClassifier, SameSeedSameModel) {
   EXPECT_EQ(a, b);
   s.fit.seed = 2;
   EXPECT_NE(KlrClassifier::Train(train.X, train.stable, s).ToJson().dump(), a);
+}
+
+TEST(KlrClassifier, ThreadsDoNotChangeTheModel) {
+  const GroupedDataForThreads g = GroupedCircle();
+  KlrTrainingSettings s = SmallGrid();
+  s.fit.max_import_points = 40;
+  const std::string serial = KlrClassifier::Train(g.X, g.stable, s, g.groups).ToJson().dump();
+  for (const int threads : {2, 3, 0}) {
+    s.num_threads = threads;
+    EXPECT_EQ(KlrClassifier::Train(g.X, g.stable, s, g.groups).ToJson().dump(), serial)
+        << threads << " threads";
+  }
+  s.num_threads = -1;
+  GRASP_EXPECT_THROW_MESSAGE(KlrClassifier::Train(g.X, g.stable, s), std::invalid_argument,
+                             "num_threads = -1");
 }
 
 TEST(KlrClassifier, ConcurrentEvaluationAgrees) {

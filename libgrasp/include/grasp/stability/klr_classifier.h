@@ -80,6 +80,9 @@ struct KlrTrainingSettings {
   /// Everything else of the fit; `fit.hyper` is used when CV is impossible (fewer than two
   /// examples of either class).
   KlrFitOptions fit;
+  /// Threads of the cross-validation, one (kernel width, fold) at a time each (0: all cores). The
+  /// classifier is the same bytes whatever the number; it is not part of the model's record.
+  int num_threads = 1;
 };
 
 /// One grid point of the cross-validation.
