@@ -11,18 +11,19 @@
 #include <thread>
 
 #include "grasp/common/error.h"
+#include "grasp/common/parallel_for.h"
 #include "grasp/common/random.h"
 #include "trial_log.h"
 
 namespace grasp::cli {
-namespace {
 
 int ResolveJobs(int jobs) {
   if (jobs < 0)
     throw InputError("--jobs: must be >= 0 (0 = all cores), got " + std::to_string(jobs));
-  if (jobs > 0) return jobs;
-  return std::max(1u, std::thread::hardware_concurrency());
+  return ResolveThreads(jobs);
 }
+
+namespace {
 
 void CheckUniqueKeys(const std::vector<TrialKey>& keys) {
   std::set<std::string> seen;

@@ -85,6 +85,11 @@ struct BatchReport {
 BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& trial,
                      const BatchOptions& options);
 
+/// The number of threads of `jobs` (BatchOptions::jobs): itself when >= 1, 0 = all cores. The
+/// serial stages (prototype learning, training) use as many threads as the batches.
+/// @throws InputError for jobs < 0.
+int ResolveJobs(int jobs);
+
 /// Adds --jobs, --shard and --progress to a subcommand, writing into `options` (which must
 /// outlive the parse).
 void AddBatchOptions(CLI::App& command, BatchOptions& options);

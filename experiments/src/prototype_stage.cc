@@ -6,6 +6,7 @@
 #include <string>
 
 #include "grasp/common/error.h"
+#include "grasp/common/parallel_for.h"
 #include "grasp/common/random.h"
 #include "pipeline.h"
 #include "trial_functions.h"
@@ -26,22 +27,37 @@ std::vector<ExplorationSuccess> SuccessfulExplorationGrasps(
   std::vector<ExplorationSuccess> out;
   int tried = 0;
   ReadingStageLines(ctx, "exploration", [&] {
+    // The lines the learner reads, and which of them have a stable grasp.
+    std::vector<const nlohmann::json*> used;
+    std::vector<bool> any_stable;
     for (const nlohmann::json& line : lines) {
       if (line.at("status") != "ok" || held_out.count(line.at("object").get<std::string>())) {
         continue;
       }
-      // The learner needs the cloud each successful grasp saw: re-observe the same seed (the
-      // image is deterministic per seed, so this is the view the grasp was planned on).
-      std::optional<PointCloud> view;
+      used.push_back(&line);
+      bool stable = false;
       for (const nlohmann::json& g : line.at("grasps")) {
         ++tried;
+        stable |= g.at("outcome") == "stable";
+      }
+      any_stable.push_back(stable);
+    }
+    // The learner needs the cloud each successful grasp saw: re-observe the same seed (the
+    // image is deterministic per seed, so this is the view the grasp was planned on). The views
+    // are independent renders: on the batch's threads, each into its line's slot.
+    std::vector<PointCloud> views(used.size());
+    ParallelFor(static_cast<int>(used.size()), ResolveJobs(ctx.batch.jobs), [&](int i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (!any_stable[u]) return;
+      const nlohmann::json& line = *used[u];
+      const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
+      sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
+      views[u] = ObserveScene(ctx, scene).objects_W;
+    });
+    for (std::size_t u = 0; u < used.size(); ++u) {
+      for (const nlohmann::json& g : used[u]->at("grasps")) {
         if (g.at("outcome") != "stable") continue;
-        if (!view) {
-          const sim::ObjectModel model = ctx.library->Load(line.at("object").get<std::string>());
-          sim::GraspScene scene(ctx.assets, model, line.at("seed").get<std::uint64_t>());
-          view = ObserveScene(ctx, scene).objects_W;
-        }
-        out.push_back({*view, PoseFromJson(g.at("X_WH")), g.at("opening_m").get<double>(),
+        out.push_back({views[u], PoseFromJson(g.at("X_WH")), g.at("opening_m").get<double>(),
                        GraspTypeFromString(g.at("grasp_type").get<std::string>())});
       }
     }
@@ -56,7 +72,9 @@ std::vector<ExplorationSuccess> SuccessfulExplorationGrasps(
 PrototypeDictionary LearnDictionary(const PipelineContext& ctx,
                                     const std::vector<ExplorationSuccess>& successes,
                                     int num_prototypes, const PrototypeLearnerSettings& settings) {
-  PrototypeLearner learner(ctx.planner_hand(), settings);
+  PrototypeLearnerSettings threaded = settings;
+  threaded.num_threads = ResolveJobs(ctx.batch.jobs);
+  PrototypeLearner learner(ctx.planner_hand(), threaded);
   for (const ExplorationSuccess& s : successes) {
     (void)learner.AddExample(s.objects_W, s.X_WA, s.opening_m, s.type);
   }

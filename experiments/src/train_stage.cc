@@ -11,6 +11,7 @@
 #include "grasp/adaption/prediction_metrics.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
+#include "grasp/common/parallel_for.h"
 #include "grasp/stats/classification_metrics.h"
 #include "pipeline.h"
 #include "trial_functions.h"
@@ -62,6 +63,7 @@ PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx, Tactile
   PrototypeStabilitySettings s;
   s.seed = DeriveSeed(ctx.config.base_seed, "klr", 0);
   s.klr.fit.width_rule = KernelWidthRule::kMedianDistance;
+  s.klr.num_threads = ResolveJobs(ctx.batch.jobs);  // the same model whatever the number
   s.features =
       TactileFeatureMap(set, ctx.assets.tactile_layout(), ctx.config.adaption.contact_threshold);
   return s;
@@ -186,21 +188,34 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
     const StabilityEstimator& pooled = model.ForPrototype(-1);
     const std::uint64_t seed = DeriveSeed(ctx.config.base_seed, "predictor-eval", 0);
     const int m = ctx.config.adaption.num_samples;
-    report["predictor"] = {{"shift", EvaluatePredictor(shift, test_t, pooled, m, seed)},
-                           {"naive", EvaluatePredictor(naive, test_t, pooled, m, seed)},
-                           {"residual", EvaluatePredictor(residual, test_t, pooled, m, seed)}};
     // The residual predictor's settings on the same held-out transitions (docs/prediction.md).
+    // Every evaluation is independent: on the batch's threads, each into its slot, reported in
+    // the grid's order.
+    std::vector<std::pair<int, double>> grid;
     for (const int k : {5, 10, 20}) {
-      for (const double w : {0.0, 2.0, 8.0}) {
-        const auto r = ResidualPredictor::Train(layout, train_t, PredictorSettingsOf(ctx), {k, w});
-        const PredictionSummary s = EvaluatePredictor(r, test_t, pooled, m, seed);
-        report["residual_settings"].push_back(
-            {{"num_neighbours", k},
-             {"loss_prior_weight", w},
-             {"mean_p_error", s.mean_p_error},
-             {"mean_abs_p_error", s.mean_abs_p_error},
-             {"corr_p_predicted_truth", s.corr_p_predicted_truth}});
-      }
+      for (const double w : {0.0, 2.0, 8.0}) grid.emplace_back(k, w);
+    }
+    constexpr int kNamed = 3;  // shift, naive, residual; then the grid
+    std::vector<PredictionSummary> summaries(kNamed + grid.size());
+    ParallelFor(static_cast<int>(summaries.size()), ResolveJobs(ctx.batch.jobs), [&](int i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (i == 0) summaries[u] = EvaluatePredictor(shift, test_t, pooled, m, seed);
+      if (i == 1) summaries[u] = EvaluatePredictor(naive, test_t, pooled, m, seed);
+      if (i == 2) summaries[u] = EvaluatePredictor(residual, test_t, pooled, m, seed);
+      if (i < kNamed) return;
+      const auto& [k, w] = grid[u - kNamed];
+      const auto r = ResidualPredictor::Train(layout, train_t, PredictorSettingsOf(ctx), {k, w});
+      summaries[u] = EvaluatePredictor(r, test_t, pooled, m, seed);
+    });
+    report["predictor"] = {
+        {"shift", summaries[0]}, {"naive", summaries[1]}, {"residual", summaries[2]}};
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      const PredictionSummary& s = summaries[kNamed + g];
+      report["residual_settings"].push_back({{"num_neighbours", grid[g].first},
+                                             {"loss_prior_weight", grid[g].second},
+                                             {"mean_p_error", s.mean_p_error},
+                                             {"mean_abs_p_error", s.mean_abs_p_error},
+                                             {"corr_p_predicted_truth", s.corr_p_predicted_truth}});
     }
   }
   return report;
