@@ -255,8 +255,8 @@ class KlrTrainer {
         }
       }
       for (std::size_t l = 0; l < loss.size(); ++l) {
-        table.push_back({{s.kernel_widths[w], s.regularizations[l]},
-                         loss[l] / static_cast<double>(y_.size())});
+        table.push_back(
+            {{s.kernel_widths[w], s.regularizations[l]}, loss[l] / static_cast<double>(y_.size())});
       }
     }
     return table;
