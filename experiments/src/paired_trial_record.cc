@@ -108,7 +108,7 @@ class Field {
   std::string where_;
 };
 
-json PoseJson(const PoseRecord& pose) {
+json PoseRecordJson(const PoseRecord& pose) {
   return {{"p", {pose.p.x(), pose.p.y(), pose.p.z()}},
           {"q", {pose.q.w(), pose.q.x(), pose.q.y(), pose.q.z()}}};
 }
@@ -332,7 +332,7 @@ void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
   j["prototype"] = r.prototype;
   if (r.plan) {
     j["plan"] = {{"score", r.plan->score},
-                 {"X_WH", PoseJson(r.plan->X_WA)},
+                 {"X_WH", PoseRecordJson(r.plan->X_WA)},
                  {"opening_m", r.plan->opening_m},
                  {"grasp_type", ToString(r.plan->grasp_type)},
                  {"wrist_travel_m", r.plan->wrist_travel_m}};

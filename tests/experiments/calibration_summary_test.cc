@@ -21,7 +21,7 @@ namespace {
 using grasp::testing::ScratchDir;
 using nlohmann::json;
 
-constexpr double kSumTolerance = 1e-12;  // sums of a few terms: only rounding error
+constexpr double kCalibrationSumTolerance = 1e-12;  // sums of a few terms: only rounding error
 
 // A trial of status "ok" with initial estimate p, pad sums `pads` (none: no plan) and the
 // "without" outcome.
@@ -61,19 +61,19 @@ TEST(CalibrationSummary, TouchingAndAllInitialGrasps) {
   EXPECT_EQ(touching["n"], 5);
   EXPECT_EQ(touching["num_stable"], 2);  // A#0, B#0
   // Stable {0.2, 0.6} against unstable {0.2, 0.2, 0.95}: pairs won 0.5 + 0.5 + 0 + 1 + 1 + 0.
-  EXPECT_NEAR(touching["roc_auc"].get<double>(), 3.0 / 6, kSumTolerance);
+  EXPECT_NEAR(touching["roc_auc"].get<double>(), 3.0 / 6, kCalibrationSumTolerance);
   // Bins: [0.2, 0.3) 3 at mean 0.2, rate 1/3; [0.6, 0.7) 0.6 stable; [0.9, 1.0] 0.95 not.
   EXPECT_NEAR(touching["expected_calibration_error"].get<double>(),
-              (3 * (1.0 / 3 - 0.2) + 0.4 + 0.95) / 5, kSumTolerance);
+              (3 * (1.0 / 3 - 0.2) + 0.4 + 0.95) / 5, kCalibrationSumTolerance);
   EXPECT_NEAR(touching["brier_score"].get<double>(), (0.64 + 0.04 + 0.04 + 0.16 + 0.9025) / 5,
-              kSumTolerance);
+              kCalibrationSumTolerance);
   EXPECT_EQ(touching["num_clustered"], 3);
-  EXPECT_NEAR(touching["clustered_share"].get<double>(), 0.6, kSumTolerance);
+  EXPECT_NEAR(touching["clustered_share"].get<double>(), 0.6, kCalibrationSumTolerance);
   const json& bins = touching["reliability"];
   ASSERT_EQ(bins.size(), 10u);
   EXPECT_EQ(bins[2]["count"], 3);
   EXPECT_EQ(bins[2]["num_stable"], 1);
-  EXPECT_NEAR(bins[2]["rate"].get<double>(), 1.0 / 3, kSumTolerance);
+  EXPECT_NEAR(bins[2]["rate"].get<double>(), 1.0 / 3, kCalibrationSumTolerance);
   // Wilson 95% of 1/3: centre (1/3 + z^2/6) / (1 + z^2/3), z = 1.959964.
   const double z2 = 1.959963984540054 * 1.959963984540054;
   const double centre = (1.0 / 3 + z2 / 6) / (1 + z2 / 3);

@@ -19,7 +19,7 @@ using grasp::testing::SourceDir;
 
 // Parses `args` (after the program name) on an app carrying only the mesh-object flags.
 // The flags outlive the app: the options write into the shared MeshObjectFlags.
-std::shared_ptr<MeshObjectFlags> Parse(std::vector<std::string> args) {
+std::shared_ptr<MeshObjectFlags> ParseFlags(std::vector<std::string> args) {
   CLI::App app("test");
   std::shared_ptr<MeshObjectFlags> flags = AddMeshObjectFlags(app);
   std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
@@ -39,17 +39,17 @@ TEST(MeshObjectFlags, LoadTheObjectAndRejectBadInput) {
   params.cache_dir = tmp.path() / "cache";
   const sim::ObjectLibrary library(std::nullopt, SourceDir() / "assets" / "objects", {}, params);
 
-  EXPECT_FALSE(LoadMeshObjectFromFlags(*Parse({}), library).has_value());
+  EXPECT_FALSE(LoadMeshObjectFromFlags(*ParseFlags({}), library).has_value());
   const auto report = LoadMeshObjectFromFlags(
-      *Parse({"--mesh", mesh, "--mass", "0.25", "--scale", "0.001"}), library);
+      *ParseFlags({"--mesh", mesh, "--mass", "0.25", "--scale", "0.001"}), library);
   ASSERT_TRUE(report.has_value());
   EXPECT_EQ(report->model.id, "mesh_block");
   EXPECT_EQ(report->model.mass_kg, 0.25);
   // Without --scale the block is 80 m tall: an InputError (exit status 2 in `grasp`).
-  GRASP_EXPECT_THROW_MESSAGE(LoadMeshObjectFromFlags(*Parse({"--mesh", mesh}), library), InputError,
-                             "the object is 80 m across");
-  EXPECT_THROW(Parse({"--mass", "0.3"}), CLI::ParseError);  // --mass needs --mesh
-  EXPECT_THROW(Parse({"--mesh", mesh, "--mass", "1", "--density", "2"}), CLI::ParseError);
+  GRASP_EXPECT_THROW_MESSAGE(LoadMeshObjectFromFlags(*ParseFlags({"--mesh", mesh}), library),
+                             InputError, "the object is 80 m across");
+  EXPECT_THROW(ParseFlags({"--mass", "0.3"}), CLI::ParseError);  // --mass needs --mesh
+  EXPECT_THROW(ParseFlags({"--mesh", mesh, "--mass", "1", "--density", "2"}), CLI::ParseError);
 }
 
 }  // namespace

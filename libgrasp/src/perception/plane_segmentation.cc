@@ -14,7 +14,7 @@
 namespace grasp {
 namespace {
 
-void Require(bool ok, const char* field, double value) {
+void RequirePlaneSetting(bool ok, const char* field, double value) {
   RequireSetting(ok, "PlaneSegmentationSettings", field, value);
 }
 
@@ -82,15 +82,16 @@ std::optional<Plane> RansacPlane(const PointCloud& cloud, const PlaneSegmentatio
 }  // namespace
 
 void PlaneSegmentationSettings::Validate() const {
-  Require(ransac_iterations >= 1, "ransac_iterations", ransac_iterations);
-  Require(inlier_distance_m > 0, "inlier_distance_m", inlier_distance_m);
-  Require(max_tilt_rad >= 0 && max_tilt_rad < std::numbers::pi / 2, "max_tilt_rad", max_tilt_rad);
-  Require(up_W.allFinite() && up_W.norm() > 1e-9, "up_W (norm)", up_W.norm());
-  Require(min_plane_points >= 3, "min_plane_points", min_plane_points);
-  Require(min_height_m >= 0, "min_height_m", min_height_m);
-  Require(max_height_m > min_height_m, "max_height_m", max_height_m);
-  Require(neighbor_radius_m > 0, "neighbor_radius_m", neighbor_radius_m);
-  Require(min_neighbors >= 0, "min_neighbors", min_neighbors);
+  RequirePlaneSetting(ransac_iterations >= 1, "ransac_iterations", ransac_iterations);
+  RequirePlaneSetting(inlier_distance_m > 0, "inlier_distance_m", inlier_distance_m);
+  RequirePlaneSetting(max_tilt_rad >= 0 && max_tilt_rad < std::numbers::pi / 2, "max_tilt_rad",
+                      max_tilt_rad);
+  RequirePlaneSetting(up_W.allFinite() && up_W.norm() > 1e-9, "up_W (norm)", up_W.norm());
+  RequirePlaneSetting(min_plane_points >= 3, "min_plane_points", min_plane_points);
+  RequirePlaneSetting(min_height_m >= 0, "min_height_m", min_height_m);
+  RequirePlaneSetting(max_height_m > min_height_m, "max_height_m", max_height_m);
+  RequirePlaneSetting(neighbor_radius_m > 0, "neighbor_radius_m", neighbor_radius_m);
+  RequirePlaneSetting(min_neighbors >= 0, "min_neighbors", min_neighbors);
 }
 
 PlaneSegmentation SegmentSupportPlane(const PointCloud& cloud_W,

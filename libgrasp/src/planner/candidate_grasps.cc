@@ -14,7 +14,7 @@
 namespace grasp {
 namespace {
 
-void Require(bool ok, const char* field, double value) {
+void RequireCandidateSetting(bool ok, const char* field, double value) {
   RequireSetting(ok, "CandidateGraspSettings", field, value);
 }
 
@@ -30,14 +30,15 @@ constexpr int kPlacementPasses = 3;
 }  // namespace
 
 void CandidateGraspSettings::Validate() const {
-  Require(num_seed_points >= 1, "num_seed_points", num_seed_points);
-  Require(num_yaw_angles >= 1, "num_yaw_angles", num_yaw_angles);
-  Require(approach_from_above || approach_from_camera, "approach_from_above/camera", 0);
-  Require(pca_radius_m > 0, "pca_radius_m", pca_radius_m);
-  Require(min_points_between >= 1, "min_points_between", min_points_between);
-  Require(max_collision_points >= 0, "max_collision_points", max_collision_points);
-  Require(table_clearance_m >= 0, "table_clearance_m", table_clearance_m);
-  Require(up_W.allFinite() && up_W.norm() > 1e-9, "up_W (norm)", up_W.norm());
+  RequireCandidateSetting(num_seed_points >= 1, "num_seed_points", num_seed_points);
+  RequireCandidateSetting(num_yaw_angles >= 1, "num_yaw_angles", num_yaw_angles);
+  RequireCandidateSetting(approach_from_above || approach_from_camera, "approach_from_above/camera",
+                          0);
+  RequireCandidateSetting(pca_radius_m > 0, "pca_radius_m", pca_radius_m);
+  RequireCandidateSetting(min_points_between >= 1, "min_points_between", min_points_between);
+  RequireCandidateSetting(max_collision_points >= 0, "max_collision_points", max_collision_points);
+  RequireCandidateSetting(table_clearance_m >= 0, "table_clearance_m", table_clearance_m);
+  RequireCandidateSetting(up_W.allFinite() && up_W.norm() > 1e-9, "up_W (norm)", up_W.norm());
 }
 
 CandidateGraspGenerator::CandidateGraspGenerator(HandGeometry hand, CandidateGraspSettings settings)

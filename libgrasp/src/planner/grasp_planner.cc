@@ -13,7 +13,7 @@
 namespace grasp {
 namespace {
 
-void Require(bool ok, const char* field, double value) {
+void RequirePlannerSetting(bool ok, const char* field, double value) {
   RequireSetting(ok, "GraspPlannerSettings", field, value);
 }
 
@@ -44,20 +44,21 @@ std::string_view ToString(GraspPlanStatus status) {
 void GraspPlannerSettings::Validate() const {
   perception.Validate();
   candidates.Validate();
-  Require(min_object_points >= 1, "min_object_points", min_object_points);
-  Require(min_image_points >= 0, "min_image_points", min_image_points);
-  Require(match_radius_m > 0, "match_radius_m", match_radius_m);
-  Require(empty_weight >= 0, "empty_weight", empty_weight);
-  Require(collision_weight >= 0, "collision_weight", collision_weight);
-  Require(table_clearance_m >= 0, "table_clearance_m", table_clearance_m);
-  Require(num_refined >= 0, "num_refined", num_refined);
-  Require(icp_iterations >= 0, "icp_iterations", icp_iterations);
-  Require(icp_max_distance_m > 0, "icp_max_distance_m", icp_max_distance_m);
-  Require(num_perturbations >= 0, "num_perturbations", num_perturbations);
-  Require(perturbation_translation_m >= 0, "perturbation_translation_m",
-          perturbation_translation_m);
-  Require(perturbation_rotation_rad >= 0, "perturbation_rotation_rad", perturbation_rotation_rad);
-  Require(std::isfinite(min_score), "min_score", min_score);
+  RequirePlannerSetting(min_object_points >= 1, "min_object_points", min_object_points);
+  RequirePlannerSetting(min_image_points >= 0, "min_image_points", min_image_points);
+  RequirePlannerSetting(match_radius_m > 0, "match_radius_m", match_radius_m);
+  RequirePlannerSetting(empty_weight >= 0, "empty_weight", empty_weight);
+  RequirePlannerSetting(collision_weight >= 0, "collision_weight", collision_weight);
+  RequirePlannerSetting(table_clearance_m >= 0, "table_clearance_m", table_clearance_m);
+  RequirePlannerSetting(num_refined >= 0, "num_refined", num_refined);
+  RequirePlannerSetting(icp_iterations >= 0, "icp_iterations", icp_iterations);
+  RequirePlannerSetting(icp_max_distance_m > 0, "icp_max_distance_m", icp_max_distance_m);
+  RequirePlannerSetting(num_perturbations >= 0, "num_perturbations", num_perturbations);
+  RequirePlannerSetting(perturbation_translation_m >= 0, "perturbation_translation_m",
+                        perturbation_translation_m);
+  RequirePlannerSetting(perturbation_rotation_rad >= 0, "perturbation_rotation_rad",
+                        perturbation_rotation_rad);
+  RequirePlannerSetting(std::isfinite(min_score), "min_score", min_score);
 }
 
 GraspPlanner::GraspPlanner(PrototypeDictionary dictionary, GraspPlannerSettings settings)

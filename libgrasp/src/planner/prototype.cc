@@ -10,15 +10,15 @@
 namespace grasp {
 namespace {
 
-const nlohmann::json& Field(const nlohmann::json& j, const char* name) {
+const nlohmann::json& PrototypeField(const nlohmann::json& j, const char* name) {
   if (!j.is_object() || !j.contains(name)) {
     throw InputError(std::string("prototype: missing field '") + name + "'");
   }
   return j.at(name);
 }
 
-int IntField(const nlohmann::json& j, const char* name) {
-  const auto& v = Field(j, name);
+int PrototypeIntField(const nlohmann::json& j, const char* name) {
+  const auto& v = PrototypeField(j, name);
   if (!v.is_number_integer()) {
     throw InputError(std::string("prototype: field '") + name + "' must be an integer");
   }
@@ -39,12 +39,12 @@ void to_json(nlohmann::json& j, const Prototype& p) {
 }
 
 void from_json(const nlohmann::json& j, Prototype& p) {
-  p.id = IntField(j, "id");
-  p.num_members = IntField(j, "num_members");
-  const auto& opening = Field(j, "preshape_opening_m");
+  p.id = PrototypeIntField(j, "id");
+  p.num_members = PrototypeIntField(j, "num_members");
+  const auto& opening = PrototypeField(j, "preshape_opening_m");
   if (!opening.is_number()) throw InputError("prototype: 'preshape_opening_m' must be a number");
   p.preshape_opening_m = opening.get<double>();
-  const auto& type = Field(j, "grasp_type");
+  const auto& type = PrototypeField(j, "grasp_type");
   if (!type.is_string()) throw InputError("prototype: 'grasp_type' must be a string");
   try {
     p.grasp_type = GraspTypeFromString(type.get<std::string>());
@@ -52,11 +52,11 @@ void from_json(const nlohmann::json& j, Prototype& p) {
     throw InputError(std::string("prototype: field 'grasp_type': ") + e.what());
   }
   try {
-    p.X_PA = PoseFromJson(Field(j, "X_PH"));
+    p.X_PA = PoseFromJson(PrototypeField(j, "X_PH"));
   } catch (const InputError& e) {
     throw InputError(std::string("prototype: field 'X_PH': ") + e.what());
   }
-  const auto& shape = Field(j, "shape_P");
+  const auto& shape = PrototypeField(j, "shape_P");
   if (!shape.is_array()) throw InputError("prototype: 'shape_P' must be an array of [x, y, z]");
   p.shape_P.clear();
   p.shape_P.reserve(shape.size());

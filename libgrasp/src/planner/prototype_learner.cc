@@ -12,7 +12,7 @@
 namespace grasp {
 namespace {
 
-void Require(bool ok, const char* field, double value) {
+void RequireLearnerSetting(bool ok, const char* field, double value) {
   RequireSetting(ok, "PrototypeLearnerSettings", field, value);
 }
 
@@ -28,10 +28,10 @@ Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& points) {
   return c / static_cast<double>(points.size());
 }
 
-using Matrix = std::vector<std::vector<double>>;
+using DistanceMatrix = std::vector<std::vector<double>>;
 
 // k-means++ style start: first medoid uniform, then each next with probability ~ d^2.
-std::vector<int> SeedMedoids(const Matrix& D, int k, Rng& rng) {
+std::vector<int> SeedMedoids(const DistanceMatrix& D, int k, Rng& rng) {
   const int n = static_cast<int>(D.size());
   std::vector<int> medoids{static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(n)))};
   std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
@@ -59,7 +59,7 @@ std::vector<int> SeedMedoids(const Matrix& D, int k, Rng& rng) {
 }
 
 // Alternating k-medoids from `medoids`; returns the cost and fills `assign` (cluster index).
-double RunKMedoids(const Matrix& D, std::vector<int>& medoids, std::vector<int>& assign,
+double RunKMedoids(const DistanceMatrix& D, std::vector<int>& medoids, std::vector<int>& assign,
                    int max_iterations) {
   const int n = static_cast<int>(D.size());
   const int k = static_cast<int>(medoids.size());
@@ -102,18 +102,19 @@ double RunKMedoids(const Matrix& D, std::vector<int>& medoids, std::vector<int>&
 }  // namespace
 
 void PrototypeLearnerSettings::Validate() const {
-  Require(shape_margin_x_m >= 0, "shape_margin_x_m", shape_margin_x_m);
-  Require(shape_half_width_y_m > 0, "shape_half_width_y_m", shape_half_width_y_m);
-  Require(shape_margin_z_m >= 0, "shape_margin_z_m", shape_margin_z_m);
-  Require(shape_voxel_m > 0, "shape_voxel_m", shape_voxel_m);
-  Require(min_shape_points >= 3, "min_shape_points", min_shape_points);
-  Require(chamfer_cap_m > 0, "chamfer_cap_m", chamfer_cap_m);
-  Require(grasp_weight >= 0, "grasp_weight", grasp_weight);
-  Require(type_distance_m >= 0, "type_distance_m", type_distance_m);
-  Require(restarts >= 1, "restarts", restarts);
-  Require(max_iterations >= 1, "max_iterations", max_iterations);
-  Require(merge_icp_iterations >= 0, "merge_icp_iterations", merge_icp_iterations);
-  Require(merge_icp_max_distance_m > 0, "merge_icp_max_distance_m", merge_icp_max_distance_m);
+  RequireLearnerSetting(shape_margin_x_m >= 0, "shape_margin_x_m", shape_margin_x_m);
+  RequireLearnerSetting(shape_half_width_y_m > 0, "shape_half_width_y_m", shape_half_width_y_m);
+  RequireLearnerSetting(shape_margin_z_m >= 0, "shape_margin_z_m", shape_margin_z_m);
+  RequireLearnerSetting(shape_voxel_m > 0, "shape_voxel_m", shape_voxel_m);
+  RequireLearnerSetting(min_shape_points >= 3, "min_shape_points", min_shape_points);
+  RequireLearnerSetting(chamfer_cap_m > 0, "chamfer_cap_m", chamfer_cap_m);
+  RequireLearnerSetting(grasp_weight >= 0, "grasp_weight", grasp_weight);
+  RequireLearnerSetting(type_distance_m >= 0, "type_distance_m", type_distance_m);
+  RequireLearnerSetting(restarts >= 1, "restarts", restarts);
+  RequireLearnerSetting(max_iterations >= 1, "max_iterations", max_iterations);
+  RequireLearnerSetting(merge_icp_iterations >= 0, "merge_icp_iterations", merge_icp_iterations);
+  RequireLearnerSetting(merge_icp_max_distance_m > 0, "merge_icp_max_distance_m",
+                        merge_icp_max_distance_m);
 }
 
 PrototypeLearner::PrototypeLearner(HandGeometry hand, PrototypeLearnerSettings settings)
@@ -205,7 +206,8 @@ LearnedPrototypes PrototypeLearner::Learn(int num_prototypes, Rng& rng) const {
         "PrototypeLearner::Learn: num_prototypes = " + std::to_string(num_prototypes) +
         " must be in [1, " + std::to_string(n) + "] (the number of examples)");
   }
-  Matrix D(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  DistanceMatrix D(static_cast<std::size_t>(n),
+                   std::vector<double>(static_cast<std::size_t>(n), 0.0));
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) D[i][j] = D[j][i] = ExampleDistance(i, j);
   }

@@ -17,7 +17,7 @@ std::string RequiredText(YamlMap& node, const std::string& key) {
   return text;
 }
 
-ObjectSetEntry ParseEntry(YamlMap node) {
+ObjectSetEntry ParseSetEntry(YamlMap node) {
   ObjectSetEntry entry;
   entry.id = RequiredText(node, "id");
   entry.why = RequiredText(node, "why");
@@ -102,7 +102,7 @@ ObjectSet LoadObjectSet(const fs::path& file, std::optional<int> procedural_coun
   root.Read("description", set.description);
   if (root.Has("objects")) {
     for (YamlMap entry : root.MapList("objects", /*non_empty=*/false)) {
-      set.entries.push_back(ParseEntry(entry));
+      set.entries.push_back(ParseSetEntry(entry));
     }
   }
   if (std::optional<YamlMap> procedural = root.OptionalMap("procedural")) {

@@ -37,7 +37,7 @@ fs::path MeshPath(const TsvRow& row, const std::string& column, const std::strin
   return path;
 }
 
-YcbManifestEntry ParseEntry(const TsvRow& row) {
+YcbManifestEntry ParseManifestEntry(const TsvRow& row) {
   YcbManifestEntry e;
   e.line = row.line;
   e.id = row.Text("id");
@@ -83,7 +83,7 @@ YcbManifest YcbManifest::Load(const fs::path& dir) {
   manifest.dir_ = dir;
   std::set<std::string> seen;
   for (const TsvRow& row : table.rows) {
-    YcbManifestEntry entry = ParseEntry(row);
+    YcbManifestEntry entry = ParseManifestEntry(row);
     if (!seen.insert(entry.id).second) row.Fail("id", entry.id, "id listed twice");
     manifest.entries_.push_back(std::move(entry));
   }

@@ -14,8 +14,8 @@
 namespace grasp::sim {
 namespace {
 
-void Require(bool ok, const std::string& where, const std::string& field, double value,
-             const std::string& rule) {
+void RequireCameraSetting(bool ok, const std::string& where, const std::string& field, double value,
+                          const std::string& rule) {
   if (!ok) {
     throw std::invalid_argument(where + ": " + field + " = " + std::to_string(value) + ": " + rule);
   }
@@ -24,33 +24,36 @@ void Require(bool ok, const std::string& where, const std::string& field, double
 }  // namespace
 
 void DepthNoiseConfig::Validate(const std::string& where) const {
-  Require(std::isfinite(sigma_constant_m) && sigma_constant_m >= 0.0, where, "sigma_constant_m",
-          sigma_constant_m, "must be >= 0");
-  Require(std::isfinite(sigma_quadratic_per_m) && sigma_quadratic_per_m >= 0.0, where,
-          "sigma_quadratic_per_m", sigma_quadratic_per_m, "must be >= 0");
-  Require(grazing_start_deg >= 0.0 && grazing_start_deg <= 90.0, where, "grazing_start_deg",
-          grazing_start_deg, "must be in [0, 90]");
-  Require(grazing_full_deg > grazing_start_deg && grazing_full_deg <= 90.0, where,
-          "grazing_full_deg", grazing_full_deg, "must be in (grazing_start_deg, 90]");
-  Require(random_dropout_probability >= 0.0 && random_dropout_probability <= 1.0, where,
-          "random_dropout_probability", random_dropout_probability, "must be in [0, 1]");
+  RequireCameraSetting(std::isfinite(sigma_constant_m) && sigma_constant_m >= 0.0, where,
+                       "sigma_constant_m", sigma_constant_m, "must be >= 0");
+  RequireCameraSetting(std::isfinite(sigma_quadratic_per_m) && sigma_quadratic_per_m >= 0.0, where,
+                       "sigma_quadratic_per_m", sigma_quadratic_per_m, "must be >= 0");
+  RequireCameraSetting(grazing_start_deg >= 0.0 && grazing_start_deg <= 90.0, where,
+                       "grazing_start_deg", grazing_start_deg, "must be in [0, 90]");
+  RequireCameraSetting(grazing_full_deg > grazing_start_deg && grazing_full_deg <= 90.0, where,
+                       "grazing_full_deg", grazing_full_deg, "must be in (grazing_start_deg, 90]");
+  RequireCameraSetting(random_dropout_probability >= 0.0 && random_dropout_probability <= 1.0,
+                       where, "random_dropout_probability", random_dropout_probability,
+                       "must be in [0, 1]");
 }
 
 void DepthCameraConfig::Validate(const std::string& where) const {
   const CameraIntrinsics& k = intrinsics;
   const int max_size = 16384;
-  Require(k.width >= 1 && k.width <= max_size, where, "intrinsics.width", k.width,
-          "must be in [1, 16384]");
-  Require(k.height >= 1 && k.height <= max_size, where, "intrinsics.height", k.height,
-          "must be in [1, 16384]");
-  Require(std::isfinite(k.fx) && k.fx > 0.0, where, "intrinsics.fx", k.fx, "must be > 0");
-  Require(std::isfinite(k.fy) && k.fy > 0.0, where, "intrinsics.fy", k.fy, "must be > 0");
-  Require(std::isfinite(k.cx), where, "intrinsics.cx", k.cx, "must be finite");
-  Require(std::isfinite(k.cy), where, "intrinsics.cy", k.cy, "must be finite");
-  Require(std::isfinite(k.near_m) && k.near_m > 0.0, where, "intrinsics.near_m", k.near_m,
-          "must be > 0");
-  Require(std::isfinite(k.far_m) && k.far_m > k.near_m, where, "intrinsics.far_m", k.far_m,
-          "must exceed near_m");
+  RequireCameraSetting(k.width >= 1 && k.width <= max_size, where, "intrinsics.width", k.width,
+                       "must be in [1, 16384]");
+  RequireCameraSetting(k.height >= 1 && k.height <= max_size, where, "intrinsics.height", k.height,
+                       "must be in [1, 16384]");
+  RequireCameraSetting(std::isfinite(k.fx) && k.fx > 0.0, where, "intrinsics.fx", k.fx,
+                       "must be > 0");
+  RequireCameraSetting(std::isfinite(k.fy) && k.fy > 0.0, where, "intrinsics.fy", k.fy,
+                       "must be > 0");
+  RequireCameraSetting(std::isfinite(k.cx), where, "intrinsics.cx", k.cx, "must be finite");
+  RequireCameraSetting(std::isfinite(k.cy), where, "intrinsics.cy", k.cy, "must be finite");
+  RequireCameraSetting(std::isfinite(k.near_m) && k.near_m > 0.0, where, "intrinsics.near_m",
+                       k.near_m, "must be > 0");
+  RequireCameraSetting(std::isfinite(k.far_m) && k.far_m > k.near_m, where, "intrinsics.far_m",
+                       k.far_m, "must exceed near_m");
   if (!X_WC.matrix().allFinite()) throw std::invalid_argument(where + ": pose is not finite");
   noise.Validate(where + ": noise");
 }

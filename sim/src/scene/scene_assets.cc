@@ -12,7 +12,7 @@
 namespace grasp::sim {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kRadPerDeg = M_PI / 180.0;
 
 // A finite number >= 0, else InputError naming file, field and value.
 double NonNegative(YamlMap& n, const std::string& key) {
@@ -28,7 +28,7 @@ PlacementConfig ReadPlacement(YamlMap n) {
   p.y_range_m = NonNegative(n, "y_range_m");
   const double yaw_deg = NonNegative(n, "yaw_range_deg");
   if (yaw_deg > 180.0) n.Fail("yaw_range_deg", "= " + std::to_string(yaw_deg) + " must be <= 180");
-  p.yaw_range_rad = yaw_deg * kDegToRad;
+  p.yaw_range_rad = yaw_deg * kRadPerDeg;
   p.drop_height_m = NonNegative(n, "drop_height_m");
   p.settle_time_s = NonNegative(n, "settle_time_s");
   p.max_settle_time_s = NonNegative(n, "max_settle_time_s");
@@ -46,7 +46,7 @@ PlacementConfig ReadPlacement(YamlMap n) {
 CalibrationErrorConfig ReadCalibration(YamlMap n) {
   CalibrationErrorConfig c;
   c.translation_stddev_m = NonNegative(n, "translation_stddev_m");
-  c.rotation_stddev_rad = NonNegative(n, "rotation_stddev_deg") * kDegToRad;
+  c.rotation_stddev_rad = NonNegative(n, "rotation_stddev_deg") * kRadPerDeg;
   n.RejectUnknownKeys();
   return c;
 }

@@ -15,8 +15,8 @@ namespace {
 using testing::BlobWorld;
 using testing::CentredContactClassifier;
 
-const ActionSet& Actions() { return testing::PaperActions(); }
-const TactilePredictor& Predictor() { return testing::BlobAdapterPredictor(); }
+const ActionSet& ChooserActions() { return testing::PaperActions(); }
+const TactilePredictor& ChooserPredictor() { return testing::BlobAdapterPredictor(); }
 
 // The random baseline as it was written before it became an action chooser (its own copy of the
 // stop rules): the names of the actions it executes.
@@ -28,7 +28,8 @@ std::vector<std::string> OwnLoop(BlobWorld& world, const StabilityEstimator& cla
   double p = classifier.ProbabilityStable(reading.ToFeatureVector());
   while (p <= s.stable_threshold && reading.AnyPadInContact(s.contact_threshold) &&
          static_cast<int>(executed.size()) < s.max_iterations) {
-    const Action& action = Actions()[static_cast<int>(rng.UniformInt(Actions().size()))];
+    const Action& action =
+        ChooserActions()[static_cast<int>(rng.UniformInt(ChooserActions().size()))];
     reading = world.Execute(action);
     p = classifier.ProbabilityStable(reading.ToFeatureVector());
     executed.push_back(action.name);
@@ -40,7 +41,7 @@ TEST(RandomActionChooser, KeepsTheAdaptersStopRulesAndTheOldActionStream) {
   const CentredContactClassifier classifier;
   GraspAdapterSettings settings;
   settings.max_iterations = 4;
-  const GraspAdapter adapter(Actions(), Predictor(), classifier, settings);
+  const GraspAdapter adapter(ChooserActions(), ChooserPredictor(), classifier, settings);
   int stopped_by_cap = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -53,7 +54,7 @@ TEST(RandomActionChooser, KeepsTheAdaptersStopRulesAndTheOldActionStream) {
           executed.push_back(a.name);
           return chooser_world.Execute(a);
         },
-        RandomActionChooser(Actions().size(), seed));
+        RandomActionChooser(ChooserActions().size(), seed));
     EXPECT_EQ(executed, own);
     EXPECT_EQ(result.num_iterations(), static_cast<int>(own.size()));
     EXPECT_NE(result.stop, AdaptionStop::kNoImprovingAction);  // it always moves

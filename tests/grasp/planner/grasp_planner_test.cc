@@ -19,7 +19,7 @@ using testing::SyntheticScene;
 
 // The test cylinder (not among the training shapes): r = 32 mm, 14 cm tall, off-centre.
 const Eigen::Vector2d kAxis(0.03, -0.02);
-SyntheticScene TestCylinder() {
+SyntheticScene PlannerTestCylinder() {
   SyntheticScene s;
   s.cylinders.push_back(SceneCylinder{kAxis, 0.032, 0.14});
   return s;
@@ -43,7 +43,7 @@ DepthImage TestImage(const SyntheticScene& s, std::uint64_t seed) {
 TEST(GraspPlanner, GraspOnACylinderIsCentredAndClosesAcrossIt) {
   const GraspPlanner planner(Dictionary());
   Rng rng(8);
-  const GraspPlan plan = planner.Plan(TestImage(TestCylinder(), 31), rng);
+  const GraspPlan plan = planner.Plan(TestImage(PlannerTestCylinder(), 31), rng);
   ASSERT_EQ(plan.status, GraspPlanStatus::kOk) << ToString(plan.status);
   EXPECT_GE(plan.prototype_id, 0);
   EXPECT_GT(plan.score, planner.settings().min_score);
@@ -58,7 +58,7 @@ TEST(GraspPlanner, GraspOnACylinderIsCentredAndClosesAcrossIt) {
 
 TEST(GraspPlanner, SameSeedSamePlan) {
   const GraspPlanner planner(Dictionary());
-  const DepthImage image = TestImage(TestCylinder(), 32);
+  const DepthImage image = TestImage(PlannerTestCylinder(), 32);
   Rng rng1(77);
   Rng rng2(77);
   const GraspPlan a = planner.Plan(image, rng1);
@@ -89,7 +89,7 @@ TEST(GraspPlanner, BlankImageGivesEmptyCloud) {
 TEST(GraspPlanner, ShapeInSeenEmptySpaceScoresBelowOneOnTheObject) {
   // A prototype shape placed where the camera sees empty table scores below one on the object.
   const GraspPlanner planner(Dictionary());
-  const PerceivedScene scene = PerceiveSynthetic(TestCylinder(), StandardCamera(0.8), 34);
+  const PerceivedScene scene = PerceiveSynthetic(PlannerTestCylinder(), StandardCamera(0.8), 34);
   const PointGrid objects(scene.objects_W.points_W, planner.settings().match_radius_m);
   const Prototype& p = planner.dictionary().prototype(0);
   Eigen::Isometry3d X_WP_on = Eigen::Isometry3d::Identity();

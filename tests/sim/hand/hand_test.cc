@@ -19,7 +19,7 @@ namespace {
 using grasp::testing::HandYaml;
 using grasp::testing::TopDownPose;
 
-constexpr double kOneDegree = M_PI / 180.0;
+constexpr double kOneDegreeRad = M_PI / 180.0;
 
 // The project hand: two adaptive fingers, a pad on every phalanx, no <mimic>.
 TEST(Hand, LoadsTheAdaptiveFingersAndTheirPads) {
@@ -174,7 +174,7 @@ TEST(Hand, MimicJointsTrackWithinOneDegreeWhileClosingOnABox) {
     ASSERT_EQ(world.Step(), SimStatus::kOk);
     worst = std::max(worst, hand.MaxMimicErrorRad());
   }
-  EXPECT_LT(worst, kOneDegree);
+  EXPECT_LT(worst, kOneDegreeRad);
   constexpr double kPadGapTolerance = 0.006;  // pads tilt 0.2 q inward: their centres sit a few mm
                                               // outside the contact line at the tips
   EXPECT_NEAR(hand.opening_m(), 0.05, kPadGapTolerance);

@@ -19,11 +19,12 @@ using grasp::testing::ScopedTempDir;
 using grasp::testing::SourceDir;
 using grasp::testing::YcbDir;
 
-fs::path AssetsDir() { return SourceDir() / "assets" / "objects"; }
+fs::path ObjectAssetsDir() { return SourceDir() / "assets" / "objects"; }
 
 // The 42 test objects of BRIEF.md.
 const std::vector<std::string>& TestIds() {
-  static const std::vector<std::string> ids = LoadObjectSet(AssetsDir() / "test_set.yaml").ids();
+  static const std::vector<std::string> ids =
+      LoadObjectSet(ObjectAssetsDir() / "test_set.yaml").ids();
   return ids;
 }
 
@@ -40,7 +41,7 @@ constexpr double kManifestRelTol = 0.01;
 TEST(ObjectLibrary, YcbMassAndBoundingBoxMatchManifest) {
   const auto dir = YcbDir();
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
-  const ObjectLibrary library(*dir, AssetsDir());
+  const ObjectLibrary library(*dir, ObjectAssetsDir());
   EXPECT_FALSE(library.using_stand_ins());
   for (const char* id : kTrusted) {
     SCOPED_TRACE(id);
@@ -62,7 +63,7 @@ TEST(ObjectLibrary, YcbMassAndBoundingBoxMatchManifest) {
 TEST(ObjectLibrary, YcbComIsOffTheScanOriginAndPartsAreRecentred) {
   const auto dir = YcbDir();
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
-  const ObjectLibrary library(*dir, AssetsDir());
+  const ObjectLibrary library(*dir, ObjectAssetsDir());
   // The drill's scan origin is near its base, not its centre of mass: expect at least 1 cm.
   constexpr double kMinComOffset_m = 0.01;
   const ObjectModel drill = library.Load("035_power_drill");
@@ -86,7 +87,7 @@ TEST(ObjectLibrary, YcbComIsOffTheScanOriginAndPartsAreRecentred) {
 TEST(ObjectLibrary, DoubtfulMassesAreCorrectedAndTrustedOnesKept) {
   const auto dir = YcbDir();
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
-  const ObjectLibrary library(*dir, AssetsDir());
+  const ObjectLibrary library(*dir, ObjectAssetsDir());
   // The corrections that docs/objects.md lists: all in the doubtful families, none a test object.
   const std::set<std::string> expected = {
       "063-a_marbles",      "063-b_marbles",      "070-a_colored_wood_blocks", "072-c_toy_airplane",
@@ -109,7 +110,7 @@ TEST(ObjectLibrary, DoubtfulMassesAreCorrectedAndTrustedOnesKept) {
 }
 
 TEST(ObjectLibrary, StandInsForAllTestObjects) {
-  const ObjectLibrary library(std::nullopt, AssetsDir());
+  const ObjectLibrary library(std::nullopt, ObjectAssetsDir());
   EXPECT_TRUE(library.using_stand_ins());
   EXPECT_NE(library.SourceDescription().find("STAND-INS"), std::string::npos);
   ASSERT_EQ(library.ids(), TestIds());
@@ -138,7 +139,7 @@ TEST(ObjectLibrary, StandInsForAllTestObjects) {
 }
 
 TEST(ObjectLibrary, NonTestIdWithoutMirrorIsAClearError) {
-  const ObjectLibrary library(std::nullopt, AssetsDir());
+  const ObjectLibrary library(std::nullopt, ObjectAssetsDir());
   GRASP_EXPECT_THROW_MESSAGE(library.Load("026_sponge"), InputError,
                              "stand-ins exist only for the 42 test objects");
   GRASP_EXPECT_THROW_MESSAGE(library.Load("026_sponge"), InputError, "'026_sponge'");
@@ -147,7 +148,7 @@ TEST(ObjectLibrary, NonTestIdWithoutMirrorIsAClearError) {
 TEST(ObjectLibrary, UnknownIdNamesIdAndManifest) {
   const auto dir = YcbDir();
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
-  const ObjectLibrary library(*dir, AssetsDir());
+  const ObjectLibrary library(*dir, ObjectAssetsDir());
   GRASP_EXPECT_THROW_MESSAGE(library.Load("999_unicorn"), InputError,
                              "unknown object id '999_unicorn'");
   GRASP_EXPECT_THROW_MESSAGE(library.Load("999_unicorn"), InputError, "manifest.tsv");
@@ -155,7 +156,7 @@ TEST(ObjectLibrary, UnknownIdNamesIdAndManifest) {
 
 TEST(ObjectLibrary, DirectoryWithoutManifestIsAClearError) {
   ScopedTempDir tmp;
-  GRASP_EXPECT_THROW_MESSAGE(ObjectLibrary(tmp.path(), AssetsDir()), InputError,
+  GRASP_EXPECT_THROW_MESSAGE(ObjectLibrary(tmp.path(), ObjectAssetsDir()), InputError,
                              "no manifest.tsv in the YCB directory");
 }
 
@@ -176,7 +177,7 @@ TEST(ObjectLibrary, BrokenMeshIsAClearError) {
       "source_repo\tsource_commit\n" +
           id + "\t0.349\t0.0679\t0.0677\t0.1019\t16384\t" + id + "/textured.obj\t" + id +
           "/textured_coacd_0.stl\trepo\tabc\n");
-  const ObjectLibrary library(tmp.path(), AssetsDir());
+  const ObjectLibrary library(tmp.path(), ObjectAssetsDir());
   GRASP_EXPECT_THROW_MESSAGE(library.Load(id), InputError, "textured_coacd_0.stl");
   // And a texture that went missing.
   fs::remove(tmp.path() / id / "texture_map.png");

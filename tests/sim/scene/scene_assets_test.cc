@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using grasp::testing::SourceDir;
 
-fs::path Assets() { return SourceDir() / "assets"; }
+fs::path AssetsRoot() { return SourceDir() / "assets"; }
 
 // Writes `text` as scene.yaml in `dir` (the test's scratch folder) and returns its path.
 fs::path WriteSceneYaml(const grasp::testing::ScopedTempDir& dir, const std::string& text) {
@@ -25,8 +25,8 @@ fs::path WriteSceneYaml(const grasp::testing::ScopedTempDir& dir, const std::str
 }
 
 SceneAssets LoadWithScene(const fs::path& scene_yaml) {
-  return SceneAssets::Load(Assets() / "hands/two_finger_adaptive.yaml",
-                           Assets() / "configs/sim.yaml", Assets() / "configs/camera.yaml",
+  return SceneAssets::Load(AssetsRoot() / "hands/two_finger_adaptive.yaml",
+                           AssetsRoot() / "configs/sim.yaml", AssetsRoot() / "configs/camera.yaml",
                            scene_yaml);
 }
 
@@ -34,7 +34,7 @@ const std::string kCalibration =
     "calibration_error:\n  translation_stddev_m: 0.004\n  rotation_stddev_deg: 1.0\n";
 
 TEST(SceneAssets, LoadsTheProjectDefaults) {
-  const SceneAssets a = SceneAssets::LoadDefaults(Assets());
+  const SceneAssets a = SceneAssets::LoadDefaults(AssetsRoot());
   EXPECT_EQ(a.pads.size(), a.hand.pads.size());
   EXPECT_GT(a.placement.yaw_range_rad, 0.0);
   EXPECT_GT(a.calibration.translation_stddev_m, 0.0);
@@ -46,7 +46,7 @@ TEST(SceneAssets, LoadsTheProjectDefaults) {
 }
 
 TEST(SceneAssets, ActuatorForOpeningInvertsTheKinematics) {
-  const SceneAssets a = SceneAssets::LoadDefaults(Assets());
+  const SceneAssets a = SceneAssets::LoadDefaults(AssetsRoot());
   for (const double opening : {0.04, 0.07, 0.12}) {
     const double actuator = a.ActuatorForOpening(opening);
     const auto X_HP = a.hand.PadPosesInHand(a.hand.JointPositionsForActuator(actuator));
@@ -108,7 +108,7 @@ TEST(SceneAssets, RejectsAnUnknownField) {
 }
 
 TEST(SceneAssets, RejectsAMissingFileNamingIt) {
-  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(Assets() / "configs/no_such_scene.yaml"), InputError,
+  GRASP_EXPECT_THROW_MESSAGE(LoadWithScene(AssetsRoot() / "configs/no_such_scene.yaml"), InputError,
                              "no_such_scene.yaml");
 }
 
