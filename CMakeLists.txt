@@ -16,6 +16,17 @@ option(GRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRASP_WERROR "Treat compiler warnings as errors" OFF)
 option(GRASP_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+# Unity builds: each target's sources are compiled GRASP_UNITY_BATCH_SIZE at a time as one
+# translation unit, so the heavy headers (Eigen, nlohmann/json, gtest, Bullet, ...) are parsed
+# and their templates compiled once per batch instead of once per file (docs/performance.md,
+# "The build and CI"). Helpers in anonymous namespaces must therefore have names unique within
+# their target. OFF compiles file by file (quicker rebuilds after touching one file).
+option(GRASP_UNITY_BUILD "Compile each target's sources in batches (CMake unity build)" ON)
+set(GRASP_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch when GRASP_UNITY_BUILD is on")
+if(GRASP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${GRASP_UNITY_BATCH_SIZE})
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
