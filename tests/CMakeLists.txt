@@ -48,18 +48,23 @@ if(GRASP_BUILD_SIM)
   endforeach()
   # Three small real runs of `grasp reproduce` (one uninterrupted, two killed and resumed).
   set_tests_properties(cli_kill_resume PROPERTIES TIMEOUT 900)
+  # COST (about the seconds each takes in CI) starts the long tests first, so that on a fresh
+  # clone, which has no timings of an earlier run, `ctest -j` does not leave one of them for last.
+  set_tests_properties(cli_replay PROPERTIES COST 130)
+  set_tests_properties(cli_kill_resume PROPERTIES COST 120)
   # tests/browser/report_browser.sh: the report of a real small run in headless Chromium
   # (label browser); skipped without Chromium.
   add_test(NAME ReportBrowser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser.sh
            $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(ReportBrowser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+  set_tests_properties(ReportBrowser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77
+                       COST 70)
   # tests/cluster/reproduce_array.sh: experiments/slurm/reproduce_array.sh on a one-node Slurm
   # cluster started by the test (label cluster; needs root, skipped without slurm-wlm/munge).
   add_test(NAME cluster_reproduce_array
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/reproduce_array.sh
            $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster_reproduce_array PROPERTIES LABELS cluster TIMEOUT 1800
-                       SKIP_RETURN_CODE 77)
+                       SKIP_RETURN_CODE 77 COST 200)
   # tests/regression/*.sh: the quick reproduction against its committed baseline (label
   # regression); see docs/regression.md.
   file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)
@@ -68,7 +73,7 @@ if(GRASP_BUILD_SIM)
     add_test(NAME regression_${name} COMMAND bash ${script} $<TARGET_FILE:grasp_cli>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(regression_${name} PROPERTIES LABELS regression TIMEOUT 1200
-                         SKIP_RETURN_CODE 77)
+                         SKIP_RETURN_CODE 77 COST 200)
   endforeach()
   # fuzz/*_fuzzer.cc (label fuzz): fuzz_build configures and builds every libFuzzer harness with
   # clang into <build>/fuzz-build (fuzz/run_fuzzers.sh), then fuzz_<name> runs each one for
@@ -81,7 +86,8 @@ if(GRASP_BUILD_SIM)
   endif()
   add_test(NAME fuzz_build COMMAND env ${_fuzz_env} GRASP_FUZZ_STEP=build
            bash ${PROJECT_SOURCE_DIR}/fuzz/run_fuzzers.sh)
-  set_tests_properties(fuzz_build PROPERTIES LABELS fuzz TIMEOUT 3600 FIXTURES_SETUP fuzz_binaries)
+  set_tests_properties(fuzz_build PROPERTIES LABELS fuzz TIMEOUT 3600 FIXTURES_SETUP fuzz_binaries
+                       COST 600)
   file(GLOB _fuzzers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzzer.cc)
   foreach(source ${_fuzzers})
     get_filename_component(name ${source} NAME_WE)
@@ -90,7 +96,7 @@ if(GRASP_BUILD_SIM)
              bash ${PROJECT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${GRASP_FUZZ_SECONDS} ${name})
     math(EXPR _fuzz_timeout "${GRASP_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT ${_fuzz_timeout}
-                         FIXTURES_REQUIRED fuzz_binaries)
+                         FIXTURES_REQUIRED fuzz_binaries COST ${GRASP_FUZZ_SECONDS})
   endforeach()
 endif()
 
