@@ -43,9 +43,12 @@ if [[ "${step}" != "run" ]]; then
               -DCMAKE_C_COMPILER_LAUNCHER="${GRASP_FUZZ_LAUNCHER}")
   fi
   # -O1 with assertions (no NDEBUG): Eigen's and nlohmann's own checks stay on while fuzzing.
+  # -gline-tables-only: the sanitizers' stack traces name file and line, all they read; full -g
+  # (variables and types, for gdb) costs about a sixth more compile time on the Eigen-heavy files.
   cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DGRASP_BUILD_FUZZERS=ON -DGRASP_BUILD_SIM="${sim}" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DGRASP_BUILD_FUZZERS=ON \
+    -DGRASP_BUILD_SIM="${sim}" \
     -DGRASP_BUILD_TESTS=OFF -DGRASP_BUILD_BENCHMARKS=OFF -DGRASP_WERROR=ON "${launcher[@]}" >/dev/null
   targets=()
   for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
