@@ -3,8 +3,9 @@
 // found (cmake/GraspMujoco.cmake), through MuJoCo on the same hand and box built from the hand
 // files (mujoco_hand_scene.h).
 // Run: build/benchmarks/physics_benchmark (from the source tree, which holds assets/). Every row
-// steps at the project's physics settings (assets/configs/sim.yaml: time step, solver iterations,
-// friction of the table and of the objects), so a change of those settings shows in all rows.
+// steps at the project's physics settings (assets/configs/sim.yaml): the World rows take all of
+// them, the bare-Bullet row the time step and the solver's (iterations, warm starting), MuJoCo the
+// time step, gravity and table; so a change of those settings shows in every row.
 //
 // Counters of every row: steps_per_s; rtf, the real-time factor (simulated seconds per CPU
 // second); drive_rad, the fingers' drive coordinate when timing starts (how far they closed); and
