@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "grasp/common/error.h"
@@ -34,7 +35,13 @@ Eigen::Isometry3d ReadPose(YamlMap f) {
   if (!(std::abs(elevation) < 90.0)) f.Fail("elevation_deg", "must be in (-90, 90)");
   const double azimuth = f.Get<double>("azimuth_deg");
   f.RejectUnknownKeys();
-  return LookAt(OrbitEye(target, distance, azimuth * deg, elevation * deg), target);
+  // Values each valid alone can still give no pose: an elevation within rounding of 90 degrees
+  // looks along the up vector, a distance below the target's rounding puts the eye on it.
+  try {
+    return LookAt(OrbitEye(target, distance, azimuth * deg, elevation * deg), target);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(f.source() + ": '" + f.path() + "' gives no camera pose (" + e.what() + ")");
+  }
 }
 
 DepthCameraConfig ReadDepth(YamlMap f) {

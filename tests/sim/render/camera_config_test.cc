@@ -67,6 +67,16 @@ TEST(CameraConfig, BadValuesNameTheFileAndField) {
   GRASP_EXPECT_THROW_MESSAGE(
       LoadCameraConfig(WriteVariant("c4.yaml", "supersampling: 3", "supersampling: 12")),
       InputError, "colour_camera: supersampling = 12");
+  // Each value valid alone, together no pose (a libFuzzer finding): looking along the up vector,
+  // and an eye that rounds onto its target.
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadCameraConfig(
+          WriteVariant("c8.yaml", "elevation_deg: 45.0", "elevation_deg: 89.99999999999999")),
+      InputError,
+      "c8.yaml: 'depth_camera.pose' gives no camera pose (LookAt: viewing direction is parallel");
+  GRASP_EXPECT_THROW_MESSAGE(
+      LoadCameraConfig(WriteVariant("c9.yaml", "distance_m: 0.7", "distance_m: 1e-300")),
+      InputError, "c9.yaml: 'depth_camera.pose' gives no camera pose (LookAt: eye and target");
   GRASP_EXPECT_THROW_MESSAGE(LoadCameraConfig(WriteVariant("c5.yaml", "depth_camera:", "[")),
                              InputError, "c5.yaml: malformed YAML");
 }
