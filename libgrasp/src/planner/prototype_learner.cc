@@ -162,7 +162,9 @@ bool PrototypeLearner::AddExample(const PointCloud& objects_W, const Eigen::Isom
   example.X_PA = Eigen::Translation3d(-c_A) * Eigen::Isometry3d::Identity();
   example.opening_m = opening_m;
   example.type = type;
-  grids_.emplace_back(example.shape_P, settings_.chamfer_cap_m);
+  // Cells of a third of the cap: a near match is found after a few cells, and a point without
+  // one scans a ball of the cap instead of up to 27 cells of it.
+  grids_.emplace_back(example.shape_P, settings_.chamfer_cap_m / 3.0);
   examples_.push_back(std::move(example));
   return true;
 }

@@ -79,28 +79,51 @@ TEST(VoxelDownsample, AveragesPerVoxelInFirstSeenOrder) {
   EXPECT_THROW(VoxelDownsample(cloud, 0.0), std::invalid_argument);
 }
 
+// Brute force: the nearest point within the radius, ties to the lowest index, or -1.
+int BruteNearest(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p,
+                 double radius, double* distance) {
+  int best = -1;
+  double best_d2 = radius * radius;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    const double d2 = (points[static_cast<std::size_t>(i)] - p).squaredNorm();
+    if (d2 < best_d2 || (best < 0 && d2 == best_d2)) {
+      best = i;
+      best_d2 = d2;
+    }
+  }
+  *distance = best >= 0 ? std::sqrt(best_d2) : radius;
+  return best;
+}
+
 TEST(PointGrid, NearestAgreesWithBruteForce) {
   Rng rng(7);
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 500; ++i) points.emplace_back(rng.Uniform(), rng.Uniform(), rng.Uniform());
-  const PointGrid grid(points, 0.05);
-  for (int q = 0; q < 200; ++q) {
-    const Eigen::Vector3d p(rng.Uniform(), rng.Uniform(), rng.Uniform());
-    const double radius = 0.12;
-    int brute = -1;
-    double best = radius;
-    int count = 0;
-    for (int i = 0; i < 500; ++i) {
-      const double d = (points[i] - p).norm();
-      count += d <= radius ? 1 : 0;
-      if (d <= best) {
-        if (d < best || brute < 0) brute = i;
-        best = d;
+  // Duplicates (exact ties) and points on cell planes.
+  for (int i = 0; i < 20; ++i) points.push_back(points[static_cast<std::size_t>(3 * i)]);
+  for (int i = 0; i < 20; ++i) points.emplace_back(0.25, 0.05 * i, 0.5);
+  // Cells finer than, about, and coarser than the radius; queries inside and outside the box.
+  for (const double cell : {0.01, 0.04, 0.12, 0.5}) {
+    const PointGrid grid(points, cell);
+    for (int q = 0; q < 300; ++q) {
+      const Eigen::Vector3d p(rng.Uniform(-0.3, 1.3), rng.Uniform(-0.3, 1.3),
+                              rng.Uniform(-0.3, 1.3));
+      const Eigen::Vector3d on_a_point = points[static_cast<std::size_t>(q % 540)];
+      for (const Eigen::Vector3d& query : {p, on_a_point}) {
+        for (const double radius : {0.0, 0.03, 0.12, 2.0}) {
+          double brute_distance = 0.0;
+          const int brute = BruteNearest(points, query, radius, &brute_distance);
+          double distance = -1.0;
+          EXPECT_EQ(grid.Nearest(query, radius, &distance), brute)
+              << "cell " << cell << " radius " << radius;
+          EXPECT_EQ(distance, brute_distance);
+          int count = 0;
+          for (const auto& x : points) count += (x - query).squaredNorm() <= radius * radius;
+          EXPECT_EQ(grid.CountWithin(query, radius), count);
+          EXPECT_EQ(grid.AnyWithin(query, radius), count > 0);
+        }
       }
     }
-    EXPECT_EQ(grid.Nearest(p, radius), brute);
-    EXPECT_EQ(grid.CountWithin(p, radius), count);
-    EXPECT_EQ(grid.AnyWithin(p, radius), count > 0);
   }
 }
 

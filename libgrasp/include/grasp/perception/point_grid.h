@@ -14,8 +14,10 @@ namespace grasp {
 class PointGrid {
  public:
   /// Indexes `points` in a dense grid of cubic cells of edge `cell_m` [m] over their bounding
-  /// box (the edge grows when the box would need more than kMaxCells cells). Queries are fastest
-  /// when their radius is at most the edge. Throws std::invalid_argument if cell_m <= 0 or a
+  /// box (the edge grows when the box would need more than kMaxCells cells). AnyWithin and
+  /// CountWithin scan every cell the ball reaches, so they are fastest with an edge about the
+  /// radius; Nearest stops once no unvisited cell can hold a nearer point, so it is fastest with
+  /// an edge near the typical nearest distance. Throws std::invalid_argument if cell_m <= 0 or a
   /// point is non-finite.
   PointGrid(std::vector<Eigen::Vector3d> points, double cell_m);
 
