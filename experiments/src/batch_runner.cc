@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <system_error>
 #include <thread>
 
 #include "grasp/common/error.h"
@@ -98,7 +99,13 @@ std::exception_ptr RunPending(const std::vector<TrialKey>& pending, const TrialF
   };
   const int workers = std::min<int>(ResolveJobs(options.jobs), static_cast<int>(pending.size()));
   std::vector<std::thread> threads;
-  for (int t = 1; t < workers; ++t) threads.emplace_back(worker);
+  for (int t = 1; t < workers; ++t) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // the system refuses a thread: the ones running take the remaining trials
+    }
+  }
   if (workers > 0) worker();
   for (std::thread& thread : threads) thread.join();
   ran = ran_count.load();

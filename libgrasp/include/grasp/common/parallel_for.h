@@ -10,6 +10,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -27,7 +28,7 @@ inline int ResolveThreads(int requested) {
 /// indices are handed out one at a time in increasing order, so uneven items balance. `body` must
 /// be safe to call concurrently for different i. If a call throws, no further indices are handed
 /// out, the taken ones finish, and the exception of the lowest throwing index is rethrown (the
-/// same one whatever the number of threads).
+/// same one whatever the number of threads). If the system refuses a thread, fewer run.
 template <typename Body>
 void ParallelFor(int n, int threads, const Body& body) {
   const int workers = std::min(ResolveThreads(threads), n);
@@ -60,7 +61,13 @@ void ParallelFor(int n, int threads, const Body& body) {
   };
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(workers - 1));
-  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+  for (int t = 1; t < workers; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // the system refuses a thread: the ones running do the rest, with the same results
+    }
+  }
   work();
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
