@@ -51,19 +51,25 @@ PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m)
   }
 }
 
-template <typename Visit>
-void PointGrid::ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& visit) const {
-  if (points_.empty() || !p.allFinite() || !(radius_m >= 0)) return;
-  const double r2 = radius_m * radius_m;
-  std::int64_t lo[3];
-  std::int64_t hi[3];
+bool PointGrid::CellsOfBall(const Eigen::Vector3d& p, double radius_m, std::int64_t lo[3],
+                            std::int64_t hi[3]) const {
+  if (points_.empty() || !p.allFinite() || !(radius_m >= 0)) return false;
   for (int a = 0; a < 3; ++a) {
     const double l = std::floor((p[a] - radius_m - origin_[a]) / cell_m_);
     const double h = std::floor((p[a] + radius_m - origin_[a]) / cell_m_);
-    if (h < 0 || l > static_cast<double>(dims_[a] - 1)) return;  // the ball misses the grid
+    if (h < 0 || l > static_cast<double>(dims_[a] - 1)) return false;  // the ball misses the grid
     lo[a] = static_cast<std::int64_t>(std::max(l, 0.0));
     hi[a] = static_cast<std::int64_t>(std::min(h, static_cast<double>(dims_[a] - 1)));
   }
+  return true;
+}
+
+template <typename Visit>
+void PointGrid::ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& visit) const {
+  std::int64_t lo[3];
+  std::int64_t hi[3];
+  if (!CellsOfBall(p, radius_m, lo, hi)) return;
+  const double r2 = radius_m * radius_m;
   for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix) {
     for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy) {
       const std::int64_t row = (ix * dims_[1] + iy) * dims_[2];
@@ -105,17 +111,12 @@ int PointGrid::Nearest(const Eigen::Vector3d& p, double radius_m, double* distan
     if (distance_m != nullptr) *distance_m = best >= 0 ? std::sqrt(best_d2) : radius_m;
     return best;
   };
-  if (points_.empty() || !p.allFinite() || !(radius_m >= 0)) return write_distance();
-  const double r2 = radius_m * radius_m;
-  std::int64_t lo[3];  // the cells the ball can reach, within the grid
+  std::int64_t lo[3];
   std::int64_t hi[3];
-  std::int64_t centre[3];  // the query's cell, clamped into that box
+  if (!CellsOfBall(p, radius_m, lo, hi)) return write_distance();
+  const double r2 = radius_m * radius_m;
+  std::int64_t centre[3];  // the query's cell, clamped into the ball's cells
   for (int a = 0; a < 3; ++a) {
-    const double l = std::floor((p[a] - radius_m - origin_[a]) / cell_m_);
-    const double h = std::floor((p[a] + radius_m - origin_[a]) / cell_m_);
-    if (h < 0 || l > static_cast<double>(dims_[a] - 1)) return write_distance();
-    lo[a] = static_cast<std::int64_t>(std::max(l, 0.0));
-    hi[a] = static_cast<std::int64_t>(std::min(h, static_cast<double>(dims_[a] - 1)));
     const double c = std::floor((p[a] - origin_[a]) / cell_m_);
     centre[a] = static_cast<std::int64_t>(
         std::clamp(c, static_cast<double>(lo[a]), static_cast<double>(hi[a])));

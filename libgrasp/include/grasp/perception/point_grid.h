@@ -37,6 +37,10 @@ class PointGrid {
   int Nearest(const Eigen::Vector3d& p, double radius_m, double* distance_m = nullptr) const;
 
  private:
+  /// The cells a ball can reach, clipped to the grid, in lo..hi per axis; false when the ball
+  /// misses the grid (or the query is bad: no points, non-finite p, negative radius).
+  bool CellsOfBall(const Eigen::Vector3d& p, double radius_m, std::int64_t lo[3],
+                   std::int64_t hi[3]) const;
   template <typename Visit>
   void ForEachNear(const Eigen::Vector3d& p, double radius_m, Visit&& visit) const;
 
