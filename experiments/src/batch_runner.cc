@@ -6,10 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <map>
-#include <mutex>
 #include <set>
-#include <system_error>
-#include <thread>
 
 #include "grasp/common/error.h"
 #include "grasp/common/parallel_for.h"
@@ -73,43 +70,26 @@ nlohmann::json RunOne(const TrialKey& key, const TrialFunction& trial,
   return line;
 }
 
-// The thread pool: workers pull the next pending trial until none is left or one has thrown.
+// The pending trials on the batch's threads (ParallelFor): each thread pulls the next trial until
+// none is left or one has thrown; the trials already started finish and are logged. Returns the
+// error of the throwing trial that comes first in `pending`, or null.
 std::exception_ptr RunPending(const std::vector<TrialKey>& pending, const TrialFunction& trial,
                               const BatchOptions& options, TrialLogWriter& writer,
                               ProgressReporter& progress, int& ran) {
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
+  const int threads = ResolveJobs(options.jobs);
   std::atomic<int> ran_count{0};
-  std::exception_ptr first_error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    while (!stop.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= pending.size()) return;
-      try {
-        writer.Append(RunOne(pending[i], trial, options));
-        ++ran_count;
-        progress.Tick();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!first_error) first_error = std::current_exception();
-        stop.store(true);
-      }
-    }
-  };
-  const int workers = std::min<int>(ResolveJobs(options.jobs), static_cast<int>(pending.size()));
-  std::vector<std::thread> threads;
-  for (int t = 1; t < workers; ++t) {
-    try {
-      threads.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // the system refuses a thread: the ones running take the remaining trials
-    }
+  std::exception_ptr error;
+  try {
+    ParallelFor(static_cast<int>(pending.size()), threads, [&](int i) {
+      writer.Append(RunOne(pending[static_cast<std::size_t>(i)], trial, options));
+      ++ran_count;
+      progress.Tick();
+    });
+  } catch (...) {
+    error = std::current_exception();
   }
-  if (workers > 0) worker();
-  for (std::thread& thread : threads) thread.join();
   ran = ran_count.load();
-  return first_error;
+  return error;
 }
 
 }  // namespace

@@ -79,7 +79,8 @@ struct BatchReport {
 /// key, the config hash if set and `timing.wall_s`). When all selected keys are done the
 /// canonical file is written from the log: the selected keys' lines without `timing`, sorted
 /// by key. If the trial function throws, no new trials are started, the running ones finish and
-/// are logged, and the first exception is rethrown (rerun to resume).
+/// are logged, and the exception of the first throwing trial in the order of `keys` is rethrown
+/// (rerun to resume).
 /// @throws InputError for duplicate keys, a malformed log, a log line of another config hash,
 ///         or a trial result that is not an object or carries a different key.
 BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& trial,

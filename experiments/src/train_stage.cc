@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -195,22 +196,23 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
     for (const int k : {5, 10, 20}) {
       for (const double w : {0.0, 2.0, 8.0}) grid.emplace_back(k, w);
     }
-    constexpr int kNamed = 3;  // shift, naive, residual; then the grid
-    std::vector<PredictionSummary> summaries(kNamed + grid.size());
+    const ReadingPredictor* const named[] = {&shift, &naive, &residual};  // then the grid
+    const std::size_t num_named = std::size(named);
+    std::vector<PredictionSummary> summaries(num_named + grid.size());
     ParallelFor(static_cast<int>(summaries.size()), ResolveJobs(ctx.batch.jobs), [&](int i) {
       const auto u = static_cast<std::size_t>(i);
-      if (i == 0) summaries[u] = EvaluatePredictor(shift, test_t, pooled, m, seed);
-      if (i == 1) summaries[u] = EvaluatePredictor(naive, test_t, pooled, m, seed);
-      if (i == 2) summaries[u] = EvaluatePredictor(residual, test_t, pooled, m, seed);
-      if (i < kNamed) return;
-      const auto& [k, w] = grid[u - kNamed];
+      if (u < num_named) {
+        summaries[u] = EvaluatePredictor(*named[u], test_t, pooled, m, seed);
+        return;
+      }
+      const auto& [k, w] = grid[u - num_named];
       const auto r = ResidualPredictor::Train(layout, train_t, PredictorSettingsOf(ctx), {k, w});
       summaries[u] = EvaluatePredictor(r, test_t, pooled, m, seed);
     });
     report["predictor"] = {
         {"shift", summaries[0]}, {"naive", summaries[1]}, {"residual", summaries[2]}};
     for (std::size_t g = 0; g < grid.size(); ++g) {
-      const PredictionSummary& s = summaries[kNamed + g];
+      const PredictionSummary& s = summaries[num_named + g];
       report["residual_settings"].push_back({{"num_neighbours", grid[g].first},
                                              {"loss_prior_weight", grid[g].second},
                                              {"mean_p_error", s.mean_p_error},
