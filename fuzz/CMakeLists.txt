@@ -29,14 +29,15 @@ grasp_set_warnings(grasp_write_seed_corpus)
 
 if(GRASP_BUILD_SIM)
   # The sim harnesses link grasp_sim_fuzz: the simulator files they reach (sim/CMakeLists.txt).
-  # The trial-results reader, the trial records and the summary are compiled in directly, not
-  # through grasp_experiments, which would pull in CLI11 and the program; the records' outcome
-  # words are grasp::sim's (GraspStatus), hence the sim block.
+  # The trial-results harness reads trial files into records and summarises them: it needs the
+  # batch, records and summary areas of experiments/ (and nothing of the program: no CLI11, no
+  # pipeline). It compiles those areas' own sources against grasp_sim_fuzz, since the areas'
+  # libraries link the whole of grasp::sim.
   grasp_add_fuzzer(trial_results_fuzzer LIBS grasp_sim_fuzz)
-  target_sources(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/trial_log.cc
-                 ${PROJECT_SOURCE_DIR}/experiments/src/paired_trial_record.cc
-                 ${PROJECT_SOURCE_DIR}/experiments/src/summary.cc
-                 ${PROJECT_SOURCE_DIR}/experiments/src/calibration_summary.cc)
+  foreach(area batch records summary)
+    get_target_property(_area_sources grasp_experiments_${area} SOURCES)
+    target_sources(trial_results_fuzzer PRIVATE ${_area_sources})
+  endforeach()
   target_include_directories(trial_results_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)
   grasp_add_fuzzer(camera_config_fuzzer LIBS grasp_sim_fuzz)
   grasp_add_fuzzer(png_fuzzer LIBS grasp_sim_fuzz)

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_support.h"
-#include "summary.h"
+#include "summary/summary.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = grasp::fuzz::WriteScratchFile(grasp::fuzz::AsText(data, size), ".trials.jsonl");

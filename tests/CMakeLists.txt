@@ -26,6 +26,10 @@ _grasp_add_area_tests(grasp unit grasp::grasp)
 add_test(NAME lint_clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(lint_clang_format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# lint_experiment_areas (label unit): experiments/src's areas include one way.
+add_test(NAME lint_experiment_areas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/experiment_areas.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint_experiment_areas PROPERTIES LABELS unit)
 if(GRASP_BUILD_SIM)
   # sim's private headers (world/bullet_conversions.h, ...) are reachable from its tests.
   add_library(grasp_sim_internals INTERFACE)

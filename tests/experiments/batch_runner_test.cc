@@ -1,4 +1,4 @@
-#include "batch_runner.h"
+#include "batch/batch_runner.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,10 +10,10 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "batch/trial_log.h"
 #include "experiments/batch_test_utilities.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
-#include "trial_log.h"
 
 namespace grasp::cli {
 namespace {

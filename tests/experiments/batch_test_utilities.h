@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "batch_runner.h"
+#include "batch/batch_runner.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/random.h"
 

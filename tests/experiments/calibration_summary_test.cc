@@ -1,6 +1,6 @@
 // The calibration blocks of the summary and the training report (calibration_summary.h), on
 // hand-computed sets of estimates.
-#include "calibration_summary.h"
+#include "summary/calibration_summary.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "class_summary.h"
+#include "summary/class_summary.h"
 
 #include <gtest/gtest.h>
 
@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "batch/trial_log.h"
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
-#include "summary.h"
+#include "summary/summary.h"
 #include "test_utilities/test_utilities.h"
-#include "trial_log.h"
 
 namespace grasp::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "mesh_object_flags.h"
+#include "cli/mesh_object_flags.h"
 
 #include <gtest/gtest.h>
 

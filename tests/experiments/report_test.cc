@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "calibration_summary.h"
-#include "class_summary.h"
+#include "batch/trial_log.h"
 #include "experiments/batch_test_utilities.h"
 #include "experiments/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
-#include "summary.h"
+#include "summary/calibration_summary.h"
+#include "summary/class_summary.h"
+#include "summary/summary.h"
 #include "test_utilities/test_utilities.h"
-#include "trial_log.h"
 
 namespace grasp::cli {
 namespace {

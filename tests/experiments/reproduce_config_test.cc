@@ -1,4 +1,4 @@
-#include "reproduce_config.h"
+#include "pipeline/reproduce_config.h"
 
 #include <gtest/gtest.h>
 

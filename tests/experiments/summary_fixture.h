@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "paired_trial_record.h"
+#include "records/paired_trial_record.h"
 
 namespace grasp::testing {
 

@@ -1,5 +1,6 @@
 #include "grasp/tactile/tactile_reading.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -100,6 +101,18 @@ bool TactileReading::AnyPadInContact(double threshold) const {
     if (p.size() > 0 && p.maxCoeff() > threshold) return true;
   }
   return false;
+}
+
+bool TouchesWithPads(const std::vector<double>& pad_sums) {
+  return std::any_of(pad_sums.begin(), pad_sums.end(), [](double sum) { return sum > 0.0; });
+}
+
+bool TouchesWithPads(const TactileReading& reading) {
+  std::vector<double> sums;
+  for (std::size_t k = 0; k < reading.pads.size(); ++k) {
+    sums.push_back(reading.PadSum(static_cast<int>(k)));
+  }
+  return TouchesWithPads(sums);
 }
 
 bool TactileReading::AllPadsInContact(double threshold) const {

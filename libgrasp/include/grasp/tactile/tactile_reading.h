@@ -68,6 +68,14 @@ struct TactileReading {
   bool AnyPadInContact(double threshold) const;
 };
 
+/// The one definition of a grasp that touches with its pads (the "touching" grasps of the
+/// summaries, the training report and trial_stats.py): some pad's sum of taxels is above 0.
+/// Taxel values are >= 0, so this is exactly "some taxel of some pad reads above 0"; the sums
+/// are what a trial line keeps (`initial.pad_sums`).
+bool TouchesWithPads(const std::vector<double>& pad_sums);
+/// TouchesWithPads of the reading's pad sums.
+bool TouchesWithPads(const TactileReading& reading);
+
 /// JSON round trip (exact for doubles: nlohmann writes shortest round-trip representation).
 void to_json(nlohmann::json& j, const TactileReading& reading);
 void from_json(const nlohmann::json& j, TactileReading& reading);

@@ -1,0 +1,232 @@
+// `grasp reproduce`: the paper's experiment end to end (pipeline/stages.h), then the summary and
+// the report. Also `grasp learn-prototypes` and `grasp train`, which stop after their stage.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "cli/batch_flags.h"
+#include "cli/commands.h"
+#include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "pipeline/stages.h"
+#include "summary/calibration_summary.h"
+#include "summary/class_summary.h"
+#include "summary/summary.h"
+
+namespace grasp::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct ReproduceOptions {
+  bool quick = false;
+  std::string config;   // empty: <assets>/configs/reproduce.yaml
+  std::string ycb_dir;  // empty: GRASP_YCB_DIR, else stand-ins
+  std::string out = "results/reproduce";
+  BatchOptions batch;
+  std::string snapshots;  // reproduce only: "", a count of test trials, or "all"
+};
+
+// --snapshots: -1 for "all", else a count >= 1; 0 when the flag is absent.
+int SnapshotCount(const std::string& text) {
+  if (text.empty()) return 0;
+  if (text == "all") return -1;
+  std::size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || n < 1) {
+    throw InputError("--snapshots '" + text + "': expected a number of test trials >= 1 or 'all'");
+  }
+  return n;
+}
+
+void AddCommonOptions(CLI::App* cmd, ReproduceOptions& o) {
+  cmd->add_flag("--quick", o.quick, "a small but real run (the config's quick: block)");
+  cmd->add_option("--config", o.config, "reproduce config (default assets/configs/reproduce.yaml)");
+  cmd->add_option("--ycb-dir", o.ycb_dir, "YCB mirror (default $GRASP_YCB_DIR, else stand-ins)");
+  cmd->add_option("--out", o.out, "output folder (resumes what is already there)")
+      ->capture_default_str();
+  AddBatchOptions(*cmd, o.batch);
+}
+
+PipelineContext MakeContext(const ReproduceOptions& o) {
+  const fs::path assets = FindAssetsDir();
+  const fs::path config =
+      o.config.empty() ? assets / "configs" / "reproduce.yaml" : fs::path(o.config);
+  std::optional<fs::path> ycb;
+  if (!o.ycb_dir.empty()) ycb = o.ycb_dir;
+  fs::create_directories(o.out);
+  PipelineContext ctx = MakePipelineContext(assets, config, o.quick, ycb, o.out, o.batch);
+  WriteRunSettings(ctx.out_dir, ctx.run);  // for grasp replay and grasp summarize
+  std::fprintf(stderr, "grasp: objects: %s\n", ctx.library->SourceDescription().c_str());
+  std::fprintf(stderr, "grasp: config %s (hash %s), %zu training objects, %zu test objects\n",
+               ctx.config.source.c_str(), ctx.config_hash.c_str(), ctx.training_objects.size(),
+               ctx.test_objects.size());
+  return ctx;
+}
+
+// The first python3 that has matplotlib: GRASP_PYTHON, python3 on PATH, Debian's own.
+std::optional<std::string> FindPython() {
+  std::vector<std::string> candidates;
+  if (const char* p = std::getenv("GRASP_PYTHON"); p != nullptr && *p != '\0')
+    candidates.push_back(p);
+  candidates.push_back("python3");
+  candidates.push_back("/usr/bin/python3");
+  for (const std::string& c : candidates) {
+    const std::string probe = c + " -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return c;
+  }
+  return std::nullopt;
+}
+
+void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
+  const std::vector<PairedTrialRecord> records =
+      ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold);
+  nlohmann::json summary = ComputeSummary(records);
+  AddClassSummary(records, ctx.out_dir, LoadObjectClasses(ctx.run.assets_dir / "objects"), summary);
+  AddHeldOutCalibration(ctx.out_dir, summary);
+  summary["objects_source"] = ctx.library->SourceDescription();
+  summary["stand_ins"] = ctx.library->using_stand_ins();
+  summary["config"] = {{"source", ctx.config.source},
+                       {"hash", ctx.config_hash},
+                       {"test_seeds", ctx.config.test_seeds},
+                       {"prototypes", ctx.config.num_prototypes},
+                       {"training_objects", ctx.training_objects.size()}};
+  const fs::path training = ctx.out_dir / "training_report.json";
+  if (fs::exists(training)) {
+    summary["training"] = ReadJsonFile(training);
+  }
+  const fs::path summary_path = ctx.out_dir / "summary.json";
+  WriteFileAtomically(summary_path, summary.dump(2) + "\n");
+  std::fprintf(stderr, "grasp: wrote %s\n", summary_path.string().c_str());
+  std::fprintf(stderr, "grasp: %s", FormatCalibrationLine(summary).c_str());
+  const fs::path script =
+      FindAssetsDir().parent_path() / "experiments" / "report" / "make_report.py";
+  const auto python = FindPython();
+  if (!python || !fs::exists(script)) {
+    std::fprintf(stderr, "grasp: no python3 with matplotlib (or no %s): report not drawn\n",
+                 script.string().c_str());
+    return;
+  }
+  const std::string command = *python + " '" + script.string() + "' --summary '" +
+                              summary_path.string() + "' --trials '" +
+                              (ctx.out_dir / "trials.jsonl").string() + "' --out-dir '" +
+                              (ctx.out_dir / "report").string() + "'";
+  if (std::system(command.c_str()) != 0) {
+    throw std::runtime_error("the report script failed: " + command);
+  }
+}
+
+// One line on stdout: the headline figures of the run.
+void PrintHeadline(const PipelineContext& ctx) {
+  const nlohmann::json s = ReadJsonFile(ctx.out_dir / "summary.json");
+  nlohmann::json headline = {{"out", ctx.out_dir.string()},
+                             {"objects", ctx.library->using_stand_ins() ? "stand-ins" : "ycb"},
+                             {"with", s["table1"]["with"]["total"]},
+                             {"without", s["table1"]["without"]["total"]},
+                             {"mcnemar_p", s["mcnemar"]["p_value"]}};
+  std::printf("%s\n", headline.dump().c_str());
+}
+
+}  // namespace
+
+void RegisterReproduceCommands(CLI::App& app) {
+  auto options = std::make_shared<ReproduceOptions>();
+  auto* reproduce = app.add_subcommand(
+      "reproduce",
+      "The paper's experiment: learn prototypes, collect experience, train, then "
+      "42 test objects x seeds with and without corrections; writes trials, summary "
+      "and report into --out");
+  AddCommonOptions(reproduce, *options);
+  reproduce->add_option("--snapshots", options->snapshots,
+                        "snapshot sheets of the first N test trials (or 'all') in "
+                        "<out>/snapshots/<object>_<seed index>/sheet.png; replayed after the "
+                        "test stage, the trials' results are unchanged");
+  reproduce->callback([options] {
+    const int snapshots = SnapshotCount(options->snapshots);  // bad flag: fail before any work
+    const PipelineContext ctx = MakeContext(*options);
+    MethodModels models = TrainStage(ctx, LearnPrototypesStage(ctx));
+    const auto lines = TestStage(ctx, models);
+    if (snapshots != 0) SnapshotStage(ctx, models, snapshots);
+    if (ctx.batch.shard.count > 1) {
+      std::fprintf(stderr, "grasp: shard done; merge the shards' trials.jsonl with grasp merge\n");
+      return;
+    }
+    WriteSummaryAndReport(ctx, lines);
+    PrintHeadline(ctx);
+  });
+
+  auto learn_options = std::make_shared<ReproduceOptions>();
+  auto* learn = app.add_subcommand("learn-prototypes",
+                                   "Explore grasps on the training objects and learn the prototype "
+                                   "dictionary (<out>/prototypes.json)");
+  AddCommonOptions(learn, *learn_options);
+  learn->callback([learn_options] {
+    const PipelineContext ctx = MakeContext(*learn_options);
+    const PrototypeDictionary d = LearnPrototypesStage(ctx);
+    std::printf("{\"prototypes\":%d,\"file\":\"%s\"}\n", d.size(),
+                (ctx.out_dir / "prototypes.json").string().c_str());
+  });
+
+  auto train_options = std::make_shared<ReproduceOptions>();
+  auto* train = app.add_subcommand(
+      "train",
+      "Collect experience with the dictionary and train the per-prototype classifiers "
+      "and the tactile predictor; prints the held-out evaluation");
+  AddCommonOptions(train, *train_options);
+  train->callback([train_options] {
+    const PipelineContext ctx = MakeContext(*train_options);
+    TrainStage(ctx, LearnPrototypesStage(ctx));
+    const auto report = ReadJsonFile(ctx.out_dir / "training_report.json");
+    std::printf("%s\n", report.dump().c_str());
+  });
+
+  // The two training stages that are batches of trials, alone and shardable (a Slurm array
+  // task each, experiments/slurm/reproduce_array.sh): `--shard i/N` runs that shard's trials.
+  auto explore_options = std::make_shared<ReproduceOptions>();
+  auto* explore = app.add_subcommand(
+      "explore",
+      "Stage 1 alone: the exploration trials on the training objects (<out>/exploration.jsonl), "
+      "only --shard's with --shard");
+  AddCommonOptions(explore, *explore_options);
+  explore->callback([explore_options] {
+    const PipelineContext ctx = MakeContext(*explore_options);
+    ExplorationStage(ctx, true);
+  });
+  auto experience_options = std::make_shared<ReproduceOptions>();
+  auto* experience =
+      app.add_subcommand("experience",
+                         "Stage 3 alone: the experience trials with <out>/prototypes.json "
+                         "(<out>/experience.jsonl), only --shard's with --shard");
+  AddCommonOptions(experience, *experience_options);
+  experience->callback([experience_options] {
+    const PipelineContext ctx = MakeContext(*experience_options);
+    const auto path = ctx.out_dir / "prototypes.json";
+    if (!fs::exists(path)) {
+      throw InputError(path.string() + ": missing; run grasp learn-prototypes first");
+    }
+    ExperienceStage(ctx, PrototypeDictionary::Load(path), true);
+  });
+
+  auto validate_options = std::make_shared<ReproduceOptions>();
+  auto* validate = app.add_subcommand(
+      "validate-planner",
+      "Choose the planner's settings on the held-out training objects: from --out's exploration, "
+      "one dictionary per setting of a grid (K, score weights, part box), each planned and "
+      "executed on every held-out object's experience placements; prints the table and writes "
+      "<out>/planner_validation.json (docs/planner.md)");
+  AddCommonOptions(validate, *validate_options);
+  auto rows = std::make_shared<std::vector<std::string>>();
+  validate->add_option("--rows", *rows, "only these settings, e.g. default,K=4 (default: all)")
+      ->delimiter(',');
+  validate->callback(
+      [validate_options, rows] { ValidatePlanner(MakeContext(*validate_options), *rows); });
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,168 @@
+#include "pipeline/reproduce_config.h"
+
+#include <optional>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "grasp/common/atomic_file.h"
+#include "grasp/common/error.h"
+#include "grasp/common/random.h"
+#include "grasp_sim/common/yaml_map.h"
+
+namespace grasp::cli {
+namespace {
+
+using sim::YamlMap;
+
+void RequireAtLeast(int value, int lo, const std::string& where) {
+  if (value < lo) {
+    throw InputError(where + " = " + std::to_string(value) + ": must be >= " + std::to_string(lo));
+  }
+}
+
+// Applies one block (the top level or `quick:`) to `c`; every key is optional (the defaults are
+// ReproduceConfig's) and every unknown one an error.
+void Apply(YamlMap& m, ReproduceConfig& c) {
+  m.Read("base_seed", c.base_seed);
+  if (std::optional<YamlMap> test = m.OptionalMap("test")) {
+    test->Read("seeds", c.test_seeds);
+    test->Read("baselines", c.baselines);
+    test->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> tr = m.OptionalMap("training")) {
+    tr->Read("ycb_objects", c.training_ycb_objects);
+    tr->Read("procedural_objects", c.procedural_objects);
+    tr->Read("exploration_placements", c.exploration_placements);
+    tr->Read("exploration_grasps", c.exploration_grasps);
+    tr->Read("experience_placements", c.experience_placements);
+    tr->Read("holdout_every", c.holdout_every);
+    tr->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> proto = m.OptionalMap("prototypes")) {
+    proto->Read("count", c.num_prototypes);
+    proto->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> ad = m.OptionalMap("adaption")) {
+    ad->Read("stable_threshold", c.adaption.stable_threshold);
+    ad->Read("samples", c.adaption.num_samples);
+    ad->Read("max_iterations", c.adaption.max_iterations);
+    ad->Read("contact_threshold", c.adaption.contact_threshold);
+    ad->Read("predictor", c.method_predictor);
+    ad->RejectUnknownKeys();
+  }
+  if (std::optional<YamlMap> ac = m.OptionalMap("actions")) {
+    ac->Read("approach_step_m", c.actions.approach_step_m);
+    ac->Read("lateral_step_m", c.actions.lateral_step_m);
+    ac->RejectUnknownKeys();
+  }
+}
+
+void Validate(const ReproduceConfig& c, const std::string& where) {
+  RequireAtLeast(c.test_seeds, 1, where + ": test.seeds");
+  RequireAtLeast(c.training_ycb_objects, -1, where + ": training.ycb_objects");
+  RequireAtLeast(c.procedural_objects, 0, where + ": training.procedural_objects");
+  RequireAtLeast(c.exploration_placements, 1, where + ": training.exploration_placements");
+  RequireAtLeast(c.exploration_grasps, 1, where + ": training.exploration_grasps");
+  RequireAtLeast(c.experience_placements, 1, where + ": training.experience_placements");
+  RequireAtLeast(c.holdout_every, 2, where + ": training.holdout_every");
+  RequireAtLeast(c.num_prototypes, 1, where + ": prototypes.count");
+  if (c.method_predictor != "residual" && c.method_predictor != "shift") {
+    throw InputError(where + ": adaption.predictor = '" + c.method_predictor +
+                     "': must be residual or shift");
+  }
+  try {
+    c.adaption.Validate();
+    c.actions.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+// A YAML tree as text, independent of the file's comments, layout and flow/block style.
+void CanonicalYaml(const YAML::Node& node, std::string& out) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      out += std::to_string(node.Scalar().size()) + ":" + node.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      out += "[";
+      for (const YAML::Node& item : node) {
+        CanonicalYaml(item, out);
+        out += ",";
+      }
+      out += "]";
+      break;
+    case YAML::NodeType::Map:
+      out += "{";
+      for (const auto& entry : node) {
+        CanonicalYaml(entry.first, out);
+        out += "=";
+        CanonicalYaml(entry.second, out);
+        out += ",";
+      }
+      out += "}";
+      break;
+    default:  // Null or Undefined
+      out += "~";
+  }
+}
+
+std::string CanonicalYaml(const YAML::Node& node) {
+  std::string out;
+  CanonicalYaml(node, out);
+  return out;
+}
+
+}  // namespace
+
+std::string ContentForHash(const std::filesystem::path& file) {
+  const std::string text = ReadWholeFile(file);
+  const std::string ext = file.extension().string();
+  if (ext == ".yaml" || ext == ".yml") {
+    try {
+      return CanonicalYaml(YAML::Load(text));
+    } catch (const YAML::Exception& e) {
+      throw InputError(file.string() + ": bad YAML: " + e.what());
+    }
+  }
+  if (ext != ".urdf" && ext != ".xml") return text;
+  std::string content;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t open = text.find("<!--", at);
+    content += text.substr(at, open == std::string::npos ? std::string::npos : open - at);
+    if (open == std::string::npos) break;
+    const std::size_t close = text.find("-->", open + 4);
+    if (close == std::string::npos) throw InputError(file.string() + ": unterminated comment");
+    at = close + 3;
+  }
+  return content;
+}
+
+ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick) {
+  YamlMap root = YamlMap::LoadFile(file);
+  ReproduceConfig c;
+  Apply(root, c);
+  // The quick block is read (and so checked) whether or not this run is a quick one.
+  std::optional<YamlMap> quick_block = root.OptionalMap("quick");
+  root.RejectUnknownKeys();
+  ReproduceConfig quick_config = c;
+  if (quick_block) {
+    Apply(*quick_block, quick_config);
+    quick_block->RejectUnknownKeys();
+  }
+  if (quick) {
+    if (!quick_block) throw InputError(file.string() + ": --quick needs a 'quick:' block");
+    c = quick_config;
+  }
+  const std::string where = file.string() + (quick ? " (quick)" : "");
+  Validate(c, where);
+  c.source = file.string() + (quick ? " (quick)" : "");
+  std::ostringstream hash;
+  hash << std::hex
+       << HashString(CanonicalYaml(YAML::Load(ReadWholeFile(file))) + (quick ? "#quick" : "#full"));
+  c.text_hash = hash.str();
+  return c;
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,296 @@
+#include "records/paired_trial_record.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "grasp/common/error.h"
+#include "records/json_field.h"
+#include "records/stage_line.h"
+
+namespace grasp::cli {
+namespace {
+
+using nlohmann::json;
+
+constexpr BranchOutcome kAllOutcomes[] = {BranchOutcome::kStable,    BranchOutcome::kSlipped,
+                                          BranchOutcome::kDropped,   BranchOutcome::kNoContact,
+                                          BranchOutcome::kSimFault,  BranchOutcome::kNoGraspPlanned,
+                                          BranchOutcome::kNoneStable};
+
+// A branch's outcome; kNoneStable is the oracle's alone, so it is accepted only when `oracle`
+// is set (and then only it and kStable are).
+BranchOutcome ReadOutcome(const JsonField& f, bool oracle = false) {
+  const std::string name = f.String();
+  for (const BranchOutcome o : kAllOutcomes) {
+    if (ToString(o) != name) continue;
+    const bool oracle_word = o == BranchOutcome::kStable || o == BranchOutcome::kNoneStable;
+    if (oracle ? !oracle_word : o == BranchOutcome::kNoneStable) break;
+    return o;
+  }
+  f.Fail("unknown outcome '" + name + "'");
+}
+
+json StepJson(const StepRecord& s) {
+  return {
+      {"a", s.a}, {"b1", s.b1}, {"b2", s.b2}, {"action", s.action}, {"predicted_p", s.predicted_p}};
+}
+
+StepRecord ReadStep(const JsonField& f) {
+  f.OnlyKeys({"a", "b1", "b2", "action", "predicted_p"});
+  StepRecord s;
+  s.a = f.At("a").Probability();
+  s.b1 = f.At("b1").Probability();
+  s.b2 = f.At("b2").Probability();
+  s.action = f.At("action").String();
+  for (const JsonField& p : f.At("predicted_p").Items()) s.predicted_p.push_back(p.Probability());
+  return s;
+}
+
+json CheckJson(const PredictionCheckRecord& c) {
+  return {{"rmse_taxels", c.rmse_taxels},
+          {"log_likelihood_per_feature", c.log_likelihood_per_feature},
+          {"p_predicted", c.p_predicted},
+          {"p_at_mean", c.p_at_mean},
+          {"p_truth", c.p_truth}};
+}
+
+PredictionCheckRecord ReadCheck(const JsonField& f) {
+  f.OnlyKeys({"rmse_taxels", "log_likelihood_per_feature", "p_predicted", "p_at_mean", "p_truth"});
+  return {f.At("rmse_taxels").NumberOrNaN(), f.At("log_likelihood_per_feature").NumberOrNaN(),
+          f.At("p_predicted").NumberOrNaN(), f.At("p_at_mean").NumberOrNaN(),
+          f.At("p_truth").NumberOrNaN()};
+}
+
+json BranchJson(const AdaptedBranchRecord& b) {
+  json steps = json::array();
+  for (const StepRecord& s : b.iterations) steps.push_back(StepJson(s));
+  json j = {{"outcome", ToString(b.outcome)},
+            {"iterations", std::move(steps)},
+            {"final_p", b.final_p},
+            {"stop", b.stop ? ToString(*b.stop) : ToString(BranchOutcome::kNoGraspPlanned)}};
+  if (b.replay_identical) j["replay_identical"] = *b.replay_identical;
+  if (b.prediction_checks) {
+    json checks = json::array();
+    for (const auto& by_name : *b.prediction_checks) {
+      json check = json::object();
+      for (const auto& [name, c] : by_name) check[name] = CheckJson(c);
+      checks.push_back(std::move(check));
+    }
+    j["prediction_checks"] = std::move(checks);
+  }
+  return j;
+}
+
+AdaptedBranchRecord ReadBranch(const JsonField& f) {
+  f.OnlyKeys({"outcome", "iterations", "final_p", "stop", "replay_identical", "prediction_checks"});
+  AdaptedBranchRecord b;
+  b.outcome = ReadOutcome(f.At("outcome"));
+  for (const JsonField& step : f.At("iterations").Items()) b.iterations.push_back(ReadStep(step));
+  b.final_p = f.At("final_p").Probability();
+  const JsonField stop = f.At("stop");
+  const std::string stop_name = stop.String();
+  if (stop_name != ToString(BranchOutcome::kNoGraspPlanned)) {
+    try {
+      b.stop = AdaptionStopFromString(stop_name);
+    } catch (const InputError&) {
+      stop.Fail("unknown stop reason '" + stop_name + "'");
+    }
+  }
+  if (f.Has("replay_identical")) b.replay_identical = f.At("replay_identical").Bool();
+  if (f.Has("prediction_checks")) {
+    b.prediction_checks.emplace();
+    for (const JsonField& check : f.At("prediction_checks").Items()) {
+      std::map<std::string, PredictionCheckRecord> by_name;
+      for (const auto& [name, c] : check.Members()) by_name[name] = ReadCheck(c);
+      b.prediction_checks->push_back(std::move(by_name));
+    }
+  }
+  return b;
+}
+
+json BaselinesJson(const BaselinesRecord& b) {
+  json tried = json::object();
+  for (const auto& [name, outcome] : b.oracle.tried) tried[name] = ToString(outcome);
+  return {{"random",
+           {{"outcome", ToString(b.random.outcome)},
+            {"num_iterations", b.random.num_iterations},
+            {"final_p", b.random.final_p}}},
+          {"naive", BranchJson(b.naive)},
+          {"oracle", {{"outcome", ToString(b.oracle.outcome)}, {"tried", std::move(tried)}}}};
+}
+
+BaselinesRecord ReadBaselines(const JsonField& f) {
+  f.OnlyKeys({"random", "naive", "oracle"});
+  BaselinesRecord b;
+  const JsonField random = f.At("random");
+  random.OnlyKeys({"outcome", "num_iterations", "final_p"});
+  b.random.outcome = ReadOutcome(random.At("outcome"));
+  b.random.num_iterations =
+      static_cast<int>(random.At("num_iterations").Integer(0, std::numeric_limits<int>::max()));
+  b.random.final_p = random.At("final_p").Probability();
+  b.naive = ReadBranch(f.At("naive"));
+  const JsonField oracle = f.At("oracle");
+  oracle.OnlyKeys({"outcome", "tried"});
+  b.oracle.outcome = ReadOutcome(oracle.At("outcome"), /*oracle=*/true);
+  for (const auto& [name, outcome] : oracle.At("tried").Members()) {
+    b.oracle.tried[name] = ReadOutcome(outcome);
+  }
+  return b;
+}
+
+void ReadPlanned(const JsonField& line, PairedTrialRecord& r) {
+  const JsonField plan = line.At("plan");
+  plan.OnlyKeys({"score", "X_WH", "opening_m", "grasp_type", "wrist_travel_m"});
+  r.plan = PlanRecord{plan.At("score").Number(), ReadPose(plan.At("X_WH")),
+                      plan.At("opening_m").Number(), ReadGraspType(plan.At("grasp_type")),
+                      plan.At("wrist_travel_m").Number()};
+  const JsonField initial = line.At("initial");
+  initial.OnlyKeys({"p", "closed", "pad_sums", "touching_links"});
+  r.initial.pad_sums.emplace();
+  for (const JsonField& sum : initial.At("pad_sums").Items())
+    r.initial.pad_sums->push_back(sum.Number());
+  for (const JsonField& link : initial.At("touching_links").Items())
+    r.initial.touching_links.push_back(link.String());
+}
+
+void ReadUnplanned(const JsonField& line, PairedTrialRecord& r) {
+  r.plan_status = ReadPlanStatus(line);
+  if (r.plan_status->status == GraspPlanStatus::kOk) {
+    line.At("plan_status").Fail("a line without a plan must say why, got 'ok'");
+  }
+  line.At("initial").OnlyKeys({"p", "closed"});
+}
+
+}  // namespace
+
+std::string ToString(BranchOutcome outcome) {
+  switch (outcome) {
+    case BranchOutcome::kStable: return sim::ToString(sim::GraspStatus::kStable);
+    case BranchOutcome::kSlipped: return sim::ToString(sim::GraspStatus::kSlipped);
+    case BranchOutcome::kDropped: return sim::ToString(sim::GraspStatus::kDropped);
+    case BranchOutcome::kNoContact: return sim::ToString(sim::GraspStatus::kNoContact);
+    case BranchOutcome::kSimFault: return sim::ToString(sim::GraspStatus::kSimFault);
+    case BranchOutcome::kNoGraspPlanned: return "no_grasp_planned";
+    case BranchOutcome::kNoneStable: return "unstable";
+  }
+  GRASP_DEMAND(false, "unknown BranchOutcome");
+}
+
+BranchOutcome BranchOutcomeFromString(const std::string& name) {
+  for (const BranchOutcome o : kAllOutcomes) {
+    if (ToString(o) == name) return o;
+  }
+  throw InputError("unknown branch outcome '" + name + "'");
+}
+
+BranchOutcome ToBranchOutcome(sim::GraspStatus status) {
+  switch (status) {
+    case sim::GraspStatus::kStable: return BranchOutcome::kStable;
+    case sim::GraspStatus::kSlipped: return BranchOutcome::kSlipped;
+    case sim::GraspStatus::kDropped: return BranchOutcome::kDropped;
+    case sim::GraspStatus::kNoContact: return BranchOutcome::kNoContact;
+    case sim::GraspStatus::kSimFault: return BranchOutcome::kSimFault;
+  }
+  GRASP_DEMAND(false, "unknown sim::GraspStatus");
+}
+
+PlanStatusRecord PlanStatusRecord::Of(const GraspPlan& plan) {
+  return {plan.status, plan.num_candidates, plan.num_object_points, plan.score};
+}
+
+PlanStatusRecord ReadPlanStatus(const JsonField& line) {
+  const std::string status = line.At("plan_status").String();
+  PlanStatusRecord plan;
+  bool known = false;
+  for (const GraspPlanStatus s :
+       {GraspPlanStatus::kOk, GraspPlanStatus::kEmptyCloud, GraspPlanStatus::kNoCandidate}) {
+    if (ToString(s) == status) {
+      plan.status = s;
+      known = true;
+    }
+  }
+  if (!known) line.At("plan_status").Fail("unknown plan status '" + status + "'");
+  const JsonField d = line.At("plan_diagnostics");
+  d.OnlyKeys({"candidates", "object_points", "score"});
+  plan.candidates = static_cast<int>(d.At("candidates").Integer(0, 1LL << 31));
+  plan.object_points = static_cast<int>(d.At("object_points").Integer(0, 1LL << 31));
+  plan.score = d.At("score").Number();
+  return plan;
+}
+
+void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line) {
+  line["plan_status"] = std::string(ToString(plan.status));
+  line["plan_diagnostics"] = {{"candidates", plan.candidates},
+                              {"object_points", plan.object_points},
+                              {"score", plan.score}};
+}
+
+void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
+  j = nlohmann::json::object();
+  WriteLineHeader({r.key, r.object, r.seed_index, r.seed, r.status, r.config_hash}, j);
+  j["prototype"] = r.prototype;
+  if (r.plan) {
+    j["plan"] = {{"score", r.plan->score},
+                 {"X_WH", PoseRecordJson(r.plan->X_WA)},
+                 {"opening_m", r.plan->opening_m},
+                 {"grasp_type", ToString(r.plan->grasp_type)},
+                 {"wrist_travel_m", r.plan->wrist_travel_m}};
+  }
+  if (r.plan_status) AddPlanStatus(*r.plan_status, j);
+  j["initial"] = {{"p", r.initial.p}, {"closed", r.initial.closed}};
+  if (r.initial.pad_sums) {
+    j["initial"]["pad_sums"] = *r.initial.pad_sums;
+    j["initial"]["touching_links"] = r.initial.touching_links;
+  }
+  j["without"] = {{"outcome", ToString(r.without)}};
+  j["with"] = BranchJson(r.with);
+  if (r.baselines) j["baselines"] = BaselinesJson(*r.baselines);
+}
+
+void from_json(const nlohmann::json& j, PairedTrialRecord& r) {
+  if (!j.is_object() || !j.contains("key") || !j.at("key").is_string()) {
+    throw InputError("a trial line has no string \"key\": " + j.dump().substr(0, 80));
+  }
+  r.key = j.at("key").get<std::string>();
+  const JsonField line(j, "trial '" + r.key + "'");
+  r.status = line.At("status").String();
+  if (line.Has("object")) r.object = line.At("object").String();
+  if (r.status != "ok") return;  // an excluded line: nothing else is read
+  line.OnlyKeys({"key", "object", "seed_index", "seed", "status", "config_hash", "timing",
+                 "prototype", "plan", "plan_status", "plan_diagnostics", "initial", "without",
+                 "with", "baselines"});
+  r.object = line.At("object").String();
+  r.seed_index = static_cast<int>(line.At("seed_index").Integer(0, 1LL << 31));
+  r.seed = line.At("seed").Unsigned();
+  if (line.Has("config_hash")) r.config_hash = line.At("config_hash").String();
+  r.prototype = static_cast<int>(line.At("prototype").Integer(-1, 1LL << 31));
+  if (line.Has("plan")) {
+    ReadPlanned(line, r);
+  } else {
+    ReadUnplanned(line, r);
+  }
+  const JsonField initial = line.At("initial");
+  r.initial.p = initial.At("p").Probability();
+  r.initial.closed = initial.At("closed").Bool();
+  const JsonField without = line.At("without");
+  without.OnlyKeys({"outcome"});
+  r.without = ReadOutcome(without.At("outcome"));
+  r.with = ReadBranch(line.At("with"));
+  if (line.Has("baselines")) r.baselines = ReadBaselines(line.At("baselines"));
+}
+
+std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines,
+                                                       double stable_threshold) {
+  std::vector<PairedTrialRecord> records;
+  records.reserve(lines.size());
+  for (const nlohmann::json& line : lines) {
+    PairedTrialRecord record = line.get<PairedTrialRecord>();
+    record.stable_threshold = stable_threshold;
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+}  // namespace grasp::cli

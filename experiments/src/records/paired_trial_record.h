@@ -1,0 +1,182 @@
+#pragma once
+/// @file
+/// One paired test trial as a typed record: the plan, the initial reading's estimate, the branch
+/// without corrections, the branch with them, the baselines and the stable threshold the trial
+/// ran with. paired_trial.cc fills it, `to_json` writes the trial line (docs/batch.md), and
+/// `from_json` reads a line back for the summary, so the line's vocabulary exists once: outcomes
+/// are BranchOutcome's ToString, stop reasons AdaptionStop's.
+///
+/// `to_json` writes exactly the bytes the lines have always had (key names, value types, which
+/// keys are present when); a line the program did not write (an unknown key, a misspelt outcome,
+/// a probability outside [0, 1]) is an InputError naming the trial key and the field. Only
+/// `timing` (run-dependent, dropped from canonical files) may also stand in a line.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "grasp/adaption/grasp_adapter.h"
+#include "grasp/planner/grasp_planner.h"
+#include "grasp/tactile/tactile_reading.h"
+#include "grasp_sim/scene/grasp_executor.h"
+#include "records/json_field.h"
+#include "records/pose_record.h"
+
+namespace grasp::cli {
+
+/// How a branch (or a baseline, or one of the oracle's tries) ended.
+enum class BranchOutcome {
+  kStable,          ///< the lift test held (sim::GraspStatus::kStable)
+  kSlipped,         ///< sim::GraspStatus::kSlipped
+  kDropped,         ///< sim::GraspStatus::kDropped
+  kNoContact,       ///< the last closing touched nothing, so nothing was lifted
+  kSimFault,        ///< the simulation faulted: the pair is never counted
+  kNoGraspPlanned,  ///< the planner found no grasp: both branches fail
+  kNoneStable,      ///< the oracle only: no action of A lifted stable ("unstable")
+};
+
+/// "stable", "slipped", "dropped", "no_contact", "sim_fault" (sim::ToString's words),
+/// "no_grasp_planned", "unstable".
+std::string ToString(BranchOutcome outcome);
+/// Inverse of ToString. Throws InputError naming `name` otherwise.
+BranchOutcome BranchOutcomeFromString(const std::string& name);
+/// The branch outcome of a trial's sim outcome.
+BranchOutcome ToBranchOutcome(sim::GraspStatus status);
+
+/// The planned grasp ("plan"): the fit's score, the planner's pose X_WA (key "X_WH") and the
+/// prototype's preshape.
+struct PlanRecord {
+  double score = 0.0;      ///< the winning prototype's fit score (grasp_planner.h)
+  PoseRecord X_WA;         ///< the planned pose of the planner's hand frame A in W
+  double opening_m = 0.0;  ///< the prototype's preshape opening [m]
+  GraspType grasp_type = GraspType::kPinch;  ///< the prototype's kind of grasp
+  double wrist_travel_m = 0.0;  ///< how far the wrist may follow the fingertips while closing [m]
+};
+
+/// The planner's status and diagnostics ("plan_status" and "plan_diagnostics"): written by the
+/// experience lines, and by a paired trial's line when no grasp was planned.
+struct PlanStatusRecord {
+  GraspPlanStatus status = GraspPlanStatus::kNoCandidate;
+  int candidates = 0;     ///< geometric candidate poses searched
+  int object_points = 0;  ///< segmented object points the fit used
+  double score = 0.0;     ///< the best fit's score
+
+  /// The status and diagnostics of `plan`.
+  static PlanStatusRecord Of(const GraspPlan& plan);
+};
+
+/// Writes "plan_status" and "plan_diagnostics" {candidates, object_points, score} into `line`.
+void AddPlanStatus(const PlanStatusRecord& plan, nlohmann::json& line);
+/// Reads what AddPlanStatus wrote into `line`. @throws InputError naming the field.
+PlanStatusRecord ReadPlanStatus(const JsonField& line);
+
+/// The initial grasp ("initial"): its estimate p(stable | x_0), whether the hand closed on the
+/// object, every pad's sum and the hand links that touch the object (both absent on a line
+/// without a plan). A grasp with touching links but only zero sums touches with no pad.
+struct InitialRecord {
+  double p = 0.0;                               ///< p(stable | x_0)
+  bool closed = false;                          ///< the closing touched the object
+  std::optional<std::vector<double>> pad_sums;  ///< each pad's sum of taxel values, hand YAML order
+  std::vector<std::string> touching_links;      ///< hand links in contact with the object at the
+                                                ///< reading (a solver normal force on them)
+
+  /// The grasp touches with a pad (grasp::TouchesWithPads of pad_sums; false without them).
+  bool touches_with_pads() const { return pad_sums && TouchesWithPads(*pad_sums); }
+};
+
+/// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.
+struct StepRecord {
+  double a = 0.0;                   ///< p(stable | x_n) before the action
+  double b1 = 0.0;                  ///< the chooser's prediction of it after the action (eq. 4)
+  double b2 = 0.0;                  ///< p(stable | x_{n+1}) on the reading after it
+  std::string action;               ///< the action's name (action_set.h)
+  std::vector<double> predicted_p;  ///< every action's eq. 4 score at this decision
+};
+
+/// One predictor's error against the true next reading (PredictionMetrics); NaN stands for null.
+struct PredictionCheckRecord {
+  double rmse_taxels = 0.0;                 ///< of the predicted mean against the truth
+  double log_likelihood_per_feature = 0.0;  ///< of the truth under the prediction
+  double p_predicted = 0.0;                 ///< eq. 4 on the prediction
+  double p_at_mean = 0.0;                   ///< the estimate at the predicted mean
+  double p_truth = 0.0;                     ///< the estimate on the true next reading
+};
+
+/// A branch that runs the adaption loop ("with", "baselines.naive"), or lifts at once when the
+/// initial grasp is predicted stable.
+struct AdaptedBranchRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
+  std::vector<StepRecord> iterations;                ///< the executed actions, in order
+  double final_p = 0.0;                              ///< the estimate of the grasp that was lifted
+  /// Why the loop stopped; nullopt when nothing ran because no grasp was planned (written as
+  /// "no_grasp_planned").
+  std::optional<AdaptionStop> stop;
+  /// Whether the branch's replay of the initial grasp read the same as branch A (when adapted).
+  std::optional<bool> replay_identical;
+  /// Per executed action, each predictor's check by name (the method's branch only).
+  std::optional<std::vector<std::map<std::string, PredictionCheckRecord>>> prediction_checks;
+};
+
+/// The random-action baseline ("baselines.random").
+struct RandomBaselineRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
+  int num_iterations = 0;                            ///< random actions executed
+  double final_p = 0.0;                              ///< the estimate of the lifted grasp
+};
+
+/// The oracle baseline ("baselines.oracle"): every action tried physically.
+struct OracleBaselineRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< kStable or kNoneStable
+  std::map<std::string, BranchOutcome> tried;        ///< by action name
+};
+
+/// The baselines of an adapted trial (written when the config's test.baselines is on).
+struct BaselinesRecord {
+  RandomBaselineRecord random;  ///< random actions, the adapter's stop rules
+  AdaptedBranchRecord naive;    ///< eq. 4 with the naive predictor
+  OracleBaselineRecord oracle;  ///< every action tried physically
+};
+
+/// One paired test trial (docs/batch.md, "Trial line schema").
+struct PairedTrialRecord {
+  std::string key;         ///< "<object>#<seed index>" (batch_runner.h)
+  std::string object;      ///< the test object's id
+  int seed_index = 0;      ///< which of the object's seeds
+  std::uint64_t seed = 0;  ///< the trial's seed (StageSeed "test")
+  /// "ok" for every trial the program ran; the summary excludes a line of any other status (and
+  /// reads nothing else from it).
+  std::string status = "ok";
+  std::optional<std::string> config_hash;  ///< stamped by the batch runner
+  int prototype = -1;
+  std::optional<PlanRecord> plan;               ///< the planned grasp, or
+  std::optional<PlanStatusRecord> plan_status;  ///< why there is none (exactly one is set)
+  InitialRecord initial;
+  BranchOutcome without = BranchOutcome::kSimFault;  ///< "without": {"outcome"}
+  AdaptedBranchRecord with;
+  std::optional<BaselinesRecord> baselines;
+  /// The adaption.stable_threshold the trial ran with: p > it is "predicted stable". Not in the
+  /// line (whose format predates it): PairedTrial sets it, ParsePairedTrialRecords takes it from
+  /// the run's settings.
+  double stable_threshold = GraspAdapterSettings{}.stable_threshold;
+
+  /// True when the initial estimate exceeds stable_threshold.
+  bool predicted_stable() const { return initial.p > stable_threshold; }
+};
+
+/// The trial line of `record`.
+void to_json(nlohmann::json& j, const PairedTrialRecord& record);
+/// Reads a trial line (stable_threshold keeps its value: set it from the run's settings).
+/// @throws InputError "trial '<key>'.<field>: <problem>" for a line the program would not write.
+void from_json(const nlohmann::json& j, PairedTrialRecord& record);
+
+/// Reads every line into a record with the run's `stable_threshold`.
+/// @throws InputError as from_json.
+std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines,
+                                                       double stable_threshold);
+
+}  // namespace grasp::cli

@@ -1,0 +1,47 @@
+// Stage 3 of the reproduction: one experience trial (trials/experience_trial.h).
+#include "trials/experience_trial.h"
+
+#include "grasp/common/random.h"
+#include "records/experience_record.h"
+#include "trials/trial_steps.h"
+
+namespace grasp::cli {
+
+nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& planner,
+                               const TrialKey& key) {
+  const std::uint64_t seed = StageSeed(setup, "experience", key);
+  const sim::ObjectModel model = setup.library.Load(key.object);
+  ExperienceRecord record;
+  record.header = MakeLineHeader(key, seed);
+  sim::GraspScene first(setup.assets, model, seed);
+  Rng plan_rng(DeriveSeed(seed, "plan", 0));
+  const GraspPlan plan = planner.PlanInScene(ObserveScene(setup, first), plan_rng);
+  record.plan_status = PlanStatusRecord::Of(plan);
+  if (plan.status != GraspPlanStatus::kOk) {
+    record.header.status = "no_grasp_planned";
+    return record;
+  }
+  const Eigen::Isometry3d X_WH = setup.hand_frame.HandPose(plan.X_WA);
+  record.plan =
+      ExperiencePlanRecord{plan.prototype_id, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m,
+                           plan.grasp_type, plan.max_wrist_travel_m};
+
+  const sim::GraspAttempt initial =
+      first.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
+  record.initial = LabelledReading{initial.reading, LiftIfHeld(first, initial.closing)};
+  record.closed0 = initial.closing.touching();
+
+  // From the identical state: the same grasp, then one random corrective action.
+  Rng action_rng(DeriveSeed(seed, "action", 0));
+  const int a = static_cast<int>(action_rng.UniformInt(setup.actions.size()));
+  sim::GraspScene second(setup.assets, model, seed);
+  const sim::GraspAttempt again =
+      second.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
+  if (!again.closing.touching()) return record;
+  const sim::GraspAttempt moved = second.ExecuteAction(setup.actions[a].p_H);
+  record.action = setup.actions[a].name;
+  record.after = LabelledReading{moved.reading, LiftIfHeld(second, moved.closing)};
+  return record;
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// The steps every stage's trial shares (exploration, experience and paired test trials): the
+/// single view, the line header, and the lift that ends a branch.
+
+#include <cstdint>
+
+#include <nlohmann/json.hpp>
+
+#include "batch/batch_runner.h"
+#include "grasp/perception/scene_perception.h"
+#include "grasp_sim/scene/grasp_scene.h"
+#include "records/stage_line.h"
+#include "trials/trial_setup.h"
+
+namespace grasp::cli {
+
+/// The segmented view of a scene: render with the seed's camera stream, then PerceiveScene with
+/// the setup's perception settings and Rng(DeriveSeed(seed, "perception", 0)). Deterministic per
+/// seed.
+PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene);
+
+/// The header of every stage's line (records/stage_line.h) of `key`, status "ok".
+LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);
+
+/// Every branch ends the same way: a closing that touches the object is lifted and judged
+/// (docs/protocol.md); any other keeps its own outcome (no contact, a simulation fault) without
+/// a lift. Returns the branch's outcome.
+sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing);
+
+}  // namespace grasp::cli
