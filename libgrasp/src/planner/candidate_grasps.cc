@@ -18,14 +18,148 @@ void RequireCandidateSetting(bool ok, const char* field, double value) {
   RequireSetting(ok, "CandidateGraspSettings", field, value);
 }
 
-// The points between the pads for a palm at depth z0 in the frame (origin, R).
+// The x_A range and the number of the cloud points that lie in a box of the hand frame.
 struct Extent {
   double x_min = std::numeric_limits<double>::infinity();
   double x_max = -std::numeric_limits<double>::infinity();
   int count = 0;
 };
 
+// The nearest and the farthest seen point along the approach (z_A) in the hand's footprint.
+struct DepthRange {
+  double z_top = std::numeric_limits<double>::infinity();
+  double z_far = -std::numeric_limits<double>::infinity();
+};
+
+// The points between the pads for a palm at depth z0, and the y_A range of the part there.
+struct PadSpan {
+  Extent between;
+  double y_min = std::numeric_limits<double>::infinity();
+  double y_max = -std::numeric_limits<double>::infinity();
+};
+
+// Where the placement passes put the hand with orientation R_WA: the closing line's plane
+// z_A = 0 passes through origin_W, the palm's face lies at z_A = z0, and `between` holds the
+// points between the pads there.
+struct HandPlacement {
+  Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();
+  double z0 = 0.0;
+  Extent between;
+};
+
 constexpr int kPlacementPasses = 3;
+
+// The depth range of the points in the footprint of the open hand (|x_A| <= half the maximum
+// opening + the finger thickness, |y_A| <= half the palm width) in the frame (origin_W, R_WA);
+// z_top is infinite when the footprint holds no point.
+DepthRange FootprintDepthRange(const PointCloud& objects_W, const Eigen::Vector3d& origin_W,
+                               const Eigen::Matrix3d& R_WA, const HandGeometry& hand) {
+  const double half_open = hand.max_opening_m / 2;
+  DepthRange range;
+  for (const auto& p : objects_W.points_W) {
+    const Eigen::Vector3d q = R_WA.transpose() * (p - origin_W);
+    if (std::abs(q.x()) <= half_open + hand.finger_thickness_m &&
+        std::abs(q.y()) <= hand.palm_width_m / 2) {
+      range.z_top = std::min(range.z_top, q.z());
+      range.z_far = std::max(range.z_far, q.z());
+    }
+  }
+  return range;
+}
+
+// The width across the pads of the part within the fingers' reach of its first point z_top.
+Extent FrontExtent(const PointCloud& objects_W, const Eigen::Vector3d& origin_W,
+                   const Eigen::Matrix3d& R_WA, const HandGeometry& hand, double z_top) {
+  const double half_open = hand.max_opening_m / 2;
+  Extent front;
+  for (const auto& p : objects_W.points_W) {
+    const Eigen::Vector3d q = R_WA.transpose() * (p - origin_W);
+    if (std::abs(q.y()) <= hand.finger_width_m / 2 && std::abs(q.x()) <= half_open &&
+        q.z() >= z_top && q.z() <= z_top + hand.finger_reach_m) {
+      front.x_min = std::min(front.x_min, q.x());
+      front.x_max = std::max(front.x_max, q.x());
+      ++front.count;
+    }
+  }
+  return front;
+}
+
+// The palm's depth z0 along the approach. The pads aim at the part's middle along the approach:
+// half its seen depth, or half its width (the far side of a part seen from the front is
+// missing), whichever is deeper; the palm never comes nearer than palm_clearance_m. An
+// encompassing grasp keeps the palm palm_clearance_m before the part's first point.
+double PalmDepth(const HandGeometry& hand, GraspType type, const DepthRange& range,
+                 const Extent& front) {
+  const double depth = std::max(range.z_far - range.z_top, front.x_max - front.x_min) / 2;
+  return type == GraspType::kEncompass ? range.z_top - hand.palm_clearance_m
+                                       : std::min(range.z_top - hand.palm_clearance_m,
+                                                  range.z_top + depth - hand.pad_center_z_m);
+}
+
+// The points between the pads (within the finger width of the closing line) for a palm at depth
+// z0, and the part's y_A range within half the hand's maximum opening of the closing line.
+PadSpan SpanBetweenPads(const PointCloud& objects_W, const Eigen::Vector3d& origin_W,
+                        const Eigen::Matrix3d& R_WA, const HandGeometry& hand, double z0) {
+  const double half_open = hand.max_opening_m / 2;
+  PadSpan span;
+  for (const auto& p : objects_W.points_W) {
+    const Eigen::Vector3d q = R_WA.transpose() * (p - origin_W);
+    if (std::abs(q.x()) > half_open || q.z() < z0 || q.z() > z0 + hand.finger_reach_m) continue;
+    if (std::abs(q.y()) <= hand.finger_width_m / 2) {
+      span.between.x_min = std::min(span.between.x_min, q.x());
+      span.between.x_max = std::max(span.between.x_max, q.x());
+      ++span.between.count;
+    }
+    if (std::abs(q.y()) <= half_open) {
+      span.y_min = std::min(span.y_min, q.y());
+      span.y_max = std::max(span.y_max, q.y());
+    }
+  }
+  return span;
+}
+
+// Places the hand with orientation R_WA on the part around seed_W in kPlacementPasses passes,
+// each re-placing it around the part found by the previous one: the palm at PalmDepth, the
+// closing line centred on the points between the pads and, along y_A, on the part's extent.
+// nullopt when the footprint is empty or fewer than `min_points_between` points lie in front of
+// or between the pads.
+std::optional<HandPlacement> PlaceOnPart(const PointCloud& objects_W, const Eigen::Vector3d& seed_W,
+                                         const Eigen::Matrix3d& R_WA, const HandGeometry& hand,
+                                         GraspType type, int min_points_between) {
+  HandPlacement placed;
+  placed.origin_W = seed_W;
+  for (int pass = 0; pass < kPlacementPasses; ++pass) {
+    const DepthRange range = FootprintDepthRange(objects_W, placed.origin_W, R_WA, hand);
+    if (!std::isfinite(range.z_top)) return std::nullopt;
+    const Extent front = FrontExtent(objects_W, placed.origin_W, R_WA, hand, range.z_top);
+    if (front.count < min_points_between) return std::nullopt;
+    placed.z0 = PalmDepth(hand, type, range, front);
+    const PadSpan span = SpanBetweenPads(objects_W, placed.origin_W, R_WA, hand, placed.z0);
+    placed.between = span.between;
+    if (placed.between.count < min_points_between) return std::nullopt;
+    placed.origin_W += R_WA.col(0) * ((placed.between.x_min + placed.between.x_max) / 2) +
+                       R_WA.col(1) * ((span.y_min + span.y_max) / 2);
+  }
+  return placed;
+}
+
+// Moves a hand pose X_WA (orientation R_WA) that lies `deficit_m` too low above `table`: up along
+// +-y_A when that axis is within 60 degrees of the table normal (side approaches), else back
+// along its approach axis when the approach descends at least 0.1 m per metre. False when
+// neither helps.
+bool RaiseAboveTable(const Eigen::Matrix3d& R_WA, const Plane& table, double deficit_m,
+                     Eigen::Isometry3d& X_WA) {
+  const double rise = R_WA.col(1).dot(table.normal_W);      // height gained per metre along y_A
+  const double descent = -R_WA.col(2).dot(table.normal_W);  // height lost per metre of approach
+  if (std::abs(rise) > 0.5) {
+    X_WA.translation() += R_WA.col(1) * (deficit_m / rise + std::copysign(1e-6, rise));
+  } else if (descent >= 0.1) {
+    X_WA.translation() -= R_WA.col(2) * (deficit_m / descent + 1e-6);
+  } else {
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -79,89 +213,25 @@ std::optional<CandidateGrasp> CandidateGraspGenerator::Place(const PointCloud& o
                                                              const Eigen::Matrix3d& R_WA,
                                                              const std::optional<Plane>& table,
                                                              GraspType type) const {
-  const double half_open = hand_.max_opening_m / 2;
-  Eigen::Vector3d origin = seed_W;  // a point of the closing line's plane z_A = 0, in W
-  double z0 = 0.0;
-  Extent extent;
-  // Each pass re-places the hand around the part found by the previous one.
-  for (int pass = 0; pass < kPlacementPasses; ++pass) {
-    // The hand's footprint: the nearest and the farthest seen point along the approach.
-    double z_top = std::numeric_limits<double>::infinity();
-    double z_far = -std::numeric_limits<double>::infinity();
-    for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
-      if (std::abs(q.x()) <= half_open + hand_.finger_thickness_m &&
-          std::abs(q.y()) <= hand_.palm_width_m / 2) {
-        z_top = std::min(z_top, q.z());
-        z_far = std::max(z_far, q.z());
-      }
-    }
-    if (!std::isfinite(z_top)) return std::nullopt;
-    // The width across the pads of the part within the fingers' reach of its first point.
-    Extent front;
-    for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
-      if (std::abs(q.y()) <= hand_.finger_width_m / 2 && std::abs(q.x()) <= half_open &&
-          q.z() >= z_top && q.z() <= z_top + hand_.finger_reach_m) {
-        front.x_min = std::min(front.x_min, q.x());
-        front.x_max = std::max(front.x_max, q.x());
-        ++front.count;
-      }
-    }
-    if (front.count < settings_.min_points_between) return std::nullopt;
-    // The pads aim at the part's middle along the approach: half its seen depth, or half its
-    // width (the far side of a part seen from the front is missing), whichever is deeper; the
-    // palm never comes nearer than palm_clearance_m.
-    const double depth = std::max(z_far - z_top, front.x_max - front.x_min) / 2;
-    z0 = type == GraspType::kEncompass
-             ? z_top - hand_.palm_clearance_m
-             : std::min(z_top - hand_.palm_clearance_m, z_top + depth - hand_.pad_center_z_m);
-    // Centre the closing line on the points between the pads, and along y_A on the part's
-    // extent within half the hand's opening of it.
-    extent = Extent{};
-    double y_min = std::numeric_limits<double>::infinity();
-    double y_max = -std::numeric_limits<double>::infinity();
-    for (const auto& p : objects_W.points_W) {
-      const Eigen::Vector3d q = R_WA.transpose() * (p - origin);
-      if (std::abs(q.x()) > half_open || q.z() < z0 || q.z() > z0 + hand_.finger_reach_m) continue;
-      if (std::abs(q.y()) <= hand_.finger_width_m / 2) {
-        extent.x_min = std::min(extent.x_min, q.x());
-        extent.x_max = std::max(extent.x_max, q.x());
-        ++extent.count;
-      }
-      if (std::abs(q.y()) <= half_open) {
-        y_min = std::min(y_min, q.y());
-        y_max = std::max(y_max, q.y());
-      }
-    }
-    if (extent.count < settings_.min_points_between) return std::nullopt;
-    origin +=
-        R_WA.col(0) * ((extent.x_min + extent.x_max) / 2) + R_WA.col(1) * ((y_min + y_max) / 2);
-  }
-  const double opening = extent.x_max - extent.x_min + 2 * hand_.preshape_margin_m;
+  const std::optional<HandPlacement> placed =
+      PlaceOnPart(objects_W, seed_W, R_WA, hand_, type, settings_.min_points_between);
+  if (!placed) return std::nullopt;
+  const double opening =
+      placed->between.x_max - placed->between.x_min + 2 * hand_.preshape_margin_m;
   if (opening > hand_.max_opening_m) return std::nullopt;
 
   CandidateGrasp grasp;
   grasp.X_WA.linear() = R_WA;
-  grasp.X_WA.translation() = origin + R_WA.col(2) * z0;
+  grasp.X_WA.translation() = placed->origin_W + R_WA.col(2) * placed->z0;
   grasp.opening_m = opening;
   if (table) {
-    // A hand below the table slides up along y_A when that axis points up (side approaches),
-    // else backs off along its approach axis, if that can help.
+    // A hand below the table is moved out of it (RaiseAboveTable); an encompassing grasp is
+    // rejected instead.
     const double deficit =
         settings_.table_clearance_m - MinHeightAboveTable(grasp.X_WA, opening, *table);
-    if (deficit > 0 && type == GraspType::kEncompass) return std::nullopt;
-    if (deficit > 0) {
-      const double rise = R_WA.col(1).dot(table->normal_W);  // height gained per metre along y_A
-      const double descent =
-          -R_WA.col(2).dot(table->normal_W);  // height lost per metre of approach
-      if (std::abs(rise) > 0.5) {
-        grasp.X_WA.translation() += R_WA.col(1) * (deficit / rise + std::copysign(1e-6, rise));
-      } else if (descent >= 0.1) {
-        grasp.X_WA.translation() -= R_WA.col(2) * (deficit / descent + 1e-6);
-      } else {
-        return std::nullopt;
-      }
+    if (deficit > 0 &&
+        (type == GraspType::kEncompass || !RaiseAboveTable(R_WA, *table, deficit, grasp.X_WA))) {
+      return std::nullopt;
     }
   }
   for (const auto& p : objects_W.points_W) {
