@@ -9,7 +9,7 @@
 #include "grasp/common/error.h"
 #include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
-#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/decomposition_cache.h"
 #include "grasp_sim/objects/mesh_loading.h"
 
 namespace grasp::sim {

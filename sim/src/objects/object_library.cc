@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "grasp/common/error.h"
+#include "grasp_sim/objects/convex_decomposition.h"
 #include "grasp_sim/objects/mass_properties.h"
 #include "grasp_sim/objects/mesh_loading.h"
 

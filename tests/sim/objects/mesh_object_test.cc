@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
-#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/decomposition_params.h"
 #include "grasp_sim/objects/mass_properties.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_executor.h"

@@ -9,7 +9,7 @@
 
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
-#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/decomposition_params.h"
 #include "grasp_sim/objects/material_table.h"
 #include "grasp_sim/objects/object_set.h"
 #include "grasp_sim/scene/scene_assets.h"

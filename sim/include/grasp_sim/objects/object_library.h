@@ -14,7 +14,8 @@
 ///
 /// Objects without convex parts (a manifest line with no collision_file, or a mesh given by path,
 /// LoadMeshObject) are decomposed into parts (convex_decomposition.h, parameters in
-/// assets/configs/decomposition.yaml), cached on disk by the mesh's content hash. Without a
+/// assets/configs/decomposition.yaml), cached on disk by the mesh's content hash
+/// (decomposition_cache.h). Without a
 /// published mass, the mass is the visual mesh's enclosed volume x the material's density.
 
 #include <filesystem>
@@ -24,7 +25,7 @@
 #include <string_view>
 #include <vector>
 
-#include "grasp_sim/objects/convex_decomposition.h"
+#include "grasp_sim/objects/decomposition_cache.h"
 #include "grasp_sim/objects/material_table.h"
 #include "grasp_sim/objects/object_model.h"
 #include "grasp_sim/objects/procedural_objects.h"
