@@ -18,7 +18,6 @@ endfunction()
 grasp_add_fuzzer(stability_model_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_predictor_fuzzer LIBS grasp::grasp)
 grasp_add_fuzzer(tactile_reading_fuzzer LIBS grasp::grasp)
-grasp_add_fuzzer(action_set_fuzzer LIBS grasp::grasp)
 # Regenerates fuzz/corpus/ from the project's own writers (not a fuzzer: a plain program; the
 # PNG seeds need grasp::sim).
 add_executable(grasp_write_seed_corpus write_seed_corpus.cc)

@@ -27,7 +27,7 @@ jobs="${GRASP_FUZZ_JOBS:-2}"
 sim="${GRASP_FUZZ_SIM:-ON}"
 step="${GRASP_FUZZ_STEP:-all}"
 
-all=(stability_model tactile_predictor tactile_reading action_set)
+all=(stability_model tactile_predictor tactile_reading)
 if [[ "${sim}" == "ON" ]]; then all+=(trial_results camera_config png urdf ycb_manifest); fi
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then names=("${all[@]}"); fi

@@ -101,25 +101,6 @@ void Readings(const fs::path& dir) {
   Put(dir, "bad_zero_quaternion.json", bad.dump() + "\n");
 }
 
-void ActionSets(const fs::path& dir) {
-  const json defaults = grasp::ActionSetSettings{};
-  grasp::ActionSetSettings custom;
-  custom.custom_actions = {{"forward", {0, 0, 0.01}}, {"left", {0, 0.008, 0}}};
-  Put(dir, "valid_default.json", defaults.dump() + "\n");
-  Put(dir, "valid_custom.json", json(custom).dump() + "\n");
-  Put(dir, "valid_predictor_settings.json", json(grasp::PredictorSettings{}).dump() + "\n");
-  PutBrokenJson(dir, json(custom).dump());
-  Put(dir, "bad_negative_step.json",
-      R"({"approach_step_m": -0.01})"
-      "\n");
-  Put(dir, "bad_unknown_key.json",
-      R"({"approach_step": 0.01})"
-      "\n");
-  Put(dir, "bad_duplicate_name.json",
-      R"({"custom_actions": [{"name": "a", "p_H": [0, 0, 0.01]}, {"name": "a", "p_H": [0, 0.01, 0]}]})"
-      "\n");
-}
-
 void CameraConfigs(const fs::path& source, const fs::path& dir) {
   const std::string yaml = grasp::ReadWholeFile(source / "assets/configs/camera.yaml");
   Put(dir, "valid_camera.yaml", yaml);
@@ -156,7 +137,6 @@ int main(int argc, char** argv) {
     StabilityModel(corpus / "stability_model");
     Predictors(corpus / "tactile_predictor");
     Readings(corpus / "tactile_reading");
-    ActionSets(corpus / "action_set");
     CameraConfigs(source, corpus / "camera_config");
 #if GRASP_CORPUS_WITH_SIM
     Pngs(corpus / "png");

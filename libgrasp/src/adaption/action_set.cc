@@ -100,25 +100,4 @@ void to_json(nlohmann::json& j, const ActionSetSettings& s) {
        {"custom_actions", s.custom_actions}};
 }
 
-void from_json(const nlohmann::json& j, ActionSetSettings& s) {
-  if (!j.is_object()) throw InputError("action set settings must be a JSON object");
-  s = ActionSetSettings{};
-  for (const auto& [key, value] : j.items()) {
-    if (key == "approach_step_m" || key == "lateral_step_m") {
-      if (!value.is_number()) throw InputError("action set: " + key + " must be a number");
-      (key == "approach_step_m" ? s.approach_step_m : s.lateral_step_m) = value.get<double>();
-    } else if (key == "custom_actions") {
-      if (!value.is_array()) throw InputError("action set: custom_actions must be an array");
-      s.custom_actions = value.get<std::vector<Action>>();
-    } else {
-      throw InputError("action set: unknown key '" + key + "'");
-    }
-  }
-  try {
-    s.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("action set: ") + e.what());
-  }
-}
-
 }  // namespace grasp

@@ -194,31 +194,4 @@ void to_json(nlohmann::json& j, const GraspAdapterSettings& s) {
        {"seed", s.seed}};
 }
 
-void from_json(const nlohmann::json& j, GraspAdapterSettings& s) {
-  if (!j.is_object()) throw InputError("adapter settings must be a JSON object");
-  s = GraspAdapterSettings{};
-  for (const auto& [key, value] : j.items()) {
-    if (!value.is_number()) throw InputError("adapter settings: " + key + " must be a number");
-    if (key == "stable_threshold") {
-      s.stable_threshold = value.get<double>();
-    } else if (key == "num_samples" || key == "max_iterations") {
-      if (!value.is_number_integer())
-        throw InputError("adapter settings: " + key + " must be an integer");
-      (key == "num_samples" ? s.num_samples : s.max_iterations) = value.get<int>();
-    } else if (key == "contact_threshold") {
-      s.contact_threshold = value.get<double>();
-    } else if (key == "seed") {
-      if (!value.is_number_unsigned()) throw InputError("adapter settings: seed must be >= 0");
-      s.seed = value.get<std::uint64_t>();
-    } else {
-      throw InputError("adapter settings: unknown key '" + key + "'");
-    }
-  }
-  try {
-    s.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("adapter settings: ") + e.what());
-  }
-}
-
 }  // namespace grasp

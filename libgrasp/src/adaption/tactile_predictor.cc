@@ -322,37 +322,4 @@ void to_json(nlohmann::json& j, const PredictorSettings& s) {
        {"contact_threshold", s.contact_threshold}};
 }
 
-void from_json(const nlohmann::json& j, PredictorSettings& s) {
-  if (!j.is_object()) throw InputError("predictor settings must be a JSON object");
-  s = PredictorSettings{};
-  for (const auto& [key, value] : j.items()) {
-    if (!value.is_number()) throw InputError("predictor settings: " + key + " must be a number");
-    const bool integer = key == "num_variance_bins" || key == "min_entering_cells";
-    // An integer outside int's range would wrap silently (4294967297 -> 1).
-    if (integer && (!value.is_number_integer() || value.get<double>() < -2147483648.0 ||
-                    value.get<double>() > 2147483647.0)) {
-      throw InputError("predictor settings: " + key + " must be an integer in int's range, got " +
-                       value.dump());
-    }
-    if (key == "num_variance_bins") {
-      s.num_variance_bins = value.get<int>();
-    } else if (key == "prior_samples") {
-      s.prior_samples = value.get<double>();
-    } else if (key == "min_variance") {
-      s.min_variance = value.get<double>();
-    } else if (key == "min_entering_cells") {
-      s.min_entering_cells = value.get<int>();
-    } else if (key == "contact_threshold") {
-      s.contact_threshold = value.get<double>();
-    } else {
-      throw InputError("predictor settings: unknown key '" + key + "'");
-    }
-  }
-  try {
-    s.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("predictor settings: ") + e.what());
-  }
-}
-
 }  // namespace grasp

@@ -23,20 +23,22 @@ TEST(ActionSet, DefaultIsThePapersFourTranslations) {
   EXPECT_EQ(set.IndexOf("sideways"), -1);
 }
 
-TEST(ActionSet, FromJsonWithCustomStepsAndActions) {
-  const auto steps = nlohmann::json::parse(R"({"approach_step_m": 0.0105, "lateral_step_m": 0})")
-                         .get<ActionSetSettings>();
+TEST(ActionSet, CustomStepsAndActions) {
+  ActionSetSettings steps;
+  steps.approach_step_m = 0.0105;
+  steps.lateral_step_m = 0;
   const ActionSet two(steps);
   ASSERT_EQ(two.size(), 2);
   EXPECT_EQ(two[0].name, "approach+10.5mm");
-  const auto custom =
-      nlohmann::json::parse(R"({"custom_actions": [{"name": "squeeze", "p_H": [0.002, 0, 0]}]})")
-          .get<ActionSetSettings>();
+  ActionSetSettings custom;
+  custom.custom_actions = {{"squeeze", Eigen::Vector3d(0.002, 0, 0)}};
   const ActionSet one(custom);
   ASSERT_EQ(one.size(), 1);
   EXPECT_EQ(one[0].p_H, Eigen::Vector3d(0.002, 0, 0));
-  const auto back = nlohmann::json(custom).get<ActionSetSettings>();
-  EXPECT_EQ(back.custom_actions[0].name, "squeeze");
+  EXPECT_EQ(
+      nlohmann::json(custom).dump(),
+      R"({"approach_step_m":0.011,"custom_actions":[{"name":"squeeze","p_H":[0.002,0.0,0.0]}],)"
+      R"("lateral_step_m":0.008})");
 }
 
 TEST(ActionSet, BadValuesAreRejected) {
@@ -54,16 +56,6 @@ TEST(ActionSet, BadValuesAreRejected) {
   GRASP_EXPECT_THROW_MESSAGE(ActionSet{s}, std::invalid_argument, "duplicate name 'a'");
   s.custom_actions = {{"still", Eigen::Vector3d::Zero()}};
   GRASP_EXPECT_THROW_MESSAGE(ActionSet{s}, std::invalid_argument, "'still': |p_H| = 0");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"approach_step": 0.01})").get<ActionSetSettings>(), InputError,
-      "unknown key 'approach_step'");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"lateral_step_m": "8mm"})").get<ActionSetSettings>(), InputError,
-      "lateral_step_m must be a number");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"custom_actions": [{"name": "x", "p_H": [1, 2]}]})")
-          .get<ActionSetSettings>(),
-      InputError, "action must be");
 }
 
 }  // namespace

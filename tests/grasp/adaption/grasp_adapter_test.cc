@@ -205,21 +205,10 @@ TEST(GraspAdapter, BadInputIsReported) {
   bad.num_samples = -1;
   GRASP_EXPECT_THROW_MESSAGE(GraspAdapter(Actions(), Predictor(), classifier, bad),
                              std::invalid_argument, "num_samples = -1");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"num_samples": 10, "treshold": 0.5})").get<GraspAdapterSettings>(),
-      InputError, "unknown key 'treshold'");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"stable_threshold": 1.5})").get<GraspAdapterSettings>(), InputError,
-      "stable_threshold = 1.5");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"num_samples": 2.5})").get<GraspAdapterSettings>(), InputError,
-      "num_samples must be an integer");
-  const auto parsed = nlohmann::json::parse(R"({"num_samples": 7, "seed": 9, "max_iterations": 2})")
-                          .get<GraspAdapterSettings>();
-  EXPECT_EQ(parsed.num_samples, 7);
-  EXPECT_EQ(parsed.seed, 9u);
-  EXPECT_EQ(nlohmann::json(nlohmann::json(parsed).get<GraspAdapterSettings>()).dump(),
-            nlohmann::json(parsed).dump());
+  bad = Settings();
+  bad.stable_threshold = 1.5;
+  GRASP_EXPECT_THROW_MESSAGE(GraspAdapter(Actions(), Predictor(), classifier, bad),
+                             std::invalid_argument, "stable_threshold = 1.5");
   const GraspAdapter adapter(Actions(), Predictor(), classifier, Settings());
   TactileReading wrong = TactileReading::Zero(testing::WorldLayout());
   wrong.pads.pop_back();

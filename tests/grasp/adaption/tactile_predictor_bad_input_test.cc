@@ -1,6 +1,6 @@
-// Bad input to the predictor files (TactilePredictor::Load, NaivePredictor::Load) and to the
-// predictor settings JSON: missing, empty, truncated, wrong-type and out-of-range input. Each is
-// an InputError naming the file (for files) and the field.
+// Bad input to the predictor files (TactilePredictor::Load, NaivePredictor::Load): missing, empty,
+// truncated, wrong-type and out-of-range input, each an InputError naming the file and the field;
+// and out-of-range predictor settings (PredictorSettings::Validate), naming the field.
 
 #include <string>
 
@@ -151,22 +151,16 @@ TEST(TactilePredictorBadInput, OutOfRangeValues) {
   ExpectNaiveRejected(j.dump(), "num_proprioception");
 }
 
-TEST(PredictorSettingsBadInput, WrongTypeAndOutOfRange) {
-  GRASP_EXPECT_THROW_MESSAGE(json::parse(R"({"num_variance_bins": 2.5})").get<PredictorSettings>(),
-                             InputError, "num_variance_bins must be an integer");
-  GRASP_EXPECT_THROW_MESSAGE(json::parse(R"({"min_variance": "tiny"})").get<PredictorSettings>(),
-                             InputError, "min_variance must be a number");
-  GRASP_EXPECT_THROW_MESSAGE(json::parse(R"({"min_variance": 0})").get<PredictorSettings>(),
-                             InputError, "min_variance");
-  GRASP_EXPECT_THROW_MESSAGE(json::parse(R"({"num_variance_bins": 0})").get<PredictorSettings>(),
-                             InputError, "num_variance_bins");
-  GRASP_EXPECT_THROW_MESSAGE(json::parse(R"({"bins": 3})").get<PredictorSettings>(), InputError,
-                             "unknown key 'bins'");
-  GRASP_EXPECT_THROW_MESSAGE(json::parse("[]").get<PredictorSettings>(), InputError,
-                             "must be a JSON object");
-  GRASP_EXPECT_THROW_MESSAGE(
-      json::parse(R"({"num_variance_bins": 4294967297})").get<PredictorSettings>(), InputError,
-      "num_variance_bins");
+TEST(PredictorSettingsBadInput, OutOfRange) {
+  PredictorSettings s;
+  s.min_variance = 0;
+  GRASP_EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, "min_variance = 0");
+  s = {};
+  s.num_variance_bins = 0;
+  GRASP_EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, "num_variance_bins = 0");
+  s = {};
+  s.min_entering_cells = 0;
+  GRASP_EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, "min_entering_cells = 0");
 }
 
 }  // namespace

@@ -238,21 +238,6 @@ TEST(ReadingPrediction, StandardNormalsHaveUnitMoments) {
   EXPECT_NEAR(pair_sum / (n / 2), 0.0, 0.07);  // SE of the mean product: 1 / sqrt(5000)
 }
 
-TEST(PredictorSettings, JsonIsChecked) {
-  const auto s = nlohmann::json::parse(R"({"num_variance_bins": 4, "min_variance": 1e-5})")
-                     .get<PredictorSettings>();
-  EXPECT_EQ(s.num_variance_bins, 4);
-  EXPECT_EQ(s.min_variance, 1e-5);
-  GRASP_EXPECT_THROW_MESSAGE(nlohmann::json::parse(R"({"bins": 4})").get<PredictorSettings>(),
-                             InputError, "unknown key 'bins'");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"num_variance_bins": 0})").get<PredictorSettings>(), InputError,
-      "num_variance_bins = 0");
-  GRASP_EXPECT_THROW_MESSAGE(
-      nlohmann::json::parse(R"({"min_entering_cells": 1.5})").get<PredictorSettings>(), InputError,
-      "must be an integer");
-}
-
 TEST(TactilePredictor, LearnsHowOftenEachActionLosesContact) {
   // Blob transitions, with every "approach+11mm" after-reading emptied: the object left the grasp.
   const ActionSet actions;

@@ -38,10 +38,8 @@ struct ActionSetSettings {
 };
 
 /// JSON: {"approach_step_m": 0.011, "lateral_step_m": 0.008,
-///        "custom_actions": [{"name": "...", "p_H": [x, y, z]}]} (every key optional).
-/// from_json throws InputError on an unknown key, a wrong type or a value Validate() rejects.
+///        "custom_actions": [{"name": "...", "p_H": [x, y, z]}]}.
 void to_json(nlohmann::json& j, const ActionSetSettings& settings);
-void from_json(const nlohmann::json& j, ActionSetSettings& settings);
 void to_json(nlohmann::json& j, const Action& action);
 void from_json(const nlohmann::json& j, Action& action);
 

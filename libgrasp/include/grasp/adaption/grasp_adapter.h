@@ -93,8 +93,6 @@ void to_json(nlohmann::json& j, const AdaptionResult& result);
 void from_json(const nlohmann::json& j, AdaptionStep& step);
 void from_json(const nlohmann::json& j, AdaptionResult& result);
 void to_json(nlohmann::json& j, const GraspAdapterSettings& settings);
-/// Throws InputError on an unknown key, a wrong type or a value Validate() rejects.
-void from_json(const nlohmann::json& j, GraspAdapterSettings& settings);
 
 /// What an action chooser decided at one step of the loop.
 struct ActionChoice {

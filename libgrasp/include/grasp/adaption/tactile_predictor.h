@@ -118,7 +118,5 @@ class TactilePredictor final : public ReadingPredictor {
 };
 
 void to_json(nlohmann::json& j, const PredictorSettings& settings);
-/// Throws InputError on an unknown key, a wrong type or a value Validate() rejects.
-void from_json(const nlohmann::json& j, PredictorSettings& settings);
 
 }  // namespace grasp
