@@ -186,7 +186,7 @@ std::vector<Eigen::Matrix3Xd> DecomposeConvex(const Eigen::Matrix3Xd& vertices,
       parts = PartsFromPartition(vertices, mesh, partition, count, params.max_part_vertices);
     }
   }
-  if (parts.empty()) {  // HACD failed or the mesh is too coarse: one hull of everything
+  if (parts.empty()) {  // HACD failed, the mesh is too coarse or no part was left: one hull
     const HullMesh hull = ConvexHullMesh(vertices);
     if (hull.triangles.cols() == 0)
       throw InputError(source + ": mesh spans no volume (flat or a point)");

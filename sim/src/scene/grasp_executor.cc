@@ -12,6 +12,13 @@
 #include "grasp_sim/objects/builtin_shapes.h"
 
 namespace grasp::sim {
+namespace {
+
+// MoveHandTo's time scale for rotations (an arbitrary but fixed scale): turning by 1 rad takes as
+// long as translating by this far, so a move at v m/s turns the hand at v / 0.1 rad/s.
+constexpr double kMoveMetresPerRadian = 0.1;  // [m/rad]
+
+}  // namespace
 
 std::string ToString(GraspStatus status) {
   switch (status) {
@@ -77,9 +84,9 @@ SimStatus GraspExecutor::MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double s
                                     bool guard_table) {
   const Eigen::Isometry3d start = hand_.pose_target();
   const double distance = (X_WH_goal.translation() - start.translation()).norm();
-  // Rotations move at 1 rad per metre-equivalent of the speed (an arbitrary but fixed scale).
+  // The move lasts as long as its translation or its rotation needs, whichever is longer.
   const double angle = Eigen::AngleAxisd(start.linear().transpose() * X_WH_goal.linear()).angle();
-  const double duration = std::max(distance, angle * 0.1) / speed_m_s;
+  const double duration = std::max(distance, angle * kMoveMetresPerRadian) / speed_m_s;
   const long steps = std::max(1L, static_cast<long>(std::ceil(duration / world_.time_step_s())));
   const Eigen::Quaterniond q0(start.linear()), q1(X_WH_goal.linear());
   for (long i = 1; i <= steps; ++i) {

@@ -34,7 +34,8 @@ namespace grasp::sim {
 
 /// Checks a mesh before it is used for an object: at least one triangle, every vertex finite,
 /// every triangle index in range.
-/// @throws InputError "<source>: ..." naming the first bad vertex or triangle.
+/// @throws InputError "<source>: ..." naming the first non-finite vertex, or the number of
+///   vertices when a triangle index is out of range.
 void ValidateMesh(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles,
                   const std::string& source);
 

@@ -3,12 +3,13 @@
 /// The grasp protocol on a simulated hand and object (docs/protocol.md):
 ///
 ///   place   open to the preshape at the pre-grasp pose (grasp pose backed off along -z_H)
-///   approach along z_H to the grasp pose; a finger touching the table stops it (a guarded move,
-///           as a robot with a wrist force sensor does)
-///   close   actuator velocity control until the fingers stall at the torque limit; with a wrist
+///   approach along z_H to the grasp pose; a hand link touching the table stops it (a guarded
+///           move, as a robot with a wrist force sensor does)
+///   close   actuator velocity control until the fingers stall at the torque limit (or the
+///           actuator reaches its closed position, or close_timeout_s passes); with a wrist
 ///           travel > 0 the wrist moves along z_H by as much as the fingertips rise (the
 ///           proximal phalanges swing them back toward the palm), up to that travel and never
-///           while a finger touches the table, so a pinch from the table keeps its height
+///           while a hand link touches the table, so a pinch from the table keeps its height
 ///   settle  hold still                             <- reading point (the tactile hook runs here)
 ///   lift    15 cm along +z_W, hold 2 s, shake (x_W then y_W), hold
 ///   decide  stable if the object is still between the fingers (touching both) and moved less
@@ -139,8 +140,9 @@ class GraspExecutor {
                        const ReadingHook& hook = {}, double max_wrist_travel_m = 0.0);
 
   // Phase primitives (each steps the world; returns the first fault or kOk).
-  /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`; with
-  /// `guard_table`, stops where a hand link first touches the table.
+  /// Moves the hand's target linearly (slerp for rotation) to `X_WH_goal` at `speed_m_s`, a
+  /// rotation of 1 rad taking as long as 0.1 m of translation; with `guard_table`, stops where a
+  /// hand link first touches the table.
   SimStatus MoveHandTo(const Eigen::Isometry3d& X_WH_goal, double speed_m_s,
                        bool guard_table = false);
   /// Keeps the current targets for `duration_s`.
