@@ -1,5 +1,6 @@
 # Tests mirror the source tree: tests/grasp/<area>/*_test.cc (label unit, libgrasp only) and
-# tests/sim/<area>/*_test.cc (label sim), tests/experiments/*_test.cc (label unit). One executable per area. Benchmarks in benchmarks/.
+# tests/sim/<area>/*_test.cc (label sim), tests/experiments/<area>/*_test.cc (label unit). One
+# executable per area. Benchmarks in benchmarks/.
 # Shell-driven: tests/cli (sim), tests/browser (browser), tests/cluster (cluster), tests/regression.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -35,12 +36,9 @@ if(GRASP_BUILD_SIM)
   add_library(grasp_sim_internals INTERFACE)
   target_include_directories(grasp_sim_internals INTERFACE ${PROJECT_SOURCE_DIR}/sim/src)
   _grasp_add_area_tests(sim sim "grasp::sim;grasp::grasp;grasp_sim_internals")
-  # tests/experiments/*_test.cc: the program's building blocks (batch runner, report, ...).
-  file(GLOB _experiment_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*_test.cc)
-  if(_experiment_tests)
-    grasp_add_test(NAME experiments_tests SOURCES ${_experiment_tests} LIBS grasp_experiments
-                   LABEL unit)
-  endif()
+  # tests/experiments/<area>/*_test.cc: the program's areas (experiments/src/<area>/), one
+  # executable each.
+  _grasp_add_area_tests(experiments unit grasp_experiments)
   # tests/cli/*.sh: shell-driven tests of the `grasp` program (label sim). Each script gets the
   # program's path as its only argument and runs from the source tree; exit 77 means skipped.
   file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

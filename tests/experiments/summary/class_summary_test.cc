@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "batch/trial_log.h"
-#include "experiments/batch_test_utilities.h"
-#include "experiments/summary_fixture.h"
+#include "experiments/batch/batch_test_utilities.h"
+#include "experiments/summary/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "summary/summary.h"

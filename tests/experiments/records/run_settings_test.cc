@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "experiments/batch_test_utilities.h"
+#include "experiments/batch/batch_test_utilities.h"
 #include "grasp/common/error.h"
 #include "test_utilities/object_test_utilities.h"
 #include "test_utilities/test_utilities.h"

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "batch/trial_log.h"
-#include "experiments/batch_test_utilities.h"
-#include "experiments/summary_fixture.h"
+#include "experiments/batch/batch_test_utilities.h"
+#include "experiments/summary/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
 #include "summary/calibration_summary.h"
 #include "summary/class_summary.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/batch_test_utilities.h"
+#include "experiments/batch/batch_test_utilities.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "batch/trial_log.h"
-#include "experiments/batch_test_utilities.h"
+#include "experiments/batch/batch_test_utilities.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
 

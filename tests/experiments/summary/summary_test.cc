@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "experiments/summary_fixture.h"
+#include "experiments/summary/summary_fixture.h"
 #include "grasp/common/error.h"
 #include "test_utilities/test_utilities.h"
 
