@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    (void)grasp::cli::ComputeSummary(grasp::cli::ParsePairedTrialRecords(lines, 0.5)).dump();
+    (void)grasp::cli::ComputeSummary(grasp::cli::ParsePairedTrialRecords(lines), 0.5).dump();
   } catch (const grasp::InputError&) {
     // A clean rejection of a line's content.
   } catch (const std::exception& e) {

@@ -4,13 +4,12 @@ success per object class and per object, and the PNG figures (Fig. 4 iterations,
 final estimate, Fig. 6 a/b1/b2, calibration, and the reliability diagram of the estimate on novel
 objects: the test objects' touching initial grasps beside the held-out training objects').
 
-    make_report.py --summary summary.json --trials trials.jsonl --out-dir report/ [--snapshots DIR]
+    make_report.py --summary summary.json --out-dir report/ [--run-dir DIR]
 
-Snapshot sheets (`grasp reproduce --snapshots`, DIR/<key with '#' as '_'>/sheet.png; DIR defaults
-to the trials file's folder + "/snapshots") are linked from the trials table and shown when present.
-
-The summary is `grasp summarize`'s output (schema "grasp-summary/1", docs/batch.md); the trials
-file is the canonical JSONL of the run. Needs python3 and matplotlib (Debian: python3-matplotlib).
+It reads the summary alone (`grasp reproduce`'s or `grasp summarize`'s, schema "grasp-summary/2",
+docs/batch.md): its trials table lists every trial and the snapshot sheet each one has
+(`grasp reproduce --snapshots`), as a path relative to the run folder (DIR, default the summary's
+folder); the sheets are linked from the table and shown. Needs python3 and matplotlib (Debian: python3-matplotlib).
 Exit status 2 on bad input, with one "make_report: error: ..." line; 3 without matplotlib; 1 when
 a figure's title or labels do not fit the figure (they would be cut off in the PNG; titles are
 broken onto more lines to fit, so this means a single word or a label is too wide).
@@ -22,7 +21,7 @@ import json
 import os
 import sys
 
-SCHEMA = "grasp-summary/1"
+SCHEMA = "grasp-summary/2"
 
 # The paper's numbers (Hyttinen, Kragic, Detry: Table 1 and section IV).
 PAPER = {
@@ -47,29 +46,10 @@ def load_summary(path):
         raise InputError(f"{path}:{e.lineno}: not valid JSON: {e.msg}")
     if not isinstance(summary, dict) or summary.get("schema") != SCHEMA:
         raise InputError(f"{path}: field 'schema' must be \"{SCHEMA}\"")
-    for field in ("table1", "mcnemar", "adaption", "calibration", "baselines"):
+    for field in ("table1", "mcnemar", "adaption", "calibration", "baselines", "trials"):
         if field not in summary:
             raise InputError(f"{path}: missing field '{field}'")
     return summary
-
-
-def load_trials(path):
-    trials = []
-    try:
-        with open(path, encoding="utf-8") as f:
-            for number, text in enumerate(f, start=1):
-                if not text.strip():
-                    continue
-                try:
-                    line = json.loads(text)
-                except json.JSONDecodeError as e:
-                    raise InputError(f"{path}:{number}: not valid JSON: {e.msg}")
-                if not isinstance(line, dict) or not isinstance(line.get("key"), str):
-                    raise InputError(f"{path}:{number}: a trial line must be an object with a 'key'")
-                trials.append(line)
-    except OSError as e:
-        raise InputError(f"{path}: cannot read: {e.strerror}")
-    return sorted(trials, key=lambda t: t["key"])
 
 
 def pct(x):
@@ -203,10 +183,10 @@ def figure_calibration(summary, path, plt):
     calibration = summary["calibration"]
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
     ax.plot([0, 1], [0, 1], "--", color="#999999", label="perfect calibration")
-    for name, style, label in (("bins_all_initial", "o-", "all initial grasps (lift at once)"),
-                               ("bins_predicted_stable", "s-", "predicted-stable grasps")):
-        bins = [b for b in calibration.get(name, []) if b.get("n")]
-        ax.plot([b["mean_p"] for b in bins], [b["success_rate"] for b in bins], style, label=label)
+    for name, style, label in (("initial_all", "o-", "all initial grasps (lift at once)"),
+                               ("predicted_stable_block", "s-", "predicted-stable grasps")):
+        bins = [b for b in (calibration.get(name) or {}).get("reliability", []) if b.get("count")]
+        ax.plot([b["mean_p"] for b in bins], [b["rate"] for b in bins], style, label=label)
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_xlabel("estimated p(stable)")
@@ -471,14 +451,11 @@ def per_object_html(summary):
             "<th>stable with corrections</th></tr>" + "".join(rows) + "</table>")
 
 
-def snapshot_sheets(trials, snapshots_dir, out_dir):
-    """{trial key: path of its sheet relative to out_dir} for the sheets that exist."""
-    sheets = {}
-    for t in trials:
-        path = os.path.join(snapshots_dir, t["key"].replace("#", "_"), "sheet.png")
-        if os.path.isfile(path):
-            sheets[t["key"]] = os.path.relpath(path, out_dir)
-    return sheets
+def snapshot_sheets(summary, run_dir, out_dir):
+    """{trial key: path of its sheet relative to out_dir} for the trials whose row names a sheet
+    (a path relative to the run folder)."""
+    return {t["key"]: os.path.relpath(os.path.join(run_dir, t["sheet"]), out_dir)
+            for t in summary["trials"] if t.get("sheet")}
 
 
 def sheets_html(sheets):
@@ -499,13 +476,11 @@ def sheet_cell(path):
 def trials_html(trials, sheets):
     rows = []
     for t in trials:
-        with_branch = t.get("with", {}) or {}
-        p = (t.get("initial") or {}).get("p")
+        p = t.get("initial_p")
         rows.append("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in (
             t["key"], t.get("status", ""), t.get("prototype", ""),
-            "" if p is None else f"{p:.3f}", (t.get("without") or {}).get("outcome", ""),
-            with_branch.get("outcome", ""), len(with_branch.get("iterations", []) or []),
-            with_branch.get("stop", ""))) + sheet_cell(sheets.get(t["key"])) + "</tr>")
+            "" if p is None else f"{p:.3f}", t.get("without", ""), t.get("with", ""),
+            t.get("iterations", ""), t.get("stop", ""))) + sheet_cell(sheets.get(t["key"])) + "</tr>")
     return ("<table class=small><tr><th>key</th><th>status</th><th>prototype</th><th>initial p</th>"
             "<th>without</th><th>with</th><th>iterations</th><th>stop</th><th>sheet</th></tr>"
             + "".join(rows) + "</table>")
@@ -518,7 +493,7 @@ table.small{font-size:80%}.warn{background:#fee;padding:6px;border-left:4px soli
 .sheets img{max-width:100%}figure{margin:1em 0}"""
 
 
-def report_html(summary, trials, figures, sheets):
+def report_html(summary, figures, sheets):
     notes = "".join(f"<p class=warn>{html.escape(str(n))}</p>" for n in summary.get("notes", []))
     excluded = summary["excluded"]
     reasons = ", ".join(f"{html.escape(k)}: {v}" for k, v in sorted(excluded["by_reason"].items()))
@@ -552,7 +527,7 @@ experience stage lifted at once (no corrections).</p>
 <h2>Figures</h2><div class=figs>{images}</div>
 {sheets_html(sheets)}
 <h2>Trials</h2>
-{trials_html(trials, sheets)}
+{trials_html(summary["trials"], sheets)}
 </body></html>
 """
 
@@ -560,14 +535,12 @@ experience stage lifted at once (no corrections).</p>
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--summary", required=True, help="summary JSON (grasp summarize)")
-    parser.add_argument("--trials", required=True, help="canonical trials JSONL")
     parser.add_argument("--out-dir", required=True, help="folder for report.html and the PNGs")
-    parser.add_argument("--snapshots", help="folder of the snapshot sheets (default: the trials "
-                        "file's folder + /snapshots); linked when present")
+    parser.add_argument("--run-dir", help="the run folder the summary's sheet paths are relative "
+                        "to (default: the summary's folder)")
     args = parser.parse_args(argv)
     try:
         summary = load_summary(args.summary)
-        trials = load_trials(args.trials)
         try:
             import matplotlib
             matplotlib.use("Agg")
@@ -584,9 +557,9 @@ def main(argv):
             draw(summary, os.path.join(args.out_dir, name), plt)
         path = os.path.join(args.out_dir, "report.html")
         with open(path + ".tmp", "w", encoding="utf-8") as f:
-            snapshots = args.snapshots or os.path.join(os.path.dirname(args.trials), "snapshots")
-            sheets = snapshot_sheets(trials, snapshots, args.out_dir)
-            f.write(report_html(summary, trials, list(figures), sheets))
+            run_dir = args.run_dir or os.path.dirname(os.path.abspath(args.summary))
+            sheets = snapshot_sheets(summary, run_dir, args.out_dir)
+            f.write(report_html(summary, list(figures), sheets))
         os.replace(path + ".tmp", path)
     except InputError as e:
         print(f"make_report: error: {e}", file=sys.stderr)

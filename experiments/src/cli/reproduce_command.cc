@@ -12,9 +12,8 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "pipeline/stages.h"
+#include "summary/build_summary.h"
 #include "summary/calibration_summary.h"
-#include "summary/class_summary.h"
-#include "summary/summary.h"
 
 namespace grasp::cli {
 namespace fs = std::filesystem;
@@ -85,23 +84,8 @@ std::optional<std::string> FindPython() {
   return std::nullopt;
 }
 
-void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
-  const std::vector<PairedTrialRecord> records =
-      ParsePairedTrialRecords(lines, ctx.config.adaption.stable_threshold);
-  nlohmann::json summary = ComputeSummary(records);
-  AddClassSummary(records, ctx.out_dir, LoadObjectClasses(ctx.run.assets_dir / "objects"), summary);
-  AddHeldOutCalibration(ctx.out_dir, summary);
-  summary["objects_source"] = ctx.library->SourceDescription();
-  summary["stand_ins"] = ctx.library->using_stand_ins();
-  summary["config"] = {{"source", ctx.config.source},
-                       {"hash", ctx.config_hash},
-                       {"test_seeds", ctx.config.test_seeds},
-                       {"prototypes", ctx.config.num_prototypes},
-                       {"training_objects", ctx.training_objects.size()}};
-  const fs::path training = ctx.out_dir / "training_report.json";
-  if (fs::exists(training)) {
-    summary["training"] = ReadJsonFile(training);
-  }
+void WriteSummaryAndReport(const PipelineContext& ctx) {
+  const nlohmann::json summary = BuildSummary(ctx.out_dir);
   const fs::path summary_path = ctx.out_dir / "summary.json";
   WriteFileAtomically(summary_path, summary.dump(2) + "\n");
   std::fprintf(stderr, "grasp: wrote %s\n", summary_path.string().c_str());
@@ -115,8 +99,7 @@ void WriteSummaryAndReport(const PipelineContext& ctx, const std::vector<nlohman
     return;
   }
   const std::string command = *python + " '" + script.string() + "' --summary '" +
-                              summary_path.string() + "' --trials '" +
-                              (ctx.out_dir / "trials.jsonl").string() + "' --out-dir '" +
+                              summary_path.string() + "' --out-dir '" +
                               (ctx.out_dir / "report").string() + "'";
   if (std::system(command.c_str()) != 0) {
     throw std::runtime_error("the report script failed: " + command);
@@ -152,13 +135,13 @@ void RegisterReproduceCommands(CLI::App& app) {
     const int snapshots = SnapshotCount(options->snapshots);  // bad flag: fail before any work
     const PipelineContext ctx = MakeContext(*options);
     MethodModels models = TrainStage(ctx, LearnPrototypesStage(ctx));
-    const auto lines = TestStage(ctx, models);
+    TestStage(ctx, models);
     if (snapshots != 0) SnapshotStage(ctx, models, snapshots);
     if (ctx.batch.shard.count > 1) {
       std::fprintf(stderr, "grasp: shard done; merge the shards' trials.jsonl with grasp merge\n");
       return;
     }
-    WriteSummaryAndReport(ctx, lines);
+    WriteSummaryAndReport(ctx);
     PrintHeadline(ctx);
   });
 

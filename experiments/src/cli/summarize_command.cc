@@ -1,5 +1,6 @@
-// `grasp summarize`: computes the summary JSON (docs/batch.md) from a trials JSONL file, with the
-// per-object and per-class blocks from the stage files beside it, and prints the per-class table.
+// `grasp summarize`: the summary JSON (docs/batch.md) of the run folder that holds a trials JSONL
+// file (summary/build_summary.h: the same bytes `grasp reproduce` writes), and the per-class
+// table.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,16 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "batch/trial_log.h"
 #include "cli/commands.h"
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "pipeline/pipeline_context.h"
-#include "records/paired_trial_record.h"
-#include "records/run_settings.h"
+#include "summary/build_summary.h"
 #include "summary/calibration_summary.h"
 #include "summary/class_summary.h"
-#include "summary/summary.h"
 
 namespace grasp::cli {
 
@@ -42,19 +40,13 @@ void RegisterSummarizeCommand(CLI::App& app) {
                   "from run.json beside the trials file")
       ->check(CLI::Range(0.0, 1.0));
   cmd->callback([input, output, confidence, threshold] {
-    // The trials' lines do not carry the threshold they ran with: the run's settings do.
-    const std::filesystem::path run_dir = std::filesystem::path(*input).parent_path();
-    if (!threshold->has_value() && !std::filesystem::exists(RunSettingsPath(run_dir))) {
-      throw InputError(RunSettingsPath(run_dir).string() +
-                       ": missing; give --stable-threshold (the run's adaption.stable_threshold)");
-    }
-    const double stable_threshold =
-        threshold->has_value() ? **threshold : ReadRunSettings(run_dir).stable_threshold;
-    const std::vector<PairedTrialRecord> records =
-        ParsePairedTrialRecords(ReadTrialLines(*input), stable_threshold);
-    nlohmann::json summary = ComputeSummary(records, *confidence);
-    AddClassSummary(records, run_dir, LoadObjectClasses(FindAssetsDir() / "objects"), summary);
-    AddHeldOutCalibration(run_dir, summary);
+    SummaryOptions options;
+    options.trials_file = *input;
+    options.confidence = *confidence;
+    options.stable_threshold = *threshold;
+    options.objects_dir = FindAssetsDir() / "objects";  // only without a run.json beside it
+    const nlohmann::json summary =
+        BuildSummary(std::filesystem::path(*input).parent_path(), options);
     WriteFileAtomically(*output, summary.dump(2) + "\n");
     std::cout << FormatClassTable(summary);
     std::cout << FormatCalibrationLine(summary);

@@ -104,6 +104,12 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   if (ctx.library->manifest()) ctx.run.ycb_dir = ctx.library->manifest()->dir();
   ctx.run.config_hash = ctx.config_hash;
   ctx.run.stable_threshold = ctx.config.adaption.stable_threshold;
+  ctx.run.facts = RunFacts{ctx.library->SourceDescription(),
+                           ctx.library->using_stand_ins(),
+                           ctx.config.source,
+                           ctx.config.test_seeds,
+                           ctx.config.num_prototypes,
+                           static_cast<int>(ctx.training_objects.size())};
   return ctx;
 }
 

@@ -89,16 +89,12 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
 /// Stage 5: the paired test trials (<out>/trials.jsonl). Returns the canonical lines.
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models);
 
-/// The folder of a test trial's snapshot sheet: <out>/snapshots/<key, '#' replaced by '_'>
-/// (e.g. results/reproduce/snapshots/035_power_drill_003).
-std::filesystem::path SnapshotDir(const PipelineContext& ctx, const std::string& key);
-
 /// After the test stage: replays the first `count` test trials in key order (every one when
-/// count < 0; the command line's shard applies) with snapshots into SnapshotDir (sheet.png and
-/// one PNG per panel). Resumable through <out>/snapshots.log.jsonl and snapshots.jsonl, which
-/// hold the replayed lines; each is compared with the trial's line in <out>/trials.jsonl.
-/// Returns the number of replayed lines that differ from trials.jsonl (0: the snapshots show
-/// exactly the trials that were counted).
+/// count < 0; the command line's shard applies) with snapshots into SnapshotDir
+/// (records/run_settings.h) (sheet.png and one PNG per panel). Resumable through
+/// <out>/snapshots.log.jsonl and snapshots.jsonl, which hold the replayed lines; each is compared
+/// with the trial's line in <out>/trials.jsonl. Returns the number of replayed lines that differ
+/// from trials.jsonl (0: the snapshots show exactly the trials that were counted).
 int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count);
 
 }  // namespace grasp::cli

@@ -33,12 +33,6 @@ std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodMo
       true);
 }
 
-std::filesystem::path SnapshotDir(const PipelineContext& ctx, const std::string& key) {
-  std::string name = key;
-  std::replace(name.begin(), name.end(), '#', '_');
-  return ctx.out_dir / "snapshots" / name;
-}
-
 int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count) {
   GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
                "SnapshotStage needs every model");
@@ -53,7 +47,7 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
       ctx, "snapshots", keys,
       [&](const TrialKey& key) {
         return PairedTrial(ctx.trial_setup(), method, ctx.paired_trial_settings(), key,
-                           SnapshotDir(ctx, key.key));
+                           SnapshotDir(ctx.out_dir, key.key));
       },
       true);
   // The snapshots must show the trials that were counted: compare with the test stage's lines.

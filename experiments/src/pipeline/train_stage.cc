@@ -14,8 +14,8 @@
 #include "grasp/common/parallel_for.h"
 #include "grasp/stats/classification_metrics.h"
 #include "pipeline/stages.h"
-#include "records/experience_record.h"
 #include "records/calibration_block.h"
+#include "records/experience_record.h"
 #include "trials/experience_trial.h"
 #include "trials/trial_steps.h"
 

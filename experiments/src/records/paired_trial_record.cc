@@ -281,15 +281,10 @@ void from_json(const nlohmann::json& j, PairedTrialRecord& r) {
   if (line.Has("baselines")) r.baselines = ReadBaselines(line.At("baselines"));
 }
 
-std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines,
-                                                       double stable_threshold) {
+std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines) {
   std::vector<PairedTrialRecord> records;
   records.reserve(lines.size());
-  for (const nlohmann::json& line : lines) {
-    PairedTrialRecord record = line.get<PairedTrialRecord>();
-    record.stable_threshold = stable_threshold;
-    records.push_back(std::move(record));
-  }
+  for (const nlohmann::json& line : lines) records.push_back(line.get<PairedTrialRecord>());
   return records;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 /// @file
 /// One paired test trial as a typed record: the plan, the initial reading's estimate, the branch
-/// without corrections, the branch with them, the baselines and the stable threshold the trial
-/// ran with. paired_trial.cc fills it, `to_json` writes the trial line (docs/batch.md), and
-/// `from_json` reads a line back for the summary, so the line's vocabulary exists once: outcomes
-/// are BranchOutcome's ToString, stop reasons AdaptionStop's.
+/// without corrections, the branch with them and the baselines (the stable threshold it ran
+/// with is the run's, in run.json: records/run_settings.h). trials/paired_trial.cc fills it,
+/// `to_json` writes the trial line (docs/batch.md), and `from_json` reads a line back for the
+/// summary, so the line's vocabulary exists once: outcomes are BranchOutcome's ToString, stop
+/// reasons AdaptionStop's.
 ///
 /// `to_json` writes exactly the bytes the lines have always had (key names, value types, which
 /// keys are present when); a line the program did not write (an unknown key, a misspelt outcome,
@@ -159,24 +160,16 @@ struct PairedTrialRecord {
   BranchOutcome without = BranchOutcome::kSimFault;  ///< "without": {"outcome"}
   AdaptedBranchRecord with;
   std::optional<BaselinesRecord> baselines;
-  /// The adaption.stable_threshold the trial ran with: p > it is "predicted stable". Not in the
-  /// line (whose format predates it): PairedTrial sets it, ParsePairedTrialRecords takes it from
-  /// the run's settings.
-  double stable_threshold = GraspAdapterSettings{}.stable_threshold;
-
-  /// True when the initial estimate exceeds stable_threshold.
-  bool predicted_stable() const { return initial.p > stable_threshold; }
 };
 
 /// The trial line of `record`.
 void to_json(nlohmann::json& j, const PairedTrialRecord& record);
-/// Reads a trial line (stable_threshold keeps its value: set it from the run's settings).
+/// Reads a trial line.
 /// @throws InputError "trial '<key>'.<field>: <problem>" for a line the program would not write.
 void from_json(const nlohmann::json& j, PairedTrialRecord& record);
 
-/// Reads every line into a record with the run's `stable_threshold`.
+/// Reads every line into a record.
 /// @throws InputError as from_json.
-std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines,
-                                                       double stable_threshold);
+std::vector<PairedTrialRecord> ParsePairedTrialRecords(const std::vector<nlohmann::json>& lines);
 
 }  // namespace grasp::cli

@@ -1,5 +1,7 @@
 #include "records/run_settings.h"
 
+#include <algorithm>
+
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 
@@ -7,7 +9,8 @@ namespace grasp::cli {
 namespace {
 
 constexpr const char* kFormat = "grasp.run";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;  // without "facts"
 
 }  // namespace
 
@@ -20,17 +23,28 @@ void to_json(nlohmann::json& j, const RunSettings& s) {
        {"ycb_dir", s.ycb_dir ? nlohmann::json(s.ycb_dir->string()) : nlohmann::json(nullptr)},
        {"config_hash", s.config_hash},
        {"stable_threshold", s.stable_threshold}};
+  if (s.facts) {
+    j["facts"] = {{"objects_source", s.facts->objects_source},
+                  {"stand_ins", s.facts->stand_ins},
+                  {"config_source", s.facts->config_source},
+                  {"test_seeds", s.facts->test_seeds},
+                  {"prototypes", s.facts->num_prototypes},
+                  {"training_objects", s.facts->num_training_objects}};
+  }
 }
 
 void from_json(const nlohmann::json& j, RunSettings& s) {
   try {
-    if (j.at("format") != kFormat || j.at("version") != kVersion) {
+    const int version = j.at("version").is_number_integer() ? j.at("version").get<int>() : 0;
+    if (j.at("format") != kFormat || version < kOldestVersion || version > kVersion) {
       throw InputError("run settings: not a " + std::string(kFormat) + " version " +
-                       std::to_string(kVersion) + " file");
+                       std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) +
+                       " file");
     }
     for (const auto& [key, value] : j.items()) {
       if (key != "format" && key != "version" && key != "assets_dir" && key != "config_file" &&
-          key != "quick" && key != "ycb_dir" && key != "config_hash" && key != "stable_threshold") {
+          key != "quick" && key != "ycb_dir" && key != "config_hash" && key != "stable_threshold" &&
+          (key != "facts" || version < 2)) {
         throw InputError("run settings: unknown key '" + key + "'");
       }
     }
@@ -41,6 +55,22 @@ void from_json(const nlohmann::json& j, RunSettings& s) {
     if (!j.at("ycb_dir").is_null()) s.ycb_dir = j.at("ycb_dir").get<std::string>();
     s.config_hash = j.at("config_hash").get<std::string>();
     s.stable_threshold = j.at("stable_threshold").get<double>();
+    s.facts.reset();
+    if (version >= 2 && j.contains("facts")) {
+      const nlohmann::json& f = j.at("facts");
+      for (const auto& [key, value] : f.items()) {
+        if (key != "objects_source" && key != "stand_ins" && key != "config_source" &&
+            key != "test_seeds" && key != "prototypes" && key != "training_objects") {
+          throw InputError("run settings: unknown key 'facts." + key + "'");
+        }
+      }
+      s.facts = RunFacts{f.at("objects_source").get<std::string>(),
+                         f.at("stand_ins").get<bool>(),
+                         f.at("config_source").get<std::string>(),
+                         f.at("test_seeds").get<int>(),
+                         f.at("prototypes").get<int>(),
+                         f.at("training_objects").get<int>()};
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("run settings: ") + e.what());
   }
@@ -61,6 +91,12 @@ void WriteRunSettings(const std::filesystem::path& out_dir, const RunSettings& s
     }
   }
   WriteFileAtomically(path, nlohmann::json(settings).dump(2) + "\n");
+}
+
+std::filesystem::path SnapshotDir(const std::filesystem::path& out_dir, const std::string& key) {
+  std::string name = key;
+  std::replace(name.begin(), name.end(), '#', '_');
+  return out_dir / "snapshots" / name;
 }
 
 RunSettings ReadRunSettings(const std::filesystem::path& out_dir) {

@@ -8,6 +8,7 @@
 #include "grasp/common/error.h"
 #include "grasp/stats/binomial.h"
 #include "grasp/stats/classification_metrics.h"
+#include "records/training_report.h"
 
 namespace grasp::cli {
 namespace {
@@ -52,27 +53,19 @@ json InitialCalibrationJson(const std::vector<PairedTrialRecord>& records, doubl
 }
 
 void AddHeldOutCalibration(const fs::path& run_dir, json& summary) {
-  const fs::path path = run_dir / "training_report.json";
   json& out = summary["calibration"]["held_out_training"];
-  if (!fs::exists(path)) {
+  if (!fs::exists(TrainingReportPath(run_dir))) {
     out = {{"absent", "no training_report.json in the run folder"}};
     return;
   }
-  const json report = ReadJsonFile(path);
-  if (!report.is_object() || !report.contains("calibration")) {
+  const TrainingReport report = ReadTrainingReport(run_dir);
+  if (!report.calibration) {
     out = {{"absent",
             "training_report.json has no 'calibration' block (no held-out samples, or written "
             "before it existed)"}};
     return;
   }
-  const json& calibration = report.at("calibration");
-  for (const char* set : {"all", "touching"}) {
-    if (!calibration.is_object() || !calibration.contains(set)) {
-      throw InputError(path.string() + ": field 'calibration." + set + "': missing");
-    }
-    CheckCalibrationBlock(calibration.at(set), path.string() + ": field 'calibration." + set);
-  }
-  out = calibration;
+  out = *report.calibration;
 }
 
 std::string FormatCalibrationLine(const json& summary) {

@@ -5,7 +5,8 @@
 /// `calibration.initial_all`) and the held-out training objects' experience samples
 /// (training_report.json `calibration`, copied to summary.json `calibration.held_out_training`).
 ///
-/// The blocks are records/calibration_block.h's. "Touching" grasps are those with a taxel above 0 on some pad.
+/// The blocks are records/calibration_block.h's. "Touching" grasps are those with a taxel above 0
+/// on some pad.
 
 #include <filesystem>
 #include <string>

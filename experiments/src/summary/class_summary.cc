@@ -1,5 +1,6 @@
 #include "summary/class_summary.h"
 
+#include <array>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp_sim/objects/object_set.h"
+#include "records/training_report.h"
 #include "summary/summary.h"
 
 namespace grasp::cli {
@@ -29,26 +31,14 @@ std::vector<std::string> ClassNames() {
   return names;
 }
 
-// The lines of a canonical stage file (experience.jsonl, exploration.jsonl), in key order.
-std::vector<json> StageLines(const fs::path& path) {
-  std::vector<json> lines;
-  for (auto& entry : ReadTrialLog(path).trials) lines.push_back(std::move(entry.second));
-  return lines;
-}
-
-// The text field `key` of a stage line, or "" when it is absent or not a text.
-std::string TextField(const json& line, const char* key) {
-  const auto it = line.find(key);
-  return it != line.end() && it->is_string() ? it->get<std::string>() : std::string();
-}
-
-// A stage line's "object". @throws InputError when it has none.
-std::string ObjectOf(const json& line, const std::string& file) {
-  const std::string object = TextField(line, "object");
-  if (object.empty()) {
-    throw InputError(file + ": line '" + TextField(line, "key") + "' has no text field 'object'");
+// The records of a canonical stage file (experience.jsonl, exploration.jsonl), in key order.
+template <typename Record, typename Read>
+std::vector<Record> StageRecords(const fs::path& path, Read read) {
+  std::vector<Record> records;
+  for (const auto& [key, line] : ReadTrialLog(path).trials) {
+    records.push_back(read(line, path.string()));
   }
-  return object;
+  return records;
 }
 
 }  // namespace
@@ -63,37 +53,43 @@ ObjectClassOf LoadObjectClasses(const fs::path& objects_dir) {
   };
 }
 
-json PerObjectJson(const std::vector<PairedTrialRecord>& records, const ObjectClassOf& class_of) {
-  json per_object = json::object();
+std::map<std::string, ObjectTally> PerObjectTallies(const std::vector<PairedTrialRecord>& records,
+                                                    const ObjectClassOf& class_of) {
+  std::map<std::string, ObjectTally> per_object;
   for (const PairedTrialRecord& trial : records) {
-    json& row = per_object[trial.object];
-    if (row.is_null()) {
-      row = {
-          {"class", class_of(trial.object)}, {"n", 0}, {"stable_without", 0}, {"stable_with", 0}};
-    }
+    auto [it, added] = per_object.try_emplace(trial.object);
+    if (added) it->second.object_class = class_of(trial.object);
     if (!IsCountedTrial(trial)) continue;
-    row["n"] = row["n"].get<int>() + 1;
-    if (trial.without == BranchOutcome::kStable) {
-      row["stable_without"] = row["stable_without"].get<int>() + 1;
-    }
-    if (trial.with.outcome == BranchOutcome::kStable) {
-      row["stable_with"] = row["stable_with"].get<int>() + 1;
-    }
+    ObjectTally& t = it->second;
+    ++t.n;
+    t.stable_without += trial.without == BranchOutcome::kStable ? 1 : 0;
+    t.stable_with += trial.with.outcome == BranchOutcome::kStable ? 1 : 0;
   }
   return per_object;
 }
 
-json PerClassJson(const json& per_object) {
+json PerObjectJson(const std::map<std::string, ObjectTally>& per_object) {
+  json out = json::object();
+  for (const auto& [id, t] : per_object) {
+    out[id] = {{"class", t.object_class},
+               {"n", t.n},
+               {"stable_without", t.stable_without},
+               {"stable_with", t.stable_with}};
+  }
+  return out;
+}
+
+json PerClassJson(const std::map<std::string, ObjectTally>& per_object) {
   struct Tally {
     int objects = 0, n = 0, without = 0, with = 0;
   };
   std::map<std::string, Tally> tallies;
-  for (const auto& [id, row] : per_object.items()) {
-    Tally& t = tallies[row.at("class").get<std::string>()];
+  for (const auto& [id, row] : per_object) {
+    Tally& t = tallies[row.object_class];
     ++t.objects;
-    t.n += row.at("n").get<int>();
-    t.without += row.at("stable_without").get<int>();
-    t.with += row.at("stable_with").get<int>();
+    t.n += row.n;
+    t.without += row.stable_without;
+    t.with += row.stable_with;
   }
   json per_class = json::object();
   for (const std::string& name : ClassNames()) {
@@ -110,72 +106,73 @@ json PerClassJson(const json& per_object) {
 }
 
 json HeldOutTrainingJson(const std::vector<std::string>& held_out,
-                         const std::vector<json>& experience_lines, const ObjectClassOf& class_of) {
-  json per_object = json::object();
-  for (const std::string& id : held_out) {
-    per_object[id] = {{"class", class_of(id)}, {"n", 0}, {"stable", 0}, {"not_counted", 0}};
-  }
-  for (const json& line : experience_lines) {
-    const std::string object = ObjectOf(line, "experience.jsonl");
-    if (!per_object.contains(object)) continue;  // a training object, not held out
-    json& row = per_object[object];
-    const std::string label = TextField(line, "label0");
-    if (TextField(line, "status") != "ok" || label.empty() || label == "sim_fault") {
-      row["not_counted"] = row["not_counted"].get<int>() + 1;
+                         const std::vector<ExperienceRecord>& experience,
+                         const ObjectClassOf& class_of) {
+  struct Tally {
+    std::string object_class;
+    int n = 0, stable = 0, not_counted = 0;
+  };
+  std::map<std::string, Tally> per_object;
+  for (const std::string& id : held_out) per_object[id].object_class = class_of(id);
+  for (const ExperienceRecord& r : experience) {
+    const auto it = per_object.find(r.header.object);
+    if (it == per_object.end()) continue;  // a training object, not held out
+    Tally& t = it->second;
+    if (r.header.status != "ok" || !r.initial || r.initial->label == sim::GraspStatus::kSimFault) {
+      ++t.not_counted;
       continue;
     }
-    row["n"] = row["n"].get<int>() + 1;
-    if (label == "stable") row["stable"] = row["stable"].get<int>() + 1;
+    ++t.n;
+    t.stable += r.initial->label == sim::GraspStatus::kStable ? 1 : 0;
   }
-  std::map<std::string, std::pair<int, std::pair<int, int>>> tallies;  // objects, (n, stable)
+  std::map<std::string, std::array<int, 3>> classes;  // objects, n, stable
   int n = 0, stable = 0;
-  for (const auto& [id, row] : per_object.items()) {
-    auto& t = tallies[row.at("class").get<std::string>()];
-    ++t.first;
-    t.second.first += row.at("n").get<int>();
-    t.second.second += row.at("stable").get<int>();
-    n += row.at("n").get<int>();
-    stable += row.at("stable").get<int>();
+  json objects = json::object();
+  for (const auto& [id, t] : per_object) {
+    objects[id] = {{"class", t.object_class},
+                   {"n", t.n},
+                   {"stable", t.stable},
+                   {"not_counted", t.not_counted}};
+    auto& c = classes[t.object_class];
+    ++c[0];
+    c[1] += t.n;
+    c[2] += t.stable;
+    n += t.n;
+    stable += t.stable;
   }
   json per_class = json::object();
   for (const std::string& name : ClassNames()) {
-    if (name == kUnknownClass && tallies.count(name) == 0) continue;
-    const auto& [objects, counts] = tallies[name];
-    per_class[name] = {{"objects", objects},
-                       {"n", counts.first},
-                       {"stable", counts.second},
-                       {"rate", Rate(counts.second, counts.first)}};
+    if (name == kUnknownClass && classes.count(name) == 0) continue;
+    const auto& c = classes[name];
+    per_class[name] = {
+        {"objects", c[0]}, {"n", c[1]}, {"stable", c[2]}, {"rate", Rate(c[2], c[1])}};
   }
   return {
       {"objects", held_out},
-      {"per_object", per_object},
+      {"per_object", objects},
       {"per_class", per_class},
       {"total",
        {{"objects", held_out.size()}, {"n", n}, {"stable", stable}, {"rate", Rate(stable, n)}}}};
 }
 
-json ExplorationByClassJson(const std::vector<json>& exploration_lines,
+json ExplorationByClassJson(const std::vector<ExplorationRecord>& exploration,
                             const ObjectClassOf& class_of) {
   struct Tally {
     std::set<std::string> objects;
     int grasps = 0, stable = 0, sim_fault = 0;
   };
   std::map<std::string, Tally> tallies;
-  for (const json& line : exploration_lines) {
-    const std::string object = ObjectOf(line, "exploration.jsonl");
-    if (TextField(line, "status") != "ok") continue;
-    Tally& t = tallies[class_of(object)];
-    t.objects.insert(object);
-    const auto grasps = line.find("grasps");
-    if (grasps == line.end() || !grasps->is_array()) continue;
-    for (const json& grasp : *grasps) {
-      const std::string outcome = TextField(grasp, "outcome");
-      if (outcome == "sim_fault") {
+  for (const ExplorationRecord& r : exploration) {
+    if (r.header.status != "ok") continue;
+    Tally& t = tallies[class_of(r.header.object)];
+    t.objects.insert(r.header.object);
+    for (const ExplorationGraspRecord& grasp : r.grasps) {
+      if (grasp.outcome == sim::GraspStatus::kSimFault) {
         ++t.sim_fault;
         continue;
       }
       ++t.grasps;
-      if (outcome == "stable") ++t.stable;
+      t.stable += grasp.outcome == sim::GraspStatus::kStable ? 1 : 0;
     }
   }
   json by_class = json::object();
@@ -194,34 +191,27 @@ json ExplorationByClassJson(const std::vector<json>& exploration_lines,
 
 void AddClassSummary(const std::vector<PairedTrialRecord>& records, const fs::path& run_dir,
                      const ObjectClassOf& class_of, json& summary) {
-  summary["per_object"] = PerObjectJson(records, class_of);
-  summary["per_class"] = PerClassJson(summary["per_object"]);
+  const std::map<std::string, ObjectTally> per_object = PerObjectTallies(records, class_of);
+  summary["per_object"] = PerObjectJson(per_object);
+  summary["per_class"] = PerClassJson(per_object);
 
-  const fs::path report = run_dir / "training_report.json";
   const fs::path experience = run_dir / "experience.jsonl";
-  if (!fs::exists(report)) {
+  if (!fs::exists(TrainingReportPath(run_dir))) {
     summary["held_out_training"] = {{"absent", "no training_report.json in the run folder"}};
   } else if (!fs::exists(experience)) {
     summary["held_out_training"] = {{"absent", "no experience.jsonl in the run folder"}};
   } else {
-    const json held = ReadJsonFile(report).value("held_out_objects", json::array());
-    if (!held.is_array()) {
-      throw InputError(report.string() + ": field 'held_out_objects': not a list of ids");
-    }
-    std::vector<std::string> ids;
-    for (const json& id : held) {
-      if (!id.is_string()) {
-        throw InputError(report.string() + ": field 'held_out_objects': not a list of ids");
-      }
-      ids.push_back(id.get<std::string>());
-    }
-    summary["held_out_training"] = HeldOutTrainingJson(ids, StageLines(experience), class_of);
+    summary["held_out_training"] = HeldOutTrainingJson(
+        ReadTrainingReport(run_dir).held_out_objects,
+        StageRecords<ExperienceRecord>(experience, ReadExperienceRecord), class_of);
   }
 
   const fs::path exploration = run_dir / "exploration.jsonl";
   summary["exploration_by_class"] =
-      fs::exists(exploration) ? ExplorationByClassJson(StageLines(exploration), class_of)
-                              : json{{"absent", "no exploration.jsonl in the run folder"}};
+      fs::exists(exploration)
+          ? ExplorationByClassJson(
+                StageRecords<ExplorationRecord>(exploration, ReadExplorationRecord), class_of)
+          : json{{"absent", "no exploration.jsonl in the run folder"}};
 }
 
 std::string FormatClassTable(const json& summary) {

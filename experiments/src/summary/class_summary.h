@@ -10,15 +10,19 @@
 ///   - exploration_by_class: the exploration grasps (exploration.jsonl) per class, tried and
 ///     stable (lifted and held).
 /// Sim faults are not counted (a grasp that faulted says nothing about the object), and neither
-/// are lines whose status is not "ok" (a stage line without a plan, an errored trial).
+/// are lines whose status is not "ok" (a stage line without a plan, an errored trial). Every
+/// count is a struct tally, written to JSON once.
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "records/experience_record.h"
+#include "records/exploration_record.h"
 #include "records/paired_trial_record.h"
 
 namespace grasp::cli {
@@ -34,27 +38,37 @@ inline constexpr const char* kUnknownClass = "unknown";
 /// @throws InputError for a set file that does not load (see sim::LoadObjectSet).
 ObjectClassOf LoadObjectClasses(const std::filesystem::path& objects_dir);
 
-/// `per_object`: {id: {class, n, stable_without, stable_with}} over every object of `records`
-/// (an object whose trials all were excluded has n = 0).
-nlohmann::json PerObjectJson(const std::vector<PairedTrialRecord>& records,
-                             const ObjectClassOf& class_of);
+/// One test object's counted trials.
+struct ObjectTally {
+  std::string object_class;
+  int n = 0;               ///< counted trials
+  int stable_without = 0;  ///< of them, stable without corrections
+  int stable_with = 0;     ///< and with
+};
 
-/// `per_class`: {class: {objects, n, stable_without, stable_with, rate_without, rate_with}} from
-/// a `per_object` block; every sim::ObjectClass has a row (zeros without objects), "unknown" one
-/// only when an object has it. Rates are null when n = 0.
-nlohmann::json PerClassJson(const nlohmann::json& per_object);
+/// The tallies of every object of `records` (an object whose trials all were excluded has n = 0).
+std::map<std::string, ObjectTally> PerObjectTallies(const std::vector<PairedTrialRecord>& records,
+                                                    const ObjectClassOf& class_of);
 
-/// `held_out_training` from training_report.json's `held_out_objects` and experience.jsonl's
-/// lines: {objects: [ids], per_object: {id: {class, n, stable, not_counted}}, per_class: {class:
-/// {objects, n, stable, rate}}, total: {objects, n, stable, rate}}. n counts the planned grasps
-/// (status "ok", label0 not "sim_fault"); stable those whose label0 is "stable".
+/// `per_object`: {id: {class, n, stable_without, stable_with}}.
+nlohmann::json PerObjectJson(const std::map<std::string, ObjectTally>& per_object);
+
+/// `per_class`: {class: {objects, n, stable_without, stable_with, rate_without, rate_with}}; every
+/// sim::ObjectClass has a row (zeros without objects), "unknown" one only when an object has it.
+/// Rates are null when n = 0.
+nlohmann::json PerClassJson(const std::map<std::string, ObjectTally>& per_object);
+
+/// `held_out_training` from the held-out ids and the experience records: {objects: [ids],
+/// per_object: {id: {class, n, stable, not_counted}}, per_class: {class: {objects, n, stable,
+/// rate}}, total: {objects, n, stable, rate}}. n counts the planned grasps (status "ok", label0
+/// not "sim_fault"); stable those whose label0 is "stable".
 nlohmann::json HeldOutTrainingJson(const std::vector<std::string>& held_out,
-                                   const std::vector<nlohmann::json>& experience_lines,
+                                   const std::vector<ExperienceRecord>& experience,
                                    const ObjectClassOf& class_of);
 
-/// `exploration_by_class` from exploration.jsonl's lines: {class: {objects, grasps, stable, rate,
+/// `exploration_by_class` from the exploration records: {class: {objects, grasps, stable, rate,
 /// sim_fault}} over the classes that were explored.
-nlohmann::json ExplorationByClassJson(const std::vector<nlohmann::json>& exploration_lines,
+nlohmann::json ExplorationByClassJson(const std::vector<ExplorationRecord>& exploration,
                                       const ObjectClassOf& class_of);
 
 /// Adds the four blocks to `summary`. `run_dir` holds the stage files; when training_report.json

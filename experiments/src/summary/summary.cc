@@ -1,16 +1,16 @@
 #include "summary/summary.h"
 
 #include <algorithm>
-#include <cmath>
+#include <array>
+#include <functional>
 #include <map>
 #include <optional>
+#include <string>
 
-#include "batch/trial_log.h"
-#include "grasp/common/error.h"
 #include "grasp/stats/binomial.h"
 #include "grasp/stats/mcnemar.h"
 #include "grasp/stats/mean_interval.h"
-#include "records/paired_trial_record.h"
+#include "records/calibration_block.h"
 #include "summary/calibration_summary.h"
 
 namespace grasp::cli {
@@ -20,17 +20,27 @@ using nlohmann::json;
 
 json Interval(const stats::ConfidenceInterval& ci) { return json::array({ci.lower, ci.upper}); }
 
-json RateJson(int stable, int n, double confidence) {
-  json rate = {{"stable", stable}, {"unstable", n - stable}, {"n", n}};
-  if (n == 0) {
+// A success count: n tries, `stable` of them held.
+struct RateTally {
+  int stable = 0;
+  int n = 0;
+  void Add(bool is_stable) {
+    ++n;
+    stable += is_stable ? 1 : 0;
+  }
+};
+
+json RateJson(const RateTally& t, double confidence) {
+  json rate = {{"stable", t.stable}, {"unstable", t.n - t.stable}, {"n", t.n}};
+  if (t.n == 0) {
     rate["rate"] = nullptr;
     rate["wilson"] = nullptr;
     rate["clopper_pearson"] = nullptr;
     return rate;
   }
-  rate["rate"] = static_cast<double>(stable) / n;
-  rate["wilson"] = Interval(stats::WilsonInterval(stable, n, confidence));
-  rate["clopper_pearson"] = Interval(stats::ClopperPearsonInterval(stable, n, confidence));
+  rate["rate"] = static_cast<double>(t.stable) / t.n;
+  rate["wilson"] = Interval(stats::WilsonInterval(t.stable, t.n, confidence));
+  rate["clopper_pearson"] = Interval(stats::ClopperPearsonInterval(t.stable, t.n, confidence));
   return rate;
 }
 
@@ -56,32 +66,51 @@ json McNemarJson(const std::vector<bool>& a, const std::vector<bool>& b, const s
 
 bool IsStable(BranchOutcome outcome) { return outcome == BranchOutcome::kStable; }
 
-// Table 1: one branch's counts, total and split by the initial prediction.
-json Table1Column(const std::vector<PairedTrialRecord>& trials, bool with, double confidence) {
-  int n[2] = {0, 0};
-  int stable[2] = {0, 0};
-  json failures = json::object();
-  for (const PairedTrialRecord& trial : trials) {
-    const BranchOutcome outcome = with ? trial.with.outcome : trial.without;
-    const int split = trial.predicted_stable() ? 1 : 0;
-    ++n[split];
-    if (IsStable(outcome)) {
-      ++stable[split];
-    } else {
-      const std::string name = ToString(outcome);
-      failures[name] = failures.value(name, 0) + 1;
-    }
+// The counted trials and the run's stable threshold.
+struct Counted {
+  std::vector<PairedTrialRecord> trials;  ///< sorted by key
+  double threshold = 0.5;
+  bool predicted_stable(const PairedTrialRecord& t) const { return t.initial.p > threshold; }
+};
+
+// A row of the summary: the outcome it gives a trial, or nullopt where it has none.
+using RowOutcome = std::function<std::optional<BranchOutcome>(const PairedTrialRecord&)>;
+
+// Table 1's column of one row: the trials it has an outcome for, total and split by the initial
+// prediction, and the failures by outcome.
+struct Table1Tally {
+  RateTally predicted_stable, predicted_unstable;
+  std::map<std::string, int> failures;
+
+  json ToJson(double confidence) const {
+    RateTally total{predicted_stable.stable + predicted_unstable.stable,
+                    predicted_stable.n + predicted_unstable.n};
+    return {{"total", RateJson(total, confidence)},
+            {"predicted_stable", RateJson(predicted_stable, confidence)},
+            {"predicted_unstable", RateJson(predicted_unstable, confidence)},
+            {"failures", failures}};
   }
-  return {{"total", RateJson(stable[0] + stable[1], n[0] + n[1], confidence)},
-          {"predicted_stable", RateJson(stable[1], n[1], confidence)},
-          {"predicted_unstable", RateJson(stable[0], n[0], confidence)},
-          {"failures", failures}};
+};
+
+Table1Tally Table1Column(const Counted& c, const RowOutcome& outcome_of) {
+  Table1Tally tally;
+  for (const PairedTrialRecord& trial : c.trials) {
+    const std::optional<BranchOutcome> outcome = outcome_of(trial);
+    if (!outcome) continue;
+    (c.predicted_stable(trial) ? tally.predicted_stable : tally.predicted_unstable)
+        .Add(IsStable(*outcome));
+    if (!IsStable(*outcome)) ++tally.failures[ToString(*outcome)];
+  }
+  return tally;
 }
 
-json McNemarWithWithout(const std::vector<PairedTrialRecord>& trials, bool only_unstable) {
+std::optional<BranchOutcome> WithOutcome(const PairedTrialRecord& t) { return t.with.outcome; }
+std::optional<BranchOutcome> WithoutOutcome(const PairedTrialRecord& t) { return t.without; }
+
+json McNemarWithWithout(const Counted& c, bool only_unstable) {
   std::vector<bool> with, without;
-  for (const PairedTrialRecord& trial : trials) {
-    if (only_unstable && trial.predicted_stable()) continue;
+  for (const PairedTrialRecord& trial : c.trials) {
+    if (only_unstable && c.predicted_stable(trial)) continue;
     with.push_back(IsStable(trial.with.outcome));
     without.push_back(IsStable(trial.without));
   }
@@ -93,14 +122,14 @@ std::string StopName(const AdaptedBranchRecord& branch) {
   return branch.stop ? ToString(*branch.stop) : ToString(BranchOutcome::kNoGraspPlanned);
 }
 
-json AdaptionJson(const std::vector<PairedTrialRecord>& trials, double confidence) {
+json AdaptionJson(const Counted& c, double confidence) {
   std::vector<double> initial, final, a, b1, b2, gain;
   std::vector<int> histogram;
   int raised = 0;  // executed actions after which the estimate was higher than before (b2 > a)
   json per_trial = json::array();
-  json stops = json::object();
-  for (const PairedTrialRecord& trial : trials) {
-    if (trial.predicted_stable()) continue;
+  std::map<std::string, int> stops;
+  for (const PairedTrialRecord& trial : c.trials) {
+    if (c.predicted_stable(trial)) continue;
     const std::size_t iterations = trial.with.iterations.size();
     if (histogram.size() <= iterations) histogram.resize(iterations + 1, 0);
     ++histogram[iterations];
@@ -114,7 +143,7 @@ json AdaptionJson(const std::vector<PairedTrialRecord>& trials, double confidenc
       raised += step.b2 > step.a ? 1 : 0;
     }
     const std::string stop = StopName(trial.with);
-    stops[stop] = stops.value(stop, 0) + 1;
+    ++stops[stop];
     per_trial.push_back({{"key", trial.key},
                          {"object", trial.object},
                          {"iterations", iterations},
@@ -139,100 +168,70 @@ json AdaptionJson(const std::vector<PairedTrialRecord>& trials, double confidenc
           {"per_trial", per_trial}};
 }
 
-// Reliability bins of width (hi - lo) / num_bins over (estimate, stable?) pairs.
-json CalibrationBins(const std::vector<std::pair<double, bool>>& grasps, double lo, double hi,
-                     int num_bins) {
-  json bins = json::array();
-  for (int b = 0; b < num_bins; ++b) {
-    const double lower = lo + (hi - lo) * b / num_bins;
-    const double upper = lo + (hi - lo) * (b + 1) / num_bins;
-    std::vector<double> p;
-    int stable = 0;
-    for (const auto& [estimate, is_stable] : grasps) {
-      const bool inside =
-          estimate >= lower && (estimate < upper || (b == num_bins - 1 && estimate <= upper));
-      if (!inside) continue;
-      p.push_back(estimate);
-      stable += is_stable ? 1 : 0;
-    }
-    const int n = static_cast<int>(p.size());
-    bins.push_back(
-        {{"lower", lower},
-         {"upper", upper},
-         {"n", n},
-         {"mean_p", n > 0 ? json(stats::Mean(p)) : json(nullptr)},
-         {"success_rate", n > 0 ? json(static_cast<double>(stable) / n) : json(nullptr)}});
-  }
-  return bins;
-}
-
 // The paper's check: every grasp that was predicted stable (the initial ones, and the final
-// ones after adaption) against what happened when it was lifted.
-json CalibrationJson(const std::vector<PairedTrialRecord>& trials, double confidence) {
-  // Predicted stable: above the trials' threshold (all agree: StableThreshold checks).
-  const double threshold =
-      trials.empty() ? GraspAdapterSettings{}.stable_threshold : trials.front().stable_threshold;
-  std::vector<std::pair<double, bool>> predicted_stable, all_initial;
-  for (const PairedTrialRecord& trial : trials) {
-    all_initial.emplace_back(trial.initial.p, IsStable(trial.without));
-    if (trial.predicted_stable()) {
-      predicted_stable.emplace_back(trial.initial.p, IsStable(trial.without));
-    } else if (trial.with.final_p > trial.stable_threshold) {
-      predicted_stable.emplace_back(trial.with.final_p, IsStable(trial.with.outcome));
-    }
-  }
+// ones after adaption) against what happened when it was lifted; its reliability in the one
+// calibration-block schema (records/calibration_block.h).
+json CalibrationJson(const Counted& c, double confidence) {
   std::vector<double> p;
-  int stable = 0;
-  for (const auto& [estimate, is_stable] : predicted_stable) {
-    p.push_back(estimate);
-    stable += is_stable ? 1 : 0;
+  std::vector<bool> stable;
+  for (const PairedTrialRecord& trial : c.trials) {
+    if (c.predicted_stable(trial)) {
+      p.push_back(trial.initial.p);
+      stable.push_back(IsStable(trial.without));
+    } else if (trial.with.final_p > c.threshold) {
+      p.push_back(trial.with.final_p);
+      stable.push_back(IsStable(trial.with.outcome));
+    }
   }
-  const int n = static_cast<int>(p.size());
+  RateTally tally;
   double expected_failures = 0.0;
-  for (double estimate : p) expected_failures += 1.0 - estimate;
-  json summary = RateJson(stable, n, confidence);
-  summary["mean_p"] = n > 0 ? json(stats::Mean(p)) : json(nullptr);
-  summary["expected_failures"] = expected_failures;
-  summary["failures"] = n - stable;
-  return {{"predicted_stable", summary},
-          {"bins_predicted_stable", CalibrationBins(predicted_stable, threshold, 1.0, 5)},
-          {"bins_all_initial", CalibrationBins(all_initial, 0.0, 1.0, 10)}};
-}
-
-// The outcome of baseline `name` in a trial, or nullopt when the trial has no baselines.
-std::optional<BranchOutcome> BaselineOutcome(const PairedTrialRecord& trial,
-                                             const std::string& name) {
-  if (!trial.baselines) return std::nullopt;
-  if (name == "random") return trial.baselines->random.outcome;
-  if (name == "naive") return trial.baselines->naive.outcome;
-  return trial.baselines->oracle.outcome;
-}
-
-// One baseline's row: its outcome where given; for predicted-stable initial grasps, where no
-// method adapts, a missing baseline outcome is the "without" outcome.
-json BaselineJson(const std::vector<PairedTrialRecord>& trials, const std::string& name,
-                  double confidence) {
-  std::vector<PairedTrialRecord> rows;
-  std::vector<bool> baseline, with, without;
-  int missing = 0, faults = 0;
-  for (const PairedTrialRecord& trial : trials) {
-    const std::optional<BranchOutcome> outcome = BaselineOutcome(trial, name);
-    if (!outcome && !trial.predicted_stable()) {
-      ++missing;
-      continue;
-    }
-    PairedTrialRecord row = trial;
-    row.with.outcome = outcome.value_or(trial.without);
-    if (row.with.outcome == BranchOutcome::kSimFault) {
-      ++faults;
-      continue;
-    }
-    baseline.push_back(IsStable(row.with.outcome));
-    with.push_back(IsStable(trial.with.outcome));
-    without.push_back(IsStable(trial.without));
-    rows.push_back(std::move(row));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    tally.Add(stable[i]);
+    expected_failures += 1.0 - p[i];
   }
-  json column = Table1Column(rows, /*with=*/true, confidence);
+  json summary = RateJson(tally, confidence);
+  summary["mean_p"] = p.empty() ? json(nullptr) : json(stats::Mean(p));
+  summary["expected_failures"] = expected_failures;
+  summary["failures"] = tally.n - tally.stable;
+  return {{"predicted_stable", summary},
+          {"predicted_stable_block", CalibrationBlockJson(p, stable, confidence)}};
+}
+
+// The outcome of baseline `name` in a trial; for predicted-stable initial grasps, where no method
+// adapts, the "without" outcome; nullopt when an adapted trial has no baselines.
+RowOutcome BaselineOutcome(const Counted& c, const std::string& name) {
+  return [&c, name](const PairedTrialRecord& t) -> std::optional<BranchOutcome> {
+    if (!t.baselines) {
+      return c.predicted_stable(t) ? std::optional<BranchOutcome>(t.without) : std::nullopt;
+    }
+    if (name == "random") return t.baselines->random.outcome;
+    if (name == "naive") return t.baselines->naive.outcome;
+    return t.baselines->oracle.outcome;
+  };
+}
+
+// One baseline's row over the trials where it has an outcome that is not a sim fault.
+json BaselineJson(const Counted& c, const std::string& name, double confidence) {
+  const RowOutcome outcome_of = BaselineOutcome(c, name);
+  int missing = 0, faults = 0;
+  std::vector<bool> baseline, with, without;
+  const RowOutcome counted = [&](const PairedTrialRecord& t) -> std::optional<BranchOutcome> {
+    const std::optional<BranchOutcome> o = outcome_of(t);
+    return o && *o != BranchOutcome::kSimFault ? o : std::nullopt;
+  };
+  for (const PairedTrialRecord& trial : c.trials) {
+    const std::optional<BranchOutcome> outcome = outcome_of(trial);
+    if (!outcome) {
+      ++missing;
+    } else if (*outcome == BranchOutcome::kSimFault) {
+      ++faults;
+    } else {
+      baseline.push_back(IsStable(*outcome));
+      with.push_back(IsStable(trial.with.outcome));
+      without.push_back(IsStable(trial.without));
+    }
+  }
+  json column = Table1Column(c, counted).ToJson(confidence);
   column["missing"] = missing;
   column["excluded_sim_fault"] = faults;
   column["mcnemar_vs_without"] = McNemarJson(baseline, without, name, "without");
@@ -240,20 +239,19 @@ json BaselineJson(const std::vector<PairedTrialRecord>& trials, const std::strin
   return column;
 }
 
-// Splits the records into counted pairs and exclusions (by reason).
+// Splits the records into counted pairs (sorted by key) and exclusions (by reason).
 std::vector<PairedTrialRecord> CountedTrials(const std::vector<PairedTrialRecord>& records,
                                              json& excluded) {
   std::vector<PairedTrialRecord> trials;
-  json by_reason = json::object();
+  std::map<std::string, int> by_reason;
   int count = 0;
   for (const PairedTrialRecord& record : records) {
     if (IsCountedTrial(record)) {
       trials.push_back(record);
       continue;
     }
-    const std::string reason = record.status != "ok" ? "status:" + record.status : "sim_fault";
     ++count;
-    by_reason[reason] = by_reason.value(reason, 0) + 1;
+    ++by_reason[record.status != "ok" ? "status:" + record.status : "sim_fault"];
   }
   std::sort(trials.begin(), trials.end(),
             [](const PairedTrialRecord& a, const PairedTrialRecord& b) { return a.key < b.key; });
@@ -261,24 +259,11 @@ std::vector<PairedTrialRecord> CountedTrials(const std::vector<PairedTrialRecord
   return trials;
 }
 
-// The stable threshold of the counted trials (null when none is counted).
-json StableThreshold(const std::vector<PairedTrialRecord>& trials) {
-  if (trials.empty()) return nullptr;
-  for (const PairedTrialRecord& trial : trials) {
-    if (trial.stable_threshold != trials.front().stable_threshold) {
-      throw InputError("summary: trial '" + trial.key + "' ran with stable threshold " +
-                       std::to_string(trial.stable_threshold) + ", trial '" + trials.front().key +
-                       "' with " + std::to_string(trials.front().stable_threshold));
-    }
-  }
-  return trials.front().stable_threshold;
-}
-
 // Where the initial grasps touch the object (issue 16's pad coverage): planned grasps, those
 // touching with some pad, with hand links but no pad, and with nothing.
-json ContactsJson(const std::vector<PairedTrialRecord>& trials) {
+json ContactsJson(const Counted& c) {
   int planned = 0, with_pad = 0, no_pad = 0, nothing = 0;
-  for (const PairedTrialRecord& trial : trials) {
+  for (const PairedTrialRecord& trial : c.trials) {
     if (!trial.initial.pad_sums) continue;
     ++planned;
     if (trial.initial.touches_with_pads()) {
@@ -297,6 +282,26 @@ json ContactsJson(const std::vector<PairedTrialRecord>& trials) {
       {"no_contact", nothing}};
 }
 
+// The report's trials table: every line, counted or not, in key order.
+json TrialsTableJson(std::vector<const PairedTrialRecord*> records) {
+  std::sort(records.begin(), records.end(),
+            [](const PairedTrialRecord* a, const PairedTrialRecord* b) { return a->key < b->key; });
+  json rows = json::array();
+  for (const PairedTrialRecord* t : records) {
+    json row = {{"key", t->key}, {"status", t->status}};
+    if (t->status == "ok") {
+      row["prototype"] = t->prototype;
+      row["initial_p"] = t->initial.p;
+      row["without"] = ToString(t->without);
+      row["with"] = ToString(t->with.outcome);
+      row["iterations"] = t->with.iterations.size();
+      row["stop"] = StopName(t->with);
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace
 
 bool IsCountedTrial(const PairedTrialRecord& trial) {
@@ -304,42 +309,46 @@ bool IsCountedTrial(const PairedTrialRecord& trial) {
          trial.without != BranchOutcome::kSimFault;
 }
 
-nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records, double confidence) {
+nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records,
+                              double stable_threshold, double confidence) {
   json excluded;
-  const std::vector<PairedTrialRecord> trials = CountedTrials(records, excluded);
+  const Counted c{CountedTrials(records, excluded), stable_threshold};
   std::map<std::string, int> objects;
   bool any_baselines = false;
-  for (const PairedTrialRecord& trial : trials) {
+  for (const PairedTrialRecord& trial : c.trials) {
     ++objects[trial.object];
     any_baselines = any_baselines || trial.baselines.has_value();
   }
   json summary = {{"schema", kSummarySchema},
                   {"confidence", confidence},
-                  {"predicted_stable_threshold", StableThreshold(trials)},
+                  {"predicted_stable_threshold", stable_threshold},
                   {"num_lines", records.size()},
-                  {"num_counted", trials.size()},
+                  {"num_counted", c.trials.size()},
                   {"num_objects", objects.size()},
                   {"excluded", excluded}};
-  summary["table1"] = {{"with", Table1Column(trials, true, confidence)},
-                       {"without", Table1Column(trials, false, confidence)}};
+  summary["table1"] = {{"with", Table1Column(c, WithOutcome).ToJson(confidence)},
+                       {"without", Table1Column(c, WithoutOutcome).ToJson(confidence)}};
   const json& with_rate = summary["table1"]["with"]["total"]["rate"];
   const json& without_rate = summary["table1"]["without"]["total"]["rate"];
   summary["difference"] = with_rate.is_null()
                               ? json(nullptr)
                               : json(with_rate.get<double>() - without_rate.get<double>());
-  summary["mcnemar"] = McNemarWithWithout(trials, false);
-  summary["mcnemar_predicted_unstable"] = McNemarWithWithout(trials, true);
-  summary["adaption"] = AdaptionJson(trials, confidence);
-  summary["calibration"] = CalibrationJson(trials, confidence);
+  summary["mcnemar"] = McNemarWithWithout(c, false);
+  summary["mcnemar_predicted_unstable"] = McNemarWithWithout(c, true);
+  summary["adaption"] = AdaptionJson(c, confidence);
+  summary["contacts"] = ContactsJson(c);
+  summary["calibration"] = CalibrationJson(c, confidence);
   summary["calibration"].update(InitialCalibrationJson(records, confidence));
-  summary["contacts"] = ContactsJson(trials);
   json baselines = json::object();
   if (any_baselines) {
     for (const char* name : {"naive", "oracle", "random"}) {
-      baselines[name] = BaselineJson(trials, name, confidence);
+      baselines[name] = BaselineJson(c, name, confidence);
     }
   }
   summary["baselines"] = baselines;
+  std::vector<const PairedTrialRecord*> all;
+  for (const PairedTrialRecord& record : records) all.push_back(&record);
+  summary["trials"] = TrialsTableJson(std::move(all));
   return summary;
 }
 

@@ -1,14 +1,13 @@
 #pragma once
 /// @file
-/// The experiment summary: Table 1 (stable/unstable with and without corrections, split by the
-/// initial grasp's prediction), the exact McNemar test on the paired outcomes, the adaption
-/// statistics of Figs. 4-6 (iterations, initial/final estimates, a/b1/b2 per step), the
-/// calibration of predicted-stable grasps and the baseline rows, each rate with Wilson and
-/// Clopper-Pearson intervals. docs/batch.md defines the input line schema and the output schema.
+/// The experiment summary of a run's paired trials: Table 1 (stable/unstable with and without
+/// corrections, split by the initial grasp's prediction), the exact McNemar test on the paired
+/// outcomes, the adaption statistics of Figs. 4-6 (iterations, initial/final estimates, a/b1/b2
+/// per step), the calibration of predicted-stable grasps, the baseline rows and the trials table,
+/// each rate with Wilson and Clopper-Pearson intervals. docs/batch.md defines the schema;
+/// summary/build_summary.h adds the blocks that come from the rest of the run folder.
 
-#include <filesystem>
 #include <nlohmann/json.hpp>
-#include <string>
 #include <vector>
 
 #include "records/paired_trial_record.h"
@@ -16,15 +15,14 @@
 namespace grasp::cli {
 
 /// Version tag written into every summary ("schema" field).
-inline constexpr const char* kSummarySchema = "grasp-summary/1";
+inline constexpr const char* kSummarySchema = "grasp-summary/2";
 
 /// Computes the summary from trial records (any order; the result does not depend on it).
 /// Records whose status is not "ok", and pairs where either branch ended in "sim_fault", are
 /// excluded from every count and tallied under "excluded". A grasp is predicted stable when its
-/// estimate exceeds the stable threshold its trial ran with (PairedTrialRecord::stable_threshold,
-/// written as "predicted_stable_threshold"; the paper: > 50%).
-/// @throws InputError if the counted records ran with different stable thresholds.
-nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& trials,
+/// estimate exceeds `stable_threshold` (the run's adaption.stable_threshold, written as
+/// "predicted_stable_threshold"; the paper: > 50%).
+nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& trials, double stable_threshold,
                               double confidence = 0.95);
 
 /// True when ComputeSummary counts `trial`: its status is "ok" and neither branch ended in

@@ -184,7 +184,6 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   record.object = key.object;
   record.seed_index = key.seed_index;
   record.seed = seed;
-  record.stable_threshold = settings.adaption.stable_threshold;
   sim::GraspScene scene(setup.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
   const GraspPlan plan = method.planner.PlanInScene(ObserveScene(setup, scene), plan_rng);
@@ -223,7 +222,7 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
     record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));
   for (int link : initial.closing.pressing_links_at_reading)
     record.initial.touching_links.push_back(setup.assets.hand.links.at(link).name);
-  if (record.predicted_stable()) {
+  if (p0 > settings.adaption.stable_threshold) {
     // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
     record.with.outcome = record.without;
     record.with.final_p = p0;

@@ -115,7 +115,8 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
   EXPECT_NE(FormatCalibrationLine(summary).find("held-out training: absent (no training_report"),
             std::string::npos);
 
-  WriteFileAtomically(dir.path() / "training_report.json", json({{"held_out_objects", {}}}).dump());
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      json({{"held_out_objects", json::array()}}).dump());
   AddHeldOutCalibration(dir.path(), summary);
   EXPECT_NE(summary["calibration"]["held_out_training"]["absent"].get<std::string>().find(
                 "no 'calibration' block"),
@@ -123,7 +124,8 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
 
   const json sets = CalibrationSetsJson({0.1, 0.8, 0.8, 0.8}, {false, true, true, false},
                                         {false, true, true, true});
-  WriteFileAtomically(dir.path() / "training_report.json", json({{"calibration", sets}}).dump());
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      json({{"held_out_objects", json::array()}, {"calibration", sets}}).dump());
   AddHeldOutCalibration(dir.path(), summary);
   EXPECT_EQ(summary["calibration"]["held_out_training"], sets);
   EXPECT_EQ(sets["touching"]["n"], 3);
@@ -133,7 +135,8 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
 
   json broken = sets;
   broken["touching"].erase("roc_auc");
-  WriteFileAtomically(dir.path() / "training_report.json", json({{"calibration", broken}}).dump());
+  WriteFileAtomically(dir.path() / "training_report.json",
+                      json({{"held_out_objects", json::array()}, {"calibration", broken}}).dump());
   GRASP_EXPECT_THROW_MESSAGE(AddHeldOutCalibration(dir.path(), summary), InputError,
                              "training_report.json: field 'calibration.touching.roc_auc': "
                              "expected a number or null");

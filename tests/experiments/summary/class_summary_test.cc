@@ -38,17 +38,39 @@ std::string HandMadeClass(const std::string& id) {
   return it == classes.end() ? std::string(kUnknownClass) : it->second;
 }
 
-// An experience line as experience_trial.cc writes it (the fields the summary reads).
-json ExperienceLine(const std::string& object, int index, const std::string& label0) {
-  json line = {{"key", object + "#00" + std::to_string(index)},
-               {"object", object},
-               {"seed_index", index},
-               {"status", label0.empty() ? "no_grasp_planned" : "ok"}};
-  if (!label0.empty()) line["label0"] = label0;
-  return line;
+// A small reading (one 2 x 2 pad), as the records carry it.
+TactileReading SmallReading() {
+  TactileReading reading;
+  reading.pads = {Eigen::MatrixXd::Constant(2, 2, 0.25)};
+  reading.X_HP = {Eigen::Isometry3d::Identity()};
+  reading.proprioception = Eigen::VectorXd::Constant(1, 0.5);
+  return reading;
 }
 
-std::vector<json> HandMadeExperience() {
+// An experience line as trials/experience_trial.cc makes it: a plan and label0, or no plan
+// (an empty label).
+ExperienceRecord ExperienceLine(const std::string& object, int index, const std::string& label0) {
+  ExperienceRecord r;
+  r.header.key = object + "#00" + std::to_string(index);
+  r.header.object = object;
+  r.header.seed_index = index;
+  r.header.seed = 11;
+  if (label0.empty()) {
+    r.header.status = "no_grasp_planned";
+    return r;
+  }
+  r.plan_status.status = GraspPlanStatus::kOk;
+  r.plan = ExperiencePlanRecord{2, PoseRecord::Of(Eigen::Isometry3d::Identity()), 0.08,
+                                GraspType::kPinch, 0.0};
+  const sim::GraspStatus label = label0 == "stable"    ? sim::GraspStatus::kStable
+                                 : label0 == "dropped" ? sim::GraspStatus::kDropped
+                                                       : sim::GraspStatus::kSimFault;
+  r.initial = LabelledReading{SmallReading(), label};
+  r.closed0 = true;
+  return r;
+}
+
+std::vector<ExperienceRecord> HandMadeExperience() {
   return {ExperienceLine("031_spoon", 0, "stable"),
           ExperienceLine("031_spoon", 1, "dropped"),
           ExperienceLine("proc_box_0012", 0, "stable"),
@@ -57,13 +79,27 @@ std::vector<json> HandMadeExperience() {
           ExperienceLine("026_sponge", 0, "stable")};  // trained on, not held out
 }
 
-std::vector<json> HandMadeExploration() {
-  json a = {{"key", "031_spoon#000"}, {"object", "031_spoon"}, {"status", "ok"}};
-  a["grasps"] = {{{"outcome", "stable"}}, {{"outcome", "no_contact"}}, {{"outcome", "sim_fault"}}};
-  json b = {{"key", "proc_box_0012#000"}, {"object", "proc_box_0012"}, {"status", "ok"}};
-  b["grasps"] = {{{"outcome", "stable"}}, {{"outcome", "stable"}}};
-  json c = {{"key", "proc_box_0013#000"}, {"object", "proc_box_0013"}, {"status", "error"}};
-  return {a, b, c};
+// An exploration line as trials/exploration_trial.cc makes it, with these outcomes.
+ExplorationRecord ExplorationLine(const std::string& object,
+                                  const std::vector<sim::GraspStatus>& outcomes) {
+  ExplorationRecord r;
+  r.header.key = object + "#000";
+  r.header.object = object;
+  r.num_candidates = outcomes.size() + 4;
+  for (const sim::GraspStatus outcome : outcomes) {
+    r.grasps.push_back(
+        {PoseRecord::Of(Eigen::Isometry3d::Identity()), 0.08, GraspType::kPinch, 0.0, outcome});
+  }
+  return r;
+}
+
+std::vector<ExplorationRecord> HandMadeExploration() {
+  using sim::GraspStatus;
+  ExplorationRecord errored = ExplorationLine("proc_box_0013", {});
+  errored.header.status = "error";
+  return {ExplorationLine("031_spoon",
+                          {GraspStatus::kStable, GraspStatus::kNoContact, GraspStatus::kSimFault}),
+          ExplorationLine("proc_box_0012", {GraspStatus::kStable, GraspStatus::kStable}), errored};
 }
 
 // The line of `table` that starts with `name` and a blank ("" when none does).
@@ -76,7 +112,7 @@ std::string RowOf(const std::string& table, const std::string& name) {
 }
 
 TEST(ClassSummary, CountsPerObjectAsTable1Does) {
-  const json per_object = PerObjectJson(HandMadeTrialRecords(), HandMadeClass);
+  const json per_object = PerObjectJson(PerObjectTallies(HandMadeTrialRecords(), HandMadeClass));
   ASSERT_EQ(per_object.size(), 5u);  // A..E; D's only trial faulted, so n = 0
   EXPECT_EQ(per_object["A"],
             json({{"class", "box"}, {"n", 2}, {"stable_without", 1}, {"stable_with", 1}}));
@@ -90,8 +126,8 @@ TEST(ClassSummary, CountsPerObjectAsTable1Does) {
 }
 
 TEST(ClassSummary, PerClassSumsToTable1) {
-  const json summary = ComputeSummary(HandMadeTrialRecords());
-  const json per_class = PerClassJson(PerObjectJson(HandMadeTrialRecords(), HandMadeClass));
+  const json summary = ComputeSummary(HandMadeTrialRecords(), 0.5);
+  const json per_class = PerClassJson(PerObjectTallies(HandMadeTrialRecords(), HandMadeClass));
   const json& box = per_class["box"];
   EXPECT_EQ(box["objects"], 2);
   EXPECT_EQ(box["n"], 4);
@@ -113,8 +149,8 @@ TEST(ClassSummary, PerClassSumsToTable1) {
   EXPECT_EQ(with, summary["table1"]["with"]["total"]["stable"]);
   EXPECT_EQ(without, summary["table1"]["without"]["total"]["stable"]);
   // Without an "unknown" object there is no "unknown" row.
-  EXPECT_FALSE(PerClassJson(json::object()).contains(kUnknownClass));
-  EXPECT_EQ(PerClassJson(json::object()).size(), 5u);
+  EXPECT_FALSE(PerClassJson({}).contains(kUnknownClass));
+  EXPECT_EQ(PerClassJson({}).size(), 5u);
 }
 
 TEST(ClassSummary, HeldOutTrainingCountsPlannedGrasps) {
@@ -147,7 +183,7 @@ TEST(ClassSummary, ExplorationByClass) {
 TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
   ScratchDir dir;
   const std::vector<PairedTrialRecord> records = HandMadeTrialRecords();
-  json summary = ComputeSummary(records);
+  json summary = ComputeSummary(records, 0.5);
   const json before = summary;
   AddClassSummary(records, dir.path(), HandMadeClass, summary);
   // A folder of trials only: the stage blocks are marked absent, nothing else changes.
@@ -158,8 +194,8 @@ TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
   EXPECT_NE(FormatClassTable(summary).find("total"), std::string::npos);
 
   std::map<std::string, json> experience, exploration;
-  for (const json& line : HandMadeExperience()) experience[line["key"]] = line;
-  for (const json& line : HandMadeExploration()) exploration[line["key"]] = line;
+  for (const ExperienceRecord& r : HandMadeExperience()) experience[r.header.key] = r;
+  for (const ExplorationRecord& r : HandMadeExploration()) exploration[r.header.key] = r;
   WriteCanonicalFile(dir.path() / "experience.jsonl", experience);
   WriteCanonicalFile(dir.path() / "exploration.jsonl", exploration);
   AddClassSummary(records, dir.path(), HandMadeClass, summary);
@@ -183,7 +219,7 @@ TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", "031_spoon"}}).dump());
   GRASP_EXPECT_THROW_MESSAGE(AddClassSummary(records, dir.path(), HandMadeClass, summary),
-                             InputError, "training_report.json: field 'held_out_objects'");
+                             InputError, "training_report.json.held_out_objects: must be an array");
 }
 
 TEST(ClassSummary, LoadsTheClassesOfTheAssets) {

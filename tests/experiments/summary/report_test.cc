@@ -13,6 +13,8 @@
 #include "experiments/batch/batch_test_utilities.h"
 #include "experiments/summary/summary_fixture.h"
 #include "grasp/common/atomic_file.h"
+#include "records/experience_record.h"
+#include "summary/build_summary.h"
 #include "summary/calibration_summary.h"
 #include "summary/class_summary.h"
 #include "summary/summary.h"
@@ -39,11 +41,11 @@ std::vector<std::string> PythonCandidates() {
 }
 
 int RunScript(const std::string& python, const std::filesystem::path& summary,
-              const std::filesystem::path& trials, const std::filesystem::path& out) {
+              const std::filesystem::path& run_dir, const std::filesystem::path& out) {
   const std::filesystem::path script =
       grasp::testing::SourceDir() / "experiments" / "report" / "make_report.py";
   const std::string command = Quote(python) + " " + Quote(script.string()) + " --summary " +
-                              Quote(summary.string()) + " --trials " + Quote(trials.string()) +
+                              Quote(summary.string()) + " --run-dir " + Quote(run_dir.string()) +
                               " --out-dir " + Quote(out.string()) + " 2>" +
                               Quote((out.parent_path() / "stderr.txt").string());
   const int status = std::system(command.c_str());
@@ -56,7 +58,6 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   std::map<std::string, nlohmann::json> by_key;
   for (const auto& line : lines) by_key[line["key"].get<std::string>()] = line;
   const auto trials = dir.path() / "trials.jsonl";
-  const auto summary = dir.path() / "summary.json";
   WriteCanonicalFile(trials, by_key);
   // The per-class blocks, with one held-out training object of one planned, stable grasp, and
   // the held-out classifier's calibration on four samples, three touching.
@@ -67,25 +68,38 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
            {"calibration", CalibrationSetsJson({0.1, 0.8, 0.8, 0.8}, {false, true, true, false},
                                                {false, true, true, true})}})
           .dump());
-  WriteCanonicalFile(dir.path() / "experience.jsonl", {{"proc_box_0004#000",
-                                                        {{"key", "proc_box_0004#000"},
-                                                         {"object", "proc_box_0004"},
-                                                         {"status", "ok"},
-                                                         {"label0", "stable"}}}});
-  nlohmann::json computed = ComputeSummary(grasp::testing::HandMadeTrialRecords());
+  ExperienceRecord planned;  // one planned, stable grasp, as trials/experience_trial.cc makes it
+  planned.header = {"proc_box_0004#000", "proc_box_0004", 0, 5, "ok", std::nullopt};
+  planned.plan_status.status = GraspPlanStatus::kOk;
+  planned.plan = ExperiencePlanRecord{0, PoseRecord::Of(Eigen::Isometry3d::Identity()), 0.08,
+                                      GraspType::kPinch, 0.0};
+  TactileReading reading;
+  reading.pads = {Eigen::MatrixXd::Constant(2, 2, 0.25)};
+  reading.X_HP = {Eigen::Isometry3d::Identity()};
+  reading.proprioception = Eigen::VectorXd::Constant(1, 0.5);
+  planned.initial = LabelledReading{reading, sim::GraspStatus::kStable};
+  WriteCanonicalFile(dir.path() / "experience.jsonl", {{planned.header.key, planned}});
+  // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it.
+  std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
+  std::ofstream(dir.path() / "snapshots" / "C_001" / "sheet.png") << "\x89PNG";
+  // The run's summary, as grasp summarize writes it (no run.json: the threshold is given). The
+  // script gets only the summary, in a folder of its own: it reads no other file.
+  SummaryOptions options;
+  options.stable_threshold = 0.5;
+  options.objects_dir = grasp::testing::SourceDir() / "assets" / "objects";
+  nlohmann::json computed = BuildSummary(dir.path(), options);
+  // The hand-made objects' classes: A, B, D and E boxes, C a flat tool.
   AddClassSummary(
       grasp::testing::HandMadeTrialRecords(), dir.path(),
       [](const std::string& id) { return id == "C" ? "flat_tool" : "box"; }, computed);
-  AddHeldOutCalibration(dir.path(), computed);
-  WriteFileAtomically(summary, computed.dump(2));
+  std::filesystem::create_directories(dir.path() / "alone");
+  const auto summary_alone = dir.path() / "alone" / "summary.json";
+  WriteFileAtomically(summary_alone, computed.dump(2));
   const auto out = dir.path() / "report";
-  // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it (beside trials).
-  std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
-  std::ofstream(dir.path() / "snapshots" / "C_001" / "sheet.png") << "\x89PNG";
   // The script exits 3 without matplotlib (127: no such interpreter): try the next one.
   std::optional<std::string> python;
   for (const std::string& candidate : PythonCandidates()) {
-    const int status = RunScript(candidate, summary, trials, out);
+    const int status = RunScript(candidate, summary_alone, dir.path(), out);
     if (status == 3 || status == 127) continue;
     ASSERT_EQ(status, 0) << ReadBytes(dir.path() / "stderr.txt");
     python = candidate;
@@ -122,8 +136,8 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
                       "<td>0.500</td><td>0.133</td><td>0.240</td><td>3 (100.0%)</td></tr>"),
             std::string::npos);
 
-  std::ofstream(summary) << "{\"schema\": \"something-else\"}";
-  EXPECT_EQ(RunScript(*python, summary, trials, out), 2);
+  std::ofstream(summary_alone) << "{\"schema\": \"something-else\"}";
+  EXPECT_EQ(RunScript(*python, summary_alone, dir.path(), out), 2);
   EXPECT_NE(ReadBytes(dir.path() / "stderr.txt").find("field 'schema' must be"), std::string::npos);
 }
 

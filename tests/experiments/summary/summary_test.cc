@@ -11,6 +11,9 @@
 namespace grasp::cli {
 namespace {
 
+// The paper's threshold: p above it is predicted stable.
+constexpr double kThreshold = 0.5;
+
 using nlohmann::json;
 
 // Means of a few decimals: only the rounding of the sums, far below 1e-12.
@@ -29,7 +32,7 @@ std::size_t IndexOf(const std::vector<PairedTrialRecord>& trials, const std::str
 }
 
 TEST(Summary, CountsTable1ByHand) {
-  const json summary = ComputeSummary(HandMadeTrialRecords());
+  const json summary = ComputeSummary(HandMadeTrialRecords(), kThreshold);
   EXPECT_EQ(summary["schema"], kSummarySchema);
   EXPECT_EQ(summary["predicted_stable_threshold"], 0.5);
   EXPECT_EQ(summary["num_lines"], 8);
@@ -56,13 +59,13 @@ TEST(Summary, CountsTable1ByHand) {
 TEST(Summary, ExcludesALineOfAnotherStatus) {
   std::vector<PairedTrialRecord> trials = HandMadeTrialRecords();
   trials[IndexOf(trials, "C#001")].status = "no_grasp_planned";  // a status experience lines use
-  const json summary = ComputeSummary(trials);
+  const json summary = ComputeSummary(trials, kThreshold);
   EXPECT_EQ(summary["num_counted"], 6);
   EXPECT_EQ(summary["excluded"]["by_reason"]["status:no_grasp_planned"], 1);
 }
 
 TEST(Summary, PairsOutcomesForMcNemar) {
-  const json summary = ComputeSummary(HandMadeTrialRecords());
+  const json summary = ComputeSummary(HandMadeTrialRecords(), kThreshold);
   const json& mcnemar = summary["mcnemar"];
   EXPECT_EQ(mcnemar["both_stable"], 1);                               // A#000
   EXPECT_EQ(mcnemar["only_a"], 2);                                    // B#000, B#001 rescued
@@ -73,7 +76,7 @@ TEST(Summary, PairsOutcomesForMcNemar) {
 }
 
 TEST(Summary, AdaptionStatisticsByHand) {
-  const json adaption = ComputeSummary(HandMadeTrialRecords())["adaption"];
+  const json adaption = ComputeSummary(HandMadeTrialRecords(), kThreshold)["adaption"];
   EXPECT_EQ(adaption["num_adapted"], 5);
   EXPECT_EQ(adaption["iterations_histogram"], json::array({2, 2, 1}));
   EXPECT_NEAR(adaption["initial_p"]["mean"].get<double>(), 0.2, kSumTolerance);
@@ -95,38 +98,45 @@ TEST(Summary, CountsActionsThatRaisedTheEstimate) {
   std::vector<PairedTrialRecord> trials = HandMadeTrialRecords();
   trials[IndexOf(trials, "C#000")].with.iterations[0].b2 = 0.4;  // b2 == a is not a rise
   trials[IndexOf(trials, "B#001")].with.iterations[0].b2 = 0.1;  // the first step: b2 < a
-  const json steps = ComputeSummary(trials)["adaption"]["steps"];
+  const json steps = ComputeSummary(trials, kThreshold)["adaption"]["steps"];
   EXPECT_EQ(steps["n"], 4);
   EXPECT_EQ(steps["raised"], 2);  // B#000 and B#001's second step
 }
 
 TEST(Summary, CalibrationOfPredictedStableGrasps) {
-  const json calibration = ComputeSummary(HandMadeTrialRecords())["calibration"];
+  const json calibration = ComputeSummary(HandMadeTrialRecords(), kThreshold)["calibration"];
   const json& stable = calibration["predicted_stable"];
   EXPECT_EQ(stable["n"], 4);  // A#000, A#001 initially; B#000, B#001 after adaption.
   EXPECT_EQ(stable["stable"], 3);
   EXPECT_NEAR(stable["mean_p"].get<double>(), 0.7125, kSumTolerance);
   EXPECT_NEAR(stable["expected_failures"].get<double>(), 1.15, kSumTolerance);
-  EXPECT_EQ(calibration["bins_predicted_stable"].size(), 5u);
-  EXPECT_EQ(calibration["bins_predicted_stable"][0]["n"], 1);  // 0.55 in [0.5, 0.6)
-  EXPECT_EQ(calibration["bins_predicted_stable"][4]["n"], 1);  // 0.9 in [0.9, 1.0]
-  EXPECT_EQ(calibration["bins_all_initial"].size(), 10u);
+  // The predicted-stable grasps' reliability, in the one bin schema of the calibration blocks
+  // (10 bins over [0, 1]): 0.55 and 0.6 in [0.5, 0.6) and [0.6, 0.7), 0.8 and 0.9 above.
+  const json& block = calibration["predicted_stable_block"];
+  EXPECT_EQ(block["n"], 4);
+  ASSERT_EQ(block["reliability"].size(), 10u);
+  EXPECT_EQ(block["reliability"][5]["count"], 1);
+  EXPECT_EQ(block["reliability"][9]["count"], 1);
+  EXPECT_FALSE(calibration.contains("bins_all_initial"));  // initial_all's reliability says it
+  EXPECT_EQ(calibration["initial_all"]["reliability"].size(), 10u);
 }
 
-TEST(Summary, TheStableThresholdIsTheTrials) {
-  std::vector<PairedTrialRecord> trials = HandMadeTrialRecords();
-  for (PairedTrialRecord& t : trials) t.stable_threshold = 0.85;  // the run's adaption setting
-  const json summary = ComputeSummary(trials);
+TEST(Summary, TheStableThresholdIsTheRuns) {
+  const json summary = ComputeSummary(HandMadeTrialRecords(), 0.85);  // the run's adaption setting
   EXPECT_EQ(summary["predicted_stable_threshold"], 0.85);
   EXPECT_EQ(summary["table1"]["with"]["predicted_stable"]["n"], 1);  // only A#001's 0.9
-  EXPECT_EQ(summary["calibration"]["bins_predicted_stable"][0]["lower"], 0.85);
-  trials[0].stable_threshold = 0.5;
-  GRASP_EXPECT_THROW_MESSAGE(ComputeSummary(trials), InputError,
-                             "trial 'A#001' ran with stable threshold");
+}
+
+TEST(Summary, TrialsTableListsEveryLine) {
+  const json rows = ComputeSummary(HandMadeTrialRecords(), kThreshold)["trials"];
+  ASSERT_EQ(rows.size(), HandMadeTrialRecords().size());  // the excluded sim fault included
+  EXPECT_EQ(rows[0]["key"], "A#000");
+  EXPECT_EQ(rows[0]["without"], "stable");
+  EXPECT_EQ(rows[2]["iterations"], 1);  // B#000's one correction
 }
 
 TEST(Summary, BaselineRows) {
-  const json baselines = ComputeSummary(HandMadeTrialRecords())["baselines"];
+  const json baselines = ComputeSummary(HandMadeTrialRecords(), kThreshold)["baselines"];
   const json& random = baselines["random"];
   EXPECT_EQ(random["missing"], 3);     // C#000, C#001, E#000 were adapted without baselines
   EXPECT_EQ(random["total"]["n"], 4);  // Predicted-stable trials take the "without" outcome.
@@ -139,9 +149,9 @@ TEST(Summary, BaselineRows) {
 
 TEST(Summary, DoesNotDependOnLineOrder) {
   auto trials = HandMadeTrialRecords();
-  const std::string forward = ComputeSummary(trials).dump();
+  const std::string forward = ComputeSummary(trials, kThreshold).dump();
   std::reverse(trials.begin(), trials.end());
-  EXPECT_EQ(ComputeSummary(trials).dump(), forward);
+  EXPECT_EQ(ComputeSummary(trials, kThreshold).dump(), forward);
 }
 
 TEST(PairedTrialRecord, LinesReadBackToTheSameBytes) {
@@ -154,9 +164,9 @@ TEST(PairedTrialRecord, LinesReadBackToTheSameBytes) {
   EXPECT_EQ(json(timed.get<PairedTrialRecord>()).dump(), HandMadeTrialLines()[0].dump());
 }
 
-// The record's reader of `lines` (the summary's input) with the default threshold.
+// The record's reader of `lines` (the summary's input).
 std::vector<PairedTrialRecord> ParseRecords(const std::vector<json>& lines) {
-  return ParsePairedTrialRecords(lines, GraspAdapterSettings{}.stable_threshold);
+  return ParsePairedTrialRecords(lines);
 }
 
 TEST(PairedTrialRecord, RejectsBadLinesNamingKeyAndField) {
@@ -207,9 +217,9 @@ TEST(PairedTrialRecord, RejectsWordsTheProgramNeverWrites) {
 }
 
 TEST(Summary, EmptyInputGivesNullRates) {
-  const json summary = ComputeSummary(std::vector<PairedTrialRecord>{});
+  const json summary = ComputeSummary(std::vector<PairedTrialRecord>{}, kThreshold);
   EXPECT_EQ(summary["num_counted"], 0);
-  EXPECT_TRUE(summary["predicted_stable_threshold"].is_null());
+  EXPECT_EQ(summary["predicted_stable_threshold"], kThreshold);
   EXPECT_TRUE(summary["table1"]["with"]["total"]["rate"].is_null());
   EXPECT_TRUE(summary["difference"].is_null());
   EXPECT_NEAR(summary["mcnemar"]["p_value"].get<double>(), 1.0, kSumTolerance);
