@@ -37,34 +37,57 @@ if(GRASP_BUILD_SIM)
     grasp_add_test(NAME experiments_tests SOURCES ${_experiment_tests} LIBS grasp_experiments
                    LABEL unit)
   endif()
+  # The shared small run (tests/cli/train_small_run.sh): `grasp reproduce` of
+  # tests/cli/small_reproduce.yaml into <build>/test-fixtures/small_run, made once per ctest run
+  # as the setup of the fixture small_run. The tests that need a trained run (kill_resume,
+  # replay, ReportBrowser, cluster_reproduce_array) require it, get its folder as their second
+  # argument, and resume copies of it instead of training the small config again.
+  set(GRASP_SMALL_RUN ${PROJECT_BINARY_DIR}/test-fixtures/small_run)
+  add_test(NAME small_run_train
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_small_run.sh
+           $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(small_run_train PROPERTIES LABELS sim TIMEOUT 600 FIXTURES_SETUP small_run
+                       COST 150)
   # tests/cli/*.sh: shell-driven tests of the `grasp` program (label sim). Each script gets the
-  # program's path as its only argument and runs from the source tree; exit 77 means skipped.
+  # program's path as its first argument (and those in _small_run_users the small run's folder as
+  # its second) and runs from the source tree; exit 77 means skipped. lib.sh is what they share,
+  # train_small_run.sh the fixture above.
+  set(_small_run_users kill_resume replay)
   file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
   foreach(script ${_cli_tests})
     get_filename_component(name ${script} NAME_WE)
-    add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:grasp_cli>
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    if(name STREQUAL "lib" OR name STREQUAL "train_small_run")
+      continue()
+    endif()
+    set(_args $<TARGET_FILE:grasp_cli>)
+    if(name IN_LIST _small_run_users)
+      list(APPEND _args ${GRASP_SMALL_RUN})
+    endif()
+    add_test(NAME cli_${name} COMMAND bash ${script} ${_args} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(cli_${name} PROPERTIES LABELS sim TIMEOUT 300 SKIP_RETURN_CODE 77)
+    if(name IN_LIST _small_run_users)
+      set_tests_properties(cli_${name} PROPERTIES FIXTURES_REQUIRED small_run)
+    endif()
   endforeach()
-  # Three small real runs of `grasp reproduce` (one uninterrupted, two killed and resumed).
-  set_tests_properties(cli_kill_resume PROPERTIES TIMEOUT 900)
+  # Each kills or resumes real runs of the small config: room for a loaded machine.
+  set_tests_properties(cli_kill_resume cli_replay PROPERTIES TIMEOUT 600)
   # COST (about the seconds each takes in CI) starts the long tests first, so that on a fresh
   # clone, which has no timings of an earlier run, `ctest -j` does not leave one of them for last.
-  set_tests_properties(cli_replay PROPERTIES COST 130)
-  set_tests_properties(cli_kill_resume PROPERTIES COST 120)
+  set_tests_properties(cli_replay PROPERTIES COST 40)
+  set_tests_properties(cli_kill_resume PROPERTIES COST 40)
   # tests/browser/report_browser.sh: the report of a real small run in headless Chromium
   # (label browser); skipped without Chromium.
   add_test(NAME ReportBrowser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser.sh
-           $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+           $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(ReportBrowser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77
-                       COST 70)
+                       COST 40 FIXTURES_REQUIRED small_run)
   # tests/cluster/reproduce_array.sh: experiments/slurm/reproduce_array.sh on a one-node Slurm
   # cluster started by the test (label cluster; needs root, skipped without slurm-wlm/munge).
   add_test(NAME cluster_reproduce_array
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/reproduce_array.sh
-           $<TARGET_FILE:grasp_cli> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+           $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster_reproduce_array PROPERTIES LABELS cluster TIMEOUT 1800
-                       SKIP_RETURN_CODE 77 COST 200)
+                       SKIP_RETURN_CODE 77 COST 200 FIXTURES_REQUIRED small_run)
   # tests/regression/*.sh: the quick reproduction against its committed baseline (label
   # regression); see docs/regression.md.
   file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)

@@ -4,8 +4,10 @@
 # load, no script error, no broken local link and no figure whose content (a title) runs off its
 # edge, and must show one snapshot sheet per trial, each linked from the trials table.
 #
-# The run: `grasp reproduce --snapshots all` on one shard of a small config (its trials, the
-# sheets of all of them), then `grasp summarize` and experiments/report/make_report.py on its
+# The run: a copy of the shared small run (tests/cli/train_small_run.sh, tests/cli/
+# small_reproduce.yaml) resumed by `grasp reproduce --snapshots all` on one shard of its test
+# trials (they are done, so it only replays them for their sheets, and each replay must equal the
+# trial's line), then `grasp summarize` and experiments/report/make_report.py on its
 # trials.jsonl: the producer's own tools, as a user running the shards would.
 #
 # First a control page proves that the checker finds what it is there to find: an image that
@@ -13,22 +15,19 @@
 # (the title runs off the right edge). The check must fail on it, naming all three. And
 # make_report.py's own guard must refuse to save that figure, while its fit_title makes it fit.
 #
-# Usage: bash tests/browser/report_browser.sh path/to/grasp   (from the source tree; ctest does
-# this). Skipped (exit 77) only when Chromium is not installed (Debian: chromium; `./dev setup`
-# installs it); CHROMIUM names another executable. Uses GRASP_YCB_DIR when set, else stand-ins.
+# Usage: bash tests/browser/report_browser.sh path/to/grasp path/to/small_run   (from the source
+# tree; ctest does this, after its fixture small_run). Skipped (exit 77) only when Chromium is
+# not installed (Debian: chromium; `./dev setup` installs it); CHROMIUM names another
+# executable. Uses GRASP_YCB_DIR when set, else stand-ins (as the small run does).
 set -u
-
-GRASP=${1:?usage: report_browser.sh path/to/grasp}
-SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=../cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh" "$@"
 CHROMIUM=${CHROMIUM:-$(command -v chromium || true)}
 if [ -z "$CHROMIUM" ] || [ ! -x "$CHROMIUM" ]; then
   echo "chromium is not installed (Debian: chromium; ./dev setup installs it): skipping"
   exit 77
 fi
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_report_browser.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
-FAILURES=0
-fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
+make_tmp report_browser
 
 python=""
 for candidate in ${GRASP_PYTHON:-} python3 /usr/bin/python3; do
@@ -100,13 +99,20 @@ else
   fail "make_report.py's layout guard:"$'\n'"$(cat "$TMP/guard.out")"
 fi
 
-# 2. The report of a real small run.
-# The reduced reproduction the shell tests share (tests/cli/small_reproduce.yaml).
-cp "$SOURCE_DIR/tests/cli/small_reproduce.yaml" "$TMP/small.yaml"
+# 2. The report of a real small run: the shared one's trials of shard 0/14, with their sheets.
 run=$TMP/run
-"$GRASP" reproduce --config "$TMP/small.yaml" --shard 0/14 --snapshots all --jobs "$(nproc)" \
+copy_small_run "$run"
+rm -rf "$run/summary.json" "$run/report"  # the whole run's, made again below for the shard
+"$GRASP" reproduce --config "$SMALL_CONFIG" --shard 0/14 --snapshots all --jobs "$(nproc)" \
   --progress none --out "$run" >"$TMP/run.out" 2>"$TMP/run.err" ||
   { fail "grasp reproduce failed:"; cat "$TMP/run.err"; exit 1; }
+# The sheets are replays: they must show the trials the small run counted.
+replays=$(sed -n 's/.*; \([0-9]*\) of \([0-9]*\) replays identical to trials.jsonl$/\1 \2/p' "$TMP/run.err")
+if [ -n "$replays" ] && [ "${replays% *}" = "${replays#* }" ]; then
+  echo "ok   the snapshot replays are the small run's trials (${replays% *} of ${replays#* } identical)"
+else
+  fail "the snapshot replays differ from the trials (${replays:-no count}):"; cat "$TMP/run.err"
+fi
 "$GRASP" summarize "$run/trials.jsonl" --out "$run/summary.json" >/dev/null 2>"$TMP/summarize.err" ||
   { fail "grasp summarize failed:"; cat "$TMP/summarize.err"; exit 1; }
 "$python" "$SOURCE_DIR/experiments/report/make_report.py" --summary "$run/summary.json" \
@@ -122,8 +128,4 @@ cat "$TMP/report.out"
 (( status == 0 )) && echo "ok   report.html: every image loads, no script error, no figure cut off, $trials sheets linked" ||
   fail "report.html: check status $status, want 0"
 
-if (( FAILURES > 0 )); then
-  echo "$FAILURES failures"
-  exit 1
-fi
-echo "all browser checks passed"
+finish "browser checks"

@@ -1,38 +1,38 @@
 #!/usr/bin/env bash
 # `grasp replay` (issue 15): a trial of a finished run, rerun from the run's saved models and
-# settings, prints the same line as the run's trials.jsonl. A small run (tests/cli/
-# small_reproduce.yaml, baselines on, one shard of the test objects: about half a minute on 2
-# cores);
-# then a trial that executed corrections is replayed with its snapshot sheet and readings, and its
-# line compared byte for byte with the canonical one. A key the run does not have, and a run whose
-# config was edited since, are refused as bad input (status 2); `grasp summarize` takes the run's
-# stable threshold from its run.json, or from --stable-threshold, and without either refuses.
+# settings, prints the same line as the run's trials.jsonl. The run is a copy of the shared small
+# run (tests/cli/train_small_run.sh: tests/cli/small_reproduce.yaml, baselines on, the 42 test
+# objects), resumed with a copy of its config so that its run.json names a file this test may
+# edit (every stage is done: nothing runs). A trial that executed corrections is replayed with
+# its snapshot sheet and readings, and its line compared byte for byte with the canonical one. A
+# key the run does not have, and a run whose config was edited since, are refused as bad input
+# (status 2); `grasp summarize` takes the run's stable threshold from its run.json, or from
+# --stable-threshold, and without either refuses. `grasp validate-planner`'s default row must
+# give the experience stage's outcomes.
 #
-# Usage: bash tests/cli/replay.sh path/to/grasp   (from the source tree; ctest does this)
-# Skipped (exit 77) without GRASP_YCB_DIR, like kill_resume.sh.
+# Usage: bash tests/cli/replay.sh path/to/grasp path/to/small_run   (from the source tree; ctest
+# does this, after its fixture small_run). Skipped (exit 77) without GRASP_YCB_DIR, like
+# kill_resume.sh.
 set -u
+# shellcheck source=lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" "$@"
+skip_without_ycb
+make_tmp replay
 
-GRASP=${1:?usage: replay.sh path/to/grasp}
-if [ -z "${GRASP_YCB_DIR:-}" ]; then
-  echo "GRASP_YCB_DIR is not set: skipping"
-  exit 77
-fi
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_replay.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
-FAILURES=0
-fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
-
-# Baselines on, and a stable threshold above this small model's saturated estimates (about
-# 0.997), so that grasps are adapted and some branch executes corrections.
-sed -e 's/baselines: false/baselines: true/' -e 's/stable_threshold: 0.5/stable_threshold: 0.999/' \
-  tests/cli/small_reproduce.yaml >"$TMP/small.yaml"
-grep -q 'baselines: true' "$TMP/small.yaml" && grep -q 'stable_threshold: 0.999' "$TMP/small.yaml" ||
-  { fail "could not turn the baselines on and raise the threshold"; exit 1; }
-"$GRASP" reproduce --config "$TMP/small.yaml" --shard 1/6 --jobs 2 --progress none \
-  --out "$TMP/run" >"$TMP/run.out" 2>"$TMP/run.err" || { fail "the run failed:"; cat "$TMP/run.err"; exit 1; }
+cp "$SMALL_CONFIG" "$TMP/small.yaml"
+threshold=$(sed -n 's/.*stable_threshold: \([0-9.]*\).*/\1/p' "$TMP/small.yaml")
+[ -n "$threshold" ] || { fail "no adaption.stable_threshold in $SMALL_CONFIG"; exit 1; }
+copy_small_run "$TMP/run"
+"$GRASP" reproduce --config "$TMP/small.yaml" --jobs 2 --progress none \
+  --out "$TMP/run" >"$TMP/run.out" 2>"$TMP/run.err" || { fail "resuming the run failed:"; cat "$TMP/run.err"; exit 1; }
+python3 -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["config_file"] != sys.argv[2])' \
+  "$TMP/run/run.json" "$TMP/small.yaml" || fail "run.json does not name the resumed run's config"
+cmp -s "$SMALL_RUN/trials.log.jsonl" "$TMP/run/trials.log.jsonl" ||
+  fail "resuming the small run ran test trials again"
 
 # The first trial whose "with" branch executed corrections, else the first whose baseline did
-# (this small model often finds no improving action of its own); "with" if the key ends in " with".
+# (the "with" branch stops without acting when it predicts no action to improve the grasp); the
+# branch is printed after the key: "with" or "baseline".
 read -r key branch < <(python3 -c 'import json,sys
 trials = [json.loads(line) for line in open(sys.argv[1])]
 def corrected(branch): return bool(branch and branch.get("iterations"))
@@ -40,7 +40,8 @@ hit = next(((t["key"], "with") for t in trials if corrected(t["with"])), None) o
     ((t["key"], "baseline") for t in trials
      if any(corrected(b) for b in t.get("baselines", {}).values())), None)
 print(*hit) if hit else print()' "$TMP/run/trials.jsonl")
-[ -n "$key" ] || { fail "no trial of the run executed a correction: nothing to replay"; exit 1; }
+[ -n "$key" ] || { fail "no trial of the run executed a correction: nothing to replay (raise" \
+  "adaption.stable_threshold in $SMALL_CONFIG above a few trials' initial p)"; exit 1; }
 echo "replaying $key (corrections in its $branch branch)"
 
 "$GRASP" replay --out "$TMP/run" --key "$key" --snapshots "$TMP/sheet" --dump-tactile "$TMP/tactile" \
@@ -109,17 +110,13 @@ done
 expect_bad_input "run.json: missing; give --stable-threshold" \
   summarize "$TMP/elsewhere/trials.jsonl" --out "$TMP/elsewhere/summary.json"
 for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
-            "$TMP/elsewhere/trials.jsonl --stable-threshold 0.999 --out $TMP/b.json"; do
+            "$TMP/elsewhere/trials.jsonl --stable-threshold $threshold --out $TMP/b.json"; do
   # shellcheck disable=SC2086  # the paths hold no blanks (mktemp)
   "$GRASP" summarize $args 2>/dev/null || fail "grasp summarize $args failed"
 done
 cmp -s "$TMP/a.json" "$TMP/b.json" && echo "ok   summarize: run.json's threshold is the flag's" ||
-  fail "the summaries with run.json and with --stable-threshold 0.999 differ"
+  fail "the summaries with run.json and with --stable-threshold $threshold differ"
 sed -i 's/samples: 20/samples: 21/' "$TMP/small.yaml"
 expect_bad_input "run.json: the run's config hash" replay --out "$TMP/run" --key "$key"
 
-if (( FAILURES > 0 )); then
-  echo "$FAILURES check(s) failed"
-  exit 1
-fi
-echo "all replay checks passed"
+finish "replay checks"

@@ -1,9 +1,17 @@
-# A reduced reproduction for the shell tests of tests/cli (kill_resume.sh, replay.sh): keys as in
-# assets/configs/reproduce.yaml, small enough for about half a minute a run on 2 cores.
+# A reduced reproduction for the shell tests: the config of the shared small run
+# (tests/cli/train_small_run.sh, trained once per ctest run), which cli_kill_resume, cli_replay,
+# ReportBrowser and cluster_reproduce_array copy and resume. Keys as in
+# assets/configs/reproduce.yaml; about a minute a run on 2 cores.
+#
+# Baselines on, and a stable threshold above a few of this small model's initial estimates (they
+# run from 0.52 to 0.94; 3 of the 42 test grasps are below 0.65), so that some trials adapt and
+# execute corrections, in the "with" branch and the baselines (replay.sh replays one; the
+# report's snapshot sheets show them), while most are lifted at once and stay cheap. Should a
+# change of the model lift every estimate above it, replay.sh says so: raise the threshold.
 base_seed: 2016
-test: {seeds: 1, baselines: false}
+test: {seeds: 1, baselines: true}
 training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
            experience_placements: 2, holdout_every: 3}
 prototypes: {count: 2}
-adaption: {stable_threshold: 0.5, samples: 20, max_iterations: 3, contact_threshold: 0.02}
+adaption: {stable_threshold: 0.65, samples: 20, max_iterations: 3, contact_threshold: 0.02}
 actions: {approach_step_m: 0.011, lateral_step_m: 0.008}

@@ -5,24 +5,24 @@
 #
 # 1. an array job of 3 tasks and a job after it (--dependency afterok): the afterok job must
 #    start only after the three tasks, see their output, and every job must end COMPLETED;
-# 2. experiments/slurm/reproduce_array.sh with 3 shards on a small config (below; the keys of
-#    assets/configs/reproduce.yaml): its merged trials.jsonl must be byte for byte the one of a
-#    one-machine `grasp reproduce` with the same config, and the merge job must have written the
-#    summary and the report.
+# 2. experiments/slurm/reproduce_array.sh with 3 shards on the small config of the shell tests
+#    (tests/cli/small_reproduce.yaml): its merged trials.jsonl must be byte for byte the one of
+#    the one-machine `grasp reproduce` with the same config (the shared small run,
+#    tests/cli/train_small_run.sh), and the merge job must have written the summary and the
+#    report.
 #
 # It also prints how often each stage ran, and fails if one ran twice: the exploration and
 # experience trials each once, in their array's tasks (every key in exactly one task); the
 # prototype and training jobs only merge those logs and learn; the test shards run only the test
 # trials.
 #
-# Usage: bash tests/cluster/reproduce_array.sh path/to/grasp   (from the source tree; ctest does
-# this). Skipped (exit 77) when not root or slurm-wlm / munge are not installed (`./dev setup`
-# installs them). Uses GRASP_YCB_DIR when set, else the built-in stand-ins (for both runs alike).
+# Usage: bash tests/cluster/reproduce_array.sh path/to/grasp path/to/small_run   (from the source
+# tree; ctest does this, after its fixture small_run). Skipped (exit 77) when not root or
+# slurm-wlm / munge are not installed (`./dev setup` installs them). Uses GRASP_YCB_DIR when set,
+# else the built-in stand-ins (for both runs alike: the small run is made with the same).
 set -u
-
-GRASP=${1:?usage: reproduce_array.sh path/to/grasp}
-GRASP=$(cd "$(dirname "$GRASP")" && pwd)/$(basename "$GRASP")
-SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=../cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.sh" "$@"
 # shellcheck source=slurm_cluster.sh
 source "$SOURCE_DIR/tests/cluster/slurm_cluster.sh"
 if ! why=$(slurm_cluster_check); then
@@ -30,15 +30,9 @@ if ! why=$(slurm_cluster_check); then
   exit 77
 fi
 
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/grasp_cluster.XXXXXX")
+cleanup_hook() { slurm_cluster_stop; }
+make_tmp cluster
 chmod 0755 "$TMP"  # munged, running as the munge user, reaches its socket and key through it
-cleanup() {
-  slurm_cluster_stop
-  rm -rf "$TMP"
-}
-trap cleanup EXIT
-FAILURES=0
-fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 # Wall time limit of each wait for the queue to drain (the whole test takes a few minutes).
 kQueueTimeoutS=1200
 
@@ -75,24 +69,20 @@ fi
 expect_completed 4
 smoke_jobs=$RECORDED_JOBS
 
-# 2. The reproduction: one machine, then 3 shards on the cluster.
-# The reduced reproduction the shell tests share (tests/cli/small_reproduce.yaml).
-cp "$SOURCE_DIR/tests/cli/small_reproduce.yaml" "$TMP/small.yaml"
+# 2. The reproduction: one machine (the shared small run), then 3 shards on the cluster.
 python=""
 for candidate in ${GRASP_PYTHON:-} python3 /usr/bin/python3; do
   if "$candidate" -c 'import matplotlib' >/dev/null 2>&1; then python=$candidate; break; fi
 done
 [ -n "$python" ] || fail "no python3 with matplotlib (Debian: python3-matplotlib) for the report"
 
-started=$SECONDS
-"$GRASP" reproduce --config "$TMP/small.yaml" --jobs "$(nproc)" --progress none --out "$TMP/one" \
-  >"$TMP/one.out" 2>"$TMP/one.err" || { fail "one-machine run failed:"; cat "$TMP/one.err"; exit 1; }
-echo "ok   one-machine grasp reproduce: $(wc -l <"$TMP/one/trials.jsonl") trials in $((SECONDS - started)) s"
+copy_small_run "$TMP/one"
+echo "ok   one-machine grasp reproduce: the shared small run, $(wc -l <"$TMP/one/trials.jsonl") trials"
 
 started=$SECONDS
 submitted=$(cd "$SOURCE_DIR" && GRASP_BIN="$GRASP" GRASP_PYTHON="$python" GRASP_CPUS_PER_TASK=1 \
   GRASP_TIME_LIMIT=00:30:00 experiments/slurm/reproduce_array.sh 3 "$TMP/array" \
-  --config "$TMP/small.yaml" 2>&1) || { fail "reproduce_array.sh failed: $submitted"; exit 1; }
+  --config "$SMALL_CONFIG" 2>&1) || { fail "reproduce_array.sh failed: $submitted"; exit 1; }
 echo "ok   $submitted"
 slurm_cluster_wait_idle "$kQueueTimeoutS" || fail "the reproduction jobs did not finish"
 echo "ok   queue drained in $((SECONDS - started)) s"
@@ -156,7 +146,5 @@ done
 
 if (( FAILURES > 0 )); then
   for f in "$TMP"/array/slurm/*.out; do echo "--- $f (last lines)"; tail -5 "$f"; done
-  echo "$FAILURES failures"
-  exit 1
 fi
-echo "all cluster checks passed"
+finish "cluster checks"
