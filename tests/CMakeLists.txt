@@ -46,8 +46,9 @@ if(GRASP_BUILD_SIM)
   add_test(NAME small_run_train
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_small_run.sh
            $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Its COST is above its own time (about 95 s): four long tests wait for it, so it starts first.
   set_tests_properties(small_run_train PROPERTIES LABELS sim TIMEOUT 600 FIXTURES_SETUP small_run
-                       COST 150)
+                       COST 300)
   # tests/cli/*.sh: shell-driven tests of the `grasp` program (label sim). Each script gets the
   # program's path as its first argument (and those in _small_run_users the small run's folder as
   # its second) and runs from the source tree; exit 77 means skipped. lib.sh is what they share,
@@ -73,21 +74,21 @@ if(GRASP_BUILD_SIM)
   set_tests_properties(cli_kill_resume cli_replay PROPERTIES TIMEOUT 600)
   # COST (about the seconds each takes in CI) starts the long tests first, so that on a fresh
   # clone, which has no timings of an earlier run, `ctest -j` does not leave one of them for last.
-  set_tests_properties(cli_replay PROPERTIES COST 40)
+  set_tests_properties(cli_replay PROPERTIES COST 30)
   set_tests_properties(cli_kill_resume PROPERTIES COST 40)
   # tests/browser/report_browser.sh: the report of a real small run in headless Chromium
   # (label browser); skipped without Chromium.
   add_test(NAME ReportBrowser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser.sh
            $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(ReportBrowser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77
-                       COST 40 FIXTURES_REQUIRED small_run)
+                       COST 35 FIXTURES_REQUIRED small_run)
   # tests/cluster/reproduce_array.sh: experiments/slurm/reproduce_array.sh on a one-node Slurm
   # cluster started by the test (label cluster; needs root, skipped without slurm-wlm/munge).
   add_test(NAME cluster_reproduce_array
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/reproduce_array.sh
            $<TARGET_FILE:grasp_cli> ${GRASP_SMALL_RUN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster_reproduce_array PROPERTIES LABELS cluster TIMEOUT 1800
-                       SKIP_RETURN_CODE 77 COST 200 FIXTURES_REQUIRED small_run)
+                       SKIP_RETURN_CODE 77 COST 125 FIXTURES_REQUIRED small_run)
   # tests/regression/*.sh: the quick reproduction against its committed baseline (label
   # regression); see docs/regression.md.
   file(GLOB _regression_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.sh)

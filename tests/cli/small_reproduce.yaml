@@ -5,9 +5,10 @@
 #
 # Baselines on, and a stable threshold above a few of this small model's initial estimates (they
 # run from 0.52 to 0.94; 3 of the 42 test grasps are below 0.65), so that some trials adapt and
-# execute corrections, in the "with" branch and the baselines (replay.sh replays one; the
-# report's snapshot sheets show them), while most are lifted at once and stay cheap. Should a
-# change of the model lift every estimate above it, replay.sh says so: raise the threshold.
+# execute corrections, in the "with" branch and the baselines (replay.sh replays one), while most
+# are lifted at once and stay cheap: the 42 test trials take about 100 s of CPU, against 500 s
+# with a threshold of 0.999, which adapts every grasp. Should a change of the model lift every
+# estimate above the threshold, replay.sh says so: raise it.
 base_seed: 2016
 test: {seeds: 1, baselines: true}
 training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
