@@ -24,7 +24,7 @@
 #   finish WHAT       exits 1 after "<n> failure(s)" if a check failed, else 0 after "all WHAT
 #                     passed"
 #
-# To run one of these tests by hand, make the small run first (about a minute on 2 cores):
+# To run one of these tests by hand, make the small run first (about 90 s on 2 cores):
 #   bash tests/cli/train_small_run.sh build/bin/grasp /tmp/small_run
 #   bash tests/cli/replay.sh build/bin/grasp /tmp/small_run
 

@@ -1,7 +1,7 @@
 # A reduced reproduction for the shell tests: the config of the shared small run
 # (tests/cli/train_small_run.sh, trained once per ctest run), which cli_kill_resume, cli_replay,
 # ReportBrowser and cluster_reproduce_array copy and resume. Keys as in
-# assets/configs/reproduce.yaml; about a minute a run on 2 cores.
+# assets/configs/reproduce.yaml; about 90 s a run on the shared 2-core machine.
 #
 # Baselines on, and a stable threshold above a few of this small model's initial estimates (they
 # run from 0.52 to 0.94; 3 of the 42 test grasps are below 0.65), so that some trials adapt and

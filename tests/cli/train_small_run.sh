@@ -5,7 +5,8 @@
 # (cli_kill_resume, cli_replay, ReportBrowser, cluster_reproduce_array: FIXTURES_REQUIRED
 # small_run) copy OUT into their own temporary folder and resume the copy with the same config
 # content, so that no stage whose result is there runs again (experiments/src/pipeline.h); the
-# small config is trained once per ctest run instead of once per test. About a minute on 2 cores.
+# small config is trained once per ctest run instead of once per test. About 90 s on the shared
+# 2-core machine (docs/performance.md).
 #
 # Usage: bash tests/cli/train_small_run.sh path/to/grasp OUT   (ctest passes
 # <build>/test-fixtures/small_run). OUT is deleted first: the run is always made by this build.
