@@ -108,8 +108,9 @@ array_job=$(sbatch "${common[@]}" \
 --jobs $cpus --progress log --out $q_out/shards/\${SLURM_ARRAY_TASK_ID}$extra_quoted")
 
 # The merge job: canonical trials (rejects disagreeing duplicates), the run's settings (every
-# shard ran the same config: grasp summarize takes the stable threshold from run.json), summary,
-# report.
+# shard ran the same config: grasp summarize takes the stable threshold and the run's facts from
+# run.json) and the training stage's files beside them, then the summary (BuildSummary: the bytes
+# a one-machine `grasp reproduce` writes) and the report.
 merge_job=$(sbatch "${common[@]}" \
   --job-name grasp-merge --dependency "afterok:$array_job" \
   --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/merge.out" \
@@ -119,6 +120,6 @@ $(printf '%q' "$out")/train/experience.jsonl $(printf '%q' "$out")/train/trainin
 $(printf '%q' "$out")/ \
 && $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
 && $(printf '%q' "$python") $(printf '%q' "$report_script") --summary $(printf '%q' "$out")/summary.json \
---trials $(printf '%q' "$out")/trials.jsonl --out-dir $(printf '%q' "$out")/report")
+--out-dir $(printf '%q' "$out")/report")
 
 echo "submitted exploration array $explore_job, prototype job $prototypes_job, experience array $experience_job, training job $train_job, test array $array_job ($shards shards each) and merge job $merge_job; results in $out/"

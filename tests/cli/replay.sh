@@ -8,7 +8,8 @@
 # key the run does not have, and a run whose config was edited since, are refused as bad input
 # (status 2); `grasp summarize` takes the run's stable threshold from its run.json, or from
 # --stable-threshold, and without either refuses. `grasp validate-planner`'s default row must
-# give the experience stage's outcomes.
+# give the experience stage's outcomes. A line changed by one byte fails `grasp replay` and the
+# snapshot stage of `grasp reproduce`.
 #
 # Usage: bash tests/cli/replay.sh path/to/grasp path/to/small_run   (from the source tree; ctest
 # does this, after its fixture small_run). Skipped (exit 77) without GRASP_YCB_DIR, like
@@ -116,6 +117,48 @@ for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
 done
 cmp -s "$TMP/a.json" "$TMP/b.json" && echo "ok   summarize: run.json's threshold is the flag's" ||
   fail "the summaries with run.json and with --stable-threshold $threshold differ"
+# A replayed branch that differs by one byte fails every command that replays (issue 26): in a
+# copy of the run, the first trial's line (in trials.jsonl and in its log, so that a resume keeps
+# it) gets one digit of its "with" branch's final estimate changed. `grasp replay` of that trial
+# and the snapshot stage of `grasp reproduce --snapshots 1` must both fail, naming the trial.
+cp -r "$TMP/run" "$TMP/edited"
+first=$(python3 - "$TMP/edited" <<'PY'
+import json, sys
+run = sys.argv[1]
+first = min(json.loads(line)["key"] for line in open(run + "/trials.jsonl"))
+for name in ("trials.jsonl", "trials.log.jsonl"):
+    lines = open(f"{run}/{name}").read().splitlines()
+    for n, text in enumerate(lines):
+        if json.loads(text)["key"] != first:
+            continue
+        at = text.index('"final_p":', text.index('"with":{'))  # the with branch's estimate
+        end = at + len('"final_p":')
+        while end < len(text) and (text[end].isdigit() or text[end] in ".eE-"):
+            end += 1
+        digit = end - 1  # the number's last digit, one byte
+        lines[n] = text[:digit] + str((int(text[digit]) + 1) % 10) + text[digit + 1:]
+    open(f"{run}/{name}", "w").write("\n".join(lines) + "\n")
+print(first)
+PY
+)
+"$GRASP" replay --out "$TMP/edited" --key "$first" >"$TMP/edited.out" 2>"$TMP/edited.err"
+status=$?
+if (( status != 0 )) && grep -q "$first.*differs" "$TMP/edited.err"; then
+  echo "ok   grasp replay of a line changed by one byte fails (status $status): $(tail -n 1 "$TMP/edited.err")"
+else
+  fail "grasp replay of $first changed by one byte: status $status, want a failure naming it:"
+  cat "$TMP/edited.err"
+fi
+"$GRASP" reproduce --config "$TMP/small.yaml" --jobs 2 --progress none --snapshots 1 \
+  --out "$TMP/edited" >"$TMP/edited.out" 2>"$TMP/edited.err"
+status=$?
+if (( status != 0 )) && grep -q "$first" "$TMP/edited.err" && [ ! -s "$TMP/edited.out" ]; then
+  echo "ok   the snapshot stage fails on the changed line (status $status): $(grep "$first" "$TMP/edited.err" | tail -n 1)"
+else
+  fail "grasp reproduce --snapshots 1 on $first changed by one byte: status $status, want a failure naming it:"
+  cat "$TMP/edited.err"
+fi
+
 sed -i 's/samples: 20/samples: 21/' "$TMP/small.yaml"
 expect_bad_input "run.json: the run's config hash" replay --out "$TMP/run" --key "$key"
 

@@ -98,6 +98,13 @@ else
   fail "merged trials.jsonl differs from the one-machine run's"
   cmp "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"
 fi
+# The merge job's summary is the one a one-machine run writes (summary/build_summary.h).
+if cmp -s "$TMP/one/summary.json" "$TMP/array/summary.json"; then
+  echo "ok   the merge job's summary.json is byte-identical to the one-machine run's"
+else
+  fail "the merge job's summary.json differs from the one-machine run's"
+  diff "$TMP/one/summary.json" "$TMP/array/summary.json" | head -20
+fi
 for f in summary.json report/report.html report/fig4_iterations.png; do
   [ -s "$TMP/array/$f" ] && echo "ok   merge job wrote $f" || fail "merge job did not write $f"
 done

@@ -32,8 +32,8 @@ const std::vector<Metric>& Metrics() {
        P("/table1/without/total/n")},
       {"rescued (predicted unstable, with)", P("/table1/with/predicted_unstable/stable"),
        P("/table1/with/predicted_unstable/n")},
-      {"classifier held-out accuracy", P("/regression/classifier_correct"),
-       P("/regression/classifier_n")},
+      {"classifier held-out accuracy", P("/training/classifier/num_correct"),
+       P("/training/classifier/num_examples")},
       // Of the actions the adapter executed (each predicted to raise p(stable): b1 > a), how many
       // did raise it (b2 > a): the paper's a/b1/b2 check as a count, so that it has a binomial
       // interval like the rates above.
@@ -82,25 +82,6 @@ Counts CountsOf(const json& j, const Metric& m, const std::string& source) {
                      " is more than " + m.trials.to_string() + " = " + std::to_string(c.trials));
   }
   return c;
-}
-
-// A run's summary with the classifier's held-out count and correct count added under
-// /regression (the training report gives its size and accuracy).
-json WithClassifierCounts(json summary, const std::string& source) {
-  const json n = At(summary, json::json_pointer("/training/classifier/num_examples"));
-  const json accuracy = At(summary, json::json_pointer("/training/classifier/accuracy"));
-  if (n.is_null()) return summary;
-  if (!n.is_number_integer() || n.get<long long>() < 0 || !accuracy.is_number() ||
-      !(accuracy.get<double>() >= 0.0 && accuracy.get<double>() <= 1.0)) {
-    throw InputError(source +
-                     ": /training/classifier: num_examples must be an integer >= 0 and "
-                     "accuracy a number in [0, 1], got " +
-                     n.dump() + " and " + accuracy.dump());
-  }
-  summary["regression"]["classifier_n"] = n;
-  summary["regression"]["classifier_correct"] =
-      static_cast<int>(std::lround(accuracy.get<double>() * n.get<double>()));
-  return summary;
 }
 
 int Check(const json& now, const std::string& now_source, const json& base,
@@ -159,7 +140,7 @@ void RegisterRegressionCommand(CLI::App& app) {
           },
           "(0, 1)"));
   cmd->callback([o] {
-    const json now = WithClassifierCounts(ReadJsonFile(o->summary), o->summary);
+    const json now = ReadJsonFile(o->summary);
     if (o->update) {
       json base;
       for (const Metric& m : Metrics()) {

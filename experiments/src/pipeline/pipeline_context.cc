@@ -68,9 +68,11 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   ctx.out_dir = out_dir;
   ctx.batch = batch;
 
-  const sim::ObjectSet test = sim::LoadObjectSet(assets_dir / "objects" / "test_set.yaml");
-  const sim::ObjectSet training = sim::LoadObjectSet(assets_dir / "objects" / "training_set.yaml",
-                                                     ctx.config.procedural_objects);
+  const std::filesystem::path test_set = assets_dir / "objects" / "test_set.yaml";
+  const std::filesystem::path training_set_file = assets_dir / "objects" / "training_set.yaml";
+  const sim::ObjectSet test = sim::LoadObjectSet(test_set);
+  const sim::ObjectSet training =
+      sim::LoadObjectSet(training_set_file, ctx.config.procedural_objects);
   sim::CheckDisjoint(test, training);
   ctx.test_objects = test.ids();
   int ycb_used = 0;
@@ -86,14 +88,17 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
     }
     ctx.training_objects.push_back(e.id);
   }
-  // The config hash covers every file that shapes the results, and the object source.
+  // The config hash covers the reproduce config, the object source and every file the loaders
+  // read: the scene assets' (hand YAML and URDF, sim, camera, scene), the object library's
+  // (materials, stand-ins, decomposition, YCB manifest) and the object sets.
+  ctx.hashed_files = ctx.assets.source_files;
+  for (const std::filesystem::path& f : ctx.library->config_files()) ctx.hashed_files.push_back(f);
+  ctx.hashed_files.push_back(test_set);
+  ctx.hashed_files.push_back(training_set_file);
   std::string all = ctx.config.text_hash + "|" + ctx.library->SourceDescription();
-  for (const char* f :
-       {"configs/sim.yaml", "configs/camera.yaml", "configs/scene.yaml",
-        "hands/two_finger_adaptive.yaml", "hands/two_finger_adaptive.urdf",
-        "objects/materials.yaml", "objects/test_set.yaml", "objects/training_set.yaml"}) {
+  for (const std::filesystem::path& f : ctx.hashed_files) {
     all += '|';  // (not "|" + ...: GCC 12's -Wrestrict misfires on operator+(const char*, &&))
-    all += ContentForHash(assets_dir / f);
+    all += ContentForHash(f);
   }
   std::ostringstream hash;
   hash << std::hex << HashString(all);

@@ -42,7 +42,10 @@ struct PipelineContext {
   std::unique_ptr<sim::ObjectLibrary> library;
   ActionSet actions;
   std::filesystem::path out_dir;
-  std::string config_hash;  ///< of every config file that shapes the results
+  std::string config_hash;  ///< of every config file that shapes the results (hashed_files)
+  /// The files config_hash covers, as the loaders report them (SceneAssets::source_files,
+  /// ObjectLibrary::config_files, the object sets), beside the reproduce config's content.
+  std::vector<std::filesystem::path> hashed_files;
   /// How the context was made (written into <out>/run.json by the commands that run stages).
   RunSettings run;
   BatchOptions batch;  ///< jobs, shard and progress from the command line

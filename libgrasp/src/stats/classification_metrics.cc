@@ -174,6 +174,9 @@ ClassificationSummary Summarize(const std::vector<double>& p, const std::vector<
   s.num_examples = static_cast<int>(p.size());
   s.num_stable = static_cast<int>(std::count(stable.begin(), stable.end(), true));
   s.accuracy = Accuracy(p, stable);
+  int correct = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) correct += ((p[i] >= 0.5) == stable[i]) ? 1 : 0;
+  s.num_correct = correct;
   s.roc_auc = RocAuc(p, stable);
   s.brier_score = BrierScore(p, stable);
   s.log_loss = LogLoss(p, stable);
@@ -211,6 +214,7 @@ void to_json(nlohmann::json& j, const ClassificationSummary& s) {
                      {"log_loss", s.log_loss},
                      {"expected_calibration_error", s.expected_calibration_error}};
   if (s.num_clustered) j["num_clustered"] = *s.num_clustered;
+  if (s.num_correct) j["num_correct"] = *s.num_correct;
   nlohmann::json bins = nlohmann::json::array();
   for (const auto& b : s.reliability) {
     bins.push_back({{"lower", b.lower},
@@ -238,6 +242,14 @@ ClassificationSummary SummaryFromJson(const nlohmann::json& j, const std::string
   s.expected_calibration_error = Number(j, "expected_calibration_error", where);
   if (j.contains("num_clustered")) {
     s.num_clustered = static_cast<int>(Integer(j, "num_clustered", where));
+  }
+  if (j.contains("num_correct")) {
+    s.num_correct = static_cast<int>(Integer(j, "num_correct", where));
+    if (*s.num_correct < 0 || *s.num_correct > s.num_examples) {
+      FieldError(where, "num_correct",
+                 std::to_string(*s.num_correct) +
+                     " is not in [0, num_examples = " + std::to_string(s.num_examples) + "]");
+    }
   }
   const nlohmann::json& bins = internal::Field(j, "reliability", where);
   if (!bins.is_array()) FieldError(where, "reliability", "expected an array of bins");

@@ -131,12 +131,17 @@ ObjectLibrary::ObjectLibrary(std::optional<fs::path> ycb_dir, const fs::path& as
       stand_ins_(StandInTable::Load(assets_dir / "stand_ins.tsv")),
       procedural_(procedural),
       decomposition_config_(assets_dir.parent_path() / "configs" / "decomposition.yaml") {
+  config_files_ = {assets_dir / "materials.yaml", assets_dir / "stand_ins.tsv"};
   if (ycb_dir) manifest_ = YcbManifest::Load(*ycb_dir);
   if (!decomposition && fs::is_regular_file(decomposition_config_)) {
     decomposition = DecompositionParams::Load(decomposition_config_);
+    config_files_.push_back(decomposition_config_);
   }
+  if (manifest_) config_files_.push_back(manifest_->dir() / "manifest.tsv");
   if (decomposition) decomposition_ = std::make_shared<const DecompositionCache>(*decomposition);
 }
+
+std::vector<fs::path> ObjectLibrary::config_files() const { return config_files_; }
 
 const DecompositionCache& ObjectLibrary::decomposition() const {
   if (decomposition_ == nullptr) {

@@ -95,6 +95,7 @@ SceneAssets SceneAssets::Load(const std::filesystem::path& hand_yaml,
   a.placement = ReadPlacement(root.Map("placement"));
   a.calibration = ReadCalibration(root.Map("calibration_error"));
   root.RejectUnknownKeys();
+  a.source_files = {hand_yaml, a.hand.urdf_file, sim_yaml, camera_yaml, scene_yaml};
   return a;
 }
 

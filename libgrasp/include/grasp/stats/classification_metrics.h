@@ -67,9 +67,12 @@ int CountClustered(const std::vector<double>& p, int decimals = 3, int min_share
 
 /// All of the above for one set of predictions.
 struct ClassificationSummary {
-  int num_examples = 0;           ///< n
-  int num_stable = 0;             ///< how many labels are stable
-  double accuracy = 0.0;          ///< at threshold 0.5
+  int num_examples = 0;   ///< n
+  int num_stable = 0;     ///< how many labels are stable
+  double accuracy = 0.0;  ///< at threshold 0.5
+  /// How many predictions at threshold 0.5 were right (accuracy = num_correct / n); nullopt when
+  /// read from a report written before it existed.
+  std::optional<int> num_correct;
   std::optional<double> roc_auc;  ///< nullopt with one class
   double brier_score = 0.0;
   double log_loss = 0.0;

@@ -111,6 +111,10 @@ class ObjectLibrary {
   std::vector<std::string> ids() const;
   /// One line for logs and reports: the mirror's path, or a loud note that stand-ins are used.
   std::string SourceDescription() const;
+  /// Every file the library read when it was made and whose content shapes an object: the
+  /// materials, the stand-ins, the decomposition config (when there is one) and the YCB
+  /// manifest (with a mirror), in that order. A run's config hash covers them.
+  std::vector<std::filesystem::path> config_files() const;
 
   const MaterialTable& materials() const { return materials_; }
   const std::optional<YcbManifest>& manifest() const { return manifest_; }
@@ -129,6 +133,7 @@ class ObjectLibrary {
   ProceduralParams procedural_;
   std::shared_ptr<const DecompositionCache> decomposition_;  // null without a config
   std::filesystem::path decomposition_config_;               // for the error without one
+  std::vector<std::filesystem::path> config_files_;          // config_files()
 };
 
 /// The mass check rule on its own: `manifest_mass_kg` over `volume_m3` against `material`.

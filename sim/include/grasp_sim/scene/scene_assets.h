@@ -45,6 +45,9 @@ struct SceneAssets {
   CameraConfig camera;
   PlacementConfig placement;
   CalibrationErrorConfig calibration;
+  /// Every file Load read: the hand YAML and its URDF, the sim, camera and scene configs (the
+  /// hand's meshes aside). A run's config hash covers them.
+  std::vector<std::filesystem::path> source_files;
 
   /// Loads the hand (YAML + URDF; package:// meshes on `package_path`, else GRASP_PACKAGE_PATH:
   /// LoadHandDescription), sim, camera and scene configs. Throws InputError naming the file and
