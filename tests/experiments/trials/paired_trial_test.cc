@@ -1,0 +1,151 @@
+#include "trials/paired_trial.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <thread>
+
+#include "experiments/trials/box_trials.h"
+
+namespace grasp::cli {
+namespace {
+
+using grasp::testing::BoxMethod;
+using grasp::testing::BoxTrials;
+using grasp::testing::ConstantStabilityModel;
+using nlohmann::json;
+
+// The constant classifiers' estimates: (8 + 1) / (8 + 2) and (0 + 1) / (8 + 2) (box_trials.h).
+constexpr double kStableP = 0.9;
+constexpr double kUnstableP = 0.1;
+
+PairedTrialSettings Settings(bool baselines) {
+  return {.adaption = grasp::testing::TestAdaptionSettings(), .baselines = baselines};
+}
+
+// The line of the box's trial `seed_index` with a classifier of constant p (stable: 0.9, else
+// 0.1), read back through the record's reader; expects the reader to give the line's bytes.
+PairedTrialRecord RunAndReadBack(bool stable, const PairedTrialSettings& settings,
+                                 const GraspPlanner& planner = BoxTrials::Get().planner(),
+                                 int seed_index = 0) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), stable);
+  const json line =
+      PairedTrial(box.setup(), BoxMethod(stability, planner), settings, BoxTrials::Key(seed_index));
+  const PairedTrialRecord record = line.get<PairedTrialRecord>();
+  EXPECT_EQ(json(record).dump(), line.dump()) << "the line does not read back to its bytes";
+  return record;
+}
+
+TEST(PairedTrial, PredictedStableLiftsAtOnceInBothBranches) {
+  const PairedTrialSettings settings = Settings(true);
+  const PairedTrialRecord r = RunAndReadBack(true, settings);
+  EXPECT_EQ(r.key, BoxTrials::Key(0).key);
+  EXPECT_EQ(r.seed, StageSeed(BoxTrials::Get().setup(), "test", BoxTrials::Key(0)));
+  ASSERT_TRUE(r.plan.has_value());
+  EXPECT_EQ(r.prototype, 0);
+  EXPECT_EQ(r.initial.p, kStableP);
+  EXPECT_GT(r.initial.p, settings.adaption.stable_threshold);  // predicted stable
+  // The paper lifts a predicted-stable grasp at once in both procedures: one lift, one outcome.
+  EXPECT_EQ(r.with.outcome, r.without);
+  EXPECT_TRUE(r.with.iterations.empty());
+  EXPECT_EQ(r.with.final_p, kStableP);
+  EXPECT_EQ(r.with.stop, AdaptionStop::kStable);
+  EXPECT_FALSE(r.with.replay_identical.has_value());   // nothing was replayed
+  EXPECT_FALSE(r.with.prediction_checks.has_value());  // nor predicted
+  EXPECT_FALSE(r.baselines.has_value());               // no method adapts: no baseline runs
+}
+
+TEST(PairedTrial, PredictedUnstableAdaptsByTheAdaptersStopRules) {
+  const PairedTrialSettings settings = Settings(false);
+  const PairedTrialRecord r = RunAndReadBack(false, settings);
+  ASSERT_TRUE(r.plan.has_value());
+  EXPECT_EQ(r.initial.p, kUnstableP);
+  EXPECT_LE(r.initial.p, settings.adaption.stable_threshold);  // predicted unstable
+  // The test's premise: the planned grasp touches the box with a pad, so the loop reaches its
+  // first decision (stop rule 2 does not end it before).
+  ASSERT_TRUE(r.initial.touches_with_pads());
+  // A constant classifier scores every action as the current grasp: no action beats it (rule 4).
+  EXPECT_EQ(r.with.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_TRUE(r.with.iterations.empty());
+  EXPECT_EQ(r.with.final_p, kUnstableP);
+  // Branch "with" replayed the initial grasp on a fresh scene and read it bit for bit as branch
+  // "without" did (RunPairedTrial throws otherwise); with no action executed it lifts the same
+  // grasp from the same state, so the outcome is the same too.
+  EXPECT_EQ(r.with.replay_identical, true);
+  EXPECT_EQ(r.with.outcome, r.without);
+  ASSERT_TRUE(r.with.prediction_checks.has_value());
+  EXPECT_TRUE(r.with.prediction_checks->empty());  // one per executed action
+  EXPECT_FALSE(r.baselines.has_value());           // settings.baselines is off
+}
+
+TEST(PairedTrial, BaselinesKeepTheAdaptersStopRules) {
+  const PairedTrialSettings settings = Settings(true);
+  const PairedTrialRecord r = RunAndReadBack(false, settings);
+  ASSERT_TRUE(r.initial.touches_with_pads());
+  ASSERT_TRUE(r.baselines.has_value());
+  // Random actions: never stop rule 4 and never rule 1 (p stays 0.1), so the branch executes
+  // actions until the cap, or until a reading has no pad in contact (rule 2); it starts in
+  // contact, so it executes at least one.
+  const RandomBaselineRecord& random = r.baselines->random;
+  EXPECT_GE(random.num_iterations, 1);
+  EXPECT_LE(random.num_iterations, settings.adaption.max_iterations);
+  EXPECT_EQ(random.final_p, kUnstableP);
+  // The naive predictor (x_{n+1} = x_n) scores no action above the constant: rule 4 at once.
+  const AdaptedBranchRecord& naive = r.baselines->naive;
+  EXPECT_EQ(naive.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_TRUE(naive.iterations.empty());
+  EXPECT_EQ(naive.replay_identical, true);
+  EXPECT_EQ(naive.outcome, r.without);  // the same grasp lifted from the same state
+  EXPECT_FALSE(naive.prediction_checks.has_value());
+  // The oracle tries every action of A; it holds when one of them or the lift without did.
+  const OracleBaselineRecord& oracle = r.baselines->oracle;
+  bool any_stable = r.without == BranchOutcome::kStable;
+  ASSERT_EQ(oracle.tried.size(), static_cast<std::size_t>(BoxTrials::Get().actions().size()));
+  for (const Action& action : BoxTrials::Get().actions().actions()) {
+    ASSERT_EQ(oracle.tried.count(action.name), 1u) << action.name;
+    any_stable = any_stable || oracle.tried.at(action.name) == BranchOutcome::kStable;
+  }
+  EXPECT_EQ(oracle.outcome, any_stable ? BranchOutcome::kStable : BranchOutcome::kNoneStable);
+}
+
+TEST(PairedTrial, NoPlanFailsBothBranches) {
+  // A planner that accepts no fit: every score (a fraction minus penalties) is below 2.
+  GraspPlannerSettings refusing = PlannerSettings();
+  refusing.min_score = 2.0;
+  const GraspPlanner planner(BoxTrials::Get().dictionary(), refusing);
+  const PairedTrialRecord r = RunAndReadBack(false, Settings(true), planner);
+  EXPECT_FALSE(r.plan.has_value());
+  ASSERT_TRUE(r.plan_status.has_value());
+  EXPECT_EQ(r.plan_status->status, GraspPlanStatus::kNoCandidate);
+  EXPECT_GT(r.plan_status->object_points, 0);  // the box was seen, the fit refused
+  EXPECT_EQ(r.prototype, -1);
+  EXPECT_EQ(r.without, BranchOutcome::kNoGraspPlanned);
+  EXPECT_EQ(r.with.outcome, BranchOutcome::kNoGraspPlanned);
+  EXPECT_FALSE(r.with.stop.has_value());  // written as "no_grasp_planned"
+  EXPECT_TRUE(r.with.iterations.empty());
+  EXPECT_FALSE(r.initial.pad_sums.has_value());
+  EXPECT_FALSE(r.baselines.has_value());
+}
+
+TEST(PairedTrial, TheSameKeyGivesTheSameLineBytesOnAnyThread) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), false);
+  const TestMethod method = BoxMethod(stability);
+  const PairedTrialSettings settings = Settings(false);
+  // Two runs of one key at the same time, on two threads: the trial is thread-safe and
+  // deterministic per key (the batch runner's premise, docs/batch.md).
+  std::string a;
+  std::string b;
+  std::thread other(
+      [&] { a = PairedTrial(box.setup(), method, settings, BoxTrials::Key(1)).dump(); });
+  b = PairedTrial(box.setup(), method, settings, BoxTrials::Key(1)).dump();
+  other.join();
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, PairedTrial(box.setup(), method, settings, BoxTrials::Key(2)).dump());
+}
+
+}  // namespace
+}  // namespace grasp::cli
