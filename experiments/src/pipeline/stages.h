@@ -92,9 +92,17 @@ std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodMo
 /// After the test stage: replays the first `count` test trials in key order (every one when
 /// count < 0; the command line's shard applies) with snapshots into SnapshotDir
 /// (records/run_settings.h) (sheet.png and one PNG per panel). Resumable through
-/// <out>/snapshots.log.jsonl and snapshots.jsonl, which hold the replayed lines; each is compared
-/// with the trial's line in <out>/trials.jsonl. Returns the number of replayed lines that differ
-/// from trials.jsonl (0: the snapshots show exactly the trials that were counted).
-int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count);
+/// <out>/snapshots.log.jsonl and snapshots.jsonl, which hold the replayed lines; each must be its
+/// trial's line in <out>/trials.jsonl byte for byte (CheckReplaysMatch), so that the sheets show
+/// exactly the trials that were counted.
+/// @throws std::runtime_error naming the keys whose replay differs (the run fails: exit status 1).
+void SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count);
+
+/// The snapshot stage's check: every line of `replayed` must be, byte for byte (json::dump), the
+/// line of the same key in `counted` (the test stage's canonical lines). `where` names the two
+/// files in the message.
+/// @throws std::runtime_error naming every key whose replay differs or has no counted line.
+void CheckReplaysMatch(const std::vector<nlohmann::json>& replayed,
+                       const std::vector<nlohmann::json>& counted, const std::string& where);
 
 }  // namespace grasp::cli

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "batch/trial_log.h"
 #include "grasp/common/error.h"
@@ -33,12 +35,34 @@ std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodMo
       true);
 }
 
-int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count) {
+void CheckReplaysMatch(const std::vector<nlohmann::json>& replayed,
+                       const std::vector<nlohmann::json>& counted, const std::string& where) {
+  std::map<std::string, std::string> by_key;
+  for (const nlohmann::json& line : counted) {
+    by_key[line.at("key").get<std::string>()] = line.dump();
+  }
+  std::string differ;
+  std::size_t num_differ = 0;
+  for (const nlohmann::json& line : replayed) {
+    const std::string key = line.at("key").get<std::string>();
+    const auto it = by_key.find(key);
+    if (it != by_key.end() && it->second == line.dump()) continue;
+    differ += (num_differ++ == 0 ? "" : ", ") + key;
+    if (it == by_key.end()) differ += " (not counted)";
+  }
+  if (num_differ == 0) return;
+  throw std::runtime_error(where + ": " + std::to_string(num_differ) + " of " +
+                           std::to_string(replayed.size()) +
+                           " replayed trials differ from their counted lines: " + differ +
+                           " (the snapshots would show other trials than were counted)");
+}
+
+void SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count) {
   GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
                "SnapshotStage needs every model");
   std::vector<TrialKey> keys = MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds);
   if (count >= 0 && static_cast<std::size_t>(count) < keys.size()) keys.resize(count);
-  if (keys.empty()) return 0;
+  if (keys.empty()) return;
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
   const TestMethod method{planner, *models.stability,
                           models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
@@ -51,27 +75,14 @@ int SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int co
       },
       true);
   // The snapshots must show the trials that were counted: compare with the test stage's lines.
-  std::map<std::string, std::string> counted;
-  for (const nlohmann::json& line : ReadTrialLines(ctx.out_dir / "trials.jsonl")) {
-    counted[line.at("key").get<std::string>()] = line.dump();
-  }
-  int differ = 0;
-  for (const nlohmann::json& line : replayed) {
-    const std::string key = line.at("key").get<std::string>();
-    if (counted.count(key) == 0 || counted[key] != line.dump()) {
-      ++differ;
-      std::fprintf(stderr,
-                   "grasp: WARNING: the snapshot replay of %s differs from its line in "
-                   "trials.jsonl\n",
-                   key.c_str());
-    }
-  }
+  const std::filesystem::path trials = ctx.out_dir / "trials.jsonl";
+  CheckReplaysMatch(replayed, ReadTrialLines(trials),
+                    (ctx.out_dir / "snapshots.jsonl").string() + " against " + trials.string());
   std::fprintf(stderr,
                "grasp: snapshots: %zu sheets in %s; %zu of %zu replays identical to "
                "trials.jsonl\n",
-               replayed.size(), (ctx.out_dir / "snapshots").string().c_str(),
-               replayed.size() - static_cast<std::size_t>(differ), replayed.size());
-  return differ;
+               replayed.size(), (ctx.out_dir / "snapshots").string().c_str(), replayed.size(),
+               replayed.size());
 }
 
 }  // namespace grasp::cli
