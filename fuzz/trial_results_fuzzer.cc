@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/trial_log.h"
 #include "fuzz_support.h"
 #include "summary/summary.h"
 

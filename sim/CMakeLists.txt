@@ -40,9 +40,11 @@ if(GRASP_BUILD_FUZZERS)
     common/yaml_map.cc
     hand/hand.cc hand/hand_description.cc hand/joint_space_constraint.cc hand/palm_face_frame.cc
     hand/urdf_hand_loader.cc
-    objects/builtin_shapes.cc objects/tsv_table.cc objects/ycb_manifest.cc
+    objects/builtin_shapes.cc objects/mass_properties.cc objects/object_set.cc
+    objects/procedural_objects.cc objects/tsv_table.cc objects/ycb_manifest.cc
     render/camera_config.cc render/camera_pose.cc render/depth_camera.cc render/gl_context.cc
-    render/gl_draw.cc render/png_io.cc render/renderer.cc render/rgb_image.cc
+    render/gl_draw.cc render/png_io.cc render/primitive_meshes.cc render/renderer.cc
+    render/rgb_image.cc
     scene/grasp_executor.cc
     world/world.cc)
   list(TRANSFORM _fuzz_sim_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)

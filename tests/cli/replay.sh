@@ -115,8 +115,16 @@ for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
   # shellcheck disable=SC2086  # the paths hold no blanks (mktemp)
   "$GRASP" summarize $args 2>/dev/null || fail "grasp summarize $args failed"
 done
-cmp -s "$TMP/a.json" "$TMP/b.json" && echo "ok   summarize: run.json's threshold is the flag's" ||
-  fail "the summaries with run.json and with --stable-threshold $threshold differ"
+# Without run.json the run's facts (objects, config) are absent; every other block is the same.
+python3 - "$TMP/a.json" "$TMP/b.json" <<'PY' && echo "ok   summarize: run.json's threshold is the flag's" ||
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+assert b["config"] == {"absent": "no run.json (version 2) beside the trials"}, b["config"]
+for facts in ("config", "objects_source", "stand_ins"):
+    a.pop(facts, None), b.pop(facts, None)
+sys.exit(0 if a == b else 1)
+PY
+  fail "the summaries with run.json and with --stable-threshold $threshold differ beyond the run's facts"
 # A replayed branch that differs by one byte fails every command that replays (issue 26): in a
 # copy of the run, the first trial's line (in trials.jsonl and in its log, so that a resume keeps
 # it) gets one digit of its "with" branch's final estimate changed. `grasp replay` of that trial
