@@ -19,7 +19,7 @@ summary() {
   cat <<EOF
 {"table1": {"with": {"total": {"stable": 6, "n": 41}, "predicted_unstable": {"stable": 2, "n": 33}},
             "without": {"total": {"stable": 6, "n": 41}}},
- "training": {"classifier": {"num_examples": 21, "accuracy": 0.857142857}},
+ "training": {"classifier": {"num_examples": 21, "num_correct": 18, "accuracy": 0.857142857}},
  "adaption": {"steps": {"n": 15, "raised": $1}}}
 EOF
 }
@@ -74,8 +74,8 @@ summary 8 | head -c 60 >"$TMP/bad.json"
 bad truncated_summary summary 'not valid JSON'
 summary 8 | sed 's/"raised": 8/"raised": "8"/' >"$TMP/bad.json"
 bad count_is_text summary '/adaption/steps/raised: must be a count'
-summary 8 | sed 's/"accuracy": 0.857142857/"accuracy": 1.5/' >"$TMP/bad.json"
-bad accuracy_above_one summary '/training/classifier'
+summary 8 | sed 's/"num_correct": 18/"num_correct": 22/' >"$TMP/bad.json"
+bad more_correct_than_examples summary '/training/classifier/num_correct = 22 is more than /training/classifier/num_examples = 21'
 python3 -c 'import json,sys; b=json.load(open(sys.argv[1])); b["table1"]["with"]["total"]["stable"]=42; print(json.dumps(b))' \
   "$TMP/baseline.json" >"$TMP/bad.json"
 bad more_successes_than_trials baseline '/table1/with/total/stable = 42 is more than /table1/with/total/n = 41'
