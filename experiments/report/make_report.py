@@ -494,7 +494,11 @@ table.small{font-size:80%}.warn{background:#fee;padding:6px;border-left:4px soli
 
 
 def report_html(summary, figures, sheets):
-    notes = "".join(f"<p class=warn>{html.escape(str(n))}</p>" for n in summary.get("notes", []))
+    notes = list(summary.get("notes", []))
+    if summary.get("stand_ins"):
+        notes.insert(0, "The objects are built-in STAND-INS (primitive shapes with the YCB objects' "
+                        "sizes and masses), not the YCB scans: " + str(summary.get("objects_source", "")))
+    notes = "".join(f"<p class=warn>{html.escape(str(n))}</p>" for n in notes)
     excluded = summary["excluded"]
     reasons = ", ".join(f"{html.escape(k)}: {v}" for k, v in sorted(excluded["by_reason"].items()))
     images = "".join(f"<img src='{name}' alt='{name}'>" for name in figures)
