@@ -20,6 +20,7 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/stats/classification_metrics.h"
+#include "records/training_report.h"
 
 namespace grasp::cli {
 namespace fs = std::filesystem;
@@ -30,16 +31,15 @@ struct EvaluateOptions {
   bool per_prototype_tables = false;
 };
 
-nlohmann::json ReadReport(const fs::path& out_dir) {
+TrainingReport ReadReport(const fs::path& out_dir) {
   if (!fs::is_directory(out_dir)) {
     throw InputError(out_dir.string() + ": no such output folder");
   }
-  const fs::path path = out_dir / "training_report.json";
-  if (!fs::exists(path)) {
-    throw InputError(path.string() + ": missing (run grasp train --out " + out_dir.string() +
-                     " first)");
+  if (!fs::exists(TrainingReportPath(out_dir))) {
+    throw InputError(TrainingReportPath(out_dir).string() + ": missing (run grasp train --out " +
+                     out_dir.string() + " first)");
   }
-  return ReadJsonFile(path);
+  return ReadTrainingReport(out_dir);
 }
 
 std::string Row(const std::string& name, const stats::ClassificationSummary& s) {
@@ -108,9 +108,9 @@ std::string PredictorTable(const nlohmann::json& report, const std::string& wher
 
 void Evaluate(const EvaluateOptions& o) {
   const fs::path out_dir(o.out);
-  const nlohmann::json report = ReadReport(out_dir);
-  const std::string where = (out_dir / "training_report.json").string();
-  if (!report.is_object()) throw InputError(where + ": expected a JSON object");
+  const TrainingReport training = ReadReport(out_dir);
+  const nlohmann::json& report = training.json;
+  const std::string where = TrainingReportPath(out_dir).string();
   const auto count = [&](const char* key) {
     const auto it = report.find(key);
     if (it == report.end() || !it->is_number_unsigned()) {
@@ -121,15 +121,9 @@ void Evaluate(const EvaluateOptions& o) {
   const std::size_t train = count("train_samples");
   const std::size_t test = count("test_samples");
   std::string held;
-  for (const auto& id : report.value("held_out_objects", nlohmann::json::array())) {
-    if (!id.is_string()) throw InputError(where + ": field 'held_out_objects': not a list of ids");
-    held += (held.empty() ? "" : ", ") + id.get<std::string>();
-  }
+  for (const std::string& id : training.held_out_objects) held += (held.empty() ? "" : ", ") + id;
   // Read everything before printing: bad input prints nothing but the error line.
-  std::optional<stats::ClassificationSummary> overall;
-  if (report.contains("classifier")) {
-    overall = stats::SummaryFromJson(report.at("classifier"), where + ": classifier");
-  }
+  const std::optional<stats::ClassificationSummary>& overall = training.classifier;
   const auto per = PerPrototype(report, where);
   const std::string predictors = PredictorTable(report, where);
   std::printf("held-out evaluation of the stability classifiers (%s)\n", where.c_str());

@@ -82,9 +82,7 @@ void Replay(const ReplayOptions& o) {
   const TrialKey key = FindTestKey(ctx, o.key);
   const MethodModels models = LoadModels(out);
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability,
-                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
-                          *models.naive};
+  const TestMethod method = models.ForTrials(planner, ctx.config.method_predictor);
   TrialSnapshots snapshots(o.snapshots, key.object, o.dump_tactile);
   PairedTrialRecord record =
       RunPairedTrial(ctx.trial_setup(), method, ctx.paired_trial_settings(), key, snapshots);

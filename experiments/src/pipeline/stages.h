@@ -42,6 +42,9 @@ struct MethodModels {
   /// The predictor of the method's "with" branch, by name (adaption.predictor: "residual" or
   /// "shift"). Aborts if that model is not loaded.
   const ReadingPredictor& MethodPredictor(const std::string& name) const;
+  /// What a paired trial uses of the models, with `planner` (over `dictionary`) and the
+  /// method's predictor `predictor_name` (MethodPredictor). Aborts unless every model is loaded.
+  TestMethod ForTrials(const GraspPlanner& planner, const std::string& predictor_name) const;
 };
 
 /// Stage 1+2: exploration on the training objects and the prototype dictionary

@@ -20,13 +20,16 @@ const ReadingPredictor& MethodModels::MethodPredictor(const std::string& name) c
   return *residual;
 }
 
+TestMethod MethodModels::ForTrials(const GraspPlanner& planner,
+                                   const std::string& predictor_name) const {
+  GRASP_DEMAND(dictionary && stability && predictor && naive, "ForTrials needs every model");
+  return {planner, *stability, MethodPredictor(predictor_name), *predictor, *naive};
+}
+
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models) {
-  GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
-               "TestStage needs every model");
+  GRASP_DEMAND(models.dictionary.has_value(), "TestStage needs every model");
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability,
-                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
-                          *models.naive};
+  const TestMethod method = models.ForTrials(planner, ctx.config.method_predictor);
   return RunStage(
       ctx, "trials", MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds),
       [&](const TrialKey& key) {
@@ -58,15 +61,12 @@ void CheckReplaysMatch(const std::vector<nlohmann::json>& replayed,
 }
 
 void SnapshotStage(const PipelineContext& ctx, const MethodModels& models, int count) {
-  GRASP_DEMAND(models.dictionary && models.stability && models.predictor && models.naive,
-               "SnapshotStage needs every model");
+  GRASP_DEMAND(models.dictionary.has_value(), "SnapshotStage needs every model");
   std::vector<TrialKey> keys = MakeTrialKeys(ctx.test_objects, ctx.config.test_seeds);
   if (count >= 0 && static_cast<std::size_t>(count) < keys.size()) keys.resize(count);
   if (keys.empty()) return;
   const GraspPlanner planner(*models.dictionary, PlannerSettings());
-  const TestMethod method{planner, *models.stability,
-                          models.MethodPredictor(ctx.config.method_predictor), *models.predictor,
-                          *models.naive};
+  const TestMethod method = models.ForTrials(planner, ctx.config.method_predictor);
   const auto replayed = RunStage(
       ctx, "snapshots", keys,
       [&](const TrialKey& key) {

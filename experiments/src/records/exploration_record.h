@@ -2,8 +2,9 @@
 /// @file
 /// One exploration trial's line (<out>/exploration.jsonl; trials/exploration_trial.h writes it,
 /// the prototype stage and the summary read it back): the view's candidate count and each tried
-/// candidate with its lift outcome. `to_json` writes the line; `from_json` reads it back and
-/// throws InputError naming the trial and the field for a line the program would not write.
+/// candidate with its lift outcome. `to_json` writes the line; ReadExplorationRecord reads it back
+/// and throws InputError naming the file, the trial and the field for a line the program would
+/// not write.
 
 #include <cstddef>
 #include <vector>

@@ -27,8 +27,6 @@ struct RunFacts {
   int test_seeds = 0;          ///< seeds per test object
   int num_prototypes = 0;      ///< prototypes of the dictionary
   int num_training_objects = 0;
-
-  bool operator==(const RunFacts&) const = default;
 };
 
 /// The settings of one run.

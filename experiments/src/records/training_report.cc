@@ -37,4 +37,9 @@ TrainingReport ReadTrainingReport(const std::filesystem::path& dir) {
   return report;
 }
 
+std::optional<TrainingReport> ReadTrainingReportIfAny(const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(TrainingReportPath(dir))) return std::nullopt;
+  return ReadTrainingReport(dir);
+}
+
 }  // namespace grasp::cli

@@ -34,5 +34,7 @@ std::filesystem::path TrainingReportPath(const std::filesystem::path& dir);
 /// Reads and checks <dir>/training_report.json. @throws InputError naming the file and the
 /// field for a missing file or a field that is not as the train stage writes it.
 TrainingReport ReadTrainingReport(const std::filesystem::path& dir);
+/// ReadTrainingReport when <dir> holds the file, else nullopt (a folder of trials only).
+std::optional<TrainingReport> ReadTrainingReportIfAny(const std::filesystem::path& dir);
 
 }  // namespace grasp::cli

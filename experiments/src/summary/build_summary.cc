@@ -29,8 +29,9 @@ nlohmann::json BuildSummary(const fs::path& run_dir, const SummaryOptions& optio
   const std::vector<PairedTrialRecord> records = ParsePairedTrialRecords(ReadTrialLines(trials));
   nlohmann::json summary = ComputeSummary(records, threshold, options.confidence);
   const fs::path objects_dir = run ? run->assets_dir / "objects" : options.objects_dir;
-  AddClassSummary(records, run_dir, LoadObjectClasses(objects_dir), summary);
-  AddHeldOutCalibration(run_dir, summary);
+  const std::optional<TrainingReport> training = ReadTrainingReportIfAny(run_dir);
+  AddClassSummary(records, run_dir, training, LoadObjectClasses(objects_dir), summary);
+  AddHeldOutCalibration(training, summary);
   if (run && run->facts) {
     const RunFacts& f = *run->facts;
     summary["objects_source"] = f.objects_source;
@@ -43,9 +44,7 @@ nlohmann::json BuildSummary(const fs::path& run_dir, const SummaryOptions& optio
   } else {
     summary["config"] = {{"absent", "no run.json (version 2) beside the trials"}};
   }
-  if (fs::exists(TrainingReportPath(run_dir))) {
-    summary["training"] = ReadTrainingReport(run_dir).json;
-  }
+  if (training) summary["training"] = training->json;
   // The snapshot sheets the run drew (`grasp reproduce --snapshots`), relative to the run folder.
   for (nlohmann::json& row : summary["trials"]) {
     const fs::path sheet = SnapshotDir(run_dir, row.at("key").get<std::string>()) / "sheet.png";

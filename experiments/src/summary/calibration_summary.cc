@@ -52,20 +52,19 @@ json InitialCalibrationJson(const std::vector<PairedTrialRecord>& records, doubl
   return {{"initial_all", sets["all"]}, {"initial_touching", sets["touching"]}};
 }
 
-void AddHeldOutCalibration(const fs::path& run_dir, json& summary) {
+void AddHeldOutCalibration(const std::optional<TrainingReport>& training, json& summary) {
   json& out = summary["calibration"]["held_out_training"];
-  if (!fs::exists(TrainingReportPath(run_dir))) {
+  if (!training) {
     out = {{"absent", "no training_report.json in the run folder"}};
     return;
   }
-  const TrainingReport report = ReadTrainingReport(run_dir);
-  if (!report.calibration) {
+  if (!training->calibration) {
     out = {{"absent",
             "training_report.json has no 'calibration' block (no held-out samples, or written "
             "before it existed)"}};
     return;
   }
-  out = *report.calibration;
+  out = *training->calibration;
 }
 
 std::string FormatCalibrationLine(const json& summary) {

@@ -9,6 +9,7 @@
 /// on some pad.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 
 #include "records/calibration_block.h"
 #include "records/paired_trial_record.h"
+#include "records/training_report.h"
 
 namespace grasp::cli {
 
@@ -27,9 +29,9 @@ nlohmann::json InitialCalibrationJson(const std::vector<PairedTrialRecord>& reco
                                       double confidence = 0.95);
 
 /// Sets summary["calibration"]["held_out_training"] to training_report.json's `calibration`
-/// block from `run_dir`, or to {"absent": reason} when the file or the block is not there.
-/// @throws InputError when the file is there but its block is malformed.
-void AddHeldOutCalibration(const std::filesystem::path& run_dir, nlohmann::json& summary);
+/// block (`training`: ReadTrainingReportIfAny of the run folder, which checks the block), or to
+/// {"absent": reason} when the file or the block is not there.
+void AddHeldOutCalibration(const std::optional<TrainingReport>& training, nlohmann::json& summary);
 
 /// One line (with "\n"): the test objects' touching initial grasps (n, AUC, ECE, clustered
 /// share) beside the held-out training objects' touching samples, or why those are absent.

@@ -1,6 +1,5 @@
 #include "summary/class_summary.h"
 
-#include <array>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -125,7 +124,10 @@ json HeldOutTrainingJson(const std::vector<std::string>& held_out,
     ++t.n;
     t.stable += r.initial->label == sim::GraspStatus::kStable ? 1 : 0;
   }
-  std::map<std::string, std::array<int, 3>> classes;  // objects, n, stable
+  struct ClassTally {
+    int objects = 0, n = 0, stable = 0;
+  };
+  std::map<std::string, ClassTally> classes;
   int n = 0, stable = 0;
   json objects = json::object();
   for (const auto& [id, t] : per_object) {
@@ -133,19 +135,19 @@ json HeldOutTrainingJson(const std::vector<std::string>& held_out,
                    {"n", t.n},
                    {"stable", t.stable},
                    {"not_counted", t.not_counted}};
-    auto& c = classes[t.object_class];
-    ++c[0];
-    c[1] += t.n;
-    c[2] += t.stable;
+    ClassTally& c = classes[t.object_class];
+    ++c.objects;
+    c.n += t.n;
+    c.stable += t.stable;
     n += t.n;
     stable += t.stable;
   }
   json per_class = json::object();
   for (const std::string& name : ClassNames()) {
     if (name == kUnknownClass && classes.count(name) == 0) continue;
-    const auto& c = classes[name];
+    const ClassTally& c = classes[name];
     per_class[name] = {
-        {"objects", c[0]}, {"n", c[1]}, {"stable", c[2]}, {"rate", Rate(c[2], c[1])}};
+        {"objects", c.objects}, {"n", c.n}, {"stable", c.stable}, {"rate", Rate(c.stable, c.n)}};
   }
   return {
       {"objects", held_out},
@@ -190,19 +192,20 @@ json ExplorationByClassJson(const std::vector<ExplorationRecord>& exploration,
 }
 
 void AddClassSummary(const std::vector<PairedTrialRecord>& records, const fs::path& run_dir,
-                     const ObjectClassOf& class_of, json& summary) {
+                     const std::optional<TrainingReport>& training, const ObjectClassOf& class_of,
+                     json& summary) {
   const std::map<std::string, ObjectTally> per_object = PerObjectTallies(records, class_of);
   summary["per_object"] = PerObjectJson(per_object);
   summary["per_class"] = PerClassJson(per_object);
 
   const fs::path experience = run_dir / "experience.jsonl";
-  if (!fs::exists(TrainingReportPath(run_dir))) {
+  if (!training) {
     summary["held_out_training"] = {{"absent", "no training_report.json in the run folder"}};
   } else if (!fs::exists(experience)) {
     summary["held_out_training"] = {{"absent", "no experience.jsonl in the run folder"}};
   } else {
     summary["held_out_training"] = HeldOutTrainingJson(
-        ReadTrainingReport(run_dir).held_out_objects,
+        training->held_out_objects,
         StageRecords<ExperienceRecord>(experience, ReadExperienceRecord), class_of);
   }
 

@@ -24,6 +24,7 @@
 #include "records/experience_record.h"
 #include "records/exploration_record.h"
 #include "records/paired_trial_record.h"
+#include "records/training_report.h"
 
 namespace grasp::cli {
 
@@ -71,12 +72,14 @@ nlohmann::json HeldOutTrainingJson(const std::vector<std::string>& held_out,
 nlohmann::json ExplorationByClassJson(const std::vector<ExplorationRecord>& exploration,
                                       const ObjectClassOf& class_of);
 
-/// Adds the four blocks to `summary`. `run_dir` holds the stage files; when training_report.json
-/// or experience.jsonl is missing, held_out_training is {"absent": "<reason>"}, and so is
+/// Adds the four blocks to `summary`. `run_dir` holds the stage files, `training` its
+/// training_report.json (ReadTrainingReportIfAny); when that or experience.jsonl is missing,
+/// held_out_training is {"absent": "<reason>"}, and so is
 /// exploration_by_class without exploration.jsonl (a folder of trials only).
 /// @throws InputError for a stage file that is there but malformed.
 void AddClassSummary(const std::vector<PairedTrialRecord>& records,
-                     const std::filesystem::path& run_dir, const ObjectClassOf& class_of,
+                     const std::filesystem::path& run_dir,
+                     const std::optional<TrainingReport>& training, const ObjectClassOf& class_of,
                      nlohmann::json& summary);
 
 /// The per-class table of a summary (as `grasp summarize` prints it): one row per class with

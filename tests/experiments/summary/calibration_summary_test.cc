@@ -109,7 +109,7 @@ TEST(CalibrationSummary, AnEmptySetHasNullFigures) {
 TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
   ScratchDir dir;
   json summary = {{"calibration", InitialCalibrationJson(Trials())}};
-  AddHeldOutCalibration(dir.path(), summary);
+  AddHeldOutCalibration(ReadTrainingReportIfAny(dir.path()), summary);
   EXPECT_EQ(summary["calibration"]["held_out_training"]["absent"],
             "no training_report.json in the run folder");
   EXPECT_NE(FormatCalibrationLine(summary).find("held-out training: absent (no training_report"),
@@ -117,7 +117,7 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
 
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", json::array()}}).dump());
-  AddHeldOutCalibration(dir.path(), summary);
+  AddHeldOutCalibration(ReadTrainingReportIfAny(dir.path()), summary);
   EXPECT_NE(summary["calibration"]["held_out_training"]["absent"].get<std::string>().find(
                 "no 'calibration' block"),
             std::string::npos);
@@ -126,7 +126,7 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
                                         {false, true, true, true});
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", json::array()}, {"calibration", sets}}).dump());
-  AddHeldOutCalibration(dir.path(), summary);
+  AddHeldOutCalibration(ReadTrainingReportIfAny(dir.path()), summary);
   EXPECT_EQ(summary["calibration"]["held_out_training"], sets);
   EXPECT_EQ(sets["touching"]["n"], 3);
   EXPECT_EQ(FormatCalibrationLine(summary),
@@ -137,7 +137,8 @@ TEST(CalibrationSummary, HeldOutTrainingBlockIsCopiedFromTheTrainingReport) {
   broken["touching"].erase("roc_auc");
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", json::array()}, {"calibration", broken}}).dump());
-  GRASP_EXPECT_THROW_MESSAGE(AddHeldOutCalibration(dir.path(), summary), InputError,
+  GRASP_EXPECT_THROW_MESSAGE(AddHeldOutCalibration(ReadTrainingReportIfAny(dir.path()), summary),
+                             InputError,
                              "training_report.json: field 'calibration.touching.roc_auc': "
                              "expected a number or null");
 }

@@ -185,7 +185,7 @@ TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
   const std::vector<PairedTrialRecord> records = HandMadeTrialRecords();
   json summary = ComputeSummary(records, 0.5);
   const json before = summary;
-  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  AddClassSummary(records, dir.path(), ReadTrainingReportIfAny(dir.path()), HandMadeClass, summary);
   // A folder of trials only: the stage blocks are marked absent, nothing else changes.
   EXPECT_TRUE(summary["held_out_training"].contains("absent"));
   EXPECT_TRUE(summary["exploration_by_class"].contains("absent"));
@@ -198,13 +198,13 @@ TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
   for (const ExplorationRecord& r : HandMadeExploration()) exploration[r.header.key] = r;
   WriteCanonicalFile(dir.path() / "experience.jsonl", experience);
   WriteCanonicalFile(dir.path() / "exploration.jsonl", exploration);
-  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  AddClassSummary(records, dir.path(), ReadTrainingReportIfAny(dir.path()), HandMadeClass, summary);
   EXPECT_TRUE(summary["held_out_training"].contains("absent"));  // no training_report.json
   EXPECT_EQ(summary["exploration_by_class"]["box"]["stable"], 2);
 
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", {"031_spoon", "proc_box_0012"}}}).dump());
-  AddClassSummary(records, dir.path(), HandMadeClass, summary);
+  AddClassSummary(records, dir.path(), ReadTrainingReportIfAny(dir.path()), HandMadeClass, summary);
   EXPECT_EQ(summary["held_out_training"]["total"]["n"], 3);
   const std::string table = FormatClassTable(summary);
   const std::string box = RowOf(table, "box");
@@ -218,8 +218,10 @@ TEST(ClassSummary, RunFolderWithAndWithoutStageFiles) {
 
   WriteFileAtomically(dir.path() / "training_report.json",
                       json({{"held_out_objects", "031_spoon"}}).dump());
-  GRASP_EXPECT_THROW_MESSAGE(AddClassSummary(records, dir.path(), HandMadeClass, summary),
-                             InputError, "training_report.json.held_out_objects: must be an array");
+  GRASP_EXPECT_THROW_MESSAGE(
+      AddClassSummary(records, dir.path(), ReadTrainingReportIfAny(dir.path()), HandMadeClass,
+                      summary),
+      InputError, "training_report.json.held_out_objects: must be an array");
 }
 
 TEST(ClassSummary, LoadsTheClassesOfTheAssets) {

@@ -90,7 +90,7 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   nlohmann::json computed = BuildSummary(dir.path(), options);
   // The hand-made objects' classes: A, B, D and E boxes, C a flat tool.
   AddClassSummary(
-      grasp::testing::HandMadeTrialRecords(), dir.path(),
+      grasp::testing::HandMadeTrialRecords(), dir.path(), ReadTrainingReportIfAny(dir.path()),
       [](const std::string& id) { return id == "C" ? "flat_tool" : "box"; }, computed);
   std::filesystem::create_directories(dir.path() / "alone");
   const auto summary_alone = dir.path() / "alone" / "summary.json";
