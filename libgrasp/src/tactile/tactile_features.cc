@@ -78,9 +78,16 @@ TactileFeatureSet TactileFeatureSetFromString(const std::string& name) {
 }
 
 TactileFeatureMap::TactileFeatureMap(TactileFeatureSet set, const TactileLayout& layout,
-                                     double contact_threshold)
-    : set_(set), has_layout_(true), layout_(layout), contact_threshold_(contact_threshold) {
+                                     double contact_threshold, std::vector<std::string> context)
+    : set_(set),
+      has_layout_(true),
+      layout_(layout),
+      contact_threshold_(contact_threshold),
+      context_(std::move(context)) {
   layout.Validate();
+  for (const std::string& name : context_) {
+    if (name.empty()) throw std::invalid_argument("TactileFeatureMap: a context name is empty");
+  }
   if (!(contact_threshold >= 0.0 && contact_threshold < 1.0)) {
     throw std::invalid_argument("TactileFeatureMap: contact_threshold = " +
                                 std::to_string(contact_threshold) + " is not in [0, 1)");
@@ -89,24 +96,28 @@ TactileFeatureMap::TactileFeatureMap(TactileFeatureSet set, const TactileLayout&
 
 int TactileFeatureMap::output_dim() const {
   if (!has_layout_) return -1;
-  if (set_ == TactileFeatureSet::kRawTaxels) return layout_.feature_dim();
-  return layout_.num_pads * kPerPad + layout_.num_proprioception;
+  const int context = static_cast<int>(context_.size());
+  if (set_ == TactileFeatureSet::kRawTaxels) return layout_.feature_dim() + context;
+  return layout_.num_pads * kPerPad + layout_.num_proprioception + context;
 }
 
 Eigen::VectorXd TactileFeatureMap::operator()(const Eigen::VectorXd& x) const {
   if (!has_layout_) return x;
-  if (x.size() != layout_.feature_dim()) {
+  if (x.size() != input_dim()) {
     throw std::invalid_argument("TactileFeatureMap: feature vector has size " +
                                 std::to_string(x.size()) + ", expected " +
-                                std::to_string(layout_.feature_dim()));
+                                std::to_string(input_dim()));
   }
   if (set_ == TactileFeatureSet::kRawTaxels) return x;
+  const Eigen::Index context = static_cast<Eigen::Index>(context_.size());
   Eigen::VectorXd phi(output_dim());
   for (int k = 0; k < layout_.num_pads; ++k) {
     SummarizePad(x, static_cast<Eigen::Index>(k) * layout_.taxels_per_pad(), layout_,
                  contact_threshold_, phi.data() + k * kPerPad);
   }
-  phi.tail(layout_.num_proprioception) = x.tail(layout_.num_proprioception);
+  phi.segment(layout_.num_pads * kPerPad, layout_.num_proprioception) =
+      x.segment(layout_.feature_dim() - layout_.num_proprioception, layout_.num_proprioception);
+  phi.tail(context) = x.tail(context);
   return phi;
 }
 
@@ -126,6 +137,7 @@ std::vector<std::string> TactileFeatureMap::Names() const {
   if (set_ == TactileFeatureSet::kRawTaxels) {
     for (int i = 0; i < layout_.feature_dim(); ++i)
       names.push_back(std::string("x").append(std::to_string(i)));
+    names.insert(names.end(), context_.begin(), context_.end());
     return names;
   }
   for (int k = 0; k < layout_.num_pads; ++k) {
@@ -134,12 +146,14 @@ std::vector<std::string> TactileFeatureMap::Names() const {
   }
   for (int i = 0; i < layout_.num_proprioception; ++i)
     names.push_back(std::string("proprio").append(std::to_string(i)));
+  names.insert(names.end(), context_.begin(), context_.end());
   return names;
 }
 
 nlohmann::json TactileFeatureMap::ToJson() const {
   nlohmann::json j = {{"set", ToString(set_)}, {"contact_threshold", contact_threshold_}};
   if (has_layout_) j["layout"] = layout_;
+  if (!context_.empty()) j["context"] = context_;
   return j;
 }
 
@@ -155,8 +169,10 @@ TactileFeatureMap TactileFeatureMap::FromJson(const nlohmann::json& j, const std
     return {};
   }
   try {
+    std::vector<std::string> context;
+    if (j.contains("context")) context = j["context"].get<std::vector<std::string>>();
     return TactileFeatureMap(set, j["layout"].get<TactileLayout>(),
-                             j["contact_threshold"].get<double>());
+                             j["contact_threshold"].get<double>(), std::move(context));
   } catch (const std::exception& e) {  // a bad layout or threshold
     throw InputError(where + ": " + e.what());
   }

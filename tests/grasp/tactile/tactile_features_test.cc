@@ -142,5 +142,29 @@ TEST(TactileFeatures, JsonRoundTrip) {
   EXPECT_EQ(TactileFeatureMap::FromJson(TactileFeatureMap().ToJson(), "m").input_dim(), -1);
 }
 
+TEST(TactileFeatures, ContextFollowsTheReadingAndPassesThrough) {
+  const TactileFeatureMap with(TactileFeatureSet::kPadSummary, Layout(), 0.02, {"a", "b"});
+  EXPECT_EQ(with.input_dim(), Layout().feature_dim() + 2);
+  EXPECT_EQ(with.output_dim(), Summary().output_dim() + 2);
+  TactileReading r = TactileReading::Zero(Layout());
+  r.pads[0](1, 1) = 0.5;
+  r.proprioception << 0.7, -0.2;
+  const Eigen::VectorXd s = (Eigen::VectorXd(2) << 3.0, -4.0).finished();
+  const Eigen::VectorXd x = r.ToFeatureVector();
+  Eigen::VectorXd xs(x.size() + 2);
+  xs << x, s;
+  const Eigen::VectorXd phi = with(xs);
+  EXPECT_EQ(phi.head(Summary().output_dim()), Summary()(x));  // the reading's part unchanged
+  EXPECT_EQ(phi.tail(2), s);
+  EXPECT_EQ(with.Names().back(), "b");
+  const TactileFeatureMap raw(TactileFeatureSet::kRawTaxels, Layout(), 0.02, {"a", "b"});
+  EXPECT_EQ(raw(xs), xs);
+  const TactileFeatureMap back = TactileFeatureMap::FromJson(with.ToJson(), "m");
+  EXPECT_EQ(back.context(), with.context());
+  EXPECT_EQ(back(xs), phi);
+  EXPECT_FALSE(Summary().ToJson().contains("context"));  // files without a context: as before
+  GRASP_EXPECT_THROW_MESSAGE(with(x), std::invalid_argument, "expected 52");
+}
+
 }  // namespace
 }  // namespace grasp

@@ -24,6 +24,10 @@
 ///
 /// then the proprioception as it is. 11 features per pad: 22 + proprioception for the hand's two
 /// pads, against 168 + proprioception raw ones.
+///
+/// Context: a map may name features that follow the reading in its input (e.g. the shape context
+/// of perception/object_shape.h, appended with WithContext); they pass through unchanged after
+/// the reading's features.
 
 #include <string>
 #include <vector>
@@ -50,7 +54,7 @@ class TactileFeatureMap {
   TactileFeatureMap() = default;
   /// Throws std::invalid_argument if the layout is bad or the threshold is not in [0, 1).
   TactileFeatureMap(TactileFeatureSet set, const TactileLayout& layout,
-                    double contact_threshold = 0.02);
+                    double contact_threshold = 0.02, std::vector<std::string> context = {});
 
   /// phi(x). Throws std::invalid_argument if x.size() differs from input_dim() (when it is known).
   Eigen::VectorXd operator()(const Eigen::VectorXd& x) const;
@@ -58,14 +62,20 @@ class TactileFeatureMap {
   Eigen::MatrixXd Rows(const Eigen::MatrixXd& X) const;
 
   TactileFeatureSet set() const { return set_; }
-  /// Size of x, or -1 for the layout-free identity.
-  int input_dim() const { return has_layout_ ? layout_.feature_dim() : -1; }
+  /// Size of x (the reading's features, then the context's), or -1 for the layout-free identity.
+  int input_dim() const {
+    return has_layout_ ? layout_.feature_dim() + static_cast<int>(context_.size()) : -1;
+  }
+  /// The names of the context features that follow the reading in x (empty: none).
+  const std::vector<std::string>& context() const { return context_; }
   /// Size of phi(x), or -1 for the layout-free identity.
   int output_dim() const;
-  /// Names of the outputs ("pad0.total", ..., "proprio3"; "x17" for raw taxels).
+  /// Names of the outputs ("pad0.total", ..., "proprio3"; "x17" for raw taxels; then the
+  /// context's names).
   std::vector<std::string> Names() const;
 
-  /// {"set", "layout" (absent for the layout-free identity), "contact_threshold"}.
+  /// {"set", "layout" (absent for the layout-free identity), "contact_threshold", "context" (only
+  /// when not empty)}.
   nlohmann::json ToJson() const;
   /// Throws InputError naming `where` and the field.
   static TactileFeatureMap FromJson(const nlohmann::json& j, const std::string& where);
@@ -77,6 +87,7 @@ class TactileFeatureMap {
   bool has_layout_ = false;
   TactileLayout layout_;
   double contact_threshold_ = 0.02;
+  std::vector<std::string> context_;
 };
 
 }  // namespace grasp
