@@ -33,8 +33,9 @@ struct ReplayOptions {
 
 // The run's models, which replay never trains.
 MethodModels LoadModels(const fs::path& out) {
-  for (const char* f : {"prototypes.json", "stability_model.json", "predictor.json",
-                        "residual_predictor.json", "naive_predictor.json"}) {
+  for (const char* f :
+       {"prototypes.json", "stability_model.json", "predictor.json", "residual_predictor.json",
+        "naive_predictor.json", "vision_stability_model.json"}) {
     if (!fs::exists(out / f)) {
       throw InputError((out / f).string() + ": missing; replay needs a run that got past training");
     }
@@ -45,6 +46,7 @@ MethodModels LoadModels(const fs::path& out) {
   models.predictor = TactilePredictor::Load(out / "predictor.json");
   models.residual = ResidualPredictor::Load(out / "residual_predictor.json");
   models.naive = NaivePredictor::Load(out / "naive_predictor.json");
+  models.vision = PrototypeStabilityModel::Load(out / "vision_stability_model.json");
   return models;
 }
 

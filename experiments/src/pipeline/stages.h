@@ -38,6 +38,9 @@ struct MethodModels {
   std::optional<TactilePredictor> predictor;  ///< the shift model (predictor.json)
   std::optional<ResidualPredictor> residual;  ///< residual_predictor.json
   std::optional<NaivePredictor> naive;
+  /// The vision method's classifier (vision_stability_model.json): the pad summary and the
+  /// grasp's shape context (docs/vision.md).
+  std::optional<PrototypeStabilityModel> vision;
 
   /// The predictor of the method's "with" branch, by name (adaption.predictor: "residual" or
   /// "shift"). Aborts if that model is not loaded.
@@ -87,7 +90,7 @@ std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
 
 /// Stage 3+4: experience with the dictionary, then the classifiers and predictors
 /// (<out>/stability_model.json, predictor.json, residual_predictor.json, naive_predictor.json,
-/// training_report.json).
+/// vision_stability_model.json, training_report.json).
 MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& dictionary);
 /// Stage 5: the paired test trials (<out>/trials.jsonl). Returns the canonical lines.
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models);

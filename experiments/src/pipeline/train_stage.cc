@@ -12,6 +12,7 @@
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
 #include "grasp/common/parallel_for.h"
+#include "grasp/perception/object_shape.h"
 #include "grasp/stats/classification_metrics.h"
 #include "pipeline/stages.h"
 #include "records/calibration_block.h"
@@ -28,6 +29,10 @@ struct Experience {
   std::vector<bool> touching;  ///< per sample: its reading touches with a pad
   std::vector<Transition> transitions;
   std::vector<std::string> transition_objects;
+  /// The samples whose grasp has a shape context, x = [reading; ShapeContext features] (the
+  /// vision classifier's), and whether each touches with a pad.
+  std::vector<StabilitySample> vision_samples;
+  std::vector<bool> vision_touching;
 };
 
 void AddSample(Experience& e, const ExperienceRecord& r, const std::optional<LabelledReading>& s) {
@@ -35,6 +40,11 @@ void AddSample(Experience& e, const ExperienceRecord& r, const std::optional<Lab
   e.samples.push_back({r.plan->prototype, s->x.ToFeatureVector(),
                        s->label == sim::GraspStatus::kStable, r.header.object});
   e.touching.push_back(TouchesWithPads(s->x));
+  if (s->context) {
+    e.vision_samples.push_back(e.samples.back());
+    e.vision_samples.back().x = WithContext(e.samples.back().x, *s->context);
+    e.vision_touching.push_back(e.touching.back());
+  }
 }
 
 Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
@@ -70,6 +80,46 @@ PrototypeStabilitySettings StabilitySettings(const PipelineContext& ctx, Tactile
   s.klr.num_threads = ResolveJobs(ctx.batch.jobs);  // the same model whatever the number
   s.features =
       TactileFeatureMap(set, ctx.assets.tactile_layout(), ctx.config.adaption.contact_threshold);
+  return s;
+}
+
+// The vision classifier's candidate inputs: the pad summary with these shape context features
+// (ShapeContext::Names()) after the reading; chosen on the held-out objects (VisionEvaluation).
+const std::vector<std::pair<std::string, std::vector<std::string>>>& VisionCandidates() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> candidates = {
+      {"tactile", {}},
+      {"tactile+lever", {"lever_m", "offset_y_m", "volume_l", "torque_l_m"}},
+      {"tactile+shape", ShapeContext::Names()},
+  };
+  return candidates;
+}
+
+// The samples of `samples` (x = [reading; every shape context feature]) with only the context
+// features named in `names` kept after the reading.
+std::vector<StabilitySample> KeepContext(const std::vector<StabilitySample>& samples,
+                                         int reading_dim, const std::vector<std::string>& names) {
+  std::vector<int> keep;
+  const std::vector<std::string> all = ShapeContext::Names();
+  for (const std::string& n : names)
+    keep.push_back(static_cast<int>(std::find(all.begin(), all.end(), n) - all.begin()));
+  std::vector<StabilitySample> out = samples;
+  for (StabilitySample& s : out) {
+    Eigen::VectorXd x(reading_dim + static_cast<int>(keep.size()));
+    x.head(reading_dim) = s.x.head(reading_dim);
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      x[reading_dim + static_cast<Eigen::Index>(i)] = s.x[reading_dim + keep[i]];
+    s.x = std::move(x);
+  }
+  return out;
+}
+
+// The settings of a vision classifier with context `names`: the pad summary, then those.
+PrototypeStabilitySettings VisionSettings(const PipelineContext& ctx,
+                                          const std::vector<std::string>& names) {
+  PrototypeStabilitySettings s = StabilitySettings(ctx, TactileFeatureSet::kPadSummary);
+  s.seed = DeriveSeed(ctx.config.base_seed, "klr-vision", 0);
+  s.features = TactileFeatureMap(TactileFeatureSet::kPadSummary, ctx.assets.tactile_layout(),
+                                 ctx.config.adaption.contact_threshold, names);
   return s;
 }
 
@@ -243,6 +293,66 @@ nlohmann::json HeldOutEvaluation(const PipelineContext& ctx, const Experience& e
   return report;
 }
 
+// The vision classifier (docs/vision.md): each candidate of VisionCandidates trained on the
+// objects not held out and scored on the held-out ones' touching samples; the lowest log loss
+// wins (with one class among them, the one with every shape feature). Returns the chosen
+// candidate's context names; fills report["vision"].
+std::vector<std::string> VisionEvaluation(const PipelineContext& ctx, const Experience& e,
+                                          nlohmann::json& report) {
+  const int reading_dim = ctx.assets.tactile_layout().feature_dim();
+  const std::set<std::string> held = ctx.HeldOutObjects();
+  std::vector<StabilitySample> train, test;
+  std::vector<bool> test_touching;
+  for (std::size_t i = 0; i < e.vision_samples.size(); ++i) {
+    if (held.count(e.vision_samples[i].group)) {
+      test.push_back(e.vision_samples[i]);
+      test_touching.push_back(e.vision_touching[i]);
+    } else {
+      train.push_back(e.vision_samples[i]);
+    }
+  }
+  nlohmann::json& vision = report["vision"];
+  vision["train_samples"] = train.size();
+  vision["test_samples"] = test.size();
+  std::vector<std::string> chosen = VisionCandidates().back().second;
+  vision["chosen"] = VisionCandidates().back().first;
+  vision["criterion"] = "default (no held-out samples of both classes)";
+  if (train.empty() || test.empty()) return chosen;
+  double best_loss = std::numeric_limits<double>::infinity();
+  for (const auto& [name, names] : VisionCandidates()) {
+    const PrototypeStabilityModel model = PrototypeStabilityModel::Train(
+        KeepContext(train, reading_dim, names), VisionSettings(ctx, names));
+    const std::vector<StabilitySample> held_out = KeepContext(test, reading_dim, names);
+    std::vector<double> p, pt;
+    std::vector<bool> y, yt;
+    for (std::size_t i = 0; i < held_out.size(); ++i) {
+      p.push_back(model.ForPrototype(held_out[i].prototype_id).ProbabilityStable(held_out[i].x));
+      y.push_back(held_out[i].stable);
+      if (!test_touching[i]) continue;
+      pt.push_back(p.back());
+      yt.push_back(y.back());
+    }
+    nlohmann::json& c = vision["candidates"][name];
+    c["context"] = names;
+    c["all"] = stats::Summarize(p, y);
+    c["touching"] = stats::Summarize(pt, yt);
+    const long stable = std::count(yt.begin(), yt.end(), true);
+    if (stable == 0 || stable == static_cast<long>(yt.size())) continue;
+    const double loss = stats::LogLoss(pt, yt);
+    std::fprintf(stderr, "grasp: vision candidate %s: held-out touching AUC %.3f, log loss %.3f\n",
+                 name.c_str(), stats::RocAuc(pt, yt).value_or(NAN), loss);
+    vision["criterion"] = "held-out log loss of the touching samples";
+    if (loss < best_loss) {
+      best_loss = loss;
+      chosen = names;
+      vision["chosen"] = name;
+    }
+  }
+  std::fprintf(stderr, "grasp: vision classifier inputs: %s\n",
+               vision["chosen"].get<std::string>().c_str());
+  return chosen;
+}
+
 }  // namespace
 
 std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
@@ -259,14 +369,17 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const auto predictor_path = ctx.out_dir / "predictor.json";
   const auto naive_path = ctx.out_dir / "naive_predictor.json";
   const auto residual_path = ctx.out_dir / "residual_predictor.json";
+  const auto vision_path = ctx.out_dir / "vision_stability_model.json";
   MethodModels models;
   models.dictionary = dictionary;
   if (std::filesystem::exists(stability_path) && std::filesystem::exists(predictor_path) &&
-      std::filesystem::exists(naive_path) && std::filesystem::exists(residual_path)) {
+      std::filesystem::exists(naive_path) && std::filesystem::exists(residual_path) &&
+      std::filesystem::exists(vision_path)) {
     models.stability = PrototypeStabilityModel::Load(stability_path);
     models.predictor = TactilePredictor::Load(predictor_path);
     models.residual = ResidualPredictor::Load(residual_path);
     models.naive = NaivePredictor::Load(naive_path);
+    models.vision = PrototypeStabilityModel::Load(vision_path);
     return models;
   }
   const auto lines = ExperienceStage(ctx, dictionary, false);
@@ -285,13 +398,24 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   models.predictor = TactilePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   models.residual = ResidualPredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
   models.naive = NaivePredictor::Train(layout, e.transitions, PredictorSettingsOf(ctx));
+  if (e.vision_samples.empty()) {
+    throw InputError(
+        "the experience lines carry no shape context (written before the vision method, or no "
+        "support plane was ever seen): delete " +
+        (ctx.out_dir / "experience.jsonl").string() + " and its log to collect them again");
+  }
+  const std::vector<std::string> context = VisionEvaluation(ctx, e, report);
+  models.vision = PrototypeStabilityModel::Train(
+      KeepContext(e.vision_samples, layout.feature_dim(), context), VisionSettings(ctx, context));
   report["final_samples"] = e.samples.size();
+  report["final_vision_samples"] = e.vision_samples.size();
   report["final_transitions"] = e.transitions.size();
   WriteFileAtomically(ctx.out_dir / "training_report.json", report.dump(2) + "\n");
   models.stability->Save(stability_path);
   models.predictor->Save(predictor_path);
   models.residual->Save(residual_path);
   models.naive->Save(naive_path);
+  models.vision->Save(vision_path);
   return models;
 }
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "grasp/planner/grasp_type.h"
@@ -30,10 +31,12 @@ struct ExperiencePlanRecord {
   double wrist_travel_m = 0.0;               ///< how far the wrist may follow the fingertips [m]
 };
 
-/// A reading and the lift label of the grasp that gave it.
+/// A reading and the lift label of the grasp that gave it, with the grasp's shape context from
+/// the single view (grasp/perception/object_shape.h; absent when no support plane was seen).
 struct LabelledReading {
   TactileReading x;
   sim::GraspStatus label = sim::GraspStatus::kSimFault;
+  std::optional<Eigen::VectorXd> context;  ///< ShapeContext::Features at the believed hand pose
 };
 
 /// One experience line. Header status "ok", or "no_grasp_planned" (then only plan_status is set).

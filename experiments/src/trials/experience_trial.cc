@@ -15,7 +15,8 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
   record.header = MakeLineHeader(key, seed);
   sim::GraspScene first(setup.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
-  const GraspPlan plan = planner.PlanInScene(ObserveScene(setup, first), plan_rng);
+  const PerceivedScene view = ObserveScene(setup, first);
+  const GraspPlan plan = planner.PlanInScene(view, plan_rng);
   record.plan_status = PlanStatusRecord::Of(plan);
   if (plan.status != GraspPlanStatus::kOk) {
     record.header.status = "no_grasp_planned";
@@ -28,7 +29,15 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
 
   const sim::GraspAttempt initial =
       first.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
-  record.initial = LabelledReading{initial.reading, LiftIfHeld(first, initial.closing)};
+  // The shape context of each grasp, at the reading (before the lift moves the hand).
+  const ShapeContext context = ViewShapeContext(setup, view);
+  const bool has_context = context.shape().valid;
+  const auto context_of = [&](const sim::GraspAttempt& attempt) -> std::optional<Eigen::VectorXd> {
+    if (!has_context) return std::nullopt;
+    return GraspContext(context, X_WH, initial.X_WH_commanded, attempt);
+  };
+  const std::optional<Eigen::VectorXd> context0 = context_of(initial);
+  record.initial = LabelledReading{initial.reading, LiftIfHeld(first, initial.closing), context0};
   record.closed0 = initial.closing.touching();
 
   // From the identical state: the same grasp, then one random corrective action.
@@ -40,7 +49,8 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
   if (!again.closing.touching()) return record;
   const sim::GraspAttempt moved = second.ExecuteAction(setup.actions[a].p_H);
   record.action = setup.actions[a].name;
-  record.after = LabelledReading{moved.reading, LiftIfHeld(second, moved.closing)};
+  const std::optional<Eigen::VectorXd> context1 = context_of(moved);
+  record.after = LabelledReading{moved.reading, LiftIfHeld(second, moved.closing), context1};
   return record;
 }
 

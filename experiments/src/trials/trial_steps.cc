@@ -10,6 +10,25 @@ PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene) {
   return PerceiveScene(image, setup.perception, rng);
 }
 
+ShapeContext ViewShapeContext(const TrialSetup& setup, const PerceivedScene& view) {
+  if (!view.table) return {};
+  return ShapeContext(EstimateObjectShape(view.objects_W, *view.table, setup.perception.voxel_m));
+}
+
+Eigen::Isometry3d BelievedHandPose(const Eigen::Isometry3d& X_WH_planned,
+                                   const Eigen::Isometry3d& X_WH_commanded,
+                                   const Eigen::Isometry3d& X_WH_measured) {
+  return X_WH_planned * X_WH_commanded.inverse() * X_WH_measured;
+}
+
+Eigen::VectorXd GraspContext(const ShapeContext& context, const Eigen::Isometry3d& X_WH_planned,
+                             const Eigen::Isometry3d& X_WH_commanded,
+                             const sim::GraspAttempt& attempt) {
+  return context.Features(
+      BelievedHandPose(X_WH_planned, X_WH_commanded, attempt.closing.X_WH_reading),
+      GraspCentre_H(attempt.reading));
+}
+
 LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed) {
   LineHeader header;
   header.key = key.key;

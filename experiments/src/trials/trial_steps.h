@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_runner.h"
+#include "grasp/perception/object_shape.h"
 #include "grasp/perception/scene_perception.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "records/stage_line.h"
@@ -20,6 +21,25 @@ namespace grasp::cli {
 /// the setup's perception settings and Rng(DeriveSeed(seed, "perception", 0)). Deterministic per
 /// seed.
 PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene);
+
+/// The view's shape context (grasp/perception/object_shape.h): the 2.5D solid of the segmented
+/// object points on the support plane, with the planner's voxel edge as its cell; not valid when
+/// no support plane was found.
+ShapeContext ViewShapeContext(const TrialSetup& setup, const PerceivedScene& view);
+
+/// Where the robot believes its hand is: where it placed it (`X_WH_planned`, the calibration
+/// error unknown to it) moved by what its own kinematics measured since (`X_WH_measured` relative
+/// to `X_WH_commanded`, the pose the placement actually commanded). Never the true pose.
+Eigen::Isometry3d BelievedHandPose(const Eigen::Isometry3d& X_WH_planned,
+                                   const Eigen::Isometry3d& X_WH_commanded,
+                                   const Eigen::Isometry3d& X_WH_measured);
+
+/// The shape context of the grasp `attempt` holds, at its reading: ShapeContext::Features at the
+/// believed hand pose (the placement planned at `X_WH_planned` and commanded at
+/// `X_WH_commanded`) and the reading's grasp centre.
+Eigen::VectorXd GraspContext(const ShapeContext& context, const Eigen::Isometry3d& X_WH_planned,
+                             const Eigen::Isometry3d& X_WH_commanded,
+                             const sim::GraspAttempt& attempt);
 
 /// The header of every stage's line (records/stage_line.h) of `key`, status "ok".
 LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);

@@ -53,7 +53,7 @@ ExperienceRecord ExperienceLine(const std::string& object, int index, const std:
   const sim::GraspStatus label = label0 == "stable"    ? sim::GraspStatus::kStable
                                  : label0 == "dropped" ? sim::GraspStatus::kDropped
                                                        : sim::GraspStatus::kSimFault;
-  r.initial = LabelledReading{SmallReading(), label};
+  r.initial = LabelledReading{SmallReading(), label, std::nullopt};
   r.closed0 = true;
   return r;
 }

@@ -78,7 +78,7 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
   reading.pads = {Eigen::MatrixXd::Constant(2, 2, 0.25)};
   reading.X_HP = {Eigen::Isometry3d::Identity()};
   reading.proprioception = Eigen::VectorXd::Constant(1, 0.5);
-  planned.initial = LabelledReading{reading, sim::GraspStatus::kStable};
+  planned.initial = LabelledReading{reading, sim::GraspStatus::kStable, std::nullopt};
   WriteCanonicalFile(dir.path() / "experience.jsonl", {{planned.header.key, planned}});
   // A snapshot sheet of trial C#001 where grasp reproduce --snapshots puts it.
   std::filesystem::create_directories(dir.path() / "snapshots" / "C_001");
