@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "grasp/common/random.h"
@@ -90,6 +91,18 @@ std::vector<Action> VisionAdapter::Candidates(const VisionGrasp& grasp) const {
 
 AdaptionResult VisionAdapter::Run(const VisionGrasp& initial,
                                   const ExecuteVisionAction& execute) const {
+  return Loop(initial, execute, nullptr);
+}
+
+AdaptionResult VisionAdapter::RunRandom(const VisionGrasp& initial,
+                                        const ExecuteVisionAction& execute,
+                                        std::uint64_t seed) const {
+  Rng random(seed);
+  return Loop(initial, execute, &random);
+}
+
+AdaptionResult VisionAdapter::Loop(const VisionGrasp& initial, const ExecuteVisionAction& execute,
+                                   Rng* random) const {
   AdaptionResult result;
   result.seed = loop_.seed;
   VisionGrasp grasp = initial;
@@ -110,10 +123,20 @@ AdaptionResult VisionAdapter::Run(const VisionGrasp& initial,
       result.stop = AdaptionStop::kIterationCap;
       break;
     }
+    const std::vector<Action> candidates = Candidates(grasp);
+    if (random != nullptr) {
+      const auto k = static_cast<int>(random->UniformInt(candidates.size()));
+      const Action& action = candidates[static_cast<std::size_t>(k)];
+      VisionGrasp next = execute(action);
+      const double p_next = Estimate(next.reading, next.X_WH);
+      result.steps.push_back({p, k, action, std::numeric_limits<double>::quiet_NaN(), p_next, {}});
+      grasp = std::move(next);
+      p = p_next;
+      continue;
+    }
     // Eq. 4 for every candidate with its exact context, eq. 5 on the best.
     Rng rng(DeriveSeed(loop_.seed, "adaption", static_cast<std::uint64_t>(n)));
     const Eigen::MatrixXd z = ReadingPrediction::StandardNormals(dim, loop_.num_samples, rng);
-    const std::vector<Action> candidates = Candidates(grasp);
     std::vector<double> scores;
     int best = -1;
     for (std::size_t k = 0; k < candidates.size(); ++k) {

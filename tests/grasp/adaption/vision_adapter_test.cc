@@ -101,6 +101,30 @@ TEST(VisionAdapter, MovesToTheCentroidWhenTheLeverArmIsLong) {
   EXPECT_NEAR(adapter.Context(world.Read(), X_WH)[0], 0.0, 1e-3);
 }
 
+TEST(VisionAdapter, TheRandomLoopChoosesAmongTheSameCandidatesWithTheSameStops) {
+  const LeverClassifier classifier;
+  const VisionAdapter adapter = Adapter(classifier);
+  BlobWorld world(0.0, 0.0, 1);
+  const auto run = [&](std::uint64_t seed) {
+    Eigen::Isometry3d X_WH = TopDown(0.06);
+    return adapter.RunRandom(
+        {world.Read(), X_WH},
+        [&](const Action& a) {
+          X_WH.translate(a.p_H);
+          return VisionGrasp{world.Read(), X_WH};
+        },
+        seed);
+  };
+  const AdaptionResult a = run(11), b = run(11);
+  ASSERT_GE(a.num_iterations(), 1);
+  ASSERT_EQ(a.num_iterations(), b.num_iterations());
+  for (int i = 0; i < a.num_iterations(); ++i) {
+    EXPECT_EQ(a.steps[i].action.name, b.steps[i].action.name);  // seeded
+    EXPECT_TRUE(std::isnan(a.steps[i].b1));
+  }
+  EXPECT_NE(a.stop, AdaptionStop::kNoImprovingAction);
+}
+
 TEST(VisionAdapter, BadSetupIsAClearError) {
   const LeverClassifier classifier;
   GRASP_EXPECT_THROW_MESSAGE(VisionAdapter(testing::PaperActions(), testing::BlobAdapterPredictor(),

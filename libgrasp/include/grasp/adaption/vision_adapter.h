@@ -19,6 +19,7 @@
 /// draws of decision n come from Rng(DeriveSeed(seed, "adaption", n)) and are shared by every
 /// action (common random numbers), as in GraspAdapter.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -30,6 +31,7 @@
 #include "grasp/adaption/action_set.h"
 #include "grasp/adaption/grasp_adapter.h"
 #include "grasp/adaption/reading_predictor.h"
+#include "grasp/common/random.h"
 #include "grasp/perception/object_shape.h"
 #include "grasp/stability/stability_estimator.h"
 
@@ -97,9 +99,17 @@ class VisionAdapter {
   /// The loop from `initial` (stop rules as GraspAdapter::Run); `execute` is called once per
   /// executed action. Steps name the executed action; predicted_p holds every candidate's score.
   AdaptionResult Run(const VisionGrasp& initial, const ExecuteVisionAction& execute) const;
+  /// The random baseline of this loop: the same stop rules 1-3 and candidates, each decision a
+  /// uniformly random candidate from Rng(seed) (never stop 4; b1 is NaN, no scores).
+  AdaptionResult RunRandom(const VisionGrasp& initial, const ExecuteVisionAction& execute,
+                           std::uint64_t seed) const;
 
  private:
   const ActionSet& actions_;
+  // The loop with eq. 5, or with random choices from `random` when it is not null.
+  AdaptionResult Loop(const VisionGrasp& initial, const ExecuteVisionAction& execute,
+                      Rng* random) const;
+
   const ReadingPredictor& predictor_;
   const ReadingPredictor& far_predictor_;
   const StabilityEstimator& classifier_;
