@@ -317,6 +317,13 @@ LiftResult GraspExecutor::LiftAndEvaluate() {
   return out;
 }
 
+SimStatus GraspExecutor::Withdraw(double open_rad) {
+  hand_.CommandPosition(open_rad);
+  const SimStatus opened = Hold(config_.preshape_time_s);
+  if (opened != SimStatus::kOk) return opened;
+  return MoveHandTo(PregraspPose(hand_.pose_target()), config_.approach_speed_m_s);
+}
+
 GraspTrialResult GraspExecutor::Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
                                     const ReadingHook& hook, double max_wrist_travel_m) {
   GraspTrialResult trial;

@@ -148,6 +148,7 @@ struct GraspScene::Impl {
   Rng camera_rng;
   internal::SceneMeshes meshes;
   std::uint64_t num_placements = 0;  // index k of the calibration stream
+  std::uint64_t num_retracts = 0;    // index r of the camera stream
   std::uint64_t num_readings = 0;    // index k of the tactile stream
   bool grasped = false;              // a Grasp() has placed the hand
   double preshape_rad = 0.0;         // actuator preshape of the last Grasp()
@@ -205,6 +206,19 @@ GraspAttempt GraspScene::ExecuteAction(const Eigen::Vector3d& p_H) {
                         ? TactileReading::Zero(s.assets.tactile_layout())
                         : Read();
   return attempt;
+}
+
+SimStatus GraspScene::Retract() {
+  Impl& s = *impl_;
+  if (!s.grasped) throw std::invalid_argument("GraspScene::Retract: no grasp to retract from");
+  const double open_rad = s.assets.hand.actuator.open_position_rad;
+  SimStatus status = s.executor->Withdraw(open_rad);
+  // As for the approach, the move through free space to the park pose is not simulated.
+  s.BuildHand(ParkPose(), open_rad);
+  s.grasped = false;
+  if (status == SimStatus::kOk) status = SettleObject(s.world, s.object, s.assets.placement);
+  s.camera_rng = Rng(DeriveSeed(seed_, "camera", ++s.num_retracts));
+  return status;
 }
 
 LiftResult GraspScene::Lift() {

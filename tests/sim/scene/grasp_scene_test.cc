@@ -1,7 +1,9 @@
 #include "grasp_sim/scene/grasp_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -190,6 +192,80 @@ TEST(GraspScene, ActionBeforeGraspIsRejected) {
   // A reading of the parked hand touches nothing.
   const TactileReading r = scene.Read();
   EXPECT_EQ(r.PadSum(0) + r.PadSum(1), 0.0);
+}
+
+// The assets with a noise-free depth camera: two views of the same scene are then equal.
+const SceneAssets& NoiselessAssets() {
+  static const SceneAssets assets = [] {
+    SceneAssets a = Assets();
+    a.camera.depth.noise.enabled = false;
+    return a;
+  }();
+  return assets;
+}
+
+// The largest difference between two depth images of the same size [m] (a pixel measured in one,
+// 0 in the other, is an infinite difference).
+double MaxDepthDifferenceM(const DepthImage& a, const DepthImage& b) {
+  EXPECT_EQ(a.depth_m.rows(), b.depth_m.rows());
+  EXPECT_EQ(a.depth_m.cols(), b.depth_m.cols());
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < a.depth_m.size(); ++i) {
+    const double da = a.depth_m.data()[i], db = b.depth_m.data()[i];
+    const bool valid_a = da > 0.0, valid_b = db > 0.0;
+    if (valid_a != valid_b) return std::numeric_limits<double>::infinity();
+    if (valid_a) worst = std::max(worst, std::abs(da - db));
+  }
+  return worst;
+}
+
+TEST(GraspScene, RetractParksTheHandAndTheViewShowsTheObjectAlone) {
+  // A grasp 15 cm beside the box closes on air: the box does not move. After the retract the
+  // view is the view of a scene that was never grasped in (noise-free camera), so no pixel of
+  // the hand, nor of anything it did, is in it.
+  GraspScene grasped(NoiselessAssets(), Box(), 5), untouched(NoiselessAssets(), Box(), 5);
+  Eigen::Isometry3d X_WH = TopDownGraspPose(Box(), grasped.X_WO_true(), Assets().hand);
+  X_WH.translation().x() += 0.15;
+  ASSERT_EQ(grasped.Grasp(X_WH, kBoxOpeningM).closing.status, ClosingStatus::kNoContact);
+  ASSERT_EQ(grasped.Retract(), SimStatus::kOk);
+  // Parked as at construction: 1.2 m above the table, out of both cameras' views.
+  EXPECT_GT(grasped.X_WH().translation().z(), 1.0);
+  // Settling again moves a box at rest by less than Bullet's contact jitter.
+  constexpr double kRestJitterM = 1e-4;
+  EXPECT_LT((grasped.X_WO_true().translation() - untouched.X_WO_true().translation()).norm(),
+            kRestJitterM);
+  EXPECT_LT(MaxDepthDifferenceM(grasped.Observe(), untouched.Observe()), kRestJitterM);
+  // The hand is gone: nothing to lift or move until the next grasp.
+  EXPECT_THROW(grasped.Lift(), std::invalid_argument);
+  EXPECT_THROW(grasped.ExecuteAction(Eigen::Vector3d(0, 0.008, 0)), std::invalid_argument);
+  EXPECT_THROW((void)grasped.Retract(), std::invalid_argument);
+}
+
+TEST(GraspScene, AGraspAfterRetractDrawsANewCalibrationErrorAndHolds) {
+  GraspScene scene(Assets(), Box(), 5);
+  const Eigen::Isometry3d X_WH = TopDownGraspPose(Box(), scene.X_WO_true(), Assets().hand);
+  const GraspAttempt first = scene.Grasp(X_WH, kBoxOpeningM);
+  ASSERT_EQ(first.closing.status, ClosingStatus::kTouching);
+  ASSERT_EQ(scene.Retract(), SimStatus::kOk);
+  // The box was let go and settled: it stands on the table again (see
+  // ObjectStandsOnTheTableInsideThePlacementBox for the tolerance), and the view sees it there.
+  constexpr double kRestToleranceM = 0.001;
+  EXPECT_NEAR(scene.X_WO_true().translation().z(), 0.05, kRestToleranceM);
+  const PointCloud cloud = PointCloudFromDepthImage(scene.Observe());
+  const Eigen::Isometry3d X_OW = scene.X_WO_true().inverse();
+  constexpr double kSurfaceBandM = 0.005;  // as in ObserveSeesTheObjectAndTheTable
+  int on_object = 0;
+  for (const Eigen::Vector3d& p_W : cloud.points_W) {
+    const Eigen::Vector3d p_O = X_OW * p_W;
+    on_object += (p_O.cwiseAbs() - Eigen::Vector3d(0.025, 0.025, 0.05)).maxCoeff() < kSurfaceBandM;
+  }
+  EXPECT_GT(on_object, 1000);
+  // The same planned pose again: a new placement of the hand, a new draw of its error.
+  const GraspAttempt second = scene.Grasp(X_WH, kBoxOpeningM);
+  EXPECT_FALSE(second.X_WH_commanded.matrix() == first.X_WH_commanded.matrix());
+  ASSERT_EQ(second.closing.status, ClosingStatus::kTouching);
+  EXPECT_TRUE(DistalPadsInContact(second.reading, 0.01));
+  EXPECT_EQ(ToString(scene.Lift().status), "stable");
 }
 
 TEST(GraspScene, YcbObjectsStandUprightAndACrackerBoxIsGraspedOnBothPads) {

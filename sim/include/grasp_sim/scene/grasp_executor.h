@@ -160,6 +160,10 @@ class GraspExecutor {
   ClosingResult Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
   /// Lift, hold, shake and decide, from the reading point of the last Grasp()/Adapt().
   LiftResult LiftAndEvaluate();
+  /// Lets go of the grasp: opens to `open_rad` (holding preshape_time_s), then backs the hand off
+  /// along -z_H by pregrasp_distance_m at the approach speed, the way it came in. Returns the
+  /// first fault or kOk.
+  SimStatus Withdraw(double open_rad);
   /// Grasp(), then, if it touches the object, the hook and LiftAndEvaluate(): one whole trial.
   GraspTrialResult Run(const Eigen::Isometry3d& X_WH_grasp, double preshape_rad,
                        const ReadingHook& hook = {}, double max_wrist_travel_m = 0.0);

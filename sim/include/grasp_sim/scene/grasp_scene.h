@@ -11,9 +11,13 @@
 /// readings, and so that two GraspScenes built with the same seed and driven by the same calls
 /// are bit-identical. This is how a trial branches (with / without corrections): replay.
 ///   placement   Rng(DeriveSeed(seed, "placement", 0))
-///   camera      Rng(DeriveSeed(seed, "camera", 0))
+///   camera      Rng(DeriveSeed(seed, "camera", r))        views after the r-th Retract() (r = 0:
+///                                                         before any), one stream per period
 ///   calibration Rng(DeriveSeed(seed, "calibration", k))   k-th hand placement
 ///   tactile     Rng(DeriveSeed(seed, "tactile", k))       k-th reading
+/// So a scene that replays a grasp and then retracts sees a view with noise of its own whether
+/// or not it observed before, and its next grasp draws a new calibration error, as a real arm
+/// placed again would.
 
 #include <cstdint>
 #include <filesystem>
@@ -73,6 +77,15 @@ class GraspScene {
 
   /// Lift 15 cm, hold, shake, decide (from the current reading point).
   LiftResult Lift();
+
+  /// Gives up the current grasp: opens the hand fully, withdraws it along -z_H by the
+  /// pre-grasp distance (GraspExecutor::Withdraw), parks it out of view, open, as at
+  /// construction, and lets the object settle (SettleObject) where the grasp left it. Observe()
+  /// then sees the object at rest and no hand, from the next camera stream; the next Grasp()
+  /// places the hand anew (its own calibration draw). Returns the first fault, else kOk; after
+  /// a fault the scene must not be used but to be destroyed.
+  /// Throws std::invalid_argument when called before Grasp() or twice without one between.
+  [[nodiscard]] SimStatus Retract();
 
   /// A fresh tactile + proprioceptive reading of the current state (next tactile stream).
   TactileReading Read();
