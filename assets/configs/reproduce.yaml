@@ -5,7 +5,16 @@ base_seed: 2016            # every trial's seed is DeriveSeed(base_seed, stage:o
 
 test:
   seeds: 5                 # paired trials per test object (42 x 5 = 210); the paper ran 1
-  baselines: true          # also run the random-action, naive-predictor and oracle baselines
+  methods: [random, naive, oracle, replan, paper+replan]
+                           # the method rows beside the paper's ("with", which always runs), each
+                           # from the identical state after the initial grasp (docs/experiment.md,
+                           # "Method rows"): random = the paper's loop choosing a random action;
+                           # naive = eq. 5 with the naive predictor; oracle = every action tried
+                           # physically; replan = re-plan when no pad is in contact (retract, new
+                           # view, new plan, new grasp); paper+replan = the paper's loop, and the
+                           # re-plan when it stops on lost contact
+  replan_attempts: 2       # re-plans per re-planning row and trial, at most (each draws a new
+                           # calibration error of the hand, as a real arm placed again would)
   ceiling_depth: 2         # the action set's ceiling: on every trial whose branch without
                            # corrections fails, every sequence of 1 to this many actions is tried
                            # physically from the identical state (4 + 16 tries at 2; 0: none)
@@ -71,7 +80,7 @@ sweep:                     # grasp sweep (docs/experiment.md, "Sweep"): the test
 quick:                     # a small but real run (tests, CI): fewer objects and seeds
   test:
     seeds: 1
-    baselines: false
+    methods: [replan, paper+replan]  # cheap: they act only on grasps with no pad in contact
     ceiling_depth: 1
   training:
     ycb_objects: 8

@@ -7,7 +7,7 @@ objects: the test objects' touching initial grasps beside the held-out training 
     make_report.py --summary summary.json --out-dir report/ [--run-dir DIR]
     make_report.py --sweep sweep.json --out-dir report/
 
-It reads the summary alone (`grasp reproduce`'s or `grasp summarize`'s, schema "grasp-summary/2",
+It reads the summary alone (`grasp reproduce`'s or `grasp summarize`'s, schema "grasp-summary/3",
 docs/batch.md): its trials table lists every trial and the snapshot sheet each one has
 (`grasp reproduce --snapshots`), as a path relative to the run folder (DIR, default the summary's
 folder); the sheets are linked from the table and shown. Needs python3 and matplotlib (Debian: python3-matplotlib).
@@ -29,7 +29,7 @@ import sys
 
 import sweep_page
 
-SCHEMA = "grasp-summary/2"
+SCHEMA = "grasp-summary/3"
 
 # The paper's numbers (Hyttinen, Kragic, Detry: Table 1 and section IV).
 PAPER = {
@@ -58,7 +58,7 @@ def load_summary(path):
     summary = read_json(path)
     if not isinstance(summary, dict) or summary.get("schema") != SCHEMA:
         raise InputError(f"{path}: field 'schema' must be \"{SCHEMA}\"")
-    for field in ("table1", "mcnemar", "adaption", "calibration", "baselines", "trials",
+    for field in ("table1", "mcnemar", "adaption", "calibration", "baselines", "methods", "trials",
                   "decomposition"):
         if field not in summary:
             raise InputError(f"{path}: missing field '{field}'")
@@ -388,6 +388,47 @@ def baselines_html(summary):
 CLASSES = ("box", "cylinder", "sphere_fruit", "flat_tool", "open_container", "unknown")
 
 
+def p_text(row, test):
+    m = row.get(test)
+    return "&ndash;" if m is None else f"{m['p_value']:.3g}"
+
+
+def methods_cell(cell):
+    """stable/n (rate) of a method row in one class or in total, with both McNemar p-values."""
+    if not cell or not cell.get("n"):
+        return "<td>&ndash;</td>"
+    return (f"<td>{cell['stable']}/{cell['n']} ({pct(cell['rate'])})<br><small>p {p_text(cell, 'mcnemar_vs_without')}"
+            f" / {p_text(cell, 'mcnemar_vs_random')}</small></td>")
+
+
+def methods_html(summary):
+    """The methods x classes table: every method row alike, with the exact McNemar p against
+    "without" and against the random row (when it ran) in each cell."""
+    methods = summary["methods"]
+    per_class = summary.get("per_class") or {}
+    classes = [c for c in CLASSES if c in per_class]
+    order = summary["decomposition"].get("rows") or sorted(methods)
+    head = ("<tr><th>row</th>" + "".join(f"<th>{html.escape(c)}</th>" for c in classes)
+            + "<th>total</th></tr>")
+    without = ("<tr><td>no corrections</td>"
+               + "".join(f"<td>{per_class[c]['stable_without']}/{per_class[c]['n']}</td>"
+                         for c in classes)
+               + f"<td>{summary['table1']['without']['total']['stable']}/"
+                 f"{summary['table1']['without']['total']['n']}</td></tr>")
+    body = []
+    for name in [r for r in order if r in methods]:
+        row = methods[name]
+        cells = "".join(methods_cell(row["per_class"].get(c)) for c in classes)
+        total = dict(row["total"], mcnemar_vs_without=row["mcnemar_vs_without"],
+                     mcnemar_vs_random=row.get("mcnemar_vs_random"))
+        body.append(f"<tr><td>{html.escape(row_label(name))} <small>({html.escape(name)})</small>"
+                    f"</td>{cells}{methods_cell(total)}</tr>")
+    return ("<p>Every method row from the identical state after the initial grasp, lifted and "
+            "judged alike (docs/experiment.md, \"Method rows\"). Each cell: stable/n, then the "
+            "exact McNemar p against no corrections / against the random row (&ndash; where "
+            "there is none).</p><table>" + head + without + "".join(body) + "</table>")
+
+
 def count_rate(stable, n):
     return "&ndash;" if not n else f"{stable} ({pct(stable / n)})"
 
@@ -464,7 +505,20 @@ def per_object_html(summary):
             "<th>stable with corrections</th></tr>" + "".join(rows) + "</table>")
 
 
-ROWS = (("with", "method"), ("random", "random action"), ("naive", "naive predictor"))
+# What each method row is called in the report (records/method_row.h); a row without a label here
+# is shown by its name.
+ROW_LABELS = {"with": "method", "random": "random action", "naive": "naive predictor",
+              "oracle": "oracle", "replan": "re-plan on lost contact",
+              "paper+replan": "method + re-plan"}
+
+
+def row_label(name):
+    return ROW_LABELS.get(name, name)
+
+
+def decomposition_rows(decomposition):
+    """The method rows of the decomposition, "with" first (the summary's order)."""
+    return decomposition.get("rows") or ["with"]
 # The failure categories in the anatomy rule's order (grasp_sim/scene/failure_anatomy.h).
 CATEGORIES = ("missed", "touched_without_pad", "pushed_away", "turned_out", "slid_out",
               "dropped_in_shake", "no_grasp_planned")
@@ -479,9 +533,13 @@ def count_or_dash(value):
     return "&ndash;" if value is None else str(value)
 
 
-def per_row(counts):
-    """'with / random / naive' of a per-row count object (a dash for a row that did not run)."""
-    return " / ".join(count_or_dash(counts.get(row)) for row, _ in ROWS)
+def per_row(counts, rows):
+    """The counts of `rows` joined by ' / ' (a dash for a row that did not run)."""
+    return " / ".join(count_or_dash(counts.get(row)) for row in rows)
+
+
+def rows_head(rows):
+    return " / ".join(html.escape(row_label(row)) for row in rows)
 
 
 def depths(decomposition):
@@ -523,32 +581,36 @@ def decomposition_chain_html(decomposition):
                      "the ceiling: every sequence tried physically from the identical state"))
     if not rescuable:
         rows.append(("rescuable by the action set", "&ndash;", "no ceiling in these trials"))
-    for row, label in ROWS:
+    method_rows = decomposition_rows(decomposition)
+    for row in method_rows:
         rescued = total["rescued"].get(row)
         if rescued is None:
             continue
-        rows.append((f"rescued by the {label}", of(rescued, failures), ""))
-    for row, label in ROWS:
+        rows.append((f"rescued by the {row_label(row)}", of(rescued, failures), ""))
+    for row in method_rows:
         broken = total["broken"].get(row)
         if broken is None:
             continue
-        rows.append((f"stable grasps the {label} broke", of(broken, total["without_stable"]), ""))
+        rows.append((f"stable grasps the {row_label(row)} broke",
+                     of(broken, total["without_stable"]), ""))
     body = "".join(f"<tr><td>{name}</td><td>{value}</td><td>{html.escape(note)}</td></tr>"
                    for name, value, note in rows)
     rates = total["rates"]
     rate_rows = []
-    for row, label in (("without", "no corrections"),) + ROWS + (("ceiling", "action-set ceiling"),):
+    labelled = ([("without", "no corrections")] + [(r, row_label(r)) for r in method_rows]
+                + [("ceiling", "action-set ceiling")])
+    for row, label in labelled:
         rate = rates.get(row)
         if rate is None:
             continue
-        rate_rows.append(f"<tr><td>{label}</td>{cell_counts(rate)}</tr>")
+        rate_rows.append(f"<tr><td>{html.escape(label)}</td>{cell_counts(rate)}</tr>")
     missing = []
-    for row, label in ROWS[1:]:
+    for row in method_rows[1:]:
         m = (total.get("missing") or {}).get(row)
         if m and m["without_stable"] + m["failures"]:
-            missing.append(f"{label}: {m['without_stable'] + m['failures']}")
-    note = (f"<p>Trials a baseline has no outcome for (adapted without baselines, or a baseline "
-            f"simulation fault) are left out of its row: {', '.join(missing)}.</p>" if missing else "")
+            missing.append(f"{html.escape(row_label(row))}: {m['without_stable'] + m['failures']}")
+    note = (f"<p>Trials a method row has no outcome for (lines without the row, or a simulation "
+            f"fault in the row) are left out of it: {', '.join(missing)}.</p>" if missing else "")
     return ("<table><tr><th>step</th><th>count</th><th></th></tr>" + body + "</table>"
             "<p>What each row ends with: stable without corrections, less the stable grasps it "
             "broke, plus the failures it rescued.</p>"
@@ -564,30 +626,33 @@ def lever_arm_text(lever):
 
 def decomposition_categories_html(decomposition):
     total = decomposition["total"]
+    method_rows = decomposition_rows(decomposition)
     rows = []
     for name in category_names(total):
         c = total["by_category"][name]
         rows.append(f"<tr><td>{html.escape(name)}</td><td>{c['failures']}</td><td>{c['flagged']}</td>"
-                    f"{rescuable_cells(c, decomposition)}<td>{per_row(c['rescued'])}</td>"
+                    f"{rescuable_cells(c, decomposition)}<td>{per_row(c['rescued'], method_rows)}</td>"
                     f"<td>{lever_arm_text(c.get('lever_arm_m'))}</td></tr>")
     return ("<table><tr><th>failure category</th><th>failures</th><th>flagged</th>"
             + rescuable_heads(decomposition) +
-            "<th>rescued: method / random / naive</th>"
+            f"<th>rescued: {rows_head(method_rows)}</th>"
             "<th>|lever arm|: median / max [mm]</th></tr>" + "".join(rows) + "</table>")
 
 
 def decomposition_classes_html(decomposition):
     per_class = decomposition["per_class"]
+    method_rows = decomposition_rows(decomposition)
     rows = []
     for name, block in [(c, per_class[c]) for c in CLASSES if c in per_class] + [
             ("<b>total</b>", decomposition["total"])]:
         label = name if name.startswith("<b>") else html.escape(name)
         rows.append(f"<tr><td>{label}</td><td>{block['trials']}</td><td>{block['failures']}</td>"
                     f"<td>{block['flagged']}</td>{rescuable_cells(block, decomposition)}"
-                    f"<td>{per_row(block['rescued'])}</td><td>{per_row(block['broken'])}</td></tr>")
+                    f"<td>{per_row(block['rescued'], method_rows)}</td>"
+                    f"<td>{per_row(block['broken'], method_rows)}</td></tr>")
     return ("<table><tr><th>class</th><th>trials</th><th>failures without</th><th>flagged</th>"
             + rescuable_heads(decomposition) +
-            "<th>rescued: method / random / naive</th><th>broken: method / random / naive</th></tr>"
+            f"<th>rescued: {rows_head(method_rows)}</th><th>broken: {rows_head(method_rows)}</th></tr>"
             + "".join(rows) + "</table>")
 
 
@@ -674,6 +739,8 @@ two-sided; a grasp is predicted stable when p &gt; {summary['predicted_stable_th
 {calibration_html(summary)}
 <h2>Calibration on novel objects</h2>
 {novel_calibration_html(summary)}
+<h2>Method rows per object class</h2>
+{methods_html(summary)}
 <h2>Baselines (same paired design)</h2>
 {baselines_html(summary)}
 <h2>Why corrections help or not</h2>

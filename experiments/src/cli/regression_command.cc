@@ -1,5 +1,6 @@
 // `grasp check-regression`: compares a run's summary with a committed baseline and fails when a
-// rate drops below what the baseline's binomial confidence interval allows (docs/regression.md).
+// rate drops below what the baseline's binomial confidence interval allows (docs/regression.md):
+// the fixed metrics and the success of every method row the baseline has.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -45,6 +46,33 @@ const std::vector<Metric>& Metrics() {
 
 using nlohmann::json;
 
+// The method rows a summary (or baseline) has beside the paper's: the keys of its "methods"
+// block but "with", whose rate the fixed metrics guard (table1.with).
+std::vector<std::string> MethodRowsIn(const json& j, const std::string& source) {
+  std::vector<std::string> rows;
+  if (!j.is_object() || !j.contains("methods")) return rows;
+  const json& methods = j.at("methods");
+  if (!methods.is_object()) {
+    throw InputError(source + ": /methods: must be an object of method rows, got " +
+                     methods.dump().substr(0, 80));
+  }
+  for (const auto& [name, row] : methods.items()) {
+    if (name != "with") rows.push_back(name);
+  }
+  return rows;
+}
+
+// The fixed metrics, then the success of every method row of `rows`.
+std::vector<Metric> MetricsWith(const std::vector<std::string>& rows) {
+  using P = nlohmann::json::json_pointer;
+  std::vector<Metric> metrics = Metrics();
+  for (const std::string& row : rows) {
+    const P total = P("/methods") / row / "total";
+    metrics.push_back({"success of row " + row, total / "stable", total / "n"});
+  }
+  return metrics;
+}
+
 // The value at `pointer`, or null when the path is absent (or runs through a non-container).
 json At(const json& j, const json::json_pointer& pointer) {
   try {
@@ -86,15 +114,18 @@ Counts CountsOf(const json& j, const Metric& m, const std::string& source) {
 
 int Check(const json& now, const std::string& now_source, const json& base,
           const std::string& base_source, double confidence) {
+  // Every row the baseline has is guarded; a row the run lacks counts 0 of 0 (a regression).
+  const std::vector<Metric> metrics = MetricsWith(MethodRowsIn(base, base_source));
+  (void)MethodRowsIn(now, now_source);  // validates the run's block too
   // Every count is read (and so validated) before the table starts.
   std::vector<std::pair<Counts, Counts>> counts;
-  for (const Metric& m : Metrics()) {
+  for (const Metric& m : metrics) {
     counts.emplace_back(CountsOf(base, m, base_source), CountsOf(now, m, now_source));
   }
   std::printf("%-38s %16s %16s %16s  %s\n", "metric", "baseline", "now", "allowed >=", "");
   int failures = 0;
-  for (std::size_t i = 0; i < Metrics().size(); ++i) {
-    const Metric& m = Metrics()[i];
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    const Metric& m = metrics[i];
     const auto [kb, nb] = counts[i].first;
     const auto [kn, nn] = counts[i].second;
     if (nb == 0) {
@@ -143,7 +174,7 @@ void RegisterRegressionCommand(CLI::App& app) {
     const json now = ReadJsonFile(o->summary);
     if (o->update) {
       json base;
-      for (const Metric& m : Metrics()) {
+      for (const Metric& m : MetricsWith(MethodRowsIn(now, o->summary))) {
         const Counts c = CountsOf(now, m, o->summary);
         base[m.successes] = c.successes;
         base[m.trials] = c.trials;

@@ -1,6 +1,7 @@
 // `grasp summarize`: the summary JSON (docs/batch.md) of the run folder that holds a trials JSONL
 // file (summary/build_summary.h: the same bytes `grasp reproduce` writes), the per-class table, the
-// calibration line and the decomposition of the effect (summary/decomposition.h).
+// methods x classes table, the calibration line and the decomposition of the effect
+// (summary/decomposition.h).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,9 +24,9 @@ void RegisterSummarizeCommand(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("summarize",
                          "Compute the summary JSON (Table 1, McNemar, Figs. 4-6 data, calibration, "
-                         "baselines, per object and per class, the effect decomposed) from a "
-                         "trials JSONL file; prints the per-class table, the calibration line "
-                         "and the decomposition");
+                         "the method rows, per object and per class, the effect decomposed) from "
+                         "a trials JSONL file; prints the per-class table, the methods x classes "
+                         "table, the calibration line and the decomposition");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto confidence = std::make_shared<double>(0.95);
@@ -51,6 +52,7 @@ void RegisterSummarizeCommand(CLI::App& app) {
         BuildSummary(std::filesystem::path(*input).parent_path(), options);
     WriteFileAtomically(*output, summary.dump(2) + "\n");
     std::cout << FormatClassTable(summary);
+    std::cout << FormatMethodsTable(summary);
     std::cout << FormatCalibrationLine(summary);
     std::cout << FormatDecomposition(summary);
     std::cerr << "grasp summarize: " << summary["num_counted"] << " counted trials ("

@@ -136,7 +136,8 @@ TrialSetup PipelineContext::trial_setup_on(const sim::SceneAssets& scene_assets)
 
 PairedTrialSettings PipelineContext::paired_trial_settings() const {
   return {.adaption = config.adaption,
-          .baselines = config.baselines,
+          .methods = config.methods,
+          .replan_attempts = config.replan_attempts,
           .ceiling_depth = config.ceiling_depth};
 }
 

@@ -60,7 +60,8 @@ struct PipelineContext {
   TrialSetup trial_setup() const { return trial_setup_on(assets); }
   /// trial_setup() with other scene assets (a sweep level's), which must outlive the setup.
   TrialSetup trial_setup_on(const sim::SceneAssets& scene_assets) const;
-  /// The test stage's settings of a paired trial (config adaption, test.baselines).
+  /// The test stage's settings of a paired trial (config adaption, test.methods,
+  /// test.replan_attempts, test.ceiling_depth).
   PairedTrialSettings paired_trial_settings() const;
   /// Every holdout_every-th training object in sorted order: neither the prototypes nor the
   /// held-out evaluation's classifiers learn from them, so their planned grasps (experience) and

@@ -84,13 +84,34 @@ void ApplySweep(YamlMap& sweep, SweepConfig& c) {
   sweep.RejectUnknownKeys();
 }
 
+// test.methods: a list of row names.
+std::vector<std::string> MethodNames(YamlMap& test) {
+  const YAML::Node list = test.Node("methods");
+  if (!list.IsSequence()) test.Fail("methods", "must be a list of method row names, e.g. [random]");
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].IsScalar()) {
+      YAML::Emitter text;
+      text << YAML::Flow << list[i];
+      test.Fail("methods", Indexed("", i) + " = " + text.c_str() + ": expected a row name");
+    }
+    names.push_back(list[i].Scalar());
+  }
+  return names;
+}
+
 // Applies one block (the top level or `quick:`) to `c`; every key is optional (the defaults are
 // ReproduceConfig's) and every unknown one an error.
 void Apply(YamlMap& m, ReproduceConfig& c) {
   m.Read("base_seed", c.base_seed);
   if (std::optional<YamlMap> test = m.OptionalMap("test")) {
     test->Read("seeds", c.test_seeds);
-    test->Read("baselines", c.baselines);
+    if (test->Has("methods")) {
+      const std::vector<std::string> names = MethodNames(*test);
+      c.methods =
+          MethodRowsOf(names, test->source() + ": field '" + test->FieldName("methods") + "'");
+    }
+    test->Read("replan_attempts", c.replan_attempts);
     test->Read("ceiling_depth", c.ceiling_depth);
     test->RejectUnknownKeys();
   }
@@ -173,6 +194,11 @@ void ValidateSweep(const SweepConfig& s, const std::string& where) {
 
 void Validate(const ReproduceConfig& c, const std::string& where) {
   RequireAtLeast(c.test_seeds, 1, where + ": test.seeds");
+  RequireAtLeast(c.replan_attempts, 0, where + ": test.replan_attempts");
+  if (c.replan_attempts > 5) {  // each re-plan is a retract, a view and a grasp per row
+    throw InputError(where + ": test.replan_attempts = " + std::to_string(c.replan_attempts) +
+                     ": must be <= 5");
+  }
   RequireAtLeast(c.ceiling_depth, 0, where + ": test.ceiling_depth");
   if (c.ceiling_depth > 3) {  // |A|^depth tries per failure: 4^3 = 64 is already a long run
     throw InputError(where + ": test.ceiling_depth = " + std::to_string(c.ceiling_depth) +

@@ -10,6 +10,7 @@
 
 #include "grasp/adaption/action_set.h"
 #include "grasp/adaption/grasp_adapter.h"
+#include "records/method_row.h"
 #include "records/sweep_level.h"
 
 namespace grasp::cli {
@@ -45,8 +46,10 @@ struct ReproduceConfig {
   std::uint64_t base_seed = 2016;
   // test
   int test_seeds = 5;
-  bool baselines = true;
-  int ceiling_depth = 2;  ///< the action set's ceiling: sequences up to this long (0: none)
+  /// The method rows beside the paper's (test.methods; records/method_row.h), in order.
+  std::vector<MethodRow> methods = MethodRowsOf({"random", "naive", "oracle"}, "ReproduceConfig");
+  int replan_attempts = 2;  ///< re-plans per re-planning row and trial (test.replan_attempts)
+  int ceiling_depth = 2;    ///< the action set's ceiling: sequences up to this long (0: none)
   // training
   int training_ycb_objects = -1;  ///< -1: all
   int procedural_objects = 40;
@@ -74,9 +77,9 @@ struct ReproduceConfig {
 std::string ContentForHash(const std::filesystem::path& file);
 
 /// Reads `file`; with `quick`, applies its `quick:` block on top. Throws InputError naming the
-/// file and key for a missing file, bad YAML, an unknown key or a value out of range (for the
-/// sweep: an empty list, a level that is not two numbers, a negative or non-finite value, two
-/// levels of one name).
+/// file and key for a missing file, bad YAML, an unknown key or a value out of range (for
+/// test.methods: a name no row has, a name listed twice, "with"; for the sweep: an empty list, a
+/// level that is not two numbers, a negative or non-finite value, two levels of one name).
 ReproduceConfig LoadReproduceConfig(const std::filesystem::path& file, bool quick);
 
 }  // namespace grasp::cli

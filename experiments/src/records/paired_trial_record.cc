@@ -7,6 +7,7 @@
 
 #include "grasp/common/error.h"
 #include "records/json_field.h"
+#include "records/method_row.h"
 #include "records/stage_line.h"
 
 namespace grasp::cli {
@@ -33,15 +34,26 @@ BranchOutcome ReadOutcome(const JsonField& f, bool oracle = false) {
 }
 
 json StepJson(const StepRecord& s) {
-  return {
-      {"a", s.a}, {"b1", s.b1}, {"b2", s.b2}, {"action", s.action}, {"predicted_p", s.predicted_p}};
+  return {{"a", s.a},
+          {"b1", std::isnan(s.b1) ? json(nullptr) : json(s.b1)},
+          {"b2", s.b2},
+          {"action", s.action},
+          {"predicted_p", s.predicted_p}};
 }
 
-StepRecord ReadStep(const JsonField& f) {
+// A step; `predicts`: whether the chooser predicts b1 (every one but the random row's, whose b1
+// is null).
+StepRecord ReadStep(const JsonField& f, bool predicts = true) {
   f.OnlyKeys({"a", "b1", "b2", "action", "predicted_p"});
   StepRecord s;
   s.a = f.At("a").Probability();
-  s.b1 = f.At("b1").Probability();
+  if (predicts) {
+    s.b1 = f.At("b1").Probability();
+  } else if (!f.At("b1").IsNull()) {
+    f.At("b1").Fail("must be null: this row's chooser predicts nothing");
+  } else {
+    s.b1 = std::numeric_limits<double>::quiet_NaN();
+  }
   s.b2 = f.At("b2").Probability();
   s.action = f.At("action").String();
   for (const JsonField& p : f.At("predicted_p").Items()) s.predicted_p.push_back(p.Probability());
@@ -233,36 +245,151 @@ AdaptedBranchRecord ReadBranch(const JsonField& f) {
   return b;
 }
 
-json BaselinesJson(const BaselinesRecord& b) {
-  json tried = json::object();
-  for (const auto& [name, outcome] : b.oracle.tried) tried[name] = ToString(outcome);
-  json random = {{"outcome", ToString(b.random.outcome)},
-                 {"num_iterations", b.random.num_iterations},
-                 {"final_p", b.random.final_p}};
-  AddAnatomy(b.random.anatomy, random);
-  return {{"random", std::move(random)},
-          {"naive", BranchJson(b.naive)},
-          {"oracle", {{"outcome", ToString(b.oracle.outcome)}, {"tried", std::move(tried)}}}};
+json StepsJson(const std::vector<StepRecord>& steps) {
+  json out = json::array();
+  for (const StepRecord& s : steps) out.push_back(StepJson(s));
+  return out;
 }
 
-BaselinesRecord ReadBaselines(const JsonField& f) {
-  f.OnlyKeys({"random", "naive", "oracle"});
-  BaselinesRecord b;
-  const JsonField random = f.At("random");
-  random.OnlyKeys({"outcome", "num_iterations", "final_p", "anatomy"});
-  b.random.outcome = ReadOutcome(random.At("outcome"));
-  b.random.num_iterations =
-      static_cast<int>(random.At("num_iterations").Integer(0, std::numeric_limits<int>::max()));
-  b.random.final_p = random.At("final_p").Probability();
-  b.random.anatomy = ReadAnatomyIfAny(random, b.random.outcome);
-  b.naive = ReadBranch(f.At("naive"));
-  const JsonField oracle = f.At("oracle");
-  oracle.OnlyKeys({"outcome", "tried"});
-  b.oracle.outcome = ReadOutcome(oracle.At("outcome"), /*oracle=*/true);
-  for (const auto& [name, outcome] : oracle.At("tried").Members()) {
-    b.oracle.tried[name] = ReadOutcome(outcome);
+std::vector<StepRecord> ReadSteps(const JsonField& f, bool predicts) {
+  std::vector<StepRecord> steps;
+  for (const JsonField& step : f.Items()) steps.push_back(ReadStep(step, predicts));
+  return steps;
+}
+
+std::optional<AdaptionStop> ReadStop(const JsonField& f) {
+  const std::string name = f.String();
+  try {
+    return AdaptionStopFromString(name);
+  } catch (const InputError&) {
+    f.Fail("unknown stop reason '" + name + "'");
   }
-  return b;
+}
+
+sim::ClosingStatus ReadClosingStatus(const JsonField& f) {
+  const std::string name = f.String();
+  for (const sim::ClosingStatus c : {sim::ClosingStatus::kTouching, sim::ClosingStatus::kNoContact,
+                                     sim::ClosingStatus::kSimFault}) {
+    if (sim::ToString(c) == name) return c;
+  }
+  f.Fail("unknown closing status '" + name + "'");
+}
+
+json ReplanJson(const ReplanRecord& r) {
+  json j = json::object();
+  AddPlanStatus(r.plan, j);
+  j["prototype"] = r.prototype;
+  if (r.closing) {
+    j["closing"] = sim::ToString(*r.closing);
+    j["pad_sums"] = r.pad_sums;
+  }
+  j["pad_contact"] = r.pad_contact;
+  if (r.p) j["p"] = *r.p;
+  if (r.stop) {
+    j["iterations"] = StepsJson(r.iterations);
+    j["stop"] = ToString(*r.stop);
+  }
+  return j;
+}
+
+ReplanRecord ReadReplan(const JsonField& f, const MethodRow& row) {
+  f.OnlyKeys({"plan_status", "plan_diagnostics", "prototype", "closing", "pad_contact", "pad_sums",
+              "p", "iterations", "stop"});
+  ReplanRecord r;
+  r.plan = ReadPlanStatus(f);
+  r.prototype = static_cast<int>(f.At("prototype").Integer(-1, 1LL << 31));
+  r.pad_contact = f.At("pad_contact").Bool();
+  const bool planned = r.plan.status == GraspPlanStatus::kOk;
+  if (planned) {
+    r.closing = ReadClosingStatus(f.At("closing"));
+    for (const JsonField& sum : f.At("pad_sums").Items()) r.pad_sums.push_back(sum.Number());
+  } else if (f.Has("closing") || f.Has("pad_sums") || r.pad_contact || r.prototype != -1) {
+    f.Fail("a re-plan without a plan grasps nothing (prototype -1, no closing, no pad_sums)");
+  }
+  const bool looped = planned && row.has_loop() && r.closing != sim::ClosingStatus::kSimFault;
+  if (planned && row.reads_estimate()) r.p = f.At("p").Probability();
+  if (looped) {
+    r.iterations = ReadSteps(f.At("iterations"), row.policy != RowPolicy::kRandom);
+    r.stop = ReadStop(f.At("stop"));
+  }
+  if ((!r.p && f.Has("p")) || (!looped && (f.Has("iterations") || f.Has("stop")))) {
+    f.Fail("has fields the row '" + row.name + "' does not write here");
+  }
+  return r;
+}
+
+json MethodRowJson(const MethodRowRecord& m) {
+  json j = {{"outcome", ToString(m.outcome)}};
+  if (m.initial_p) j["initial_p"] = *m.initial_p;
+  if (m.stop) {
+    j["iterations"] = StepsJson(m.iterations);
+    j["final_p"] = m.final_p.value_or(0.0);
+    j["stop"] = ToString(*m.stop);
+  }
+  if (m.tried) {
+    json tried = json::object();
+    for (const auto& [name, outcome] : *m.tried) tried[name] = ToString(outcome);
+    j["tried"] = std::move(tried);
+  }
+  if (m.replans) {
+    json replans = json::array();
+    for (const ReplanRecord& r : *m.replans) replans.push_back(ReplanJson(r));
+    j["replans"] = std::move(replans);
+  }
+  AddAnatomy(m.anatomy, j);
+  return j;
+}
+
+// Which fields a row of `row`'s policy writes (MethodRowRecord): on a trial without a plan only
+// its outcome.
+MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
+  f.OnlyKeys(
+      {"outcome", "initial_p", "iterations", "final_p", "stop", "tried", "replans", "anatomy"});
+  MethodRowRecord m;
+  const bool tried = f.Has("tried");
+  if (tried && row.policy != RowPolicy::kOracle) f.At("tried").Fail("only the oracle tries");
+  m.outcome = ReadOutcome(f.At("outcome"), /*oracle=*/tried);
+  m.anatomy = ReadAnatomyIfAny(f, m.outcome);
+  if (tried && m.anatomy) f.At("anatomy").Fail("the oracle's tries have no one anatomy");
+  const std::set<std::string> written =
+      m.outcome == BranchOutcome::kNoGraspPlanned ? std::set<std::string>{"outcome"}
+      : row.has_loop() ? std::set<std::string>{"outcome", "initial_p", "iterations", "final_p",
+                                               "stop",    "replans",   "anatomy"}
+      : row.policy == RowPolicy::kOracle
+          ? std::set<std::string>{"outcome", "initial_p", "tried", "anatomy"}
+          : std::set<std::string>{"outcome", "replans", "anatomy"};
+  f.OnlyKeys(written);
+  if (m.outcome == BranchOutcome::kNoGraspPlanned) return m;
+  if (row.reads_estimate()) m.initial_p = f.At("initial_p").Probability();
+  if (row.has_loop()) {
+    m.iterations = ReadSteps(f.At("iterations"), row.policy != RowPolicy::kRandom);
+    m.final_p = f.At("final_p").Probability();
+    m.stop = ReadStop(f.At("stop"));
+  }
+  if (tried) {
+    m.tried.emplace();
+    for (const auto& [name, outcome] : f.At("tried").Members()) {
+      (*m.tried)[name] = ReadOutcome(outcome);
+    }
+  }
+  if (row.replan_on_lost_contact) {
+    m.replans.emplace();
+    for (const JsonField& r : f.At("replans").Items()) m.replans->push_back(ReadReplan(r, row));
+  } else if (f.Has("replans")) {
+    f.At("replans").Fail("the row '" + row.name + "' does not re-plan");
+  }
+  return m;
+}
+
+std::map<std::string, MethodRowRecord> ReadMethodRows(const JsonField& f) {
+  std::map<std::string, MethodRowRecord> rows;
+  for (const auto& [name, value] : f.Members()) {
+    const std::optional<MethodRow> row = FindMethodRow(name);
+    if (!row) f.Fail("unknown method row '" + name + "'");
+    rows[name] = ReadMethodRow(value, *row);
+  }
+  if (rows.empty()) f.Fail("a line without method rows has no \"methods\"");
+  return rows;
 }
 
 void ReadPlanned(const JsonField& line, PairedTrialRecord& r) {
@@ -389,7 +516,11 @@ void to_json(nlohmann::json& j, const PairedTrialRecord& r) {
   j["without"] = {{"outcome", ToString(r.without)}};
   AddAnatomy(r.without_anatomy, j["without"]);
   j["with"] = BranchJson(r.with);
-  if (r.baselines) j["baselines"] = BaselinesJson(*r.baselines);
+  if (!r.methods.empty()) {
+    json methods = json::object();
+    for (const auto& [name, row] : r.methods) methods[name] = MethodRowJson(row);
+    j["methods"] = std::move(methods);
+  }
   if (r.ceiling) j["ceiling"] = CeilingJson(*r.ceiling);
 }
 
@@ -402,9 +533,15 @@ void from_json(const nlohmann::json& j, PairedTrialRecord& r) {
   r.status = line.At("status").String();
   if (line.Has("object")) r.object = line.At("object").String();
   if (r.status != "ok") return;  // an excluded line: nothing else is read
+  if (line.Has("baselines")) {
+    line.At("baselines")
+        .Fail(
+            "a line of the format before the method rows (issue 28: \"methods\" replaced "
+            "\"baselines\"); rerun its test stage, or summarize it with a grasp built before");
+  }
   line.OnlyKeys({"key", "object", "seed_index", "seed", "status", "config_hash", "timing",
                  "prototype", "plan", "plan_status", "plan_diagnostics", "initial", "without",
-                 "with", "baselines", "ceiling"});
+                 "with", "methods", "ceiling"});
   r.object = line.At("object").String();
   r.seed_index = static_cast<int>(line.At("seed_index").Integer(0, 1LL << 31));
   r.seed = line.At("seed").Unsigned();
@@ -423,7 +560,7 @@ void from_json(const nlohmann::json& j, PairedTrialRecord& r) {
   r.without = ReadOutcome(without.At("outcome"));
   r.without_anatomy = ReadAnatomyIfAny(without, r.without);
   r.with = ReadBranch(line.At("with"));
-  if (line.Has("baselines")) r.baselines = ReadBaselines(line.At("baselines"));
+  if (line.Has("methods")) r.methods = ReadMethodRows(line.At("methods"));
   if (line.Has("ceiling")) {
     if (r.without == BranchOutcome::kStable)
       line.At("ceiling").Fail("only a trial whose branch without failed has one");

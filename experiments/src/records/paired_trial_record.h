@@ -1,14 +1,16 @@
 #pragma once
 /// @file
 /// One paired test trial as a typed record: the plan, the initial reading's estimate, the branch
-/// without corrections, the branch with them and the baselines (the stable threshold it ran
-/// with is the run's, in run.json: records/run_settings.h). trials/paired_trial.cc fills it,
+/// without corrections, the branch with them (the paper's method) and the other method rows
+/// (records/method_row.h; the stable threshold it ran with is the run's, in run.json:
+/// records/run_settings.h). trials/paired_trial.cc fills it,
 /// `to_json` writes the trial line (docs/batch.md), and `from_json` reads a line back for the
 /// summary, so the line's vocabulary exists once: outcomes are BranchOutcome's ToString, stop
 /// reasons AdaptionStop's.
 ///
-/// `to_json` writes exactly the bytes the lines have always had (key names, value types, which
-/// keys are present when); a line the program did not write (an unknown key, a misspelt outcome,
+/// `to_json` writes exactly the bytes the lines have had since the method rows (issue 28; before
+/// them a line had "baselines", which the reader refuses by name); a line the program did not
+/// write (an unknown key, a misspelt outcome,
 /// a probability outside [0, 1]) is an InputError naming the trial key and the field. Only
 /// `timing` (run-dependent, dropped from canonical files) may also stand in a line.
 
@@ -32,7 +34,7 @@
 
 namespace grasp::cli {
 
-/// How a branch (or a baseline, or one of the oracle's tries) ended.
+/// How a branch (or a method row, or one of the oracle's tries) ended.
 enum class BranchOutcome {
   kStable,          ///< the lift test held (sim::GraspStatus::kStable)
   kSlipped,         ///< sim::GraspStatus::kSlipped
@@ -40,7 +42,8 @@ enum class BranchOutcome {
   kNoContact,       ///< the last closing touched nothing, so nothing was lifted
   kSimFault,        ///< the simulation faulted: the pair is never counted
   kNoGraspPlanned,  ///< the planner found no grasp: both branches fail
-  kNoneStable,      ///< the oracle only: no action of A lifted stable ("unstable")
+  kNoneStable,      ///< the oracle and the ceiling only: no action of A lifted stable
+                    ///< ("unstable")
 };
 
 /// "stable", "slipped", "dropped", "no_contact", "sim_fault" (sim::ToString's words),
@@ -94,8 +97,10 @@ struct InitialRecord {
 
 /// One executed action of an adapting branch ("iterations[]"): Fig. 6's a, b1, b2.
 struct StepRecord {
-  double a = 0.0;                   ///< p(stable | x_n) before the action
-  double b1 = 0.0;                  ///< the chooser's prediction of it after the action (eq. 4)
+  double a = 0.0;  ///< p(stable | x_n) before the action
+  /// The chooser's prediction of it after the action (eq. 4); NaN (null on the line) for a
+  /// chooser that predicts nothing (the random row).
+  double b1 = 0.0;
   double b2 = 0.0;                  ///< p(stable | x_{n+1}) on the reading after it
   std::string action;               ///< the action's name (action_set.h)
   std::vector<double> predicted_p;  ///< every action's eq. 4 score at this decision
@@ -131,8 +136,8 @@ struct AnatomyRecord {
   static AnatomyRecord Of(const sim::FailureAnatomy& anatomy, const sim::HandDescription& hand);
 };
 
-/// A branch that runs the adaption loop ("with", "baselines.naive"), or lifts at once when the
-/// initial grasp is predicted stable.
+/// The paper's branch ("with"): the adaption loop, or the lift at once when the initial grasp is
+/// predicted stable.
 struct AdaptedBranchRecord {
   BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
   std::vector<StepRecord> iterations;                ///< the executed actions, in order
@@ -149,25 +154,46 @@ struct AdaptedBranchRecord {
   std::optional<AnatomyRecord> anatomy;
 };
 
-/// The random-action baseline ("baselines.random").
-struct RandomBaselineRecord {
-  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the final grasp's lift
-  int num_iterations = 0;                            ///< random actions executed
-  double final_p = 0.0;                              ///< the estimate of the lifted grasp
-  std::optional<AnatomyRecord> anatomy;              ///< when its lift did not hold
+/// One re-plan of a method row ("replans[]", MethodRow::replan_on_lost_contact): the row's grasp
+/// had no pad in contact, so the hand retracted, the camera took a new view, the planner planned
+/// on it and, when it found a grasp, the hand grasped again.
+struct ReplanRecord {
+  /// The new plan's status and diagnostics (on the line: "plan_status", "plan_diagnostics").
+  PlanStatusRecord plan;
+  int prototype = -1;  ///< the new plan's prototype (-1 without a plan)
+  /// How the new closing ended (nullopt without a plan); a simulation fault ends the row.
+  std::optional<sim::ClosingStatus> closing;
+  std::vector<double> pad_sums;  ///< each pad's sum at the new reading (empty without a plan)
+  /// Some pad of the new reading has a taxel above adaption.contact_threshold (the adapter's
+  /// stop rule 2): false asks for the next re-plan.
+  bool pad_contact = false;
+  std::optional<double> p;  ///< the new grasp's estimate, by its prototype's classifier (rows
+                            ///< that read the estimate, with a plan)
+  std::vector<StepRecord> iterations;  ///< the row's loop on the new grasp (loop rows)
+  /// Why that loop stopped (loop rows, with a plan whose closing did not fault).
+  std::optional<AdaptionStop> stop;
 };
 
-/// The oracle baseline ("baselines.oracle"): every action tried physically.
-struct OracleBaselineRecord {
-  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< kStable or kNoneStable
-  std::map<std::string, BranchOutcome> tried;        ///< by action name
-};
-
-/// The baselines of an adapted trial (written when the config's test.baselines is on).
-struct BaselinesRecord {
-  RandomBaselineRecord random;  ///< random actions, the adapter's stop rules
-  AdaptedBranchRecord naive;    ///< eq. 4 with the naive predictor
-  OracleBaselineRecord oracle;  ///< every action tried physically
+/// One method row of a trial (the line's "methods.<name>", records/method_row.h). What a row
+/// holds follows its policy: a loop row (kEq5, kRandom) has initial_p, iterations, final_p and
+/// stop; the oracle initial_p, and `tried` where it tried; a re-planning row `replans`. A row
+/// that lifted the initial grasp at once (predicted stable; or, re-planning without a loop, a
+/// grasp with a pad in contact) has the outcome and anatomy of "without": it is that lift. On a
+/// trial without a plan a row has only its outcome, "no_grasp_planned".
+struct MethodRowRecord {
+  BranchOutcome outcome = BranchOutcome::kSimFault;  ///< of the row's lift (oracle: kStable or
+                                                     ///< kNoneStable where it tried)
+  /// The row's own estimate of the initial grasp (rows that read one): the paper's classifier
+  /// today, so initial.p; a row with another classifier writes its own.
+  std::optional<double> initial_p;
+  std::vector<StepRecord> iterations;  ///< loop rows: the actions executed on the initial grasp
+  std::optional<double> final_p;       ///< loop rows: the estimate of the grasp that was lifted
+  std::optional<AdaptionStop> stop;    ///< loop rows: why the loop on the initial grasp stopped
+  std::optional<std::map<std::string, BranchOutcome>> tried;  ///< the oracle where it tried:
+                                                              ///< each action's lift, by name
+  std::optional<std::vector<ReplanRecord>> replans;           ///< re-planning rows, in order
+  std::optional<AnatomyRecord> anatomy;  ///< why the row's lift did not hold (not where the
+                                         ///< oracle tried: no one lift is its own)
 };
 
 /// One try of the action set's ceiling: a sequence of actions from the identical state, then the
@@ -205,7 +231,9 @@ struct PairedTrialRecord {
   BranchOutcome without = BranchOutcome::kSimFault;  ///< "without": {"outcome", "anatomy"}
   std::optional<AnatomyRecord> without_anatomy;      ///< when "without" was lifted and failed
   AdaptedBranchRecord with;
-  std::optional<BaselinesRecord> baselines;
+  /// The config's method rows (test.methods) by name; empty (no "methods" on the line) when it
+  /// lists none.
+  std::map<std::string, MethodRowRecord> methods;
   std::optional<CeilingRecord> ceiling;  ///< when "without" fails (test.ceiling_depth > 0)
 };
 

@@ -259,4 +259,74 @@ std::string FormatClassTable(const json& summary) {
   return out;
 }
 
+std::string FormatMethodsTable(const json& summary) {
+  if (!summary.contains("methods") || !summary.contains("per_class")) return "";
+  const json& methods = summary.at("methods");
+  const json& per_class = summary.at("per_class");
+  std::vector<std::string> rows;
+  if (summary.contains("decomposition") && summary.at("decomposition").contains("rows")) {
+    rows = summary.at("decomposition").at("rows").get<std::vector<std::string>>();
+  } else {
+    for (const auto& [name, row] : methods.items()) rows.push_back(name);
+  }
+  std::vector<std::string> classes;
+  for (const std::string& name : ClassNames()) {
+    if (per_class.contains(name)) classes.push_back(name);
+  }
+  const auto cell = [](int stable, int n) {
+    return std::to_string(stable) + "/" + std::to_string(n);
+  };
+  const auto p_value = [](const json& row, const char* test) {
+    if (!row.contains(test)) return std::string("-");
+    char text[24];
+    std::snprintf(text, sizeof(text), "%.3g", row.at(test).at("p_value").get<double>());
+    return std::string(text);
+  };
+  std::string out =
+      "method rows (stable/n per class and in total; exact McNemar p of the total against "
+      "without and against random):\n";
+  char text[64];
+  std::snprintf(text, sizeof(text), "%-14s", "row");
+  out += text;
+  for (const std::string& c : classes) {
+    std::snprintf(text, sizeof(text), " %14s", c.c_str());
+    out += text;
+  }
+  std::snprintf(text, sizeof(text), " %9s %12s %12s\n", "total", "p(without)", "p(random)");
+  out += text;
+  int n = 0, without = 0;
+  std::snprintf(text, sizeof(text), "%-14s", "without");
+  out += text;
+  for (const std::string& c : classes) {
+    const json& counts = per_class.at(c);
+    n += counts.at("n").get<int>();
+    without += counts.at("stable_without").get<int>();
+    std::snprintf(text, sizeof(text), " %14s",
+                  cell(counts.at("stable_without").get<int>(), counts.at("n").get<int>()).c_str());
+    out += text;
+  }
+  std::snprintf(text, sizeof(text), " %9s %12s %12s\n", cell(without, n).c_str(), "-", "-");
+  out += text;
+  for (const std::string& name : rows) {
+    if (!methods.contains(name)) continue;
+    const json& row = methods.at(name);
+    std::snprintf(text, sizeof(text), "%-14s", name.c_str());
+    out += text;
+    for (const std::string& c : classes) {
+      const json counts = row.at("per_class").value(c, json());
+      const std::string value =
+          counts.is_null() ? "-" : cell(counts.at("stable").get<int>(), counts.at("n").get<int>());
+      std::snprintf(text, sizeof(text), " %14s", value.c_str());
+      out += text;
+    }
+    const json& total = row.at("total");
+    std::snprintf(text, sizeof(text), " %9s %12s %12s\n",
+                  cell(total.at("stable").get<int>(), total.at("n").get<int>()).c_str(),
+                  p_value(row, "mcnemar_vs_without").c_str(),
+                  p_value(row, "mcnemar_vs_random").c_str());
+    out += text;
+  }
+  return out;
+}
+
 }  // namespace grasp::cli

@@ -85,6 +85,12 @@ void AddClassSummary(const std::vector<PairedTrialRecord>& records,
                      const std::optional<TrainingReport>& training, const ObjectClassOf& class_of,
                      nlohmann::json& summary);
 
+/// The methods x classes table of a summary (as `grasp summarize` prints it): "without" (from
+/// per_class), then every row of the `methods` block, in its order (decomposition.rows, else
+/// the block's): stable/n per class and in total, and the exact McNemar p of the total against
+/// "without" and against the random row ("-" where there is none). Empty without a methods block.
+std::string FormatMethodsTable(const nlohmann::json& summary);
+
 /// The per-class table of a summary (as `grasp summarize` prints it): one row per class with
 /// objects, trials, stable without and with corrections and the held-out training objects'
 /// planned grasps (stable/n), then a total row.

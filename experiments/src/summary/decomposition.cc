@@ -11,16 +11,13 @@
 
 #include "grasp/common/error.h"
 #include "grasp_sim/scene/failure_anatomy.h"
+#include "records/method_row.h"
 #include "summary/summary.h"
 
 namespace grasp::cli {
 namespace {
 
 using nlohmann::json;
-
-// The rows whose rescues and breaks are counted, in this order; random and naive are baselines.
-constexpr std::array<const char*, 3> kDecompositionRows = {"with", "random", "naive"};
-constexpr std::size_t kNumDecompositionRows = kDecompositionRows.size();
 
 // The category of a failure of "without" whose line carries no anatomy although a grasp was
 // planned (a line written before the anatomy existed).
@@ -45,11 +42,13 @@ struct DecompositionFacts {
   std::string category;               // a failure's (empty when "without" held)
   std::optional<double> lever_arm_m;  // from the failure's anatomy
   std::optional<int> rescued_at;      // the ceiling's shortest rescuing length
-  // Per row (kDecompositionRows): whether it lifted stable; nullopt when it has no outcome.
-  std::array<std::optional<bool>, kNumDecompositionRows> row_stable;
+  // Per method row (the block's `rows`): whether it lifted stable; nullopt when it has no
+  // outcome (or a sim fault).
+  std::vector<std::optional<bool>> row_stable;
 };
 
-DecompositionFacts FactsOf(const PairedTrialRecord& t, double stable_threshold) {
+DecompositionFacts FactsOf(const PairedTrialRecord& t, double stable_threshold,
+                           const std::vector<std::string>& rows) {
   DecompositionFacts f;
   f.without_stable = t.without == BranchOutcome::kStable;
   f.flagged = !(t.initial.p > stable_threshold);
@@ -62,11 +61,11 @@ DecompositionFacts FactsOf(const PairedTrialRecord& t, double stable_threshold) 
     }
   }
   if (t.ceiling) f.rescued_at = t.ceiling->rescued_at;
-  f.row_stable[0] = t.with.outcome == BranchOutcome::kStable;
-  for (std::size_t i = 1; i < kNumDecompositionRows; ++i) {
-    const std::optional<BranchOutcome> o =
-        BaselineOutcome(t, kDecompositionRows[i], stable_threshold);
-    if (o && *o != BranchOutcome::kSimFault) f.row_stable[i] = *o == BranchOutcome::kStable;
+  for (const std::string& row : rows) {
+    const std::optional<BranchOutcome> o = MethodRowOutcome(t, row);
+    f.row_stable.push_back(o && *o != BranchOutcome::kSimFault
+                               ? std::optional<bool>(*o == BranchOutcome::kStable)
+                               : std::nullopt);
   }
   return f;
 }
@@ -84,13 +83,14 @@ struct RowTally {
 struct CategoryTally {
   int failures = 0;
   int flagged = 0;
-  std::vector<int> rescuable;  // [d - 1]: ceiling lifted stable at length <= d
-  std::array<int, kNumDecompositionRows> rescued{};
+  std::vector<int> rescuable;        // [d - 1]: ceiling lifted stable at length <= d
+  std::vector<int> rescued;          // per row
   std::vector<double> lever_arms_m;  // of the failures with an anatomy
 };
 
 // Everything a block counts.
 struct BlockTally {
+  const std::vector<std::string>* row_names = nullptr;  // the method rows, "with" first
   int depth = 0;  // the ceiling's: rescuable has this many entries
   int trials = 0;
   int without_stable = 0;
@@ -98,17 +98,23 @@ struct BlockTally {
   int false_alarms = 0;
   std::vector<int> rescuable;
   RateTally without, ceiling;
-  std::array<RowTally, kNumDecompositionRows> rows;
+  std::vector<RowTally> rows;
   std::map<std::string, CategoryTally> by_category;
 
-  explicit BlockTally(int ceiling_depth)
-      : depth(ceiling_depth), rescuable(static_cast<std::size_t>(ceiling_depth), 0) {
+  BlockTally(const std::vector<std::string>& names, int ceiling_depth)
+      : row_names(&names),
+        depth(ceiling_depth),
+        rescuable(static_cast<std::size_t>(ceiling_depth), 0),
+        rows(names.size()) {
     for (const std::string& name : DecompositionCategories()) Category(name);
   }
 
   CategoryTally& Category(const std::string& name) {
     auto [it, added] = by_category.try_emplace(name);
-    if (added) it->second.rescuable.assign(static_cast<std::size_t>(depth), 0);
+    if (added) {
+      it->second.rescuable.assign(static_cast<std::size_t>(depth), 0);
+      it->second.rescued.assign(rows.size(), 0);
+    }
     return it->second;
   }
 
@@ -131,7 +137,7 @@ struct BlockTally {
       if (f.lever_arm_m) c.lever_arms_m.push_back(*f.lever_arm_m);
     }
     ceiling.Add(f.without_stable || (f.rescued_at && *f.rescued_at <= depth));
-    for (std::size_t i = 0; i < kNumDecompositionRows; ++i) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
       RowTally& row = rows[i];
       const std::optional<bool>& stable = f.row_stable[i];
       if (!stable) {
@@ -158,13 +164,11 @@ json RescuableJson(const std::vector<int>& rescuable) {
   return out;
 }
 
-// {"with", "random", "naive"} of `value(i)`; the baselines absent when none ran.
+// {<row>: value(i)} over the block's method rows ("with" and the rows that ran).
 template <typename Value>
-json PerRowJson(bool baselines, Value value) {
+json PerRowJson(const std::vector<std::string>& rows, Value value) {
   json out = json::object();
-  for (std::size_t i = 0; i < (baselines ? kNumDecompositionRows : 1); ++i) {
-    out[kDecompositionRows[i]] = value(i);
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) out[rows[i]] = value(i);
   return out;
 }
 
@@ -181,7 +185,8 @@ json LeverArmJson(std::vector<double> lever_arms_m) {
   return out;
 }
 
-json BlockJson(const BlockTally& b, bool baselines, double confidence) {
+json BlockJson(const BlockTally& b, double confidence) {
+  const std::vector<std::string>& names = *b.row_names;
   const int failures = b.trials - b.without_stable;
   json categories = json::object();
   json by_category = json::object();
@@ -191,20 +196,20 @@ json BlockJson(const BlockTally& b, bool baselines, double confidence) {
         {"failures", c.failures},
         {"flagged", c.flagged},
         {"rescuable", RescuableJson(c.rescuable)},
-        {"rescued", PerRowJson(baselines, [&c = c](std::size_t i) { return c.rescued[i]; })},
+        {"rescued", PerRowJson(names, [&c = c](std::size_t i) { return c.rescued[i]; })},
         {"lever_arm_m", LeverArmJson(c.lever_arms_m)}};
   }
-  // A row that did not run (no ceiling, no baselines) is absent, not null: every rate present
-  // is a rate object.
+  // A row that did not run (no ceiling, a method row no trial has) is absent, not null: every
+  // rate present is a rate object.
   json rates =
-      PerRowJson(baselines, [&](std::size_t i) { return RateJson(b.rows[i].rate, confidence); });
+      PerRowJson(names, [&](std::size_t i) { return RateJson(b.rows[i].rate, confidence); });
   rates["without"] = RateJson(b.without, confidence);
   if (b.depth > 0) rates["ceiling"] = RateJson(b.ceiling, confidence);
   json missing = json::object();
-  for (std::size_t i = 1; baselines && i < kNumDecompositionRows; ++i) {
+  for (std::size_t i = 1; i < names.size(); ++i) {  // "with" has an outcome on every trial
     const RowTally& row = b.rows[i];
-    missing[kDecompositionRows[i]] = {{"without_stable", row.missing_stable},
-                                      {"failures", row.missing_failures}};
+    missing[names[i]] = {{"without_stable", row.missing_stable},
+                         {"failures", row.missing_failures}};
   }
   return {{"trials", b.trials},
           {"without_stable", b.without_stable},
@@ -216,8 +221,8 @@ json BlockJson(const BlockTally& b, bool baselines, double confidence) {
            {{"recall", Share(b.flagged, failures)},
             {"precision", Share(b.flagged, b.flagged + b.false_alarms)}}},
           {"rescuable", RescuableJson(b.rescuable)},
-          {"rescued", PerRowJson(baselines, [&b](std::size_t i) { return b.rows[i].rescued; })},
-          {"broken", PerRowJson(baselines, [&b](std::size_t i) { return b.rows[i].broken; })},
+          {"rescued", PerRowJson(names, [&b](std::size_t i) { return b.rows[i].rescued; })},
+          {"broken", PerRowJson(names, [&b](std::size_t i) { return b.rows[i].broken; })},
           {"missing", std::move(missing)},
           {"rates", std::move(rates)},
           {"by_category", std::move(by_category)}};
@@ -251,46 +256,44 @@ int CeilingDepth(const std::vector<const PairedTrialRecord*>& counted) {
 json DecompositionJson(const std::vector<PairedTrialRecord>& records, double stable_threshold,
                        const ObjectClassOf& class_of, double confidence) {
   std::vector<const PairedTrialRecord*> counted;
-  bool baselines = false;
   for (const PairedTrialRecord& t : records) {
-    if (!IsCountedTrial(t)) continue;
-    counted.push_back(&t);
-    baselines = baselines || t.baselines.has_value();
+    if (IsCountedTrial(t)) counted.push_back(&t);
   }
+  const std::vector<std::string> rows = MethodRowNames(counted);
   const int depth = CeilingDepth(counted);
   const auto class_name = [&class_of](const std::string& id) {
     return class_of ? class_of(id) : std::string(kUnknownClass);
   };
-  BlockTally total(depth);
+  BlockTally total(rows, depth);
   std::map<std::string, BlockTally> per_class, per_object;
   for (const std::string& name : ClassNames()) {
-    if (name != kUnknownClass) per_class.emplace(name, BlockTally(depth));
+    if (name != kUnknownClass) per_class.emplace(name, BlockTally(rows, depth));
   }
   for (const PairedTrialRecord& t : records) {  // every object of the lines has a block
-    if (t.status == "ok") per_object.emplace(t.object, BlockTally(depth));
+    if (t.status == "ok") per_object.emplace(t.object, BlockTally(rows, depth));
   }
   for (const PairedTrialRecord* t : counted) {
-    const DecompositionFacts facts = FactsOf(*t, stable_threshold);
+    const DecompositionFacts facts = FactsOf(*t, stable_threshold, rows);
     total.Add(facts);
-    per_class.try_emplace(class_name(t->object), depth).first->second.Add(facts);
+    per_class.try_emplace(class_name(t->object), rows, depth).first->second.Add(facts);
     per_object.at(t->object).Add(facts);
   }
   json classes = json::object(), objects = json::object();
-  for (const auto& [name, block] : per_class)
-    classes[name] = BlockJson(block, baselines, confidence);
-  for (const auto& [id, block] : per_object) objects[id] = BlockJson(block, baselines, confidence);
+  for (const auto& [name, block] : per_class) classes[name] = BlockJson(block, confidence);
+  for (const auto& [id, block] : per_object) objects[id] = BlockJson(block, confidence);
   return {{"ceiling_depth", depth},
-          {"total", BlockJson(total, baselines, confidence)},
+          {"rows", rows},
+          {"total", BlockJson(total, confidence)},
           {"per_class", std::move(classes)},
           {"per_object", std::move(objects)}};
 }
 
 namespace {
 
-// "a/b/c" of a per-row count object, "-" for a row that did not run.
-std::string RowCounts(const json& per_row) {
+// "a/b/c" of a per-row count object over `rows`, "-" for a row it lacks.
+std::string RowCounts(const json& per_row, const std::vector<std::string>& rows) {
   std::string text;
-  for (const char* row : kDecompositionRows) {
+  for (const std::string& row : rows) {
     const json v = per_row.value(row, json());
     if (!text.empty()) text += "/";
     text += v.is_null() ? std::string("-") : v.dump();
@@ -324,9 +327,10 @@ std::string RescuableCells(const json& rescuable, int depth) {
 
 // The total's failure categories, one row each (the rule's order, then any other name):
 // failures, flagged, rescuable per depth, rescued and the |lever arm|'s median and maximum [mm].
-std::string CategoryRows(const json& total, int depth, const std::string& header_rescuable) {
-  char row[256];
-  std::snprintf(row, sizeof(row), "%-20s %8s %7s%s %10s %20s\n", "failure category", "failures",
+std::string CategoryRows(const json& total, int depth, const std::string& header_rescuable,
+                         const std::vector<std::string>& rows) {
+  char row[320];
+  std::snprintf(row, sizeof(row), "%-20s %8s %7s%s %14s %20s\n", "failure category", "failures",
                 "flagged", header_rescuable.c_str(), "rescued", "|lever arm| med/max");
   std::string out = row;
   std::vector<std::string> names = DecompositionCategories();
@@ -341,10 +345,10 @@ std::string CategoryRows(const json& total, int depth, const std::string& header
       std::snprintf(arm, sizeof(arm), "%.0f/%.0f mm", 1e3 * lever.at("median").get<double>(),
                     1e3 * lever.at("max_abs").get<double>());
     }
-    std::snprintf(row, sizeof(row), "%-20s %8d %7d%s %10s %20s\n", name.c_str(),
+    std::snprintf(row, sizeof(row), "%-20s %8d %7d%s %14s %20s\n", name.c_str(),
                   c.at("failures").get<int>(), c.at("flagged").get<int>(),
                   RescuableCells(c.at("rescuable"), depth).c_str(),
-                  RowCounts(c.at("rescued")).c_str(), arm);
+                  RowCounts(c.at("rescued"), rows).c_str(), arm);
     out += row;
   }
   return out;
@@ -364,20 +368,24 @@ std::string FormatDecomposition(const json& summary) {
     std::snprintf(cell, sizeof(cell), " %11s", name.c_str());
     header_rescuable += cell;
   }
-  std::string out =
-      "decomposition of the failures without corrections (rescued/broken: with/random/naive; "
-      "rescuable: the action set's ceiling, ";
+  const std::vector<std::string> rows =
+      decomposition.value("rows", std::vector<std::string>{PaperRow().name});
+  std::string names;
+  for (const std::string& r : rows) names += (names.empty() ? "" : "/") + r;
+  std::string out = "decomposition of the failures without corrections (rescued/broken: " + names +
+                    "; rescuable: the action set's ceiling, ";
   out += depth > 0 ? std::string("depth ") + std::to_string(depth) : std::string("not run");
   out += "):\n";
-  char row[256];
-  std::snprintf(row, sizeof(row), "%-16s %7s %8s %7s%s %10s %10s\n", "class", "trials", "failures",
+  char row[320];
+  std::snprintf(row, sizeof(row), "%-16s %7s %8s %7s%s %14s %14s\n", "class", "trials", "failures",
                 "flagged", header_rescuable.c_str(), "rescued", "broken");
   out += row;
   const auto add_row = [&](const std::string& name, const json& b) {
-    std::snprintf(row, sizeof(row), "%-16s %7d %8d %7d%s %10s %10s\n", name.c_str(),
+    std::snprintf(row, sizeof(row), "%-16s %7d %8d %7d%s %14s %14s\n", name.c_str(),
                   b.at("trials").get<int>(), b.at("failures").get<int>(),
                   b.at("flagged").get<int>(), RescuableCells(b.at("rescuable"), depth).c_str(),
-                  RowCounts(b.at("rescued")).c_str(), RowCounts(b.at("broken")).c_str());
+                  RowCounts(b.at("rescued"), rows).c_str(),
+                  RowCounts(b.at("broken"), rows).c_str());
     out += row;
   };
   const json& per_class = decomposition.at("per_class");
@@ -395,7 +403,7 @@ std::string FormatDecomposition(const json& summary) {
   out += ", precision ";
   out += CountOf(flagged, flagged + false_alarms);
   out += "\n";
-  out += CategoryRows(total, depth, header_rescuable);
+  out += CategoryRows(total, depth, header_rescuable, rows);
   return out;
 }
 

@@ -6,23 +6,25 @@
 /// planned); how many of those failures the estimate flags (predicted unstable: initial.p at or
 /// below the run's stable threshold), and how many stable grasps it flags too (false alarms);
 /// how many failures the action set could rescue at all (the ceiling: some sequence of at most d
-/// actions lifted stable, d = 1 .. ceiling depth); how many each row rescued (the method "with",
-/// the random action, the naive predictor) and how many stable grasps each broke. In total, per
-/// object class and per object; each split by failure category too.
+/// actions lifted stable, d = 1 .. ceiling depth); how many each method row rescued and how many
+/// stable grasps each broke: the paper's "with" and every row of the lines (`rows`, in the
+/// summary's order: MethodRowNames). In total, per object class and per object; each split by
+/// failure category too.
 ///
-/// A trial not predicted unstable lifts at once in every row, so its row outcome is the one
-/// without corrections (BaselineOutcome); a baseline row has no outcome on an adapted trial
-/// without baselines or with a baseline sim fault, which `missing` counts. The counts then obey,
-/// in every block (row X in with, random, naive; M_X the row's missing trials):
+/// Every row's outcome is its own (MethodRowOutcome; a row that lifted at once has the outcome
+/// without corrections); a row has no outcome on a line without it or with a row sim fault,
+/// which `missing` counts. The counts then obey, in every block (row X of `rows`; M_X the row's
+/// missing trials):
 ///
 ///   trials = without_stable + failures,  failures = sum of categories,
 ///   rates.X.n = trials - M_X.without_stable - M_X.failures,
 ///   rates.X.stable = without_stable - M_X.without_stable - broken.X + rescued.X,
 ///   rates.ceiling.stable = without_stable + rescuable[depth],
-///   rescued.with <= flagged,  rescuable[1] <= ... <= rescuable[depth] <= failures,
+///   rescued.X <= flagged for a row that gates on the estimate (every row but replan),
+///   rescuable[1] <= ... <= rescuable[depth] <= failures,
 ///
 /// and the per-class and the per-object blocks sum to the total. rates.with and rates.without
-/// are Table 1's totals, rates.random and rates.naive the baseline rows' (BaselineJson).
+/// are Table 1's totals, rates.X the method rows' (methods.X.total).
 
 #include <string>
 #include <vector>
@@ -38,8 +40,8 @@ namespace grasp::cli {
 inline constexpr const char* kNoGraspPlannedCategory = "no_grasp_planned";
 
 /// The "decomposition" block of the counted trials of `records` (any order): {ceiling_depth,
-/// total, per_class, per_object}, each block as docs/batch.md describes it. `class_of` names each
-/// object's class (empty: "unknown"); every class of sim::ObjectClass has a per_class block.
+/// rows, total, per_class, per_object}, each block as docs/batch.md describes it. `class_of` names
+/// each object's class (empty: "unknown"); every class of sim::ObjectClass has a per_class block.
 /// A trial is predicted stable when initial.p > `stable_threshold`; rates carry intervals at
 /// `confidence`.
 /// @throws InputError naming the trial when the lines disagree on the ceiling's depth, or a
@@ -49,7 +51,7 @@ nlohmann::json DecompositionJson(const std::vector<PairedTrialRecord>& records,
                                  double confidence = 0.95);
 
 /// The decomposition as `grasp summarize` prints it: a line per class and the total (trials,
-/// failures, flagged, rescuable at each depth, rescued and broken by with/random/naive), then the
+/// failures, flagged, rescuable at each depth, rescued and broken by each of `rows`), then the
 /// total's failure categories. Empty when the summary has no decomposition.
 std::string FormatDecomposition(const nlohmann::json& summary);
 

@@ -12,6 +12,7 @@
 #include "grasp/stats/mcnemar.h"
 #include "grasp/stats/mean_interval.h"
 #include "records/calibration_block.h"
+#include "records/method_row.h"
 #include "summary/calibration_summary.h"
 #include "summary/decomposition.h"
 
@@ -175,35 +176,90 @@ json CalibrationJson(const Counted& c, double confidence) {
           {"predicted_stable_block", CalibrationBlockJson(p, stable, confidence)}};
 }
 
-// One baseline's row over the trials where it has an outcome that is not a sim fault.
-json BaselineJson(const Counted& c, const std::string& name, double confidence) {
-  const RowOutcome outcome_of = [&c, &name](const PairedTrialRecord& t) {
-    return BaselineOutcome(t, name, c.threshold);
-  };
-  int missing = 0, faults = 0;
-  std::vector<bool> baseline, with, without;
-  const RowOutcome counted = [&](const PairedTrialRecord& t) -> std::optional<BranchOutcome> {
-    const std::optional<BranchOutcome> o = outcome_of(t);
-    return o && *o != BranchOutcome::kSimFault ? o : std::nullopt;
-  };
-  for (const PairedTrialRecord& trial : c.trials) {
-    const std::optional<BranchOutcome> outcome = outcome_of(trial);
-    if (!outcome) {
-      ++missing;
-    } else if (*outcome == BranchOutcome::kSimFault) {
-      ++faults;
-    } else {
-      baseline.push_back(IsStable(*outcome));
-      with.push_back(IsStable(trial.with.outcome));
-      without.push_back(IsStable(trial.without));
-    }
+// A row's outcome on a trial where it has one that is not a sim fault, else nullopt.
+std::optional<BranchOutcome> CountedOutcome(const PairedTrialRecord& t, const std::string& row) {
+  const std::optional<BranchOutcome> o = MethodRowOutcome(t, row);
+  return o && *o != BranchOutcome::kSimFault ? o : std::nullopt;
+}
+
+// The McNemar test of row `a` against row `b` ("without" included) over those of `trials` where
+// both have an outcome (CountedOutcome).
+json McNemarOfRows(const std::vector<const PairedTrialRecord*>& trials, const std::string& a,
+                   const std::string& b) {
+  std::vector<bool> stable_a, stable_b;
+  for (const PairedTrialRecord* t : trials) {
+    const std::optional<BranchOutcome> oa = CountedOutcome(*t, a);
+    const std::optional<BranchOutcome> ob =
+        b == "without" ? std::optional<BranchOutcome>(t->without) : CountedOutcome(*t, b);
+    if (!oa || !ob) continue;
+    stable_a.push_back(IsStable(*oa));
+    stable_b.push_back(IsStable(*ob));
   }
+  return McNemarJson(stable_a, stable_b, a, b);
+}
+
+std::vector<const PairedTrialRecord*> Pointers(const std::vector<PairedTrialRecord>& trials) {
+  std::vector<const PairedTrialRecord*> out;
+  for (const PairedTrialRecord& t : trials) out.push_back(&t);
+  return out;
+}
+
+// One row's Table 1 column over the trials where it has an outcome that is not a sim fault,
+// with the trials it has none for (`missing`), its sim faults and its McNemar tests against
+// "without" and "with": the baselines block's column (docs/batch.md).
+json RowColumnJson(const Counted& c, const std::string& name, double confidence) {
+  int missing = 0, faults = 0;
+  for (const PairedTrialRecord& trial : c.trials) {
+    const std::optional<BranchOutcome> outcome = MethodRowOutcome(trial, name);
+    missing += outcome ? 0 : 1;
+    faults += outcome == BranchOutcome::kSimFault ? 1 : 0;
+  }
+  const RowOutcome counted = [&name](const PairedTrialRecord& t) {
+    return CountedOutcome(t, name);
+  };
+  const std::vector<const PairedTrialRecord*> all = Pointers(c.trials);
   json column = Table1Column(c, counted).ToJson(confidence);
   column["missing"] = missing;
   column["excluded_sim_fault"] = faults;
-  column["mcnemar_vs_without"] = McNemarJson(baseline, without, name, "without");
-  column["mcnemar_vs_with"] = McNemarJson(baseline, with, name, "with");
+  column["mcnemar_vs_without"] = McNemarOfRows(all, name, "without");
+  if (name != "with") column["mcnemar_vs_with"] = McNemarOfRows(all, name, "with");
   return column;
+}
+
+// The methods block (docs/batch.md): every row alike, its column (RowColumnJson), its McNemar
+// test against the random row when that ran, and per object class its successes and both tests.
+json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confidence) {
+  const std::vector<const PairedTrialRecord*> all = Pointers(c.trials);
+  const std::vector<std::string> rows = MethodRowNames(all);
+  const bool random = std::find(rows.begin(), rows.end(), "random") != rows.end();
+  std::map<std::string, std::vector<const PairedTrialRecord*>> by_class;
+  for (const std::string& name : ClassNames()) {
+    if (name != kUnknownClass) by_class[name];
+  }
+  for (const PairedTrialRecord* t : all) {
+    by_class[class_of ? class_of(t->object) : std::string(kUnknownClass)].push_back(t);
+  }
+  json methods = json::object();
+  for (const std::string& row : rows) {
+    json column = RowColumnJson(c, row, confidence);
+    const bool against_random = random && row != "random";
+    if (against_random) column["mcnemar_vs_random"] = McNemarOfRows(all, row, "random");
+    json per_class = json::object();
+    for (const auto& [name, trials] : by_class) {
+      RateTally tally;
+      for (const PairedTrialRecord* t : trials) {
+        const std::optional<BranchOutcome> o = CountedOutcome(*t, row);
+        if (o) tally.Add(IsStable(*o));
+      }
+      json cell = RateJson(tally, confidence);
+      cell["mcnemar_vs_without"] = McNemarOfRows(trials, row, "without");
+      if (against_random) cell["mcnemar_vs_random"] = McNemarOfRows(trials, row, "random");
+      per_class[name] = std::move(cell);
+    }
+    column["per_class"] = std::move(per_class);
+    methods[row] = std::move(column);
+  }
+  return methods;
 }
 
 // Splits the records into counted pairs (sorted by key) and exclusions (by reason).
@@ -285,16 +341,22 @@ json RateJson(const RateTally& t, double confidence) {
   return rate;
 }
 
-std::optional<BranchOutcome> BaselineOutcome(const PairedTrialRecord& t, const std::string& name,
-                                             double stable_threshold) {
-  GRASP_DEMAND(name == "random" || name == "naive" || name == "oracle", "unknown baseline row");
-  if (!t.baselines) {
-    if (!t.plan) return BranchOutcome::kNoGraspPlanned;
-    return t.initial.p > stable_threshold ? std::optional<BranchOutcome>(t.without) : std::nullopt;
+std::optional<BranchOutcome> MethodRowOutcome(const PairedTrialRecord& t, const std::string& name) {
+  if (name == PaperRow().name) return t.with.outcome;
+  const auto it = t.methods.find(name);
+  if (it == t.methods.end()) return std::nullopt;
+  return it->second.outcome;
+}
+
+std::vector<std::string> MethodRowNames(const std::vector<const PairedTrialRecord*>& trials) {
+  std::vector<std::string> names = {PaperRow().name};
+  for (const MethodRow& row : MethodRows()) {
+    const bool ran = std::any_of(trials.begin(), trials.end(), [&row](const PairedTrialRecord* t) {
+      return t->methods.count(row.name) > 0;
+    });
+    if (ran) names.push_back(row.name);
   }
-  if (name == "random") return t.baselines->random.outcome;
-  if (name == "naive") return t.baselines->naive.outcome;
-  return t.baselines->oracle.outcome;
+  return names;
 }
 
 bool IsCountedTrial(const PairedTrialRecord& trial) {
@@ -308,11 +370,7 @@ nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records,
   json excluded;
   const Counted c{CountedTrials(records, excluded), stable_threshold};
   std::map<std::string, int> objects;
-  bool any_baselines = false;
-  for (const PairedTrialRecord& trial : c.trials) {
-    ++objects[trial.object];
-    any_baselines = any_baselines || trial.baselines.has_value();
-  }
+  for (const PairedTrialRecord& trial : c.trials) ++objects[trial.object];
   json summary = {{"schema", kSummarySchema},
                   {"confidence", confidence},
                   {"predicted_stable_threshold", stable_threshold},
@@ -333,10 +391,12 @@ nlohmann::json ComputeSummary(const std::vector<PairedTrialRecord>& records,
   summary["contacts"] = ContactsJson(c);
   summary["calibration"] = CalibrationJson(c, confidence);
   summary["calibration"].update(InitialCalibrationJson(records, confidence));
+  summary["methods"] = MethodsJson(c, class_of, confidence);
+  // The baselines block as before the method rows: the random, naive and oracle rows' columns.
   json baselines = json::object();
-  if (any_baselines) {
-    for (const char* name : {"naive", "oracle", "random"}) {
-      baselines[name] = BaselineJson(c, name, confidence);
+  for (const std::string& row : MethodRowNames(Pointers(c.trials))) {
+    if (row == "random" || row == "naive" || row == "oracle") {
+      baselines[row] = RowColumnJson(c, row, confidence);
     }
   }
   summary["baselines"] = baselines;

@@ -3,10 +3,12 @@
 /// The experiment summary of a run's paired trials: Table 1 (stable/unstable with and without
 /// corrections, split by the initial grasp's prediction), the exact McNemar test on the paired
 /// outcomes, the adaption statistics of Figs. 4-6 (iterations, initial/final estimates, a/b1/b2
-/// per step), the calibration of predicted-stable grasps, the baseline rows, the trials table and
-/// the effect decomposed (summary/decomposition.h), each rate with Wilson and Clopper-Pearson
-/// intervals. docs/batch.md defines the schema;
-/// summary/build_summary.h adds the blocks that come from the rest of the run folder.
+/// per step), the calibration of predicted-stable grasps, the method rows (every row alike, per
+/// object class, with McNemar against "without" and the random row; the baselines block keeps the
+/// random, naive and oracle rows' columns as before), the trials table and the effect decomposed
+/// (summary/decomposition.h), each rate with Wilson and Clopper-Pearson intervals. docs/batch.md
+/// defines the schema; summary/build_summary.h adds the blocks that come from the rest of the run
+/// folder.
 
 #include <optional>
 #include <string>
@@ -20,7 +22,7 @@
 namespace grasp::cli {
 
 /// Version tag written into every summary ("schema" field).
-inline constexpr const char* kSummarySchema = "grasp-summary/2";
+inline constexpr const char* kSummarySchema = "grasp-summary/3";
 
 /// Computes the summary from trial records (any order; the result does not depend on it).
 /// Records whose status is not "ok", and pairs where either branch ended in "sim_fault", are
@@ -49,11 +51,14 @@ struct RateTally {
 /// clopper_pearson} at `confidence`, rate and intervals null when n = 0.
 nlohmann::json RateJson(const RateTally& tally, double confidence);
 
-/// The outcome a baseline row ("random", "naive" or "oracle") gives a counted trial: its own when
-/// the trial has baselines; for a trial predicted stable (p above `stable_threshold`), where no
-/// method adapts, the "without" outcome; for a trial without a plan, where no method can act,
-/// "no_grasp_planned"; nullopt for an adapted trial without baselines (the row's `missing`).
-std::optional<BranchOutcome> BaselineOutcome(const PairedTrialRecord& trial,
-                                             const std::string& name, double stable_threshold);
+/// The outcome the method row `name` gives a trial: the line's "with" for the paper's row
+/// ("with"), its methods.<name> otherwise; nullopt when the line has no such row (the row's
+/// `missing`: a line of a config that did not list it).
+std::optional<BranchOutcome> MethodRowOutcome(const PairedTrialRecord& trial,
+                                              const std::string& name);
+
+/// The method rows of `trials` in the summary's order: "with", then the rows of MethodRows()
+/// (records/method_row.h) that some trial has.
+std::vector<std::string> MethodRowNames(const std::vector<const PairedTrialRecord*>& trials);
 
 }  // namespace grasp::cli

@@ -1,4 +1,4 @@
-// Stage 5 of the reproduction: one paired test trial with its baselines (trials/paired_trial.h),
+// Stage 5 of the reproduction: one paired test trial with its method rows (trials/paired_trial.h),
 // written as a PairedTrialRecord (records/paired_trial_record.h).
 #include "trials/paired_trial.h"
 
@@ -44,8 +44,9 @@ double Estimate(const StabilityEstimator& classifier, const TactileReading& read
   return classifier.ProbabilityStable(reading.ToFeatureVector());
 }
 
-// What every branch of one trial shares: the trial's setup and settings, its object and seed,
-// and the planned grasp that each branch replays on a fresh scene to reach the identical state.
+// What every row of one trial shares: the trial's setup and settings, its object and seed,
+// the planned grasp that each row replays on a fresh scene to reach the identical state, and
+// what branch A ("without") saw and got.
 struct TrialStart {
   const TrialSetup& setup;
   const PairedTrialSettings& settings;
@@ -57,6 +58,16 @@ struct TrialStart {
   double opening_m = 0.0;
   double wrist_travel_m = 0.0;
   TactileReading reading;  ///< branch A's reading: every replay must reproduce it bit for bit
+  const StabilityEstimator& classifier;  ///< the planned prototype's
+  double p0 = 0.0;                       ///< its estimate of `reading`
+  BranchOutcome without = BranchOutcome::kSimFault;
+  std::optional<AnatomyRecord> without_anatomy;
+
+  bool predicted_stable() const { return p0 > settings.adaption.stable_threshold; }
+  // The adapter's stop rule 2: some pad has a taxel above the contact threshold.
+  bool InContact(const TactileReading& r) const {
+    return r.AnyPadInContact(settings.adaption.contact_threshold);
+  }
 
   // A fresh scene of the trial's seed with the planned grasp replayed: the identical state.
   // Throws std::logic_error when the replay reads differently from branch A.
@@ -90,81 +101,140 @@ std::map<std::string, PredictionCheckRecord> PredictionCheck(
   return checks;
 }
 
-// One adapting branch: the eq. 4-5 loop with `predictor`, from the trial's start.
-struct AdaptingBranch {
-  std::string name;  ///< "with" or a baseline's name, for messages
-  const StabilityEstimator& classifier;
-  const ReadingPredictor& predictor;
-  /// Check every executed action's prediction against the true next reading (the method's own
-  /// branch only: PredictionCheckRecord).
+std::vector<StepRecord> StepsOf(const AdaptionResult& result) {
+  std::vector<StepRecord> steps;
+  for (const AdaptionStep& s : result.steps) {
+    steps.push_back({s.a, s.b1, s.b2, s.action.name, s.predicted_p});
+  }
+  return steps;
+}
+
+// What the paper's row records beyond a row's record: the prediction checks and the panels.
+struct RowExtras {
+  /// Check every executed action's prediction against the true next reading
+  /// (PredictionCheckRecord).
   bool check_predictions = false;
   /// Panels before each action (with its arrow), of the final grasp and of the lift; may be null.
   TrialSnapshots* snapshots = nullptr;
 };
 
-// The adaption loop (eq. 4, 5) of `branch`, then the lift. Records a, b1, b2 per step and the
-// prediction checks the branch asks for.
-AdaptedBranchRecord AdaptBranch(const TrialStart& start, const AdaptingBranch& branch) {
-  auto [scene, initial] = start.Replay(branch.name);
+// One row's run: its record, whether it acted (or lifted the initial grasp at once) and, when
+// asked, the prediction checks of its executed actions.
+struct RowRun {
+  MethodRowRecord record;
+  bool acted = false;
+  std::vector<std::map<std::string, PredictionCheckRecord>> checks;
+};
+
+// The hand of one acting row: its scene, the grasp it holds (if any) and the classifier of that
+// grasp's prototype.
+struct RowHand {
+  std::unique_ptr<sim::GraspScene> scene;
+  sim::GraspAttempt last;
+  bool holding = true;  // false after a re-plan that found no grasp: the hand is parked
+  const StabilityEstimator* classifier = nullptr;
+};
+
+// The loop (eq. 4 and 5, or random actions; the adapter's stop rules) of `row` on the grasp the
+// hand holds, its k-th grasp. Executes the chosen actions, updating hand.last.
+AdaptionResult RunLoop(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
+                       const RowExtras& extras, RowRun& run) {
+  const bool naive = row.policy == RowPolicy::kEq5 && row.predictor == RowPredictor::kNaive;
+  const ReadingPredictor& predictor = naive ? start.method.naive : start.method.predictor;
   GraspAdapterSettings settings = start.settings.adaption;
-  settings.seed = DeriveSeed(start.seed, "adaption/" + branch.predictor.name(), 0);
-  const GraspAdapter adapter(start.setup.actions, branch.predictor, branch.classifier, settings);
-  AdaptedBranchRecord record;
-  if (branch.check_predictions) record.prediction_checks.emplace();
-  sim::GraspAttempt last = initial;  // the grasp the hand holds now
+  const auto index = static_cast<std::uint64_t>(k);
+  if (row.policy == RowPolicy::kEq5) {
+    settings.seed = DeriveSeed(start.seed, "adaption/" + predictor.name(), index);
+  }
+  const GraspAdapter adapter(start.setup.actions, predictor, *hand.classifier, settings);
   int step = 0;
-  const AdaptionResult result = adapter.Run(initial.reading, [&](const Action& action) {
-    if (branch.snapshots != nullptr) {
+  const ExecuteAction execute = [&](const Action& action) {
+    if (extras.snapshots != nullptr) {
       ++step;
-      branch.snapshots->Take(*scene, "correction" + std::to_string(step),
-                             "with: correction " + std::to_string(step) + " " + action.name,
-                             &last.reading, Estimate(branch.classifier, last.reading), action.p_H);
+      extras.snapshots->Take(*hand.scene, "correction" + std::to_string(step),
+                             row.name + ": correction " + std::to_string(step) + " " + action.name,
+                             &hand.last.reading, Estimate(*hand.classifier, hand.last.reading),
+                             action.p_H);
     }
-    sim::GraspAttempt moved = scene->ExecuteAction(action.p_H);
-    if (branch.check_predictions) {
-      record.prediction_checks->push_back(PredictionCheck(start.method, branch.classifier,
-                                                          last.reading, action, moved.reading,
-                                                          start.seed, settings.num_samples));
+    sim::GraspAttempt moved = hand.scene->ExecuteAction(action.p_H);
+    if (extras.check_predictions) {
+      run.checks.push_back(PredictionCheck(start.method, *hand.classifier, hand.last.reading,
+                                           action, moved.reading, start.seed,
+                                           settings.num_samples));
     }
-    last = std::move(moved);
-    return last.reading;
-  });
-  for (const AdaptionStep& s : result.steps) {
-    record.iterations.push_back({s.a, s.b1, s.b2, s.action.name, s.predicted_p});
+    hand.last = std::move(moved);
+    return hand.last.reading;
+  };
+  if (row.policy == RowPolicy::kRandom) {
+    const ChooseAction random = RandomActionChooser(
+        start.setup.actions.size(), DeriveSeed(start.seed, "random-actions", index));
+    return adapter.Run(hand.last.reading, execute, random);
   }
-  if (branch.snapshots != nullptr) {
-    branch.snapshots->Take(*scene, "final", "with: final grasp", &last.reading, result.final_p);
-  }
-  const Lifted lifted = LiftAndAnalyse(*scene, last);
-  record.outcome = lifted.outcome;
-  record.anatomy = lifted.Failure(start.setup.assets.hand);
-  if (branch.snapshots != nullptr) {
-    branch.snapshots->Take(*scene, "with_lift", "with: lift " + ToString(record.outcome), nullptr);
-  }
-  record.final_p = result.final_p;
-  record.stop = result.stop;
-  record.replay_identical = true;  // Replay checked it
-  return record;
+  return adapter.Run(hand.last.reading, execute);
 }
 
-// Baseline: a uniformly random action each iteration (RandomActionChooser), with the adapter's
-// stop rules on the estimate.
-RandomBaselineRecord RandomBranch(const TrialStart& start, const StabilityEstimator& classifier) {
-  auto [scene, attempt] = start.Replay("baselines.random");
-  const GraspAdapter adapter(start.setup.actions, start.method.predictor, classifier,
-                             start.settings.adaption);
-  const ChooseAction random =
-      RandomActionChooser(start.setup.actions.size(), DeriveSeed(start.seed, "random-actions", 0));
-  const AdaptionResult result = adapter.Run(
-      attempt.reading,
-      [&](const Action& action) {
-        attempt = scene->ExecuteAction(action.p_H);
-        return attempt.reading;
-      },
-      random);
-  const Lifted lifted = LiftAndAnalyse(*scene, attempt);
-  return {lifted.outcome, result.num_iterations(), result.final_p,
-          lifted.Failure(start.setup.assets.hand)};
+// Re-plan k of `row` (records/method_row.h): retract, a new view, a new plan, a new grasp, and
+// the row's loop on it. Returns whether the row's grasp has still lost contact (or no grasp was
+// planned); sets `fault` when the simulation faulted (the row ends: sim_fault).
+bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
+            ReplanRecord& replan, double& final_p, bool& fault, RowRun& run) {
+  if (hand.holding && hand.scene->Retract() != sim::SimStatus::kOk) {
+    fault = true;
+    return true;
+  }
+  hand.holding = false;
+  const PerceivedScene view = ObserveScene(start.setup, *hand.scene, k);
+  Rng plan_rng(DeriveSeed(start.seed, "plan", static_cast<std::uint64_t>(k)));
+  const GraspPlan plan = start.method.planner.PlanInScene(view, plan_rng);
+  replan.plan = PlanStatusRecord::Of(plan);
+  if (plan.status != GraspPlanStatus::kOk) return true;
+  hand.last = hand.scene->Grasp(start.setup.hand_frame.HandPose(plan.X_WA), start.opening_m,
+                                plan.max_wrist_travel_m);
+  hand.holding = true;
+  replan.prototype = plan.prototype_id;
+  replan.closing = hand.last.closing.status;
+  for (std::size_t i = 0; i < hand.last.reading.pads.size(); ++i)
+    replan.pad_sums.push_back(hand.last.reading.PadSum(static_cast<int>(i)));
+  replan.pad_contact = start.InContact(hand.last.reading);
+  if (hand.last.closing.status == sim::ClosingStatus::kSimFault) {
+    fault = true;
+    return true;
+  }
+  if (!row.reads_estimate()) return !replan.pad_contact;
+  hand.classifier = &start.method.stability.ForPrototype(plan.prototype_id);
+  replan.p = Estimate(*hand.classifier, hand.last.reading);
+  final_p = *replan.p;
+  if (!row.has_loop()) return !replan.pad_contact;
+  const AdaptionResult result = RunLoop(start, row, k, hand, RowExtras{}, run);
+  replan.iterations = StepsOf(result);
+  replan.stop = result.stop;
+  final_p = result.final_p;
+  return result.stop == AdaptionStop::kLostContact;
+}
+
+// A row that does not act on this trial lifts the initial grasp at once: the lift of "without".
+RowRun AtOnce(const TrialStart& start, const MethodRow& row) {
+  RowRun run;
+  MethodRowRecord& r = run.record;
+  r.outcome = start.without;
+  r.anatomy = start.without_anatomy;
+  if (row.reads_estimate()) r.initial_p = start.p0;
+  if (row.has_loop()) {  // it gated on the estimate: stop rule 1
+    r.final_p = start.p0;
+    r.stop = AdaptionStop::kStable;
+  }
+  if (row.replan_on_lost_contact) r.replans.emplace();
+  return run;
+}
+
+// Whether `row` acts on the trial: a row that reads the estimate gates on it (a grasp predicted
+// stable is lifted at once); a row without actions acts only to re-plan on lost contact.
+bool RowActs(const TrialStart& start, const MethodRow& row) {
+  if (row.reads_estimate() && start.predicted_stable()) return false;
+  if (row.policy == RowPolicy::kNone) {
+    return row.replan_on_lost_contact && !start.InContact(start.reading);
+  }
+  return true;
 }
 
 // Sequences of actions tried physically from the identical state, each once per trial: the
@@ -190,19 +260,87 @@ class ActionTries {
   std::map<std::vector<int>, Lifted> tried_;
 };
 
-// Upper bound that costs real grasps: try every action physically from the identical state.
-OracleBaselineRecord OracleBranch(const TrialStart& start, ActionTries& tries,
-                                  bool without_stable) {
-  OracleBaselineRecord oracle;
-  bool any = without_stable;
+// The oracle: every single action tried physically from the identical state; stable when one
+// of them, or the lift without one, held. An upper bound that costs real grasps.
+RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
+  RowRun run;
+  run.acted = true;
+  MethodRowRecord& r = run.record;
+  r.initial_p = start.p0;
+  r.tried.emplace();
+  bool any = start.without == BranchOutcome::kStable;
   const std::vector<Action>& actions = start.setup.actions.actions();
   for (int i = 0; i < static_cast<int>(actions.size()); ++i) {
     const BranchOutcome outcome = tries.Try({i}).outcome;
     any = any || outcome == BranchOutcome::kStable;
-    oracle.tried[actions[static_cast<std::size_t>(i)].name] = outcome;
+    (*r.tried)[actions[static_cast<std::size_t>(i)].name] = outcome;
   }
-  oracle.outcome = any ? BranchOutcome::kStable : BranchOutcome::kNoneStable;
-  return oracle;
+  r.outcome = any ? BranchOutcome::kStable : BranchOutcome::kNoneStable;
+  return run;
+}
+
+// The one function that runs a method row from the trial's start (records/method_row.h), lifts
+// its last grasp and judges it (LiftAndAnalyse).
+RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
+              const RowExtras& extras = {}) {
+  if (!RowActs(start, row)) return AtOnce(start, row);
+  if (row.policy == RowPolicy::kOracle) return OracleRow(start, tries);
+  RowRun run;
+  run.acted = true;
+  MethodRowRecord& r = run.record;
+  auto [scene, initial] = start.Replay(row.name);
+  RowHand hand{std::move(scene), std::move(initial), true, &start.classifier};
+  double final_p = start.p0;
+  bool lost = !start.InContact(hand.last.reading);
+  if (row.reads_estimate()) r.initial_p = start.p0;
+  if (row.has_loop()) {
+    const AdaptionResult result = RunLoop(start, row, 0, hand, extras, run);
+    r.iterations = StepsOf(result);
+    r.stop = result.stop;
+    final_p = result.final_p;
+    lost = result.stop == AdaptionStop::kLostContact;
+  }
+  bool fault = false;
+  if (row.replan_on_lost_contact) {
+    r.replans.emplace();
+    for (int k = 1; lost && !fault && k <= start.settings.replan_attempts; ++k) {
+      lost = Replan(start, row, k, hand, r.replans->emplace_back(), final_p, fault, run);
+    }
+  }
+  if (row.has_loop()) r.final_p = final_p;
+  if (fault || !hand.holding) {
+    r.outcome = fault ? BranchOutcome::kSimFault : BranchOutcome::kNoGraspPlanned;
+    return run;
+  }
+  TrialSnapshots* snapshots = extras.snapshots;
+  if (snapshots != nullptr) {
+    snapshots->Take(*hand.scene, "final", row.name + ": final grasp", &hand.last.reading, final_p);
+  }
+  const Lifted lifted = LiftAndAnalyse(*hand.scene, hand.last);
+  r.outcome = lifted.outcome;
+  r.anatomy = lifted.Failure(start.setup.assets.hand);
+  if (snapshots != nullptr) {
+    snapshots->Take(*hand.scene, row.name + "_lift", row.name + ": lift " + ToString(r.outcome),
+                    nullptr);
+  }
+  return run;
+}
+
+// The paper's row as the line's "with" (records/paired_trial_record.h): no anatomy nor replay
+// check when it lifted at once (the line's "without" has that lift).
+AdaptedBranchRecord WithRecord(RowRun run) {
+  AdaptedBranchRecord with;
+  MethodRowRecord& r = run.record;
+  with.outcome = r.outcome;
+  with.iterations = std::move(r.iterations);
+  with.final_p = r.final_p.value_or(0.0);
+  with.stop = r.stop;
+  if (run.acted) {
+    with.replay_identical = true;  // Replay checked it
+    with.prediction_checks = std::move(run.checks);
+    with.anatomy = std::move(r.anatomy);
+  }
+  return with;
 }
 
 // The action set's ceiling: every sequence of 1 to `depth` actions, shortest first, each length
@@ -232,8 +370,8 @@ CeilingRecord CeilingBranch(const TrialStart& start, ActionTries& tries, int dep
   return ceiling;
 }
 
-// Failing to plan fails both branches: the trial counts, it is not excluded.
-void NoPlan(const GraspPlan& plan, PairedTrialRecord& record) {
+// Failing to plan fails both branches and every row: the trial counts, it is not excluded.
+void NoPlan(const GraspPlan& plan, const PairedTrialSettings& settings, PairedTrialRecord& record) {
   record.plan_status = PlanStatusRecord::Of(plan);
   record.prototype = -1;
   record.initial = {0.0, false, std::nullopt, {}};
@@ -241,6 +379,22 @@ void NoPlan(const GraspPlan& plan, PairedTrialRecord& record) {
   record.with.outcome = BranchOutcome::kNoGraspPlanned;
   record.with.final_p = 0.0;
   record.with.stop = std::nullopt;
+  for (const MethodRow& row : settings.methods) {
+    record.methods[row.name].outcome = BranchOutcome::kNoGraspPlanned;
+  }
+}
+
+// The line's plan and initial grasp of branch A.
+void RecordInitial(const TrialSetup& setup, const GraspPlan& plan, const sim::GraspAttempt& initial,
+                   double p0, PairedTrialRecord& record) {
+  record.prototype = plan.prototype_id;
+  record.plan = PlanRecord{plan.score, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m,
+                           plan.grasp_type, plan.max_wrist_travel_m};
+  record.initial = {p0, initial.closing.touching(), std::vector<double>{}, {}};
+  for (std::size_t k = 0; k < initial.reading.pads.size(); ++k)
+    record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));
+  for (int link : initial.closing.pressing_links_at_reading)
+    record.initial.touching_links.push_back(setup.assets.hand.links.at(link).name);
 }
 
 }  // namespace
@@ -261,7 +415,7 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   if (plan.status != GraspPlanStatus::kOk) {
     snapshots.Take(scene, "no_plan", "no grasp planned: " + std::string(ToString(plan.status)),
                    nullptr);
-    NoPlan(plan, record);
+    NoPlan(plan, settings, record);
     return record;
   }
   const Eigen::Isometry3d X_WH = setup.hand_frame.HandPose(plan.X_WA);
@@ -270,6 +424,17 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   // Preshape: the hand fully open (it closes until stall, whatever the prototype's opening).
   const double opening_m = setup.planner_hand().max_opening_m;
   const sim::GraspAttempt initial = scene.Grasp(X_WH, opening_m, plan.max_wrist_travel_m);
+  const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
+  const double p0 = Estimate(classifier, initial.reading);
+  snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
+  const Lifted without = LiftAndAnalyse(scene, initial);
+  record.without = without.outcome;
+  record.without_anatomy = without.Failure(setup.assets.hand);
+  snapshots.Take(scene, "without_lift", "without: lift " + ToString(record.without), nullptr);
+  RecordInitial(setup, plan, initial, p0, record);
+
+  // Every row from the identical state: the action set's ceiling on a failure, the paper's row,
+  // then the config's rows.
   const TrialStart start{.setup = setup,
                          .settings = settings,
                          .method = method,
@@ -279,48 +444,20 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
                          .X_WH = X_WH,
                          .opening_m = opening_m,
                          .wrist_travel_m = plan.max_wrist_travel_m,
-                         .reading = initial.reading};
-  const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
-  const double p0 = Estimate(classifier, initial.reading);
-  snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
-  const Lifted without = LiftAndAnalyse(scene, initial);
-  record.without = without.outcome;
-  record.without_anatomy = without.Failure(setup.assets.hand);
-  snapshots.Take(scene, "without_lift", "without: lift " + ToString(record.without), nullptr);
-  record.prototype = plan.prototype_id;
-  record.plan = PlanRecord{plan.score, PoseRecord::Of(plan.X_WA), plan.preshape_opening_m,
-                           plan.grasp_type, plan.max_wrist_travel_m};
-  record.initial = {p0, initial.closing.touching(), std::vector<double>{}, {}};
-  for (std::size_t k = 0; k < initial.reading.pads.size(); ++k)
-    record.initial.pad_sums->push_back(initial.reading.PadSum(static_cast<int>(k)));
-  for (int link : initial.closing.pressing_links_at_reading)
-    record.initial.touching_links.push_back(setup.assets.hand.links.at(link).name);
+                         .reading = initial.reading,
+                         .classifier = classifier,
+                         .p0 = p0,
+                         .without = record.without,
+                         .without_anatomy = record.without_anatomy};
   ActionTries tries(start);
   if (record.without != BranchOutcome::kStable && settings.ceiling_depth > 0) {
     record.ceiling = CeilingBranch(start, tries, settings.ceiling_depth);
   }
-  if (p0 > settings.adaption.stable_threshold) {
-    // Predicted stable: the paper lifts at once in both procedures; the branches are identical.
-    record.with.outcome = record.without;
-    record.with.final_p = p0;
-    record.with.stop = AdaptionStop::kStable;
-    return record;
-  }
-  // Branch B, "with corrections", from the identical state.
-  record.with = AdaptBranch(start, {.name = "with",
-                                    .classifier = classifier,
-                                    .predictor = method.predictor,
-                                    .check_predictions = true,
-                                    .snapshots = snapshots.enabled() ? &snapshots : nullptr});
-  if (settings.baselines) {
-    record.baselines =
-        BaselinesRecord{RandomBranch(start, classifier),
-                        AdaptBranch(start, {.name = "baselines.naive",
-                                            .classifier = classifier,
-                                            .predictor = method.naive,
-                                            .check_predictions = false,
-                                            .snapshots = nullptr}),
-                        OracleBranch(start, tries, record.without == BranchOutcome::kStable)};
+  record.with = WithRecord(
+      RunRow(start, PaperRow(), tries,
+             {.check_predictions = true, .snapshots = snapshots.enabled() ? &snapshots : nullptr}));
+  for (const MethodRow& row : settings.methods) {
+    record.methods[row.name] = RunRow(start, row, tries).record;
   }
   return record;
 }

@@ -4,9 +4,9 @@
 
 namespace grasp::cli {
 
-PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene) {
+PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene, int view) {
   const DepthImage image = scene.Observe();
-  Rng rng(DeriveSeed(scene.seed(), "perception", 0));
+  Rng rng(DeriveSeed(scene.seed(), "perception", static_cast<std::uint64_t>(view)));
   return PerceiveScene(image, setup.perception, rng);
 }
 

@@ -16,10 +16,11 @@
 
 namespace grasp::cli {
 
-/// The segmented view of a scene: render with the seed's camera stream, then PerceiveScene with
-/// the setup's perception settings and Rng(DeriveSeed(seed, "perception", 0)). Deterministic per
-/// seed.
-PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene);
+/// The segmented view of a scene: render with the scene's camera stream, then PerceiveScene with
+/// the setup's perception settings and Rng(DeriveSeed(seed, "perception", view)); `view` is 0
+/// for the first view of a trial and k for the view of a method row's k-th re-plan
+/// (records/method_row.h). Deterministic per seed and view.
+PerceivedScene ObserveScene(const TrialSetup& setup, sim::GraspScene& scene, int view = 0);
 
 /// The header of every stage's line (records/stage_line.h) of `key`, status "ok".
 LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);

@@ -111,6 +111,63 @@ TEST(LoadReproduceConfig, ChoosesTheMethodPredictor) {
                              "adaption.predictor = 'gaussian': must be residual or shift");
 }
 
+TEST(LoadReproduceConfig, ReadsTheMethodRows) {
+  // The shipped config: every row on the full run, the re-planning rows alone on the quick one.
+  const auto shipped = grasp::testing::SourceDir() / "assets/configs/reproduce.yaml";
+  EXPECT_EQ(NamesOf(LoadReproduceConfig(shipped, false).methods),
+            (std::vector<std::string>{"random", "naive", "oracle", "replan", "paper+replan"}));
+  EXPECT_EQ(NamesOf(LoadReproduceConfig(shipped, true).methods),
+            (std::vector<std::string>{"replan", "paper+replan"}));
+  EXPECT_EQ(LoadReproduceConfig(shipped, false).replan_attempts, 2);
+  const ScopedTempDir dir;
+  WriteTextFile(dir.path() / "none.yaml", "test:\n  methods: []\n  replan_attempts: 0\n");
+  const ReproduceConfig none = LoadReproduceConfig(dir.path() / "none.yaml", false);
+  EXPECT_TRUE(none.methods.empty());
+  EXPECT_EQ(none.replan_attempts, 0);
+  // The rows' descriptions come with their names (records/method_row.h).
+  WriteTextFile(dir.path() / "two.yaml", "test:\n  methods: [paper+replan, naive]\n");
+  const std::vector<MethodRow> two = LoadReproduceConfig(dir.path() / "two.yaml", false).methods;
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].policy, RowPolicy::kEq5);
+  EXPECT_TRUE(two[0].replan_on_lost_contact);
+  EXPECT_EQ(two[1].predictor, RowPredictor::kNaive);
+  EXPECT_FALSE(two[1].replan_on_lost_contact);
+  struct Case {
+    std::string text, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"test:\n  methods: [random, vision]\n",
+            "field 'test.methods'[1] = 'vision': unknown method row (known: random, naive, "
+            "oracle, replan, paper+replan)"},
+           {"test:\n  methods: [naive, naive]\n",
+            "field 'test.methods'[1] = 'naive': listed twice"},
+           {"test:\n  methods: [with]\n",
+            "field 'test.methods'[0] = 'with': the paper's row always runs"},
+           {"test:\n  methods: random\n", "field 'test.methods' must be a list of method row"},
+           {"test:\n  methods: [[random]]\n",
+            "field 'test.methods' [0] = [random]: expected a row"},
+           {"quick:\n  test:\n    methods: [oracel]\n",
+            "field 'quick.test.methods'[0] = 'oracel': unknown method row"},
+           {"test:\n  replan_attempts: -1\n", "test.replan_attempts = -1: must be >= 0"},
+           {"test:\n  replan_attempts: 6\n", "test.replan_attempts = 6: must be <= 5"},
+           {"test:\n  baselines: true\n", "unknown key 'test.baselines'"}}) {
+    SCOPED_TRACE(c.text);
+    WriteTextFile(dir.path() / "bad.yaml", c.text);
+    GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(dir.path() / "bad.yaml", false), InputError,
+                               c.message);
+  }
+}
+
+TEST(ReproduceConfig, HashCoversTheMethodRows) {
+  const ScopedTempDir dir;
+  WriteTextFile(dir.path() / "a.yaml", "test:\n  methods: [random]\n");
+  WriteTextFile(dir.path() / "b.yaml", "test:\n  methods: [random, replan]\n");
+  WriteTextFile(dir.path() / "c.yaml", "test:\n  methods: [random]\n  replan_attempts: 3\n");
+  const std::string a = LoadReproduceConfig(dir.path() / "a.yaml", false).text_hash;
+  EXPECT_NE(LoadReproduceConfig(dir.path() / "b.yaml", false).text_hash, a);
+  EXPECT_NE(LoadReproduceConfig(dir.path() / "c.yaml", false).text_hash, a);
+}
+
 // The names of `levels`, in order.
 std::vector<std::string> Names(const std::vector<SweepLevel>& levels) {
   std::vector<std::string> names;

@@ -90,7 +90,7 @@ struct BoxPipeline {
     ReproduceConfig config;
     config.base_seed = BoxTrials::kBaseSeed;
     config.test_seeds = 1;
-    config.baselines = false;
+    config.methods.clear();
     config.adaption = grasp::testing::TestAdaptionSettings();
     config.method_predictor = "shift";  // the fixture trains no residual predictor
     return config;

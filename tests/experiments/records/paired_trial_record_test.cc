@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "experiments/summary/summary_fixture.h"
@@ -69,7 +70,7 @@ TEST(PairedTrialRecord, RejectsWordsTheProgramNeverWrites) {
   GRASP_EXPECT_THROW_MESSAGE(ParseRecords(lines), InputError,
                              "trial 'A#001'.with.outcome: unknown outcome 'unstable'");
   lines = HandMadeTrialLines();
-  lines[2]["baselines"]["oracle"]["outcome"] = "slipped";  // the oracle says stable or unstable
+  lines[2]["methods"]["oracle"]["outcome"] = "slipped";  // the oracle says stable or unstable
   GRASP_EXPECT_THROW_MESSAGE(ParseRecords(lines), InputError, "unknown outcome 'slipped'");
   lines = HandMadeTrialLines();
   lines[0]["initial"]["estimate"] = 0.8;
@@ -91,10 +92,10 @@ TEST(PairedTrialRecord, RejectsBadAnatomyAndCeilingFields) {
       ParseRecords(lines), InputError,
       "trial 'A#001'.without.anatomy.category: unknown failure category 'fell_over'");
   lines = HandMadeTrialLines();
-  lines[2]["baselines"]["random"]["anatomy"]["category"] = "held";  // a failure's anatomy
+  lines[2]["methods"]["random"]["anatomy"]["category"] = "held";  // a failure's anatomy
   GRASP_EXPECT_THROW_MESSAGE(
       ParseRecords(lines), InputError,
-      "trial 'B#000'.baselines.random.anatomy.category: 'held' names no failure, but the outcome "
+      "trial 'B#000'.methods.random.anatomy.category: 'held' names no failure, but the outcome "
       "is dropped");
   lines = HandMadeTrialLines();
   lines[2]["with"]["anatomy"] = lines[2]["without"]["anatomy"];  // "with" held
@@ -134,6 +135,141 @@ TEST(PairedTrialRecord, RejectsBadAnatomyAndCeilingFields) {
   GRASP_EXPECT_THROW_MESSAGE(
       ParseRecords(lines), InputError,
       "trial 'A#000'.ceiling: only a trial whose branch without failed has one");
+}
+
+// Every kind of method row (records/method_row.h) as paired_trial.cc fills it, on one line: a
+// loop row (paper+replan) that re-planned twice, once without a plan and once onto a grasp it
+// adapted and lifted; the replan row, whose re-grasp faulted; the oracle where it tried; the
+// random row, whose steps predict nothing. The line reads back to its bytes and its fields.
+PairedTrialRecord EveryKindOfRow() {
+  PairedTrialRecord r = grasp::testing::HandMadeTrialRecords()[2];  // B#000, adapted
+  GRASP_DEMAND(r.key == "B#000", "the hand-made trials changed order");
+  ReplanRecord no_plan;
+  no_plan.plan = {GraspPlanStatus::kNoCandidate, 14, 800, 0.1};
+  ReplanRecord regrasp;
+  regrasp.plan = {GraspPlanStatus::kOk, 120, 900, 0.7};
+  regrasp.prototype = 2;
+  regrasp.closing = sim::ClosingStatus::kTouching;
+  regrasp.pad_sums = {4.0, 0.5, 0.0, 0.0};
+  regrasp.pad_contact = true;
+  regrasp.p = 0.35;
+  regrasp.iterations = {{0.35, 0.6, 0.7, "lateral+8mm", {0.6, 0.3, 0.2, 0.1}}};
+  regrasp.stop = AdaptionStop::kStable;
+  MethodRowRecord& paper_replan = r.methods["paper+replan"];
+  paper_replan.outcome = BranchOutcome::kStable;
+  paper_replan.initial_p = 0.3;
+  paper_replan.final_p = 0.7;
+  paper_replan.stop = AdaptionStop::kLostContact;
+  paper_replan.replans = std::vector<ReplanRecord>{no_plan, regrasp};
+  ReplanRecord faulted = regrasp;
+  faulted.closing = sim::ClosingStatus::kSimFault;
+  faulted.pad_sums = {0.0, 0.0, 0.0, 0.0};
+  faulted.pad_contact = false;
+  faulted.p.reset();  // the row reads no estimate
+  faulted.iterations.clear();
+  faulted.stop.reset();
+  MethodRowRecord& replan = r.methods["replan"];
+  replan.outcome = BranchOutcome::kSimFault;
+  replan.replans = std::vector<ReplanRecord>{faulted};
+  return r;
+}
+
+TEST(PairedTrialRecord, EveryKindOfMethodRowReadsBackToItsBytesAndFields) {
+  const PairedTrialRecord r = EveryKindOfRow();
+  const json line = r;
+  const PairedTrialRecord back = line.get<PairedTrialRecord>();
+  EXPECT_EQ(json(back).dump(), line.dump());
+  ASSERT_EQ(back.methods.size(), 5u);
+  // The random row's b1 is null on the line and NaN in the record.
+  const MethodRowRecord& random = back.methods.at("random");
+  EXPECT_TRUE(line["methods"]["random"]["iterations"][0]["b1"].is_null());
+  ASSERT_EQ(random.iterations.size(), 2u);
+  EXPECT_TRUE(std::isnan(random.iterations[0].b1));
+  EXPECT_EQ(random.stop, AdaptionStop::kIterationCap);
+  EXPECT_EQ(random.initial_p, 0.3);
+  // The oracle's tries, and no loop fields.
+  const MethodRowRecord& oracle = back.methods.at("oracle");
+  ASSERT_TRUE(oracle.tried.has_value());
+  EXPECT_EQ(oracle.tried->at("approach+11mm"), BranchOutcome::kStable);
+  EXPECT_FALSE(line["methods"]["oracle"].contains("stop"));
+  // The re-plans, in order, with what each saw.
+  const MethodRowRecord& paper_replan = back.methods.at("paper+replan");
+  ASSERT_TRUE(paper_replan.replans.has_value());
+  ASSERT_EQ(paper_replan.replans->size(), 2u);
+  const ReplanRecord& none = (*paper_replan.replans)[0];
+  EXPECT_EQ(none.plan.status, GraspPlanStatus::kNoCandidate);
+  EXPECT_FALSE(none.closing.has_value());
+  EXPECT_TRUE(none.pad_sums.empty());
+  EXPECT_FALSE(line["methods"]["paper+replan"]["replans"][0].contains("pad_sums"));
+  const ReplanRecord& regrasp = (*paper_replan.replans)[1];
+  EXPECT_EQ(regrasp.prototype, 2);
+  EXPECT_EQ(regrasp.closing, sim::ClosingStatus::kTouching);
+  EXPECT_EQ(regrasp.pad_sums, (std::vector<double>{4.0, 0.5, 0.0, 0.0}));
+  EXPECT_EQ(regrasp.p, 0.35);
+  ASSERT_EQ(regrasp.iterations.size(), 1u);
+  EXPECT_EQ(regrasp.iterations[0].action, "lateral+8mm");
+  EXPECT_EQ(regrasp.stop, AdaptionStop::kStable);
+  const MethodRowRecord& replan = back.methods.at("replan");
+  EXPECT_EQ(replan.outcome, BranchOutcome::kSimFault);
+  EXPECT_FALSE(replan.initial_p.has_value());  // it reads no estimate
+  ASSERT_EQ(replan.replans->size(), 1u);
+  EXPECT_EQ((*replan.replans)[0].closing, sim::ClosingStatus::kSimFault);
+  EXPECT_FALSE((*replan.replans)[0].stop.has_value());  // the fault ended the row
+  // Every hand-made line too (rows lifted at once, without a plan, missing).
+  for (const json& l : HandMadeTrialLines()) {
+    EXPECT_EQ(json(l.get<PairedTrialRecord>()).dump(), l.dump());
+  }
+}
+
+TEST(PairedTrialRecord, RejectsMethodRowsTheProgramNeverWrites) {
+  const json line = EveryKindOfRow();
+  const auto parse = [](const json& l) { return l.get<PairedTrialRecord>(); };
+  json bad = line;
+  bad["methods"]["vision"] = bad["methods"]["naive"];
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods: unknown method row 'vision'");
+  bad = line;
+  bad["methods"]["random"]["iterations"][0]["b1"] = 0.5;
+  GRASP_EXPECT_THROW_MESSAGE(
+      parse(bad), InputError,
+      "trial 'B#000'.methods.random.iterations[0].b1: must be null: this row's chooser predicts");
+  bad = line;
+  bad["methods"]["naive"]["iterations"][0]["b1"] = nullptr;
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.naive.iterations[0].b1: must be a probability");
+  bad = line;
+  bad["methods"]["naive"]["replans"] = json::array();
+  GRASP_EXPECT_THROW_MESSAGE(
+      parse(bad), InputError,
+      "trial 'B#000'.methods.naive.replans: the row 'naive' does not re-plan");
+  bad = line;
+  bad["methods"]["random"]["tried"] = line["methods"]["oracle"]["tried"];
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.random.tried: only the oracle tries");
+  bad = line;
+  bad["methods"]["replan"]["initial_p"] = 0.3;  // the row reads no estimate
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.replan: unknown field 'initial_p'");
+  bad = line;
+  bad["methods"]["paper+replan"]["replans"][0]["prototype"] = 1;  // no plan, no grasp
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.paper+replan.replans[0]: a re-plan without a "
+                             "plan grasps nothing");
+  bad = line;
+  bad["methods"]["paper+replan"]["replans"][1].erase("stop");
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.paper+replan.replans[1]: missing field 'stop'");
+  bad = line;
+  bad["methods"] = json::object();
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods: a line without method rows has no");
+  // A line of the format before the rows is refused by name, not as an unknown field.
+  bad = line;
+  bad.erase("methods");
+  bad["baselines"] = json::object();
+  GRASP_EXPECT_THROW_MESSAGE(
+      parse(bad), InputError,
+      "trial 'B#000'.baselines: a line of the format before the method rows");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "experiments/summary/summary_fixture.h"
 #include "grasp/common/error.h"
+#include "records/method_row.h"
 #include "summary/summary.h"
 #include "test_utilities/test_utilities.h"
 
@@ -31,6 +32,13 @@ json Summary(const std::vector<PairedTrialRecord>& trials, double threshold = kT
 
 int Count(const json& v) { return v.is_null() ? 0 : v.get<int>(); }
 
+// "with" and every row a config may list (records/method_row.h).
+std::vector<std::string> AllRows() {
+  std::vector<std::string> rows = {"with"};
+  for (const MethodRow& row : MethodRows()) rows.push_back(row.name);
+  return rows;
+}
+
 // The identities of decomposition.h within one block (`where` names it in a failure).
 void ExpectBlockIdentities(const json& b, int depth, const std::string& where) {
   SCOPED_TRACE(where);
@@ -45,9 +53,9 @@ void ExpectBlockIdentities(const json& b, int depth, const std::string& where) {
   EXPECT_EQ(categories, failures);
   EXPECT_EQ(b["rates"]["without"]["stable"].get<int>(), without_stable);
   EXPECT_EQ(b["rates"]["without"]["n"], b["trials"]);
-  for (const char* row : {"with", "random", "naive"}) {
+  for (const std::string& row : AllRows()) {
     SCOPED_TRACE(row);
-    if (!b["rates"].contains(row)) {  // no baselines ran: the row is absent throughout
+    if (!b["rates"].contains(row)) {  // the row did not run: absent throughout
       EXPECT_FALSE(b["rescued"].contains(row));
       EXPECT_FALSE(b["broken"].contains(row));
       EXPECT_FALSE(b["missing"].contains(row));
@@ -62,7 +70,11 @@ void ExpectBlockIdentities(const json& b, int depth, const std::string& where) {
                                              b["rescued"][row].get<int>());
     EXPECT_EQ(rate["n"].get<int>(), b["trials"].get<int>() - missing_stable - missing_failures);
   }
-  EXPECT_LE(b["rescued"]["with"].get<int>(), b["flagged"].get<int>());
+  for (const std::string& row : AllRows()) {  // the rows that gate on the estimate
+    if (row != "replan" && b["rescued"].contains(row)) {
+      EXPECT_LE(b["rescued"][row].get<int>(), b["flagged"].get<int>()) << row;
+    }
+  }
   EXPECT_LE(b["flagged"].get<int>(), failures);
   if (depth == 0) {
     EXPECT_TRUE(b["rescuable"].is_null());
@@ -91,11 +103,10 @@ void ExpectBlocksSumToTotal(const json& blocks, const json& total, int depth,
       sums["category " + category] += k.get<int>();
     for (int d = 1; d <= depth; ++d)
       sums["rescuable"] += b["rescuable"][std::to_string(d)].get<int>();
-    for (const char* row : {"with", "random", "naive"}) {
-      sums[std::string("rescued ") + row] += Count(b["rescued"].value(row, json()));
-      sums[std::string("broken ") + row] += Count(b["broken"].value(row, json()));
-      if (b["rates"].contains(row))
-        sums[std::string("stable ") + row] += b["rates"][row]["stable"].get<int>();
+    for (const std::string& row : AllRows()) {
+      sums["rescued " + row] += Count(b["rescued"].value(row, json()));
+      sums["broken " + row] += Count(b["broken"].value(row, json()));
+      if (b["rates"].contains(row)) sums["stable " + row] += b["rates"][row]["stable"].get<int>();
     }
   }
   for (const char* field : {"trials", "without_stable", "failures", "flagged", "false_alarms"})
@@ -105,19 +116,17 @@ void ExpectBlocksSumToTotal(const json& blocks, const json& total, int depth,
   int rescuable = 0;
   for (int d = 1; d <= depth; ++d) rescuable += total["rescuable"][std::to_string(d)].get<int>();
   EXPECT_EQ(sums["rescuable"], rescuable);
-  for (const char* row : {"with", "random", "naive"}) {
-    EXPECT_EQ(sums[std::string("rescued ") + row], Count(total["rescued"].value(row, json())))
-        << row;
-    EXPECT_EQ(sums[std::string("broken ") + row], Count(total["broken"].value(row, json()))) << row;
+  for (const std::string& row : AllRows()) {
+    EXPECT_EQ(sums["rescued " + row], Count(total["rescued"].value(row, json()))) << row;
+    EXPECT_EQ(sums["broken " + row], Count(total["broken"].value(row, json()))) << row;
     if (total["rates"].contains(row)) {
-      EXPECT_EQ(sums[std::string("stable ") + row], total["rates"][row]["stable"].get<int>())
-          << row;
+      EXPECT_EQ(sums["stable " + row], total["rates"][row]["stable"].get<int>()) << row;
     }
   }
 }
 
 // Every identity of decomposition.h on `summary`, and its rates against Table 1 and the
-// baseline rows.
+// method rows.
 void ExpectIdentities(const json& summary) {
   const json& d = summary["decomposition"];
   const int depth = d["ceiling_depth"].get<int>();
@@ -130,9 +139,10 @@ void ExpectIdentities(const json& summary) {
   EXPECT_EQ(total["trials"], summary["num_counted"]);
   EXPECT_EQ(total["rates"]["with"], summary["table1"]["with"]["total"]);
   EXPECT_EQ(total["rates"]["without"], summary["table1"]["without"]["total"]);
-  for (const char* row : {"random", "naive"}) {
-    if (summary["baselines"].contains(row)) {
-      EXPECT_EQ(total["rates"][row], summary["baselines"][row]["total"]) << row;
+  EXPECT_EQ(d["rows"].size(), summary["methods"].size());
+  for (const std::string& row : AllRows()) {
+    if (summary["methods"].contains(row)) {
+      EXPECT_EQ(total["rates"][row], summary["methods"][row]["total"]) << row;
     } else {
       EXPECT_FALSE(total["rates"].contains(row)) << row;
     }
@@ -159,10 +169,13 @@ TEST(Decomposition, TotalsByHand) {
   EXPECT_EQ(total["gate"]["recall"], 0.8);
   EXPECT_EQ(total["gate"]["precision"], 0.8);
   EXPECT_EQ(total["rescuable"], json({{"1", 1}, {"2", 2}}));  // B#000 with one action, B#001 two
-  EXPECT_EQ(total["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}}));
-  EXPECT_EQ(total["broken"], json({{"with", 1}, {"random", 0}, {"naive", 0}}));  // C#000
-  // C#000 and C#001 were adapted without baselines: neither baseline row has them.
+  EXPECT_EQ(d["rows"], json({"with", "random", "naive", "oracle"}));
+  EXPECT_EQ(total["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}, {"oracle", 2}}));
+  EXPECT_EQ(total["broken"],
+            json({{"with", 1}, {"random", 0}, {"naive", 0}, {"oracle", 0}}));  // C#000
+  // C#000 and C#001 have no method rows (lines of a config without them).
   EXPECT_EQ(total["missing"]["random"], json({{"without_stable", 1}, {"failures", 1}}));
+  EXPECT_EQ(total["missing"]["oracle"], json({{"without_stable", 1}, {"failures", 1}}));
   EXPECT_EQ(total["rates"]["with"]["stable"], 3);
   EXPECT_EQ(total["rates"]["random"]["stable"], 2);
   EXPECT_EQ(total["rates"]["random"]["n"], 5);
@@ -171,7 +184,7 @@ TEST(Decomposition, TotalsByHand) {
   const json& turned = total["by_category"]["turned_out"];
   EXPECT_EQ(turned["flagged"], 2);
   EXPECT_EQ(turned["rescuable"], json({{"1", 1}, {"2", 2}}));
-  EXPECT_EQ(turned["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}}));
+  EXPECT_EQ(turned["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}, {"oracle", 2}}));
   EXPECT_EQ(turned["lever_arm_m"]["n"], 2);
   EXPECT_NEAR(turned["lever_arm_m"]["median"].get<double>(), 0.07, kLeverTolerance);  // |.|
   EXPECT_EQ(turned["lever_arm_m"]["max_abs"], 0.08);
@@ -186,7 +199,7 @@ TEST(Decomposition, PerClassAndPerObjectByHand) {
   EXPECT_EQ(box["failures"], 3);
   EXPECT_EQ(box["flagged"], 2);
   EXPECT_EQ(box["rescuable"], json({{"1", 1}, {"2", 2}}));
-  EXPECT_EQ(box["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}}));
+  EXPECT_EQ(box["rescued"], json({{"with", 2}, {"random", 1}, {"naive", 1}, {"oracle", 2}}));
   const json& tools = d["per_class"]["flat_tool"];  // C#000 broken, C#001 missed
   EXPECT_EQ(tools["broken"]["with"], 1);
   EXPECT_EQ(tools["categories"]["missed"], 1);
@@ -203,17 +216,17 @@ TEST(Decomposition, TotalsAddUpToTheRates) {
   // Only A#001 predicted stable. (A lower threshold than the one the fixture's branches ran with
   // would make lines the program never writes: an adapted trial predicted stable.)
   ExpectIdentities(Summary(HandMadeTrialRecords(), 0.85));
-  // Without baselines and without ceilings.
+  // Without method rows and without ceilings.
   std::vector<PairedTrialRecord> bare = HandMadeTrialRecords();
   for (PairedTrialRecord& t : bare) {
-    t.baselines.reset();
+    t.methods.clear();
     t.ceiling.reset();
   }
   const json summary = Summary(bare);
   ExpectIdentities(summary);
   const json& total = summary["decomposition"]["total"];
   EXPECT_EQ(summary["decomposition"]["ceiling_depth"], 0);
-  EXPECT_EQ(total["rescued"], json({{"with", 2}}));  // the baselines' rows are absent
+  EXPECT_EQ(total["rescued"], json({{"with", 2}}));  // the other rows are absent
   EXPECT_EQ(total["broken"], json({{"with", 1}}));
   EXPECT_EQ(total["missing"], json::object());
   EXPECT_FALSE(total["rates"].contains("random"));
@@ -250,13 +263,15 @@ TEST(Decomposition, SummarizePrintsTheChainAndTheCategories) {
   const std::string text = FormatDecomposition(Summary(HandMadeTrialRecords()));
   EXPECT_NE(text.find("depth 2"), std::string::npos) << text;
   EXPECT_NE(text.find("rescuable@2"), std::string::npos) << text;
-  // class, trials, failures, flagged, rescuable@1, @2, rescued and broken (with/random/naive).
-  EXPECT_NE(text.find("box                    4        3       2           1           2      2/1/1"
-                      "      0/0/0"),
+  // class, trials, failures, flagged, rescuable@1, @2, rescued and broken (with/random/naive/
+  // oracle).
+  EXPECT_NE(text.find("rescued/broken: with/random/naive/oracle;"), std::string::npos) << text;
+  EXPECT_NE(text.find("box                    4        3       2           1           2        "
+                      "2/1/1/2        0/0/0/0"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("total                  7        5       4           1           2      2/1/1"
-                      "      1/0/0"),
+  EXPECT_NE(text.find("total                  7        5       4           1           2        "
+                      "2/1/1/2        1/0/0/0"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("recall 4/5 (80%), false alarms 1, precision 4/5 (80%)"), std::string::npos)

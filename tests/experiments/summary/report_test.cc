@@ -151,14 +151,23 @@ TEST(Report, WritesTheHtmlAndFiguresAndRejectsABadSummary) {
             std::string::npos);
   EXPECT_NE(html.find("<tr><td>rescued by the random action</td><td>1 of 5 (20.0%)"),
             std::string::npos);
-  EXPECT_NE(html.find("left out of its row: random action: 2, naive predictor: 2"),
+  EXPECT_NE(html.find("left out of it: random action: 2, naive predictor: 2, oracle: 2"),
+            std::string::npos);
+  EXPECT_NE(html.find("<th>rescued: method / random action / naive predictor / oracle</th>"),
             std::string::npos);
   EXPECT_NE(html.find("<tr><td>turned_out</td><td>2</td><td>2</td><td>1</td><td>2</td>"
-                      "<td>2 / 1 / 1</td><td>70 / 80</td></tr>"),
+                      "<td>2 / 1 / 1 / 2</td><td>70 / 80</td></tr>"),
             std::string::npos);
   EXPECT_NE(html.find("<tr><td>box</td><td>5</td><td>4</td><td>3</td><td>1</td><td>2</td>"
-                      "<td>2 / 1 / 1</td><td>0 / 0 / 0</td></tr>"),
+                      "<td>2 / 1 / 1 / 2</td><td>0 / 0 / 0 / 0</td></tr>"),
             std::string::npos);
+  // The methods x classes table: each row's total with its p against without and random (the
+  // random row has one pair only it holds, B#001; the naive row agrees with it on every pair).
+  EXPECT_NE(html.find("<h2>Method rows per object class</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td>random action <small>(random)</small></td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>2/5 (40.0%)<br><small>p 1 / &ndash;</small></td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>2/5 (40.0%)<br><small>p 1 / 1</small></td></tr>"), std::string::npos);
 
   computed.erase("decomposition");  // a summary written before the block existed
   WriteFileAtomically(summary_alone, computed.dump(2));

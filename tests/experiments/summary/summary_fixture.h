@@ -4,7 +4,10 @@
 /// used to drive the report script. Built from the producer's own types (PairedTrialRecord,
 /// BranchOutcome, AdaptionStop), so its lines hold only the vocabulary the program writes.
 
+#include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,8 +18,13 @@
 
 namespace grasp::testing {
 
+/// b1 of a step whose chooser predicts nothing (the random row).
+inline constexpr double kNoPrediction = std::numeric_limits<double>::quiet_NaN();
+
 /// Eight trials: seven counted (two predicted stable, four adapted, one without a plan) and one
-/// with a simulation fault; the three baselines on B#000 and B#001. Every failed lift has its
+/// with a simulation fault; the method rows random, naive and oracle on A (lifted at once), B
+/// (adapted) and E (no plan), none on C and D (the rows' `missing`: lines of a config without
+/// them). Every failed lift has its
 /// anatomy, and every planned trial whose branch without fails its ceiling (depth 2): A#001 slid
 /// out and no sequence rescues it; B#000 turned out and one action rescues it, B#001 turned out
 /// and two do; C#001 missed; D#001's one action would, but its pair is a sim fault.
@@ -82,12 +90,49 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
     b.replay_identical = true;
     return b;
   };
+  // A loop row (random, naive): its outcome, estimates, steps and anatomy, as paired_trial.cc
+  // writes them; the random row's steps predict nothing (b1 NaN).
+  auto row = [](BranchOutcome outcome, double initial_p, std::vector<cli::StepRecord> steps,
+                double final_p, AdaptionStop stop, std::optional<cli::AnatomyRecord> failure) {
+    cli::MethodRowRecord r;
+    r.outcome = outcome;
+    r.initial_p = initial_p;
+    for (cli::StepRecord& s : steps) {
+      s.action = "approach+11mm";
+      if (!std::isnan(s.b1)) s.predicted_p = {s.b1, s.a, s.a, s.a};
+    }
+    r.iterations = std::move(steps);
+    r.final_p = final_p;
+    r.stop = stop;
+    r.anatomy = std::move(failure);
+    return r;
+  };
+  auto oracle = [](BranchOutcome outcome, double initial_p,
+                   std::map<std::string, BranchOutcome> tried) {
+    cli::MethodRowRecord r;
+    r.outcome = outcome;
+    r.initial_p = initial_p;
+    if (!tried.empty()) r.tried = std::move(tried);
+    return r;
+  };
+  // The random, naive and oracle rows of a trial predicted stable: each lifted at once, so each
+  // has the outcome and anatomy of "without".
+  auto at_once = [&](cli::PairedTrialRecord& t) {
+    for (const char* name : {"random", "naive"}) {
+      t.methods[name] =
+          row(t.without, t.initial.p, {}, t.initial.p, AdaptionStop::kStable, t.without_anatomy);
+    }
+    t.methods["oracle"] = oracle(t.without, t.initial.p, {});
+    t.methods["oracle"].anatomy = t.without_anatomy;
+  };
   std::vector<cli::PairedTrialRecord> trials;
   trials.push_back(trial("A#000", 0.8, BranchOutcome::kStable));
   trials.back().with.outcome = BranchOutcome::kStable;
+  at_once(trials.back());
   trials.push_back(trial("A#001", 0.9, BranchOutcome::kSlipped));
   trials.back().with.outcome = BranchOutcome::kSlipped;
   trials.back().without_anatomy = anatomy(FailureCategory::kSlidOut, "lift", 0.01);
+  at_once(trials.back());
   trials.back().ceiling = ceiling(
       {{{"approach+11mm"}, BranchOutcome::kSlipped, FailureCategory::kSlidOut},
        {{"approach+11mm", "lateral+8mm"}, BranchOutcome::kDropped, FailureCategory::kSlidOut}});
@@ -95,17 +140,15 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
   trials.back().without_anatomy = anatomy(FailureCategory::kTurnedOut, "lift", 0.06);
   trials.back().with =
       adapted(BranchOutcome::kStable, {{0.3, 0.6, 0.55, "", {}}}, 0.55, AdaptionStop::kStable);
-  // Built field by field: GCC 12 misreads an aggregate holding an engaged optional here
-  // (-Wmaybe-uninitialized).
-  cli::BaselinesRecord& baselines = trials.back().baselines.emplace();
-  baselines.random.outcome = BranchOutcome::kDropped;
-  baselines.random.num_iterations = 5;
-  baselines.random.final_p = 0.2;
-  baselines.random.anatomy = anatomy(FailureCategory::kTurnedOut, "lift", 0.07);
-  baselines.naive = adapted(BranchOutcome::kSlipped, {{0.3, 0.5, 0.4, "", {}}}, 0.4,
-                            AdaptionStop::kLostContact, false);
-  baselines.naive.anatomy = anatomy(FailureCategory::kSlidOut, "hold", 0.02);
-  baselines.oracle = {BranchOutcome::kStable, {{"approach+11mm", BranchOutcome::kStable}}};
+  trials.back().methods["random"] =
+      row(BranchOutcome::kDropped, 0.3,
+          {{0.3, kNoPrediction, 0.25, "", {}}, {0.25, kNoPrediction, 0.2, "", {}}}, 0.2,
+          AdaptionStop::kIterationCap, anatomy(FailureCategory::kTurnedOut, "lift", 0.07));
+  trials.back().methods["naive"] =
+      row(BranchOutcome::kSlipped, 0.3, {{0.3, 0.5, 0.4, "", {}}}, 0.4, AdaptionStop::kLostContact,
+          anatomy(FailureCategory::kSlidOut, "hold", 0.02));
+  trials.back().methods["oracle"] =
+      oracle(BranchOutcome::kStable, 0.3, {{"approach+11mm", BranchOutcome::kStable}});
   trials.back().ceiling =
       ceiling({{{"approach+11mm"}, BranchOutcome::kStable, FailureCategory::kHeld},
                {{"lateral+8mm"}, BranchOutcome::kDropped, FailureCategory::kTurnedOut}});
@@ -114,10 +157,14 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
   trials.back().with =
       adapted(BranchOutcome::kStable, {{0.2, 0.4, 0.35, "", {}}, {0.35, 0.7, 0.6, "", {}}}, 0.6,
               AdaptionStop::kStable);
-  trials.back().baselines = cli::BaselinesRecord{
-      {BranchOutcome::kStable, 2, 0.7, std::nullopt},
-      adapted(BranchOutcome::kStable, {{0.2, 0.6, 0.7, "", {}}}, 0.7, AdaptionStop::kStable, false),
-      {BranchOutcome::kStable, {{"approach+11mm", BranchOutcome::kNoContact}}}};
+  trials.back().methods["random"] =
+      row(BranchOutcome::kStable, 0.2,
+          {{0.2, kNoPrediction, 0.3, "", {}}, {0.3, kNoPrediction, 0.7, "", {}}}, 0.7,
+          AdaptionStop::kStable, std::nullopt);
+  trials.back().methods["naive"] = row(BranchOutcome::kStable, 0.2, {{0.2, 0.6, 0.7, "", {}}}, 0.7,
+                                       AdaptionStop::kStable, std::nullopt);
+  trials.back().methods["oracle"] =
+      oracle(BranchOutcome::kStable, 0.2, {{"approach+11mm", BranchOutcome::kNoContact}});
   trials.back().ceiling = ceiling(
       {{{"approach+11mm"}, BranchOutcome::kNoContact, FailureCategory::kMissed},
        {{"approach+11mm", "approach+11mm"}, BranchOutcome::kStable, FailureCategory::kHeld}});
@@ -145,6 +192,9 @@ inline std::vector<cli::PairedTrialRecord> HandMadeTrialRecords() {
   none.with.outcome = BranchOutcome::kNoGraspPlanned;
   none.with.final_p = 0.0;
   none.with.stop.reset();
+  for (const char* name : {"random", "naive", "oracle"}) {
+    none.methods[name].outcome = BranchOutcome::kNoGraspPlanned;
+  }
   trials.push_back(none);
   return trials;
 }

@@ -137,8 +137,9 @@ TEST(Summary, TrialsTableListsEveryLine) {
 TEST(Summary, BaselineRows) {
   const json baselines = ComputeSummary(HandMadeTrialRecords(), kThreshold)["baselines"];
   const json& random = baselines["random"];
-  EXPECT_EQ(random["missing"], 2);  // C#000 and C#001 were adapted without baselines
-  // Predicted-stable trials take the "without" outcome, and E#000 (no plan) fails every row.
+  EXPECT_EQ(random["missing"], 2);  // C#000 and C#001 have no method rows
+  // The predicted-stable trials lifted at once (the "without" outcome), and E#000 (no plan)
+  // fails every row.
   EXPECT_EQ(random["total"]["n"], 5);
   EXPECT_EQ(random["total"]["stable"], 2);
   EXPECT_EQ(random["failures"]["no_grasp_planned"], 1);

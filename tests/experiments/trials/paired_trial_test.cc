@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "experiments/trials/box_trials.h"
 
@@ -19,9 +21,13 @@ using nlohmann::json;
 constexpr double kStableP = 0.9;
 constexpr double kUnstableP = 0.1;
 
-PairedTrialSettings Settings(bool baselines, int ceiling_depth = 2) {
+// Every row a config may list (records/method_row.h).
+std::vector<std::string> kAllRows = {"random", "naive", "oracle", "replan", "paper+replan"};
+
+PairedTrialSettings Settings(const std::vector<std::string>& rows, int ceiling_depth = 2) {
   return {.adaption = grasp::testing::TestAdaptionSettings(),
-          .baselines = baselines,
+          .methods = MethodRowsOf(rows, "test.methods"),
+          .replan_attempts = 2,
           .ceiling_depth = ceiling_depth};
 }
 
@@ -41,8 +47,8 @@ PairedTrialRecord RunAndReadBack(bool stable, const PairedTrialSettings& setting
   return record;
 }
 
-TEST(PairedTrial, PredictedStableLiftsAtOnceInBothBranches) {
-  const PairedTrialSettings settings = Settings(true);
+TEST(PairedTrial, PredictedStableLiftsAtOnceInEveryRow) {
+  const PairedTrialSettings settings = Settings(kAllRows);
   const PairedTrialRecord r = RunAndReadBack(true, settings);
   EXPECT_EQ(r.key, BoxTrials::Key(0).key);
   EXPECT_EQ(r.seed, StageSeed(BoxTrials::Get().setup(), "test", BoxTrials::Key(0)));
@@ -57,7 +63,29 @@ TEST(PairedTrial, PredictedStableLiftsAtOnceInBothBranches) {
   EXPECT_EQ(r.with.stop, AdaptionStop::kStable);
   EXPECT_FALSE(r.with.replay_identical.has_value());   // nothing was replayed
   EXPECT_FALSE(r.with.prediction_checks.has_value());  // nor predicted
-  EXPECT_FALSE(r.baselines.has_value());               // no method adapts: no baseline runs
+  // Every other row lifts that grasp too: the rows that read the estimate gate on it, and the
+  // replan row sees pads in contact. Each is the lift of "without", so each has its outcome.
+  ASSERT_EQ(r.methods.size(), kAllRows.size());
+  for (const auto& [name, row] : r.methods) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(row.outcome, r.without);
+    EXPECT_FALSE(row.anatomy.has_value());  // it held
+    EXPECT_FALSE(row.tried.has_value());    // the oracle tried nothing
+    if (name == "replan") {
+      EXPECT_FALSE(row.initial_p.has_value());  // it reads no estimate
+    } else {
+      EXPECT_EQ(row.initial_p, kStableP);
+    }
+    if (name == "random" || name == "naive" || name == "paper+replan") {
+      EXPECT_TRUE(row.iterations.empty());
+      EXPECT_EQ(row.stop, AdaptionStop::kStable);
+      EXPECT_EQ(row.final_p, kStableP);
+    }
+    if (name == "replan" || name == "paper+replan") {
+      ASSERT_TRUE(row.replans.has_value());
+      EXPECT_TRUE(row.replans->empty());
+    }
+  }
   // The centred grasp of the box holds: no failure to take apart, no ceiling to measure.
   ASSERT_EQ(r.without, BranchOutcome::kStable);
   EXPECT_FALSE(r.without_anatomy.has_value());
@@ -65,7 +93,7 @@ TEST(PairedTrial, PredictedStableLiftsAtOnceInBothBranches) {
 }
 
 TEST(PairedTrial, PredictedUnstableAdaptsByTheAdaptersStopRules) {
-  const PairedTrialSettings settings = Settings(false);
+  const PairedTrialSettings settings = Settings({});
   const PairedTrialRecord r = RunAndReadBack(false, settings);
   ASSERT_TRUE(r.plan.has_value());
   EXPECT_EQ(r.initial.p, kUnstableP);
@@ -84,37 +112,50 @@ TEST(PairedTrial, PredictedUnstableAdaptsByTheAdaptersStopRules) {
   EXPECT_EQ(r.with.outcome, r.without);
   ASSERT_TRUE(r.with.prediction_checks.has_value());
   EXPECT_TRUE(r.with.prediction_checks->empty());  // one per executed action
-  EXPECT_FALSE(r.baselines.has_value());           // settings.baselines is off
+  EXPECT_TRUE(r.methods.empty());                  // the settings list no other row
 }
 
-TEST(PairedTrial, BaselinesKeepTheAdaptersStopRules) {
-  const PairedTrialSettings settings = Settings(true);
+TEST(PairedTrial, EveryRowKeepsTheAdaptersStopRules) {
+  const PairedTrialSettings settings = Settings(kAllRows);
   const PairedTrialRecord r = RunAndReadBack(false, settings);
   ASSERT_TRUE(r.initial.touches_with_pads());
-  ASSERT_TRUE(r.baselines.has_value());
-  // Random actions: never stop rule 4 and never rule 1 (p stays 0.1), so the branch executes
+  ASSERT_EQ(r.methods.size(), kAllRows.size());
+  // Random actions: never stop rule 4 and never rule 1 (p stays 0.1), so the row executes
   // actions until the cap, or until a reading has no pad in contact (rule 2); it starts in
-  // contact, so it executes at least one.
-  const RandomBaselineRecord& random = r.baselines->random;
-  EXPECT_GE(random.num_iterations, 1);
-  EXPECT_LE(random.num_iterations, settings.adaption.max_iterations);
+  // contact, so it executes at least one. Its steps predict nothing.
+  const MethodRowRecord& random = r.methods.at("random");
+  EXPECT_GE(random.iterations.size(), 1u);
+  EXPECT_LE(random.iterations.size(), static_cast<std::size_t>(settings.adaption.max_iterations));
+  EXPECT_TRUE(random.stop == AdaptionStop::kIterationCap ||
+              random.stop == AdaptionStop::kLostContact);
+  EXPECT_TRUE(std::isnan(random.iterations[0].b1));
   EXPECT_EQ(random.final_p, kUnstableP);
+  EXPECT_EQ(random.initial_p, kUnstableP);
   // The naive predictor (x_{n+1} = x_n) scores no action above the constant: rule 4 at once.
-  const AdaptedBranchRecord& naive = r.baselines->naive;
+  const MethodRowRecord& naive = r.methods.at("naive");
   EXPECT_EQ(naive.stop, AdaptionStop::kNoImprovingAction);
   EXPECT_TRUE(naive.iterations.empty());
-  EXPECT_EQ(naive.replay_identical, true);
   EXPECT_EQ(naive.outcome, r.without);  // the same grasp lifted from the same state
-  EXPECT_FALSE(naive.prediction_checks.has_value());
   // The oracle tries every action of A; it holds when one of them or the lift without did.
-  const OracleBaselineRecord& oracle = r.baselines->oracle;
+  const MethodRowRecord& oracle = r.methods.at("oracle");
+  ASSERT_TRUE(oracle.tried.has_value());
   bool any_stable = r.without == BranchOutcome::kStable;
-  ASSERT_EQ(oracle.tried.size(), static_cast<std::size_t>(BoxTrials::Get().actions().size()));
+  ASSERT_EQ(oracle.tried->size(), static_cast<std::size_t>(BoxTrials::Get().actions().size()));
   for (const Action& action : BoxTrials::Get().actions().actions()) {
-    ASSERT_EQ(oracle.tried.count(action.name), 1u) << action.name;
-    any_stable = any_stable || oracle.tried.at(action.name) == BranchOutcome::kStable;
+    ASSERT_EQ(oracle.tried->count(action.name), 1u) << action.name;
+    any_stable = any_stable || oracle.tried->at(action.name) == BranchOutcome::kStable;
   }
   EXPECT_EQ(oracle.outcome, any_stable ? BranchOutcome::kStable : BranchOutcome::kNoneStable);
+  // The grasp has pads in contact: the replan row lifts it at once, and paper+replan is the
+  // paper's loop, deciding as "with" does (the same adapter seed on the initial grasp).
+  const MethodRowRecord& replan = r.methods.at("replan");
+  EXPECT_EQ(replan.outcome, r.without);
+  EXPECT_TRUE(replan.replans->empty());
+  const MethodRowRecord& paper_replan = r.methods.at("paper+replan");
+  EXPECT_EQ(paper_replan.stop, r.with.stop);
+  EXPECT_EQ(paper_replan.outcome, r.with.outcome);
+  EXPECT_EQ(paper_replan.iterations.size(), r.with.iterations.size());
+  EXPECT_TRUE(paper_replan.replans->empty());
 }
 
 TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
@@ -131,7 +172,7 @@ TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
                              .perception = setup.perception,
                              .base_seed = setup.base_seed};
   const PairedTrialRecord r =
-      RunAndReadBack(false, Settings(true), BoxTrials::Get().planner(), 0, off_setup);
+      RunAndReadBack(false, Settings(kAllRows), BoxTrials::Get().planner(), 0, off_setup);
   ASSERT_EQ(r.without, BranchOutcome::kNoContact);
   ASSERT_TRUE(r.without_anatomy.has_value());
   EXPECT_EQ(r.without_anatomy->category, sim::FailureCategory::kMissed);
@@ -156,14 +197,83 @@ TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
   EXPECT_EQ(r.ceiling->outcome, BranchOutcome::kNoneStable);
   EXPECT_FALSE(r.ceiling->rescued_at.has_value());
   // The oracle's tries are the ceiling's single actions (the same replay, run once).
-  ASSERT_TRUE(r.baselines.has_value());
+  const MethodRowRecord& oracle = r.methods.at("oracle");
+  ASSERT_TRUE(oracle.tried.has_value());
   for (std::size_t i = 0; i < n; ++i)
-    EXPECT_EQ(r.baselines->oracle.tried.at(actions[i].name), r.ceiling->tries[i].outcome);
+    EXPECT_EQ(oracle.tried->at(actions[i].name), r.ceiling->tries[i].outcome);
   // The adapting branches stop at once on an empty reading and lift nothing: each has its own
   // anatomy only when it lifted a grasp of its own.
   EXPECT_EQ(r.with.stop, AdaptionStop::kLostContact);
   EXPECT_TRUE(r.with.anatomy.has_value());
   EXPECT_EQ(r.with.anatomy->category, sim::FailureCategory::kMissed);
+  // The re-planning rows: no pad in contact, so retract, look, plan and grasp again, each grasp
+  // a new placement of the hand with its own 20 cm draw of the error; they miss too, up to the
+  // cap of two re-plans, and the last grasp is what is lifted (nothing: it touched nothing).
+  for (const char* name : {"replan", "paper+replan"}) {
+    SCOPED_TRACE(name);
+    const MethodRowRecord& row = r.methods.at(name);
+    ASSERT_TRUE(row.replans.has_value());
+    ASSERT_EQ(row.replans->size(), 2u);
+    for (const ReplanRecord& re : *row.replans) {
+      EXPECT_EQ(re.plan.status, GraspPlanStatus::kOk);  // the box is where it stood
+      EXPECT_EQ(re.prototype, 0);
+      EXPECT_EQ(re.closing, sim::ClosingStatus::kNoContact);
+      EXPECT_FALSE(re.pad_contact);
+      EXPECT_EQ(re.pad_sums.size(), 4u);
+    }
+    EXPECT_EQ(row.outcome, BranchOutcome::kNoContact);
+    ASSERT_TRUE(row.anatomy.has_value());
+    EXPECT_EQ(row.anatomy->category, sim::FailureCategory::kMissed);
+  }
+  // paper+replan runs its loop on every new grasp: it stops at once on each (rule 2).
+  const MethodRowRecord& paper_replan = r.methods.at("paper+replan");
+  EXPECT_EQ(paper_replan.stop, AdaptionStop::kLostContact);
+  for (const ReplanRecord& re : *paper_replan.replans) {
+    EXPECT_EQ(re.p, kUnstableP);
+    EXPECT_EQ(re.stop, AdaptionStop::kLostContact);
+    EXPECT_TRUE(re.iterations.empty());
+  }
+}
+
+// The box's trial 0 with the hand's calibration error at 2 cm per axis: the planned grasp
+// closes on air. The re-planning rows retract, look again and plan on the new view (the box
+// stands where it stood), and their new grasp, a new placement of the hand with its own draw of
+// the error, holds the box. The paper's row stays the paper's method: lost contact ends it.
+TEST(PairedTrial, ARowThatLostContactReplansAndHoldsTheNewGrasp) {
+  const BoxTrials& box = BoxTrials::Get();
+  sim::SceneAssets off = box.assets();
+  off.calibration.translation_stddev_m = 0.02;
+  const TrialSetup setup = box.setup();
+  const TrialSetup off_setup{.assets = off,
+                             .library = setup.library,
+                             .hand_frame = setup.hand_frame,
+                             .actions = setup.actions,
+                             .perception = setup.perception,
+                             .base_seed = setup.base_seed};
+  const PairedTrialRecord r = RunAndReadBack(false, Settings({"replan", "paper+replan"}, 0),
+                                             BoxTrials::Get().planner(), 0, off_setup);
+  ASSERT_EQ(r.without, BranchOutcome::kNoContact);
+  EXPECT_EQ(r.with.stop, AdaptionStop::kLostContact);
+  EXPECT_EQ(r.with.outcome, BranchOutcome::kNoContact);
+  for (const char* name : {"replan", "paper+replan"}) {
+    SCOPED_TRACE(name);
+    const MethodRowRecord& row = r.methods.at(name);
+    ASSERT_TRUE(row.replans.has_value());
+    ASSERT_EQ(row.replans->size(), 1u);  // the first re-plan holds: no second one
+    const ReplanRecord& re = row.replans->front();
+    EXPECT_EQ(re.plan.status, GraspPlanStatus::kOk);
+    EXPECT_EQ(re.closing, sim::ClosingStatus::kTouching);
+    EXPECT_TRUE(re.pad_contact);
+    EXPECT_GT(re.pad_sums[0] + re.pad_sums[1], 1.0);  // both fingertips on the box
+    EXPECT_EQ(row.outcome, BranchOutcome::kStable);
+    EXPECT_FALSE(row.anatomy.has_value());
+  }
+  // paper+replan runs the paper's loop on the new grasp: the constant classifier finds no
+  // action better than it (rule 4), so it lifts the same grasp as the replan row.
+  const ReplanRecord& looped = r.methods.at("paper+replan").replans->front();
+  EXPECT_EQ(looped.p, kUnstableP);
+  EXPECT_EQ(looped.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_EQ(looped.pad_sums, r.methods.at("replan").replans->front().pad_sums);
 }
 
 TEST(PairedTrial, NoPlanFailsBothBranches) {
@@ -171,7 +281,7 @@ TEST(PairedTrial, NoPlanFailsBothBranches) {
   GraspPlannerSettings refusing = PlannerSettings();
   refusing.min_score = 2.0;
   const GraspPlanner planner(BoxTrials::Get().dictionary(), refusing);
-  const PairedTrialRecord r = RunAndReadBack(false, Settings(true), planner);
+  const PairedTrialRecord r = RunAndReadBack(false, Settings(kAllRows), planner);
   EXPECT_FALSE(r.plan.has_value());
   ASSERT_TRUE(r.plan_status.has_value());
   EXPECT_EQ(r.plan_status->status, GraspPlanStatus::kNoCandidate);
@@ -182,7 +292,11 @@ TEST(PairedTrial, NoPlanFailsBothBranches) {
   EXPECT_FALSE(r.with.stop.has_value());  // written as "no_grasp_planned"
   EXPECT_TRUE(r.with.iterations.empty());
   EXPECT_FALSE(r.initial.pad_sums.has_value());
-  EXPECT_FALSE(r.baselines.has_value());
+  ASSERT_EQ(r.methods.size(), kAllRows.size());  // every row fails with it, and says nothing more
+  for (const auto& [name, row] : r.methods) {
+    EXPECT_EQ(row.outcome, BranchOutcome::kNoGraspPlanned) << name;
+    EXPECT_FALSE(row.initial_p || row.stop || row.tried || row.replans || row.anatomy) << name;
+  }
 }
 
 TEST(PairedTrial, TheSameKeyGivesTheSameLineBytesOnAnyThread) {
@@ -190,7 +304,7 @@ TEST(PairedTrial, TheSameKeyGivesTheSameLineBytesOnAnyThread) {
   const PrototypeStabilityModel stability =
       ConstantStabilityModel(box.assets().tactile_layout(), false);
   const TestMethod method = BoxMethod(stability);
-  const PairedTrialSettings settings = Settings(false);
+  const PairedTrialSettings settings = Settings({});
   // Two runs of one key at the same time, on two threads: the trial is thread-safe and
   // deterministic per key (the batch runner's premise, docs/batch.md).
   std::string a;

@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// The method rows of a paired test trial (docs/experiment.md, "Method rows"): a row is a named
+/// policy run from the identical state after the initial grasp, with its own stop rules, then
+/// lifted and judged like every branch. Every row is one MethodRow, run by one function
+/// (trials/paired_trial.cc, RunRow); its record is a MethodRowRecord under the line's `methods`
+/// (records/paired_trial_record.h), except the paper's, which the line keeps as `with`.
+///
+/// A row that reads the estimate (every policy but kNone) gates on it like the paper: on a
+/// grasp predicted stable (p0 > stable_threshold) it lifts at once, so its outcome is the one
+/// without corrections. A row with `replan_on_lost_contact` gives up a grasp whose reading has
+/// no pad in contact (no taxel above adaption.contact_threshold, the adapter's stop rule 2):
+/// it retracts the hand, takes a new depth image from the same camera, plans again on it with
+/// the same planner and grasps, up to test.replan_attempts times; a loop row then runs its loop
+/// again on the new grasp (with the new plan's prototype classifier). The method never sees the
+/// simulator's truth: a re-plan uses only the new image.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grasp::cli {
+
+/// How a row chooses its actions.
+enum class RowPolicy {
+  kEq5,     ///< the adapter's loop with eq. 5 and the row's predictor (GraspAdapter::Run)
+  kRandom,  ///< the adapter's loop with a uniformly random action (RandomActionChooser)
+  /// Every single action of A executed physically from the identical state and lifted (the
+  /// oracle: an upper bound that costs real grasps); stable when one held, or the grasp without
+  /// an action did.
+  kOracle,
+  kNone,  ///< no action: the row's only move is the re-plan on lost contact
+};
+
+/// The predictor g of a kEq5 row.
+enum class RowPredictor {
+  kMethod,  ///< the method's (adaption.predictor: residual or shift)
+  kNaive,   ///< the naive predictor x_{n+1} = x_n (naive_predictor.h)
+};
+
+/// One method row: its name on the line, in configs and in the summary, and what it does.
+struct MethodRow {
+  std::string name;
+  RowPolicy policy = RowPolicy::kEq5;
+  RowPredictor predictor = RowPredictor::kMethod;  ///< used by kEq5 only
+  /// Re-plan when the row's grasp has no pad in contact (see the file comment).
+  bool replan_on_lost_contact = false;
+
+  /// Whether the row reads the classifier's estimate, and so gates on it (every policy but
+  /// kNone).
+  bool reads_estimate() const { return policy != RowPolicy::kNone; }
+  /// Whether the row runs the adapter's loop (kEq5, kRandom): its record has iterations,
+  /// final_p and stop.
+  bool has_loop() const { return policy == RowPolicy::kEq5 || policy == RowPolicy::kRandom; }
+};
+
+/// The paper's method, the line's `with`: eq. 5 with the method's predictor, no re-plan. It
+/// always runs and is no entry of `test.methods`.
+MethodRow PaperRow();
+
+/// Every row a config may list, in the order the summary and the report show them:
+///   random        kRandom
+///   naive         kEq5 with the naive predictor
+///   oracle        kOracle
+///   replan        kNone, re-plans on lost contact
+///   paper+replan  kEq5 with the method's predictor (the paper's loop), re-plans on lost contact
+const std::vector<MethodRow>& MethodRows();
+
+/// The row of `name` among MethodRows(), or nullopt.
+std::optional<MethodRow> FindMethodRow(const std::string& name);
+
+/// The rows named by `names` (the config's test.methods), in that order. `where` names the list
+/// in messages (e.g. "reproduce.yaml: field 'test.methods'").
+/// @throws InputError "<where>[<i>] = '<name>': ..." for an unknown name (listing the known
+///         ones), a name listed twice, or "with" (the paper's row always runs).
+std::vector<MethodRow> MethodRowsOf(const std::vector<std::string>& names,
+                                    const std::string& where);
+
+/// The names of `rows`, in order.
+std::vector<std::string> NamesOf(const std::vector<MethodRow>& rows);
+
+}  // namespace grasp::cli
