@@ -59,8 +59,7 @@ ANY_RULES = [
 STAGE_RULES = [
     ("exploration", NS + r"ExplorationTrial"),
     ("experience", NS + r"ExperienceTrial"),
-    ("test: with (adapt)", NS + r"AdaptBranch"),
-    ("test: baselines", NS + r"(RandomBranch|OracleBranch)"),
+    ("test: method rows (with and the others)", NS + r"(RunRow|OracleRow)"),
     ("test: plan, grasp, without", NS + r"PairedTrial"),
 ]
 

@@ -3,6 +3,7 @@
 # lower end of the baseline's 95% Wilson interval passes, one below it fails with exit status 1
 # and a REGRESSION row, and a metric the baseline does not have yet is shown, not checked. A
 # truncated or ill-typed summary or baseline is bad input: status 2, the file and field named.
+# Every method row the baseline has (its "methods" block) is guarded too.
 #
 # Usage: bash tests/cli/check_regression.sh path/to/grasp   (ctest does this)
 set -u
@@ -52,6 +53,44 @@ summary 0 >"$TMP/now.json"
   fail "exit status $?, want 0"
 grep -q 'raised p (b2 > a) .*no baseline' "$TMP/out" || fail "no '(no baseline)' row"
 if (( FAILURES == 0 )); then echo "ok   $CASE"; else cat "$TMP/out"; fi
+
+# Method rows (issue 28): the success of every row of the baseline's methods block but "with"
+# (guarded as table1.with) is checked like the other rates, and a run without a row the baseline
+# has fails it (0 of 0).
+# rows_summary STABLE: the base summary with the replan row at STABLE of 12.
+rows_summary() {
+  python3 -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+s["methods"] = {"with": {"total": {"stable": 6, "n": 41}},
+                "replan": {"total": {"stable": int(sys.argv[2]), "n": 12}}}
+print(json.dumps(s))' "$TMP/base_summary.json" "$1"
+}
+rows_summary 10 >"$TMP/rows_now.json"
+"$GRASP" check-regression --summary "$TMP/rows_now.json" --baseline "$TMP/rows_baseline.json" \
+  --update >/dev/null || fail "--update with method rows failed"
+CASE=rows_baseline
+python3 -c 'import json, sys
+b = json.load(open(sys.argv[1]))
+assert b["methods"] == {"replan": {"total": {"stable": 10, "n": 12}}}, b.get("methods")' \
+  "$TMP/rows_baseline.json" || fail "the baseline does not hold the replan row alone"
+# rows_check CASE STABLE WANT_STATUS ROW_PATTERN: a run with the replan row at STABLE of 12 (or
+# without it: STABLE "none").
+rows_check() {
+  CASE=$1
+  local before=$FAILURES
+  if [[ $2 == none ]]; then cp "$TMP/base_summary.json" "$TMP/now.json"; else rows_summary "$2" >"$TMP/now.json"; fi
+  "$GRASP" check-regression --summary "$TMP/now.json" --baseline "$TMP/rows_baseline.json" >"$TMP/out" 2>&1
+  local status=$?
+  (( status == $3 )) || fail "exit status $status, want $3"
+  grep -q -- "$4" "$TMP/out" || fail "no row matching '$4'"
+  if (( FAILURES == before )); then echo "ok   $CASE"; else cat "$TMP/out"; fi
+}
+# Baseline 10/12: the Wilson interval's lower end is 55.2%, so 7/12 (58.3%) passes, 6/12 fails.
+rows_check row_unchanged 10 0 'success of row replan .* 10/12 .* ok'
+rows_check row_within_interval 7 0 'success of row replan .* 7/12 .* ok'
+rows_check row_below_interval 6 1 'success of row replan .* 6/12 .*REGRESSION'
+rows_check row_missing none 1 'success of row replan .* 0/0 .*REGRESSION'
+grep -q 'success of row with' "$TMP/out" && fail "the paper's row is guarded twice"
 
 # Bad input is status 2 (not 1, which means a regression), with one error line naming the file
 # and the field, and no table.

@@ -31,19 +31,19 @@ python3 -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["config_file
 cmp -s "$SMALL_RUN/trials.log.jsonl" "$TMP/run/trials.log.jsonl" ||
   fail "resuming the small run ran test trials again"
 
-# The first trial whose "with" branch executed corrections, else the first whose baseline did
-# (the "with" branch stops without acting when it predicts no action to improve the grasp); the
-# branch is printed after the key: "with" or "baseline".
+# The first trial whose "with" branch executed corrections, else the first whose other method
+# row did (the "with" branch stops without acting when it predicts no action to improve the
+# grasp); the row is printed after the key: "with" or the other row's name.
 read -r key branch < <(python3 -c 'import json,sys
 trials = [json.loads(line) for line in open(sys.argv[1])]
 def corrected(branch): return bool(branch and branch.get("iterations"))
 hit = next(((t["key"], "with") for t in trials if corrected(t["with"])), None) or next(
-    ((t["key"], "baseline") for t in trials
-     if any(corrected(b) for b in t.get("baselines", {}).values())), None)
+    ((t["key"], name) for t in trials
+     for name, row in sorted(t.get("methods", {}).items()) if corrected(row)), None)
 print(*hit) if hit else print()' "$TMP/run/trials.jsonl")
 [ -n "$key" ] || { fail "no trial of the run executed a correction: nothing to replay (raise" \
   "adaption.stable_threshold in $SMALL_CONFIG above a few trials' initial p)"; exit 1; }
-echo "replaying $key (corrections in its $branch branch)"
+echo "replaying $key (corrections in its $branch row)"
 
 "$GRASP" replay --out "$TMP/run" --key "$key" --snapshots "$TMP/sheet" --dump-tactile "$TMP/tactile" \
   >"$TMP/replay.out" 2>"$TMP/replay.err"

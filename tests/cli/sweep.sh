@@ -67,9 +67,13 @@ for level, row in zip(sweep["levels"], table[1:]):
     bodies.append([{k: v for k, v in l.items() if k != "config_hash"} for l in lines])
     f = level["figures"]
     assert f["without"]["n"] == len(lines) == level["num_counted"], (f["without"], len(lines))
-    # A random figure where some trial ran the baselines (an adapted one), else none.
-    assert (f["random"] is not None) == any("baselines" in l for l in lines), (level["name"], f)
-    adapted += any("baselines" in l for l in lines)
+    # The small config lists the random row: every line has it, so every level has its figure;
+    # count the levels where it acted on some trial (not lifted at once: actions, or a stop
+    # other than the estimate's gate).
+    assert f["random"] is not None and all("random" in l.get("methods", {}) for l in lines), \
+        (level["name"], f)
+    adapted += any(l["methods"]["random"].get("iterations") or
+                   l["methods"]["random"].get("stop") not in ("stable", None) for l in lines)
     summary = json.load(open(f"{folder}/summary.json"))
     assert f["with"]["stable"] == summary["table1"]["with"]["total"]["stable"]
     assert row.split()[0] == level["name"] and f"{f['with']['stable']}/{f['with']['n']}" in row, row
