@@ -45,6 +45,11 @@ struct MethodRow {
   RowPredictor predictor = RowPredictor::kMethod;  ///< used by kEq5 only
   /// Re-plan when the row's grasp has no pad in contact (see the file comment).
   bool replan_on_lost_contact = false;
+  /// The vision method (docs/vision.md; grasp/adaption/vision_adapter.h): the row's estimate is
+  /// the vision classifier's p(stable | x, s) with the grasp's shape context from the view, and
+  /// its loop chooses among A and the view's moves (kEq5: eq. 5 on that estimate; kRandom: at
+  /// random among the same candidates).
+  bool vision = false;
 
   /// Whether the row reads the classifier's estimate, and so gates on it (every policy but
   /// kNone).
@@ -64,6 +69,11 @@ MethodRow PaperRow();
 ///   oracle        kOracle
 ///   replan        kNone, re-plans on lost contact
 ///   paper+replan  kEq5 with the method's predictor (the paper's loop), re-plans on lost contact
+///   vision        kEq5 on the vision estimate, among A and the view's moves
+///   vision+replan vision, re-plans on lost contact
+///   vision_random kRandom among vision's candidates, stopping on the vision estimate: the random
+///                 row of the vision loop
+///   vision_random+replan  vision_random, re-plans on lost contact
 const std::vector<MethodRow>& MethodRows();
 
 /// The row of `name` among MethodRows(), or nullopt.

@@ -3,6 +3,7 @@
 #include "trials/paired_trial.h"
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "grasp/adaption/grasp_adapter.h"
 #include "grasp/adaption/prediction_metrics.h"
 #include "grasp/adaption/random_action_chooser.h"
+#include "grasp/adaption/vision_adapter.h"
 #include "grasp/common/random.h"
 #include "grasp_sim/scene/failure_anatomy.h"
 #include "records/paired_trial_record.h"
@@ -62,8 +64,25 @@ struct TrialStart {
   double p0 = 0.0;                       ///< its estimate of `reading`
   BranchOutcome without = BranchOutcome::kSimFault;
   std::optional<AnatomyRecord> without_anatomy;
+  /// The vision rows' (docs/vision.md): the initial placement's commanded pose (the robot knows
+  /// only X_WH, BelievedHandPose), the initial view's shape context, the planned prototype's
+  /// vision classifier (null without a vision model) and its estimate of `reading` (NaN then).
+  Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();
+  ShapeContext view;
+  const StabilityEstimator* vision_classifier = nullptr;
+  double p0_vision = std::numeric_limits<double>::quiet_NaN();
 
-  bool predicted_stable() const { return p0 > settings.adaption.stable_threshold; }
+  /// The row's estimate of the initial grasp: the vision classifier's for vision rows.
+  double P0(const MethodRow& row) const { return row.vision ? p0_vision : p0; }
+  bool predicted_stable(const MethodRow& row) const {
+    return P0(row) > settings.adaption.stable_threshold;
+  }
+  // The vision loop of a grasp planned at X_WH_planned on `view`, with `classifier`.
+  VisionAdapter Vision(const StabilityEstimator& vision, const ShapeContext& shape,
+                       const GraspAdapterSettings& loop) const {
+    return VisionAdapter(setup.actions, method.predictor, method.naive, vision,
+                         method.vision->features().context(), shape, loop);
+  }
   // The adapter's stop rule 2: some pad has a taxel above the contact threshold.
   bool InContact(const TactileReading& r) const {
     return r.AnyPadInContact(settings.adaption.contact_threshold);
@@ -127,18 +146,46 @@ struct RowRun {
 };
 
 // The hand of one acting row: its scene, the grasp it holds (if any) and the classifier of that
-// grasp's prototype.
+// grasp's prototype (the vision classifier for vision rows); for vision rows also the view the
+// grasp was planned on and its placement (planned and commanded pose, BelievedHandPose).
 struct RowHand {
   std::unique_ptr<sim::GraspScene> scene;
   sim::GraspAttempt last;
   bool holding = true;  // false after a re-plan that found no grasp: the hand is parked
   const StabilityEstimator* classifier = nullptr;
+  ShapeContext view;
+  Eigen::Isometry3d X_WH_planned = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();
+
+  // Where the robot believes the hand of `attempt` is.
+  Eigen::Isometry3d Believed(const sim::GraspAttempt& attempt) const {
+    return BelievedHandPose(X_WH_planned, X_WH_commanded, attempt.closing.X_WH_reading);
+  }
 };
+
+// The vision loop of `row` (eq. 5 or random among its candidates) on the hand's k-th grasp.
+AdaptionResult RunVisionLoop(const TrialStart& start, const MethodRow& row, int k, RowHand& hand) {
+  GraspAdapterSettings settings = start.settings.adaption;
+  const auto index = static_cast<std::uint64_t>(k);
+  settings.seed = DeriveSeed(start.seed, "adaption/vision", index);
+  const VisionAdapter adapter = start.Vision(*hand.classifier, hand.view, settings);
+  const ExecuteVisionAction execute = [&](const Action& action) {
+    hand.last = hand.scene->ExecuteAction(action.p_H);
+    return VisionGrasp{hand.last.reading, hand.Believed(hand.last)};
+  };
+  const VisionGrasp grasp{hand.last.reading, hand.Believed(hand.last)};
+  if (row.policy == RowPolicy::kRandom) {
+    return adapter.RunRandom(grasp, execute,
+                             DeriveSeed(start.seed, "vision-random-actions", index));
+  }
+  return adapter.Run(grasp, execute);
+}
 
 // The loop (eq. 4 and 5, or random actions; the adapter's stop rules) of `row` on the grasp the
 // hand holds, its k-th grasp. Executes the chosen actions, updating hand.last.
 AdaptionResult RunLoop(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
                        const RowExtras& extras, RowRun& run) {
+  if (row.vision) return RunVisionLoop(start, row, k, hand);
   const bool naive = row.policy == RowPolicy::kEq5 && row.predictor == RowPredictor::kNaive;
   const ReadingPredictor& predictor = naive ? start.method.naive : start.method.predictor;
   GraspAdapterSettings settings = start.settings.adaption;
@@ -188,8 +235,10 @@ bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
   const GraspPlan plan = start.method.planner.PlanInScene(view, plan_rng);
   replan.plan = PlanStatusRecord::Of(plan);
   if (plan.status != GraspPlanStatus::kOk) return true;
-  hand.last = hand.scene->Grasp(start.setup.hand_frame.HandPose(plan.X_WA), start.opening_m,
-                                plan.max_wrist_travel_m);
+  hand.X_WH_planned = start.setup.hand_frame.HandPose(plan.X_WA);
+  hand.last = hand.scene->Grasp(hand.X_WH_planned, start.opening_m, plan.max_wrist_travel_m);
+  hand.X_WH_commanded = hand.last.X_WH_commanded;
+  hand.view = ViewShapeContext(start.setup, view);
   hand.holding = true;
   replan.prototype = plan.prototype_id;
   replan.closing = hand.last.closing.status;
@@ -201,8 +250,14 @@ bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
     return true;
   }
   if (!row.reads_estimate()) return !replan.pad_contact;
-  hand.classifier = &start.method.stability.ForPrototype(plan.prototype_id);
-  replan.p = Estimate(*hand.classifier, hand.last.reading);
+  if (row.vision) {
+    hand.classifier = &start.method.vision->ForPrototype(plan.prototype_id);
+    replan.p = start.Vision(*hand.classifier, hand.view, start.settings.adaption)
+                   .Estimate(hand.last.reading, hand.Believed(hand.last));
+  } else {
+    hand.classifier = &start.method.stability.ForPrototype(plan.prototype_id);
+    replan.p = Estimate(*hand.classifier, hand.last.reading);
+  }
   final_p = *replan.p;
   if (!row.has_loop()) return !replan.pad_contact;
   const AdaptionResult result = RunLoop(start, row, k, hand, RowExtras{}, run);
@@ -218,9 +273,9 @@ RowRun AtOnce(const TrialStart& start, const MethodRow& row) {
   MethodRowRecord& r = run.record;
   r.outcome = start.without;
   r.anatomy = start.without_anatomy;
-  if (row.reads_estimate()) r.initial_p = start.p0;
+  if (row.reads_estimate()) r.initial_p = start.P0(row);
   if (row.has_loop()) {  // it gated on the estimate: stop rule 1
-    r.final_p = start.p0;
+    r.final_p = start.P0(row);
     r.stop = AdaptionStop::kStable;
   }
   if (row.replan_on_lost_contact) r.replans.emplace();
@@ -230,7 +285,7 @@ RowRun AtOnce(const TrialStart& start, const MethodRow& row) {
 // Whether `row` acts on the trial: a row that reads the estimate gates on it (a grasp predicted
 // stable is lifted at once); a row without actions acts only to re-plan on lost contact.
 bool RowActs(const TrialStart& start, const MethodRow& row) {
-  if (row.reads_estimate() && start.predicted_stable()) return false;
+  if (row.reads_estimate() && start.predicted_stable(row)) return false;
   if (row.policy == RowPolicy::kNone) {
     return row.replan_on_lost_contact && !start.InContact(start.reading);
   }
@@ -289,10 +344,16 @@ RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
   run.acted = true;
   MethodRowRecord& r = run.record;
   auto [scene, initial] = start.Replay(row.name);
-  RowHand hand{std::move(scene), std::move(initial), true, &start.classifier};
-  double final_p = start.p0;
+  RowHand hand{.scene = std::move(scene),
+               .last = std::move(initial),
+               .holding = true,
+               .classifier = row.vision ? start.vision_classifier : &start.classifier,
+               .view = start.view,
+               .X_WH_planned = start.X_WH,
+               .X_WH_commanded = start.X_WH_commanded};
+  double final_p = start.P0(row);
   bool lost = !start.InContact(hand.last.reading);
-  if (row.reads_estimate()) r.initial_p = start.p0;
+  if (row.reads_estimate()) r.initial_p = start.P0(row);
   if (row.has_loop()) {
     const AdaptionResult result = RunLoop(start, row, 0, hand, extras, run);
     r.iterations = StepsOf(result);
@@ -402,6 +463,13 @@ void RecordInitial(const TrialSetup& setup, const GraspPlan& plan, const sim::Gr
 PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& method,
                                  const PairedTrialSettings& settings, const TrialKey& key,
                                  TrialSnapshots& snapshots) {
+  for (const MethodRow& row : settings.methods) {
+    if (row.vision && method.vision == nullptr) {
+      throw std::invalid_argument("method row '" + row.name +
+                                  "' needs the vision classifier (vision_stability_model.json), "
+                                  "which this run does not have");
+    }
+  }
   const std::uint64_t seed = StageSeed(setup, "test", key);
   const sim::ObjectModel model = setup.library.Load(key.object);
   PairedTrialRecord record;
@@ -411,7 +479,8 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   record.seed = seed;
   sim::GraspScene scene(setup.assets, model, seed);
   Rng plan_rng(DeriveSeed(seed, "plan", 0));
-  const GraspPlan plan = method.planner.PlanInScene(ObserveScene(setup, scene), plan_rng);
+  const PerceivedScene view = ObserveScene(setup, scene);
+  const GraspPlan plan = method.planner.PlanInScene(view, plan_rng);
   if (plan.status != GraspPlanStatus::kOk) {
     snapshots.Take(scene, "no_plan", "no grasp planned: " + std::string(ToString(plan.status)),
                    nullptr);
@@ -435,20 +504,31 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
 
   // Every row from the identical state: the action set's ceiling on a failure, the paper's row,
   // then the config's rows.
-  const TrialStart start{.setup = setup,
-                         .settings = settings,
-                         .method = method,
-                         .key = key.key,
-                         .model = model,
-                         .seed = seed,
-                         .X_WH = X_WH,
-                         .opening_m = opening_m,
-                         .wrist_travel_m = plan.max_wrist_travel_m,
-                         .reading = initial.reading,
-                         .classifier = classifier,
-                         .p0 = p0,
-                         .without = record.without,
-                         .without_anatomy = record.without_anatomy};
+  TrialStart start{.setup = setup,
+                   .settings = settings,
+                   .method = method,
+                   .key = key.key,
+                   .model = model,
+                   .seed = seed,
+                   .X_WH = X_WH,
+                   .opening_m = opening_m,
+                   .wrist_travel_m = plan.max_wrist_travel_m,
+                   .reading = initial.reading,
+                   .classifier = classifier,
+                   .p0 = p0,
+                   .without = record.without,
+                   .without_anatomy = record.without_anatomy,
+                   .X_WH_commanded = initial.X_WH_commanded,
+                   .view = ViewShapeContext(setup, view),
+                   .vision_classifier = nullptr,
+                   .p0_vision = std::numeric_limits<double>::quiet_NaN()};
+  if (method.vision != nullptr) {
+    start.vision_classifier = &method.vision->ForPrototype(plan.prototype_id);
+    start.p0_vision =
+        start.Vision(*start.vision_classifier, start.view, settings.adaption)
+            .Estimate(initial.reading,
+                      BelievedHandPose(X_WH, initial.X_WH_commanded, initial.closing.X_WH_reading));
+  }
   ActionTries tries(start);
   if (record.without != BranchOutcome::kStable && settings.ceiling_depth > 0) {
     record.ceiling = CeilingBranch(start, tries, settings.ceiling_depth);

@@ -41,6 +41,9 @@ struct TestMethod {
   const ReadingPredictor& predictor;  ///< the method's g (MethodModels::MethodPredictor)
   const TactilePredictor& shift;      ///< the shift baseline, for the prediction checks
   const NaivePredictor& naive;
+  /// The vision rows' classifier of [x; shape context] (docs/vision.md); null when the run has
+  /// none, and then a config that lists a vision row is an error.
+  const PrototypeStabilityModel* vision = nullptr;
 };
 
 /// The test stage's settings (reproduce config: `adaption`, `test.methods`,

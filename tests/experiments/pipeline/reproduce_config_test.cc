@@ -136,9 +136,10 @@ TEST(LoadReproduceConfig, ReadsTheMethodRows) {
     std::string text, message;
   };
   for (const Case& c : std::vector<Case>{
-           {"test:\n  methods: [random, vision]\n",
-            "field 'test.methods'[1] = 'vision': unknown method row (known: random, naive, "
-            "oracle, replan, paper+replan)"},
+           {"test:\n  methods: [random, visoin]\n",
+            "field 'test.methods'[1] = 'visoin': unknown method row (known: random, naive, "
+            "oracle, replan, paper+replan, vision, vision+replan, vision_random, "
+            "vision_random+replan)"},
            {"test:\n  methods: [naive, naive]\n",
             "field 'test.methods'[1] = 'naive': listed twice"},
            {"test:\n  methods: [with]\n",

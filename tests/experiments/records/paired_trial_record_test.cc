@@ -225,9 +225,9 @@ TEST(PairedTrialRecord, RejectsMethodRowsTheProgramNeverWrites) {
   const json line = EveryKindOfRow();
   const auto parse = [](const json& l) { return l.get<PairedTrialRecord>(); };
   json bad = line;
-  bad["methods"]["vision"] = bad["methods"]["naive"];
+  bad["methods"]["visoin"] = bad["methods"]["naive"];
   GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
-                             "trial 'B#000'.methods: unknown method row 'vision'");
+                             "trial 'B#000'.methods: unknown method row 'visoin'");
   bad = line;
   bad["methods"]["random"]["iterations"][0]["b1"] = 0.5;
   GRASP_EXPECT_THROW_MESSAGE(

@@ -165,11 +165,13 @@ class BoxTrials {
 };
 
 /// The method of a test trial: the box's planner and predictors (the shift predictor as the
-/// method's g, as `adaption.predictor: shift` does) and `stability`.
+/// method's g, as `adaption.predictor: shift` does) and `stability`, and the vision rows'
+/// classifier `vision` (none by default).
 inline cli::TestMethod BoxMethod(const PrototypeStabilityModel& stability,
-                                 const GraspPlanner& planner = BoxTrials::Get().planner()) {
+                                 const GraspPlanner& planner = BoxTrials::Get().planner(),
+                                 const PrototypeStabilityModel* vision = nullptr) {
   const BoxTrials& box = BoxTrials::Get();
-  return {planner, stability, box.shift(), box.shift(), box.naive()};
+  return {planner, stability, box.shift(), box.shift(), box.naive(), vision};
 }
 
 }  // namespace grasp::testing

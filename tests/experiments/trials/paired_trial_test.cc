@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "experiments/trials/box_trials.h"
+#include "grasp/perception/object_shape.h"
+#include "test_utilities/test_utilities.h"
 
 namespace grasp::cli {
 namespace {
@@ -21,14 +23,45 @@ using nlohmann::json;
 constexpr double kStableP = 0.9;
 constexpr double kUnstableP = 0.1;
 
-// Every row a config may list (records/method_row.h).
+// Every row a config may list (records/method_row.h) but the vision rows, which need the
+// vision classifier (VisionRows* below).
 std::vector<std::string> kAllRows = {"random", "naive", "oracle", "replan", "paper+replan"};
+std::vector<std::string> kVisionRows = {"vision", "vision+replan", "vision_random",
+                                        "vision_random+replan"};
 
 PairedTrialSettings Settings(const std::vector<std::string>& rows, int ceiling_depth = 2) {
   return {.adaption = grasp::testing::TestAdaptionSettings(),
           .methods = MethodRowsOf(rows, "test.methods"),
           .replan_attempts = 2,
           .ceiling_depth = ceiling_depth};
+}
+
+// A constant vision classifier of [x; every shape context feature] (p as ConstantStabilityModel's).
+PrototypeStabilityModel ConstantVisionModel(bool stable) {
+  const TactileLayout layout = BoxTrials::Get().assets().tactile_layout();
+  std::vector<StabilitySample> samples;
+  for (int i = 0; i < 8; ++i) {
+    samples.push_back(
+        {0, Eigen::VectorXd::Zero(layout.feature_dim() + ShapeContext::kDim), stable, ""});
+  }
+  PrototypeStabilitySettings settings;
+  settings.features =
+      TactileFeatureMap(TactileFeatureSet::kRawTaxels, layout, 0.02, ShapeContext::Names());
+  return PrototypeStabilityModel::Train(samples, settings);
+}
+
+// The box's trial 0 with the paper's classifier at p `paper_stable` and the vision one at
+// `vision_stable`, read back through the record's reader.
+PairedTrialRecord RunVisionRows(bool paper_stable, bool vision_stable) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), paper_stable);
+  const PrototypeStabilityModel vision = ConstantVisionModel(vision_stable);
+  const json line = PairedTrial(box.setup(), BoxMethod(stability, box.planner(), &vision),
+                                Settings(kVisionRows), BoxTrials::Key(0));
+  const PairedTrialRecord record = line.get<PairedTrialRecord>();
+  EXPECT_EQ(json(record).dump(), line.dump()) << "the line does not read back to its bytes";
+  return record;
 }
 
 // The line of the box's trial `seed_index` with a classifier of constant p (stable: 0.9, else
@@ -274,6 +307,50 @@ TEST(PairedTrial, ARowThatLostContactReplansAndHoldsTheNewGrasp) {
   EXPECT_EQ(looped.p, kUnstableP);
   EXPECT_EQ(looped.stop, AdaptionStop::kNoImprovingAction);
   EXPECT_EQ(looped.pad_sums, r.methods.at("replan").replans->front().pad_sums);
+}
+
+// The vision rows gate on their own estimate: predicted stable by the vision classifier, they
+// lift at once while the paper's row adapts.
+TEST(PairedTrial, VisionRowsGateOnTheirOwnEstimate) {
+  const PairedTrialRecord r = RunVisionRows(false, true);
+  EXPECT_EQ(r.initial.p, kUnstableP);
+  EXPECT_EQ(r.with.replay_identical, true);  // the paper's row adapted
+  ASSERT_EQ(r.methods.size(), kVisionRows.size());
+  for (const auto& [name, row] : r.methods) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(row.initial_p, kStableP);
+    EXPECT_EQ(row.final_p, kStableP);
+    EXPECT_EQ(row.stop, AdaptionStop::kStable);
+    EXPECT_TRUE(row.iterations.empty());
+    EXPECT_EQ(row.outcome, r.without);
+  }
+}
+
+// Predicted unstable: the vision loop with eq. 5 on a constant classifier finds no action that
+// beats it (rule 4); its random row executes actions among A and the view's moves.
+TEST(PairedTrial, VisionRowsRunTheVisionLoop) {
+  const PairedTrialRecord r = RunVisionRows(true, false);
+  EXPECT_EQ(r.with.stop, AdaptionStop::kStable);  // the paper's row lifted at once
+  ASSERT_TRUE(r.initial.touches_with_pads());
+  const MethodRowRecord& vision = r.methods.at("vision");
+  EXPECT_EQ(vision.initial_p, kUnstableP);
+  EXPECT_EQ(vision.stop, AdaptionStop::kNoImprovingAction);
+  EXPECT_TRUE(vision.iterations.empty());
+  EXPECT_EQ(vision.outcome, r.without);  // the same grasp lifted from the same state
+  const MethodRowRecord& random = r.methods.at("vision_random");
+  ASSERT_GE(random.iterations.size(), 1u);
+  EXPECT_TRUE(std::isnan(random.iterations[0].b1));
+  EXPECT_TRUE(random.stop == AdaptionStop::kIterationCap ||
+              random.stop == AdaptionStop::kLostContact);
+}
+
+TEST(PairedTrial, AVisionRowWithoutAVisionClassifierIsAnError) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), false);
+  GRASP_EXPECT_THROW_MESSAGE(
+      PairedTrial(box.setup(), BoxMethod(stability), Settings({"vision"}), BoxTrials::Key(0)),
+      std::invalid_argument, "method row 'vision' needs the vision classifier");
 }
 
 TEST(PairedTrial, NoPlanFailsBothBranches) {
