@@ -41,7 +41,8 @@ if(GRASP_BUILD_FUZZERS)
     hand/hand.cc hand/hand_description.cc hand/joint_space_constraint.cc hand/palm_face_frame.cc
     hand/urdf_hand_loader.cc
     objects/builtin_shapes.cc objects/mass_properties.cc objects/object_set.cc
-    objects/procedural_objects.cc objects/tsv_table.cc objects/ycb_manifest.cc
+    objects/off_centre_shapes.cc objects/procedural_objects.cc objects/tsv_table.cc
+    objects/ycb_manifest.cc
     render/camera_config.cc render/camera_pose.cc render/depth_camera.cc render/gl_context.cc
     render/gl_draw.cc render/png_io.cc render/primitive_meshes.cc render/renderer.cc
     render/rgb_image.cc

@@ -13,6 +13,10 @@ test:
 training:
   ycb_objects: -1          # how many of the training set's YCB objects to use (-1 = all)
   procedural_objects: 40   # procedural shapes added to them (assets/objects/training_set.yaml)
+  off_centre_objects: 24   # long procedural shapes with their mass off centre added too (hammers,
+                           # weighted bottles and boxes: training_set.yaml's off_centre block):
+                           # held away from the centre of mass they turn when lifted, as the heavy
+                           # test tools and bottles do (docs/objects.md, "Off-centre training shapes")
   exploration_placements: 2  # random placements per training object for prototype learning
   exploration_grasps: 6    # candidate grasps executed per placement, each from the identical state
   experience_placements: 4 # planned grasps per training object: classifier + predictor experience
@@ -76,6 +80,7 @@ quick:                     # a small but real run (tests, CI): fewer objects and
   training:
     ycb_objects: 8
     procedural_objects: 12
+    off_centre_objects: 4  # one or two of each off-centre kind
     exploration_placements: 1
     exploration_grasps: 5
     experience_placements: 3

@@ -2,9 +2,10 @@
 # excluded with the reason, plus procedurally generated shapes (procedural_objects.h).
 # The test objects (test_set.yaml) never appear here; the loader's CheckDisjoint enforces it.
 # class: as in test_set.yaml; a procedural shape's class follows from its kind (box: box,
-# cylinder: cylinder, sphere and ellipsoid: sphere_fruit).
+# cylinder: cylinder, sphere and ellipsoid: sphere_fruit; the off-centre kinds: hammer: flat_tool,
+# weighted_bottle: cylinder, weighted_box: box, see the off_centre block).
 name: training
-description: "Other YCB objects of the mirror plus procedural boxes, cylinders, spheres, ellipsoids."
+description: "Other YCB objects of the mirror plus procedural boxes, cylinders, spheres, ellipsoids, and long procedural shapes with their mass off centre."
 objects:
   - id: 012_strawberry
     use: true
@@ -142,3 +143,10 @@ procedural:
   count: 40        # number of generated shapes; `--procedural-count` style overrides replace it
   kinds: [box, cylinder, sphere, ellipsoid]   # cycled: proc_box_0000, proc_cylinder_0001, ...
   why: "shape variety the few non-test YCB objects lack; sizes within the hand's opening (closing dimension 30-110 mm), density 150-1000 kg/m^3"
+off_centre:        # training only: long shapes with their mass off centre (docs/objects.md)
+  count: 24        # replaced by the reproduce config's training.off_centre_objects
+  kinds: [hammer, weighted_bottle, weighted_box]   # cycled: proc_hammer_0000, proc_weighted_bottle_0001, ...
+  # Classes (from the test set's): a hammer is a flat_tool, as 048_hammer, 042_adjustable_wrench
+  # and 035_power_drill are there; a lying bottle is a cylinder, as its bottles (021, 022); a
+  # weighted box is a box.
+  why: "the heavy or long test objects (bleach cleanser, windex bottle, drill, wrench, hammer) turn in the hand when held off their centre of mass; the rest of the training set is mostly light and centred, so the classifier never sees such a failure. Hammers (light handle, dense head) and lying bars with a dense end, 0.2-1.2 kg"

@@ -11,8 +11,9 @@
 # estimate above the threshold, replay.sh says so: raise it.
 base_seed: 2016
 test: {seeds: 1, baselines: true, ceiling_depth: 1}  # single actions: the ceiling costs 4 tries a failure
-training: {ycb_objects: 3, procedural_objects: 3, exploration_placements: 1, exploration_grasps: 3,
-           experience_placements: 2, holdout_every: 3}
+# No off-centre shapes: the thresholds above were chosen on this small model's estimates.
+training: {ycb_objects: 3, procedural_objects: 3, off_centre_objects: 0, exploration_placements: 1,
+           exploration_grasps: 3, experience_placements: 2, holdout_every: 3}
 prototypes: {count: 2}
 adaption: {stable_threshold: 0.65, samples: 20, max_iterations: 3, contact_threshold: 0.02}
 actions: {approach_step_m: 0.011, lateral_step_m: 0.008}

@@ -25,6 +25,7 @@
 #include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
+#include "grasp_sim/scene/failure_anatomy.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/tactile/tactile_image_io.h"
 #include "pipeline/pipeline_context.h"
@@ -190,6 +191,13 @@ void DumpTactile(const fs::path& dir, const TactileReading& reading) {
   WriteReadingFiles(reading, dir / "tactile");
 }
 
+// Why the grasp failed, from the simulator's truth (failure_anatomy.h): the rule's category
+// ("held" when it held) and gravity's lever arm about the closing axis at the reading.
+void AddFailure(const sim::FailureAnatomy& anatomy, nlohmann::json& line) {
+  line["failure"] = sim::ToString(anatomy.category);
+  line["lever_arm_m"] = anatomy.lever_arm_m;
+}
+
 // Grasp, read, lift; fills the line's outcome fields.
 void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const TrialOptions& o,
                      const sim::SceneAssets& assets, TrialSnapshots& snapshots,
@@ -216,11 +224,13 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
     line["sim_status"] = sim::ToString(lift.sim_status);
     line["displacement_in_hand_m"] = lift.displacement_m;
     line["rotation_in_hand_rad"] = lift.rotation_rad;
+    AddFailure(sim::AnalyseGrasp(attempt.closing, attempt.reading, &lift), line);
   } else {
     line["status"] = sim::ToString(attempt.closing.UnliftedOutcome());
     line["sim_status"] = sim::ToString(attempt.closing.sim_status);
     line["displacement_in_hand_m"] = 0.0;
     line["rotation_in_hand_rad"] = 0.0;
+    AddFailure(sim::AnalyseGrasp(attempt.closing, attempt.reading, nullptr), line);
   }
   line["timing"]["phases"] = phases;
 }

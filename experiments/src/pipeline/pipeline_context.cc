@@ -78,8 +78,8 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   const std::filesystem::path test_set = assets_dir / "objects" / "test_set.yaml";
   const std::filesystem::path training_set_file = assets_dir / "objects" / "training_set.yaml";
   const sim::ObjectSet test = sim::LoadObjectSet(test_set);
-  const sim::ObjectSet training =
-      sim::LoadObjectSet(training_set_file, ctx.config.procedural_objects);
+  const sim::ObjectSet training = sim::LoadObjectSet(
+      training_set_file, ctx.config.procedural_objects, ctx.config.off_centre_objects);
   sim::CheckDisjoint(test, training);
   ctx.test_objects = test.ids();
   int ycb_used = 0;

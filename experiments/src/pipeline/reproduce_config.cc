@@ -97,6 +97,7 @@ void Apply(YamlMap& m, ReproduceConfig& c) {
   if (std::optional<YamlMap> tr = m.OptionalMap("training")) {
     tr->Read("ycb_objects", c.training_ycb_objects);
     tr->Read("procedural_objects", c.procedural_objects);
+    tr->Read("off_centre_objects", c.off_centre_objects);
     tr->Read("exploration_placements", c.exploration_placements);
     tr->Read("exploration_grasps", c.exploration_grasps);
     tr->Read("experience_placements", c.experience_placements);
@@ -180,6 +181,7 @@ void Validate(const ReproduceConfig& c, const std::string& where) {
   }
   RequireAtLeast(c.training_ycb_objects, -1, where + ": training.ycb_objects");
   RequireAtLeast(c.procedural_objects, 0, where + ": training.procedural_objects");
+  RequireAtLeast(c.off_centre_objects, 0, where + ": training.off_centre_objects");
   RequireAtLeast(c.exploration_placements, 1, where + ": training.exploration_placements");
   RequireAtLeast(c.exploration_grasps, 1, where + ": training.exploration_grasps");
   RequireAtLeast(c.experience_placements, 1, where + ": training.experience_placements");

@@ -50,6 +50,8 @@ struct ReproduceConfig {
   // training
   int training_ycb_objects = -1;  ///< -1: all
   int procedural_objects = 40;
+  /// Long shapes with their mass off centre (training_set.yaml's `off_centre:` block).
+  int off_centre_objects = 24;
   int exploration_placements = 2;
   int exploration_grasps = 6;
   int experience_placements = 4;

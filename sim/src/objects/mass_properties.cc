@@ -127,6 +127,44 @@ MassProperties Translated(const MassProperties& props, const Eigen::Vector3d& of
   return out;
 }
 
+MassProperties Transformed(const MassProperties& props_P, const Eigen::Isometry3d& X_MP) {
+  MassProperties out = props_P;
+  const Eigen::Matrix3d R_MP = X_MP.linear();
+  out.p_Mcm = X_MP * props_P.p_Mcm;
+  out.I_cm_unit = R_MP * props_P.I_cm_unit * R_MP.transpose();
+  return out;
+}
+
+BodyMass WithDensity(const MassProperties& props, double density_kg_m3) {
+  if (!(std::isfinite(density_kg_m3) && density_kg_m3 > 0.0)) {
+    throw std::invalid_argument("WithDensity: density " + std::to_string(density_kg_m3) +
+                                " kg/m^3 must be finite and > 0");
+  }
+  if (!(props.volume_m3 > 0.0)) {
+    throw std::invalid_argument("WithDensity: volume " + std::to_string(props.volume_m3) +
+                                " m^3 must be > 0");
+  }
+  return {.mass_kg = density_kg_m3 * props.volume_m3,
+          .p_Mcm = props.p_Mcm,
+          .I_cm = density_kg_m3 * props.I_cm_unit};
+}
+
+BodyMass CombineBodyMasses(const BodyMass& a, const BodyMass& b) {
+  BodyMass out;
+  out.mass_kg = a.mass_kg + b.mass_kg;
+  if (out.mass_kg == 0.0) return out;
+  out.p_Mcm = (a.mass_kg * a.p_Mcm + b.mass_kg * b.p_Mcm) / out.mass_kg;
+  // Parallel-axis theorem: about a point at -d from its centre of mass a body of mass m has the
+  // inertia I + m (|d|^2 1 - d d^T).
+  const auto shifted = [&](const BodyMass& part) -> Eigen::Matrix3d {
+    const Eigen::Vector3d d = part.p_Mcm - out.p_Mcm;
+    return part.I_cm +
+           part.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  out.I_cm = shifted(a) + shifted(b);
+  return out;
+}
+
 MassProperties BoxMassProperties(const Eigen::Vector3d& half_extents_m) {
   const Eigen::Vector3d size = 2.0 * half_extents_m;
   MassProperties out;

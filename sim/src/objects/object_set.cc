@@ -33,7 +33,11 @@ ObjectSetEntry ParseSetEntry(YamlMap node) {
   return entry;
 }
 
-void AppendProcedural(YamlMap node, std::optional<int> count_override, ObjectSet* set) {
+// Appends the generated shapes of a `procedural:` (off_centre false) or `off_centre:` block: entry
+// i gets ProceduralId(kinds[i % n], i). Each block takes only its own kinds, so the two blocks'
+// ids never collide.
+void AppendProcedural(YamlMap node, std::optional<int> count_override, bool off_centre,
+                      ObjectSet* set) {
   int count = node.Get<int>("count");
   if (count_override) count = *count_override;
   if (count < 0) node.Fail("count", "must be >= 0, got " + std::to_string(count));
@@ -41,11 +45,17 @@ void AppendProcedural(YamlMap node, std::optional<int> count_override, ObjectSet
   if (kinds.empty()) node.Fail("kinds", "must be a non-empty list");
   std::vector<ProceduralKind> parsed;
   for (std::size_t i = 0; i < kinds.size(); ++i) {
+    const std::string field = node.FieldName("kinds") + "[" + std::to_string(i) + "]";
     try {
       parsed.push_back(ParseProceduralKind(kinds[i]));
     } catch (const InputError& e) {
-      throw InputError(node.source() + ": field '" + node.FieldName("kinds") + "[" +
-                       std::to_string(i) + "]': " + e.what());
+      throw InputError(node.source() + ": field '" + field + "': " + e.what());
+    }
+    if (IsOffCentreKind(parsed.back()) != off_centre) {
+      throw InputError(node.source() + ": field '" + field + "': kind '" + kinds[i] + "' " +
+                       (off_centre ? "is not an off-centre kind (hammer, weighted_bottle, "
+                                     "weighted_box); list it under 'procedural'"
+                                   : "has its mass off centre; list it under 'off_centre'"));
     }
   }
   const std::string why = RequiredText(node, "why");
@@ -83,6 +93,9 @@ ObjectClass ClassOfKind(ProceduralKind kind) {
     case ProceduralKind::kCylinder: return ObjectClass::kCylinder;
     case ProceduralKind::kSphere:
     case ProceduralKind::kEllipsoid: return ObjectClass::kSphereFruit;
+    case ProceduralKind::kHammer: return ObjectClass::kFlatTool;
+    case ProceduralKind::kWeightedBottle: return ObjectClass::kCylinder;
+    case ProceduralKind::kWeightedBox: return ObjectClass::kBox;
   }
   return ObjectClass::kBox;
 }
@@ -95,7 +108,8 @@ std::vector<std::string> ObjectSet::ids() const {
   return out;
 }
 
-ObjectSet LoadObjectSet(const fs::path& file, std::optional<int> procedural_count) {
+ObjectSet LoadObjectSet(const fs::path& file, std::optional<int> procedural_count,
+                        std::optional<int> off_centre_count) {
   YamlMap root = YamlMap::LoadFile(file);
   ObjectSet set;
   set.name = RequiredText(root, "name");
@@ -106,7 +120,10 @@ ObjectSet LoadObjectSet(const fs::path& file, std::optional<int> procedural_coun
     }
   }
   if (std::optional<YamlMap> procedural = root.OptionalMap("procedural")) {
-    AppendProcedural(*procedural, procedural_count, &set);
+    AppendProcedural(*procedural, procedural_count, /*off_centre=*/false, &set);
+  }
+  if (std::optional<YamlMap> off_centre = root.OptionalMap("off_centre")) {
+    AppendProcedural(*off_centre, off_centre_count, /*off_centre=*/true, &set);
   }
   root.RejectUnknownKeys();
   std::set<std::string> seen;

@@ -1,5 +1,6 @@
 #include "grasp_sim/objects/mass_properties.h"
 
+#include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -94,6 +95,47 @@ TEST(MassProperties, InertiaScalesWithMass) {
   const double mass = 2.0;
   // Solid 0.1 x 0.2 x 0.4 box of 2 kg: I_zz = m (a^2 + b^2) / 12.
   EXPECT_NEAR(box.InertiaForMass(mass)(2, 2), mass * (0.01 + 0.04) / 12.0, kExactTol);
+}
+
+TEST(Transformed, TurnsACylinderOntoX) {
+  // A quarter turn about y puts the cylinder's axis z_P onto x_M: its axial inertia moves to I_xx.
+  const MassProperties cyl = CylinderMassProperties(0.04, 0.1);
+  const Eigen::Isometry3d X_MP = Eigen::Translation3d(0.3, 0.0, -0.1) *
+                                 Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY());
+  const MassProperties turned = Transformed(cyl, X_MP);
+  EXPECT_NEAR(turned.volume_m3, cyl.volume_m3, kExactTol);
+  GRASP_EXPECT_MATRIX_NEAR(turned.p_Mcm, Eigen::Vector3d(0.3, 0.0, -0.1), kExactTol);
+  const Eigen::Vector3d expected(cyl.I_cm_unit(2, 2), cyl.I_cm_unit(1, 1), cyl.I_cm_unit(0, 0));
+  GRASP_EXPECT_MATRIX_NEAR(turned.I_cm_unit, Eigen::Matrix3d(expected.asDiagonal()), kExactTol);
+}
+
+TEST(CombineBodyMasses, WeighsThePartsByMassNotVolume) {
+  // Two unit cubes side by side along x, centres at x = 0 and x = 1, of 1 and 3 kg/m^3: the centre
+  // of mass at 3/4 (CombineMassProperties, by volume, would say 1/2).
+  const MassProperties cube = BoxMassProperties(Eigen::Vector3d::Constant(0.5));
+  const BodyMass light = WithDensity(cube, 1.0);
+  const BodyMass dense = WithDensity(Translated(cube, {1, 0, 0}), 3.0);
+  EXPECT_NEAR(dense.mass_kg, 3.0, kExactTol);
+  const BodyMass both = CombineBodyMasses(light, dense);
+  EXPECT_NEAR(both.mass_kg, 4.0, kExactTol);
+  GRASP_EXPECT_MATRIX_NEAR(both.p_Mcm, Eigen::Vector3d(0.75, 0, 0), kExactTol);
+  // By hand: each cube m/6 about its own centre; about y and z the parallel-axis terms
+  // 1 (3/4)^2 + 3 (1/4)^2 = 3/4; about x none.
+  Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+  expected.diagonal() << 4.0 / 6.0, 4.0 / 6.0 + 0.75, 4.0 / 6.0 + 0.75;
+  GRASP_EXPECT_MATRIX_NEAR(both.I_cm, expected, kExactTol);
+  // At one density the two combinations agree.
+  const MassProperties by_volume = CombineMassProperties(cube, Translated(cube, {1, 0, 0}));
+  const BodyMass by_mass =
+      CombineBodyMasses(WithDensity(cube, 2.0), WithDensity(Translated(cube, {1, 0, 0}), 2.0));
+  GRASP_EXPECT_MATRIX_NEAR(by_mass.I_cm, by_volume.InertiaForMass(by_mass.mass_kg), kExactTol);
+}
+
+TEST(WithDensity, RejectsBadDensitiesAndVolumes) {
+  const MassProperties cube = BoxMassProperties(Eigen::Vector3d::Constant(0.5));
+  GRASP_EXPECT_THROW_MESSAGE(WithDensity(cube, 0.0), std::invalid_argument, "density");
+  GRASP_EXPECT_THROW_MESSAGE(WithDensity(cube, std::nan("")), std::invalid_argument, "density");
+  GRASP_EXPECT_THROW_MESSAGE(WithDensity(MassProperties{}, 1.0), std::invalid_argument, "volume");
 }
 
 }  // namespace

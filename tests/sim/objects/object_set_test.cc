@@ -50,8 +50,8 @@ TEST(ObjectSet, TrainingSetIsDisjointAndHasProceduralShapes) {
       std::count_if(training.entries.begin(), training.entries.end(),
                     [](const ObjectSetEntry& e) { return !e.procedural; }));
   EXPECT_EQ(listed, 33u);  // the mirror's 75 objects minus the 42 test objects
-  EXPECT_EQ(LoadObjectSet(SetFile("training_set.yaml"), 5).entries.size(), listed + 5);
-  const ObjectSet none = LoadObjectSet(SetFile("training_set.yaml"), 0);
+  EXPECT_EQ(LoadObjectSet(SetFile("training_set.yaml"), 5, 0).entries.size(), listed + 5);
+  const ObjectSet none = LoadObjectSet(SetFile("training_set.yaml"), 0, 0);
   EXPECT_EQ(none.entries.size(), listed);
   EXPECT_EQ(training.entries[listed].id, "proc_box_0000");
   EXPECT_EQ(training.entries[listed + 1].id, "proc_cylinder_0001");
@@ -63,7 +63,7 @@ TEST(ObjectSet, TrainingSetListsEveryOtherMirrorObject) {
   if (!dir) GTEST_SKIP() << "GRASP_YCB_DIR is unset";
   const YcbManifest manifest = YcbManifest::Load(*dir);
   const ObjectSet test = LoadObjectSet(SetFile("test_set.yaml"));
-  const ObjectSet training = LoadObjectSet(SetFile("training_set.yaml"), 0);
+  const ObjectSet training = LoadObjectSet(SetFile("training_set.yaml"), 0, 0);
   std::vector<std::string> listed;
   for (const ObjectSetEntry& e : test.entries) listed.push_back(e.id);
   for (const ObjectSetEntry& e : training.entries) listed.push_back(e.id);
@@ -75,7 +75,7 @@ TEST(ObjectSet, TrainingSetListsEveryOtherMirrorObject) {
 
 TEST(ObjectSet, EveryObjectHasAClass) {
   const std::vector<ObjectSet> sets = {LoadObjectSet(SetFile("test_set.yaml")),
-                                       LoadObjectSet(SetFile("training_set.yaml"), 8)};
+                                       LoadObjectSet(SetFile("training_set.yaml"), 8, 0)};
   EXPECT_EQ(FindObjectClass(sets, "003_cracker_box"), ObjectClass::kBox);
   EXPECT_EQ(FindObjectClass(sets, "021_bleach_cleanser"), ObjectClass::kCylinder);  // a bottle
   EXPECT_EQ(FindObjectClass(sets, "013_apple"), ObjectClass::kSphereFruit);
@@ -96,6 +96,61 @@ TEST(ObjectSet, EveryObjectHasAClass) {
                              "object 'proc_torus_0004': unknown procedural shape kind 'torus'");
   for (ObjectClass c : kObjectClasses) EXPECT_EQ(ParseObjectClass(ToString(c)), c);
   GRASP_EXPECT_THROW_MESSAGE(ParseObjectClass("ball"), InputError, "unknown object class 'ball'");
+}
+
+TEST(ObjectSet, TrainingSetHasTheOffCentreShapesAfterTheProcedural) {
+  const ObjectSet training = LoadObjectSet(SetFile("training_set.yaml"));
+  // 33 listed, 40 centred procedural shapes, then the off-centre block's 24, kinds cycled.
+  ASSERT_EQ(training.entries.size(), 33u + 40u + 24u);
+  const ObjectSetEntry& first = training.entries[73];
+  EXPECT_EQ(first.id, "proc_hammer_0000");
+  EXPECT_TRUE(first.procedural);
+  EXPECT_TRUE(first.use);
+  EXPECT_EQ(first.object_class, ObjectClass::kFlatTool);
+  EXPECT_EQ(training.entries[74].id, "proc_weighted_bottle_0001");
+  EXPECT_EQ(training.entries[74].object_class, ObjectClass::kCylinder);
+  EXPECT_EQ(training.entries[75].id, "proc_weighted_box_0002");
+  EXPECT_EQ(training.entries[75].object_class, ObjectClass::kBox);
+  EXPECT_EQ(training.entries.back().id, "proc_weighted_box_0023");
+  // The centred block is unchanged by it; the count is overridden alone.
+  EXPECT_EQ(training.entries[72].id, "proc_ellipsoid_0039");
+  const ObjectSet four = LoadObjectSet(SetFile("training_set.yaml"), std::nullopt, 4);
+  ASSERT_EQ(four.entries.size(), 33u + 40u + 4u);
+  EXPECT_EQ(four.entries.back().id, "proc_hammer_0003");
+  // Every id of both blocks loads.
+  const ProceduralParams params;
+  for (const ObjectSetEntry& e : four.entries) {
+    if (e.procedural) {
+      EXPECT_EQ(MakeProceduralObject(e.id, params).id, e.id);
+    }
+  }
+}
+
+TEST(ObjectSet, EachProceduralBlockTakesItsOwnKinds) {
+  ScopedTempDir tmp;
+  const fs::path file = tmp.path() / "set.yaml";
+  WriteTextFile(file,
+                "name: x\nprocedural: {count: 2, kinds: [box], why: w}\n"
+                "off_centre: {count: 3, kinds: [hammer, weighted_bottle], why: v}\n");
+  const ObjectSet set = LoadObjectSet(file);
+  ASSERT_EQ(set.ids(),
+            (std::vector<std::string>{"proc_box_0000", "proc_box_0001", "proc_hammer_0000",
+                                      "proc_weighted_bottle_0001", "proc_hammer_0002"}));
+  EXPECT_EQ(set.entries[2].why, "v");
+  WriteTextFile(file, "name: x\noff_centre: {count: 2, kinds: [hammer, box], why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "field 'off_centre.kinds[1]': kind 'box' is not an off-centre kind");
+  WriteTextFile(file, "name: x\nprocedural: {count: 2, kinds: [weighted_box], why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "field 'procedural.kinds[0]': kind 'weighted_box' has its mass off "
+                             "centre; list it under 'off_centre'");
+  WriteTextFile(file, "name: x\noff_centre: {count: 2, kinds: [anvil], why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError,
+                             "off_centre.kinds[0]': unknown procedural shape kind 'anvil'");
+  WriteTextFile(file, "name: x\noff_centre: {count: -1, kinds: [hammer], why: w}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "off_centre.count");
+  WriteTextFile(file, "name: x\noff_centre: {count: 1, kinds: [hammer]}\n");
+  GRASP_EXPECT_THROW_MESSAGE(LoadObjectSet(file), InputError, "off_centre.why");
 }
 
 TEST(ObjectSet, BadFilesNameTheProblem) {

@@ -1,9 +1,15 @@
 #include "grasp_sim/objects/procedural_objects.h"
 
+#include <cstdio>
+#include <string>
+#include <string_view>
+
 #include <gtest/gtest.h>
 
 #include "grasp/common/error.h"
+#include "grasp/common/random.h"
 #include "grasp_sim/objects/mass_properties.h"
+#include "grasp_sim/objects/object_set.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {
@@ -75,6 +81,68 @@ TEST(ProceduralObjects, BadIdsAndParams) {
   Rng rng(1);
   EXPECT_THROW(MakeProceduralObject(ProceduralKind::kBox, rng, bad), std::invalid_argument);
   GRASP_EXPECT_THROW_MESSAGE(ParseProceduralKind("torus"), InputError, "'torus'");
+}
+
+// Appends the bytes of `values` (doubles or ints) to `bytes`.
+template <typename Matrix>
+void AppendBytes(const Matrix& values, std::string* bytes) {
+  bytes->append(reinterpret_cast<const char*>(values.data()),
+                sizeof(typename Matrix::Scalar) * static_cast<std::size_t>(values.size()));
+}
+
+// FNV-1a of every number the model carries (mass properties, parts, visual), as hex.
+std::string ModelFingerprint(const ObjectModel& m) {
+  std::string bytes = m.id;
+  AppendBytes(Eigen::Matrix<double, 1, 1>(m.mass_kg), &bytes);
+  AppendBytes(m.p_MOcm, &bytes);
+  AppendBytes(m.I_O, &bytes);
+  for (const ConvexPart& part : m.parts) {
+    AppendBytes(Eigen::Matrix<int, 1, 1>(static_cast<int>(part.kind)), &bytes);
+    AppendBytes(part.X_OP.matrix(), &bytes);
+    AppendBytes(part.points_P, &bytes);
+    AppendBytes(part.half_extents_m, &bytes);
+    AppendBytes(Eigen::Vector2d(part.radius_m, part.half_height_m), &bytes);
+  }
+  AppendBytes(m.visual.vertices_O, &bytes);
+  AppendBytes(m.visual.triangles, &bytes);
+  AppendBytes(m.visual.rgb, &bytes);
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx",
+                static_cast<unsigned long long>(HashString(bytes)));  // NOLINT(runtime/int)
+  return hex;
+}
+
+// The training set's 40 centred procedural shapes must stay the same bytes whatever kinds are
+// added (the trained models' experience on them is only valid so): their ids and one fingerprint
+// over all 40, recorded before the off-centre kinds existed (commit 64b59c7).
+TEST(ProceduralObjects, TheTrainingSetsCentredShapesAreUnchanged) {
+  const ObjectSet training =
+      LoadObjectSet(grasp::testing::SourceDir() / "assets/objects/training_set.yaml");
+  // The centred kinds by their names, as the test was written before the off-centre kinds.
+  const auto centred = [](std::string_view id) {
+    for (const char* prefix : {"proc_box_", "proc_cylinder_", "proc_sphere_", "proc_ellipsoid_"}) {
+      if (id.starts_with(prefix)) return true;
+    }
+    return false;
+  };
+  std::vector<std::string> ids;
+  for (const ObjectSetEntry& e : training.entries) {
+    if (e.procedural && centred(e.id)) ids.push_back(e.id);
+  }
+  ASSERT_EQ(ids.size(), 40u);
+  EXPECT_EQ(ids[0], "proc_box_0000");
+  EXPECT_EQ(ids[1], "proc_cylinder_0001");
+  EXPECT_EQ(ids[2], "proc_sphere_0002");
+  EXPECT_EQ(ids[3], "proc_ellipsoid_0003");
+  EXPECT_EQ(ids[39], "proc_ellipsoid_0039");
+  const ProceduralParams params;
+  std::string all;
+  for (const std::string& id : ids) all += ModelFingerprint(MakeProceduralObject(id, params));
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx",
+                static_cast<unsigned long long>(HashString(all)));  // NOLINT(runtime/int)
+  EXPECT_EQ(std::string(hex), "5995575b922d33b9");
+  EXPECT_EQ(ModelFingerprint(MakeProceduralObject("proc_box_0000", params)), "94f10ef56d87ff22");
 }
 
 }  // namespace

@@ -103,6 +103,7 @@ TEST(ConfigFiles, AnUnknownKeyInEveryFileIsAnErrorNamingFileAndKey) {
       {"objects/test_set.yaml", "", "version: 2\n", "version"},
       {"objects/test_set.yaml", "    use: true", "    weight_kg: 0.4\n", "objects[0].weight_kg"},
       {"objects/training_set.yaml", "  count: 40", "  seed: 1\n", "procedural.seed"},
+      {"objects/training_set.yaml", "  count: 24", "  seed: 1\n", "off_centre.seed"},
   };
   for (const Variant& v : variants) {
     SCOPED_TRACE(v.asset + ": " + v.key);

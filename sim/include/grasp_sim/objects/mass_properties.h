@@ -11,6 +11,7 @@
 /// mass m multiplies I by m / V (uniform density).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace grasp::sim {
 
@@ -53,6 +54,28 @@ MassProperties CombineMassProperties(const MassProperties& a, const MassProperti
 
 /// Re-expresses `props` with the centroid shifted by `offset` (a pure translation of the frame).
 MassProperties Translated(const MassProperties& props, const Eigen::Vector3d& offset);
+
+/// `props_P`, given in a part frame P, expressed in M where the part sits at X_MP: the centroid
+/// becomes X_MP p_Pcm and the inertia R I R^T (R = the rotation of X_MP).
+MassProperties Transformed(const MassProperties& props_P, const Eigen::Isometry3d& X_MP);
+
+/// The mass, centre of mass and inertia of a solid (or a union of solids) of any density: what
+/// CombineMassProperties cannot say for parts of different densities, since it weights volumes.
+struct BodyMass {
+  double mass_kg = 0.0;
+  Eigen::Vector3d p_Mcm{0, 0, 0};                  ///< centre of mass [m]
+  Eigen::Matrix3d I_cm = Eigen::Matrix3d::Zero();  ///< inertia about p_Mcm, axes of M [kg m^2]
+};
+
+/// The solid `props` filled at `density_kg_m3`: mass = density x volume, the centroid, and the
+/// unit-density inertia times the density.
+/// @throws std::invalid_argument if the density is not finite and > 0 or the volume not > 0.
+BodyMass WithDensity(const MassProperties& props, double density_kg_m3);
+
+/// The union of disjoint bodies: masses add, the centre of mass is the mass-weighted mean, the
+/// inertias are shifted to it (parallel-axis theorem: I + m (|d|^2 1 - d d^T), d the shift) and
+/// added. Overlaps are counted twice, as in CombineMassProperties.
+BodyMass CombineBodyMasses(const BodyMass& a, const BodyMass& b);
 
 /// Solid box with the given half sizes, centred at the origin.
 MassProperties BoxMassProperties(const Eigen::Vector3d& half_extents_m);

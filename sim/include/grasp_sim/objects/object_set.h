@@ -15,8 +15,13 @@
 ///     count: 40                    # how many (overridable by the caller)
 ///     kinds: [box, cylinder, sphere, ellipsoid]   # cycled: entry i has kind kinds[i % n]
 ///     why: "..."
-/// Procedural entry i gets the id ProceduralId(kinds[i % n], i) and the class of its kind
-/// (ClassOfKind).
+///   off_centre:                    # optional: long shapes with their mass off centre, after them
+///     count: 24
+///     kinds: [hammer, weighted_bottle, weighted_box]
+///     why: "..."
+/// Entry i of either block gets the id ProceduralId(kinds[i % n], i) and the class of its kind
+/// (ClassOfKind). `procedural` takes the centred kinds (box, cylinder, sphere, ellipsoid),
+/// `off_centre` the others (IsOffCentreKind), so their ids never collide.
 
 #include <filesystem>
 #include <optional>
@@ -42,15 +47,17 @@ inline constexpr ObjectClass kObjectClasses[] = {ObjectClass::kBox, ObjectClass:
 std::string ToString(ObjectClass c);
 /// Inverse of ToString. @throws InputError naming the text and the allowed words.
 ObjectClass ParseObjectClass(std::string_view text);
-/// The class of a procedural kind: box, cylinder; spheres and ellipsoids are kSphereFruit.
+/// The class of a procedural kind: box, cylinder; spheres and ellipsoids are kSphereFruit; a
+/// hammer is a kFlatTool (as the test set's hammer, wrench and drill), a weighted bottle a
+/// kCylinder (as its bottles), a weighted box a kBox.
 ObjectClass ClassOfKind(ProceduralKind kind);
 
 /// One object of a set.
 struct ObjectSetEntry {
   std::string id;
-  bool use = true;                               ///< false: listed with the reason it is excluded
-  std::string why;                               ///< the reason it is (or is not) in the set
-  bool procedural = false;                       ///< generated from the `procedural` block
+  bool use = true;          ///< false: listed with the reason it is excluded
+  std::string why;          ///< the reason it is (or is not) in the set
+  bool procedural = false;  ///< generated from the `procedural` or `off_centre` block
   ObjectClass object_class = ObjectClass::kBox;  ///< `class` (procedural: ClassOfKind)
 };
 
@@ -64,12 +71,14 @@ struct ObjectSet {
   std::vector<std::string> ids() const;
 };
 
-/// Reads a set file; `procedural_count` replaces the file's procedural count when given.
+/// Reads a set file; `procedural_count` and `off_centre_count` replace the counts of the file's
+/// `procedural` and `off_centre` blocks when given (and the block exists).
 /// @throws InputError naming the file and entry on a missing file, YAML error, missing id, why or
-///   class, a class not of ObjectClass, a non-boolean `use`, a repeated id, a bad procedural kind
-///   or a negative count.
+///   class, a class not of ObjectClass, a non-boolean `use`, a repeated id, a bad procedural kind,
+///   a kind in the wrong block or a negative count.
 ObjectSet LoadObjectSet(const std::filesystem::path& file,
-                        std::optional<int> procedural_count = std::nullopt);
+                        std::optional<int> procedural_count = std::nullopt,
+                        std::optional<int> off_centre_count = std::nullopt);
 
 /// @throws InputError naming both sets and the id when a used id of `a` is also used in `b`.
 void CheckDisjoint(const ObjectSet& a, const ObjectSet& b);
