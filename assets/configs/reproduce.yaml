@@ -5,14 +5,19 @@ base_seed: 2016            # every trial's seed is DeriveSeed(base_seed, stage:o
 
 test:
   seeds: 5                 # paired trials per test object (42 x 5 = 210); the paper ran 1
-  methods: [random, naive, oracle, replan, paper+replan]
+  methods: [random, naive, oracle, replan, paper+replan, vision, vision+replan, vision_random,
+            vision_random+replan]
                            # the method rows beside the paper's ("with", which always runs), each
                            # from the identical state after the initial grasp (docs/experiment.md,
                            # "Method rows"): random = the paper's loop choosing a random action;
                            # naive = eq. 5 with the naive predictor; oracle = every action tried
                            # physically; replan = re-plan when no pad is in contact (retract, new
                            # view, new plan, new grasp); paper+replan = the paper's loop, and the
-                           # re-plan when it stops on lost contact
+                           # re-plan when it stops on lost contact; vision = the loop guided by
+                           # the single view (docs/vision.md): the estimate with the grasp's shape
+                           # context, A plus moves toward the view's centroid and a deeper
+                           # approach; vision_random = that loop choosing at random among the
+                           # same actions; +replan = and the re-plan on lost contact
   replan_attempts: 2       # re-plans per re-planning row and trial, at most (each draws a new
                            # calibration error of the hand, as a real arm placed again would)
   ceiling_depth: 2         # the action set's ceiling: on every trial whose branch without
