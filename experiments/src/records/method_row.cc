@@ -65,6 +65,12 @@ const std::vector<MethodRow>& MethodRows() {
   return rows;
 }
 
+std::string RandomRowOf(const std::string& name) {
+  if (name == "random" || name.starts_with("vision_random")) return "";
+  if (name.starts_with("vision")) return "vision_random" + name.substr(6);
+  return "random";
+}
+
 std::optional<MethodRow> FindMethodRow(const std::string& name) {
   for (const MethodRow& row : MethodRows()) {
     if (row.name == name) return row;

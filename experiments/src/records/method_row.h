@@ -86,6 +86,11 @@ std::optional<MethodRow> FindMethodRow(const std::string& name);
 std::vector<MethodRow> MethodRowsOf(const std::vector<std::string>& names,
                                     const std::string& where);
 
+/// The random row of `name`'s loop, the row it is tested against: "vision_random" for "vision",
+/// "vision_random+replan" for "vision+replan", "random" for every other row (the paper's loop);
+/// empty for the random rows themselves.
+std::string RandomRowOf(const std::string& name);
+
 /// The names of `rows`, in order.
 std::vector<std::string> NamesOf(const std::vector<MethodRow>& rows);
 

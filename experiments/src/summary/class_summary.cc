@@ -284,9 +284,9 @@ std::string FormatMethodsTable(const json& summary) {
   };
   std::string out =
       "method rows (stable/n per class and in total; exact McNemar p of the total against "
-      "without and against random):\n";
+      "without and against the row's random row, random or vision_random):\n";
   char text[64];
-  std::snprintf(text, sizeof(text), "%-14s", "row");
+  std::snprintf(text, sizeof(text), "%-21s", "row");
   out += text;
   for (const std::string& c : classes) {
     std::snprintf(text, sizeof(text), " %14s", c.c_str());
@@ -295,7 +295,7 @@ std::string FormatMethodsTable(const json& summary) {
   std::snprintf(text, sizeof(text), " %9s %12s %12s\n", "total", "p(without)", "p(random)");
   out += text;
   int n = 0, without = 0;
-  std::snprintf(text, sizeof(text), "%-14s", "without");
+  std::snprintf(text, sizeof(text), "%-21s", "without");
   out += text;
   for (const std::string& c : classes) {
     const json& counts = per_class.at(c);
@@ -310,7 +310,7 @@ std::string FormatMethodsTable(const json& summary) {
   for (const std::string& name : rows) {
     if (!methods.contains(name)) continue;
     const json& row = methods.at(name);
-    std::snprintf(text, sizeof(text), "%-14s", name.c_str());
+    std::snprintf(text, sizeof(text), "%-21s", name.c_str());
     out += text;
     for (const std::string& c : classes) {
       const json counts = row.at("per_class").value(c, json());
@@ -324,6 +324,29 @@ std::string FormatMethodsTable(const json& summary) {
                   cell(total.at("stable").get<int>(), total.at("n").get<int>()).c_str(),
                   p_value(row, "mcnemar_vs_without").c_str(),
                   p_value(row, "mcnemar_vs_random").c_str());
+    out += text;
+  }
+  // Each row's own estimate of the initial grasps that touch with a pad (trial_stats.py's
+  // touching_auc, touching_ece and touching_p_in_cluster for the paper's).
+  out +=
+      "row estimates (the initial grasps touching a pad, against the outcome without: ROC AUC, "
+      "ECE, estimates in a cluster at a bias):\n";
+  std::snprintf(text, sizeof(text), "%-21s %9s %7s %7s %10s\n", "row", "touching", "AUC", "ECE",
+                "clustered");
+  out += text;
+  const auto figure = [](const json& v) {
+    if (v.is_null()) return std::string("-");
+    char number[24];
+    std::snprintf(number, sizeof(number), "%.3f", v.get<double>());
+    return std::string(number);
+  };
+  for (const std::string& name : rows) {
+    if (!methods.contains(name) || !methods.at(name).contains("estimate")) continue;
+    const json& e = methods.at(name).at("estimate");
+    if (e.at("touching").get<int>() == 0) continue;
+    std::snprintf(text, sizeof(text), "%-21s %9d %7s %7s %10d\n", name.c_str(),
+                  e.at("touching").get<int>(), figure(e.at("roc_auc")).c_str(),
+                  figure(e.at("ece")).c_str(), e.at("clustered").get<int>());
     out += text;
   }
   return out;

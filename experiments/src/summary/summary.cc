@@ -9,6 +9,7 @@
 
 #include "grasp/common/error.h"
 #include "grasp/stats/binomial.h"
+#include "grasp/stats/classification_metrics.h"
 #include "grasp/stats/mcnemar.h"
 #include "grasp/stats/mean_interval.h"
 #include "records/calibration_block.h"
@@ -226,12 +227,43 @@ json RowColumnJson(const Counted& c, const std::string& name, double confidence)
   return column;
 }
 
+// The row's own estimate of the initial grasps that touch with a pad (the paper's: initial.p)
+// against the outcome without corrections, as trial_stats.py (the figures' definition) computes it
+// for the paper's estimate: n, ROC AUC, ECE (10 bins) and how many estimates share their value to 3
+// decimals with at least two others (a cluster at the classifier's bias); null figures when the
+// row reads no estimate.
+json RowEstimateJson(const std::vector<const PairedTrialRecord*>& trials, const std::string& row) {
+  std::vector<double> p;
+  std::vector<bool> stable;
+  for (const PairedTrialRecord* t : trials) {
+    if (!t->plan || !t->initial.touches_with_pads()) continue;
+    std::optional<double> estimate;
+    if (row == PaperRow().name) {
+      estimate = t->initial.p;
+    } else if (const auto it = t->methods.find(row); it != t->methods.end()) {
+      estimate = it->second.initial_p;
+    }
+    if (!estimate) continue;
+    p.push_back(*estimate);
+    stable.push_back(IsStable(t->without));
+  }
+  json e = {{"touching", p.size()}, {"roc_auc", nullptr}, {"ece", nullptr}, {"clustered", nullptr}};
+  if (p.empty()) return e;
+  const std::optional<double> auc = stats::RocAuc(p, stable);
+  if (auc) e["roc_auc"] = *auc;
+  e["ece"] = stats::ExpectedCalibrationError(p, stable, 10);
+  e["clustered"] = stats::CountClustered(p, 3, 3);
+  return e;
+}
+
 // The methods block (docs/batch.md): every row alike, its column (RowColumnJson), its McNemar
 // test against the random row when that ran, and per object class its successes and both tests.
 json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confidence) {
   const std::vector<const PairedTrialRecord*> all = Pointers(c.trials);
   const std::vector<std::string> rows = MethodRowNames(all);
-  const bool random = std::find(rows.begin(), rows.end(), "random") != rows.end();
+  const auto ran = [&rows](const std::string& row) {
+    return !row.empty() && std::find(rows.begin(), rows.end(), row) != rows.end();
+  };
   std::map<std::string, std::vector<const PairedTrialRecord*>> by_class;
   for (const std::string& name : ClassNames()) {
     if (name != kUnknownClass) by_class[name];
@@ -242,8 +274,13 @@ json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confide
   json methods = json::object();
   for (const std::string& row : rows) {
     json column = RowColumnJson(c, row, confidence);
-    const bool against_random = random && row != "random";
-    if (against_random) column["mcnemar_vs_random"] = McNemarOfRows(all, row, "random");
+    const std::string random = RandomRowOf(row);
+    const bool against_random = ran(random);
+    if (against_random) {
+      column["random_row"] = random;
+      column["mcnemar_vs_random"] = McNemarOfRows(all, row, random);
+    }
+    column["estimate"] = RowEstimateJson(all, row);
     json per_class = json::object();
     for (const auto& [name, trials] : by_class) {
       RateTally tally;
@@ -253,7 +290,7 @@ json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confide
       }
       json cell = RateJson(tally, confidence);
       cell["mcnemar_vs_without"] = McNemarOfRows(trials, row, "without");
-      if (against_random) cell["mcnemar_vs_random"] = McNemarOfRows(trials, row, "random");
+      if (against_random) cell["mcnemar_vs_random"] = McNemarOfRows(trials, row, random);
       per_class[name] = std::move(cell);
     }
     column["per_class"] = std::move(per_class);

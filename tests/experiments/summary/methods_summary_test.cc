@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "records/method_row.h"
 #include "records/paired_trial_record.h"
 #include "summary/class_summary.h"
 #include "summary/summary.h"
@@ -158,17 +159,48 @@ TEST(MethodsSummary, SummarizePrintsAMethodsByClassTable) {
   summary["per_class"] = PerClassJson(PerObjectTallies(Trials(), ClassOf));
   const std::string text = FormatMethodsTable(summary);
   // row, box, cylinder, sphere_fruit, flat_tool, open_container, total, p(without), p(random).
-  EXPECT_NE(text.find("without                   1/3            0/0            0/0            1/3"
-                      "            0/0       2/6            -            -"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("without                          1/3            0/0            0/0            1/3"
+                "            0/0       2/6            -            -"),
+      std::string::npos)
       << text;
-  EXPECT_NE(text.find("replan                    3/3            0/0            0/0            1/2"
-                      "            0/0       4/5          0.5        0.625"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("replan                           3/3            0/0            0/0            1/2"
+                "            0/0       4/5          0.5        0.625"),
+      std::string::npos)
       << text;
-  EXPECT_NE(text.find("random                    1/3"), std::string::npos) << text;
+  EXPECT_NE(text.find("random                           1/3"), std::string::npos) << text;
   EXPECT_LT(text.find("with  "), text.find("random  "));  // the summary's order
   EXPECT_EQ(FormatMethodsTable(json::object()), "");
+}
+
+// Each row's own estimate over the initial grasps touching a pad, as trial_stats.py computes the
+// paper's: with A#000 and A#001 touching, the paper's estimates 0.3 (without: stable) and 0.3
+// (dropped) tie: AUC 0.5; a vision row estimating 0.9 and 0.2 ranks them right: AUC 1.
+TEST(MethodsSummary, EveryRowsEstimateAndItsOwnRandomRow) {
+  std::vector<PairedTrialRecord> trials = Trials();
+  for (int i : {0, 1}) trials[static_cast<std::size_t>(i)].initial.pad_sums = {1.0, 1.0, 0.0, 0.0};
+  for (PairedTrialRecord& t : trials) {
+    t.methods["vision"] = t.methods["random"];
+    t.methods["vision"].initial_p = t.key == "A#000" ? 0.9 : 0.2;
+    t.methods["vision_random"] = t.methods["random"];
+    t.methods["vision_random"].outcome = t.without;
+  }
+  const json methods = ComputeSummary(trials, kThreshold, 0.95, ClassOf)["methods"];
+  EXPECT_EQ(methods["with"]["estimate"]["touching"], 2);
+  EXPECT_EQ(methods["with"]["estimate"]["roc_auc"], 0.5);
+  EXPECT_NEAR(methods["with"]["estimate"]["ece"].get<double>(), 0.2, 1e-12);  // |0.3 - 0.5|
+  EXPECT_EQ(methods["with"]["estimate"]["clustered"], 0);  // two alike are no cluster
+  EXPECT_EQ(methods["vision"]["estimate"]["roc_auc"], 1.0);
+  EXPECT_NEAR(methods["vision"]["estimate"]["ece"].get<double>(), (0.1 + 0.2) / 2, 1e-12);
+  EXPECT_EQ(methods["replan"]["estimate"]["touching"], 0);  // it reads no estimate
+  EXPECT_TRUE(methods["replan"]["estimate"]["roc_auc"].is_null());
+  EXPECT_EQ(methods["vision"]["random_row"], "vision_random");
+  EXPECT_EQ(methods["with"]["random_row"], "random");
+  EXPECT_FALSE(methods["vision_random"].contains("mcnemar_vs_random"));
+  EXPECT_EQ(RandomRowOf("vision+replan"), "vision_random+replan");
+  EXPECT_EQ(RandomRowOf("paper+replan"), "random");
+  EXPECT_EQ(RandomRowOf("vision_random+replan"), "");
 }
 
 }  // namespace methods_summary_test
