@@ -89,7 +89,9 @@ sweep:                     # grasp sweep (docs/experiment.md, "Sweep"): the test
 quick:                     # a small but real run (tests, CI): fewer objects and seeds
   test:
     seeds: 1
-    methods: [replan, paper+replan]  # cheap: they act only on grasps with no pad in contact
+    methods: [replan, paper+replan, vision, vision_random]  # cheap: the re-plans act only on
+                           # grasps with no pad in contact, the vision rows on those the vision
+                           # classifier predicts unstable
     ceiling_depth: 1
   training:
     ycb_objects: 8
