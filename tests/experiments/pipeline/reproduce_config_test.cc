@@ -112,12 +112,15 @@ TEST(LoadReproduceConfig, ChoosesTheMethodPredictor) {
 }
 
 TEST(LoadReproduceConfig, ReadsTheMethodRows) {
-  // The shipped config: every row on the full run, the re-planning rows alone on the quick one.
+  // The shipped config: every row on the full run, the re-planning and vision rows on the quick
+  // one.
   const auto shipped = grasp::testing::SourceDir() / "assets/configs/reproduce.yaml";
-  EXPECT_EQ(NamesOf(LoadReproduceConfig(shipped, false).methods),
-            (std::vector<std::string>{"random", "naive", "oracle", "replan", "paper+replan"}));
+  EXPECT_EQ(
+      NamesOf(LoadReproduceConfig(shipped, false).methods),
+      (std::vector<std::string>{"random", "naive", "oracle", "replan", "paper+replan", "vision",
+                                "vision+replan", "vision_random", "vision_random+replan"}));
   EXPECT_EQ(NamesOf(LoadReproduceConfig(shipped, true).methods),
-            (std::vector<std::string>{"replan", "paper+replan"}));
+            (std::vector<std::string>{"replan", "paper+replan", "vision", "vision_random"}));
   EXPECT_EQ(LoadReproduceConfig(shipped, false).replan_attempts, 2);
   const ScopedTempDir dir;
   WriteTextFile(dir.path() / "none.yaml", "test:\n  methods: []\n  replan_attempts: 0\n");
