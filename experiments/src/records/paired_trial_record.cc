@@ -306,8 +306,10 @@ ReplanRecord ReadReplan(const JsonField& f, const MethodRow& row) {
   } else if (f.Has("closing") || f.Has("pad_sums") || r.pad_contact || r.prototype != -1) {
     f.Fail("a re-plan without a plan grasps nothing (prototype -1, no closing, no pad_sums)");
   }
-  const bool looped = planned && row.has_loop() && r.closing != sim::ClosingStatus::kSimFault;
-  if (planned && row.reads_estimate()) r.p = f.At("p").Probability();
+  // A closing that faulted ends the row: no estimate, no loop.
+  const bool grasped = planned && r.closing != sim::ClosingStatus::kSimFault;
+  const bool looped = grasped && row.has_loop();
+  if (grasped && row.reads_estimate()) r.p = f.At("p").Probability();
   if (looped) {
     r.iterations = ReadSteps(f.At("iterations"), row.policy != RowPolicy::kRandom);
     r.stop = ReadStop(f.At("stop"));

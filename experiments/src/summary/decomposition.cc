@@ -290,7 +290,8 @@ json DecompositionJson(const std::vector<PairedTrialRecord>& records, double sta
 
 namespace {
 
-// "a/b/c" of a per-row count object over `rows`, "-" for a row it lacks.
+// "a/b/c" of a per-row count object over `rows`, "-" for a row it lacks. The tables give it 23
+// characters: six rows of counts up to 99 (a default run's 210 trials, 50 failures).
 std::string RowCounts(const json& per_row, const std::vector<std::string>& rows) {
   std::string text;
   for (const std::string& row : rows) {
@@ -330,7 +331,7 @@ std::string RescuableCells(const json& rescuable, int depth) {
 std::string CategoryRows(const json& total, int depth, const std::string& header_rescuable,
                          const std::vector<std::string>& rows) {
   char row[320];
-  std::snprintf(row, sizeof(row), "%-20s %8s %7s%s %14s %20s\n", "failure category", "failures",
+  std::snprintf(row, sizeof(row), "%-20s %8s %7s%s %23s %20s\n", "failure category", "failures",
                 "flagged", header_rescuable.c_str(), "rescued", "|lever arm| med/max");
   std::string out = row;
   std::vector<std::string> names = DecompositionCategories();
@@ -345,7 +346,7 @@ std::string CategoryRows(const json& total, int depth, const std::string& header
       std::snprintf(arm, sizeof(arm), "%.0f/%.0f mm", 1e3 * lever.at("median").get<double>(),
                     1e3 * lever.at("max_abs").get<double>());
     }
-    std::snprintf(row, sizeof(row), "%-20s %8d %7d%s %14s %20s\n", name.c_str(),
+    std::snprintf(row, sizeof(row), "%-20s %8d %7d%s %23s %20s\n", name.c_str(),
                   c.at("failures").get<int>(), c.at("flagged").get<int>(),
                   RescuableCells(c.at("rescuable"), depth).c_str(),
                   RowCounts(c.at("rescued"), rows).c_str(), arm);
@@ -377,11 +378,11 @@ std::string FormatDecomposition(const json& summary) {
   out += depth > 0 ? std::string("depth ") + std::to_string(depth) : std::string("not run");
   out += "):\n";
   char row[320];
-  std::snprintf(row, sizeof(row), "%-16s %7s %8s %7s%s %14s %14s\n", "class", "trials", "failures",
+  std::snprintf(row, sizeof(row), "%-16s %7s %8s %7s%s %23s %23s\n", "class", "trials", "failures",
                 "flagged", header_rescuable.c_str(), "rescued", "broken");
   out += row;
   const auto add_row = [&](const std::string& name, const json& b) {
-    std::snprintf(row, sizeof(row), "%-16s %7d %8d %7d%s %14s %14s\n", name.c_str(),
+    std::snprintf(row, sizeof(row), "%-16s %7d %8d %7d%s %23s %23s\n", name.c_str(),
                   b.at("trials").get<int>(), b.at("failures").get<int>(),
                   b.at("flagged").get<int>(), RescuableCells(b.at("rescuable"), depth).c_str(),
                   RowCounts(b.at("rescued"), rows).c_str(),

@@ -177,12 +177,16 @@ AdaptionResult RunLoop(const TrialStart& start, const MethodRow& row, int k, Row
 // the row's loop on it. Returns whether the row's grasp has still lost contact (or no grasp was
 // planned); sets `fault` when the simulation faulted (the row ends: sim_fault).
 bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
-            ReplanRecord& replan, double& final_p, bool& fault, RowRun& run) {
-  if (hand.holding && hand.scene->Retract() != sim::SimStatus::kOk) {
+            std::vector<ReplanRecord>& replans, double& final_p, bool& fault, RowRun& run) {
+  // A grasp or an action that faulted left a world not to be used again; so does a retract that
+  // faults. Neither is a re-plan of the record.
+  const bool faulted = hand.holding && hand.last.closing.status == sim::ClosingStatus::kSimFault;
+  if (faulted || (hand.holding && hand.scene->Retract() != sim::SimStatus::kOk)) {
     fault = true;
     return true;
   }
   hand.holding = false;
+  ReplanRecord& replan = replans.emplace_back();
   const PerceivedScene view = ObserveScene(start.setup, *hand.scene, k);
   Rng plan_rng(DeriveSeed(start.seed, "plan", static_cast<std::uint64_t>(k)));
   const GraspPlan plan = start.method.planner.PlanInScene(view, plan_rng);
@@ -304,7 +308,7 @@ RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
   if (row.replan_on_lost_contact) {
     r.replans.emplace();
     for (int k = 1; lost && !fault && k <= start.settings.replan_attempts; ++k) {
-      lost = Replan(start, row, k, hand, r.replans->emplace_back(), final_p, fault, run);
+      lost = Replan(start, row, k, hand, *r.replans, final_p, fault, run);
     }
   }
   if (row.has_loop()) r.final_p = final_p;

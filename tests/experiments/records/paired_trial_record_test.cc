@@ -174,6 +174,26 @@ PairedTrialRecord EveryKindOfRow() {
   return r;
 }
 
+// A loop row whose re-grasp faulted: no estimate and no loop on that grasp.
+TEST(PairedTrialRecord, ALoopRowsFaultedRegraspHasNoEstimateNorLoop) {
+  PairedTrialRecord r = EveryKindOfRow();
+  MethodRowRecord& row = r.methods.at("paper+replan");
+  ReplanRecord& last = row.replans->back();
+  last.closing = sim::ClosingStatus::kSimFault;
+  last.pad_contact = false;
+  last.p.reset();
+  last.iterations.clear();
+  last.stop.reset();
+  row.outcome = BranchOutcome::kSimFault;
+  const json line = r;
+  EXPECT_FALSE(line["methods"]["paper+replan"]["replans"][1].contains("p"));
+  EXPECT_EQ(json(line.get<PairedTrialRecord>()).dump(), line.dump());
+  json bad = line;
+  bad["methods"]["paper+replan"]["replans"][1]["p"] = 0.2;
+  GRASP_EXPECT_THROW_MESSAGE(bad.get<PairedTrialRecord>(), InputError,
+                             "replans[1]: has fields the row 'paper+replan' does not write here");
+}
+
 TEST(PairedTrialRecord, EveryKindOfMethodRowReadsBackToItsBytesAndFields) {
   const PairedTrialRecord r = EveryKindOfRow();
   const json line = r;

@@ -266,12 +266,12 @@ TEST(Decomposition, SummarizePrintsTheChainAndTheCategories) {
   // class, trials, failures, flagged, rescuable@1, @2, rescued and broken (with/random/naive/
   // oracle).
   EXPECT_NE(text.find("rescued/broken: with/random/naive/oracle;"), std::string::npos) << text;
-  EXPECT_NE(text.find("box                    4        3       2           1           2        "
-                      "2/1/1/2        0/0/0/0"),
+  EXPECT_NE(text.find("box                    4        3       2           1           2"
+                      "                 2/1/1/2                 0/0/0/0"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("total                  7        5       4           1           2        "
-                      "2/1/1/2        1/0/0/0"),
+  EXPECT_NE(text.find("total                  7        5       4           1           2"
+                      "                 2/1/1/2                 1/0/0/0"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("recall 4/5 (80%), false alarms 1, precision 4/5 (80%)"), std::string::npos)
