@@ -77,7 +77,7 @@ struct TrialStart {
   bool predicted_stable(const MethodRow& row) const {
     return P0(row) > settings.adaption.stable_threshold;
   }
-  // The vision loop of a grasp planned at X_WH_planned on `view`, with `classifier`.
+  // The vision loop on the shape context `shape` with the vision classifier `vision`.
   VisionAdapter Vision(const StabilityEstimator& vision, const ShapeContext& shape,
                        const GraspAdapterSettings& loop) const {
     return VisionAdapter(setup.actions, method.predictor, method.naive, vision,
