@@ -161,6 +161,13 @@ struct RowHand {
   Eigen::Isometry3d Believed(const sim::GraspAttempt& attempt) const {
     return BelievedHandPose(X_WH_planned, X_WH_commanded, attempt.closing.X_WH_reading);
   }
+  // The row's estimate of the grasp the hand holds, by the hand's classifier (with the grasp's
+  // shape context for a vision row).
+  double EstimateFor(const TrialStart& start, const MethodRow& row) const {
+    if (!row.vision) return Estimate(*classifier, last.reading);
+    return start.Vision(*classifier, view, start.settings.adaption)
+        .Estimate(last.reading, Believed(last));
+  }
 };
 
 // The vision loop of `row` (eq. 5 or random among its candidates) on the hand's k-th grasp.
@@ -254,14 +261,9 @@ bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
     return true;
   }
   if (!row.reads_estimate()) return !replan.pad_contact;
-  if (row.vision) {
-    hand.classifier = &start.method.vision->ForPrototype(plan.prototype_id);
-    replan.p = start.Vision(*hand.classifier, hand.view, start.settings.adaption)
-                   .Estimate(hand.last.reading, hand.Believed(hand.last));
-  } else {
-    hand.classifier = &start.method.stability.ForPrototype(plan.prototype_id);
-    replan.p = Estimate(*hand.classifier, hand.last.reading);
-  }
+  hand.classifier = row.vision ? &start.method.vision->ForPrototype(plan.prototype_id)
+                               : &start.method.stability.ForPrototype(plan.prototype_id);
+  replan.p = hand.EstimateFor(start, row);
   final_p = *replan.p;
   if (!row.has_loop()) return !replan.pad_contact;
   const AdaptionResult result = RunLoop(start, row, k, hand, RowExtras{}, run);

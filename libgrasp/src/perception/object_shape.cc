@@ -47,7 +47,7 @@ ObjectShape EstimateObjectShape(const PointCloud& objects_W, const Plane& table,
   double volume = 0.0, height_moment = 0.0;
   Eigen::Vector2d first = Eigen::Vector2d::Zero();
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
-  std::vector<std::pair<Eigen::Vector2d, double>> centres;  // each column's centre and volume
+  std::vector<Eigen::Vector2d> centres;  // each column's centre in the plane
   for (const auto& [key, c] : columns) {
     const Eigen::Vector2d q = c.sum / c.count;
     const double v = area * c.top;
@@ -55,7 +55,7 @@ ObjectShape EstimateObjectShape(const PointCloud& objects_W, const Plane& table,
     height_moment += v * c.top / 2.0;
     first += v * q;
     second += v * q * q.transpose();
-    centres.emplace_back(q, v);
+    centres.push_back(q);
     shape.height_m = std::max(shape.height_m, c.top);
   }
   const Eigen::Vector2d mean = first / volume;
@@ -64,7 +64,7 @@ ObjectShape EstimateObjectShape(const PointCloud& objects_W, const Plane& table,
   const Eigen::Vector2d major = eig.eigenvectors().col(1);  // eigenvalues ascend
   const Eigen::Vector2d minor(-major.y(), major.x());
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, lo2 = lo, hi2 = -lo;
-  for (const auto& [q, v] : centres) {
+  for (const Eigen::Vector2d& q : centres) {
     const Eigen::Vector2d d = q - mean;
     lo = std::min(lo, d.dot(major));
     hi = std::max(hi, d.dot(major));

@@ -80,6 +80,23 @@ PairedTrialRecord RunAndReadBack(bool stable, const PairedTrialSettings& setting
   return record;
 }
 
+// RunAndReadBack (predicted unstable) of the box's trial 0 with the hand's calibration error at
+// `translation_stddev_m` per axis.
+PairedTrialRecord RunWithCalibrationError(double translation_stddev_m,
+                                          const PairedTrialSettings& settings) {
+  const BoxTrials& box = BoxTrials::Get();
+  sim::SceneAssets off = box.assets();
+  off.calibration.translation_stddev_m = translation_stddev_m;
+  const TrialSetup setup = box.setup();
+  const TrialSetup off_setup{.assets = off,
+                             .library = setup.library,
+                             .hand_frame = setup.hand_frame,
+                             .actions = setup.actions,
+                             .perception = setup.perception,
+                             .base_seed = setup.base_seed};
+  return RunAndReadBack(false, settings, box.planner(), 0, off_setup);
+}
+
 TEST(PairedTrial, PredictedStableLiftsAtOnceInEveryRow) {
   const PairedTrialSettings settings = Settings(kAllRows);
   const PairedTrialRecord r = RunAndReadBack(true, settings);
@@ -194,18 +211,7 @@ TEST(PairedTrial, EveryRowKeepsTheAdaptersStopRules) {
 TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
   // A hand 20 cm off its planned pose (the calibration error's draw at 0.2 m per axis) closes on
   // air: branch without fails, missed, and no action of 8 or 11 mm reaches the box.
-  const BoxTrials& box = BoxTrials::Get();
-  sim::SceneAssets off = box.assets();
-  off.calibration.translation_stddev_m = 0.2;
-  const TrialSetup setup = box.setup();
-  const TrialSetup off_setup{.assets = off,
-                             .library = setup.library,
-                             .hand_frame = setup.hand_frame,
-                             .actions = setup.actions,
-                             .perception = setup.perception,
-                             .base_seed = setup.base_seed};
-  const PairedTrialRecord r =
-      RunAndReadBack(false, Settings(kAllRows), BoxTrials::Get().planner(), 0, off_setup);
+  const PairedTrialRecord r = RunWithCalibrationError(0.2, Settings(kAllRows));
   ASSERT_EQ(r.without, BranchOutcome::kNoContact);
   ASSERT_TRUE(r.without_anatomy.has_value());
   EXPECT_EQ(r.without_anatomy->category, sim::FailureCategory::kMissed);
@@ -214,7 +220,7 @@ TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
   // Every single action, then every pair, in the action set's order, each from the identical
   // state: 4 + 16 tries, none stable.
   ASSERT_TRUE(r.ceiling.has_value());
-  const std::vector<Action>& actions = box.actions().actions();
+  const std::vector<Action>& actions = BoxTrials::Get().actions().actions();
   const std::size_t n = actions.size();
   EXPECT_EQ(r.ceiling->depth, 2);
   ASSERT_EQ(r.ceiling->tries.size(), n + n * n);
@@ -273,18 +279,8 @@ TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
 // stands where it stood), and their new grasp, a new placement of the hand with its own draw of
 // the error, holds the box. The paper's row stays the paper's method: lost contact ends it.
 TEST(PairedTrial, ARowThatLostContactReplansAndHoldsTheNewGrasp) {
-  const BoxTrials& box = BoxTrials::Get();
-  sim::SceneAssets off = box.assets();
-  off.calibration.translation_stddev_m = 0.02;
-  const TrialSetup setup = box.setup();
-  const TrialSetup off_setup{.assets = off,
-                             .library = setup.library,
-                             .hand_frame = setup.hand_frame,
-                             .actions = setup.actions,
-                             .perception = setup.perception,
-                             .base_seed = setup.base_seed};
-  const PairedTrialRecord r = RunAndReadBack(false, Settings({"replan", "paper+replan"}, 0),
-                                             BoxTrials::Get().planner(), 0, off_setup);
+  const PairedTrialRecord r =
+      RunWithCalibrationError(0.02, Settings({"replan", "paper+replan"}, 0));
   ASSERT_EQ(r.without, BranchOutcome::kNoContact);
   EXPECT_EQ(r.with.stop, AdaptionStop::kLostContact);
   EXPECT_EQ(r.with.outcome, BranchOutcome::kNoContact);
