@@ -6,7 +6,7 @@ base_seed: 2016            # every trial's seed is DeriveSeed(base_seed, stage:o
 test:
   seeds: 5                 # paired trials per test object (42 x 5 = 210); the paper ran 1
   methods: [random, naive, oracle, replan, paper+replan, vision, vision+replan, vision_random,
-            vision_random+replan]
+            vision_random+replan, test_lift, test_lift_halfway, test_lift_random]
                            # the method rows beside the paper's ("with", which always runs), each
                            # from the identical state after the initial grasp (docs/experiment.md,
                            # "Method rows"): random = the paper's loop choosing a random action;
@@ -17,12 +17,37 @@ test:
                            # the single view (docs/vision.md): the estimate with the grasp's shape
                            # context, A plus moves toward the view's centroid and a deeper
                            # approach; vision_random = that loop choosing at random among the
-                           # same actions; +replan = and the re-plan on lost contact
+                           # same actions; +replan = and the re-plan on lost contact;
+                           # test_lift = lift 1.5 cm, sense the turn, regrasp toward the centre of
+                           # mass the wrist's load gives (docs/test_lift.md); test_lift_halfway =
+                           # regrasp halfway to the end the turn sank to (Feng et al.'s fixed
+                           # rule); test_lift_random = regrasp at random between the object's ends.
+                           # The test-lift rows lift before they decide, unlike the paper's
   replan_attempts: 2       # re-plans per re-planning row and trial, at most (each draws a new
                            # calibration error of the hand, as a real arm placed again would)
   ceiling_depth: 2         # the action set's ceiling: on every trial whose branch without
                            # corrections fails, every sequence of 1 to this many actions is tried
                            # physically from the identical state (4 + 16 tries at 2; 0: none)
+
+test_lift:                 # the test lift (docs/test_lift.md): the experience's (the turn detector's
+                           # examples) and the test-lift rows'
+  height_m: 0.015          # lift along +z_W [m]: 1-2 cm, enough to take the weight off the table
+  pause_s: 0.5             # pause at the top [s]; the wrist is read over its second half
+  rest_window_s: 0.1       # still hold before the lift [s]
+  force_noise_n: 0.1       # wrist sensor: per-axis stddev of a mean force reading [N] (the class of
+                           # a Robotiq FT 300 or an ATI Mini45: about 0.1 N, 0.005 N m of noise)
+  torque_noise_n_m: 0.005  # ... of a mean torque reading [N m]
+  force_bias_n: 0.5        # per-axis stddev of an offset common to a test lift's readings: the
+                           # tare's drift [N]
+  torque_bias_n_m: 0.02    # ... of torque [N m]
+  max_regrasps: 2          # regrasps per trial of a test-lift row, at most
+  rotation_label_deg: 3.0  # the truth's classes, the detector's labels: a rotation when the object
+                           # turned at least this in the hand from rest to the top [deg]
+  translation_label_m: 0.005  # else a translation when it moved this far in the hand, or was no
+                           # longer held [m]; else no slip
+  min_force_n: 0.5         # below this load the wrist cannot tell a lever (the object stayed on the
+                           # table or weighs < 50 g) [N]: the regrasp goes to the view's centroid
+  regrasp_margin_m: 0.01   # a regrasp stays this far inside the object's ends from the view [m]
 
 training:
   ycb_objects: -1          # how many of the training set's YCB objects to use (-1 = all)
@@ -89,9 +114,10 @@ sweep:                     # grasp sweep (docs/experiment.md, "Sweep"): the test
 quick:                     # a small but real run (tests, CI): fewer objects and seeds
   test:
     seeds: 1
-    methods: [replan, paper+replan, vision, vision_random]  # cheap: the re-plans act only on
-                           # grasps with no pad in contact, the vision rows on those the vision
-                           # classifier predicts unstable
+    methods: [replan, paper+replan, vision, vision_random, test_lift, test_lift_random]
+                           # the re-plans act only on grasps with no pad in contact, the vision
+                           # rows on those the vision classifier predicts unstable; the test-lift
+                           # rows test-lift every grasp
     ceiling_depth: 1
   training:
     ycb_objects: 8

@@ -101,7 +101,7 @@ $q_out/experience/*/experience.log.jsonl && $q_bin train --jobs $cpus --progress
 # What a shard copies from the training job: the canonical stage files and the models, not the
 # stage logs, so that a shard's logs hold only its own work.
 trained=(exploration.jsonl prototypes.json experience.jsonl stability_model.json predictor.json
-         naive_predictor.json residual_predictor.json vision_stability_model.json training_report.json
+         naive_predictor.json residual_predictor.json vision_stability_model.json turn_detector.json training_report.json
          run.json)
 copy_trained="mkdir -p $q_out/shards/\${SLURM_ARRAY_TASK_ID}"
 for f in "${trained[@]}"; do

@@ -112,7 +112,7 @@ sed 's/^  objects: .*/  objects: [007_tuna_fish_can, 009_gelatin_box]/' "$SMALL_
 grep -q '^  objects: \[007_tuna_fish_can, 009_gelatin_box\]$' "$TMP/two.yaml" ||
   { fail "could not narrow the sweep's objects in a copy of $SMALL_CONFIG"; exit 1; }
 trained=(exploration.jsonl prototypes.json experience.jsonl stability_model.json predictor.json
-         naive_predictor.json residual_predictor.json vision_stability_model.json training_report.json
+         naive_predictor.json residual_predictor.json vision_stability_model.json turn_detector.json training_report.json
          run.json)
 for dest in shard0 shard1 merged; do
   mkdir -p "$TMP/$dest"

@@ -125,13 +125,25 @@ PipelineContext MakePipelineContext(const std::filesystem::path& assets_dir,
   return ctx;
 }
 
+namespace {
+
+// The test lift's settings with the adapter's contact threshold.
+TestLiftSettings TestLiftOf(const ReproduceConfig& config) {
+  TestLiftSettings t = config.test_lift;
+  t.contact_threshold = config.adaption.contact_threshold;
+  return t;
+}
+
+}  // namespace
+
 TrialSetup PipelineContext::trial_setup_on(const sim::SceneAssets& scene_assets) const {
   return {.assets = scene_assets,
           .library = *library,
           .hand_frame = hand_frame,
           .actions = actions,
           .perception = PlannerSettings().perception,
-          .base_seed = config.base_seed};
+          .base_seed = config.base_seed,
+          .test_lift = TestLiftOf(config)};
 }
 
 PairedTrialSettings PipelineContext::paired_trial_settings() const {

@@ -142,6 +142,21 @@ void Apply(YamlMap& m, ReproduceConfig& c) {
     ac->Read("lateral_step_m", c.actions.lateral_step_m);
     ac->RejectUnknownKeys();
   }
+  if (std::optional<YamlMap> t = m.OptionalMap("test_lift")) {
+    t->Read("height_m", c.test_lift.lift.height_m);
+    t->Read("pause_s", c.test_lift.lift.pause_s);
+    t->Read("rest_window_s", c.test_lift.lift.rest_window_s);
+    t->Read("force_noise_n", c.test_lift.lift.force_noise_n);
+    t->Read("torque_noise_n_m", c.test_lift.lift.torque_noise_n_m);
+    t->Read("force_bias_n", c.test_lift.lift.force_bias_n);
+    t->Read("torque_bias_n_m", c.test_lift.lift.torque_bias_n_m);
+    t->Read("max_regrasps", c.test_lift.max_regrasps);
+    t->Read("rotation_label_deg", c.test_lift.rotation_label_deg);
+    t->Read("translation_label_m", c.test_lift.translation_label_m);
+    t->Read("min_force_n", c.test_lift.min_force_n);
+    t->Read("regrasp_margin_m", c.test_lift.regrasp_margin_m);
+    t->RejectUnknownKeys();
+  }
   if (std::optional<YamlMap> sweep = m.OptionalMap("sweep")) ApplySweep(*sweep, c.sweep);
 }
 
@@ -204,6 +219,39 @@ void Validate(const ReproduceConfig& c, const std::string& where) {
   if (c.ceiling_depth > 3) {  // |A|^depth tries per failure: 4^3 = 64 is already a long run
     throw InputError(where + ": test.ceiling_depth = " + std::to_string(c.ceiling_depth) +
                      ": must be <= 3");
+  }
+  const TestLiftSettings& t = c.test_lift;
+  for (const auto& [value, field] : std::vector<std::pair<double, std::string>>{
+           {t.lift.height_m, "height_m"},
+           {t.lift.pause_s, "pause_s"},
+           {t.lift.rest_window_s, "rest_window_s"},
+           {t.rotation_label_deg, "rotation_label_deg"},
+           {t.translation_label_m, "translation_label_m"},
+           {t.min_force_n, "min_force_n"}}) {
+    if (!std::isfinite(value) || !(value > 0.0)) {
+      throw InputError(where + ": test_lift." + field + " = " + std::to_string(value) +
+                       ": must be a finite value > 0");
+    }
+  }
+  for (const auto& [value, field] : std::vector<std::pair<double, std::string>>{
+           {t.lift.force_noise_n, "force_noise_n"},
+           {t.lift.torque_noise_n_m, "torque_noise_n_m"},
+           {t.lift.force_bias_n, "force_bias_n"},
+           {t.lift.torque_bias_n_m, "torque_bias_n_m"},
+           {t.regrasp_margin_m, "regrasp_margin_m"}}) {
+    if (!std::isfinite(value) || value < 0.0) {
+      throw InputError(where + ": test_lift." + field + " = " + std::to_string(value) +
+                       ": must be a finite value >= 0");
+    }
+  }
+  if (t.lift.height_m > 0.05) {  // a test lift, not the lift test
+    throw InputError(where + ": test_lift.height_m = " + std::to_string(t.lift.height_m) +
+                     ": must be <= 0.05 m");
+  }
+  RequireAtLeast(t.max_regrasps, 0, where + ": test_lift.max_regrasps");
+  if (t.max_regrasps > 5) {
+    throw InputError(where + ": test_lift.max_regrasps = " + std::to_string(t.max_regrasps) +
+                     ": must be <= 5");
   }
   RequireAtLeast(c.training_ycb_objects, -1, where + ": training.ycb_objects");
   RequireAtLeast(c.procedural_objects, 0, where + ": training.procedural_objects");

@@ -12,6 +12,7 @@
 #include "grasp/adaption/grasp_adapter.h"
 #include "records/method_row.h"
 #include "records/sweep_level.h"
+#include "trials/test_lift_steps.h"
 
 namespace grasp::cli {
 
@@ -65,6 +66,9 @@ struct ReproduceConfig {
   /// The method's predictor g (docs/prediction.md): "residual" or "shift".
   std::string method_predictor = "residual";
   ActionSetSettings actions;
+  /// The test lift of the experience and the test-lift rows (`test_lift:`; docs/test_lift.md);
+  /// its contact_threshold is adaption.contact_threshold.
+  TestLiftSettings test_lift;
   SweepConfig sweep;
 
   std::string source;  ///< the file it came from (and "+quick")

@@ -26,6 +26,7 @@
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/planner/prototype_dictionary.h"
 #include "grasp/planner/prototype_learner.h"
+#include "grasp/regrasp/test_lift.h"
 #include "grasp/stability/prototype_stability_model.h"
 #include "pipeline/pipeline_context.h"
 
@@ -41,6 +42,8 @@ struct MethodModels {
   /// The vision method's classifier (vision_stability_model.json): the pad summary and the
   /// grasp's shape context (docs/vision.md).
   std::optional<PrototypeStabilityModel> vision;
+  /// The test-lift rows' turn detector (turn_detector.json; docs/test_lift.md).
+  std::optional<TurnDetector> turn;
 
   /// The predictor of the method's "with" branch, by name (adaption.predictor: "residual" or
   /// "shift"). Aborts if that model is not loaded.

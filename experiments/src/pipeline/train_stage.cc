@@ -1,6 +1,7 @@
 // Stages 3 and 4 of the reproduction: experience trials on the training objects, then the
 // classifiers and predictors with their held-out evaluation (pipeline/stages.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -33,6 +34,11 @@ struct Experience {
   /// vision classifier's), and whether each touches with a pad.
   std::vector<StabilitySample> vision_samples;
   std::vector<bool> vision_touching;
+  /// The test lifts (docs/test_lift.md): the turn detector's examples (grouped by object), the
+  /// object of each and its centre of mass's true side of y_H.
+  std::vector<TurnExample> turns;
+  std::vector<std::string> turn_objects;
+  std::vector<int> turn_com_sides;
 };
 
 void AddSample(Experience& e, const ExperienceRecord& r, const std::optional<LabelledReading>& s) {
@@ -50,11 +56,21 @@ void AddSample(Experience& e, const ExperienceRecord& r, const std::optional<Lab
 Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohmann::json>& lines) {
   const std::string where = (ctx.out_dir / "experience.jsonl").string();
   Experience e;
+  std::map<std::string, int> objects;  // the turn examples' groups
   for (const nlohmann::json& line : lines) {
     const ExperienceRecord r = ReadExperienceRecord(line, where);
     if (r.header.status != "ok") continue;
     AddSample(e, r, r.initial);
     AddSample(e, r, r.after);
+    if (r.test_lift) {
+      const std::vector<double>& z = r.test_lift->z;
+      const auto group = objects.emplace(r.header.object, static_cast<int>(objects.size()));
+      e.turns.push_back({Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size())),
+                         r.test_lift->truth.label, group.first->second,
+                         r.test_lift->truth.com_side});
+      e.turn_objects.push_back(r.header.object);
+      e.turn_com_sides.push_back(r.test_lift->truth.com_side);
+    }
     if (r.after && r.closed0) {
       const int a = ctx.actions.IndexOf(*r.action);
       e.transitions.push_back({r.initial->x, ctx.actions[a], r.after->x});
@@ -353,6 +369,80 @@ std::vector<std::string> VisionEvaluation(const PipelineContext& ctx, const Expe
   return chosen;
 }
 
+// The turn detector's settings: the test lift's contact threshold and load floor, the median
+// rule for the kernel width and folds that hold out whole objects, as the classifiers'.
+TurnDetectorSettings TurnSettings(const PipelineContext& ctx) {
+  TurnDetectorSettings s;
+  s.contact_threshold = ctx.config.adaption.contact_threshold;
+  s.min_force_n = ctx.config.test_lift.min_force_n;
+  s.klr.fit.width_rule = KernelWidthRule::kMedianDistance;
+  s.klr.fit.seed = DeriveSeed(ctx.config.base_seed, "klr-turn", 0);
+  s.klr.num_threads = ResolveJobs(ctx.batch.jobs);
+  return s;
+}
+
+// The turn detector on the held-out objects (docs/test_lift.md): trained on the others, each
+// held-out test lift classified against the truth's class; the confusion matrix (rows: truth,
+// columns: the detector, in TurnClass order), accuracy and the F-score of "rotation"; and the
+// sense of each detected rotation against the centre of mass's true side.
+nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e) {
+  const std::set<std::string> held = ctx.HeldOutObjects();
+  std::vector<TurnExample> train;
+  std::vector<std::size_t> test;
+  for (std::size_t i = 0; i < e.turns.size(); ++i) {
+    if (held.count(e.turn_objects[i])) {
+      test.push_back(i);
+    } else {
+      train.push_back(e.turns[i]);
+    }
+  }
+  nlohmann::json report;
+  report["train_examples"] = train.size();
+  report["test_examples"] = test.size();
+  std::array<int, 3> truth_counts{};
+  for (const TurnExample& t : e.turns) ++truth_counts[static_cast<std::size_t>(t.truth)];
+  report["classes"]["no_slip"] = truth_counts[0];
+  report["classes"]["rotation"] = truth_counts[1];
+  report["classes"]["translation"] = truth_counts[2];
+  if (train.empty() || test.empty()) return report;
+  const TurnDetector detector = TurnDetector::Train(train, TurnSettings(ctx));
+  std::array<std::array<int, 3>, 3> confusion{};
+  int correct = 0, sensed = 0, sense_right = 0;
+  for (std::size_t i : test) {
+    const TurnEstimate estimate = detector.Classify(e.turns[i].z);
+    const auto truth = static_cast<std::size_t>(e.turns[i].truth);
+    ++confusion[truth][static_cast<std::size_t>(estimate.turn)];
+    correct += estimate.turn == e.turns[i].truth;
+    if (estimate.turn == TurnClass::kRotation && e.turns[i].truth == TurnClass::kRotation) {
+      ++sensed;
+      sense_right += estimate.sense == e.turn_com_sides[i];
+    }
+  }
+  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
+  const int tp = confusion[r][r];
+  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
+  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
+  const auto ratio = [](int a, int b) { return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json(); };
+  nlohmann::json counts = nlohmann::json::array();
+  for (const std::array<int, 3>& row : confusion) {
+    counts.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
+  }
+  report["confusion"]["rows"] = "truth";
+  report["confusion"]["columns"] = "detector";
+  report["confusion"]["order"] = std::vector<std::string>{"no_slip", "rotation", "translation"};
+  report["confusion"]["counts"] = std::move(counts);
+  report["accuracy"] = ratio(correct, static_cast<int>(test.size()));
+  report["rotation_precision"] = ratio(tp, predicted);
+  report["rotation_recall"] = ratio(tp, actual);
+  report["rotation_f1"] = ratio(2 * tp, predicted + actual);
+  report["sense_accuracy"] = ratio(sense_right, sensed);
+  std::fprintf(stderr,
+               "grasp: turn detector on held-out objects: %zu test lifts, accuracy %s, rotation F1 "
+               "%s\n",
+               test.size(), report["accuracy"].dump().c_str(), report["rotation_f1"].dump().c_str());
+  return report;
+}
+
 }  // namespace
 
 std::vector<nlohmann::json> ExperienceStage(const PipelineContext& ctx,
@@ -370,16 +460,18 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const auto naive_path = ctx.out_dir / "naive_predictor.json";
   const auto residual_path = ctx.out_dir / "residual_predictor.json";
   const auto vision_path = ctx.out_dir / "vision_stability_model.json";
+  const auto turn_path = ctx.out_dir / "turn_detector.json";
   MethodModels models;
   models.dictionary = dictionary;
   if (std::filesystem::exists(stability_path) && std::filesystem::exists(predictor_path) &&
       std::filesystem::exists(naive_path) && std::filesystem::exists(residual_path) &&
-      std::filesystem::exists(vision_path)) {
+      std::filesystem::exists(vision_path) && std::filesystem::exists(turn_path)) {
     models.stability = PrototypeStabilityModel::Load(stability_path);
     models.predictor = TactilePredictor::Load(predictor_path);
     models.residual = ResidualPredictor::Load(residual_path);
     models.naive = NaivePredictor::Load(naive_path);
     models.vision = PrototypeStabilityModel::Load(vision_path);
+    models.turn = TurnDetector::Load(turn_path);
     return models;
   }
   const auto lines = ExperienceStage(ctx, dictionary, false);
@@ -407,6 +499,14 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const std::vector<std::string> context = VisionEvaluation(ctx, e, report);
   models.vision = PrototypeStabilityModel::Train(
       KeepContext(e.vision_samples, layout.feature_dim(), context), VisionSettings(ctx, context));
+  if (e.turns.empty()) {
+    throw InputError(
+        "the experience lines carry no test lifts (written before the test lift, or no grasp "
+        "touched): delete " +
+        (ctx.out_dir / "experience.jsonl").string() + " and its log to collect them again");
+  }
+  report["turn_detection"] = TurnEvaluation(ctx, e);
+  models.turn = TurnDetector::Train(e.turns, TurnSettings(ctx));
   report["final_samples"] = e.samples.size();
   report["final_vision_samples"] = e.vision_samples.size();
   report["final_transitions"] = e.transitions.size();
@@ -416,6 +516,7 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   models.residual->Save(residual_path);
   models.naive->Save(naive_path);
   models.vision->Save(vision_path);
+  models.turn->Save(turn_path);
   return models;
 }
 

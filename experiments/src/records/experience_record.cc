@@ -59,6 +59,7 @@ void to_json(nlohmann::json& j, const ExperienceRecord& r) {
     j["label1"] = sim::ToString(r.after->label);
     if (r.after->context) j["context1"] = ContextJson(*r.after->context);
   }
+  if (r.test_lift) j["test_lift"] = TurnSampleJson(*r.test_lift);
 }
 
 ExperienceRecord ReadExperienceRecord(const nlohmann::json& line, const std::string& where) {
@@ -68,7 +69,7 @@ ExperienceRecord ReadExperienceRecord(const nlohmann::json& line, const std::str
   std::set<std::string> known(std::begin(kLineHeaderKeys), std::end(kLineHeaderKeys));
   known.insert({"plan_status", "plan_diagnostics", "prototype", "X_WH", "opening_m", "grasp_type",
                 "wrist_travel_m", "x0", "label0", "closed0", "context0", "action", "x1", "label1",
-                "context1"});
+                "context1", "test_lift"});
   f.OnlyKeys(known);
   r.plan_status = ReadPlanStatus(f);
   if (r.header.status != "ok") return r;
@@ -89,6 +90,7 @@ ExperienceRecord ReadExperienceRecord(const nlohmann::json& line, const std::str
                               ReadGraspStatus(f.At("label1")), std::nullopt};
     if (f.Has("context1")) r.after->context = ReadContext(f.At("context1"));
   }
+  if (f.Has("test_lift")) r.test_lift = ReadTurnSample(f.At("test_lift"));
   return r;
 }
 

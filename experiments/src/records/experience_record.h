@@ -2,7 +2,8 @@
 /// @file
 /// One experience trial's line (<out>/experience.jsonl; trials/experience_trial.h writes it, the
 /// train stage and the summary read it back): the plan, the planned grasp's reading x0 and lift
-/// label, and, from the identical state, one random action's reading x1 and label. `to_json`
+/// label, and, from the identical state, one random action's reading x1 and label, and the
+/// planned grasp's test lift. `to_json`
 /// writes the line; ReadExperienceRecord reads it back and throws InputError naming the file, the
 /// trial and the field for a line the program would not write.
 
@@ -18,6 +19,7 @@
 #include "records/paired_trial_record.h"
 #include "records/pose_record.h"
 #include "records/stage_line.h"
+#include "records/test_lift_record.h"
 
 namespace grasp::cli {
 
@@ -48,6 +50,9 @@ struct ExperienceRecord {
   bool closed0 = false;                      ///< the planned grasp's closing touched the object
   std::optional<std::string> action;         ///< the random action's name, when executed
   std::optional<LabelledReading> after;      ///< x1, label1: after it (when executed)
+  /// From the identical state a third time: the planned grasp's test lift, the turn detector's
+  /// experience (docs/test_lift.md; when the grasp touched the object).
+  std::optional<TurnSampleRecord> test_lift;
 };
 
 void to_json(nlohmann::json& j, const ExperienceRecord& record);

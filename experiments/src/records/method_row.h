@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "grasp/regrasp/test_lift.h"
+
 namespace grasp::cli {
 
 /// How a row chooses its actions.
@@ -30,6 +32,11 @@ enum class RowPolicy {
   /// an action did.
   kOracle,
   kNone,  ///< no action: the row's only move is the re-plan on lost contact
+  /// The test lift (docs/test_lift.md): lift 1-2 cm, pause, sense the turn, set down; on a
+  /// detected rotation regrasp along y_H by the row's RegraspRule and test again, up to
+  /// test_lift.max_regrasps times; then the lift test. It lifts before it decides, unlike the
+  /// paper's method, and a test lift that drops the object fails the row.
+  kTestLift,
 };
 
 /// The predictor g of a kEq5 row.
@@ -50,10 +57,14 @@ struct MethodRow {
   /// its loop chooses among A and the view's moves (kEq5: eq. 5 on that estimate; kRandom: at
   /// random among the same candidates).
   bool vision = false;
+  /// How a kTestLift row chooses its regrasp (grasp/regrasp/test_lift.h).
+  RegraspRule regrasp = RegraspRule::kWrench;
 
   /// Whether the row reads the classifier's estimate, and so gates on it (every policy but
-  /// kNone).
-  bool reads_estimate() const { return policy != RowPolicy::kNone; }
+  /// kNone and kTestLift).
+  bool reads_estimate() const {
+    return policy != RowPolicy::kNone && policy != RowPolicy::kTestLift;
+  }
   /// Whether the row runs the adapter's loop (kEq5, kRandom): its record has iterations,
   /// final_p and stop.
   bool has_loop() const { return policy == RowPolicy::kEq5 || policy == RowPolicy::kRandom; }
@@ -74,6 +85,10 @@ MethodRow PaperRow();
 ///   vision_random kRandom among vision's candidates, stopping on the vision estimate: the random
 ///                 row of the vision loop
 ///   vision_random+replan  vision_random, re-plans on lost contact
+///   test_lift     kTestLift, regrasps to the centre of mass the wrist's load gives
+///   test_lift_halfway  kTestLift, regrasps halfway to the end the turn sank to (Feng's rule)
+///   test_lift_random   kTestLift, regrasps at random between the object's ends: the random row
+///                 of the test-lift rows
 const std::vector<MethodRow>& MethodRows();
 
 /// The row of `name` among MethodRows(), or nullopt.
@@ -87,8 +102,8 @@ std::vector<MethodRow> MethodRowsOf(const std::vector<std::string>& names,
                                     const std::string& where);
 
 /// The random row of `name`'s loop, the row it is tested against: "vision_random" for "vision",
-/// "vision_random+replan" for "vision+replan", "random" for every other row (the paper's loop);
-/// empty for the random rows themselves.
+/// "vision_random+replan" for "vision+replan", "test_lift_random" for the test-lift rows,
+/// "random" for every other row (the paper's loop); empty for the random rows themselves.
 std::string RandomRowOf(const std::string& name);
 
 /// The names of `rows`, in order.

@@ -338,6 +338,11 @@ json MethodRowJson(const MethodRowRecord& m) {
     for (const ReplanRecord& r : *m.replans) replans.push_back(ReplanJson(r));
     j["replans"] = std::move(replans);
   }
+  if (m.test_lifts) {
+    json lifts = json::array();
+    for (const TestLiftRecord& t : *m.test_lifts) lifts.push_back(TestLiftJson(t));
+    j["test_lifts"] = std::move(lifts);
+  }
   AddAnatomy(m.anatomy, j);
   return j;
 }
@@ -345,8 +350,8 @@ json MethodRowJson(const MethodRowRecord& m) {
 // Which fields a row of `row`'s policy writes (MethodRowRecord): on a trial without a plan only
 // its outcome.
 MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
-  f.OnlyKeys(
-      {"outcome", "initial_p", "iterations", "final_p", "stop", "tried", "replans", "anatomy"});
+  f.OnlyKeys({"outcome", "initial_p", "iterations", "final_p", "stop", "tried", "replans",
+              "test_lifts", "anatomy"});
   MethodRowRecord m;
   const bool tried = f.Has("tried");
   if (tried && row.policy != RowPolicy::kOracle) f.At("tried").Fail("only the oracle tries");
@@ -359,6 +364,8 @@ MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
                                                "stop",    "replans",   "anatomy"}
       : row.policy == RowPolicy::kOracle
           ? std::set<std::string>{"outcome", "initial_p", "tried", "anatomy"}
+      : row.policy == RowPolicy::kTestLift
+          ? std::set<std::string>{"outcome", "test_lifts", "anatomy"}
           : std::set<std::string>{"outcome", "replans", "anatomy"};
   f.OnlyKeys(written);
   if (m.outcome == BranchOutcome::kNoGraspPlanned) return m;
@@ -379,6 +386,10 @@ MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
     for (const JsonField& r : f.At("replans").Items()) m.replans->push_back(ReadReplan(r, row));
   } else if (f.Has("replans")) {
     f.At("replans").Fail("the row '" + row.name + "' does not re-plan");
+  }
+  if (row.policy == RowPolicy::kTestLift) {
+    m.test_lifts.emplace();
+    for (const JsonField& t : f.At("test_lifts").Items()) m.test_lifts->push_back(ReadTestLift(t));
   }
   return m;
 }

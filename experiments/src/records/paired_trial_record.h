@@ -31,6 +31,7 @@
 #include "grasp_sim/scene/grasp_executor.h"
 #include "records/json_field.h"
 #include "records/pose_record.h"
+#include "records/test_lift_record.h"
 
 namespace grasp::cli {
 
@@ -192,6 +193,9 @@ struct MethodRowRecord {
   std::optional<std::map<std::string, BranchOutcome>> tried;  ///< the oracle where it tried:
                                                               ///< each action's lift, by name
   std::optional<std::vector<ReplanRecord>> replans;           ///< re-planning rows, in order
+  /// Test-lift rows: every test lift, in order (the last one's grasp was lifted, unless it
+  /// dropped the object).
+  std::optional<std::vector<TestLiftRecord>> test_lifts;
   std::optional<AnatomyRecord> anatomy;  ///< why the row's lift did not hold (not where the
                                          ///< oracle tried: no one lift is its own)
 };

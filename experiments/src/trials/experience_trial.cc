@@ -3,6 +3,7 @@
 
 #include "grasp/common/random.h"
 #include "records/experience_record.h"
+#include "trials/test_lift_steps.h"
 #include "trials/trial_steps.h"
 
 namespace grasp::cli {
@@ -39,6 +40,23 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
   const std::optional<Eigen::VectorXd> context0 = context_of(initial);
   record.initial = LabelledReading{initial.reading, LiftIfHeld(first, initial.closing), context0};
   record.closed0 = initial.closing.touching();
+
+  // From the identical state: the same grasp and its test lift (the turn detector's experience).
+  {
+    sim::GraspScene third(setup.assets, model, seed);
+    const sim::GraspAttempt grasp =
+        third.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
+    if (grasp.closing.touching()) {
+      const TestLiftStep step = RunTestLift(third, grasp.reading, setup.test_lift);
+      if (step.sim_status == sim::SimStatus::kOk) {
+        const Eigen::VectorXd z =
+            TurnFeatures(step.reading, setup.assets.tactile_layout().pitch_m,
+                         setup.test_lift.contact_threshold, setup.test_lift.min_force_n);
+        record.test_lift = TurnSampleRecord{std::vector<double>(z.data(), z.data() + z.size()),
+                                            step.truth};
+      }
+    }
+  }
 
   // From the identical state: the same grasp, then one random corrective action.
   Rng action_rng(DeriveSeed(seed, "action", 0));

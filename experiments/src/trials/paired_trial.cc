@@ -17,6 +17,7 @@
 #include "grasp/common/random.h"
 #include "grasp_sim/scene/failure_anatomy.h"
 #include "records/paired_trial_record.h"
+#include "trials/test_lift_steps.h"
 #include "trials/trial_snapshots.h"
 #include "trials/trial_steps.h"
 
@@ -71,6 +72,7 @@ struct TrialStart {
   ShapeContext view;
   const StabilityEstimator* vision_classifier = nullptr;
   double p0_vision = std::numeric_limits<double>::quiet_NaN();
+  bool initial_touching = false;  ///< branch A's closing touched the object (it was lifted)
 
   /// The row's estimate of the initial grasp: the vision classifier's for vision rows.
   double P0(const MethodRow& row) const { return row.vision ? p0_vision : p0; }
@@ -285,6 +287,7 @@ RowRun AtOnce(const TrialStart& start, const MethodRow& row) {
     r.stop = AdaptionStop::kStable;
   }
   if (row.replan_on_lost_contact) r.replans.emplace();
+  if (row.policy == RowPolicy::kTestLift) r.test_lifts.emplace();  // nothing held to test
   return run;
 }
 
@@ -295,6 +298,7 @@ bool RowActs(const TrialStart& start, const MethodRow& row) {
   if (row.policy == RowPolicy::kNone) {
     return row.replan_on_lost_contact && !start.InContact(start.reading);
   }
+  if (row.policy == RowPolicy::kTestLift) return start.initial_touching;
   return true;
 }
 
@@ -340,12 +344,58 @@ RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
   return run;
 }
 
+// A test-lift row (records/method_row.h, kTestLift; docs/test_lift.md) on the initial grasp:
+// test lift, and on a detected rotation a regrasp along y_H by the row's rule (executed like an
+// action: open, translate, close), up to test_lift.max_regrasps times; then the lift test of
+// the last grasp, judged from its reading point, so the test lifts' motion counts. A test lift
+// that drops the object ends the row: dropped.
+RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
+  RowRun run;
+  run.acted = true;
+  MethodRowRecord& r = run.record;
+  r.test_lifts.emplace();
+  auto [scene, last] = start.Replay(row.name);
+  const TestLiftSettings& settings = start.setup.test_lift;
+  const double pitch_m = start.setup.assets.tactile_layout().pitch_m;
+  Rng random(DeriveSeed(start.seed, "regrasp-random", 0));
+  for (int k = 0;; ++k) {
+    const TestLiftStep step = RunTestLift(*scene, last.reading, settings);
+    if (step.sim_status != sim::SimStatus::kOk) {
+      r.outcome = BranchOutcome::kSimFault;
+      return run;
+    }
+    TestLiftRecord& t = r.test_lifts->emplace_back();
+    t.truth = step.truth;
+    t.estimate = start.method.turn->Classify(step.reading, pitch_m);
+    if (!step.truth.held) {  // the test lift dropped it: the row fails
+      r.outcome = BranchOutcome::kDropped;
+      return run;
+    }
+    if (t.estimate.turn != TurnClass::kRotation || k == settings.max_regrasps) break;
+    // Where the robot believes its hand is, and the view's object relative to the grasp.
+    const Eigen::Isometry3d believed =
+        BelievedHandPose(start.X_WH, start.X_WH_commanded, last.closing.X_WH_reading);
+    const Eigen::Vector3d c_H = GraspCentre_H(last.reading);
+    const double u = random.Uniform(0.0, 1.0);
+    t.move_m = RegraspMove(row.regrasp, t.estimate, step.reading.load_top, settings.min_force_n,
+                           start.view.EndsAlongY(believed, c_H),
+                           start.view.SignedOffsetY(believed, c_H), settings.regrasp_margin_m, u);
+    last = scene->ExecuteAction(Eigen::Vector3d(0.0, *t.move_m, 0.0));
+    if (!last.closing.touching()) break;
+  }
+  const Lifted lifted = LiftAndAnalyse(*scene, last);
+  r.outcome = lifted.outcome;
+  r.anatomy = lifted.Failure(start.setup.assets.hand);
+  return run;
+}
+
 // The one function that runs a method row from the trial's start (records/method_row.h), lifts
 // its last grasp and judges it (LiftAndAnalyse).
 RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
               const RowExtras& extras = {}) {
   if (!RowActs(start, row)) return AtOnce(start, row);
   if (row.policy == RowPolicy::kOracle) return OracleRow(start, tries);
+  if (row.policy == RowPolicy::kTestLift) return TestLiftRow(start, row);
   RowRun run;
   run.acted = true;
   MethodRowRecord& r = run.record;
@@ -470,6 +520,11 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
                                  const PairedTrialSettings& settings, const TrialKey& key,
                                  TrialSnapshots& snapshots) {
   for (const MethodRow& row : settings.methods) {
+    if (row.policy == RowPolicy::kTestLift && method.turn == nullptr) {
+      throw std::invalid_argument("method row '" + row.name +
+                                  "' needs the turn detector (turn_detector.json), which this run "
+                                  "does not have");
+    }
     if (row.vision && method.vision == nullptr) {
       throw std::invalid_argument("method row '" + row.name +
                                   "' needs the vision classifier (vision_stability_model.json), "
@@ -527,7 +582,8 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
                    .X_WH_commanded = initial.X_WH_commanded,
                    .view = ViewShapeContext(setup, view),
                    .vision_classifier = nullptr,
-                   .p0_vision = std::numeric_limits<double>::quiet_NaN()};
+                   .p0_vision = std::numeric_limits<double>::quiet_NaN(),
+                   .initial_touching = initial.closing.touching()};
   if (method.vision != nullptr) {
     start.vision_classifier = &method.vision->ForPrototype(plan.prototype_id);
     start.p0_vision =

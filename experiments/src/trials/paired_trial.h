@@ -26,6 +26,7 @@
 #include "grasp/adaption/naive_predictor.h"
 #include "grasp/adaption/tactile_predictor.h"
 #include "grasp/planner/grasp_planner.h"
+#include "grasp/regrasp/test_lift.h"
 #include "grasp/stability/prototype_stability_model.h"
 #include "records/method_row.h"
 #include "records/paired_trial_record.h"
@@ -44,6 +45,9 @@ struct TestMethod {
   /// The vision rows' classifier of [x; shape context] (docs/vision.md); null when the run has
   /// none, and then a config that lists a vision row is an error.
   const PrototypeStabilityModel* vision = nullptr;
+  /// The test-lift rows' turn detector (docs/test_lift.md); null when the run has none, and then
+  /// a config that lists a test-lift row is an error.
+  const TurnDetector* turn = nullptr;
 };
 
 /// The test stage's settings (reproduce config: `adaption`, `test.methods`,

@@ -16,6 +16,7 @@
 #include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/scene/grasp_scene.h"
+#include "trials/test_lift_steps.h"
 
 namespace grasp::cli {
 
@@ -30,6 +31,7 @@ struct TrialSetup {
   /// (GraspPlannerSettings::perception), so every command perceives as the planner does.
   PerceptionSettings perception;
   std::uint64_t base_seed = 0;  ///< every trial's seed derives from it (StageSeed)
+  TestLiftSettings test_lift;   ///< the test lift of the experience and the test-lift rows
 
   /// The planner's model of the hand (hand_frame's).
   const HandGeometry& planner_hand() const { return hand_frame.planner_geometry(); }

@@ -79,6 +79,8 @@ ObjectShape EstimateObjectShape(const PointCloud& objects_W, const Plane& table,
   shape.axis_W = (major.x() * e1 + major.y() * e2).normalized();
   shape.extent_m = hi - lo + cell_m;  // the outermost columns' full cells
   shape.width_m = hi2 - lo2 + cell_m;
+  shape.axis_lo_m = lo - cell_m / 2.0;
+  shape.axis_hi_m = hi + cell_m / 2.0;
   return shape;
 }
 
@@ -120,6 +122,16 @@ double ShapeContext::SignedOffsetY(const Eigen::Isometry3d& X_WH,
                                    const Eigen::Vector3d& c_H) const {
   if (!shape_.valid) return 0.0;
   return (shape_.centroid_W - X_WH * c_H).dot(X_WH.linear().col(1));
+}
+
+std::pair<double, double> ShapeContext::EndsAlongY(const Eigen::Isometry3d& X_WH,
+                                                  const Eigen::Vector3d& c_H) const {
+  if (!shape_.valid) return {0.0, 0.0};
+  const Eigen::Vector3d y_W = X_WH.linear().col(1);
+  const Eigen::Vector3d c_W = X_WH * c_H;
+  const double a = (shape_.centroid_W + shape_.axis_lo_m * shape_.axis_W - c_W).dot(y_W);
+  const double b = (shape_.centroid_W + shape_.axis_hi_m * shape_.axis_W - c_W).dot(y_W);
+  return {std::min(a, b), std::max(a, b)};
 }
 
 Eigen::VectorXd WithContext(const Eigen::VectorXd& x, const Eigen::VectorXd& s) {

@@ -271,6 +271,22 @@ void Hand::SetMotionForceLimit(double max_force_n) {
   impl_->motion->setMaxAppliedImpulse(max_force_n * world_.time_step_s());
 }
 
+Eigen::Matrix<double, 6, 1> Hand::WristWrench() const {
+  // The fixed constraint's rows are three forces at the pivot (H's origin) and three torques,
+  // along the axes of W; their impulses are what the target (the arm) applied to the palm. The
+  // load is their opposite, turned into H (tests/sim/scene/test_lift_test.cc holds a bar still
+  // and compares the reading with its weight and its moment).
+  Eigen::Vector3d f_W, tau_W;
+  for (int row = 0; row < 3; ++row) {
+    f_W[row] = -impl_->motion->getAppliedImpulse(row) / world_.time_step_s();
+    tau_W[row] = -impl_->motion->getAppliedImpulse(row + 3) / world_.time_step_s();
+  }
+  const Eigen::Matrix3d R_HW = X_WH().linear().transpose();
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench << R_HW * f_W, R_HW * tau_W;
+  return wrench;
+}
+
 void Hand::CommandClose(double speed_rad_s) {
   position_mode_ = false;
   impl_->Command(speed_rad_s, 1.0, 0.0, 0.0);

@@ -177,6 +177,7 @@ namespace {
 
 void MarkFault(ClosingResult& result) { result.status = ClosingStatus::kSimFault; }
 void MarkFault(LiftResult& result) { result.status = GraspStatus::kSimFault; }
+void MarkFault(TestLiftResult&) {}  // its sim_status says it
 
 }  // namespace
 
@@ -314,6 +315,46 @@ LiftResult GraspExecutor::LiftAndEvaluate() {
                                                                          : GraspStatus::kSlipped;
   }
   out.max_table_penetration_m = world_.max_table_penetration_m();
+  return out;
+}
+
+TestLiftResult GraspExecutor::TestLift(double height_m, double pause_s, double rest_window_s,
+                                       const std::function<void()>& at_top) {
+  TestLiftResult out;
+  out.X_HO_before = ObjectInHand();
+  // Holds for `duration_s`, averaging the wrist wrench over the last `window_s` of it.
+  auto hold_and_sense = [&](double duration_s, double window_s, Wrench& mean) {
+    const long steps = std::max(1L, std::lround(duration_s / world_.time_step_s()));
+    const long window = std::clamp(std::lround(window_s / world_.time_step_s()), 1L, steps);
+    mean.setZero();
+    for (long i = 0; i < steps; ++i) {
+      const SimStatus status = Step();
+      if (status != SimStatus::kOk) return status;
+      if (i >= steps - window) mean += hand_.WristWrench();
+    }
+    mean /= static_cast<double>(window);
+    return SimStatus::kOk;
+  };
+  const Eigen::Isometry3d rest = hand_.pose_target();
+  Eigen::Isometry3d top = rest;
+  top.translation().z() += height_m;
+  const std::vector<std::pair<std::string, std::function<SimStatus()>>> up = {
+      {"test_rest", [&] { return hold_and_sense(rest_window_s, rest_window_s, out.wrench_rest); }},
+      {"test_lift", [&] { return MoveHandTo(top, config_.lift_speed_m_s); }},
+      {"test_pause", [&] { return hold_and_sense(pause_s, pause_s / 2.0, out.wrench_top); }},
+  };
+  for (const auto& [name, phase] : up) {
+    out.sim_status = Timed(name, out, phase);
+    if (out.sim_status != SimStatus::kOk) return out;
+  }
+  out.held_at_top = HeldBetweenFingers();
+  out.X_HO_top = ObjectInHand();
+  if (at_top) at_top();
+  auto lower = [&] {
+    const SimStatus s = MoveHandTo(rest, config_.lift_speed_m_s);
+    return s != SimStatus::kOk ? s : Hold(config_.settle_time_s);
+  };
+  out.sim_status = Timed("test_lower", out, lower);
   return out;
 }
 

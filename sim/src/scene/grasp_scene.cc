@@ -150,6 +150,7 @@ struct GraspScene::Impl {
   std::uint64_t num_placements = 0;  // index k of the calibration stream
   std::uint64_t num_retracts = 0;    // index r of the camera stream
   std::uint64_t num_readings = 0;    // index k of the tactile stream
+  std::uint64_t num_test_lifts = 0;  // index k of the wrist stream
   bool grasped = false;              // a Grasp() has placed the hand
   double preshape_rad = 0.0;         // actuator preshape of the last Grasp()
 };
@@ -219,6 +220,27 @@ SimStatus GraspScene::Retract() {
   if (status == SimStatus::kOk) status = SettleObject(s.world, s.object, s.assets.placement);
   s.camera_rng = Rng(DeriveSeed(seed_, "camera", ++s.num_retracts));
   return status;
+}
+
+TestLiftObservation GraspScene::TestLift(const TestLiftConfig& config) {
+  Impl& s = *impl_;
+  if (!s.grasped) throw std::invalid_argument("GraspScene::TestLift: called before Grasp()");
+  TestLiftObservation out;
+  out.truth = s.executor->TestLift(config.height_m, config.pause_s, config.rest_window_s,
+                                   [&] { out.top = Read(); });
+  if (out.top.pads.empty()) out.top = TactileReading::Zero(s.assets.tactile_layout());
+  // The sensor's errors: one bias for both readings, then each reading's noise.
+  Rng rng(DeriveSeed(seed_, "wrist", s.num_test_lifts++));
+  Wrench bias;
+  for (int i = 0; i < 6; ++i) bias[i] = rng.Normal(0.0, i < 3 ? config.force_bias_n : config.torque_bias_n_m);
+  for (Wrench* w : {&out.wrench_rest, &out.wrench_top}) {
+    const Wrench& truth = w == &out.wrench_rest ? out.truth.wrench_rest : out.truth.wrench_top;
+    for (int i = 0; i < 6; ++i) {
+      (*w)[i] = truth[i] + bias[i] +
+                rng.Normal(0.0, i < 3 ? config.force_noise_n : config.torque_noise_n_m);
+    }
+  }
+  return out;
 }
 
 LiftResult GraspScene::Lift() {

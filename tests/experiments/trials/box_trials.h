@@ -90,7 +90,8 @@ class BoxTrials {
             .hand_frame = hand_frame_,
             .actions = actions_,
             .perception = cli::PlannerSettings().perception,
-            .base_seed = kBaseSeed};
+            .base_seed = kBaseSeed,
+            .test_lift = {}};
   }
   const sim::SceneAssets& assets() const { return assets_; }
   const ActionSet& actions() const { return actions_; }

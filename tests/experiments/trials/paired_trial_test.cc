@@ -93,7 +93,8 @@ PairedTrialRecord RunWithCalibrationError(double translation_stddev_m,
                              .hand_frame = setup.hand_frame,
                              .actions = setup.actions,
                              .perception = setup.perception,
-                             .base_seed = setup.base_seed};
+                             .base_seed = setup.base_seed,
+                             .test_lift = setup.test_lift};
   return RunAndReadBack(false, settings, box.planner(), 0, off_setup);
 }
 

@@ -28,6 +28,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -46,6 +47,10 @@ struct ObjectShape {
   Eigen::Vector3d axis_W = Eigen::Vector3d::UnitX();     ///< principal axis, in the plane, unit
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();       ///< the support plane's normal
   double extent_m = 0.0;                                 ///< span along axis_W [m]
+  /// Where the solid begins and ends along axis_W, from the centroid [m] (lo <= 0 <= hi, hi - lo
+  /// = extent_m): a long object's two ends.
+  double axis_lo_m = 0.0;
+  double axis_hi_m = 0.0;
   double width_m = 0.0;                                  ///< span across it, in the plane [m]
   double height_m = 0.0;                                 ///< highest point above the plane [m]
   double volume_m3 = 0.0;                                ///< the columns' volume [m^3]
@@ -77,6 +82,11 @@ class ShapeContext {
   /// The centroid's signed offset from c along y_H [m]: the move along y_H that puts c level
   /// with the centroid (0 when the shape is not valid).
   double SignedOffsetY(const Eigen::Isometry3d& X_WH, const Eigen::Vector3d& c_H) const;
+  /// The solid's two ends along its principal axis as signed offsets from c along y_H [m],
+  /// smaller first: how far a move along y_H can go before it leaves the object ({0, 0} when the
+  /// shape is not valid).
+  std::pair<double, double> EndsAlongY(const Eigen::Isometry3d& X_WH,
+                                       const Eigen::Vector3d& c_H) const;
 
   const ObjectShape& shape() const { return shape_; }
 

@@ -59,6 +59,12 @@ class Hand {
   void SetPoseTarget(const Eigen::Isometry3d& X_WH_target);
   /// Bound of the motion constraint's force [N] (impulse per step = force x time step).
   void SetMotionForceLimit(double max_force_n);
+  /// The load on the wrist in the last step, as an ideal six-axis wrist sensor at H reads it: the
+  /// force [N] and torque [N m] about H's origin that the palm applies to the arm, both in H
+  /// (the motion constraint's impulses over the time step). The hand links' weight is
+  /// compensated (never in it), so it is the sensor tared with the hand empty: a held object's
+  /// weight w at its centre of mass r reads (w, r x w).
+  Eigen::Matrix<double, 6, 1> WristWrench() const;
 
   /// Close at `speed_rad_s` (actuator joint speed) with the actuator torque limit.
   void CommandClose(double speed_rad_s);

@@ -122,6 +122,23 @@ struct LiftResult {
   std::optional<LiftFailureOnset> onset;
 };
 
+/// A six-axis wrench in H: force [N] then torque [N m] about H's origin.
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+/// What a test lift did (GraspExecutor::TestLift): the ideal wrist sensor's mean wrench before
+/// and at the top, and, for labels and the failure accounting only, the object's true motion in
+/// the hand.
+struct TestLiftResult {
+  SimStatus sim_status = SimStatus::kOk;  ///< the first fault, else kOk
+  std::vector<PhaseTiming> phases;
+  Wrench wrench_rest = Wrench::Zero();  ///< mean over the rest window before the lift
+  Wrench wrench_top = Wrench::Zero();   ///< mean over the second half of the pause at the top
+  // Ground truth, never for the method:
+  bool held_at_top = false;  ///< still touching links of two fingers at the top
+  Eigen::Isometry3d X_HO_before = Eigen::Isometry3d::Identity();  ///< object in H before
+  Eigen::Isometry3d X_HO_top = Eigen::Isometry3d::Identity();     ///< ... at the top
+};
+
 /// One whole trial (GraspExecutor::Run): the closing and, when it touched the object, the lift.
 struct GraspTrialResult {
   ClosingResult closing;
@@ -160,6 +177,14 @@ class GraspExecutor {
   ClosingResult Adapt(const Eigen::Vector3d& p_H, double preshape_rad);
   /// Lift, hold, shake and decide, from the reading point of the last Grasp()/Adapt().
   LiftResult LiftAndEvaluate();
+  /// The test lift (docs/protocol.md, "Test lift"): from the reading point, hold still for
+  /// `rest_window_s` (the wrench at rest), lift `height_m` along +z_W at the lift speed, pause
+  /// `pause_s` (the wrench at the top: the mean of its second half), run `at_top`, then lower the
+  /// hand back to where it was and hold settle_time_s: the object is set back on the table. The
+  /// reading point stays the one before: a later LiftAndEvaluate() judges the object's motion
+  /// since then, the test lift's included.
+  TestLiftResult TestLift(double height_m, double pause_s, double rest_window_s,
+                          const std::function<void()>& at_top);
   /// Lets go of the grasp: opens to `open_rad` (holding preshape_time_s), then backs the hand off
   /// along -z_H by pregrasp_distance_m at the approach speed, the way it came in. Returns the
   /// first fault or kOk.

@@ -15,6 +15,7 @@
 ///                                                         before any), one stream per period
 ///   calibration Rng(DeriveSeed(seed, "calibration", k))   k-th hand placement
 ///   tactile     Rng(DeriveSeed(seed, "tactile", k))       k-th reading
+///   wrist       Rng(DeriveSeed(seed, "wrist", k))         k-th test lift's sensor errors
 /// So a scene that replays a grasp and then retracts sees a view with noise of its own whether
 /// or not it observed before, and its next grasp draws a new calibration error, as a real arm
 /// placed again would.
@@ -43,6 +44,28 @@ namespace grasp::sim {
 /// (both speeds below p's thresholds) for p.rest_window_s, or p.max_settle_time_s has passed.
 /// Returns the first fault, else kOk.
 SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig& p);
+
+/// The test lift's protocol and the wrist sensor's errors (reproduce.yaml's `test_lift` block;
+/// docs/protocol.md, "Test lift").
+struct TestLiftConfig {
+  double height_m = 0.015;       ///< how far the hand lifts along +z_W [m]
+  double pause_s = 0.5;          ///< the pause at the top; its second half is sensed [s]
+  double rest_window_s = 0.1;    ///< the still hold before the lift, sensed [s]
+  double force_noise_n = 0.1;    ///< per-axis stddev of a mean force reading [N]
+  double torque_noise_n_m = 0.005;  ///< per-axis stddev of a mean torque reading [N m]
+  double force_bias_n = 0.5;     ///< per-axis stddev of the offset common to one test lift's
+                                 ///< two readings (the tare's drift) [N]
+  double torque_bias_n_m = 0.02;  ///< the same for torque [N m]
+};
+
+/// What a test lift gave the robot (GraspScene::TestLift): the pads at the top and the wrist
+/// sensor's two readings with their errors; and the truth, for labels and accounting only.
+struct TestLiftObservation {
+  TactileReading top;  ///< the reading at the top of the lift
+  Wrench wrench_rest = Wrench::Zero();  ///< the sensor at rest, with bias and noise
+  Wrench wrench_top = Wrench::Zero();   ///< the sensor at the top, with bias and noise
+  TestLiftResult truth;                 ///< never for the method
+};
 
 /// The result of placing the hand and closing it (a grasp or an adaption action).
 struct GraspAttempt {
@@ -74,6 +97,11 @@ class GraspScene {
   /// The adaption action: open to the last grasp's opening, translate by `p_H` in the hand
   /// frame, close, settle, read.
   GraspAttempt ExecuteAction(const Eigen::Vector3d& p_H);
+
+  /// The test lift (GraspExecutor::TestLift) with a reading at the top (the next tactile
+  /// stream) and the wrist sensor's errors from Rng(DeriveSeed(seed, "wrist", k)), the scene's
+  /// k-th test lift. The object is set back down and still held; the reading point is unchanged.
+  TestLiftObservation TestLift(const TestLiftConfig& config);
 
   /// Lift 15 cm, hold, shake, decide (from the current reading point).
   LiftResult Lift();
