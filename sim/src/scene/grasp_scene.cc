@@ -232,7 +232,8 @@ TestLiftObservation GraspScene::TestLift(const TestLiftConfig& config) {
   // The sensor's errors: one bias for both readings, then each reading's noise.
   Rng rng(DeriveSeed(seed_, "wrist", s.num_test_lifts++));
   Wrench bias;
-  for (int i = 0; i < 6; ++i) bias[i] = rng.Normal(0.0, i < 3 ? config.force_bias_n : config.torque_bias_n_m);
+  for (int i = 0; i < 6; ++i)
+    bias[i] = rng.Normal(0.0, i < 3 ? config.force_bias_n : config.torque_bias_n_m);
   for (Wrench* w : {&out.wrench_rest, &out.wrench_top}) {
     const Wrench& truth = w == &out.wrench_rest ? out.truth.wrench_rest : out.truth.wrench_top;
     for (int i = 0; i < 6; ++i) {

@@ -19,10 +19,15 @@ const SceneAssets& Assets() {
 
 // A 24 cm lying box bar, 4 x 4 cm, its +x 40% dense: 0.9 kg, the centre of mass 6 cm toward +x.
 const ObjectModel& Bar() {
-  static const ObjectModel bar = MakeWeightedBarObject(
-      "bar", {.round = false, .length_m = 0.24, .width_m = 0.04, .height_m = 0.04,
-              .dense_fraction = 0.4, .light_density_kg_m3 = 200.0, .dense_density_kg_m3 = 3000.0},
-      0.8);
+  static const ObjectModel bar = MakeWeightedBarObject("bar",
+                                                       {.round = false,
+                                                        .length_m = 0.24,
+                                                        .width_m = 0.04,
+                                                        .height_m = 0.04,
+                                                        .dense_fraction = 0.4,
+                                                        .light_density_kg_m3 = 200.0,
+                                                        .dense_density_kg_m3 = 3000.0},
+                                                       0.8);
   return bar;
 }
 
@@ -42,17 +47,25 @@ TEST(TestLift, Explore) {
   for (double offset : {-0.12, -0.08, -0.04, 0.0, 0.04}) {
     GraspScene scene(Assets(), Bar(), 3);
     const GraspAttempt a = scene.Grasp(AcrossBar(scene, offset), 0.07, 0.05);
-    ASSERT_TRUE(a.closing.touching()) << ToString(a.closing.status) << "\nRO " << scene.X_WO_true().linear() << "\nRH " << scene.X_WH().linear() << "\n pH " << scene.X_WH().translation().transpose() << " open " << a.reading.proprioception.transpose() << " " << a.closing.phases.size() << " " << a.closing.stalled << " " << a.closing.phases.back().name << a.closing.phases.back().sim_time_s << " " << AcrossBar(scene, offset).translation().transpose() << " " << scene.X_WO_true().translation().transpose();
+    ASSERT_TRUE(a.closing.touching())
+        << ToString(a.closing.status) << "\nRO " << scene.X_WO_true().linear() << "\nRH "
+        << scene.X_WH().linear() << "\n pH " << scene.X_WH().translation().transpose() << " open "
+        << a.reading.proprioception.transpose() << " " << a.closing.phases.size() << " "
+        << a.closing.stalled << " " << a.closing.phases.back().name
+        << a.closing.phases.back().sim_time_s << " "
+        << AcrossBar(scene, offset).translation().transpose() << " "
+        << scene.X_WO_true().translation().transpose();
     const TestLiftObservation t = scene.TestLift({});
-    const Eigen::AngleAxisd turn(t.truth.X_HO_top.linear() * t.truth.X_HO_before.linear().transpose());
+    const Eigen::AngleAxisd turn(t.truth.X_HO_top.linear() *
+                                 t.truth.X_HO_before.linear().transpose());
     const Wrench d = t.truth.wrench_top;
     const Eigen::Vector3d f = d.head<3>(), tau = d.tail<3>();
     const Eigen::Vector3d r = f.cross(tau) / f.squaredNorm();
     std::cout << "offset " << offset << " rest " << t.truth.wrench_rest.transpose() << "\n top "
               << t.truth.wrench_top.transpose() << "\n turn " << turn.angle() * 180 / M_PI
-              << " axis " << turn.axis().transpose() << " held " << t.truth.held_at_top
-              << " r_H " << r.transpose() << " true com_H "
-              << t.truth.X_HO_before.translation().transpose() << " top " << t.truth.X_HO_top.translation().transpose() << "\n";
+              << " axis " << turn.axis().transpose() << " held " << t.truth.held_at_top << " r_H "
+              << r.transpose() << " true com_H " << t.truth.X_HO_before.translation().transpose()
+              << " top " << t.truth.X_HO_top.translation().transpose() << "\n";
     {
       const Eigen::Isometry3d X_WH = scene.X_WH();
       const Eigen::Vector3d r_W = X_WH.linear() * t.truth.X_HO_top.translation();
