@@ -335,7 +335,11 @@ TestLiftResult GraspExecutor::TestLift(double height_m, double pause_s, double r
     mean /= static_cast<double>(window);
     return SimStatus::kOk;
   };
-  const Eigen::Isometry3d rest = hand_.pose_target();
+  // The arm first holds where the hand is: a closing with wrist travel can leave the target
+  // below the palm (the fingertips pressed on the table), and a lift of the target by 1-2 cm
+  // would then only ease that press.
+  const Eigen::Isometry3d rest = hand_.X_WH();
+  hand_.SetPoseTarget(rest);
   Eigen::Isometry3d top = rest;
   top.translation().z() += height_m;
   const std::vector<std::pair<std::string, std::function<SimStatus()>>> up = {

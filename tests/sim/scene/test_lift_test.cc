@@ -1,5 +1,7 @@
+// The test lift (GraspExecutor::TestLift, GraspScene::TestLift) and the wrist sensor it reads
+// (Hand::WristWrench), on a lying bar with a dense end held across at its centre of mass and
+// off it.
 #include <cmath>
-#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -17,66 +19,89 @@ const SceneAssets& Assets() {
   return assets;
 }
 
-// A 24 cm lying box bar, 4 x 4 cm, its +x 40% dense: 0.9 kg, the centre of mass 6 cm toward +x.
+// A 24 cm lying box bar, 4 x 4 cm, its +x 40% dense: 0.51 kg, the centre of mass 6.5 cm from
+// the middle toward +x.
 const ObjectModel& Bar() {
-  static const ObjectModel bar = MakeWeightedBarObject("bar",
-                                                       {.round = false,
-                                                        .length_m = 0.24,
-                                                        .width_m = 0.04,
-                                                        .height_m = 0.04,
-                                                        .dense_fraction = 0.4,
-                                                        .light_density_kg_m3 = 200.0,
-                                                        .dense_density_kg_m3 = 3000.0},
-                                                       0.8);
+  static const ObjectModel bar = MakeWeightedBarObject(
+      "bar",
+      {.round = false,
+       .length_m = 0.24,
+       .width_m = 0.04,
+       .height_m = 0.04,
+       .dense_fraction = 0.4,
+       .light_density_kg_m3 = 200.0,
+       .dense_density_kg_m3 = 3000.0},
+      0.8);
   return bar;
 }
 
-// A top-down grasp across the bar `offset_m` from its centre of mass along its axis: the closing
-// axis x_H across the bar, y_H along it.
-Eigen::Isometry3d AcrossBar(const GraspScene& scene, double offset_m) {
+// A top-down pinch across the bar `offset_m` from its centre of mass along its axis (x_H across
+// the bar, y_H along it), the fingertips 4 mm above the table, the wrist following their rise.
+GraspAttempt GraspAcross(GraspScene& scene, double offset_m) {
   const Eigen::Isometry3d X_WO = scene.X_WO_true();
   Eigen::Isometry3d X_WH = TopDownGraspPose(Bar(), X_WO, Assets().hand, -1.0, 0.004);
   X_WH.linear() = X_WH.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
   Eigen::Vector3d axis = X_WO.linear().col(0);
-  axis.z() = 0;
+  axis.z() = 0.0;
   X_WH.translation() += offset_m * axis.normalized();
-  return X_WH;
+  return scene.Grasp(X_WH, 0.07, 0.05);
 }
 
-TEST(TestLift, Explore) {
-  for (double offset : {-0.12, -0.08, -0.04, 0.0, 0.04}) {
+// The ideal sensor's load at the top of a test lift: the bar's weight in H, and its moment about
+// H's origin (r x w, with r the centre of mass in H at the top).
+Wrench ExpectedLoad(const GraspScene& scene, const TestLiftResult& lift) {
+  const Eigen::Matrix3d R_HW = scene.X_WH().linear().transpose();
+  const Eigen::Vector3d w_H = R_HW * Eigen::Vector3d(0.0, 0.0, -9.81 * Bar().mass_kg);
+  Wrench expected;
+  expected << w_H, lift.X_HO_top.translation().cross(w_H);
+  return expected;
+}
+
+TEST(TestLift, TheWristReadsTheHangingBarsWeightAndItsMomentAboutTheClosingAxis) {
+  // At the centre of mass and 4 cm off it, the bar hangs free of the table at the top.
+  for (const double offset_m : {0.0, 0.04}) {
     GraspScene scene(Assets(), Bar(), 3);
-    const GraspAttempt a = scene.Grasp(AcrossBar(scene, offset), 0.07, 0.05);
-    ASSERT_TRUE(a.closing.touching())
-        << ToString(a.closing.status) << "\nRO " << scene.X_WO_true().linear() << "\nRH "
-        << scene.X_WH().linear() << "\n pH " << scene.X_WH().translation().transpose() << " open "
-        << a.reading.proprioception.transpose() << " " << a.closing.phases.size() << " "
-        << a.closing.stalled << " " << a.closing.phases.back().name
-        << a.closing.phases.back().sim_time_s << " "
-        << AcrossBar(scene, offset).translation().transpose() << " "
-        << scene.X_WO_true().translation().transpose();
-    const TestLiftObservation t = scene.TestLift({});
-    const Eigen::AngleAxisd turn(t.truth.X_HO_top.linear() *
-                                 t.truth.X_HO_before.linear().transpose());
-    const Wrench d = t.truth.wrench_top;
-    const Eigen::Vector3d f = d.head<3>(), tau = d.tail<3>();
-    const Eigen::Vector3d r = f.cross(tau) / f.squaredNorm();
-    std::cout << "offset " << offset << " rest " << t.truth.wrench_rest.transpose() << "\n top "
-              << t.truth.wrench_top.transpose() << "\n turn " << turn.angle() * 180 / M_PI
-              << " axis " << turn.axis().transpose() << " held " << t.truth.held_at_top << " r_H "
-              << r.transpose() << " true com_H " << t.truth.X_HO_before.translation().transpose()
-              << " top " << t.truth.X_HO_top.translation().transpose() << "\n";
-    {
-      const Eigen::Isometry3d X_WH = scene.X_WH();
-      const Eigen::Vector3d r_W = X_WH.linear() * t.truth.X_HO_top.translation();
-      const Eigen::Vector3d w_W(0, 0, -9.81 * Bar().mass_kg);
-      std::cout << " expected load W: " << w_W.transpose() << " | " << r_W.cross(w_W).transpose()
-                << "\n expected load H: " << (X_WH.linear().transpose() * w_W).transpose() << " | "
-                << (X_WH.linear().transpose() * r_W.cross(w_W)).transpose() << "\n";
-    }
-    const LiftResult lift = scene.Lift();
-    std::cout << " lift " << ToString(lift.status) << " disp " << lift.displacement_m << "\n";
+    ASSERT_TRUE(GraspAcross(scene, offset_m).closing.touching());
+    const TestLiftObservation seen = scene.TestLift({});
+    ASSERT_EQ(seen.truth.sim_status, SimStatus::kOk);
+    ASSERT_TRUE(seen.truth.held_at_top);
+    const Wrench expected = ExpectedLoad(scene, seen.truth);
+    // The force balances the weight to the solver's precision; the moment about the closing
+    // axis x_H (the one the regrasp reads) within 0.04 N m: the solver's angular rows carry
+    // some of the grip's internal torque (docs/test_lift.md, "The wrist sensor").
+    EXPECT_LT((seen.truth.wrench_top.head<3>() - expected.head<3>()).norm(), 0.01)
+        << offset_m << ": " << seen.truth.wrench_top.transpose();
+    EXPECT_NEAR(seen.truth.wrench_top[3], expected[3], 0.04) << offset_m;
+    // The reading the robot gets differs from the ideal one by the sensor's errors only.
+    EXPECT_LT((seen.wrench_top - seen.truth.wrench_top).head<3>().norm(), 2.0);
   }
+}
+
+TEST(TestLift, SetsTheBarBackDownStillHeldAndKeepsTheReadingPoint) {
+  GraspScene scene(Assets(), Bar(), 3);
+  ASSERT_TRUE(GraspAcross(scene, 0.0).closing.touching());
+  const double z_before = scene.X_WO_true().translation().z();
+  const TestLiftObservation seen = scene.TestLift({});
+  ASSERT_EQ(seen.truth.sim_status, SimStatus::kOk);
+  EXPECT_NEAR(scene.X_WO_true().translation().z(), z_before, 0.003);
+  EXPECT_FALSE(seen.top.pads.empty());
+  // The lift test after it judges the motion since the grasp's reading: at the centre of mass
+  // the bar holds.
+  EXPECT_EQ(ToString(scene.Lift().status), "stable");
+}
+
+TEST(TestLift, TheSameSeedGivesTheSameSensorReadings) {
+  GraspScene a(Assets(), Bar(), 5), b(Assets(), Bar(), 5);
+  ASSERT_TRUE(GraspAcross(a, 0.04).closing.touching());
+  ASSERT_TRUE(GraspAcross(b, 0.04).closing.touching());
+  const TestLiftObservation sa = a.TestLift({}), sb = b.TestLift({});
+  EXPECT_EQ(sa.wrench_top, sb.wrench_top);
+  EXPECT_EQ(sa.top.ToFeatureVector(), sb.top.ToFeatureVector());
+}
+
+TEST(TestLift, IsRejectedBeforeAGrasp) {
+  GraspScene scene(Assets(), Bar(), 3);
+  EXPECT_THROW(scene.TestLift({}), std::invalid_argument);
 }
 
 }  // namespace test_lift
