@@ -221,24 +221,24 @@ void Validate(const ReproduceConfig& c, const std::string& where) {
                      ": must be <= 3");
   }
   const TestLiftSettings& t = c.test_lift;
-  for (const auto& [value, field] : std::vector<std::pair<double, std::string>>{
-           {t.lift.height_m, "height_m"},
-           {t.lift.pause_s, "pause_s"},
-           {t.lift.rest_window_s, "rest_window_s"},
-           {t.rotation_label_deg, "rotation_label_deg"},
-           {t.translation_label_m, "translation_label_m"},
-           {t.min_force_n, "min_force_n"}}) {
+  for (const auto& [value, field] :
+       std::vector<std::pair<double, std::string>>{{t.lift.height_m, "height_m"},
+                                                   {t.lift.pause_s, "pause_s"},
+                                                   {t.lift.rest_window_s, "rest_window_s"},
+                                                   {t.rotation_label_deg, "rotation_label_deg"},
+                                                   {t.translation_label_m, "translation_label_m"},
+                                                   {t.min_force_n, "min_force_n"}}) {
     if (!std::isfinite(value) || !(value > 0.0)) {
       throw InputError(where + ": test_lift." + field + " = " + std::to_string(value) +
                        ": must be a finite value > 0");
     }
   }
-  for (const auto& [value, field] : std::vector<std::pair<double, std::string>>{
-           {t.lift.force_noise_n, "force_noise_n"},
-           {t.lift.torque_noise_n_m, "torque_noise_n_m"},
-           {t.lift.force_bias_n, "force_bias_n"},
-           {t.lift.torque_bias_n_m, "torque_bias_n_m"},
-           {t.regrasp_margin_m, "regrasp_margin_m"}}) {
+  for (const auto& [value, field] :
+       std::vector<std::pair<double, std::string>>{{t.lift.force_noise_n, "force_noise_n"},
+                                                   {t.lift.torque_noise_n_m, "torque_noise_n_m"},
+                                                   {t.lift.force_bias_n, "force_bias_n"},
+                                                   {t.lift.torque_bias_n_m, "torque_bias_n_m"},
+                                                   {t.regrasp_margin_m, "regrasp_margin_m"}}) {
     if (!std::isfinite(value) || value < 0.0) {
       throw InputError(where + ": test_lift." + field + " = " + std::to_string(value) +
                        ": must be a finite value >= 0");

@@ -23,8 +23,13 @@ const ReadingPredictor& MethodModels::MethodPredictor(const std::string& name) c
 TestMethod MethodModels::ForTrials(const GraspPlanner& planner,
                                    const std::string& predictor_name) const {
   GRASP_DEMAND(dictionary && stability && predictor && naive, "ForTrials needs every model");
-  return {planner,    *stability, MethodPredictor(predictor_name),
-          *predictor, *naive,     vision ? &*vision : nullptr, turn ? &*turn : nullptr};
+  return {planner,
+          *stability,
+          MethodPredictor(predictor_name),
+          *predictor,
+          *naive,
+          vision ? &*vision : nullptr,
+          turn ? &*turn : nullptr};
 }
 
 std::vector<nlohmann::json> TestStage(const PipelineContext& ctx, const MethodModels& models) {

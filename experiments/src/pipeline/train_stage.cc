@@ -65,9 +65,9 @@ Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohm
     if (r.test_lift) {
       const std::vector<double>& z = r.test_lift->z;
       const auto group = objects.emplace(r.header.object, static_cast<int>(objects.size()));
-      e.turns.push_back({Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size())),
-                         r.test_lift->truth.label, group.first->second,
-                         r.test_lift->truth.com_side});
+      e.turns.push_back(
+          {Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size())),
+           r.test_lift->truth.label, group.first->second, r.test_lift->truth.com_side});
       e.turn_objects.push_back(r.header.object);
       e.turn_com_sides.push_back(r.test_lift->truth.com_side);
     }
@@ -422,7 +422,9 @@ nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e) {
   const int tp = confusion[r][r];
   const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
   const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
-  const auto ratio = [](int a, int b) { return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json(); };
+  const auto ratio = [](int a, int b) {
+    return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json();
+  };
   nlohmann::json counts = nlohmann::json::array();
   for (const std::array<int, 3>& row : confusion) {
     counts.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
@@ -439,7 +441,8 @@ nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e) {
   std::fprintf(stderr,
                "grasp: turn detector on held-out objects: %zu test lifts, accuracy %s, rotation F1 "
                "%s\n",
-               test.size(), report["accuracy"].dump().c_str(), report["rotation_f1"].dump().c_str());
+               test.size(), report["accuracy"].dump().c_str(),
+               report["rotation_f1"].dump().c_str());
   return report;
 }
 

@@ -12,7 +12,7 @@ MethodRow PaperRow() {
           .predictor = RowPredictor::kMethod,
           .replan_on_lost_contact = false,
           .vision = false,
-       .regrasp = RegraspRule::kWrench};
+          .regrasp = RegraspRule::kWrench};
 }
 
 const std::vector<MethodRow>& MethodRows() {

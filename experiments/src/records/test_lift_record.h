@@ -17,7 +17,7 @@ namespace grasp::cli {
 
 /// What the object truly did in one test lift.
 struct TestLiftTruthRecord {
-  double rotation_deg = 0.0;  ///< its rotation in the hand from rest to the top [deg]
+  double rotation_deg = 0.0;   ///< its rotation in the hand from rest to the top [deg]
   double translation_m = 0.0;  ///< its centre of mass's move in the hand [m]
   bool held = false;           ///< still between the fingers at the top
   int com_side = 0;            ///< the side of y_H its centre of mass lay on at rest: +1 / -1

@@ -52,8 +52,8 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
         const Eigen::VectorXd z =
             TurnFeatures(step.reading, setup.assets.tactile_layout().pitch_m,
                          setup.test_lift.contact_threshold, setup.test_lift.min_force_n);
-        record.test_lift = TurnSampleRecord{std::vector<double>(z.data(), z.data() + z.size()),
-                                            step.truth};
+        record.test_lift =
+            TurnSampleRecord{std::vector<double>(z.data(), z.data() + z.size()), step.truth};
       }
     }
   }

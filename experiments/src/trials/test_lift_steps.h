@@ -18,10 +18,10 @@ struct TestLiftSettings {
   /// moved at least translation_label_m in the hand [m] or it was no longer held; else no slip.
   double rotation_label_deg = 3.0;
   double translation_label_m = 0.005;
-  double min_force_n = 0.5;       ///< below this load the lever is not read [N]
+  double min_force_n = 0.5;         ///< below this load the lever is not read [N]
   double contact_threshold = 0.02;  ///< a taxel above this is in a pad's contact patch (the
                                     ///< adapter's: adaption.contact_threshold)
-  double regrasp_margin_m = 0.01;  ///< a regrasp stays this far inside the object's ends [m]
+  double regrasp_margin_m = 0.01;   ///< a regrasp stays this far inside the object's ends [m]
 
   /// The class of what the object did.
   TurnClass LabelOf(const TestLiftTruthRecord& truth) const;

@@ -125,7 +125,7 @@ double ShapeContext::SignedOffsetY(const Eigen::Isometry3d& X_WH,
 }
 
 std::pair<double, double> ShapeContext::EndsAlongY(const Eigen::Isometry3d& X_WH,
-                                                  const Eigen::Vector3d& c_H) const {
+                                                   const Eigen::Vector3d& c_H) const {
   if (!shape_.valid) return {0.0, 0.0};
   const Eigen::Vector3d y_W = X_WH.linear().col(1);
   const Eigen::Vector3d c_W = X_WH * c_H;

@@ -2,8 +2,8 @@
 #include "grasp/regrasp/test_lift.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 
@@ -83,13 +83,12 @@ Eigen::VectorXd TurnFeatures(const TestLiftReading& reading, double pitch_m,
     const ContactPatch a = PatchOf(reading.rest.pads[k], pitch_m, contact_threshold);
     const ContactPatch b = PatchOf(reading.top.pads[k], pitch_m, contact_threshold);
     const bool both = a.area > 0 && b.area > 0;  // a centroid or angle change needs both
-    z.segment<kPerPad>(static_cast<Eigen::Index>(k) * kPerPad)
-        << a.sum, a.area, b.sum - a.sum, b.area - a.area, both ? b.u_m - a.u_m : 0.0,
-        both ? b.v_m - a.v_m : 0.0, both ? WrapHalfTurn(b.angle - a.angle) : 0.0;
+    z.segment<kPerPad>(static_cast<Eigen::Index>(k) * kPerPad) << a.sum, a.area, b.sum - a.sum,
+        b.area - a.area, both ? b.u_m - a.u_m : 0.0, both ? b.v_m - a.v_m : 0.0,
+        both ? WrapHalfTurn(b.angle - a.angle) : 0.0;
   }
   const WristLoad& w = reading.load_top;
-  const Eigen::Vector3d r =
-      CentreOfMassOffset(w, min_force_n).value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d r = CentreOfMassOffset(w, min_force_n).value_or(Eigen::Vector3d::Zero());
   z.tail<kLoad>() << w, w.head<3>().norm(), r;
   return z;
 }
@@ -101,8 +100,8 @@ std::vector<std::string> TurnFeatureNames(int num_pads) {
     for (const char* n : {"sum", "area", "d_sum", "d_area", "d_u_m", "d_v_m", "d_angle"})
       names.push_back(p + n);
   }
-  for (const char* n : {"f_x", "f_y", "f_z", "tau_x", "tau_y", "tau_z", "f_norm", "com_x_m",
-                        "com_y_m", "com_z_m"})
+  for (const char* n :
+       {"f_x", "f_y", "f_z", "tau_x", "tau_y", "tau_z", "f_norm", "com_x_m", "com_y_m", "com_z_m"})
     names.push_back(n);
   return names;
 }
@@ -158,12 +157,14 @@ TurnDetector TurnDetector::Train(const std::vector<TurnExample>& examples,
   const auto truth = [&](Eigen::Index i) { return examples[static_cast<std::size_t>(i)]; };
   return TurnDetector(
       settings,
-      TrainOn(X, every, [&](Eigen::Index i) { return truth(i).truth == TurnClass::kRotation; },
-              groups, settings.klr),
-      TrainOn(X, still, [&](Eigen::Index i) { return truth(i).truth == TurnClass::kTranslation; },
-              groups, settings.klr),
-      TrainOn(X, turned, [&](Eigen::Index i) { return truth(i).com_side > 0; }, groups,
-              settings.klr));
+      TrainOn(
+          X, every, [&](Eigen::Index i) { return truth(i).truth == TurnClass::kRotation; }, groups,
+          settings.klr),
+      TrainOn(
+          X, still, [&](Eigen::Index i) { return truth(i).truth == TurnClass::kTranslation; },
+          groups, settings.klr),
+      TrainOn(
+          X, turned, [&](Eigen::Index i) { return truth(i).com_side > 0; }, groups, settings.klr));
 }
 
 TurnEstimate TurnDetector::Classify(const Eigen::VectorXd& z) const {
@@ -184,12 +185,10 @@ TurnEstimate TurnDetector::Classify(const TestLiftReading& reading, double pitch
 }
 
 nlohmann::json TurnDetector::ToJson() const {
-  return {{"format", "grasp.turn_detector"},
-          {"contact_threshold", settings_.contact_threshold},
-          {"min_force_n", settings_.min_force_n},
-          {"rotation", rotation_.ToJson()},
-          {"translation", translation_.ToJson()},
-          {"sense", sense_.ToJson()}};
+  return {
+      {"format", "grasp.turn_detector"},      {"contact_threshold", settings_.contact_threshold},
+      {"min_force_n", settings_.min_force_n}, {"rotation", rotation_.ToJson()},
+      {"translation", translation_.ToJson()}, {"sense", sense_.ToJson()}};
 }
 
 TurnDetector TurnDetector::FromJson(const nlohmann::json& j, const std::string& where) {
@@ -201,11 +200,10 @@ TurnDetector TurnDetector::FromJson(const nlohmann::json& j, const std::string& 
   TurnDetectorSettings settings;
   settings.contact_threshold = Number(j, "contact_threshold", where);
   settings.min_force_n = Number(j, "min_force_n", where);
-  return TurnDetector(settings,
-                      KlrClassifier::FromJson(Field(j, "rotation", where), where + ": rotation"),
-                      KlrClassifier::FromJson(Field(j, "translation", where),
-                                              where + ": translation"),
-                      KlrClassifier::FromJson(Field(j, "sense", where), where + ": sense"));
+  return TurnDetector(
+      settings, KlrClassifier::FromJson(Field(j, "rotation", where), where + ": rotation"),
+      KlrClassifier::FromJson(Field(j, "translation", where), where + ": translation"),
+      KlrClassifier::FromJson(Field(j, "sense", where), where + ": sense"));
 }
 
 void TurnDetector::Save(const std::filesystem::path& path) const {
@@ -227,7 +225,7 @@ double RegraspMove(RegraspRule rule, const TurnEstimate& turn, const WristLoad& 
   switch (rule) {
     case RegraspRule::kWrench: {
       const std::optional<Eigen::Vector3d> r = CentreOfMassOffset(load, min_force_n);
-      move = r && on_sensed_side(r->y())           ? r->y()
+      move = r && on_sensed_side(r->y())         ? r->y()
              : on_sensed_side(centroid_offset_m) ? centroid_offset_m
                                                  : halfway;
       break;

@@ -118,9 +118,11 @@ TEST(LoadReproduceConfig, ReadsTheMethodRows) {
   EXPECT_EQ(
       NamesOf(LoadReproduceConfig(shipped, false).methods),
       (std::vector<std::string>{"random", "naive", "oracle", "replan", "paper+replan", "vision",
-                                "vision+replan", "vision_random", "vision_random+replan"}));
+                                "vision+replan", "vision_random", "vision_random+replan",
+                                "test_lift", "test_lift_halfway", "test_lift_random"}));
   EXPECT_EQ(NamesOf(LoadReproduceConfig(shipped, true).methods),
-            (std::vector<std::string>{"replan", "paper+replan", "vision", "vision_random"}));
+            (std::vector<std::string>{"replan", "paper+replan", "vision", "vision_random",
+                                      "test_lift", "test_lift_random"}));
   EXPECT_EQ(LoadReproduceConfig(shipped, false).replan_attempts, 2);
   const ScopedTempDir dir;
   WriteTextFile(dir.path() / "none.yaml", "test:\n  methods: []\n  replan_attempts: 0\n");
@@ -142,7 +144,7 @@ TEST(LoadReproduceConfig, ReadsTheMethodRows) {
            {"test:\n  methods: [random, visoin]\n",
             "field 'test.methods'[1] = 'visoin': unknown method row (known: random, naive, "
             "oracle, replan, paper+replan, vision, vision+replan, vision_random, "
-            "vision_random+replan)"},
+            "vision_random+replan, test_lift, test_lift_halfway, test_lift_random)"},
            {"test:\n  methods: [naive, naive]\n",
             "field 'test.methods'[1] = 'naive': listed twice"},
            {"test:\n  methods: [with]\n",
@@ -154,7 +156,14 @@ TEST(LoadReproduceConfig, ReadsTheMethodRows) {
             "field 'quick.test.methods'[0] = 'oracel': unknown method row"},
            {"test:\n  replan_attempts: -1\n", "test.replan_attempts = -1: must be >= 0"},
            {"test:\n  replan_attempts: 6\n", "test.replan_attempts = 6: must be <= 5"},
-           {"test:\n  baselines: true\n", "unknown key 'test.baselines'"}}) {
+           {"test:\n  baselines: true\n", "unknown key 'test.baselines'"},
+           {"test_lift:\n  height_m: 0.2\n", "test_lift.height_m = 0.200000: must be <= 0.05 m"},
+           {"test_lift:\n  pause_s: 0\n",
+            "test_lift.pause_s = 0.000000: must be a finite value > 0"},
+           {"test_lift:\n  force_noise_n: -1\n",
+            "test_lift.force_noise_n = -1.000000: must be a finite value >= 0"},
+           {"test_lift:\n  max_regrasps: 9\n", "test_lift.max_regrasps = 9: must be <= 5"},
+           {"test_lift:\n  lift_m: 0.01\n", "unknown key 'test_lift.lift_m'"}}) {
     SCOPED_TRACE(c.text);
     WriteTextFile(dir.path() / "bad.yaml", c.text);
     GRASP_EXPECT_THROW_MESSAGE(LoadReproduceConfig(dir.path() / "bad.yaml", false), InputError,

@@ -68,7 +68,8 @@ const TurnDetector& Detector() {
              {0.20, 0.5}, {0.28, 0.3}, {0.22, 0.35}, {0.26, 0.45}}) {
       const sim::ObjectModel bar = Bar(length, dense);
       for (const double offset : {-0.12, -0.10, -0.08, -0.06, -0.04, -0.02, 0.0, 0.02, 0.04}) {
-        const TestLiftStep step = TestLiftAcross(bar, offset, 7 + static_cast<std::uint64_t>(group));
+        const TestLiftStep step =
+            TestLiftAcross(bar, offset, 7 + static_cast<std::uint64_t>(group));
         examples.push_back({Features(step), step.truth.label, group, step.truth.com_side});
       }
       ++group;

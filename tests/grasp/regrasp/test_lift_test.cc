@@ -48,8 +48,8 @@ TEST(CentreOfMassOffset, PutsAStaticWeightsCentreOnTheLineOfItsMoment) {
 
 TEST(TurnFeatures, HasOneBlockPerPadAndTheLoadWithItsLever) {
   TestLiftReading r;
-  r.rest = TactileReading::Zero({.num_pads = 2, .rows = 6, .cols = 14, .pitch_m = kPitch,
-                                 .num_proprioception = 0});
+  r.rest = TactileReading::Zero(
+      {.num_pads = 2, .rows = 6, .cols = 14, .pitch_m = kPitch, .num_proprioception = 0});
   r.top = r.rest;
   r.rest.pads[0](2, 7) = 0.5;
   r.top.pads[0](2, 8) = 0.4;

@@ -22,16 +22,15 @@ const SceneAssets& Assets() {
 // A 24 cm lying box bar, 4 x 4 cm, its +x 40% dense: 0.51 kg, the centre of mass 6.5 cm from
 // the middle toward +x.
 const ObjectModel& Bar() {
-  static const ObjectModel bar = MakeWeightedBarObject(
-      "bar",
-      {.round = false,
-       .length_m = 0.24,
-       .width_m = 0.04,
-       .height_m = 0.04,
-       .dense_fraction = 0.4,
-       .light_density_kg_m3 = 200.0,
-       .dense_density_kg_m3 = 3000.0},
-      0.8);
+  static const ObjectModel bar = MakeWeightedBarObject("bar",
+                                                       {.round = false,
+                                                        .length_m = 0.24,
+                                                        .width_m = 0.04,
+                                                        .height_m = 0.04,
+                                                        .dense_fraction = 0.4,
+                                                        .light_density_kg_m3 = 200.0,
+                                                        .dense_density_kg_m3 = 3000.0},
+                                                       0.8);
   return bar;
 }
 

@@ -51,9 +51,9 @@ struct ObjectShape {
   /// = extent_m): a long object's two ends.
   double axis_lo_m = 0.0;
   double axis_hi_m = 0.0;
-  double width_m = 0.0;                                  ///< span across it, in the plane [m]
-  double height_m = 0.0;                                 ///< highest point above the plane [m]
-  double volume_m3 = 0.0;                                ///< the columns' volume [m^3]
+  double width_m = 0.0;    ///< span across it, in the plane [m]
+  double height_m = 0.0;   ///< highest point above the plane [m]
+  double volume_m3 = 0.0;  ///< the columns' volume [m^3]
 };
 
 /// The 2.5D solid of `objects_W` (points above `table`) on cells of `cell_m`.

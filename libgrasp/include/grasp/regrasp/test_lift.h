@@ -79,7 +79,7 @@ struct TurnEstimate {
   TurnClass turn = TurnClass::kNoSlip;
   double p_rotation = 0.0;
   double p_translation = 0.0;  ///< given no rotation
-  double p_plus = 0.5;  ///< p(the centre of mass lies at +y_H)
+  double p_plus = 0.5;         ///< p(the centre of mass lies at +y_H)
   int sense = 1;  ///< +1: the centre of mass lies at +y_H (that side sank), -1: at -y_H
 };
 
@@ -94,7 +94,7 @@ struct TurnDetectorSettings {
 struct TurnExample {
   Eigen::VectorXd z;
   TurnClass truth = TurnClass::kNoSlip;
-  int group = 0;  ///< the object it was grasped on (grouped cross-validation folds)
+  int group = 0;     ///< the object it was grasped on (grouped cross-validation folds)
   int com_side = 1;  ///< the truth's side of y_H of the centre of mass at rest: +1 / -1
 };
 

@@ -48,20 +48,20 @@ SimStatus SettleObject(World& world, ObjectHandle object, const PlacementConfig&
 /// The test lift's protocol and the wrist sensor's errors (reproduce.yaml's `test_lift` block;
 /// docs/protocol.md, "Test lift").
 struct TestLiftConfig {
-  double height_m = 0.015;       ///< how far the hand lifts along +z_W [m]
-  double pause_s = 0.5;          ///< the pause at the top; its second half is sensed [s]
-  double rest_window_s = 0.1;    ///< the still hold before the lift, sensed [s]
-  double force_noise_n = 0.1;    ///< per-axis stddev of a mean force reading [N]
+  double height_m = 0.015;          ///< how far the hand lifts along +z_W [m]
+  double pause_s = 0.5;             ///< the pause at the top; its second half is sensed [s]
+  double rest_window_s = 0.1;       ///< the still hold before the lift, sensed [s]
+  double force_noise_n = 0.1;       ///< per-axis stddev of a mean force reading [N]
   double torque_noise_n_m = 0.005;  ///< per-axis stddev of a mean torque reading [N m]
-  double force_bias_n = 0.5;     ///< per-axis stddev of the offset common to one test lift's
-                                 ///< two readings (the tare's drift) [N]
-  double torque_bias_n_m = 0.02;  ///< the same for torque [N m]
+  double force_bias_n = 0.5;        ///< per-axis stddev of the offset common to one test lift's
+                                    ///< two readings (the tare's drift) [N]
+  double torque_bias_n_m = 0.02;    ///< the same for torque [N m]
 };
 
 /// What a test lift gave the robot (GraspScene::TestLift): the pads at the top and the wrist
 /// sensor's two readings with their errors; and the truth, for labels and accounting only.
 struct TestLiftObservation {
-  TactileReading top;  ///< the reading at the top of the lift
+  TactileReading top;                   ///< the reading at the top of the lift
   Wrench wrench_rest = Wrench::Zero();  ///< the sensor at rest, with bias and noise
   Wrench wrench_top = Wrench::Zero();   ///< the sensor at the top, with bias and noise
   TestLiftResult truth;                 ///< never for the method
