@@ -349,6 +349,29 @@ std::string FormatMethodsTable(const json& summary) {
                   figure(e.at("ece")).c_str(), e.at("clustered").get<int>());
     out += text;
   }
+  // The test-lift rows lift before they decide (docs/test_lift.md): their test lifts, the
+  // regrasps after them, the objects they dropped, and the detector against the truth.
+  bool header = false;
+  for (const std::string& name : rows) {
+    if (!methods.contains(name) || !methods.at(name).contains("test_lift")) continue;
+    const json& l = methods.at(name).at("test_lift");
+    char line[128];
+    if (!header) {
+      out +=
+          "test-lift rows (they lift 1-2 cm before they decide, unlike the paper's method; a "
+          "test lift that drops the object fails the row): trials, test lifts, regrasps, drops "
+          "in a test lift, the detector's rotation F1 against the truth:\n";
+      std::snprintf(line, sizeof(line), "%-21s %7s %7s %9s %7s %12s\n", "row", "trials", "lifts",
+                    "regrasps", "drops", "rotation F1");
+      out += line;
+      header = true;
+    }
+    std::snprintf(line, sizeof(line), "%-21s %7d %7d %9d %7d %12s\n", name.c_str(),
+                  l.at("trials").get<int>(), l.at("test_lifts").get<int>(),
+                  l.at("regrasps").get<int>(), l.at("dropped_in_test_lift").get<int>(),
+                  figure(l.at("rotation_f1")).c_str());
+    out += line;
+  }
   return out;
 }
 

@@ -256,6 +256,43 @@ json RowEstimateJson(const std::vector<const PairedTrialRecord*>& trials, const 
   return e;
 }
 
+// A test-lift row's test lifts (docs/test_lift.md) over the trials where it made one: how many
+// it made, regrasped after and dropped the object in, and the detector's verdicts against the
+// simulator's truth on every test lift (the confusion rows: truth, columns: detector, in the order
+// no_slip, rotation, translation) with the F-score of "rotation"; null for other rows.
+json RowTestLiftJson(const std::vector<const PairedTrialRecord*>& trials, const std::string& row) {
+  int num_trials = 0, lifts = 0, regrasps = 0, dropped = 0;
+  std::array<std::array<int, 3>, 3> confusion{};
+  for (const PairedTrialRecord* t : trials) {
+    const auto it = t->methods.find(row);
+    if (it == t->methods.end() || !it->second.test_lifts || it->second.test_lifts->empty())
+      continue;
+    ++num_trials;
+    for (const TestLiftRecord& l : *it->second.test_lifts) {
+      ++lifts;
+      regrasps += l.move_m ? 1 : 0;
+      dropped += l.truth.held ? 0 : 1;
+      ++confusion[static_cast<std::size_t>(l.truth.label)]
+                 [static_cast<std::size_t>(l.estimate.turn)];
+    }
+  }
+  if (num_trials == 0) return nullptr;
+  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
+  const int tp = confusion[r][r];
+  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
+  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
+  json counts = json::array();
+  for (const auto& c : confusion) counts.push_back(json::array({c[0], c[1], c[2]}));
+  json out = json::object();
+  out["trials"] = num_trials;
+  out["test_lifts"] = lifts;
+  out["regrasps"] = regrasps;
+  out["dropped_in_test_lift"] = dropped;
+  out["confusion"] = std::move(counts);
+  out["rotation_f1"] = predicted + actual > 0 ? json(2.0 * tp / (predicted + actual)) : json();
+  return out;
+}
+
 // The methods block (docs/batch.md): every row alike, its column (RowColumnJson), its McNemar
 // test against the random row when that ran, and per object class its successes and both tests.
 json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confidence) {
@@ -281,6 +318,7 @@ json MethodsJson(const Counted& c, const ObjectClassOf& class_of, double confide
       column["mcnemar_vs_random"] = McNemarOfRows(all, row, random);
     }
     column["estimate"] = RowEstimateJson(all, row);
+    if (json lifts = RowTestLiftJson(all, row); !lifts.is_null()) column["test_lift"] = lifts;
     json per_class = json::object();
     for (const auto& [name, trials] : by_class) {
       RateTally tally;

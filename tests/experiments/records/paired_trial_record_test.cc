@@ -171,6 +171,28 @@ PairedTrialRecord EveryKindOfRow() {
   MethodRowRecord& replan = r.methods["replan"];
   replan.outcome = BranchOutcome::kSimFault;
   replan.replans = std::vector<ReplanRecord>{faulted};
+  // A test-lift row that regrasped once after a detected rotation, then lifted.
+  MethodRowRecord& lift = r.methods["test_lift"];
+  lift.outcome = BranchOutcome::kStable;
+  TestLiftRecord turned;
+  turned.estimate = {.turn = TurnClass::kRotation,
+                     .p_rotation = 0.9,
+                     .p_translation = 0.1,
+                     .p_plus = 0.2,
+                     .sense = -1};
+  turned.move_m = -0.04;
+  turned.truth = {.rotation_deg = 7.5,
+                  .translation_m = 0.004,
+                  .held = true,
+                  .com_side = -1,
+                  .label = TurnClass::kRotation};
+  TestLiftRecord still = turned;
+  still.estimate.turn = TurnClass::kNoSlip;
+  still.estimate.p_rotation = 0.1;
+  still.move_m.reset();
+  still.truth.rotation_deg = 0.5;
+  still.truth.label = TurnClass::kNoSlip;
+  lift.test_lifts = std::vector<TestLiftRecord>{turned, still};
   return r;
 }
 
@@ -199,7 +221,7 @@ TEST(PairedTrialRecord, EveryKindOfMethodRowReadsBackToItsBytesAndFields) {
   const json line = r;
   const PairedTrialRecord back = line.get<PairedTrialRecord>();
   EXPECT_EQ(json(back).dump(), line.dump());
-  ASSERT_EQ(back.methods.size(), 5u);
+  ASSERT_EQ(back.methods.size(), 6u);
   // The random row's b1 is null on the line and NaN in the record.
   const MethodRowRecord& random = back.methods.at("random");
   EXPECT_TRUE(line["methods"]["random"]["iterations"][0]["b1"].is_null());
@@ -235,6 +257,15 @@ TEST(PairedTrialRecord, EveryKindOfMethodRowReadsBackToItsBytesAndFields) {
   ASSERT_EQ(replan.replans->size(), 1u);
   EXPECT_EQ((*replan.replans)[0].closing, sim::ClosingStatus::kSimFault);
   EXPECT_FALSE((*replan.replans)[0].stop.has_value());  // the fault ended the row
+  // The test lifts, in order, the move only after the one that led to a regrasp.
+  const MethodRowRecord& lift = back.methods.at("test_lift");
+  ASSERT_TRUE(lift.test_lifts.has_value());
+  ASSERT_EQ(lift.test_lifts->size(), 2u);
+  EXPECT_EQ((*lift.test_lifts)[0].estimate.turn, TurnClass::kRotation);
+  EXPECT_EQ((*lift.test_lifts)[0].move_m, -0.04);
+  EXPECT_EQ((*lift.test_lifts)[0].truth.com_side, -1);
+  EXPECT_FALSE((*lift.test_lifts)[1].move_m.has_value());
+  EXPECT_EQ((*lift.test_lifts)[1].truth.label, TurnClass::kNoSlip);
   // Every hand-made line too (rows lifted at once, without a plan, missing).
   for (const json& l : HandMadeTrialLines()) {
     EXPECT_EQ(json(l.get<PairedTrialRecord>()).dump(), l.dump());
@@ -266,6 +297,19 @@ TEST(PairedTrialRecord, RejectsMethodRowsTheProgramNeverWrites) {
   bad["methods"]["random"]["tried"] = line["methods"]["oracle"]["tried"];
   GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
                              "trial 'B#000'.methods.random.tried: only the oracle tries");
+  bad = line;
+  bad["methods"]["test_lift"]["test_lifts"][0]["turn"] = "spin";
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.test_lift.test_lifts[0].turn: 'spin' is not a "
+                             "turn class");
+  bad = line;
+  bad["methods"]["test_lift"].erase("test_lifts");
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.test_lift: missing field 'test_lifts'");
+  bad = line;
+  bad["methods"]["naive"]["test_lifts"] = json::array();
+  GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
+                             "trial 'B#000'.methods.naive: unknown field 'test_lifts'");
   bad = line;
   bad["methods"]["replan"]["initial_p"] = 0.3;  // the row reads no estimate
   GRASP_EXPECT_THROW_MESSAGE(parse(bad), InputError,
