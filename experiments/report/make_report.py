@@ -423,10 +423,22 @@ def methods_html(summary):
                      mcnemar_vs_random=row.get("mcnemar_vs_random"))
         body.append(f"<tr><td>{html.escape(row_label(name))} <small>({html.escape(name)})</small>"
                     f"</td>{cells}{methods_cell(total)}</tr>")
+    lifted_first = [n for n in order if n in methods and "test_lift" in methods[n]]
+    note = ""
+    if lifted_first:
+        lifts = "; ".join(
+            f"{html.escape(n)}: {methods[n]['test_lift']['test_lifts']} test lifts, "
+            f"{methods[n]['test_lift']['regrasps']} regrasps, "
+            f"{methods[n]['test_lift']['dropped_in_test_lift']} objects dropped in one"
+            for n in lifted_first)
+        note = ("<p><b>The test-lift rows lift before they decide</b>, unlike the paper's method, "
+                "which decides without lifting: each lifts the grasp 1.5 cm, senses the turn "
+                "with its pads and wrist, sets the object down and regrasps (docs/test_lift.md); "
+                "a test lift that drops the object fails the row. " + lifts + ".</p>")
     return ("<p>Every method row from the identical state after the initial grasp, lifted and "
             "judged alike (docs/experiment.md, \"Method rows\"). Each cell: stable/n, then the "
             "exact McNemar p against no corrections / against the random row (&ndash; where "
-            "there is none).</p><table>" + head + without + "".join(body) + "</table>")
+            "there is none).</p>" + note + "<table>" + head + without + "".join(body) + "</table>")
 
 
 def count_rate(stable, n):
@@ -509,7 +521,9 @@ def per_object_html(summary):
 # is shown by its name.
 ROW_LABELS = {"with": "method", "random": "random action", "naive": "naive predictor",
               "oracle": "oracle", "replan": "re-plan on lost contact",
-              "paper+replan": "method + re-plan"}
+              "paper+replan": "method + re-plan", "test_lift": "test lift, regrasp to the wrist's centre of mass",
+              "test_lift_halfway": "test lift, regrasp halfway (Feng et al.)",
+              "test_lift_random": "test lift, regrasp at random"}
 
 
 def row_label(name):
