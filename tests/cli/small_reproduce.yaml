@@ -10,7 +10,7 @@
 # with a threshold of 0.999, which adapts every grasp. Should a change of the model lift every
 # estimate above the threshold, replay.sh says so: raise it.
 base_seed: 2016
-test: {seeds: 1, methods: [random, naive, oracle, replan, paper+replan, vision],
+test: {seeds: 1, methods: [random, naive, oracle, replan, paper+replan, vision, test_lift],
        replan_attempts: 2, ceiling_depth: 1}  # single actions: the ceiling costs 4 tries a failure
 # No off-centre shapes: the thresholds above were chosen on this small model's estimates.
 training: {ycb_objects: 3, procedural_objects: 3, off_centre_objects: 0, exploration_placements: 1,

@@ -35,7 +35,7 @@ struct ReplayOptions {
 MethodModels LoadModels(const fs::path& out) {
   for (const char* f :
        {"prototypes.json", "stability_model.json", "predictor.json", "residual_predictor.json",
-        "naive_predictor.json", "vision_stability_model.json", "turn_detector.json"}) {
+        "naive_predictor.json", "vision_stability_model.json"}) {
     if (!fs::exists(out / f)) {
       throw InputError((out / f).string() + ": missing; replay needs a run that got past training");
     }
@@ -47,7 +47,9 @@ MethodModels LoadModels(const fs::path& out) {
   models.residual = ResidualPredictor::Load(out / "residual_predictor.json");
   models.naive = NaivePredictor::Load(out / "naive_predictor.json");
   models.vision = PrototypeStabilityModel::Load(out / "vision_stability_model.json");
-  models.turn = TurnDetector::Load(out / "turn_detector.json");
+  if (fs::exists(out / "turn_detector.json")) {  // a run whose config lists a test-lift row
+    models.turn = TurnDetector::Load(out / "turn_detector.json");
+  }
   return models;
 }
 

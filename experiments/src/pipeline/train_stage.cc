@@ -369,6 +369,12 @@ std::vector<std::string> VisionEvaluation(const PipelineContext& ctx, const Expe
   return chosen;
 }
 
+// Whether the config lists a row that needs the turn detector (a test-lift row).
+bool NeedsTurnDetector(const PipelineContext& ctx) {
+  return std::any_of(ctx.config.methods.begin(), ctx.config.methods.end(),
+                     [](const MethodRow& row) { return row.policy == RowPolicy::kTestLift; });
+}
+
 // The turn detector's settings: the test lift's contact threshold and load floor, the median
 // rule for the kernel width and folds that hold out whole objects, as the classifiers'.
 TurnDetectorSettings TurnSettings(const PipelineContext& ctx) {
@@ -468,13 +474,14 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   models.dictionary = dictionary;
   if (std::filesystem::exists(stability_path) && std::filesystem::exists(predictor_path) &&
       std::filesystem::exists(naive_path) && std::filesystem::exists(residual_path) &&
-      std::filesystem::exists(vision_path) && std::filesystem::exists(turn_path)) {
+      std::filesystem::exists(vision_path) &&
+      (!NeedsTurnDetector(ctx) || std::filesystem::exists(turn_path))) {
     models.stability = PrototypeStabilityModel::Load(stability_path);
     models.predictor = TactilePredictor::Load(predictor_path);
     models.residual = ResidualPredictor::Load(residual_path);
     models.naive = NaivePredictor::Load(naive_path);
     models.vision = PrototypeStabilityModel::Load(vision_path);
-    models.turn = TurnDetector::Load(turn_path);
+    if (std::filesystem::exists(turn_path)) models.turn = TurnDetector::Load(turn_path);
     return models;
   }
   const auto lines = ExperienceStage(ctx, dictionary, false);
@@ -502,14 +509,16 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   const std::vector<std::string> context = VisionEvaluation(ctx, e, report);
   models.vision = PrototypeStabilityModel::Train(
       KeepContext(e.vision_samples, layout.feature_dim(), context), VisionSettings(ctx, context));
-  if (e.turns.empty()) {
+  if (e.turns.empty() && NeedsTurnDetector(ctx)) {
     throw InputError(
         "the experience lines carry no test lifts (written before the test lift, or no grasp "
-        "touched): delete " +
+        "touched) and test.methods lists a test-lift row: delete " +
         (ctx.out_dir / "experience.jsonl").string() + " and its log to collect them again");
   }
-  report["turn_detection"] = TurnEvaluation(ctx, e);
-  models.turn = TurnDetector::Train(e.turns, TurnSettings(ctx));
+  if (!e.turns.empty()) {
+    report["turn_detection"] = TurnEvaluation(ctx, e);
+    models.turn = TurnDetector::Train(e.turns, TurnSettings(ctx));
+  }
   report["final_samples"] = e.samples.size();
   report["final_vision_samples"] = e.vision_samples.size();
   report["final_transitions"] = e.transitions.size();
@@ -519,7 +528,7 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
   models.residual->Save(residual_path);
   models.naive->Save(naive_path);
   models.vision->Save(vision_path);
-  models.turn->Save(turn_path);
+  if (models.turn) models.turn->Save(turn_path);
   return models;
 }
 

@@ -166,13 +166,14 @@ class BoxTrials {
 };
 
 /// The method of a test trial: the box's planner and predictors (the shift predictor as the
-/// method's g, as `adaption.predictor: shift` does) and `stability`, and the vision rows'
-/// classifier `vision` (none by default).
+/// method's g, as `adaption.predictor: shift` does) and `stability`, the vision rows'
+/// classifier `vision` and the test-lift rows' detector `turn` (none by default).
 inline cli::TestMethod BoxMethod(const PrototypeStabilityModel& stability,
                                  const GraspPlanner& planner = BoxTrials::Get().planner(),
-                                 const PrototypeStabilityModel* vision = nullptr) {
+                                 const PrototypeStabilityModel* vision = nullptr,
+                                 const TurnDetector* turn = nullptr) {
   const BoxTrials& box = BoxTrials::Get();
-  return {planner, stability, box.shift(), box.shift(), box.naive(), vision};
+  return {planner, stability, box.shift(), box.shift(), box.naive(), vision, turn};
 }
 
 }  // namespace grasp::testing

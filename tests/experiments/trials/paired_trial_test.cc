@@ -350,6 +350,68 @@ TEST(PairedTrial, AVisionRowWithoutAVisionClassifierIsAnError) {
       std::invalid_argument, "method row 'vision' needs the vision classifier");
 }
 
+// A turn detector of one verdict: trained on test lifts of one class only (KLR's constant model,
+// p = 0.9 for that class), the centre of mass always at +y_H.
+TurnDetector ConstantTurnDetector(TurnClass verdict) {
+  const auto d = static_cast<Eigen::Index>(
+      TurnFeatureNames(BoxTrials::Get().assets().tactile_layout().num_pads).size());
+  std::vector<TurnExample> examples;
+  for (int i = 0; i < 8; ++i) examples.push_back({Eigen::VectorXd::Zero(d), verdict, i, 1});
+  return TurnDetector::Train(examples, TurnDetectorSettings{});
+}
+
+TEST(PairedTrial, TestLiftRowsRegraspOnADetectedRotationUpToTheCapAndLiftOtherwise) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), true);
+  const std::vector<std::string> rows = {"test_lift", "test_lift_halfway", "test_lift_random"};
+  // Every test lift a rotation: each row regrasps as often as it may, then lifts.
+  const TurnDetector turning = ConstantTurnDetector(TurnClass::kRotation);
+  const json line = PairedTrial(box.setup(), BoxMethod(stability, box.planner(), nullptr, &turning),
+                                Settings(rows), BoxTrials::Key(0));
+  const PairedTrialRecord turned = line.get<PairedTrialRecord>();
+  EXPECT_EQ(json(turned).dump(), line.dump()) << "the line does not read back to its bytes";
+  const int cap = box.setup().test_lift.max_regrasps;
+  for (const std::string& name : rows) {
+    SCOPED_TRACE(name);
+    const MethodRowRecord& r = turned.methods.at(name);
+    ASSERT_TRUE(r.test_lifts.has_value());
+    EXPECT_FALSE(r.initial_p.has_value());  // it reads no estimate: it lifts before it decides
+    if (r.outcome == BranchOutcome::kDropped && !r.test_lifts->back().truth.held) continue;
+    ASSERT_EQ(r.test_lifts->size(), static_cast<std::size_t>(cap + 1));
+    for (int k = 0; k < cap; ++k) {
+      EXPECT_EQ((*r.test_lifts)[static_cast<std::size_t>(k)].estimate.turn, TurnClass::kRotation);
+      EXPECT_TRUE((*r.test_lifts)[static_cast<std::size_t>(k)].move_m.has_value());
+    }
+    EXPECT_FALSE(r.test_lifts->back().move_m.has_value());  // the cap: no regrasp after the last
+  }
+  // The sensed side is +y_H: the halfway rule moves that way.
+  EXPECT_GT(*(*turned.methods.at("test_lift_halfway").test_lifts)[0].move_m, 0.0);
+  // No test lift a rotation: one test lift, no regrasp, then the lift test.
+  const TurnDetector still = ConstantTurnDetector(TurnClass::kNoSlip);
+  const PairedTrialRecord held =
+      PairedTrial(box.setup(), BoxMethod(stability, box.planner(), nullptr, &still),
+                  Settings({"test_lift"}), BoxTrials::Key(0))
+          .get<PairedTrialRecord>();
+  const MethodRowRecord& r = held.methods.at("test_lift");
+  ASSERT_EQ(r.test_lifts->size(), 1u);
+  EXPECT_FALSE(r.test_lifts->front().move_m.has_value());
+  EXPECT_EQ(r.test_lifts->front().estimate.turn, TurnClass::kNoSlip);
+  // The centred box holds through a test lift: its truth says so, and it lifts stable as
+  // without corrections does.
+  EXPECT_TRUE(r.test_lifts->front().truth.held);
+  EXPECT_EQ(r.outcome, held.without);
+}
+
+TEST(PairedTrial, ATestLiftRowWithoutATurnDetectorIsAnError) {
+  const BoxTrials& box = BoxTrials::Get();
+  const PrototypeStabilityModel stability =
+      ConstantStabilityModel(box.assets().tactile_layout(), true);
+  GRASP_EXPECT_THROW_MESSAGE(
+      PairedTrial(box.setup(), BoxMethod(stability), Settings({"test_lift"}), BoxTrials::Key(0)),
+      std::invalid_argument, "method row 'test_lift' needs the turn detector");
+}
+
 TEST(PairedTrial, NoPlanFailsBothBranches) {
   // A planner that accepts no fit: every score (a fraction minus penalties) is below 2.
   GraspPlannerSettings refusing = PlannerSettings();
