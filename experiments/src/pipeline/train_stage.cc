@@ -391,7 +391,59 @@ TurnDetectorSettings TurnSettings(const PipelineContext& ctx) {
 // held-out test lift classified against the truth's class; the confusion matrix (rows: truth,
 // columns: the detector, in TurnClass order), accuracy and the F-score of "rotation"; and the
 // sense of each detected rotation against the centre of mass's true side.
-nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e) {
+// One candidate detector's figures on the held-out test lifts `test` (indices into e.turns):
+// the confusion matrix (rows: truth, columns: detector, in TurnClass order), accuracy, the
+// precision, recall and F-score of "rotation", the log loss of p(rotation), and the sense of each
+// detected rotation against the centre of mass's true side.
+nlohmann::json HeldOutTurnFigures(const TurnDetector& detector, const Experience& e,
+                                  const std::vector<std::size_t>& test, double& log_loss) {
+  std::array<std::array<int, 3>, 3> confusion{};
+  int correct = 0, sensed = 0, sense_right = 0;
+  std::vector<double> p;
+  std::vector<bool> rotated;
+  for (std::size_t i : test) {
+    const TurnEstimate estimate = detector.Classify(e.turns[i].z);
+    const auto truth = static_cast<std::size_t>(e.turns[i].truth);
+    ++confusion[truth][static_cast<std::size_t>(estimate.turn)];
+    correct += estimate.turn == e.turns[i].truth;
+    p.push_back(estimate.p_rotation);
+    rotated.push_back(e.turns[i].truth == TurnClass::kRotation);
+    if (estimate.turn == TurnClass::kRotation && e.turns[i].truth == TurnClass::kRotation) {
+      ++sensed;
+      sense_right += estimate.sense == e.turn_com_sides[i];
+    }
+  }
+  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
+  const int tp = confusion[r][r];
+  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
+  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
+  const auto ratio = [](int a, int b) {
+    return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json();
+  };
+  nlohmann::json counts = nlohmann::json::array();
+  for (const std::array<int, 3>& row : confusion) {
+    counts.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
+  }
+  nlohmann::json figures;
+  figures["confusion"]["rows"] = "truth";
+  figures["confusion"]["columns"] = "detector";
+  figures["confusion"]["order"] = std::vector<std::string>{"no_slip", "rotation", "translation"};
+  figures["confusion"]["counts"] = std::move(counts);
+  figures["accuracy"] = ratio(correct, static_cast<int>(test.size()));
+  figures["rotation_precision"] = ratio(tp, predicted);
+  figures["rotation_recall"] = ratio(tp, actual);
+  figures["rotation_f1"] = ratio(2 * tp, predicted + actual);
+  figures["sense_accuracy"] = ratio(sense_right, sensed);
+  log_loss = stats::LogLoss(p, rotated);
+  figures["rotation_log_loss"] = log_loss;
+  return figures;
+}
+
+// The turn detector on the held-out objects (docs/test_lift.md): each candidate input
+// (TurnInputs) trained on the other objects and scored on the held-out ones' test lifts; the
+// lowest log loss of p(rotation) wins, its figures are the report's. Sets `inputs` to it.
+nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e,
+                              TurnInputs& inputs) {
   const std::set<std::string> held = ctx.HeldOutObjects();
   std::vector<TurnExample> train;
   std::vector<std::size_t> test;
@@ -410,45 +462,31 @@ nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e) {
   report["classes"]["no_slip"] = truth_counts[0];
   report["classes"]["rotation"] = truth_counts[1];
   report["classes"]["translation"] = truth_counts[2];
+  inputs = TurnDetectorSettings{}.inputs;
+  report["inputs"] = ToString(inputs);
+  report["criterion"] = "default (no held-out test lifts)";
   if (train.empty() || test.empty()) return report;
-  const TurnDetector detector = TurnDetector::Train(train, TurnSettings(ctx));
-  std::array<std::array<int, 3>, 3> confusion{};
-  int correct = 0, sensed = 0, sense_right = 0;
-  for (std::size_t i : test) {
-    const TurnEstimate estimate = detector.Classify(e.turns[i].z);
-    const auto truth = static_cast<std::size_t>(e.turns[i].truth);
-    ++confusion[truth][static_cast<std::size_t>(estimate.turn)];
-    correct += estimate.turn == e.turns[i].truth;
-    if (estimate.turn == TurnClass::kRotation && e.turns[i].truth == TurnClass::kRotation) {
-      ++sensed;
-      sense_right += estimate.sense == e.turn_com_sides[i];
+  report["criterion"] = "held-out log loss of p(rotation)";
+  double best = std::numeric_limits<double>::infinity();
+  for (const TurnInputs candidate : {TurnInputs::kSigned, TurnInputs::kWithMagnitudes}) {
+    TurnDetectorSettings settings = TurnSettings(ctx);
+    settings.inputs = candidate;
+    double loss = 0.0;
+    nlohmann::json figures =
+        HeldOutTurnFigures(TurnDetector::Train(train, settings), e, test, loss);
+    std::fprintf(stderr,
+                 "grasp: turn detector (%s) on held-out objects: %zu test lifts, accuracy %s, "
+                 "rotation F1 %s, log loss %.3f\n",
+                 ToString(candidate).c_str(), test.size(), figures["accuracy"].dump().c_str(),
+                 figures["rotation_f1"].dump().c_str(), loss);
+    if (loss < best) {
+      best = loss;
+      inputs = candidate;
+      report["inputs"] = ToString(candidate);
+      for (const auto& [key, value] : figures.items()) report[key] = value;
     }
+    report["candidates"][ToString(candidate)] = std::move(figures);
   }
-  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
-  const int tp = confusion[r][r];
-  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
-  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
-  const auto ratio = [](int a, int b) {
-    return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json();
-  };
-  nlohmann::json counts = nlohmann::json::array();
-  for (const std::array<int, 3>& row : confusion) {
-    counts.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
-  }
-  report["confusion"]["rows"] = "truth";
-  report["confusion"]["columns"] = "detector";
-  report["confusion"]["order"] = std::vector<std::string>{"no_slip", "rotation", "translation"};
-  report["confusion"]["counts"] = std::move(counts);
-  report["accuracy"] = ratio(correct, static_cast<int>(test.size()));
-  report["rotation_precision"] = ratio(tp, predicted);
-  report["rotation_recall"] = ratio(tp, actual);
-  report["rotation_f1"] = ratio(2 * tp, predicted + actual);
-  report["sense_accuracy"] = ratio(sense_right, sensed);
-  std::fprintf(stderr,
-               "grasp: turn detector on held-out objects: %zu test lifts, accuracy %s, rotation F1 "
-               "%s\n",
-               test.size(), report["accuracy"].dump().c_str(),
-               report["rotation_f1"].dump().c_str());
   return report;
 }
 
@@ -516,8 +554,9 @@ MethodModels TrainStage(const PipelineContext& ctx, const PrototypeDictionary& d
         (ctx.out_dir / "experience.jsonl").string() + " and its log to collect them again");
   }
   if (!e.turns.empty()) {
-    report["turn_detection"] = TurnEvaluation(ctx, e);
-    models.turn = TurnDetector::Train(e.turns, TurnSettings(ctx));
+    TurnDetectorSettings turn_settings = TurnSettings(ctx);
+    report["turn_detection"] = TurnEvaluation(ctx, e, turn_settings.inputs);
+    models.turn = TurnDetector::Train(e.turns, turn_settings);
   }
   report["final_samples"] = e.samples.size();
   report["final_vision_samples"] = e.vision_samples.size();

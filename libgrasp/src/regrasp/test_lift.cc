@@ -36,6 +36,24 @@ std::string ToString(TurnClass c) {
   return "unknown";
 }
 
+std::string ToString(TurnInputs inputs) {
+  return inputs == TurnInputs::kSigned ? "signed" : "with_magnitudes";
+}
+
+Eigen::VectorXd TurnInputsOf(const Eigen::VectorXd& z, TurnInputs inputs) {
+  if (inputs == TurnInputs::kSigned) return z;
+  const Eigen::Index pads = (z.size() - kLoad) / kPerPad;
+  std::vector<double> extra;
+  for (Eigen::Index k = 0; k < pads; ++k) {
+    for (int i = 2; i < kPerPad; ++i) extra.push_back(std::abs(z[k * kPerPad + i]));  // changes
+  }
+  const Eigen::Index load = pads * kPerPad;
+  for (int i : {0, 1, 3, 4, 5, 7, 8, 9}) extra.push_back(std::abs(z[load + i]));  // not f_z, |f|
+  Eigen::VectorXd out(z.size() + static_cast<Eigen::Index>(extra.size()));
+  out << z, Eigen::Map<const Eigen::VectorXd>(extra.data(), static_cast<Eigen::Index>(extra.size()));
+  return out;
+}
+
 ContactPatch PatchOf(const Eigen::MatrixXd& pad, double pitch_m, double threshold) {
   ContactPatch patch;
   const double cr = (static_cast<double>(pad.rows()) - 1.0) / 2.0;
@@ -140,7 +158,8 @@ TurnDetector TurnDetector::Train(const std::vector<TurnExample>& examples,
                                  const TurnDetectorSettings& settings) {
   if (examples.empty()) throw std::invalid_argument("TurnDetector::Train: no examples");
   const Eigen::Index d = examples.front().z.size();
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(examples.size()), d);
+  Eigen::MatrixXd X(static_cast<Eigen::Index>(examples.size()),
+                    TurnInputsOf(examples.front().z, settings.inputs).size());
   std::vector<int> groups;
   std::vector<Eigen::Index> every, still, turned;
   for (std::size_t i = 0; i < examples.size(); ++i) {
@@ -149,7 +168,7 @@ TurnDetector TurnDetector::Train(const std::vector<TurnExample>& examples,
                                   " has another input size");
     }
     const auto row = static_cast<Eigen::Index>(i);
-    X.row(row) = examples[i].z.transpose();
+    X.row(row) = TurnInputsOf(examples[i].z, settings.inputs).transpose();
     groups.push_back(examples[i].group);
     every.push_back(row);
     (examples[i].truth == TurnClass::kRotation ? turned : still).push_back(row);
@@ -167,7 +186,8 @@ TurnDetector TurnDetector::Train(const std::vector<TurnExample>& examples,
           X, turned, [&](Eigen::Index i) { return truth(i).com_side > 0; }, groups, settings.klr));
 }
 
-TurnEstimate TurnDetector::Classify(const Eigen::VectorXd& z) const {
+TurnEstimate TurnDetector::Classify(const Eigen::VectorXd& z_raw) const {
+  const Eigen::VectorXd z = TurnInputsOf(z_raw, settings_.inputs);
   TurnEstimate e;
   e.p_rotation = rotation_.ProbabilityStable(z);
   e.p_translation = translation_.ProbabilityStable(z);
@@ -200,6 +220,15 @@ TurnDetector TurnDetector::FromJson(const nlohmann::json& j, const std::string& 
   TurnDetectorSettings settings;
   settings.contact_threshold = Number(j, "contact_threshold", where);
   settings.min_force_n = Number(j, "min_force_n", where);
+  const nlohmann::json& inputs = Field(j, "inputs", where);
+  if (inputs == "signed") {
+    settings.inputs = TurnInputs::kSigned;
+  } else if (inputs == "with_magnitudes") {
+    settings.inputs = TurnInputs::kWithMagnitudes;
+  } else {
+    throw InputError(where + ": field 'inputs': expected \"signed\" or \"with_magnitudes\", got " +
+                     inputs.dump());
+  }
   return TurnDetector(
       settings, KlrClassifier::FromJson(Field(j, "rotation", where), where + ": rotation"),
       KlrClassifier::FromJson(Field(j, "translation", where), where + ": translation"),

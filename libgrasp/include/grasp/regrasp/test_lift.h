@@ -83,8 +83,23 @@ struct TurnEstimate {
   int sense = 1;  ///< +1: the centre of mass lies at +y_H (that side sank), -1: at -y_H
 };
 
+/// What the detector's classifiers read of z.
+enum class TurnInputs {
+  kSigned,  ///< z as it is
+  /// z, then the magnitude of each of its signed changes (per pad the sum, area, centroid and
+  /// angle changes; the load's f_x, f_y, tau, lever): a turn either way is a turn, and an RBF
+  /// kernel on standardised signed values sees the two senses as far apart.
+  kWithMagnitudes,
+};
+/// "signed", "with_magnitudes".
+std::string ToString(TurnInputs inputs);
+
+/// The classifiers' input of `z` under `inputs`.
+Eigen::VectorXd TurnInputsOf(const Eigen::VectorXd& z, TurnInputs inputs);
+
 /// Training settings of the turn detector.
 struct TurnDetectorSettings {
+  TurnInputs inputs = TurnInputs::kWithMagnitudes;  ///< chosen on held-out training objects
   double contact_threshold = 0.02;  ///< a taxel above this is in the patch
   double min_force_n = 0.5;         ///< below this load the lever is not read [N]
   KlrTrainingSettings klr;          ///< both classifiers'
