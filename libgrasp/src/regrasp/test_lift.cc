@@ -42,6 +42,10 @@ std::string ToString(TurnInputs inputs) {
 
 Eigen::VectorXd TurnInputsOf(const Eigen::VectorXd& z, TurnInputs inputs) {
   if (inputs == TurnInputs::kSigned) return z;
+  if (z.size() < kLoad || (z.size() - kLoad) % kPerPad != 0) {
+    throw std::invalid_argument("TurnInputsOf: z has " + std::to_string(z.size()) +
+                                " entries, not TurnFeatures' (7 per pad + 10)");
+  }
   const Eigen::Index pads = (z.size() - kLoad) / kPerPad;
   std::vector<double> extra;
   for (Eigen::Index k = 0; k < pads; ++k) {
@@ -50,7 +54,8 @@ Eigen::VectorXd TurnInputsOf(const Eigen::VectorXd& z, TurnInputs inputs) {
   const Eigen::Index load = pads * kPerPad;
   for (int i : {0, 1, 3, 4, 5, 7, 8, 9}) extra.push_back(std::abs(z[load + i]));  // not f_z, |f|
   Eigen::VectorXd out(z.size() + static_cast<Eigen::Index>(extra.size()));
-  out << z, Eigen::Map<const Eigen::VectorXd>(extra.data(), static_cast<Eigen::Index>(extra.size()));
+  out << z,
+      Eigen::Map<const Eigen::VectorXd>(extra.data(), static_cast<Eigen::Index>(extra.size()));
   return out;
 }
 
@@ -205,10 +210,13 @@ TurnEstimate TurnDetector::Classify(const TestLiftReading& reading, double pitch
 }
 
 nlohmann::json TurnDetector::ToJson() const {
-  return {
-      {"format", "grasp.turn_detector"},      {"contact_threshold", settings_.contact_threshold},
-      {"min_force_n", settings_.min_force_n}, {"rotation", rotation_.ToJson()},
-      {"translation", translation_.ToJson()}, {"sense", sense_.ToJson()}};
+  return {{"format", "grasp.turn_detector"},
+          {"contact_threshold", settings_.contact_threshold},
+          {"min_force_n", settings_.min_force_n},
+          {"inputs", ToString(settings_.inputs)},
+          {"rotation", rotation_.ToJson()},
+          {"translation", translation_.ToJson()},
+          {"sense", sense_.ToJson()}};
 }
 
 TurnDetector TurnDetector::FromJson(const nlohmann::json& j, const std::string& where) {

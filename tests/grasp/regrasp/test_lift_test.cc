@@ -65,14 +65,30 @@ TEST(TurnFeatures, HasOneBlockPerPadAndTheLoadWithItsLever) {
   EXPECT_THROW(TurnFeatures(bad, kPitch, 0.02, 0.5), std::invalid_argument);
 }
 
-// Synthetic test lifts: rotations where z[0] is large, translations where z[1] is, the centre
-// of mass's side the sign of z[2].
+TEST(TurnInputs, AppendTheMagnitudesOfTheSignedChanges) {
+  const int pads = 2;
+  Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(
+      static_cast<Eigen::Index>(TurnFeatureNames(pads).size()), -12.0, 11.0);
+  EXPECT_EQ(TurnInputsOf(z, TurnInputs::kSigned), z);
+  const Eigen::VectorXd with = TurnInputsOf(z, TurnInputs::kWithMagnitudes);
+  // Per pad the five changes, then f_x, f_y, tau (3) and the lever (3): 2 * 5 + 8.
+  ASSERT_EQ(with.size(), z.size() + 18);
+  EXPECT_EQ(with.head(z.size()), z);
+  EXPECT_DOUBLE_EQ(with[z.size()], std::abs(z[2]));                    // pad0_d_sum
+  EXPECT_DOUBLE_EQ(with[z.size() + 5], std::abs(z[9]));                // pad1_d_sum
+  EXPECT_DOUBLE_EQ(with[with.size() - 1], std::abs(z[z.size() - 1]));  // com_z_m
+  EXPECT_THROW(TurnInputsOf(Eigen::VectorXd::Zero(4), TurnInputs::kWithMagnitudes),
+               std::invalid_argument);
+}
+
+// Synthetic test lifts of a two-pad hand (TurnFeatures' 24 entries, the rest 0): rotations where
+// z[0] is large, translations where z[1] is, the centre of mass's side the sign of z[2].
 std::vector<TurnExample> Synthetic(int n, std::uint64_t seed) {
   Rng rng(seed);
   std::vector<TurnExample> examples;
   for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd z(4);
-    z << rng.Uniform(0.0, 1.0), rng.Uniform(0.0, 1.0), rng.Uniform(-1.0, 1.0), 0.0;
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(24);
+    z.head<3>() << rng.Uniform(0.0, 1.0), rng.Uniform(0.0, 1.0), rng.Uniform(-1.0, 1.0);
     const TurnClass c = z[0] > 0.6   ? TurnClass::kRotation
                         : z[1] > 0.6 ? TurnClass::kTranslation
                                      : TurnClass::kNoSlip;
@@ -104,6 +120,13 @@ TEST(TurnDetector, LearnsTheClassesAndTheSenseAndRoundTripsThroughJson) {
   nlohmann::json bad = detector.ToJson();
   bad.erase("sense");
   EXPECT_THROW(TurnDetector::FromJson(bad, "t"), InputError);
+  bad = detector.ToJson();
+  bad["inputs"] = "raw";
+  EXPECT_THROW(TurnDetector::FromJson(bad, "t"), InputError);
+  // The signed inputs alone learn it too (the train stage picks between them).
+  settings.inputs = TurnInputs::kSigned;
+  EXPECT_EQ(TurnDetector::Train(Synthetic(150, 1), settings).settings().inputs,
+            TurnInputs::kSigned);
   EXPECT_THROW(TurnDetector::Train({}, settings), std::invalid_argument);
 }
 
