@@ -397,15 +397,13 @@ TurnDetectorSettings TurnSettings(const PipelineContext& ctx) {
 // detected rotation against the centre of mass's true side.
 nlohmann::json HeldOutTurnFigures(const TurnDetector& detector, const Experience& e,
                                   const std::vector<std::size_t>& test, double& log_loss) {
-  std::array<std::array<int, 3>, 3> confusion{};
-  int correct = 0, sensed = 0, sense_right = 0;
+  TurnConfusion confusion;
+  int sensed = 0, sense_right = 0;
   std::vector<double> p;
   std::vector<bool> rotated;
   for (std::size_t i : test) {
     const TurnEstimate estimate = detector.Classify(e.turns[i].z);
-    const auto truth = static_cast<std::size_t>(e.turns[i].truth);
-    ++confusion[truth][static_cast<std::size_t>(estimate.turn)];
-    correct += estimate.turn == e.turns[i].truth;
+    confusion.Add(e.turns[i].truth, estimate.turn);
     p.push_back(estimate.p_rotation);
     rotated.push_back(e.turns[i].truth == TurnClass::kRotation);
     if (estimate.turn == TurnClass::kRotation && e.turns[i].truth == TurnClass::kRotation) {
@@ -413,27 +411,17 @@ nlohmann::json HeldOutTurnFigures(const TurnDetector& detector, const Experience
       sense_right += estimate.sense == e.turn_com_sides[i];
     }
   }
-  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
-  const int tp = confusion[r][r];
-  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
-  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
-  const auto ratio = [](int a, int b) {
-    return b > 0 ? nlohmann::json(1.0 * a / b) : nlohmann::json();
+  const auto figure = [](std::optional<double> v) {
+    return v ? nlohmann::json(*v) : nlohmann::json();
   };
-  nlohmann::json counts = nlohmann::json::array();
-  for (const std::array<int, 3>& row : confusion) {
-    counts.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
-  }
   nlohmann::json figures;
-  figures["confusion"]["rows"] = "truth";
-  figures["confusion"]["columns"] = "detector";
-  figures["confusion"]["order"] = std::vector<std::string>{"no_slip", "rotation", "translation"};
-  figures["confusion"]["counts"] = std::move(counts);
-  figures["accuracy"] = ratio(correct, static_cast<int>(test.size()));
-  figures["rotation_precision"] = ratio(tp, predicted);
-  figures["rotation_recall"] = ratio(tp, actual);
-  figures["rotation_f1"] = ratio(2 * tp, predicted + actual);
-  figures["sense_accuracy"] = ratio(sense_right, sensed);
+  figures["confusion"] = confusion.ToJson();
+  figures["accuracy"] = figure(confusion.accuracy());
+  figures["rotation_precision"] = figure(confusion.rotation_precision());
+  figures["rotation_recall"] = figure(confusion.rotation_recall());
+  figures["rotation_f1"] = figure(confusion.rotation_f1());
+  figures["sense_accuracy"] =
+      sensed > 0 ? nlohmann::json(1.0 * sense_right / sensed) : nlohmann::json();
   log_loss = stats::LogLoss(p, rotated);
   figures["rotation_log_loss"] = log_loss;
   return figures;
@@ -442,8 +430,7 @@ nlohmann::json HeldOutTurnFigures(const TurnDetector& detector, const Experience
 // The turn detector on the held-out objects (docs/test_lift.md): each candidate input
 // (TurnInputs) trained on the other objects and scored on the held-out ones' test lifts; the
 // lowest log loss of p(rotation) wins, its figures are the report's. Sets `inputs` to it.
-nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e,
-                              TurnInputs& inputs) {
+nlohmann::json TurnEvaluation(const PipelineContext& ctx, const Experience& e, TurnInputs& inputs) {
   const std::set<std::string> held = ctx.HeldOutObjects();
   std::vector<TurnExample> train;
   std::vector<std::size_t> test;

@@ -262,7 +262,7 @@ json RowEstimateJson(const std::vector<const PairedTrialRecord*>& trials, const 
 // no_slip, rotation, translation) with the F-score of "rotation"; null for other rows.
 json RowTestLiftJson(const std::vector<const PairedTrialRecord*>& trials, const std::string& row) {
   int num_trials = 0, lifts = 0, regrasps = 0, dropped = 0;
-  std::array<std::array<int, 3>, 3> confusion{};
+  TurnConfusion confusion;
   for (const PairedTrialRecord* t : trials) {
     const auto it = t->methods.find(row);
     if (it == t->methods.end() || !it->second.test_lifts || it->second.test_lifts->empty())
@@ -272,24 +272,18 @@ json RowTestLiftJson(const std::vector<const PairedTrialRecord*>& trials, const 
       ++lifts;
       regrasps += l.move_m ? 1 : 0;
       dropped += l.truth.held ? 0 : 1;
-      ++confusion[static_cast<std::size_t>(l.truth.label)]
-                 [static_cast<std::size_t>(l.estimate.turn)];
+      confusion.Add(l.truth.label, l.estimate.turn);
     }
   }
   if (num_trials == 0) return nullptr;
-  const auto r = static_cast<std::size_t>(TurnClass::kRotation);
-  const int tp = confusion[r][r];
-  const int predicted = confusion[0][r] + confusion[1][r] + confusion[2][r];
-  const int actual = confusion[r][0] + confusion[r][1] + confusion[r][2];
-  json counts = json::array();
-  for (const auto& c : confusion) counts.push_back(json::array({c[0], c[1], c[2]}));
   json out = json::object();
   out["trials"] = num_trials;
   out["test_lifts"] = lifts;
   out["regrasps"] = regrasps;
   out["dropped_in_test_lift"] = dropped;
-  out["confusion"] = std::move(counts);
-  out["rotation_f1"] = predicted + actual > 0 ? json(2.0 * tp / (predicted + actual)) : json();
+  out["confusion"] = confusion.ToJson().at("counts");
+  const std::optional<double> f1 = confusion.rotation_f1();
+  out["rotation_f1"] = f1 ? json(*f1) : json();
   return out;
 }
 

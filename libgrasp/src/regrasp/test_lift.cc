@@ -251,6 +251,54 @@ TurnDetector TurnDetector::Load(const std::filesystem::path& path) {
   return FromJson(ReadJsonFile(path), path.string());
 }
 
+int TurnConfusion::total() const {
+  int n = 0;
+  for (const auto& row : counts) n += row[0] + row[1] + row[2];
+  return n;
+}
+
+namespace {
+
+constexpr std::size_t kRotation = static_cast<std::size_t>(TurnClass::kRotation);
+
+std::optional<double> Ratio(int a, int b) {
+  if (b <= 0) return std::nullopt;
+  return static_cast<double>(a) / b;
+}
+
+}  // namespace
+
+std::optional<double> TurnConfusion::accuracy() const {
+  return Ratio(counts[0][0] + counts[1][1] + counts[2][2], total());
+}
+
+std::optional<double> TurnConfusion::rotation_precision() const {
+  return Ratio(counts[kRotation][kRotation],
+               counts[0][kRotation] + counts[1][kRotation] + counts[2][kRotation]);
+}
+
+std::optional<double> TurnConfusion::rotation_recall() const {
+  const auto& row = counts[kRotation];
+  return Ratio(row[kRotation], row[0] + row[1] + row[2]);
+}
+
+std::optional<double> TurnConfusion::rotation_f1() const {
+  const auto& row = counts[kRotation];
+  const int verdicts = counts[0][kRotation] + counts[1][kRotation] + counts[2][kRotation];
+  return Ratio(2 * row[kRotation], verdicts + row[0] + row[1] + row[2]);
+}
+
+nlohmann::json TurnConfusion::ToJson() const {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : counts) rows.push_back(nlohmann::json::array({row[0], row[1], row[2]}));
+  nlohmann::json j = nlohmann::json::object();
+  j["rows"] = "truth";
+  j["columns"] = "detector";
+  j["order"] = std::vector<std::string>{"no_slip", "rotation", "translation"};
+  j["counts"] = std::move(rows);
+  return j;
+}
+
 double RegraspMove(RegraspRule rule, const TurnEstimate& turn, const WristLoad& load,
                    double min_force_n, std::pair<double, double> ends, double centroid_offset_m,
                    double margin_m, double uniform01) {

@@ -164,3 +164,26 @@ TEST(RegraspMove, EachRuleMovesAlongTheObjectAndStaysInsideItsEnds) {
 
 }  // namespace
 }  // namespace grasp
+
+namespace grasp {
+namespace {
+
+TEST(TurnConfusion, CountsVerdictsAgainstTheTruthAndScoresRotation) {
+  TurnConfusion c;
+  EXPECT_FALSE(c.accuracy().has_value());
+  EXPECT_FALSE(c.rotation_f1().has_value());
+  c.Add(TurnClass::kRotation, TurnClass::kRotation);
+  c.Add(TurnClass::kRotation, TurnClass::kNoSlip);
+  c.Add(TurnClass::kNoSlip, TurnClass::kRotation);
+  c.Add(TurnClass::kNoSlip, TurnClass::kNoSlip);
+  c.Add(TurnClass::kTranslation, TurnClass::kNoSlip);
+  EXPECT_EQ(c.total(), 5);
+  EXPECT_DOUBLE_EQ(*c.accuracy(), 2.0 / 5.0);
+  EXPECT_DOUBLE_EQ(*c.rotation_precision(), 0.5);
+  EXPECT_DOUBLE_EQ(*c.rotation_recall(), 0.5);
+  EXPECT_DOUBLE_EQ(*c.rotation_f1(), 0.5);
+  EXPECT_EQ(c.ToJson()["counts"].dump(), "[[1,1,0],[1,1,0],[1,0,0]]");
+}
+
+}  // namespace
+}  // namespace grasp

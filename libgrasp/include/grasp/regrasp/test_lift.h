@@ -20,6 +20,7 @@
 /// far end stays on the table the load is not the weight and r says little; the sense
 /// classifier learns that from the pads' change.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -100,9 +101,9 @@ Eigen::VectorXd TurnInputsOf(const Eigen::VectorXd& z, TurnInputs inputs);
 /// Training settings of the turn detector.
 struct TurnDetectorSettings {
   TurnInputs inputs = TurnInputs::kWithMagnitudes;  ///< chosen on held-out training objects
-  double contact_threshold = 0.02;  ///< a taxel above this is in the patch
-  double min_force_n = 0.5;         ///< below this load the lever is not read [N]
-  KlrTrainingSettings klr;          ///< both classifiers'
+  double contact_threshold = 0.02;                  ///< a taxel above this is in the patch
+  double min_force_n = 0.5;                         ///< below this load the lever is not read [N]
+  KlrTrainingSettings klr;                          ///< both classifiers'
 };
 
 /// One labelled test lift of the experience: its input z and the truth's class.
@@ -142,6 +143,25 @@ class TurnDetector {
   KlrClassifier rotation_;
   KlrClassifier translation_;
   KlrClassifier sense_;
+};
+
+/// The detector's verdicts against the truth: counts[truth][verdict], in TurnClass order.
+struct TurnConfusion {
+  std::array<std::array<int, 3>, 3> counts{};
+
+  void Add(TurnClass truth, TurnClass verdict) {
+    ++counts[static_cast<std::size_t>(truth)][static_cast<std::size_t>(verdict)];
+  }
+  int total() const;
+  /// Share of verdicts equal to the truth; nullopt without any.
+  std::optional<double> accuracy() const;
+  /// Of "rotation": precision, recall and F-score; nullopt when undefined (no verdict or no
+  /// truth of it).
+  std::optional<double> rotation_precision() const;
+  std::optional<double> rotation_recall() const;
+  std::optional<double> rotation_f1() const;
+  /// {"rows": "truth", "columns": "detector", "order": [...], "counts": [[...], ...]}.
+  nlohmann::json ToJson() const;
 };
 
 /// How a test-lift row chooses the regrasp's move along y_H after a detected rotation.
