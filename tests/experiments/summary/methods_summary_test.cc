@@ -203,5 +203,41 @@ TEST(MethodsSummary, EveryRowsEstimateAndItsOwnRandomRow) {
   EXPECT_EQ(RandomRowOf("vision_random+replan"), "");
 }
 
+// The test-lift rows' block: their test lifts, regrasps, drops and the detector against the
+// truth; the family's own random row; the table grasp summarize prints.
+TEST(MethodsSummary, TheTestLiftRowsCountTheirTestLiftsAndAreTestedAgainstTheirRandomRow) {
+  std::vector<PairedTrialRecord> trials = Trials();
+  TestLiftRecord turned;
+  turned.estimate.turn = TurnClass::kRotation;
+  turned.move_m = 0.03;
+  turned.truth.held = true;
+  turned.truth.label = TurnClass::kRotation;
+  TestLiftRecord dropped;
+  dropped.estimate.turn = TurnClass::kNoSlip;
+  dropped.truth.held = false;
+  dropped.truth.label = TurnClass::kTranslation;
+  for (PairedTrialRecord& t : trials) {
+    MethodRowRecord& lift = t.methods["test_lift"];
+    lift.outcome = t.without;
+    lift.test_lifts = std::vector<TestLiftRecord>{turned, dropped};
+    t.methods["test_lift_random"] = lift;
+  }
+  json summary = ComputeSummary(trials, kThreshold, 0.95, ClassOf);
+  summary["per_class"] = PerClassJson(PerObjectTallies(trials, ClassOf));
+  const json& block = summary["methods"]["test_lift"]["test_lift"];
+  const int n = static_cast<int>(trials.size());
+  EXPECT_EQ(block["trials"], n);
+  EXPECT_EQ(block["test_lifts"], 2 * n);
+  EXPECT_EQ(block["regrasps"], n);
+  EXPECT_EQ(block["dropped_in_test_lift"], n);
+  EXPECT_EQ(block["confusion"].dump(),
+            "[[0,0,0],[0," + std::to_string(n) + ",0],[" + std::to_string(n) + ",0,0]]");
+  EXPECT_EQ(block["rotation_f1"], 1.0);
+  EXPECT_EQ(summary["methods"]["test_lift"]["random_row"], "test_lift_random");
+  EXPECT_FALSE(summary["methods"].at("random").contains("test_lift"));
+  const std::string table = FormatMethodsTable(summary);
+  EXPECT_NE(table.find("they lift 1-2 cm before they decide"), std::string::npos) << table;
+}
+
 }  // namespace methods_summary_test
 }  // namespace grasp::cli
