@@ -2,6 +2,7 @@
 // written as a PairedTrialRecord (records/paired_trial_record.h).
 #include "trials/paired_trial.h"
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -346,7 +347,8 @@ RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
 
 // A test-lift row (records/method_row.h, kTestLift; docs/test_lift.md) on the initial grasp:
 // test lift, and on a detected rotation a regrasp along y_H by the row's rule (executed like an
-// action: open, translate, close), up to test_lift.max_regrasps times; then the lift test of
+// action: open, translate, close; none shorter than kMinRegraspMoveM), up to
+// test_lift.max_regrasps times; then the lift test of
 // the last grasp, judged from its reading point, so the test lifts' motion counts. A test lift
 // that drops the object ends the row: dropped.
 RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
@@ -377,10 +379,13 @@ RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
         BelievedHandPose(start.X_WH, start.X_WH_commanded, last.closing.X_WH_reading);
     const Eigen::Vector3d c_H = GraspCentre_H(last.reading);
     const double u = random.Uniform(0.0, 1.0);
-    t.move_m = RegraspMove(row.regrasp, t.estimate, step.reading.load_top, settings.min_force_n,
-                           start.view.EndsAlongY(believed, c_H),
-                           start.view.SignedOffsetY(believed, c_H), settings.regrasp_margin_m, u);
-    last = scene->ExecuteAction(Eigen::Vector3d(0.0, *t.move_m, 0.0));
+    const double move =
+        RegraspMove(row.regrasp, t.estimate, step.reading.load_top, settings.min_force_n,
+                    start.view.EndsAlongY(believed, c_H), start.view.SignedOffsetY(believed, c_H),
+                    settings.regrasp_margin_m, u);
+    if (std::abs(move) < kMinRegraspMoveM) break;  // no room to move: lift this grasp
+    t.move_m = move;
+    last = scene->ExecuteAction(Eigen::Vector3d(0.0, move, 0.0));
     if (!last.closing.touching()) break;
   }
   const Lifted lifted = LiftAndAnalyse(*scene, last);

@@ -125,13 +125,18 @@ double ShapeContext::SignedOffsetY(const Eigen::Isometry3d& X_WH,
 }
 
 std::pair<double, double> ShapeContext::EndsAlongY(const Eigen::Isometry3d& X_WH,
-                                                   const Eigen::Vector3d& c_H) const {
+                                                  const Eigen::Vector3d& c_H) const {
   if (!shape_.valid) return {0.0, 0.0};
+  // The solid's footprint as a rectangle: extent_m along the axis (from axis_lo_m to axis_hi_m
+  // of the centroid), width_m across it, centred across on the centroid; its span along y_H.
   const Eigen::Vector3d y_W = X_WH.linear().col(1);
-  const Eigen::Vector3d c_W = X_WH * c_H;
-  const double a = (shape_.centroid_W + shape_.axis_lo_m * shape_.axis_W - c_W).dot(y_W);
-  const double b = (shape_.centroid_W + shape_.axis_hi_m * shape_.axis_W - c_W).dot(y_W);
-  return {std::min(a, b), std::max(a, b)};
+  const Eigen::Vector3d across = shape_.up_W.cross(shape_.axis_W).normalized();
+  const Eigen::Vector3d centre =
+      shape_.centroid_W + 0.5 * (shape_.axis_lo_m + shape_.axis_hi_m) * shape_.axis_W;
+  const double half = 0.5 * (std::abs(y_W.dot(shape_.axis_W)) * shape_.extent_m +
+                             std::abs(y_W.dot(across)) * shape_.width_m);
+  const double mid = (centre - X_WH * c_H).dot(y_W);
+  return {mid - half, mid + half};
 }
 
 Eigen::VectorXd WithContext(const Eigen::VectorXd& x, const Eigen::VectorXd& s) {

@@ -378,15 +378,21 @@ TEST(PairedTrial, TestLiftRowsRegraspOnADetectedRotationUpToTheCapAndLiftOtherwi
     ASSERT_TRUE(r.test_lifts.has_value());
     EXPECT_FALSE(r.initial_p.has_value());  // it reads no estimate: it lifts before it decides
     if (r.outcome == BranchOutcome::kDropped && !r.test_lifts->back().truth.held) continue;
-    ASSERT_EQ(r.test_lifts->size(), static_cast<std::size_t>(cap + 1));
-    for (int k = 0; k < cap; ++k) {
-      EXPECT_EQ((*r.test_lifts)[static_cast<std::size_t>(k)].estimate.turn, TurnClass::kRotation);
-      EXPECT_TRUE((*r.test_lifts)[static_cast<std::size_t>(k)].move_m.has_value());
+    // Up to the cap; a rule whose move is shorter than kMinRegraspMoveM stops earlier (the box
+    // hangs centred, so the wrist's lever is short, and the grasp sits near one of its ends).
+    ASSERT_LE(r.test_lifts->size(), static_cast<std::size_t>(cap + 1));
+    for (std::size_t k = 0; k + 1 < r.test_lifts->size(); ++k) {
+      EXPECT_EQ((*r.test_lifts)[k].estimate.turn, TurnClass::kRotation);
+      ASSERT_TRUE((*r.test_lifts)[k].move_m.has_value());
+      EXPECT_GE(std::abs(*(*r.test_lifts)[k].move_m), kMinRegraspMoveM);
     }
-    EXPECT_FALSE(r.test_lifts->back().move_m.has_value());  // the cap: no regrasp after the last
+    EXPECT_FALSE(r.test_lifts->back().move_m.has_value());  // no regrasp after the last
   }
-  // The sensed side is +y_H: the halfway rule moves that way.
-  EXPECT_GT(*(*turned.methods.at("test_lift_halfway").test_lifts)[0].move_m, 0.0);
+  // Some rule had room to regrasp (the random one draws between the box's ends).
+  std::size_t most = 0;
+  for (const std::string& name : rows)
+    most = std::max(most, turned.methods.at(name).test_lifts->size());
+  EXPECT_GT(most, 1u);
   // No test lift a rotation: one test lift, no regrasp, then the lift test.
   const TurnDetector still = ConstantTurnDetector(TurnClass::kNoSlip);
   const PairedTrialRecord held =

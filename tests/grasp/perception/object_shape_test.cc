@@ -73,6 +73,24 @@ TEST(ObjectShape, ContextOfATopDownGraspOffTheCentroid) {
   EXPECT_EQ(ShapeContext::Names().size(), static_cast<std::size_t>(ShapeContext::kDim));
 }
 
+TEST(ObjectShape, TheEndsAlongYAreTheFootprintsSpanFromTheGrasp) {
+  // A 20 x 4 cm bar along x_W; a top-down hand 5 cm from its middle along it, y_H along x_W.
+  const ShapeContext context(EstimateObjectShape(TopFace(0.2, 0.04, 0.03), Table(), 0.004));
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  X_WH.linear() << 0, 1, 0, -1, 0, 0, 0, 0, -1;  // x_H = -y_W, y_H = x_W, z_H = -z_W
+  X_WH.translation() = Eigen::Vector3d(0.05, 0.0, 0.15);
+  const auto [lo, hi] = context.EndsAlongY(X_WH, Eigen::Vector3d(0, 0, 0.12));
+  EXPECT_NEAR(lo, -0.15, 0.005);
+  EXPECT_NEAR(hi, 0.05, 0.005);
+  // Turned a quarter, y_H runs across the bar: its width.
+  X_WH.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  X_WH.translation() = Eigen::Vector3d(0.0, 0.0, 0.15);
+  const auto [lo2, hi2] = context.EndsAlongY(X_WH, Eigen::Vector3d(0, 0, 0.12));
+  EXPECT_NEAR(lo2, -0.02, 0.005);
+  EXPECT_NEAR(hi2, 0.02, 0.005);
+  EXPECT_EQ(ShapeContext().EndsAlongY(X_WH, Eigen::Vector3d::Zero()), std::make_pair(0.0, 0.0));
+}
+
 TEST(ObjectShape, GraspCentreIsThePadsThatRead) {
   TactileLayout layout;
   layout.num_pads = 2;

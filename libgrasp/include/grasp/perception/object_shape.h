@@ -82,9 +82,10 @@ class ShapeContext {
   /// The centroid's signed offset from c along y_H [m]: the move along y_H that puts c level
   /// with the centroid (0 when the shape is not valid).
   double SignedOffsetY(const Eigen::Isometry3d& X_WH, const Eigen::Vector3d& c_H) const;
-  /// The solid's two ends along its principal axis as signed offsets from c along y_H [m],
-  /// smaller first: how far a move along y_H can go before it leaves the object ({0, 0} when the
-  /// shape is not valid).
+  /// Where the solid begins and ends along y_H, as signed offsets from c [m], smaller first: how
+  /// far a move along y_H can go before it leaves the object ({0, 0} when the shape is not
+  /// valid). The footprint is taken as a rectangle: extent_m along the principal axis (from
+  /// axis_lo_m to axis_hi_m), width_m across it, projected on y_H.
   std::pair<double, double> EndsAlongY(const Eigen::Isometry3d& X_WH,
                                        const Eigen::Vector3d& c_H) const;
 

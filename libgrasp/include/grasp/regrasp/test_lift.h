@@ -173,6 +173,11 @@ enum class RegraspRule {
   kRandom,   ///< uniform between the object's two ends
 };
 
+/// A regrasp shorter than this is not made [m]: the hand would open and close where it is (an
+/// object narrow along y_H leaves no room inside its ends), and reclosing on an object set down
+/// is a new grasp with its own risk, for nothing. Half the paper's lateral step (8 mm).
+inline constexpr double kMinRegraspMoveM = 0.004;
+
 /// The move along y_H [m] of `rule`, with the object's two ends along y_H from the grasp
 /// (`ends`, from the view: ShapeContext::EndsAlongY), the view's centroid offset
 /// (`centroid_offset_m`) and the load; kept `margin_m` inside the ends. `uniform01` is a draw
