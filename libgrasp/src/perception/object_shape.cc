@@ -125,7 +125,7 @@ double ShapeContext::SignedOffsetY(const Eigen::Isometry3d& X_WH,
 }
 
 std::pair<double, double> ShapeContext::EndsAlongY(const Eigen::Isometry3d& X_WH,
-                                                  const Eigen::Vector3d& c_H) const {
+                                                   const Eigen::Vector3d& c_H) const {
   if (!shape_.valid) return {0.0, 0.0};
   // The solid's footprint as a rectangle: extent_m along the axis (from axis_lo_m to axis_hi_m
   // of the centroid), width_m across it, centred across on the centroid; its span along y_H.
