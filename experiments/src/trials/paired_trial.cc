@@ -348,9 +348,9 @@ RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
 // A test-lift row (records/method_row.h, kTestLift; docs/test_lift.md) on the initial grasp:
 // test lift, and on a detected rotation a regrasp along y_H by the row's rule (executed like an
 // action: open, translate, close; none shorter than kMinRegraspMoveM), up to
-// test_lift.max_regrasps times; then the lift test of
-// the last grasp, judged from its reading point, so the test lifts' motion counts. A test lift
-// that drops the object ends the row: dropped.
+// test_lift.max_regrasps times; then the lift test of the last grasp, judged from its reading
+// point, so the test lifts' motion counts. A test lift that drops the object ends the row:
+// dropped.
 RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
   RowRun run;
   run.acted = true;
