@@ -20,8 +20,7 @@ struct TestLiftTruthRecord {
   double rotation_deg = 0.0;   ///< its rotation in the hand from rest to the top [deg]
   double translation_m = 0.0;  ///< its centre of mass's move in the hand [m]
   bool held = false;           ///< still between the fingers at the top
-  int com_side = 0;  ///< the side of y_H its centre of mass (not its frame's origin: a scan's
-                     ///< frame is off it) lay on at rest: +1 / -1
+  int com_side = 0;            ///< the side of y_H its centre of mass lay on at rest: +1 / -1
   TurnClass label = TurnClass::kNoSlip;  ///< the class these give (TestLiftSettings::LabelOf)
 };
 

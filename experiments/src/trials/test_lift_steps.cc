@@ -19,9 +19,9 @@ TestLiftStep RunTestLift(sim::GraspScene& scene, const TactileReading& rest,
   const sim::TestLiftResult& t = seen.truth;
   const Eigen::AngleAxisd turn(t.X_HO_top.linear() * t.X_HO_before.linear().transpose());
   step.truth.rotation_deg = turn.angle() * 180.0 / M_PI;
-  step.truth.translation_m = (t.p_H_com_top - t.p_H_com_before).norm();
+  step.truth.translation_m = (t.X_HO_top.translation() - t.X_HO_before.translation()).norm();
   step.truth.held = t.held_at_top;
-  step.truth.com_side = t.p_H_com_before.y() >= 0.0 ? 1 : -1;
+  step.truth.com_side = t.X_HO_before.translation().y() >= 0.0 ? 1 : -1;
   step.truth.label = settings.LabelOf(step.truth);
   return step;
 }

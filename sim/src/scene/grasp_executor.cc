@@ -322,7 +322,6 @@ TestLiftResult GraspExecutor::TestLift(double height_m, double pause_s, double r
                                        const std::function<void()>& at_top) {
   TestLiftResult out;
   out.X_HO_before = ObjectInHand();
-  out.p_H_com_before = hand_.X_WH().inverse() * world_.object_centre_of_mass(object_);
   // Holds for `duration_s`, averaging the wrist wrench over the last `window_s` of it.
   auto hold_and_sense = [&](double duration_s, double window_s, Wrench& mean) {
     const long steps = std::max(1L, std::lround(duration_s / world_.time_step_s()));
@@ -354,7 +353,6 @@ TestLiftResult GraspExecutor::TestLift(double height_m, double pause_s, double r
   }
   out.held_at_top = HeldBetweenFingers();
   out.X_HO_top = ObjectInHand();
-  out.p_H_com_top = hand_.X_WH().inverse() * world_.object_centre_of_mass(object_);
   if (at_top) at_top();
   auto lower = [&] {
     const SimStatus s = MoveHandTo(rest, config_.lift_speed_m_s);

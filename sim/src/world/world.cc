@@ -271,10 +271,6 @@ Eigen::Isometry3d World::object_pose(ObjectHandle handle) const {
   return ToEigen(e.body->getWorldTransform()) * e.X_BO;
 }
 
-Eigen::Vector3d World::object_centre_of_mass(ObjectHandle handle) const {
-  return ToEigen(entry(handle).body->getWorldTransform().getOrigin());
-}
-
 Eigen::Vector3d World::object_linear_velocity(ObjectHandle handle) const {
   return ToEigen(entry(handle).body->getLinearVelocity());
 }

@@ -52,7 +52,7 @@ Wrench ExpectedLoad(const GraspScene& scene, const TestLiftResult& lift) {
   const Eigen::Matrix3d R_HW = scene.X_WH().linear().transpose();
   const Eigen::Vector3d w_H = R_HW * Eigen::Vector3d(0.0, 0.0, -9.81 * Bar().mass_kg);
   Wrench expected;
-  expected << w_H, lift.p_H_com_top.cross(w_H);
+  expected << w_H, lift.X_HO_top.translation().cross(w_H);
   return expected;
 }
 

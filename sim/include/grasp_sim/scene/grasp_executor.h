@@ -135,10 +135,9 @@ struct TestLiftResult {
   Wrench wrench_top = Wrench::Zero();   ///< mean over the second half of the pause at the top
   // Ground truth, never for the method:
   bool held_at_top = false;  ///< still touching links of two fingers at the top
-  Eigen::Isometry3d X_HO_before = Eigen::Isometry3d::Identity();  ///< object in H before
-  Eigen::Isometry3d X_HO_top = Eigen::Isometry3d::Identity();     ///< ... at the top
-  Eigen::Vector3d p_H_com_before = Eigen::Vector3d::Zero();  ///< its centre of mass in H before
-  Eigen::Vector3d p_H_com_top = Eigen::Vector3d::Zero();     ///< ... at the top
+  /// The object in H before and at the top (O's origin is the object's centre of mass).
+  Eigen::Isometry3d X_HO_before = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_HO_top = Eigen::Isometry3d::Identity();
 };
 
 /// One whole trial (GraspExecutor::Run): the closing and, when it touched the object, the lift.

@@ -97,9 +97,6 @@ class World {
   /// Pose of the object frame O in the world.
   Eigen::Isometry3d object_pose(ObjectHandle handle) const;
   /// Velocity of the object's centre of mass in W [m/s].
-  /// The object's centre of mass in W (the Bullet body's origin; the object frame O of a scanned
-  /// model is its scan frame, not at it).
-  Eigen::Vector3d object_centre_of_mass(ObjectHandle handle) const;
   Eigen::Vector3d object_linear_velocity(ObjectHandle handle) const;
   /// Angular velocity of the object in W [rad/s].
   Eigen::Vector3d object_angular_velocity(ObjectHandle handle) const;
