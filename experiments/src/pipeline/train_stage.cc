@@ -38,7 +38,6 @@ struct Experience {
   /// object of each and its centre of mass's true side of y_H.
   std::vector<TurnExample> turns;
   std::vector<std::string> turn_objects;
-  std::vector<int> turn_com_sides;
 };
 
 void AddSample(Experience& e, const ExperienceRecord& r, const std::optional<LabelledReading>& s) {
@@ -69,7 +68,6 @@ Experience CollectExperience(const PipelineContext& ctx, const std::vector<nlohm
           {Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size())),
            r.test_lift->truth.label, group.first->second, r.test_lift->truth.com_side});
       e.turn_objects.push_back(r.header.object);
-      e.turn_com_sides.push_back(r.test_lift->truth.com_side);
     }
     if (r.after && r.closed0) {
       const int a = ctx.actions.IndexOf(*r.action);
@@ -408,7 +406,7 @@ nlohmann::json HeldOutTurnFigures(const TurnDetector& detector, const Experience
     rotated.push_back(e.turns[i].truth == TurnClass::kRotation);
     if (estimate.turn == TurnClass::kRotation && e.turns[i].truth == TurnClass::kRotation) {
       ++sensed;
-      sense_right += estimate.sense == e.turn_com_sides[i];
+      sense_right += estimate.sense == e.turns[i].com_side;
     }
   }
   const auto figure = [](std::optional<double> v) {

@@ -341,13 +341,17 @@ TEST(PairedTrial, VisionRowsRunTheVisionLoop) {
               random.stop == AdaptionStop::kLostContact);
 }
 
-TEST(PairedTrial, AVisionRowWithoutAVisionClassifierIsAnError) {
+TEST(PairedTrial, ARowWithoutTheModelItNeedsIsAnError) {
   const BoxTrials& box = BoxTrials::Get();
   const PrototypeStabilityModel stability =
       ConstantStabilityModel(box.assets().tactile_layout(), false);
-  GRASP_EXPECT_THROW_MESSAGE(
-      PairedTrial(box.setup(), BoxMethod(stability), Settings({"vision"}), BoxTrials::Key(0)),
-      std::invalid_argument, "method row 'vision' needs the vision classifier");
+  for (const auto& [row, message] : std::vector<std::pair<std::string, std::string>>{
+           {"vision", "method row 'vision' needs the vision classifier"},
+           {"test_lift", "method row 'test_lift' needs the turn detector"}}) {
+    GRASP_EXPECT_THROW_MESSAGE(
+        PairedTrial(box.setup(), BoxMethod(stability), Settings({row}), BoxTrials::Key(0)),
+        std::invalid_argument, message);
+  }
 }
 
 // A turn detector of one verdict: trained on test lifts of one class only (KLR's constant model,
@@ -407,15 +411,6 @@ TEST(PairedTrial, TestLiftRowsRegraspOnADetectedRotationUpToTheCapAndLiftOtherwi
   // without corrections does.
   EXPECT_TRUE(r.test_lifts->front().truth.held);
   EXPECT_EQ(r.outcome, held.without);
-}
-
-TEST(PairedTrial, ATestLiftRowWithoutATurnDetectorIsAnError) {
-  const BoxTrials& box = BoxTrials::Get();
-  const PrototypeStabilityModel stability =
-      ConstantStabilityModel(box.assets().tactile_layout(), true);
-  GRASP_EXPECT_THROW_MESSAGE(
-      PairedTrial(box.setup(), BoxMethod(stability), Settings({"test_lift"}), BoxTrials::Key(0)),
-      std::invalid_argument, "method row 'test_lift' needs the turn detector");
 }
 
 TEST(PairedTrial, NoPlanFailsBothBranches) {
