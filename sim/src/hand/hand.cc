@@ -46,8 +46,11 @@ struct Hand::Impl {
   // Adaptive hands: the actuator's row on the fingers' mean drive coordinate.
   internal::JointSpaceConstraint* drive = nullptr;
 
+  std::array<double, 4> command{};  // the last Command's arguments
+
   // The actuator command, as a target velocity (closing) or position (preshape moves).
   void Command(double v_target, double kd, double y_target, double kp) {
+    command = {v_target, kd, y_target, kp};
     if (drive != nullptr) {
       drive->SetTargets(v_target, kd, y_target, kp);
       return;
@@ -285,6 +288,19 @@ Eigen::Matrix<double, 6, 1> Hand::WristWrench() const {
   Eigen::Matrix<double, 6, 1> wrench;
   wrench << R_HW * f_W, R_HW * tau_W;
   return wrench;
+}
+
+HandControl Hand::control() const {
+  return {X_WH_target_, position_mode_, position_goal_rad_, position_now_rad_, impl_->command};
+}
+
+void Hand::SetControl(const HandControl& control) {
+  SetPoseTarget(control.X_WH_target);
+  position_mode_ = control.position_mode;
+  position_goal_rad_ = control.position_goal_rad;
+  position_now_rad_ = control.position_now_rad;
+  const auto& [v_target, kd, y_target, kp] = control.command;
+  impl_->Command(v_target, kd, y_target, kp);
 }
 
 void Hand::CommandClose(double speed_rad_s) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -165,7 +166,80 @@ GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object, std
   impl_->BuildHand(ParkPose(), assets.hand.actuator.open_position_rad);
 }
 
+GraspScene::GraspScene(const SceneAssets& assets, const ObjectModel& object,
+                       const SceneState& state)
+    : impl_(std::make_unique<Impl>(assets, object, state.seed)), seed_(state.seed) {
+  if (object.id != state.object_id) {
+    throw std::invalid_argument("GraspScene: a state of object '" + state.object_id +
+                                "' cannot be restored into a scene of '" + object.id + "'");
+  }
+  Impl& s = *impl_;
+  s.object = s.world.AddObject(object, state.X_WO_initial);
+  s.BuildHand(state.hand.X_WH_target, state.hand_actuator_rad);
+  s.world.RestoreState(state.world);
+  s.hand->SetControl(state.hand);
+  s.executor->SetMemory(state.executor);
+  s.X_WO_initial = state.X_WO_initial;
+  s.placement_status = state.placement_status;
+  s.num_placements = state.num_placements;
+  s.num_retracts = state.num_retracts;
+  s.num_readings = state.num_readings;
+  s.num_test_lifts = state.num_test_lifts;
+  s.grasped = state.grasped;
+  s.preshape_rad = state.preshape_rad;
+  s.camera_rng = state.camera_rng;
+}
+
 GraspScene::~GraspScene() = default;
+
+SceneState GraspScene::Save() const {
+  const Impl& s = *impl_;
+  SceneState state;
+  state.seed = seed_;
+  state.object_id = s.model.id;
+  state.world = s.world.SaveState();
+  state.hand = s.hand->control();
+  state.hand_actuator_rad = s.hand->actuator_position();
+  state.executor = s.executor->memory();
+  state.X_WO_initial = s.X_WO_initial;
+  state.placement_status = s.placement_status;
+  state.num_placements = s.num_placements;
+  state.num_retracts = s.num_retracts;
+  state.num_readings = s.num_readings;
+  state.num_test_lifts = s.num_test_lifts;
+  state.grasped = s.grasped;
+  state.preshape_rad = s.preshape_rad;
+  state.camera_rng = s.camera_rng;
+  return state;
+}
+
+int GraspScene::lost_contact_points() const { return impl_->world.lost_contact_points(); }
+
+std::uint64_t SceneState::Digest() const {
+  std::uint64_t h = HashString(object_id, Mix64(seed ^ world.Digest()));
+  const auto mix = [&h](double x) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    h = Mix64(h ^ bits);
+  };
+  for (const Eigen::Isometry3d* X : {&hand.X_WH_target, &executor.X_HO_reading, &X_WO_initial}) {
+    for (int i = 0; i < 16; ++i) mix(X->matrix().data()[i]);
+  }
+  for (double x : hand.command) mix(x);
+  for (double x : {hand.position_goal_rad, hand.position_now_rad, hand_actuator_rad,
+                   executor.max_wrist_travel_m, preshape_rad}) {
+    mix(x);
+  }
+  for (std::uint64_t n : {num_placements, num_retracts, num_readings, num_test_lifts,
+                          static_cast<std::uint64_t>(placement_status),
+                          static_cast<std::uint64_t>(grasped),
+                          static_cast<std::uint64_t>(hand.position_mode)}) {
+    h = Mix64(h ^ n);
+  }
+  Rng camera = camera_rng;  // its next draw stands for its state
+  h = Mix64(h ^ camera());
+  return h;
+}
 
 DepthImage GraspScene::Observe() {
   const RenderScene scene = internal::TableAndObject(impl_->meshes, X_WO_true());

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 
@@ -14,6 +17,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
+#include "grasp/common/random.h"
 #include "world/bullet_conversions.h"
 #include "world/part_shape.h"
 
@@ -362,5 +366,259 @@ SimStatus World::CheckHealth() const {
 }
 
 btMultiBodyDynamicsWorld* World::bullet_world() const { return impl_->world.get(); }
+
+// ---- Save and restore ---------------------------------------------------------------------
+
+namespace world_state {
+
+// A rigid body's motion state: what its next steps depend on beyond its shape and mass.
+struct RigidBodyState {
+  btTransform X_WB;
+  btTransform X_WB_interpolation;
+  btVector3 v, w, v_interpolation, w_interpolation;
+  btScalar deactivation_time = 0.0;
+  btScalar hit_fraction = 1.0;
+};
+
+struct MultiBodyState {
+  btVector3 base_position, base_v, base_w;
+  btQuaternion R_BW;  // world-to-base rotation, as btMultiBody stores it
+  std::vector<btScalar> q, qd;
+};
+
+// A body of the world by what it is, not by where Bullet keeps it: 0 the table, 1 + i the i-th
+// object, 1000 (1 + m) + 1 + link a link collider of the m-th multibody (link -1: its base).
+using BodyKey = int;
+
+// A manifold's identity: its two bodies and the shape children of its points (a compound's
+// child pair has one manifold of its own).
+using ManifoldKey = std::tuple<BodyKey, BodyKey, int, int, int, int>;
+
+ManifoldKey KeyOf(BodyKey a, BodyKey b, const btManifoldPoint& p) {
+  return {a, b, p.m_partId0, p.m_partId1, p.m_index0, p.m_index1};
+}
+
+void HashDouble(double x, std::uint64_t& h) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  h = Mix64(h ^ bits);
+}
+void HashVector(const btVector3& v, std::uint64_t& h) {
+  for (int i = 0; i < 3; ++i) HashDouble(v[i], h);
+}
+void HashTransform(const btTransform& X, std::uint64_t& h) {
+  HashVector(X.getOrigin(), h);
+  for (int r = 0; r < 3; ++r) HashVector(X.getBasis()[r], h);
+}
+
+// Every field of a contact point the solver and the next collision pass read (the vectors'
+// unused fourth components and the user pointer are not part of the state).
+void HashPoint(const btManifoldPoint& p, std::uint64_t& h) {
+  for (const btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
+                             &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
+                             &p.m_lateralFrictionDir2}) {
+    HashVector(*v, h);
+  }
+  for (double x : {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
+                   p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse,
+                   p.m_prevRHS, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2,
+                   p.m_contactMotion1, p.m_contactMotion2, p.m_contactCFM, p.m_contactERP,
+                   p.m_frictionCFM}) {
+    HashDouble(x, h);
+  }
+  for (int i : {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags,
+                p.m_lifeTime}) {
+    h = Mix64(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(i)));
+  }
+}
+
+}  // namespace world_state
+
+using world_state::BodyKey;
+using world_state::HashDouble;
+using world_state::HashPoint;
+using world_state::HashTransform;
+using world_state::HashVector;
+using world_state::KeyOf;
+using world_state::ManifoldKey;
+using world_state::MultiBodyState;
+using world_state::RigidBodyState;
+
+struct WorldState::Data {
+  long num_steps = 0;
+  double max_table_penetration_m = 0.0;
+  std::vector<RigidBodyState> objects;
+  std::vector<MultiBodyState> multibodies;
+  /// The contact points of every manifold that has any, by manifold (canonical order).
+  std::map<ManifoldKey, std::vector<btManifoldPoint>> manifolds;
+};
+
+WorldState::WorldState() : data_(std::make_shared<const Data>()) {}
+WorldState::~WorldState() = default;
+WorldState::WorldState(const WorldState&) = default;
+WorldState& WorldState::operator=(const WorldState&) = default;
+
+std::uint64_t WorldState::Digest() const {
+  const Data& d = *data_;
+  std::uint64_t h = Mix64(static_cast<std::uint64_t>(d.num_steps));
+  HashDouble(d.max_table_penetration_m, h);
+  for (const RigidBodyState& b : d.objects) {
+    HashTransform(b.X_WB, h);
+    HashTransform(b.X_WB_interpolation, h);
+    for (const btVector3* v : {&b.v, &b.w, &b.v_interpolation, &b.w_interpolation})
+      HashVector(*v, h);
+    HashDouble(b.deactivation_time, h);
+    HashDouble(b.hit_fraction, h);
+  }
+  for (const MultiBodyState& m : d.multibodies) {
+    for (const btVector3* v : {&m.base_position, &m.base_v, &m.base_w}) HashVector(*v, h);
+    for (int i = 0; i < 4; ++i) HashDouble(m.R_BW[i], h);
+    for (double x : m.q) HashDouble(x, h);
+    for (double x : m.qd) HashDouble(x, h);
+  }
+  for (const auto& [key, points] : d.manifolds) {
+    h = Mix64(h ^ static_cast<std::uint64_t>(std::get<0>(key) * 65536 + std::get<1>(key)));
+    for (const btManifoldPoint& p : points) HashPoint(p, h);
+  }
+  return h;
+}
+
+namespace {
+
+// BodyKey of `body` in `world` (whose objects are `objects`, in order); -1 for a body not
+// the project's.
+template <typename Objects>
+BodyKey KeyOfBody(const btMultiBodyDynamicsWorld& world, const btCollisionObject* table,
+                  const Objects& objects, const btCollisionObject* body) {
+  if (body == table) return 0;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].body == body) return 1 + static_cast<int>(i);
+  }
+  if (const auto* link = btMultiBodyLinkCollider::upcast(body)) {
+    for (int m = 0; m < world.getNumMultibodies(); ++m) {
+      if (world.getMultiBody(m) == link->m_multiBody) return 1000 * (1 + m) + 1 + link->m_link;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+WorldState World::SaveState() const {
+  auto data = std::make_shared<WorldState::Data>();
+  data->num_steps = num_steps_;
+  data->max_table_penetration_m = max_table_penetration_m_;
+  for (const ObjectEntry& e : objects_) {
+    const btRigidBody& b = *e.body;
+    data->objects.push_back({b.getWorldTransform(), b.getInterpolationWorldTransform(),
+                             b.getLinearVelocity(), b.getAngularVelocity(),
+                             b.getInterpolationLinearVelocity(),
+                             b.getInterpolationAngularVelocity(), b.getDeactivationTime(),
+                             b.getHitFraction()});
+  }
+  const btMultiBodyDynamicsWorld& w = *impl_->world;
+  for (int m = 0; m < w.getNumMultibodies(); ++m) {
+    const btMultiBody& mb = *w.getMultiBody(m);
+    MultiBodyState s{mb.getBasePos(), mb.getBaseVel(), mb.getBaseOmega(), mb.getWorldToBaseRot(),
+                     {}, {}};
+    for (int j = 0; j < mb.getNumLinks(); ++j) {
+      s.q.push_back(mb.getJointPos(j));
+      s.qd.push_back(mb.getJointVel(j));
+    }
+    data->multibodies.push_back(std::move(s));
+  }
+  const btDispatcher& dispatcher = *w.getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold& manifold =
+        *const_cast<btDispatcher&>(dispatcher).getManifoldByIndexInternal(i);
+    if (manifold.getNumContacts() == 0) continue;
+    const BodyKey a = KeyOfBody(w, table(), objects_, manifold.getBody0());
+    const BodyKey b = KeyOfBody(w, table(), objects_, manifold.getBody1());
+    std::vector<btManifoldPoint>& points = data->manifolds[KeyOf(a, b, manifold.getContactPoint(0))];
+    for (int p = 0; p < manifold.getNumContacts(); ++p) {
+      points.push_back(manifold.getContactPoint(p));
+      points.back().m_userPersistentData = nullptr;
+    }
+  }
+  WorldState state;
+  state.data_ = std::move(data);
+  return state;
+}
+
+void World::RestoreState(const WorldState& state) {
+  const WorldState::Data& d = *state.data_;
+  btMultiBodyDynamicsWorld& w = *impl_->world;
+  if (num_steps_ != 0) {
+    throw std::invalid_argument("World::RestoreState: the world has stepped; restore into a fresh "
+                                "world built like the saved one");
+  }
+  bool same = d.objects.size() == objects_.size() &&
+              static_cast<int>(d.multibodies.size()) == w.getNumMultibodies();
+  for (int m = 0; same && m < w.getNumMultibodies(); ++m) {
+    same = static_cast<int>(d.multibodies[static_cast<std::size_t>(m)].q.size()) ==
+           w.getMultiBody(m)->getNumLinks();
+  }
+  if (!same) {
+    throw std::invalid_argument("World::RestoreState: the saved world has other bodies (" +
+                                std::to_string(d.objects.size()) + " objects, " +
+                                std::to_string(d.multibodies.size()) + " multibodies) than this "
+                                "one (" + std::to_string(objects_.size()) + ", " +
+                                std::to_string(w.getNumMultibodies()) + ")");
+  }
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    btRigidBody& b = *objects_[i].body;
+    const RigidBodyState& s = d.objects[i];
+    b.setCenterOfMassTransform(s.X_WB);  // also updates the world inertia
+    b.setInterpolationWorldTransform(s.X_WB_interpolation);
+    b.setLinearVelocity(s.v);
+    b.setAngularVelocity(s.w);
+    b.setInterpolationLinearVelocity(s.v_interpolation);
+    b.setInterpolationAngularVelocity(s.w_interpolation);
+    b.setDeactivationTime(s.deactivation_time);
+    b.setHitFraction(s.hit_fraction);
+  }
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  for (int m = 0; m < w.getNumMultibodies(); ++m) {
+    btMultiBody& mb = *w.getMultiBody(m);
+    const MultiBodyState& s = d.multibodies[static_cast<std::size_t>(m)];
+    mb.setBasePos(s.base_position);
+    mb.setWorldToBaseRot(s.R_BW);
+    mb.setBaseVel(s.base_v);
+    mb.setBaseOmega(s.base_w);
+    for (int j = 0; j < mb.getNumLinks(); ++j) {
+      mb.setJointPos(j, s.q[static_cast<std::size_t>(j)]);
+      mb.setJointVel(j, s.qd[static_cast<std::size_t>(j)]);
+    }
+    mb.forwardKinematics(scratch_q, scratch_m);
+    mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  }
+  // One collision pass creates the pairs, the shape children's algorithms and their manifolds
+  // for these poses; each manifold then gets the saved points of its bodies and children.
+  w.performDiscreteCollisionDetection();
+  std::map<ManifoldKey, const std::vector<btManifoldPoint>*> unused;
+  for (const auto& [key, points] : d.manifolds) unused[key] = &points;
+  btDispatcher& dispatcher = *w.getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(i);
+    if (manifold.getNumContacts() == 0) continue;
+    const BodyKey a = KeyOfBody(w, table(), objects_, manifold.getBody0());
+    const BodyKey b = KeyOfBody(w, table(), objects_, manifold.getBody1());
+    const auto found = unused.find(KeyOf(a, b, manifold.getContactPoint(0)));
+    if (found == unused.end()) {
+      manifold.setNumContacts(0);  // the saved world had no points there
+      continue;
+    }
+    const std::vector<btManifoldPoint>& points = *found->second;
+    manifold.setNumContacts(static_cast<int>(points.size()));
+    for (std::size_t p = 0; p < points.size(); ++p)
+      manifold.getContactPoint(static_cast<int>(p)) = points[p];
+    unused.erase(found);
+  }
+  num_steps_ = d.num_steps;
+  max_table_penetration_m_ = d.max_table_penetration_m;
+  lost_contact_points_ = 0;
+  for (const auto& [key, points] : unused) lost_contact_points_ += static_cast<int>(points->size());
+}
 
 }  // namespace grasp::sim

@@ -17,6 +17,7 @@
 ///
 /// The Hand must be destroyed before its World.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,6 +40,18 @@ namespace grasp::sim {
 /// Names of the entries of Hand::proprioception() for `hand`: one "<joint>_rad" per joint, then
 /// "actuator_rad" and "opening_m".
 std::vector<std::string> HandProprioceptionNames(const HandDescription& hand);
+
+/// How a hand is being driven (Hand::control, Hand::SetControl): the arm's pose target and the
+/// actuator's command. With the multibody's state (World::SaveState) it is all a hand's next
+/// steps depend on.
+struct HandControl {
+  Eigen::Isometry3d X_WH_target = Eigen::Isometry3d::Identity();
+  bool position_mode = true;       ///< moving to a position (else closing at a speed)
+  double position_goal_rad = 0.0;  ///< the position mode's goal [rad]
+  double position_now_rad = 0.0;   ///< its ramped target this step [rad]
+  /// The actuator row's last targets: velocity, its gain, position, its gain.
+  std::array<double, 4> command{};
+};
 
 class Hand {
  public:
@@ -65,6 +78,11 @@ class Hand {
   /// compensated (never in it), so it is the sensor tared with the hand empty: a held object's
   /// weight w at its centre of mass r reads (w, r x w).
   Eigen::Matrix<double, 6, 1> WristWrench() const;
+
+  /// The pose target and the actuator's command (HandControl).
+  HandControl control() const;
+  /// Drives the hand as `control` says, as if the commands that led to it had been given.
+  void SetControl(const HandControl& control);
 
   /// Close at `speed_rad_s` (actuator joint speed) with the actuator torque limit.
   void CommandClose(double speed_rad_s);

@@ -160,6 +160,14 @@ Eigen::Isometry3d TopDownGraspPose(const ObjectModel& model, const Eigen::Isomet
 /// Runs at the reading point with the settled world and hand (e.g. to take a tactile reading).
 using ReadingHook = std::function<void(const World&, const Hand&)>;
 
+/// What a GraspExecutor carries from one call to the next (GraspExecutor::memory): the last
+/// reading point, from which a lift test judges the object's motion, and the wrist travel the
+/// grasp allows its actions.
+struct ExecutorMemory {
+  Eigen::Isometry3d X_HO_reading = Eigen::Isometry3d::Identity();
+  double max_wrist_travel_m = 0.0;
+};
+
 class GraspExecutor {
  public:
   /// `world`, `hand` and the object must outlive the executor.
@@ -204,6 +212,12 @@ class GraspExecutor {
   SimStatus Hold(double duration_s);
   /// Closes until stall, the closing limit or the timeout; sets `stalled`.
   SimStatus Close(bool& stalled);
+
+  ExecutorMemory memory() const { return {X_HO_reading_, max_wrist_travel_m_}; }
+  void SetMemory(const ExecutorMemory& memory) {
+    X_HO_reading_ = memory.X_HO_reading;
+    max_wrist_travel_m_ = memory.max_wrist_travel_m;
+  }
 
   /// Object pose in the measured hand frame.
   Eigen::Isometry3d ObjectInHand() const;

@@ -30,11 +30,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "grasp/common/random.h"
 #include "grasp/perception/depth_image.h"
 #include "grasp/tactile/tactile_reading.h"
 #include "grasp_sim/objects/object_model.h"
 #include "grasp_sim/render/render_scene.h"
 #include "grasp_sim/render/rgb_image.h"
+#include "grasp_sim/hand/hand.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/scene_assets.h"
 
@@ -74,12 +76,39 @@ struct GraspAttempt {
   Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();  ///< with calibration error
 };
 
+/// A saved GraspScene (GraspScene::Save): the world (WorldState), how the hand is driven, what
+/// the executor remembers, and the scene's own counters and streams. A scene restored from it
+/// (the restoring constructor) continues as the saved one would, and every scene restored from
+/// one state is bit-identical to every other: the trial's branches start from it
+/// (docs/protocol.md, "One saved state").
+struct SceneState {
+  std::uint64_t seed = 0;
+  std::string object_id;  ///< ObjectModel::id of the scene's object
+  WorldState world;
+  HandControl hand;
+  double hand_actuator_rad = 0.0;  ///< the hand's actuator at the save (to build it)
+  ExecutorMemory executor;
+  Eigen::Isometry3d X_WO_initial = Eigen::Isometry3d::Identity();
+  SimStatus placement_status = SimStatus::kOk;
+  std::uint64_t num_placements = 0, num_retracts = 0, num_readings = 0, num_test_lifts = 0;
+  bool grasped = false;
+  double preshape_rad = 0.0;
+  Rng camera_rng{0};
+
+  /// A hash of the whole state (WorldState::Digest and the rest): equal digests, equal futures.
+  std::uint64_t Digest() const;
+};
+
 class GraspScene {
  public:
   /// Builds the world, puts `object` on the table at a random pose from the seed's placement
   /// stream, lets it settle, and adds the hand parked out of view, open. `assets` and `object`
   /// must outlive the scene.
   GraspScene(const SceneAssets& assets, const ObjectModel& object, std::uint64_t seed);
+  /// A scene in the saved state `state` (Save) of a scene of the same `assets` and `object`:
+  /// the world built anew (table, object, hand) and restored (World::RestoreState), no time
+  /// simulated. Throws std::invalid_argument when `state` is of another object or hand.
+  GraspScene(const SceneAssets& assets, const ObjectModel& object, const SceneState& state);
   ~GraspScene();
   GraspScene(const GraspScene&) = delete;
   GraspScene& operator=(const GraspScene&) = delete;
@@ -114,6 +143,12 @@ class GraspScene {
   /// a fault the scene must not be used but to be destroyed.
   /// Throws std::invalid_argument when called before Grasp() or twice without one between.
   [[nodiscard]] SimStatus Retract();
+
+  /// The scene's whole state, to start other scenes from (SceneState).
+  SceneState Save() const;
+  /// Saved contact points the restore of this scene could not put back
+  /// (World::lost_contact_points; 0 for a scene not restored).
+  int lost_contact_points() const;
 
   /// A fresh tactile + proprioceptive reading of the current state (next tactile stream).
   TactileReading Read();

@@ -7,6 +7,7 @@
 /// internal sub-stepping or time accumulation) and adds bodies in call order, so the same sequence
 /// of calls on a fresh World gives a bit-identical trajectory.
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -72,6 +73,30 @@ inline constexpr int kObject = 1 << 7;  ///< grasped objects
 inline constexpr int kHand = 1 << 8;    ///< the hand's links (no self-collision)
 }  // namespace collision_group
 
+/// A saved World (World::SaveState), to be put back into a fresh World built the same way
+/// (World::RestoreState): every body's pose and velocity (objects, the hands' bases and joints),
+/// every contact point with the impulses the solver cached on it (its warm start), the step
+/// count and the table-penetration watch. What a body is and how it is driven (shapes, masses,
+/// constraints, the hand's targets) is not in it: the World it goes into is built with those.
+/// Immutable; copies share the data.
+class WorldState {
+ public:
+  WorldState();
+  ~WorldState();
+  WorldState(const WorldState&);
+  WorldState& operator=(const WorldState&);
+
+  /// A hash of every saved value, the contact points in a canonical order (not the dispatcher's,
+  /// which depends on the world's history): two states with the same digest continue alike.
+  std::uint64_t Digest() const;
+
+  struct Data;
+
+ private:
+  friend class World;
+  std::shared_ptr<const Data> data_;
+};
+
 /// The simulated scene. Not copyable; owns every Bullet object it creates.
 class World {
  public:
@@ -119,6 +144,21 @@ class World {
   SimStatus Step();
   /// Steps `n` times, stopping at the first fault; returns the last status.
   SimStatus StepN(long n);
+  /// The world's state (WorldState) after the last step.
+  WorldState SaveState() const;
+  /// Puts `state` back: this World must never have stepped and hold the same bodies as the one
+  /// saved (the same objects, then the same hands, added in the same order; the table). It
+  /// sets every body, runs one collision pass (no time passes) so that the contact manifolds
+  /// exist, and gives each the saved points of the same bodies and shape children. Two fresh
+  /// Worlds built alike and restored from one state step bit-identically; they continue the
+  /// saved world up to the order in which Bullet visits the contacts. Throws
+  /// std::invalid_argument when the bodies do not match or the world has stepped.
+  void RestoreState(const WorldState& state);
+  /// The saved contact points the last RestoreState() could not put back: its collision pass
+  /// found no contact of the same bodies and shape children there (the saved world's points
+  /// were ones it kept from earlier steps). They start cold, as a new contact does.
+  int lost_contact_points() const { return lost_contact_points_; }
+
   /// Health check of every object and multibody without stepping.
   SimStatus CheckHealth() const;
 
@@ -144,6 +184,7 @@ class World {
   int next_callback_id_ = 0;
   long num_steps_ = 0;
   double max_table_penetration_m_ = 0.0;
+  int lost_contact_points_ = 0;
 
   void TrackTablePenetration();
 
