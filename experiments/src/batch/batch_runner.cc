@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <map>
 #include <set>
@@ -46,11 +47,20 @@ void CheckConfigHash(const TrialLogContents& log, const BatchOptions& options) {
   }
 }
 
-// Runs one trial and completes its line: key, config hash, wall time.
+// CPU time of the calling thread [s].
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Runs one trial and completes its line: key, config hash, wall and CPU time.
 nlohmann::json RunOne(const TrialKey& key, const TrialFunction& trial,
                       const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu0 = ThreadCpuSeconds();
   nlohmann::json line = trial(key);
+  const double cpu_s = ThreadCpuSeconds() - cpu0;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!line.is_object())
@@ -67,6 +77,7 @@ nlohmann::json RunOne(const TrialKey& key, const TrialFunction& trial,
     line["config_hash"] = options.config_hash;
   if (!line.contains(kTimingField)) line[kTimingField] = nlohmann::json::object();
   line[kTimingField]["wall_s"] = wall_s;
+  line[kTimingField]["cpu_s"] = cpu_s;
   return line;
 }
 

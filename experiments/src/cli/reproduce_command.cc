@@ -59,6 +59,9 @@ void PrintHeadline(const PipelineContext& ctx) {
                              {"with", s["table1"]["with"]["total"]},
                              {"without", s["table1"]["without"]["total"]},
                              {"mcnemar_p", s["mcnemar"]["p_value"]}};
+  const nlohmann::json& cost = s["accounting"]["all"];  // docs/performance.md, "Accounting"
+  for (const char* field : {"grasps", "simulated_s", "cpu_s", "cpu_s_per_grasp", "real_time_factor"})
+    headline[field] = cost[field];
   std::printf("%s\n", headline.dump().c_str());
 }
 

@@ -13,6 +13,8 @@
 #include "grasp/common/random.h"
 #include "grasp_sim/objects/object_set.h"
 #include "grasp_sim/objects/ycb_manifest.h"
+#include "grasp_sim/world/world.h"
+#include "trials/trial_steps.h"
 
 namespace grasp::cli {
 
@@ -50,7 +52,19 @@ std::vector<nlohmann::json> RunStageIn(const PipelineContext& ctx, const std::fi
   options.canonical_path = dir / (name + ".jsonl");
   options.config_hash = config_hash;
   std::fprintf(stderr, "grasp: stage %s: %zu trials\n", name.c_str(), keys.size());
-  const BatchReport report = RunBatch(keys, trial, options);
+  // The run's accounting (docs/performance.md): each line's timing says how many grasps its
+  // trial judged and how many seconds it simulated.
+  const TrialFunction counted = [&trial](const TrialKey& key) {
+    const long grasps0 = ThreadJudgedGrasps();
+    const double simulated0 = sim::ThreadSimulatedSeconds();
+    nlohmann::json line = trial(key);
+    if (!line.is_object()) return line;  // RunBatch says what is wrong
+    nlohmann::json& timing = line[kTimingField];
+    timing["grasps"] = ThreadJudgedGrasps() - grasps0;
+    timing["simulated_s"] = sim::ThreadSimulatedSeconds() - simulated0;
+    return line;
+  };
+  const BatchReport report = RunBatch(keys, counted, options);
   // A shard that selected nothing has no canonical file.
   if (report.selected == 0) return {};
   return ReadTrialLines(options.canonical_path);

@@ -1,6 +1,7 @@
 #include "summary/build_summary.h"
 
 #include <algorithm>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,55 @@
 
 namespace grasp::cli {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The run's accounting (docs/performance.md, "Accounting"): per trial stage and in all, the
+// trials, the grasps they judged, the seconds they simulated and their CPU and wall seconds
+// (their threads'), from the `timing` of each stage log's lines; a field no line recorded (a run
+// of an older program) is null. The serial stages (prototype learning, training) are not in it.
+nlohmann::json Accounting(const fs::path& run_dir) {
+  const char* const fields[] = {"grasps", "simulated_s", "cpu_s", "wall_s"};
+  nlohmann::json stages = nlohmann::json::object();
+  std::map<std::string, double> total;
+  std::map<std::string, bool> complete;
+  for (const char* field : fields) complete[field] = true;
+  long trials = 0;
+  for (const char* stage : {"exploration", "experience", "trials"}) {
+    const fs::path log = run_dir / (std::string(stage) + ".log.jsonl");
+    if (!fs::exists(log)) continue;
+    const std::map<std::string, nlohmann::json> lines = ReadTrialLog(log).trials;
+    nlohmann::json& out = stages[stage];
+    out["trials"] = lines.size();
+    trials += static_cast<long>(lines.size());
+    for (const char* field : fields) {
+      double sum = 0.0;
+      bool all = true;
+      for (const auto& [key, line] : lines) {
+        const nlohmann::json* timing =
+            line.contains(kTimingField) ? &line.at(kTimingField) : nullptr;
+        if (timing == nullptr || !timing->contains(field) || !timing->at(field).is_number()) {
+          all = false;
+          break;
+        }
+        sum += timing->at(field).get<double>();
+      }
+      out[field] = all ? nlohmann::json(sum) : nlohmann::json(nullptr);
+      total[field] += sum;
+      complete[field] = complete[field] && all;
+    }
+  }
+  nlohmann::json all = {{"trials", trials}};
+  for (const char* field : fields)
+    all[field] = complete[field] ? nlohmann::json(total[field]) : nlohmann::json(nullptr);
+  const bool rates = complete["grasps"] && complete["cpu_s"] && complete["simulated_s"] &&
+                     total["grasps"] > 0 && total["cpu_s"] > 0;
+  all["cpu_s_per_grasp"] = rates ? nlohmann::json(total["cpu_s"] / total["grasps"]) : nullptr;
+  all["real_time_factor"] = rates ? nlohmann::json(total["simulated_s"] / total["cpu_s"]) : nullptr;
+  return {{"stages", stages}, {"all", all}};
+}
+
+}  // namespace
 
 nlohmann::json BuildSummary(const fs::path& run_dir, const SummaryOptions& options) {
   const fs::path trials =
@@ -46,6 +96,7 @@ nlohmann::json BuildSummary(const fs::path& run_dir, const SummaryOptions& optio
     summary["config"] = {{"absent", "no run.json (version 2) beside the trials"}};
   }
   if (training) summary["training"] = training->json;
+  summary["accounting"] = Accounting(run_dir);
   // The snapshot sheets the run drew (`grasp reproduce --snapshots`), relative to the run folder.
   for (nlohmann::json& row : summary["trials"]) {
     const fs::path sheet = SnapshotDir(run_dir, row.at("key").get<std::string>()) / "sheet.png";

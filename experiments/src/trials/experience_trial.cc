@@ -38,33 +38,33 @@ nlohmann::json ExperienceTrial(const TrialSetup& setup, const GraspPlanner& plan
     return GraspContext(context, X_WH, initial.X_WH_commanded, attempt);
   };
   const std::optional<Eigen::VectorXd> context0 = context_of(initial);
-  record.initial = LabelledReading{initial.reading, LiftIfHeld(first, initial.closing), context0};
+  // Each branch starts from the state saved after the reading (docs/protocol.md).
+  const sim::SceneState saved = first.Save();
+  {
+    sim::GraspScene lifted(setup.assets, model, saved);
+    record.initial =
+        LabelledReading{initial.reading, LiftIfHeld(lifted, initial.closing), context0};
+  }
   record.closed0 = initial.closing.touching();
 
-  // From the identical state: the same grasp and its test lift (the turn detector's experience).
-  {
-    sim::GraspScene third(setup.assets, model, seed);
-    const sim::GraspAttempt grasp =
-        third.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
-    if (grasp.closing.touching()) {
-      const TestLiftStep step = RunTestLift(third, grasp.reading, setup.test_lift);
-      if (step.sim_status == sim::SimStatus::kOk) {
-        const Eigen::VectorXd z =
-            TurnFeatures(step.reading, setup.assets.tactile_layout().pitch_m,
-                         setup.test_lift.contact_threshold, setup.test_lift.min_force_n);
-        record.test_lift =
-            TurnSampleRecord{std::vector<double>(z.data(), z.data() + z.size()), step.truth};
-      }
+  // From the identical state: the grasp's test lift (the turn detector's experience).
+  if (initial.closing.touching()) {
+    sim::GraspScene third(setup.assets, model, saved);
+    const TestLiftStep step = RunTestLift(third, initial.reading, setup.test_lift);
+    if (step.sim_status == sim::SimStatus::kOk) {
+      const Eigen::VectorXd z =
+          TurnFeatures(step.reading, setup.assets.tactile_layout().pitch_m,
+                       setup.test_lift.contact_threshold, setup.test_lift.min_force_n);
+      record.test_lift =
+          TurnSampleRecord{std::vector<double>(z.data(), z.data() + z.size()), step.truth};
     }
   }
 
-  // From the identical state: the same grasp, then one random corrective action.
+  // From the identical state: one random corrective action.
   Rng action_rng(DeriveSeed(seed, "action", 0));
   const int a = static_cast<int>(action_rng.UniformInt(setup.actions.size()));
-  sim::GraspScene second(setup.assets, model, seed);
-  const sim::GraspAttempt again =
-      second.Grasp(X_WH, setup.planner_hand().max_opening_m, plan.max_wrist_travel_m);
-  if (!again.closing.touching()) return record;
+  if (!initial.closing.touching()) return record;
+  sim::GraspScene second(setup.assets, model, saved);
   const sim::GraspAttempt moved = second.ExecuteAction(setup.actions[a].p_H);
   record.action = setup.actions[a].name;
   const std::optional<Eigen::VectorXd> context1 = context_of(moved);

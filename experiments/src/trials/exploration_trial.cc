@@ -2,6 +2,7 @@
 #include "trials/exploration_trial.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "grasp/common/random.h"
 #include "grasp/planner/candidate_grasps.h"
@@ -14,8 +15,10 @@ nlohmann::json ExplorationTrial(const TrialSetup& setup, const TrialKey& key, in
   const std::uint64_t seed = StageSeed(setup, "explore", key);
   const sim::ObjectModel model = setup.library.Load(key.object);
   std::vector<CandidateGrasp> candidates;
+  std::optional<sim::SceneState> placed;  // the settled placement every candidate starts from
   {
     sim::GraspScene scene(setup.assets, model, seed);
+    placed = scene.Save();
     const PerceivedScene view = ObserveScene(setup, scene);
     Rng rng(DeriveSeed(seed, "candidates", 0));
     candidates = CandidateGraspGenerator(setup.planner_hand())
@@ -28,7 +31,7 @@ nlohmann::json ExplorationTrial(const TrialSetup& setup, const TrialKey& key, in
   ExplorationRecord record{MakeLineHeader(key, seed), candidates.size(), {}};
   const auto n = std::min<std::size_t>(candidates.size(), static_cast<std::size_t>(num_grasps));
   for (std::size_t i = 0; i < n; ++i) {
-    sim::GraspScene scene(setup.assets, model, seed);  // the identical state for every candidate
+    sim::GraspScene scene(setup.assets, model, *placed);  // the identical state for every candidate
     const auto& c = candidates[i];
     const sim::GraspAttempt attempt =
         scene.Grasp(setup.hand_frame.HandPose(c.X_WA), setup.planner_hand().max_opening_m,

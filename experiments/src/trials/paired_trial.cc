@@ -49,8 +49,8 @@ double Estimate(const StabilityEstimator& classifier, const TactileReading& read
 }
 
 // What every row of one trial shares: the trial's setup and settings, its object and seed,
-// the planned grasp that each row replays on a fresh scene to reach the identical state, and
-// what branch A ("without") saw and got.
+// the planned grasp, the state saved after its reading that every row restores (the identical
+// state, docs/protocol.md), and what branch A ("without") saw and got.
 struct TrialStart {
   const TrialSetup& setup;
   const PairedTrialSettings& settings;
@@ -61,7 +61,7 @@ struct TrialStart {
   Eigen::Isometry3d X_WH;
   double opening_m = 0.0;
   double wrist_travel_m = 0.0;
-  TactileReading reading;  ///< branch A's reading: every replay must reproduce it bit for bit
+  TactileReading reading;  ///< branch A's reading
   const StabilityEstimator& classifier;  ///< the planned prototype's
   double p0 = 0.0;                       ///< its estimate of `reading`
   BranchOutcome without = BranchOutcome::kSimFault;
@@ -91,19 +91,23 @@ struct TrialStart {
     return r.AnyPadInContact(settings.adaption.contact_threshold);
   }
 
-  // A fresh scene of the trial's seed with the planned grasp replayed: the identical state.
-  // Throws std::logic_error when the replay reads differently from branch A.
-  std::pair<std::unique_ptr<sim::GraspScene>, sim::GraspAttempt> Replay(
+  // A scene restored from the state saved after branch A's reading: the identical state by
+  // construction. Throws std::logic_error when it differs from the first one restored.
+  std::pair<std::unique_ptr<sim::GraspScene>, sim::GraspAttempt> Restore(
       const std::string& branch) const {
-    auto scene = std::make_unique<sim::GraspScene>(setup.assets, model, seed);
-    sim::GraspAttempt attempt = scene->Grasp(X_WH, opening_m, wrist_travel_m);
-    if (attempt.reading.ToFeatureVector() != reading.ToFeatureVector()) {
+    auto scene = std::make_unique<sim::GraspScene>(setup.assets, model, saved);
+    const std::uint64_t digest = scene->Save().Digest();
+    if (!restored_digest) restored_digest = digest;
+    if (digest != *restored_digest) {
       throw std::logic_error("trial '" + key + "': branch " + branch +
-                             " replayed the initial grasp and read differently from branch "
-                             "without (the simulation is not deterministic)");
+                             " restored the saved state and differs from the first branch "
+                             "restored (the restore is not deterministic)");
     }
-    return {std::move(scene), std::move(attempt)};
+    return {std::move(scene), initial};
   }
+  const sim::SceneState& saved;   ///< the scene after branch A's reading (GraspScene::Save)
+  const sim::GraspAttempt& initial;  ///< branch A's grasp
+  mutable std::optional<std::uint64_t> restored_digest;  ///< the first restored scene's
 };
 
 // Ground truth of one executed action: the predictors' error against the true next reading.
@@ -309,14 +313,14 @@ class ActionTries {
  public:
   explicit ActionTries(const TrialStart& start) : start_(start) {}
 
-  // Replays the initial grasp, executes `sequence` (indices into the action set) and lifts.
+  // Restores the initial grasp, executes `sequence` (indices into the action set) and lifts.
   const Lifted& Try(const std::vector<int>& sequence) {
     auto found = tried_.find(sequence);
     if (found != tried_.end()) return found->second;
     const std::vector<Action>& actions = start_.setup.actions.actions();
     std::string name;
     for (int i : sequence) name += (name.empty() ? "" : "+") + actions.at(i).name;
-    auto [scene, attempt] = start_.Replay("tries/" + name);
+    auto [scene, attempt] = start_.Restore("tries/" + name);
     for (int i : sequence) attempt = scene->ExecuteAction(actions.at(i).p_H);
     return tried_.emplace(sequence, LiftAndAnalyse(*scene, attempt)).first->second;
   }
@@ -356,7 +360,7 @@ RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
   run.acted = true;
   MethodRowRecord& r = run.record;
   r.test_lifts.emplace();
-  auto [scene, last] = start.Replay(row.name);
+  auto [scene, last] = start.Restore(row.name);
   const TestLiftSettings& settings = start.setup.test_lift;
   const double pitch_m = start.setup.assets.tactile_layout().pitch_m;
   Rng random(DeriveSeed(start.seed, "regrasp-random", 0));
@@ -404,7 +408,7 @@ RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
   RowRun run;
   run.acted = true;
   MethodRowRecord& r = run.record;
-  auto [scene, initial] = start.Replay(row.name);
+  auto [scene, initial] = start.Restore(row.name);
   RowHand hand{.scene = std::move(scene),
                .last = std::move(initial),
                .holding = true,
@@ -458,7 +462,7 @@ AdaptedBranchRecord WithRecord(RowRun run) {
   with.final_p = r.final_p.value_or(0.0);
   with.stop = r.stop;
   if (run.acted) {
-    with.replay_identical = true;  // Replay checked it
+    with.replay_identical = true;  // Restore checked it
     with.prediction_checks = std::move(run.checks);
     with.anatomy = std::move(r.anatomy);
   }
@@ -562,10 +566,16 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   const StabilityEstimator& classifier = method.stability.ForPrototype(plan.prototype_id);
   const double p0 = Estimate(classifier, initial.reading);
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
-  const Lifted without = LiftAndAnalyse(scene, initial);
+  // Every branch, this one first, starts from the state saved after the reading
+  // (docs/protocol.md, "One saved state").
+  const sim::SceneState saved = scene.Save();
+  sim::GraspScene without_scene(setup.assets, model, saved);
+  const std::uint64_t restored_digest = without_scene.Save().Digest();
+  const Lifted without = LiftAndAnalyse(without_scene, initial);
   record.without = without.outcome;
   record.without_anatomy = without.Failure(setup.assets.hand);
-  snapshots.Take(scene, "without_lift", "without: lift " + ToString(record.without), nullptr);
+  snapshots.Take(without_scene, "without_lift", "without: lift " + ToString(record.without),
+                 nullptr);
   RecordInitial(setup, plan, initial, p0, record);
 
   // Every row from the identical state: the action set's ceiling on a failure, the paper's row,
@@ -588,7 +598,10 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
                    .view = ViewShapeContext(setup, view),
                    .vision_classifier = nullptr,
                    .p0_vision = std::numeric_limits<double>::quiet_NaN(),
-                   .initial_touching = initial.closing.touching()};
+                   .initial_touching = initial.closing.touching(),
+                   .saved = saved,
+                   .initial = initial,
+                   .restored_digest = restored_digest};
   if (method.vision != nullptr) {
     start.vision_classifier = &method.vision->ForPrototype(plan.prototype_id);
     start.p0_vision =

@@ -38,8 +38,15 @@ LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed) {
   return header;
 }
 
+namespace {
+thread_local long thread_judged_grasps = 0;
+}  // namespace
+
+long ThreadJudgedGrasps() { return thread_judged_grasps; }
+
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing) {
+  ++thread_judged_grasps;
   if (!closing.touching()) return std::nullopt;
   return scene.Lift();
 }

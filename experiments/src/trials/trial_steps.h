@@ -50,6 +50,9 @@ LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);
 /// a lift. Returns the lift test's result, nullopt when nothing was lifted.
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing);
+/// The grasps the calling thread has judged (LiftIfTouching's calls: a lift test, or an outcome
+/// without one) since it began: the grasps a trial executed are the difference over it.
+long ThreadJudgedGrasps();
 /// LiftIfTouching's outcome: the lift's status, else the closing's own.
 sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing);
 

@@ -310,11 +310,18 @@ void World::RemovePreSolveCallback(int id) {
   std::erase_if(impl_->world->pre_solve, [id](const auto& entry_) { return entry_.first == id; });
 }
 
+namespace {
+thread_local double thread_simulated_s = 0.0;
+}  // namespace
+
+double ThreadSimulatedSeconds() { return thread_simulated_s; }
+
 SimStatus World::Step() {
   for (auto& [id, callback] : pre_step_) callback();
   // maxSubSteps = 0: exactly one step of exactly time_step_s, no interpolation or accumulation.
   impl_->world->stepSimulation(config_.time_step_s, 0, config_.time_step_s);
   ++num_steps_;
+  thread_simulated_s += config_.time_step_s;
   TrackTablePenetration();
   return CheckHealth();
 }
