@@ -60,7 +60,8 @@ void PrintHeadline(const PipelineContext& ctx) {
                              {"without", s["table1"]["without"]["total"]},
                              {"mcnemar_p", s["mcnemar"]["p_value"]}};
   const nlohmann::json& cost = s["accounting"]["all"];  // docs/performance.md, "Accounting"
-  for (const char* field : {"grasps", "simulated_s", "cpu_s", "cpu_s_per_grasp", "real_time_factor"})
+  for (const char* field :
+       {"grasps", "simulated_s", "cpu_s", "cpu_s_per_grasp", "real_time_factor"})
     headline[field] = cost[field];
   std::printf("%s\n", headline.dump().c_str());
 }

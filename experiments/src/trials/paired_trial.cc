@@ -61,7 +61,7 @@ struct TrialStart {
   Eigen::Isometry3d X_WH;
   double opening_m = 0.0;
   double wrist_travel_m = 0.0;
-  TactileReading reading;  ///< branch A's reading
+  TactileReading reading;                ///< branch A's reading
   const StabilityEstimator& classifier;  ///< the planned prototype's
   double p0 = 0.0;                       ///< its estimate of `reading`
   BranchOutcome without = BranchOutcome::kSimFault;
@@ -105,7 +105,7 @@ struct TrialStart {
     }
     return {std::move(scene), initial};
   }
-  const sim::SceneState& saved;   ///< the scene after branch A's reading (GraspScene::Save)
+  const sim::SceneState& saved;      ///< the scene after branch A's reading (GraspScene::Save)
   const sim::GraspAttempt& initial;  ///< branch A's grasp
   mutable std::optional<std::uint64_t> restored_digest;  ///< the first restored scene's
 };

@@ -230,10 +230,10 @@ std::uint64_t SceneState::Digest() const {
                    executor.max_wrist_travel_m, preshape_rad}) {
     mix(x);
   }
-  for (std::uint64_t n : {num_placements, num_retracts, num_readings, num_test_lifts,
-                          static_cast<std::uint64_t>(placement_status),
-                          static_cast<std::uint64_t>(grasped),
-                          static_cast<std::uint64_t>(hand.position_mode)}) {
+  for (std::uint64_t n :
+       {num_placements, num_retracts, num_readings, num_test_lifts,
+        static_cast<std::uint64_t>(placement_status), static_cast<std::uint64_t>(grasped),
+        static_cast<std::uint64_t>(hand.position_mode)}) {
     h = Mix64(h ^ n);
   }
   Rng camera = camera_rng;  // its next draw stands for its state

@@ -421,20 +421,20 @@ void HashTransform(const btTransform& X, std::uint64_t& h) {
 // Every field of a contact point the solver and the next collision pass read (the vectors'
 // unused fourth components and the user pointer are not part of the state).
 void HashPoint(const btManifoldPoint& p, std::uint64_t& h) {
-  for (const btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
-                             &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
-                             &p.m_lateralFrictionDir2}) {
+  for (const btVector3* v :
+       {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB, &p.m_positionWorldOnA,
+        &p.m_normalWorldOnB, &p.m_lateralFrictionDir1, &p.m_lateralFrictionDir2}) {
     HashVector(*v, h);
   }
-  for (double x : {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
-                   p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse,
-                   p.m_prevRHS, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2,
-                   p.m_contactMotion1, p.m_contactMotion2, p.m_contactCFM, p.m_contactERP,
-                   p.m_frictionCFM}) {
+  for (double x :
+       {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
+        p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse, p.m_prevRHS,
+        p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2, p.m_contactMotion1,
+        p.m_contactMotion2, p.m_contactCFM, p.m_contactERP, p.m_frictionCFM}) {
     HashDouble(x, h);
   }
-  for (int i : {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags,
-                p.m_lifeTime}) {
+  for (int i :
+       {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags, p.m_lifeTime}) {
     h = Mix64(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(i)));
   }
 }
@@ -517,17 +517,16 @@ WorldState World::SaveState() const {
   data->max_table_penetration_m = max_table_penetration_m_;
   for (const ObjectEntry& e : objects_) {
     const btRigidBody& b = *e.body;
-    data->objects.push_back({b.getWorldTransform(), b.getInterpolationWorldTransform(),
-                             b.getLinearVelocity(), b.getAngularVelocity(),
-                             b.getInterpolationLinearVelocity(),
-                             b.getInterpolationAngularVelocity(), b.getDeactivationTime(),
-                             b.getHitFraction()});
+    data->objects.push_back(
+        {b.getWorldTransform(), b.getInterpolationWorldTransform(), b.getLinearVelocity(),
+         b.getAngularVelocity(), b.getInterpolationLinearVelocity(),
+         b.getInterpolationAngularVelocity(), b.getDeactivationTime(), b.getHitFraction()});
   }
   const btMultiBodyDynamicsWorld& w = *impl_->world;
   for (int m = 0; m < w.getNumMultibodies(); ++m) {
     const btMultiBody& mb = *w.getMultiBody(m);
-    MultiBodyState s{mb.getBasePos(), mb.getBaseVel(), mb.getBaseOmega(), mb.getWorldToBaseRot(),
-                     {}, {}};
+    MultiBodyState s{
+        mb.getBasePos(), mb.getBaseVel(), mb.getBaseOmega(), mb.getWorldToBaseRot(), {}, {}};
     for (int j = 0; j < mb.getNumLinks(); ++j) {
       s.q.push_back(mb.getJointPos(j));
       s.qd.push_back(mb.getJointVel(j));
@@ -541,7 +540,8 @@ WorldState World::SaveState() const {
     if (manifold.getNumContacts() == 0) continue;
     const BodyKey a = KeyOfBody(w, table(), objects_, manifold.getBody0());
     const BodyKey b = KeyOfBody(w, table(), objects_, manifold.getBody1());
-    std::vector<btManifoldPoint>& points = data->manifolds[KeyOf(a, b, manifold.getContactPoint(0))];
+    std::vector<btManifoldPoint>& points =
+        data->manifolds[KeyOf(a, b, manifold.getContactPoint(0))];
     for (int p = 0; p < manifold.getNumContacts(); ++p) {
       points.push_back(manifold.getContactPoint(p));
       points.back().m_userPersistentData = nullptr;
@@ -556,8 +556,9 @@ void World::RestoreState(const WorldState& state) {
   const WorldState::Data& d = *state.data_;
   btMultiBodyDynamicsWorld& w = *impl_->world;
   if (num_steps_ != 0) {
-    throw std::invalid_argument("World::RestoreState: the world has stepped; restore into a fresh "
-                                "world built like the saved one");
+    throw std::invalid_argument(
+        "World::RestoreState: the world has stepped; restore into a fresh "
+        "world built like the saved one");
   }
   bool same = d.objects.size() == objects_.size() &&
               static_cast<int>(d.multibodies.size()) == w.getNumMultibodies();
@@ -566,11 +567,12 @@ void World::RestoreState(const WorldState& state) {
            w.getMultiBody(m)->getNumLinks();
   }
   if (!same) {
-    throw std::invalid_argument("World::RestoreState: the saved world has other bodies (" +
-                                std::to_string(d.objects.size()) + " objects, " +
-                                std::to_string(d.multibodies.size()) + " multibodies) than this "
-                                "one (" + std::to_string(objects_.size()) + ", " +
-                                std::to_string(w.getNumMultibodies()) + ")");
+    throw std::invalid_argument(
+        "World::RestoreState: the saved world has other bodies (" +
+        std::to_string(d.objects.size()) + " objects, " + std::to_string(d.multibodies.size()) +
+        " multibodies) than this "
+        "one (" +
+        std::to_string(objects_.size()) + ", " + std::to_string(w.getNumMultibodies()) + ")");
   }
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     btRigidBody& b = *objects_[i].body;

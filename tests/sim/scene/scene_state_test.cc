@@ -115,9 +115,9 @@ TEST(SceneState, AStateBeforeAnyGraspRestoresTheSettledPlacement) {
   EXPECT_EQ(got.closing.status, expected.closing.status);
   // The same calibration draw: the scene's counters came with the state.
   EXPECT_TRUE(SameBits(got.X_WH_commanded, expected.X_WH_commanded));
-  EXPECT_LT((got.closing.X_HO_reading.translation() - expected.closing.X_HO_reading.translation())
-                .norm(),
-            1e-3);
+  EXPECT_LT(
+      (got.closing.X_HO_reading.translation() - expected.closing.X_HO_reading.translation()).norm(),
+      1e-3);
 }
 
 TEST(SceneState, AStateOfAnotherObjectIsRejected) {

@@ -33,10 +33,10 @@
 #include "grasp/common/random.h"
 #include "grasp/perception/depth_image.h"
 #include "grasp/tactile/tactile_reading.h"
+#include "grasp_sim/hand/hand.h"
 #include "grasp_sim/objects/object_model.h"
 #include "grasp_sim/render/render_scene.h"
 #include "grasp_sim/render/rgb_image.h"
-#include "grasp_sim/hand/hand.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/scene_assets.h"
 
