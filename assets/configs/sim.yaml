@@ -30,6 +30,11 @@ executor:
   lift_height_m: 0.15           # lift along +z_W [m]
   lift_speed_m_s: 0.10          # [m/s]
   hold_time_s: 2.0              # hold the lifted object still [s]
+  hold_rest_window_s: 0.1        # the hold ends once the object has been at rest (both speeds
+                                # below) this long; 0: the whole hold (docs/protocol.md; chosen
+                                # on training objects, docs/performance.md) [s]
+  hold_rest_speed_m_s: 0.001    # at rest: the object's centre of mass slower than this [m/s]
+  hold_rest_angular_speed_rad_s: 0.01  # ... and the object turning slower than this [rad/s]
   shake_amplitude_m: 0.02       # shake: sinusoidal hand translation along x_W then y_W [m]
   shake_frequency_hz: 2.0       # [Hz] (peak acceleration 4 pi^2 f^2 A = 3.2 m/s^2)
   shake_cycles: 1               # full periods per axis [-]

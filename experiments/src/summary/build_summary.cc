@@ -1,6 +1,7 @@
 #include "summary/build_summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -49,14 +50,19 @@ nlohmann::json Accounting(const fs::path& run_dir) {
         }
         sum += timing->at(field).get<double>();
       }
-      out[field] = all ? nlohmann::json(sum) : nlohmann::json(nullptr);
+      out[field] = !all                          ? nlohmann::json(nullptr)
+                   : std::string(field) == "grasps" ? nlohmann::json(std::lround(sum))
+                                                    : nlohmann::json(sum);
       total[field] += sum;
       complete[field] = complete[field] && all;
     }
   }
   nlohmann::json all = {{"trials", trials}};
-  for (const char* field : fields)
-    all[field] = complete[field] ? nlohmann::json(total[field]) : nlohmann::json(nullptr);
+  for (const char* field : fields) {
+    all[field] = !complete[field]                  ? nlohmann::json(nullptr)
+                 : std::string(field) == "grasps" ? nlohmann::json(std::lround(total[field]))
+                                                  : nlohmann::json(total[field]);
+  }
   const bool rates = complete["grasps"] && complete["cpu_s"] && complete["simulated_s"] &&
                      total["grasps"] > 0 && total["cpu_s"] > 0;
   all["cpu_s_per_grasp"] = rates ? nlohmann::json(total["cpu_s"] / total["grasps"]) : nullptr;

@@ -2,6 +2,7 @@
 // written as a PairedTrialRecord (records/paired_trial_record.h).
 #include "trials/paired_trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -49,8 +50,7 @@ double Estimate(const StabilityEstimator& classifier, const TactileReading& read
 }
 
 // What every row of one trial shares: the trial's setup and settings, its object and seed,
-// the planned grasp, the state saved after its reading that every row restores (the identical
-// state, docs/protocol.md), and what branch A ("without") saw and got.
+// the planned grasp, and what branch A ("without") saw and got.
 struct TrialStart {
   const TrialSetup& setup;
   const PairedTrialSettings& settings;
@@ -90,24 +90,6 @@ struct TrialStart {
   bool InContact(const TactileReading& r) const {
     return r.AnyPadInContact(settings.adaption.contact_threshold);
   }
-
-  // A scene restored from the state saved after branch A's reading: the identical state by
-  // construction. Throws std::logic_error when it differs from the first one restored.
-  std::pair<std::unique_ptr<sim::GraspScene>, sim::GraspAttempt> Restore(
-      const std::string& branch) const {
-    auto scene = std::make_unique<sim::GraspScene>(setup.assets, model, saved);
-    const std::uint64_t digest = scene->Save().Digest();
-    if (!restored_digest) restored_digest = digest;
-    if (digest != *restored_digest) {
-      throw std::logic_error("trial '" + key + "': branch " + branch +
-                             " restored the saved state and differs from the first branch "
-                             "restored (the restore is not deterministic)");
-    }
-    return {std::move(scene), initial};
-  }
-  const sim::SceneState& saved;      ///< the scene after branch A's reading (GraspScene::Save)
-  const sim::GraspAttempt& initial;  ///< branch A's grasp
-  mutable std::optional<std::uint64_t> restored_digest;  ///< the first restored scene's
 };
 
 // Ground truth of one executed action: the predictors' error against the true next reading.
@@ -135,6 +117,84 @@ std::vector<StepRecord> StepsOf(const AdaptionResult& result) {
   return steps;
 }
 
+// The moves executed on the trial's saved state, in order: each action's translation p_H.
+using Moves = std::vector<Eigen::Vector3d>;
+
+// The trial's branch tree (docs/protocol.md, "One saved state"): every branch starts from the
+// state saved after branch A's reading, and every move and every lift test starts from a scene
+// restored from the state its moves led to. A sequence of moves, and its lift, is therefore
+// simulated once per trial, whichever rows (the ceiling, the oracle, the loops) reach it: the
+// same state gives the same bytes, so a row that reaches it again gets what the first got.
+class Branches {
+ public:
+  Branches(const sim::SceneAssets& assets, const sim::ObjectModel& model, const std::string& key,
+           const sim::SceneState& saved, const sim::GraspAttempt& initial)
+      : assets_(assets), model_(model), key_(key) {
+    nodes_.emplace(Moves{}, Node{saved, initial, std::nullopt});
+  }
+
+  // The grasp after `moves` (each executed on the state before it).
+  const sim::GraspAttempt& After(const Moves& moves) { return NodeAt(moves).last; }
+
+  // A scene in the state after `moves`, for a row that goes on by itself (a re-plan, a test
+  // lift, snapshots). Throws std::logic_error when a restore differs from the first of its state.
+  std::unique_ptr<sim::GraspScene> SceneAt(const Moves& moves) { return Restore(NodeAt(moves)); }
+
+  // The lift test of the grasp after `moves` and its analysis; `lifted` sees the scene after
+  // the lift when it is simulated (the first time).
+  const Lifted& Lift(const Moves& moves,
+                     const std::function<void(sim::GraspScene&, const Lifted&)>& lifted = {}) {
+    if (auto found = lifted_.find(moves); found != lifted_.end()) return found->second;
+    Node& node = NodeAt(moves);
+    const std::unique_ptr<sim::GraspScene> scene = Restore(node);
+    const Lifted& out = lifted_.emplace(moves, LiftAndAnalyse(*scene, node.last)).first->second;
+    if (lifted) lifted(*scene, out);
+    return out;
+  }
+
+ private:
+  struct Node {
+    sim::SceneState state;
+    sim::GraspAttempt last;
+    std::optional<std::uint64_t> digest;  // of the first scene restored from it
+  };
+
+  Node& NodeAt(const Moves& moves) {
+    if (auto found = nodes_.find(moves); found != nodes_.end()) return found->second;
+    Node& parent = NodeAt(Moves(moves.begin(), moves.end() - 1));
+    const std::unique_ptr<sim::GraspScene> scene = Restore(parent);
+    sim::GraspAttempt last = scene->ExecuteAction(moves.back());
+    return nodes_.emplace(moves, Node{scene->Save(), std::move(last), std::nullopt})
+        .first->second;
+  }
+
+  std::unique_ptr<sim::GraspScene> Restore(Node& node) {
+    auto scene = std::make_unique<sim::GraspScene>(assets_, model_, node.state);
+    const std::uint64_t digest = scene->Save().Digest();
+    if (!node.digest) node.digest = digest;
+    if (digest != *node.digest) {
+      throw std::logic_error("trial '" + key_ +
+                             "': a scene restored from a saved state differs from the first "
+                             "restored from it (the restore is not deterministic)");
+    }
+    return scene;
+  }
+
+  struct MovesLess {
+    bool operator()(const Moves& a, const Moves& b) const {
+      return std::lexicographical_compare(
+          a.begin(), a.end(), b.begin(), b.end(), [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+            return std::lexicographical_compare(u.data(), u.data() + 3, v.data(), v.data() + 3);
+          });
+    }
+  };
+  const sim::SceneAssets& assets_;
+  const sim::ObjectModel& model_;
+  const std::string& key_;
+  std::map<Moves, Node, MovesLess> nodes_;
+  std::map<Moves, Lifted, MovesLess> lifted_;
+};
+
 // What the paper's row records beyond a row's record: the prediction checks and the panels.
 struct RowExtras {
   /// Check every executed action's prediction against the true next reading
@@ -156,6 +216,10 @@ struct RowRun {
 // grasp's prototype (the vision classifier for vision rows); for vision rows also the view the
 // grasp was planned on and its placement (planned and commanded pose, BelievedHandPose).
 struct RowHand {
+  Branches* branches = nullptr;
+  /// The row's moves on the trial's branch tree; nullopt once it left the tree (a re-plan) and
+  /// its own `scene` goes on.
+  std::optional<Moves> moves = Moves{};
   std::unique_ptr<sim::GraspScene> scene;
   sim::GraspAttempt last;
   bool holding = true;  // false after a re-plan that found no grasp: the hand is parked
@@ -163,6 +227,29 @@ struct RowHand {
   ShapeContext view;
   Eigen::Isometry3d X_WH_planned = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WH_commanded = Eigen::Isometry3d::Identity();
+
+  // Executes the action `p_H` on the grasp the hand holds.
+  void Execute(const Eigen::Vector3d& p_H) {
+    if (!moves) {
+      last = scene->ExecuteAction(p_H);
+      return;
+    }
+    moves->push_back(p_H);
+    last = branches->After(*moves);
+  }
+  // The scene in the hand's state (for snapshots; on the tree a restored copy of it).
+  sim::GraspScene& Scene() {
+    if (moves) scene = branches->SceneAt(*moves);
+    return *scene;
+  }
+  // Leaves the tree: the row's own scene goes on from the hand's state.
+  sim::GraspScene& Leave() {
+    if (moves) scene = branches->SceneAt(*moves);
+    moves.reset();
+    return *scene;
+  }
+  // The lift test of the grasp the hand holds.
+  Lifted Lift() { return moves ? branches->Lift(*moves) : LiftAndAnalyse(*scene, last); }
 
   // Where the robot believes the hand of `attempt` is.
   Eigen::Isometry3d Believed(const sim::GraspAttempt& attempt) const {
@@ -184,7 +271,7 @@ AdaptionResult RunVisionLoop(const TrialStart& start, const MethodRow& row, int 
   settings.seed = DeriveSeed(start.seed, "adaption/vision", index);
   const VisionAdapter adapter = start.Vision(*hand.classifier, hand.view, settings);
   const ExecuteVisionAction execute = [&](const Action& action) {
-    hand.last = hand.scene->ExecuteAction(action.p_H);
+    hand.Execute(action.p_H);
     return VisionGrasp{hand.last.reading, hand.Believed(hand.last)};
   };
   const VisionGrasp grasp{hand.last.reading, hand.Believed(hand.last)};
@@ -212,18 +299,17 @@ AdaptionResult RunLoop(const TrialStart& start, const MethodRow& row, int k, Row
   const ExecuteAction execute = [&](const Action& action) {
     if (extras.snapshots != nullptr) {
       ++step;
-      extras.snapshots->Take(*hand.scene, "correction" + std::to_string(step),
+      extras.snapshots->Take(hand.Scene(), "correction" + std::to_string(step),
                              row.name + ": correction " + std::to_string(step) + " " + action.name,
                              &hand.last.reading, Estimate(*hand.classifier, hand.last.reading),
                              action.p_H);
     }
-    sim::GraspAttempt moved = hand.scene->ExecuteAction(action.p_H);
+    const TactileReading before = hand.last.reading;
+    hand.Execute(action.p_H);
     if (extras.check_predictions) {
-      run.checks.push_back(PredictionCheck(start.method, *hand.classifier, hand.last.reading,
-                                           action, moved.reading, start.seed,
-                                           settings.num_samples));
+      run.checks.push_back(PredictionCheck(start.method, *hand.classifier, before, action,
+                                           hand.last.reading, start.seed, settings.num_samples));
     }
-    hand.last = std::move(moved);
     return hand.last.reading;
   };
   if (row.policy == RowPolicy::kRandom) {
@@ -242,7 +328,7 @@ bool Replan(const TrialStart& start, const MethodRow& row, int k, RowHand& hand,
   // A grasp or an action that faulted left a world not to be used again; so does a retract that
   // faults. Neither is a re-plan of the record.
   const bool faulted = hand.holding && hand.last.closing.status == sim::ClosingStatus::kSimFault;
-  if (faulted || (hand.holding && hand.scene->Retract() != sim::SimStatus::kOk)) {
+  if (faulted || (hand.holding && hand.Leave().Retract() != sim::SimStatus::kOk)) {
     fault = true;
     return true;
   }
@@ -307,32 +393,16 @@ bool RowActs(const TrialStart& start, const MethodRow& row) {
   return true;
 }
 
-// Sequences of actions tried physically from the identical state, each once per trial: the
-// oracle and the ceiling share the single actions.
-class ActionTries {
- public:
-  explicit ActionTries(const TrialStart& start) : start_(start) {}
-
-  // Restores the initial grasp, executes `sequence` (indices into the action set) and lifts.
-  const Lifted& Try(const std::vector<int>& sequence) {
-    auto found = tried_.find(sequence);
-    if (found != tried_.end()) return found->second;
-    const std::vector<Action>& actions = start_.setup.actions.actions();
-    std::string name;
-    for (int i : sequence) name += (name.empty() ? "" : "+") + actions.at(i).name;
-    auto [scene, attempt] = start_.Restore("tries/" + name);
-    for (int i : sequence) attempt = scene->ExecuteAction(actions.at(i).p_H);
-    return tried_.emplace(sequence, LiftAndAnalyse(*scene, attempt)).first->second;
-  }
-
- private:
-  const TrialStart& start_;
-  std::map<std::vector<int>, Lifted> tried_;
-};
+// The moves of a sequence of actions (indices into the action set).
+Moves MovesOf(const TrialStart& start, const std::vector<int>& sequence) {
+  Moves moves;
+  for (int i : sequence) moves.push_back(start.setup.actions.actions().at(i).p_H);
+  return moves;
+}
 
 // The oracle: every single action tried physically from the identical state; stable when one
 // of them, or the lift without one, held. An upper bound that costs real grasps.
-RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
+RowRun OracleRow(const TrialStart& start, Branches& branches) {
   RowRun run;
   run.acted = true;
   MethodRowRecord& r = run.record;
@@ -341,7 +411,7 @@ RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
   bool any = start.without == BranchOutcome::kStable;
   const std::vector<Action>& actions = start.setup.actions.actions();
   for (int i = 0; i < static_cast<int>(actions.size()); ++i) {
-    const BranchOutcome outcome = tries.Try({i}).outcome;
+    const BranchOutcome outcome = branches.Lift(MovesOf(start, {i})).outcome;
     any = any || outcome == BranchOutcome::kStable;
     (*r.tried)[actions[static_cast<std::size_t>(i)].name] = outcome;
   }
@@ -355,12 +425,13 @@ RowRun OracleRow(const TrialStart& start, ActionTries& tries) {
 // test_lift.max_regrasps times; then the lift test of the last grasp, judged from its reading
 // point, so the test lifts' motion counts. A test lift that drops the object ends the row:
 // dropped.
-RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
+RowRun TestLiftRow(const TrialStart& start, const MethodRow& row, Branches& branches) {
   RowRun run;
   run.acted = true;
   MethodRowRecord& r = run.record;
   r.test_lifts.emplace();
-  auto [scene, last] = start.Restore(row.name);
+  const std::unique_ptr<sim::GraspScene> scene = branches.SceneAt({});
+  sim::GraspAttempt last = branches.After({});
   const TestLiftSettings& settings = start.setup.test_lift;
   const double pitch_m = start.setup.assets.tactile_layout().pitch_m;
   Rng random(DeriveSeed(start.seed, "regrasp-random", 0));
@@ -400,17 +471,18 @@ RowRun TestLiftRow(const TrialStart& start, const MethodRow& row) {
 
 // The one function that runs a method row from the trial's start (records/method_row.h), lifts
 // its last grasp and judges it (LiftAndAnalyse).
-RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
+RowRun RunRow(const TrialStart& start, const MethodRow& row, Branches& branches,
               const RowExtras& extras = {}) {
   if (!RowActs(start, row)) return AtOnce(start, row);
-  if (row.policy == RowPolicy::kOracle) return OracleRow(start, tries);
-  if (row.policy == RowPolicy::kTestLift) return TestLiftRow(start, row);
+  if (row.policy == RowPolicy::kOracle) return OracleRow(start, branches);
+  if (row.policy == RowPolicy::kTestLift) return TestLiftRow(start, row, branches);
   RowRun run;
   run.acted = true;
   MethodRowRecord& r = run.record;
-  auto [scene, initial] = start.Restore(row.name);
-  RowHand hand{.scene = std::move(scene),
-               .last = std::move(initial),
+  RowHand hand{.branches = &branches,
+               .moves = Moves{},
+               .scene = nullptr,
+               .last = branches.After({}),
                .holding = true,
                .classifier = row.vision ? start.vision_classifier : &start.classifier,
                .view = start.view,
@@ -439,10 +511,11 @@ RowRun RunRow(const TrialStart& start, const MethodRow& row, ActionTries& tries,
     return run;
   }
   TrialSnapshots* snapshots = extras.snapshots;
-  if (snapshots != nullptr) {
-    snapshots->Take(*hand.scene, "final", row.name + ": final grasp", &hand.last.reading, final_p);
+  if (snapshots != nullptr) {  // the lift is drawn: the row lifts in a scene of its own
+    snapshots->Take(hand.Leave(), "final", row.name + ": final grasp", &hand.last.reading,
+                    final_p);
   }
-  const Lifted lifted = LiftAndAnalyse(*hand.scene, hand.last);
+  const Lifted lifted = hand.Lift();
   r.outcome = lifted.outcome;
   r.anatomy = lifted.Failure(start.setup.assets.hand);
   if (snapshots != nullptr) {
@@ -471,7 +544,7 @@ AdaptedBranchRecord WithRecord(RowRun run) {
 
 // The action set's ceiling: every sequence of 1 to `depth` actions, shortest first, each length
 // in the order of the action set (the last action varying fastest).
-CeilingRecord CeilingBranch(const TrialStart& start, ActionTries& tries, int depth) {
+CeilingRecord CeilingBranch(const TrialStart& start, Branches& branches, int depth) {
   CeilingRecord ceiling;
   ceiling.depth = depth;
   const std::vector<Action>& actions = start.setup.actions.actions();
@@ -479,7 +552,7 @@ CeilingRecord CeilingBranch(const TrialStart& start, ActionTries& tries, int dep
   for (int length = 1; length <= depth; ++length) {
     std::vector<int> sequence(static_cast<std::size_t>(length), 0);
     while (true) {
-      const Lifted& lifted = tries.Try(sequence);
+      const Lifted& lifted = branches.Lift(MovesOf(start, sequence));
       CeilingTryRecord t;
       for (int i : sequence) t.actions.push_back(actions[static_cast<std::size_t>(i)].name);
       t.outcome = lifted.outcome;
@@ -568,14 +641,12 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
   // Every branch, this one first, starts from the state saved after the reading
   // (docs/protocol.md, "One saved state").
-  const sim::SceneState saved = scene.Save();
-  sim::GraspScene without_scene(setup.assets, model, saved);
-  const std::uint64_t restored_digest = without_scene.Save().Digest();
-  const Lifted without = LiftAndAnalyse(without_scene, initial);
+  Branches branches(setup.assets, model, key.key, scene.Save(), initial);
+  const Lifted& without = branches.Lift({}, [&](sim::GraspScene& lifted, const Lifted& out) {
+    snapshots.Take(lifted, "without_lift", "without: lift " + ToString(out.outcome), nullptr);
+  });
   record.without = without.outcome;
   record.without_anatomy = without.Failure(setup.assets.hand);
-  snapshots.Take(without_scene, "without_lift", "without: lift " + ToString(record.without),
-                 nullptr);
   RecordInitial(setup, plan, initial, p0, record);
 
   // Every row from the identical state: the action set's ceiling on a failure, the paper's row,
@@ -598,10 +669,7 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
                    .view = ViewShapeContext(setup, view),
                    .vision_classifier = nullptr,
                    .p0_vision = std::numeric_limits<double>::quiet_NaN(),
-                   .initial_touching = initial.closing.touching(),
-                   .saved = saved,
-                   .initial = initial,
-                   .restored_digest = restored_digest};
+                   .initial_touching = initial.closing.touching()};
   if (method.vision != nullptr) {
     start.vision_classifier = &method.vision->ForPrototype(plan.prototype_id);
     start.p0_vision =
@@ -609,15 +677,14 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
             .Estimate(initial.reading,
                       BelievedHandPose(X_WH, initial.X_WH_commanded, initial.closing.X_WH_reading));
   }
-  ActionTries tries(start);
   if (record.without != BranchOutcome::kStable && settings.ceiling_depth > 0) {
-    record.ceiling = CeilingBranch(start, tries, settings.ceiling_depth);
+    record.ceiling = CeilingBranch(start, branches, settings.ceiling_depth);
   }
   record.with = WithRecord(
-      RunRow(start, PaperRow(), tries,
+      RunRow(start, PaperRow(), branches,
              {.check_predictions = true, .snapshots = snapshots.enabled() ? &snapshots : nullptr}));
   for (const MethodRow& row : settings.methods) {
-    record.methods[row.name] = RunRow(start, row, tries).record;
+    record.methods[row.name] = RunRow(start, row, branches).record;
   }
   return record;
 }

@@ -44,6 +44,12 @@ ExecutorConfig ReadExecutor(YamlMap n) {
   e.lift_height_m = n.GetPositive("lift_height_m");
   e.lift_speed_m_s = n.GetPositive("lift_speed_m_s");
   e.hold_time_s = n.GetPositive("hold_time_s");
+  e.hold_rest_window_s = n.Get<double>("hold_rest_window_s");
+  e.hold_rest_speed_m_s = n.GetPositive("hold_rest_speed_m_s");
+  e.hold_rest_angular_speed_rad_s = n.GetPositive("hold_rest_angular_speed_rad_s");
+  if (!(e.hold_rest_window_s >= 0 && e.hold_rest_window_s <= e.hold_time_s)) {
+    throw InputError(n.source() + ": executor.hold_rest_window_s must be in [0, hold_time_s]");
+  }
   e.shake_amplitude_m = n.Get<double>("shake_amplitude_m");
   e.shake_frequency_hz = n.GetPositive("shake_frequency_hz");
   e.shake_cycles = n.Get<int>("shake_cycles");

@@ -210,6 +210,9 @@ class GraspExecutor {
                        bool guard_table = false);
   /// Keeps the current targets for `duration_s`.
   SimStatus Hold(double duration_s);
+  /// The lift test's hold: keeps the targets for hold_time_s, or until the object has been at
+  /// rest for hold_rest_window_s (when > 0).
+  SimStatus HoldUntilAtRest();
   /// Closes until stall, the closing limit or the timeout; sets `stalled`.
   SimStatus Close(bool& stalled);
 
