@@ -50,7 +50,7 @@ nlohmann::json Accounting(const fs::path& run_dir) {
         }
         sum += timing->at(field).get<double>();
       }
-      out[field] = !all                          ? nlohmann::json(nullptr)
+      out[field] = !all                             ? nlohmann::json(nullptr)
                    : std::string(field) == "grasps" ? nlohmann::json(std::lround(sum))
                                                     : nlohmann::json(sum);
       total[field] += sum;
@@ -59,7 +59,7 @@ nlohmann::json Accounting(const fs::path& run_dir) {
   }
   nlohmann::json all = {{"trials", trials}};
   for (const char* field : fields) {
-    all[field] = !complete[field]                  ? nlohmann::json(nullptr)
+    all[field] = !complete[field]                 ? nlohmann::json(nullptr)
                  : std::string(field) == "grasps" ? nlohmann::json(std::lround(total[field]))
                                                   : nlohmann::json(total[field]);
   }

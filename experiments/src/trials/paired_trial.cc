@@ -117,8 +117,21 @@ std::vector<StepRecord> StepsOf(const AdaptionResult& result) {
   return steps;
 }
 
-// The moves executed on the trial's saved state, in order: each action's translation p_H.
-using Moves = std::vector<Eigen::Vector3d>;
+// One move of a branch on the trial's saved state: an action (open, translate by p_H, close;
+// the regrasps too), or a test lift (docs/test_lift.md).
+struct Move {
+  bool test_lift = false;
+  Eigen::Vector3d p_H = Eigen::Vector3d::Zero();
+
+  static Move Action(const Eigen::Vector3d& p_H) { return {false, p_H}; }
+  static Move TestLift() { return {true, Eigen::Vector3d::Zero()}; }
+  bool operator<(const Move& o) const {
+    if (test_lift != o.test_lift) return test_lift < o.test_lift;
+    return std::lexicographical_compare(p_H.data(), p_H.data() + 3, o.p_H.data(), o.p_H.data() + 3);
+  }
+};
+// A branch's moves, in order.
+using Moves = std::vector<Move>;
 
 // The trial's branch tree (docs/protocol.md, "One saved state"): every branch starts from the
 // state saved after branch A's reading, and every move and every lift test starts from a scene
@@ -127,14 +140,17 @@ using Moves = std::vector<Eigen::Vector3d>;
 // same state gives the same bytes, so a row that reaches it again gets what the first got.
 class Branches {
  public:
-  Branches(const sim::SceneAssets& assets, const sim::ObjectModel& model, const std::string& key,
+  Branches(const TrialSetup& setup, const sim::ObjectModel& model, const std::string& key,
            const sim::SceneState& saved, const sim::GraspAttempt& initial)
-      : assets_(assets), model_(model), key_(key) {
-    nodes_.emplace(Moves{}, Node{saved, initial, std::nullopt});
+      : setup_(setup), model_(model), key_(key) {
+    nodes_.emplace(Moves{}, Node{saved, initial, std::nullopt, std::nullopt});
   }
 
-  // The grasp after `moves` (each executed on the state before it).
+  // The grasp after `moves` (each executed on the state before it; a test lift keeps the
+  // reading point).
   const sim::GraspAttempt& After(const Moves& moves) { return NodeAt(moves).last; }
+  // The test lift that ends `moves` (Move::TestLift()).
+  const TestLiftStep& TestLiftAt(const Moves& moves) { return *NodeAt(moves).test_lift; }
 
   // A scene in the state after `moves`, for a row that goes on by itself (a re-plan, a test
   // lift, snapshots). Throws std::logic_error when a restore differs from the first of its state.
@@ -156,20 +172,26 @@ class Branches {
   struct Node {
     sim::SceneState state;
     sim::GraspAttempt last;
-    std::optional<std::uint64_t> digest;  // of the first scene restored from it
+    std::optional<TestLiftStep> test_lift;  // when the last move is a test lift
+    std::optional<std::uint64_t> digest;    // of the first scene restored from it
   };
 
   Node& NodeAt(const Moves& moves) {
     if (auto found = nodes_.find(moves); found != nodes_.end()) return found->second;
     Node& parent = NodeAt(Moves(moves.begin(), moves.end() - 1));
     const std::unique_ptr<sim::GraspScene> scene = Restore(parent);
-    sim::GraspAttempt last = scene->ExecuteAction(moves.back());
-    return nodes_.emplace(moves, Node{scene->Save(), std::move(last), std::nullopt})
-        .first->second;
+    Node node{sim::SceneState{}, parent.last, std::nullopt, std::nullopt};
+    if (moves.back().test_lift) {
+      node.test_lift = RunTestLift(*scene, parent.last.reading, setup_.test_lift);
+    } else {
+      node.last = scene->ExecuteAction(moves.back().p_H);
+    }
+    node.state = scene->Save();
+    return nodes_.emplace(moves, std::move(node)).first->second;
   }
 
   std::unique_ptr<sim::GraspScene> Restore(Node& node) {
-    auto scene = std::make_unique<sim::GraspScene>(assets_, model_, node.state);
+    auto scene = std::make_unique<sim::GraspScene>(setup_.assets, model_, node.state);
     const std::uint64_t digest = scene->Save().Digest();
     if (!node.digest) node.digest = digest;
     if (digest != *node.digest) {
@@ -180,19 +202,11 @@ class Branches {
     return scene;
   }
 
-  struct MovesLess {
-    bool operator()(const Moves& a, const Moves& b) const {
-      return std::lexicographical_compare(
-          a.begin(), a.end(), b.begin(), b.end(), [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-            return std::lexicographical_compare(u.data(), u.data() + 3, v.data(), v.data() + 3);
-          });
-    }
-  };
-  const sim::SceneAssets& assets_;
+  const TrialSetup& setup_;
   const sim::ObjectModel& model_;
   const std::string& key_;
-  std::map<Moves, Node, MovesLess> nodes_;
-  std::map<Moves, Lifted, MovesLess> lifted_;
+  std::map<Moves, Node> nodes_;
+  std::map<Moves, Lifted> lifted_;
 };
 
 // What the paper's row records beyond a row's record: the prediction checks and the panels.
@@ -234,7 +248,7 @@ struct RowHand {
       last = scene->ExecuteAction(p_H);
       return;
     }
-    moves->push_back(p_H);
+    moves->push_back(Move::Action(p_H));
     last = branches->After(*moves);
   }
   // The scene in the hand's state (for snapshots; on the tree a restored copy of it).
@@ -396,7 +410,7 @@ bool RowActs(const TrialStart& start, const MethodRow& row) {
 // The moves of a sequence of actions (indices into the action set).
 Moves MovesOf(const TrialStart& start, const std::vector<int>& sequence) {
   Moves moves;
-  for (int i : sequence) moves.push_back(start.setup.actions.actions().at(i).p_H);
+  for (int i : sequence) moves.push_back(Move::Action(start.setup.actions.actions().at(i).p_H));
   return moves;
 }
 
@@ -430,13 +444,14 @@ RowRun TestLiftRow(const TrialStart& start, const MethodRow& row, Branches& bran
   run.acted = true;
   MethodRowRecord& r = run.record;
   r.test_lifts.emplace();
-  const std::unique_ptr<sim::GraspScene> scene = branches.SceneAt({});
-  sim::GraspAttempt last = branches.After({});
+  Moves moves;
+  sim::GraspAttempt last = branches.After(moves);
   const TestLiftSettings& settings = start.setup.test_lift;
   const double pitch_m = start.setup.assets.tactile_layout().pitch_m;
   Rng random(DeriveSeed(start.seed, "regrasp-random", 0));
   for (int k = 0;; ++k) {
-    const TestLiftStep step = RunTestLift(*scene, last.reading, settings);
+    moves.push_back(Move::TestLift());
+    const TestLiftStep& step = branches.TestLiftAt(moves);
     if (step.sim_status != sim::SimStatus::kOk) {
       r.outcome = BranchOutcome::kSimFault;
       return run;
@@ -460,10 +475,11 @@ RowRun TestLiftRow(const TrialStart& start, const MethodRow& row, Branches& bran
                     settings.regrasp_margin_m, u);
     if (std::abs(move) < kMinRegraspMoveM) break;  // no room to move: lift this grasp
     t.move_m = move;
-    last = scene->ExecuteAction(Eigen::Vector3d(0.0, move, 0.0));
+    moves.push_back(Move::Action(Eigen::Vector3d(0.0, move, 0.0)));
+    last = branches.After(moves);
     if (!last.closing.touching()) break;
   }
-  const Lifted lifted = LiftAndAnalyse(*scene, last);
+  const Lifted& lifted = branches.Lift(moves);
   r.outcome = lifted.outcome;
   r.anatomy = lifted.Failure(start.setup.assets.hand);
   return run;
@@ -512,8 +528,7 @@ RowRun RunRow(const TrialStart& start, const MethodRow& row, Branches& branches,
   }
   TrialSnapshots* snapshots = extras.snapshots;
   if (snapshots != nullptr) {  // the lift is drawn: the row lifts in a scene of its own
-    snapshots->Take(hand.Leave(), "final", row.name + ": final grasp", &hand.last.reading,
-                    final_p);
+    snapshots->Take(hand.Leave(), "final", row.name + ": final grasp", &hand.last.reading, final_p);
   }
   const Lifted lifted = hand.Lift();
   r.outcome = lifted.outcome;
@@ -641,7 +656,7 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   snapshots.Take(scene, "initial", "initial grasp", &initial.reading, p0);
   // Every branch, this one first, starts from the state saved after the reading
   // (docs/protocol.md, "One saved state").
-  Branches branches(setup.assets, model, key.key, scene.Save(), initial);
+  Branches branches(setup, model, key.key, scene.Save(), initial);
   const Lifted& without = branches.Lift({}, [&](sim::GraspScene& lifted, const Lifted& out) {
     snapshots.Take(lifted, "without_lift", "without: lift " + ToString(out.outcome), nullptr);
   });

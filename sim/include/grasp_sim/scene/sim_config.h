@@ -25,7 +25,7 @@ struct ExecutorConfig {
   /// The lift test's hold ends early once the object has been at rest for this long (0: never;
   /// docs/protocol.md, "Ending the hold early") [s].
   double hold_rest_window_s = 0.0;
-  double hold_rest_speed_m_s = 0.001;          ///< at rest: the object slower than this [m/s]
+  double hold_rest_speed_m_s = 0.001;           ///< at rest: the object slower than this [m/s]
   double hold_rest_angular_speed_rad_s = 0.01;  ///< ... and turning slower than this [rad/s]
   double shake_amplitude_m = 0.02;
   double shake_frequency_hz = 2.0;
