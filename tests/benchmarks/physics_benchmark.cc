@@ -28,6 +28,7 @@
 
 #include "grasp_sim/hand/hand.h"
 #include "grasp_sim/objects/builtin_shapes.h"
+#include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/scene/sim_config.h"
 #ifdef GRASP_HAVE_MUJOCO
 #include "mujoco_hand_scene.h"
@@ -93,6 +94,33 @@ void StepHandOnBox(benchmark::State& state, const char* hand_yaml) {
   }
   SetCounters(state, drive_rad, world.object_pose(handle).translation().z() - z0);
 }
+
+// A trial's branch starts from the state saved after the grasp (GraspScene::Save): the cost of
+// saving it and of a scene restored from it (a fresh world, table, box and hand, the state put
+// back, one collision pass), with the hand closed on the box.
+grasp::sim::SceneState GraspedBoxState(const grasp::sim::SceneAssets& assets,
+                                       const grasp::sim::ObjectModel& box) {
+  grasp::sim::GraspScene scene(assets, box, 3);
+  scene.Grasp(grasp::sim::TopDownGraspPose(box, scene.X_WO_true(), assets.hand), 0.07);
+  return scene.Save();
+}
+
+void BM_SaveGraspScene(benchmark::State& state) {
+  const auto assets = grasp::sim::SceneAssets::LoadDefaults("assets");
+  const auto box = grasp::sim::BuiltInObject("box");
+  grasp::sim::GraspScene scene(assets, box, 3);
+  scene.Grasp(grasp::sim::TopDownGraspPose(box, scene.X_WO_true(), assets.hand), 0.07);
+  for (auto _ : state) benchmark::DoNotOptimize(scene.Save());
+}
+BENCHMARK(BM_SaveGraspScene)->Unit(benchmark::kMicrosecond);
+
+void BM_RestoreGraspScene(benchmark::State& state) {
+  const auto assets = grasp::sim::SceneAssets::LoadDefaults("assets");
+  const auto box = grasp::sim::BuiltInObject("box");
+  const grasp::sim::SceneState saved = GraspedBoxState(assets, box);
+  for (auto _ : state) grasp::sim::GraspScene restored(assets, box, saved);
+}
+BENCHMARK(BM_RestoreGraspScene)->Unit(benchmark::kMicrosecond);
 
 // The project's adaptive hand (two_finger_adaptive: soft skin, four pads, finger rows).
 void BM_ProjectHandOnBox(benchmark::State& state) {

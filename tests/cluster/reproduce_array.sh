@@ -104,9 +104,23 @@ else
   fail "merged trials.jsonl differs from the one-machine run's"
   cmp "$TMP/one/trials.jsonl" "$TMP/array/trials.jsonl"
 fi
-# The merge job's summary is the one a one-machine run writes (summary/build_summary.h).
-if cmp -s "$TMP/one/summary.json" "$TMP/array/summary.json"; then
-  echo "ok   the merge job's summary.json is byte-identical to the one-machine run's"
+# The merge job's summary is the one a one-machine run writes (summary/build_summary.h), but
+# for its accounting (the trials' CPU and wall seconds, which no two runs share).
+same_summary() {
+  "$python" - "$1" "$2" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for s in (a, b):
+    acc = s.pop("accounting")
+    for block in [acc["all"]] + list(acc["stages"].values()):
+        block.pop("cpu_s"); block.pop("wall_s")
+    acc["all"].pop("cpu_s_per_grasp"); acc["all"].pop("real_time_factor")
+    s["accounting"] = acc
+sys.exit(0 if a == b else 1)
+PY
+}
+if same_summary "$TMP/one/summary.json" "$TMP/array/summary.json"; then
+  echo "ok   the merge job's summary.json is the one-machine run's (but for the CPU and wall seconds)"
 else
   fail "the merge job's summary.json differs from the one-machine run's"
   diff "$TMP/one/summary.json" "$TMP/array/summary.json" | head -20

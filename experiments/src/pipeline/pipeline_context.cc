@@ -53,14 +53,15 @@ std::vector<nlohmann::json> RunStageIn(const PipelineContext& ctx, const std::fi
   options.config_hash = config_hash;
   std::fprintf(stderr, "grasp: stage %s: %zu trials\n", name.c_str(), keys.size());
   // The run's accounting (docs/performance.md): each line's timing says how many grasps its
-  // trial judged and how many seconds it simulated.
+  // trial judged, how many of them it simulated, and how many seconds it simulated.
   const TrialFunction counted = [&trial](const TrialKey& key) {
-    const long grasps0 = ThreadJudgedGrasps();
+    const GraspCounts grasps0 = ThreadGraspCounts();
     const double simulated0 = sim::ThreadSimulatedSeconds();
     nlohmann::json line = trial(key);
     if (!line.is_object()) return line;  // RunBatch says what is wrong
     nlohmann::json& timing = line[kTimingField];
-    timing["grasps"] = ThreadJudgedGrasps() - grasps0;
+    timing["grasps"] = ThreadGraspCounts().judged - grasps0.judged;
+    timing["grasps_simulated"] = ThreadGraspCounts().simulated - grasps0.simulated;
     timing["simulated_s"] = sim::ThreadSimulatedSeconds() - simulated0;
     return line;
   };

@@ -21,11 +21,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // The run's accounting (docs/performance.md, "Accounting"): per trial stage and in all, the
-// trials, the grasps they judged, the seconds they simulated and their CPU and wall seconds
-// (their threads'), from the `timing` of each stage log's lines; a field no line recorded (a run
-// of an older program) is null. The serial stages (prototype learning, training) are not in it.
+// trials, the grasps they judged (every branch's outcome, simulated or reused from an identical
+// branch) and simulated, the seconds they simulated and their CPU and wall seconds (their
+// threads'), from the `timing` of each stage log's lines; a field some line lacks (a run of an
+// older program) is null. The serial stages (prototype learning, training) are not in it.
 nlohmann::json Accounting(const fs::path& run_dir) {
-  const char* const fields[] = {"grasps", "simulated_s", "cpu_s", "wall_s"};
+  const char* const fields[] = {"grasps", "grasps_simulated", "simulated_s", "cpu_s", "wall_s"};
   nlohmann::json stages = nlohmann::json::object();
   std::map<std::string, double> total;
   std::map<std::string, bool> complete;
@@ -50,18 +51,19 @@ nlohmann::json Accounting(const fs::path& run_dir) {
         }
         sum += timing->at(field).get<double>();
       }
-      out[field] = !all                             ? nlohmann::json(nullptr)
-                   : std::string(field) == "grasps" ? nlohmann::json(std::lround(sum))
-                                                    : nlohmann::json(sum);
+      out[field] = !all                                       ? nlohmann::json(nullptr)
+                   : std::string(field).starts_with("grasps") ? nlohmann::json(std::lround(sum))
+                                                              : nlohmann::json(sum);
       total[field] += sum;
       complete[field] = complete[field] && all;
     }
   }
   nlohmann::json all = {{"trials", trials}};
   for (const char* field : fields) {
-    all[field] = !complete[field]                 ? nlohmann::json(nullptr)
-                 : std::string(field) == "grasps" ? nlohmann::json(std::lround(total[field]))
-                                                  : nlohmann::json(total[field]);
+    all[field] = !complete[field] ? nlohmann::json(nullptr)
+                 : std::string(field).starts_with("grasps")
+                     ? nlohmann::json(std::lround(total[field]))
+                     : nlohmann::json(total[field]);
   }
   const bool rates = complete["grasps"] && complete["cpu_s"] && complete["simulated_s"] &&
                      total["grasps"] > 0 && total["cpu_s"] > 0;

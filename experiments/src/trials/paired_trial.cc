@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -157,10 +158,16 @@ class Branches {
   std::unique_ptr<sim::GraspScene> SceneAt(const Moves& moves) { return Restore(NodeAt(moves)); }
 
   // The lift test of the grasp after `moves` and its analysis; `lifted` sees the scene after
-  // the lift when it is simulated (the first time).
-  const Lifted& Lift(const Moves& moves,
+  // the lift when it is simulated (the first time). A reused lift counts as a judged grasp
+  // (CountReusedGrasp) unless it is a try (the ceiling's, the oracle's: `is_try`) asked for by
+  // a try before: the tries always shared their sequences.
+  const Lifted& Lift(const Moves& moves, bool is_try = false,
                      const std::function<void(sim::GraspScene&, const Lifted&)>& lifted = {}) {
-    if (auto found = lifted_.find(moves); found != lifted_.end()) return found->second;
+    const bool tried_before = is_try && !tried_.insert(moves).second;
+    if (auto found = lifted_.find(moves); found != lifted_.end()) {
+      if (!tried_before) CountReusedGrasp();
+      return found->second;
+    }
     Node& node = NodeAt(moves);
     const std::unique_ptr<sim::GraspScene> scene = Restore(node);
     const Lifted& out = lifted_.emplace(moves, LiftAndAnalyse(*scene, node.last)).first->second;
@@ -207,6 +214,7 @@ class Branches {
   const std::string& key_;
   std::map<Moves, Node> nodes_;
   std::map<Moves, Lifted> lifted_;
+  std::set<Moves> tried_;  // the tries' sequences
 };
 
 // What the paper's row records beyond a row's record: the prediction checks and the panels.
@@ -425,7 +433,7 @@ RowRun OracleRow(const TrialStart& start, Branches& branches) {
   bool any = start.without == BranchOutcome::kStable;
   const std::vector<Action>& actions = start.setup.actions.actions();
   for (int i = 0; i < static_cast<int>(actions.size()); ++i) {
-    const BranchOutcome outcome = branches.Lift(MovesOf(start, {i})).outcome;
+    const BranchOutcome outcome = branches.Lift(MovesOf(start, {i}), true).outcome;
     any = any || outcome == BranchOutcome::kStable;
     (*r.tried)[actions[static_cast<std::size_t>(i)].name] = outcome;
   }
@@ -567,7 +575,7 @@ CeilingRecord CeilingBranch(const TrialStart& start, Branches& branches, int dep
   for (int length = 1; length <= depth; ++length) {
     std::vector<int> sequence(static_cast<std::size_t>(length), 0);
     while (true) {
-      const Lifted& lifted = branches.Lift(MovesOf(start, sequence));
+      const Lifted& lifted = branches.Lift(MovesOf(start, sequence), true);
       CeilingTryRecord t;
       for (int i : sequence) t.actions.push_back(actions[static_cast<std::size_t>(i)].name);
       t.outcome = lifted.outcome;
@@ -657,7 +665,7 @@ PairedTrialRecord RunPairedTrial(const TrialSetup& setup, const TestMethod& meth
   // Every branch, this one first, starts from the state saved after the reading
   // (docs/protocol.md, "One saved state").
   Branches branches(setup, model, key.key, scene.Save(), initial);
-  const Lifted& without = branches.Lift({}, [&](sim::GraspScene& lifted, const Lifted& out) {
+  const Lifted& without = branches.Lift({}, false, [&](sim::GraspScene& lifted, const Lifted& out) {
     snapshots.Take(lifted, "without_lift", "without: lift " + ToString(out.outcome), nullptr);
   });
   record.without = without.outcome;

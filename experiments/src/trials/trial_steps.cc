@@ -39,14 +39,17 @@ LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed) {
 }
 
 namespace {
-thread_local long thread_judged_grasps = 0;
+thread_local GraspCounts thread_grasps;
 }  // namespace
 
-long ThreadJudgedGrasps() { return thread_judged_grasps; }
+GraspCounts ThreadGraspCounts() { return thread_grasps; }
+
+void CountReusedGrasp() { ++thread_grasps.judged; }
 
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing) {
-  ++thread_judged_grasps;
+  ++thread_grasps.judged;
+  ++thread_grasps.simulated;
   if (!closing.touching()) return std::nullopt;
   return scene.Lift();
 }

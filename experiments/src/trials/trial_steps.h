@@ -50,9 +50,17 @@ LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);
 /// a lift. Returns the lift test's result, nullopt when nothing was lifted.
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing);
-/// The grasps the calling thread has judged (LiftIfTouching's calls: a lift test, or an outcome
-/// without one) since it began: the grasps a trial executed are the difference over it.
-long ThreadJudgedGrasps();
+/// The grasps the calling thread has judged since it began: every branch's outcome a trial asks
+/// for (a lift test, or an outcome without one), whether simulated (LiftIfTouching) or reused
+/// from a bit-identical branch already simulated (CountReusedGrasp). The grasps a trial
+/// executed are the difference over it (docs/performance.md, "Accounting").
+struct GraspCounts {
+  long judged = 0;
+  long simulated = 0;
+};
+GraspCounts ThreadGraspCounts();
+/// Counts a judged grasp whose outcome was reused, not simulated.
+void CountReusedGrasp();
 /// LiftIfTouching's outcome: the lift's status, else the closing's own.
 sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing);
 

@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "grasp/common/error.h"
@@ -123,18 +124,26 @@ SimStatus GraspExecutor::Hold(double duration_s) {
   return status;
 }
 
-SimStatus GraspExecutor::HoldUntilAtRest() {
-  const long steps = std::lround(config_.hold_time_s / world_.time_step_s());
+bool GraspExecutor::AtRest() const {
+  const double v = config_.hold_rest_speed_m_s, w = config_.hold_rest_angular_speed_rad_s;
+  if (world_.object_linear_velocity(object_).norm() >= v ||
+      world_.object_angular_velocity(object_).norm() >= w) {
+    return false;
+  }
+  const btMultiBody& hand = *hand_.multibody();
+  if (hand.getBaseVel().norm() >= v || hand.getBaseOmega().norm() >= w) return false;
+  return hand_.joint_velocities().lpNorm<Eigen::Infinity>() < w && hand_.actuator_ramp_done();
+}
+
+SimStatus GraspExecutor::HoldUntilAtRest(double duration_s) {
+  const long steps = std::lround(duration_s / world_.time_step_s());
   const long window = std::lround(config_.hold_rest_window_s / world_.time_step_s());
   long at_rest = 0;
   for (long i = 0; i < steps; ++i) {
     const SimStatus status = Step();
     if (status != SimStatus::kOk) return status;
     if (window <= 0) continue;
-    const bool still =
-        world_.object_linear_velocity(object_).norm() < config_.hold_rest_speed_m_s &&
-        world_.object_angular_velocity(object_).norm() < config_.hold_rest_angular_speed_rad_s;
-    at_rest = still ? at_rest + 1 : 0;
+    at_rest = AtRest() ? at_rest + 1 : 0;
     if (at_rest >= window) break;
   }
   return SimStatus::kOk;
@@ -314,7 +323,9 @@ LiftResult GraspExecutor::LiftAndEvaluate() {
   if (LiftPhase("lift", out, [&] { return MoveHandTo(lifted, config_.lift_speed_m_s); }) !=
       SimStatus::kOk)
     return out;
-  if (LiftPhase("hold", out, [&] { return HoldUntilAtRest(); }) != SimStatus::kOk) return out;
+  if (LiftPhase("hold", out, [&] { return HoldUntilAtRest(config_.hold_time_s); }) !=
+      SimStatus::kOk)
+    return out;
   auto shake = [&] {
     const SimStatus s = Shake();
     return s != SimStatus::kOk ? s : Hold(config_.post_shake_time_s);

@@ -88,6 +88,10 @@ class Hand {
   void CommandClose(double speed_rad_s);
   /// Move the actuator to `actuator_rad` at the opening speed limit, torque limited.
   void CommandPosition(double actuator_rad);
+  /// True unless a CommandPosition is still ramping its target toward its goal.
+  bool actuator_ramp_done() const {
+    return !position_mode_ || position_now_rad_ == position_goal_rad_;
+  }
 
   /// Measured joint positions [rad] / velocities [rad/s], in the order of description().joints.
   Eigen::VectorXd joint_positions() const;

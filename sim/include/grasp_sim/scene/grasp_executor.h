@@ -210,9 +210,13 @@ class GraspExecutor {
                        bool guard_table = false);
   /// Keeps the current targets for `duration_s`.
   SimStatus Hold(double duration_s);
-  /// The lift test's hold: keeps the targets for hold_time_s, or until the object has been at
-  /// rest for hold_rest_window_s (when > 0).
-  SimStatus HoldUntilAtRest();
+  /// The lift test's hold: keeps the targets for `duration_s`, or until everything has been at
+  /// rest (AtRest) for hold_rest_window_s, when that is > 0 (docs/protocol.md, "Ending the hold
+  /// early").
+  SimStatus HoldUntilAtRest(double duration_s);
+  /// The object and the hand at rest: the object, the palm and the joints slower than
+  /// hold_rest_speed_m_s and hold_rest_angular_speed_rad_s, and the actuator at its goal.
+  bool AtRest() const;
   /// Closes until stall, the closing limit or the timeout; sets `stalled`.
   SimStatus Close(bool& stalled);
 
