@@ -10,6 +10,7 @@
 #include "experiments/trials/box_trials.h"
 #include "grasp/perception/object_shape.h"
 #include "test_utilities/test_utilities.h"
+#include "trials/trial_steps.h"
 
 namespace grasp::cli {
 namespace {
@@ -207,6 +208,27 @@ TEST(PairedTrial, EveryRowKeepsTheAdaptersStopRules) {
   EXPECT_EQ(paper_replan.outcome, r.with.outcome);
   EXPECT_EQ(paper_replan.iterations.size(), r.with.iterations.size());
   EXPECT_TRUE(paper_replan.replans->empty());
+}
+
+// The branch tree (docs/protocol.md, "One saved state"): a row that reaches a state another
+// row reached gets that row's lift instead of simulating it again. Here naive executes no
+// action (it lifts what "without" lifted), paper+replan decides as "with" does and never
+// re-plans (it lifts what "with" lifted), and the oracle's single actions may be the random
+// row's: each is judged, none simulated twice.
+TEST(PairedTrial, ABranchOtherRowsReachIsSimulatedOnce) {
+  const GraspCounts before = ThreadGraspCounts();
+  const PairedTrialRecord r = RunAndReadBack(false, Settings(kAllRows));
+  const GraspCounts after = ThreadGraspCounts();
+  const long judged = after.judged - before.judged;
+  const long simulated = after.simulated - before.simulated;
+  ASSERT_TRUE(r.initial.touches_with_pads());
+  const std::size_t actions = BoxTrials::Get().actions().size();
+  // without, with, random, naive, the oracle's tries, paper+replan (replan lifts at once: its
+  // outcome is without's, not a judged grasp of its own).
+  EXPECT_EQ(judged, static_cast<long>(4 + actions + 1));
+  EXPECT_LE(simulated, judged - 2);  // naive's and paper+replan's lifts were reused
+  EXPECT_EQ(r.methods.at("naive").outcome, r.without);
+  EXPECT_EQ(r.methods.at("paper+replan").outcome, r.with.outcome);
 }
 
 TEST(PairedTrial, AFailureWithoutGetsItsAnatomyAndTheActionSetsCeiling) {
