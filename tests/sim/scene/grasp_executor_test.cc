@@ -63,6 +63,34 @@ TEST(GraspExecutor, CentredGraspLiftsABox) {
   EXPECT_EQ(out.lift->phases[2].name, "shake");
 }
 
+// The hold ends once the box and the hand have been at rest for hold_rest_window_s
+// (docs/protocol.md, "Ending the hold early"), and lasts hold_time_s with the window at 0; the
+// box is held either way.
+TEST(GraspExecutor, TheHoldEndsOnceEverythingIsAtRest) {
+  const ObjectModel box = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
+  Scene early(box);
+  const ExecutorConfig& e = early.config.executor;
+  ASSERT_GT(e.hold_rest_window_s, 0.0);  // the shipped config ends the hold early
+  const GraspTrialResult a = early.Run();
+  ASSERT_TRUE(a.lift.has_value());
+  EXPECT_EQ(a.status(), GraspStatus::kStable);
+  const PhaseTiming& hold = a.lift->phases.at(1);
+  EXPECT_EQ(hold.name, "hold");
+  EXPECT_GE(hold.sim_time_s, e.hold_rest_window_s - 1e-9);
+  EXPECT_LT(hold.sim_time_s, e.hold_time_s / 2);
+  EXPECT_TRUE(early.executor->AtRest());  // still at rest at the decision
+
+  Scene whole(box);
+  whole.config.executor.hold_rest_window_s = 0.0;
+  whole.executor = std::make_unique<GraspExecutor>(whole.world, *whole.hand, whole.object,
+                                                   whole.config.executor);
+  const GraspTrialResult b = whole.Run();
+  ASSERT_TRUE(b.lift.has_value());
+  EXPECT_EQ(b.status(), GraspStatus::kStable);
+  EXPECT_NEAR(b.lift->phases.at(1).sim_time_s, e.hold_time_s, 1e-9);
+  EXPECT_NEAR(b.lift->displacement_m, a.lift->displacement_m, 1e-3);
+}
+
 TEST(GraspExecutor, GraspCatchingFiveMillimetresOfAnEdgeTurnsTheBox) {
   // The fingers are 20.4 mm wide along y_H (as wide as their pads); shifting the hand by
   // 25 + 10.2 - 5 mm along y_H leaves 5 mm of the 50 mm box face between the pads. Backing the
