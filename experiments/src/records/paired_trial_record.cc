@@ -348,7 +348,8 @@ json MethodRowJson(const MethodRowRecord& m) {
 }
 
 // Which fields a row of `row`'s policy writes (MethodRowRecord): on a trial without a plan only
-// its outcome.
+// its outcome (no_grasp_planned); a re-planning row whose re-plan found no grasp ends with that
+// outcome too, and writes its fields.
 MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
   f.OnlyKeys({"outcome", "initial_p", "iterations", "final_p", "stop", "tried", "replans",
               "test_lifts", "anatomy"});
@@ -358,8 +359,10 @@ MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
   m.outcome = ReadOutcome(f.At("outcome"), /*oracle=*/tried);
   m.anatomy = ReadAnatomyIfAny(f, m.outcome);
   if (tried && m.anatomy) f.At("anatomy").Fail("the oracle's tries have no one anatomy");
+  const bool no_plan = m.outcome == BranchOutcome::kNoGraspPlanned &&
+                       !(row.replan_on_lost_contact && f.Has("replans"));
   const std::set<std::string> written =
-      m.outcome == BranchOutcome::kNoGraspPlanned ? std::set<std::string>{"outcome"}
+      no_plan          ? std::set<std::string>{"outcome"}
       : row.has_loop() ? std::set<std::string>{"outcome", "initial_p", "iterations", "final_p",
                                                "stop",    "replans",   "anatomy"}
       : row.policy == RowPolicy::kOracle
@@ -368,7 +371,7 @@ MethodRowRecord ReadMethodRow(const JsonField& f, const MethodRow& row) {
           ? std::set<std::string>{"outcome", "test_lifts", "anatomy"}
           : std::set<std::string>{"outcome", "replans", "anatomy"};
   f.OnlyKeys(written);
-  if (m.outcome == BranchOutcome::kNoGraspPlanned) return m;
+  if (no_plan) return m;
   if (row.reads_estimate()) m.initial_p = f.At("initial_p").Probability();
   if (row.has_loop()) {
     m.iterations = ReadSteps(f.At("iterations"), row.policy != RowPolicy::kRandom);

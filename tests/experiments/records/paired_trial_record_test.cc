@@ -196,6 +196,25 @@ PairedTrialRecord EveryKindOfRow() {
   return r;
 }
 
+// A re-planning row whose re-plan found no grasp ends "no_grasp_planned" on a trial that had a
+// plan: its line keeps the re-plans, and reads back to its bytes.
+TEST(PairedTrialRecord, AReplanThatFoundNoGraspKeepsItsReplans) {
+  PairedTrialRecord r = EveryKindOfRow();
+  MethodRowRecord& replan = r.methods["replan"];
+  replan.outcome = BranchOutcome::kNoGraspPlanned;
+  replan.replans->front().plan = {GraspPlanStatus::kNoCandidate, 14, 800, 0.1};
+  replan.replans->front().prototype = -1;
+  replan.replans->front().closing.reset();
+  replan.replans->front().pad_sums.clear();
+  replan.replans->front().pad_contact = false;
+  const json line = r;
+  const PairedTrialRecord back = line.get<PairedTrialRecord>();
+  EXPECT_EQ(json(back).dump(), line.dump());
+  EXPECT_EQ(back.methods.at("replan").outcome, BranchOutcome::kNoGraspPlanned);
+  ASSERT_TRUE(back.methods.at("replan").replans.has_value());
+  EXPECT_EQ(back.methods.at("replan").replans->size(), 1u);
+}
+
 // A loop row whose re-grasp faulted: no estimate and no loop on that grasp.
 TEST(PairedTrialRecord, ALoopRowsFaultedRegraspHasNoEstimateNorLoop) {
   PairedTrialRecord r = EveryKindOfRow();
