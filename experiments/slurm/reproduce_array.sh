@@ -118,7 +118,7 @@ if [ "$mode" = sweep ]; then
     --wrap "set -e; $copy_trained && $q_bin sweep --shard \${SLURM_ARRAY_TASK_ID}/$shards \
 --jobs $cpus --progress log --out $q_out/shards/\${SLURM_ARRAY_TASK_ID}$train_extra_quoted")
   # The merge job: each level's shard logs merged into <out>/sweep/<level>/trials.log.jsonl (a
-  # finished log: every key done), the trained files beside them, then `grasp sweep`, which runs
+  # finished log: every key done, with its timing for the level's accounting), the trained files beside them, then `grasp sweep`, which runs
   # nothing and writes each level's canonical trials and summary, sweep.json and the sweep page:
   # the bytes a one-machine `grasp sweep` writes.
   copy_to_out=""
@@ -128,7 +128,7 @@ if [ "$mode" = sweep ]; then
     --cpus-per-task 1 --time 00:20:00 --output "$out/slurm/sweep-merge.out" \
     --wrap "set -e; true$copy_to_out; \
 for level in \$(ls -d $q_out/shards/*/sweep/*/ | xargs -n 1 basename | sort -u); do \
-mkdir -p $q_out/sweep/\$level && $q_bin merge --out $q_out/sweep/\$level/trials.log.jsonl \
+mkdir -p $q_out/sweep/\$level && $q_bin merge --keep-timing --out $q_out/sweep/\$level/trials.log.jsonl \
 $q_out/shards/*/sweep/\$level/trials.log.jsonl; done; \
 GRASP_PYTHON=$(printf '%q' "$python") $q_bin sweep --jobs 1 --progress log --out $q_out$train_extra_quoted")
   echo "submitted exploration array $explore_job, prototype job $prototypes_job, experience array $experience_job, training job $train_job, sweep array $array_job ($shards shards each) and merge job $merge_job; results in $out/ (sweep.json, report/sweep.html)"
@@ -147,7 +147,8 @@ array_job=$(sbatch "${common[@]}" \
 
 # The merge job: canonical trials (rejects disagreeing duplicates), the run's settings (every
 # shard ran the same config: grasp summarize takes the stable threshold and the run's facts from
-# run.json) and the training stage's files beside them, then the summary (BuildSummary: the bytes
+# run.json) and the training stage's files beside them, the stages' logs merged with their
+# timing (the summary's accounting, docs/performance.md), then the summary (BuildSummary: the bytes
 # a one-machine `grasp reproduce` writes) and the report.
 merge_job=$(sbatch "${common[@]}" \
   --job-name grasp-merge --dependency "afterok:$array_job" \
@@ -156,6 +157,9 @@ merge_job=$(sbatch "${common[@]}" \
 && cp $(printf '%q' "$out")/shards/0/run.json $(printf '%q' "$out")/train/exploration.jsonl \
 $(printf '%q' "$out")/train/experience.jsonl $(printf '%q' "$out")/train/training_report.json \
 $(printf '%q' "$out")/ \
+&& $q_bin merge --keep-timing --out $q_out/exploration.log.jsonl $q_out/explore/*/exploration.log.jsonl \
+&& $q_bin merge --keep-timing --out $q_out/experience.log.jsonl $q_out/experience/*/experience.log.jsonl \
+&& $q_bin merge --keep-timing --out $q_out/trials.log.jsonl $q_out/shards/*/trials.log.jsonl \
 && $(printf '%q' "$bin") summarize $(printf '%q' "$out")/trials.jsonl --out $(printf '%q' "$out")/summary.json \
 && $(printf '%q' "$python") $(printf '%q' "$report_script") --summary $(printf '%q' "$out")/summary.json \
 --out-dir $(printf '%q' "$out")/report")

@@ -115,12 +115,13 @@ for args in "$TMP/run/trials.jsonl --out $TMP/a.json" \
   # shellcheck disable=SC2086  # the paths hold no blanks (mktemp)
   "$GRASP" summarize $args 2>/dev/null || fail "grasp summarize $args failed"
 done
-# Without run.json the run's facts (objects, config) are absent; every other block is the same.
+# Without run.json the run's facts (objects, config) are absent, and without the stage logs the
+# accounting; every other block is the same.
 python3 - "$TMP/a.json" "$TMP/b.json" <<'PY' && echo "ok   summarize: run.json's threshold is the flag's" ||
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
 assert b["config"] == {"absent": "no run.json (version 2) beside the trials"}, b["config"]
-for facts in ("config", "objects_source", "stand_ins"):
+for facts in ("config", "objects_source", "stand_ins", "accounting"):
     a.pop(facts, None), b.pop(facts, None)
 sys.exit(0 if a == b else 1)
 PY

@@ -192,7 +192,9 @@ if [ "${GRASP_CLUSTER_SWEEP:-1}" = 1 ]; then
     fail "the sweep's training jobs changed the training folder's exploration log"
   for f in sweep.json sweep/cal_0mm_0deg/trials.jsonl sweep/cal_0mm_0deg/summary.json \
            sweep/cal_10mm_2deg/trials.jsonl sweep/cal_10mm_2deg/summary.json; do
-    if cmp -s "$TMP/one/$f" "$TMP/array/$f"; then
+    if [[ $f == */summary.json ]] && same_summary "$TMP/one/$f" "$TMP/array/$f"; then
+      echo "ok   the sweep merge job's $f is the one-machine sweep's (but for the CPU and wall seconds)"
+    elif cmp -s "$TMP/one/$f" "$TMP/array/$f"; then
       echo "ok   the sweep merge job's $f is byte-identical to the one-machine sweep's"
     else
       fail "the sweep merge job's $f differs from the one-machine sweep's"

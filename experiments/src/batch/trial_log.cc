@@ -96,6 +96,13 @@ void WriteCanonicalFile(const std::filesystem::path& path,
   WriteFileAtomically(path, data);
 }
 
+void WriteMergedLog(const std::filesystem::path& path,
+                    const std::map<std::string, nlohmann::json>& trials) {
+  std::string data;
+  for (const auto& [key, line] : trials) data += line.dump() + "\n";
+  WriteFileAtomically(path, data);
+}
+
 std::map<std::string, nlohmann::json> MergeTrialFiles(
     const std::vector<std::filesystem::path>& paths) {
   std::map<std::string, nlohmann::json> merged;

@@ -54,6 +54,12 @@ nlohmann::json CanonicalTrial(const nlohmann::json& line);
 void WriteCanonicalFile(const std::filesystem::path& path,
                         const std::map<std::string, nlohmann::json>& trials);
 
+/// Writes `trials` (by key) as a merged log: the lines with their `timing`, sorted by key,
+/// atomically (`grasp merge --keep-timing`: a cluster run's accounting, docs/performance.md).
+/// @throws InputError if the file cannot be written.
+void WriteMergedLog(const std::filesystem::path& path,
+                    const std::map<std::string, nlohmann::json>& trials);
+
 /// Merges trial files (logs or canonical files, e.g. one per shard) into one map by key.
 /// Identical duplicates are kept once.
 /// @throws InputError naming both files and the key when two lines of the same key disagree

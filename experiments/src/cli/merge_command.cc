@@ -21,10 +21,18 @@ void RegisterMergeCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", *output, "Merged canonical JSONL file to write")->required();
-  cmd->callback([inputs, output] {
+  auto keep_timing = std::make_shared<bool>(false);
+  cmd->add_flag("--keep-timing", *keep_timing,
+                "Write a merged log instead: each line with its timing (a cluster run's "
+                "accounting in summary.json, docs/performance.md)");
+  cmd->callback([inputs, output, keep_timing] {
     const std::vector<std::filesystem::path> paths(inputs->begin(), inputs->end());
     const auto merged = MergeTrialFiles(paths);
-    WriteCanonicalFile(*output, merged);
+    if (*keep_timing) {
+      WriteMergedLog(*output, merged);
+    } else {
+      WriteCanonicalFile(*output, merged);
+    }
     std::cerr << "grasp merge: " << merged.size() << " trials from " << paths.size()
               << " files into " << *output << "\n";
   });

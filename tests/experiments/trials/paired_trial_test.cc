@@ -216,6 +216,7 @@ TEST(PairedTrial, EveryRowKeepsTheAdaptersStopRules) {
 // re-plans (it lifts what "with" lifted), and the oracle's single actions may be the random
 // row's: each is judged, none simulated twice.
 TEST(PairedTrial, ABranchOtherRowsReachIsSimulatedOnce) {
+  RunAndReadBack(false, Settings(kAllRows));  // the box's models are made on first use
   const GraspCounts before = ThreadGraspCounts();
   const PairedTrialRecord r = RunAndReadBack(false, Settings(kAllRows));
   const GraspCounts after = ThreadGraspCounts();
