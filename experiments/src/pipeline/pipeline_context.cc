@@ -54,15 +54,16 @@ std::vector<nlohmann::json> RunStageIn(const PipelineContext& ctx, const std::fi
   std::fprintf(stderr, "grasp: stage %s: %zu trials\n", name.c_str(), keys.size());
   // The run's accounting (docs/performance.md): each line's timing says how many grasps its
   // trial judged, how many of them it simulated, and how many seconds it simulated.
-  const TrialFunction counted = [&trial](const TrialKey& key) {
+  const double dt = ctx.assets.sim.physics.time_step_s;  // every world of a run steps by it
+  const TrialFunction counted = [&trial, dt](const TrialKey& key) {
     const GraspCounts grasps0 = ThreadGraspCounts();
-    const double simulated0 = sim::ThreadSimulatedSeconds();
+    const long steps0 = sim::ThreadSimulatedSteps();
     nlohmann::json line = trial(key);
     if (!line.is_object()) return line;  // RunBatch says what is wrong
     nlohmann::json& timing = line[kTimingField];
     timing["grasps"] = ThreadGraspCounts().judged - grasps0.judged;
     timing["grasps_simulated"] = ThreadGraspCounts().simulated - grasps0.simulated;
-    timing["simulated_s"] = sim::ThreadSimulatedSeconds() - simulated0;
+    timing["simulated_s"] = static_cast<double>(sim::ThreadSimulatedSteps() - steps0) * dt;
     return line;
   };
   const BatchReport report = RunBatch(keys, counted, options);

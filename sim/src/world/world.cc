@@ -311,17 +311,17 @@ void World::RemovePreSolveCallback(int id) {
 }
 
 namespace {
-thread_local double thread_simulated_s = 0.0;
+thread_local long thread_simulated_steps = 0;
 }  // namespace
 
-double ThreadSimulatedSeconds() { return thread_simulated_s; }
+long ThreadSimulatedSteps() { return thread_simulated_steps; }
 
 SimStatus World::Step() {
   for (auto& [id, callback] : pre_step_) callback();
   // maxSubSteps = 0: exactly one step of exactly time_step_s, no interpolation or accumulation.
   impl_->world->stepSimulation(config_.time_step_s, 0, config_.time_step_s);
   ++num_steps_;
-  thread_simulated_s += config_.time_step_s;
+  ++thread_simulated_steps;
   TrackTablePenetration();
   return CheckHealth();
 }

@@ -73,9 +73,10 @@ inline constexpr int kObject = 1 << 7;  ///< grasped objects
 inline constexpr int kHand = 1 << 8;    ///< the hand's links (no self-collision)
 }  // namespace collision_group
 
-/// Simulated seconds every World on the calling thread has stepped since the thread began: what
-/// a trial simulated is the difference over it (a run's accounting, docs/performance.md).
-double ThreadSimulatedSeconds();
+/// Steps every World on the calling thread has taken since the thread began: what a trial
+/// simulated is the difference over it (a run's accounting, docs/performance.md). A count, so
+/// that the difference does not depend on the thread's history.
+long ThreadSimulatedSteps();
 
 /// A saved World (World::SaveState), to be put back into a fresh World built the same way
 /// (World::RestoreState): every body's pose and velocity (objects, the hands' bases and joints),
