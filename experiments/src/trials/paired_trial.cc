@@ -39,7 +39,8 @@ struct Lifted {
   }
 };
 
-Lifted LiftAndAnalyse(sim::GraspScene& scene, const sim::GraspAttempt& last) {
+// `scene` may be null when `last` does not touch the object (nothing is lifted then).
+Lifted LiftAndAnalyse(sim::GraspScene* scene, const sim::GraspAttempt& last) {
   const std::optional<sim::LiftResult> lift = LiftIfTouching(scene, last.closing);
   const sim::GraspStatus status = lift ? lift->status : last.closing.UnliftedOutcome();
   return {ToBranchOutcome(status),
@@ -169,8 +170,11 @@ class Branches {
       return found->second;
     }
     Node& node = NodeAt(moves);
-    const std::unique_ptr<sim::GraspScene> scene = Restore(node);
-    const Lifted& out = lifted_.emplace(moves, LiftAndAnalyse(*scene, node.last)).first->second;
+    // A grasp that touches nothing (or faulted) is judged without a lift, and without a scene.
+    const std::unique_ptr<sim::GraspScene> scene =
+        node.last.closing.touching() || lifted ? Restore(node) : nullptr;
+    const Lifted& out =
+        lifted_.emplace(moves, LiftAndAnalyse(scene.get(), node.last)).first->second;
     if (lifted) lifted(*scene, out);
     return out;
   }
@@ -181,11 +185,19 @@ class Branches {
     sim::GraspAttempt last;
     std::optional<TestLiftStep> test_lift;  // when the last move is a test lift
     std::optional<std::uint64_t> digest;    // of the first scene restored from it
+
+    bool faulted() const {
+      return last.closing.status == sim::ClosingStatus::kSimFault ||
+             (test_lift && test_lift->sim_status != sim::SimStatus::kOk);
+    }
   };
 
   Node& NodeAt(const Moves& moves) {
     if (auto found = nodes_.find(moves); found != nodes_.end()) return found->second;
     Node& parent = NodeAt(Moves(moves.begin(), moves.end() - 1));
+    // A fault ends the branch: the world is not to be used again, and every move after it
+    // faults too (as an action on a faulted world would).
+    if (parent.faulted()) return nodes_.emplace(moves, parent).first->second;
     const std::unique_ptr<sim::GraspScene> scene = Restore(parent);
     Node node{sim::SceneState{}, parent.last, std::nullopt, std::nullopt};
     if (moves.back().test_lift) {
@@ -271,7 +283,7 @@ struct RowHand {
     return *scene;
   }
   // The lift test of the grasp the hand holds.
-  Lifted Lift() { return moves ? branches->Lift(*moves) : LiftAndAnalyse(*scene, last); }
+  Lifted Lift() { return moves ? branches->Lift(*moves) : LiftAndAnalyse(scene.get(), last); }
 
   // Where the robot believes the hand of `attempt` is.
   Eigen::Isometry3d Believed(const sim::GraspAttempt& attempt) const {

@@ -1,5 +1,7 @@
 #include "trials/trial_steps.h"
 
+#include <stdexcept>
+
 #include "grasp/common/random.h"
 
 namespace grasp::cli {
@@ -48,10 +50,17 @@ void CountReusedGrasp() { ++thread_grasps.judged; }
 
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing) {
+  return LiftIfTouching(&scene, closing);
+}
+
+std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene* scene,
+                                              const sim::ClosingResult& closing) {
   ++thread_grasps.judged;
   ++thread_grasps.simulated;
   if (!closing.touching()) return std::nullopt;
-  return scene.Lift();
+  if (scene == nullptr)
+    throw std::invalid_argument("LiftIfTouching: a touching grasp needs its scene");
+  return scene->Lift();
 }
 
 sim::GraspStatus LiftIfHeld(sim::GraspScene& scene, const sim::ClosingResult& closing) {

@@ -50,6 +50,9 @@ LineHeader MakeLineHeader(const TrialKey& key, std::uint64_t seed);
 /// a lift. Returns the lift test's result, nullopt when nothing was lifted.
 std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene& scene,
                                               const sim::ClosingResult& closing);
+/// The same; `scene` may be null when `closing` does not touch the object.
+std::optional<sim::LiftResult> LiftIfTouching(sim::GraspScene* scene,
+                                              const sim::ClosingResult& closing);
 /// The grasps the calling thread has judged since it began: every branch's outcome a trial asks
 /// for (a lift test, or an outcome without one), whether simulated (LiftIfTouching) or reused
 /// from a bit-identical branch already simulated (CountReusedGrasp). The grasps a trial

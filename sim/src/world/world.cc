@@ -602,6 +602,13 @@ void World::RestoreState(const WorldState& state) {
     mb.forwardKinematics(scratch_q, scratch_m);
     mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
   }
+  num_steps_ = d.num_steps;
+  max_table_penetration_m_ = d.max_table_penetration_m;
+  lost_contact_points_ = 0;
+  // A faulted world's state (non-finite poses) gets no collision pass: Bullet's broadphase
+  // cannot take a non-finite box. Such a world is to be destroyed, not stepped; CheckHealth
+  // says so.
+  if (CheckHealth() == SimStatus::kNonFinite) return;
   // One collision pass creates the pairs, the shape children's algorithms and their manifolds
   // for these poses; each manifold then gets the saved points of its bodies and children.
   w.performDiscreteCollisionDetection();
@@ -624,9 +631,6 @@ void World::RestoreState(const WorldState& state) {
       manifold.getContactPoint(static_cast<int>(p)) = points[p];
     unused.erase(found);
   }
-  num_steps_ = d.num_steps;
-  max_table_penetration_m_ = d.max_table_penetration_m;
-  lost_contact_points_ = 0;
   for (const auto& [key, points] : unused) lost_contact_points_ += static_cast<int>(points->size());
 }
 

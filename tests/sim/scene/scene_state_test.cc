@@ -142,5 +142,17 @@ TEST(WorldState, RestoringIntoAWorldThatHasSteppedIsRejected) {
   EXPECT_EQ(fresh.SaveState().Digest(), saved.SaveState().Digest());
 }
 
+TEST(WorldState, AFaultedWorldsStateIsPutBackWithoutACollisionPass) {
+  World faulted;
+  const ObjectHandle box = faulted.AddObject(Box(), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d nan = Eigen::Isometry3d::Identity();
+  nan.translation().x() = std::nan("");
+  faulted.SetObjectPose(box, nan);
+  World fresh;
+  fresh.AddObject(Box(), Eigen::Isometry3d::Identity());
+  fresh.RestoreState(faulted.SaveState());  // no broadphase update of a non-finite box
+  EXPECT_EQ(fresh.CheckHealth(), SimStatus::kNonFinite);
+}
+
 }  // namespace scene_state
 }  // namespace grasp::sim

@@ -156,8 +156,10 @@ class World {
   /// sets every body, runs one collision pass (no time passes) so that the contact manifolds
   /// exist, and gives each the saved points of the same bodies and shape children. Two fresh
   /// Worlds built alike and restored from one state step bit-identically; they continue the
-  /// saved world up to the order in which Bullet visits the contacts. Throws
-  /// std::invalid_argument when the bodies do not match or the world has stepped.
+  /// saved world up to the order in which Bullet visits the contacts. A state with non-finite
+  /// values (a faulted world) is put back without the collision pass, to be destroyed, not
+  /// stepped. Throws std::invalid_argument when the bodies do not match or the world has
+  /// stepped.
   void RestoreState(const WorldState& state);
   /// The saved contact points the last RestoreState() could not put back: its collision pass
   /// found no contact of the same bodies and shape children there (the saved world's points
