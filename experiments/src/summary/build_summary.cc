@@ -27,6 +27,11 @@ namespace {
 // older program) is null. The serial stages (prototype learning, training) are not in it.
 nlohmann::json Accounting(const fs::path& run_dir) {
   const char* const fields[] = {"grasps", "grasps_simulated", "simulated_s", "cpu_s", "wall_s"};
+  // A field's figure: null when unknown, a count for the grasps.
+  const auto figure = [](const std::string& field, double sum, bool known) {
+    if (!known) return nlohmann::json(nullptr);
+    return field.starts_with("grasps") ? nlohmann::json(std::lround(sum)) : nlohmann::json(sum);
+  };
   nlohmann::json stages = nlohmann::json::object();
   std::map<std::string, double> total;
   std::map<std::string, bool> complete;
@@ -51,20 +56,13 @@ nlohmann::json Accounting(const fs::path& run_dir) {
         }
         sum += timing->at(field).get<double>();
       }
-      out[field] = !all                                       ? nlohmann::json(nullptr)
-                   : std::string(field).starts_with("grasps") ? nlohmann::json(std::lround(sum))
-                                                              : nlohmann::json(sum);
+      out[field] = figure(field, sum, all);
       total[field] += sum;
       complete[field] = complete[field] && all;
     }
   }
   nlohmann::json all = {{"trials", trials}};
-  for (const char* field : fields) {
-    all[field] = !complete[field] ? nlohmann::json(nullptr)
-                 : std::string(field).starts_with("grasps")
-                     ? nlohmann::json(std::lround(total[field]))
-                     : nlohmann::json(total[field]);
-  }
+  for (const char* field : fields) all[field] = figure(field, total[field], complete[field]);
   const bool rates = complete["grasps"] && complete["cpu_s"] && complete["simulated_s"] &&
                      total["grasps"] > 0 && total["cpu_s"] > 0;
   all["cpu_s_per_grasp"] = rates ? nlohmann::json(total["cpu_s"] / total["grasps"]) : nullptr;
