@@ -117,12 +117,7 @@ SimStatus GraspExecutor::Step() {
   return status;
 }
 
-SimStatus GraspExecutor::Hold(double duration_s) {
-  const long steps = std::lround(duration_s / world_.time_step_s());
-  SimStatus status = SimStatus::kOk;
-  for (long i = 0; i < steps && status == SimStatus::kOk; ++i) status = Step();
-  return status;
-}
+SimStatus GraspExecutor::Hold(double duration_s) { return HoldFor(duration_s, 0); }
 
 bool GraspExecutor::AtRest() const {
   const double v = config_.hold_rest_speed_m_s, w = config_.hold_rest_angular_speed_rad_s;
@@ -136,15 +131,18 @@ bool GraspExecutor::AtRest() const {
 }
 
 SimStatus GraspExecutor::HoldUntilAtRest(double duration_s) {
+  return HoldFor(duration_s, std::lround(config_.hold_rest_window_s / world_.time_step_s()));
+}
+
+SimStatus GraspExecutor::HoldFor(double duration_s, long rest_window_steps) {
   const long steps = std::lround(duration_s / world_.time_step_s());
-  const long window = std::lround(config_.hold_rest_window_s / world_.time_step_s());
   long at_rest = 0;
   for (long i = 0; i < steps; ++i) {
     const SimStatus status = Step();
     if (status != SimStatus::kOk) return status;
-    if (window <= 0) continue;
+    if (rest_window_steps <= 0) continue;
     at_rest = AtRest() ? at_rest + 1 : 0;
-    if (at_rest >= window) break;
+    if (at_rest >= rest_window_steps) break;
   }
   return SimStatus::kOk;
 }

@@ -6,40 +6,18 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/objects/builtin_shapes.h"
-#include "grasp_sim/objects/off_centre_shapes.h"
 #include "grasp_sim/scene/grasp_scene.h"
-#include "test_utilities/test_utilities.h"
+#include "sim/scene/scene_test_objects.h"
 
 namespace grasp::sim {
 namespace scene_state {
 
-using grasp::testing::SourceDir;
+using scene_tests::Assets;
+using scene_tests::Box;
 
-const SceneAssets& Assets() {
-  static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
-  return assets;
-}
-
-const ObjectModel& Box() {
-  static const ObjectModel box = BuiltInObject("box");
-  return box;
-}
-
-// A 24 cm lying bar with its mass off centre, held 4 cm off its centre of mass: it turns in
-// the hand when lifted, so a restore that lost the grip's state would show.
-const ObjectModel& Bar() {
-  static const ObjectModel bar = MakeWeightedBarObject("bar",
-                                                       {.round = false,
-                                                        .length_m = 0.24,
-                                                        .width_m = 0.04,
-                                                        .height_m = 0.04,
-                                                        .dense_fraction = 0.4,
-                                                        .light_density_kg_m3 = 200.0,
-                                                        .dense_density_kg_m3 = 3000.0},
-                                                       0.8);
-  return bar;
-}
+// Held 4 cm off its centre of mass the bar turns in the hand when lifted, so a restore that
+// lost the grip's state would show.
+const ObjectModel& Bar() { return scene_tests::WeightedBar(); }
 
 GraspAttempt GraspTopDown(GraspScene& scene, const ObjectModel& model, double along_m = 0.0) {
   const Eigen::Isometry3d X_WO = scene.X_WO_true();

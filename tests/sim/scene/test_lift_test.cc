@@ -5,34 +5,15 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp_sim/objects/off_centre_shapes.h"
 #include "grasp_sim/scene/grasp_scene.h"
-#include "test_utilities/test_utilities.h"
+#include "sim/scene/scene_test_objects.h"
 
 namespace grasp::sim {
 namespace test_lift {
 
-using grasp::testing::SourceDir;
+using scene_tests::Assets;
 
-const SceneAssets& Assets() {
-  static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
-  return assets;
-}
-
-// A 24 cm lying box bar, 4 x 4 cm, its +x 40% dense: 0.51 kg, the centre of mass 6.5 cm from
-// the middle toward +x.
-const ObjectModel& Bar() {
-  static const ObjectModel bar = MakeWeightedBarObject("bar",
-                                                       {.round = false,
-                                                        .length_m = 0.24,
-                                                        .width_m = 0.04,
-                                                        .height_m = 0.04,
-                                                        .dense_fraction = 0.4,
-                                                        .light_density_kg_m3 = 200.0,
-                                                        .dense_density_kg_m3 = 3000.0},
-                                                       0.8);
-  return bar;
-}
+const ObjectModel& Bar() { return scene_tests::WeightedBar(); }
 
 // A top-down pinch across the bar `offset_m` from its centre of mass along its axis (x_H across
 // the bar, y_H along it), the fingertips 4 mm above the table, the wrist following their rise.

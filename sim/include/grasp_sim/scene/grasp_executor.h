@@ -234,6 +234,9 @@ class GraspExecutor {
   bool TouchingTable() const;
 
  private:
+  // Keeps the targets for `duration_s`, or until everything has been at rest for
+  // `rest_window_steps` steps in a row (when > 0).
+  SimStatus HoldFor(double duration_s, long rest_window_steps);
   // One world step; during the lift test it also watches for the failure's onset.
   SimStatus Step();
   // The lift phase `phase`, timed, with its end recorded in `out.phase_ends`.
