@@ -10,6 +10,7 @@
 #include "grasp/perception/point_cloud.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
+#include "sim/scene/scene_test_objects.h"
 #include "test_utilities/test_utilities.h"
 
 namespace grasp::sim {
@@ -17,17 +18,8 @@ namespace {
 
 using grasp::testing::SourceDir;
 
-// The assets are loaded once: they are immutable and shared, as in a batch run.
-const SceneAssets& Assets() {
-  static const SceneAssets assets = SceneAssets::LoadDefaults(SourceDir() / "assets");
-  return assets;
-}
-
-// The built-in 5 x 5 x 10 cm, 0.3 kg box: no visual mesh, so the views draw its collision box.
-const ObjectModel& Box() {
-  static const ObjectModel box = BuiltInObject("box");
-  return box;
-}
+using scene_tests::Assets;
+using scene_tests::Box;  // no visual mesh: the views draw its collision box
 
 // True if both distal pads (0 and 1: the fingertips, which pinch) read a taxel above `threshold`.
 bool DistalPadsInContact(const TactileReading& r, double threshold) {
