@@ -66,7 +66,8 @@ std::string LinkGeomName(size_t link, size_t box) {
 // The link `l`'s body (geoms, inertial, joint) and its children, recursively.
 void WriteLink(const sim::HandDescription& hand, size_t l, std::ostringstream& os) {
   const sim::HandLink& link = hand.links[l];
-  os << Inertial(link.mass_kg, link.p_LLcm, link.inertia_diag.asDiagonal());
+  os << Inertial(link.mass_kg, link.p_LLcm,
+                 link.R_LI * link.inertia_diag.asDiagonal() * link.R_LI.transpose());
   for (size_t b = 0; b < link.boxes.size(); ++b) {
     const sim::HandBox& box = link.boxes[b];
     os << "<geom name=\"" << LinkGeomName(l, b) << "\" type=\"box\" size=\""

@@ -26,12 +26,16 @@ constexpr double kHandMargin = 0.001;
 // Bound of the row that ties the fingers' drive coordinates together [N m]: the gear train of a
 // real gripper is far stiffer than its motor, so several times the motor's torque.
 constexpr double kFingerTieMaxTorqueNm = 100.0;
+// Bound of a <mimic> follower's gear row, in multiples of the motor's torque (divided by the
+// follower's multiplier, the linkage's ratio): a linkage holds its links much more firmly than the
+// motor drives them, but the URDF's `effort` (often a placeholder such as 1000) does not say how.
+constexpr double kLinkageTorqueFactor = 3.0;
 
 }  // namespace
 
 std::vector<std::string> HandProprioceptionNames(const HandDescription& hand) {
   std::vector<std::string> names;
-  for (const HandJoint& j : hand.joints) names.push_back(j.name + "_rad");
+  for (const HandJoint& j : hand.joints) names.push_back(j.name + (j.prismatic() ? "_m" : "_rad"));
   names.push_back("actuator_rad");
   names.push_back("opening_m");
   return names;
@@ -97,20 +101,30 @@ void Hand::BuildMultiBody(const Eigen::Isometry3d& X_WH, double actuator_rad) {
     const HandJoint& j = description_.joints[k];
     const HandLink& parent = links[static_cast<size_t>(j.parent_link)];
     const HandLink& child = links[static_cast<size_t>(j.child_link)];
-    // Bullet's link frame is the link's COM frame (axes of the URDF link frame here).
-    const btMatrix3x3 R_JP = ToBullet(Eigen::Matrix3d(j.X_PJ.linear().transpose()));
+    // Bullet's link frame is the link's principal frame Cm (HandLink::X_LCm): the parent's Cm to
+    // the child's at q = 0, the axis and the pivot offsets in those frames.
+    const Eigen::Matrix3d R_PcCc = parent.R_LI.transpose() * j.X_PJ.linear() * child.R_LI;
+    const btMatrix3x3 R_CcPc = ToBullet(Eigen::Matrix3d(R_PcCc.transpose()));
     btQuaternion rot_parent_to_this;
-    R_JP.getRotation(rot_parent_to_this);
-    multibody_->setupRevolute(static_cast<int>(k), child.mass_kg, ToBullet(child.inertia_diag),
-                              BulletLinkIndex(j.parent_link), rot_parent_to_this,
-                              ToBullet(j.axis_J),
-                              ToBullet(Eigen::Vector3d(j.X_PJ.translation() - parent.p_LLcm)),
-                              ToBullet(child.p_LLcm), true);
+    R_CcPc.getRotation(rot_parent_to_this);
+    const btVector3 axis = ToBullet(Eigen::Vector3d(child.R_LI.transpose() * j.axis_J));
+    const btVector3 parent_com_to_pivot =
+        ToBullet(Eigen::Vector3d(parent.R_LI.transpose() * (j.X_PJ.translation() - parent.p_LLcm)));
+    const btVector3 pivot_to_com = ToBullet(Eigen::Vector3d(child.R_LI.transpose() * child.p_LLcm));
+    if (j.prismatic()) {
+      multibody_->setupPrismatic(static_cast<int>(k), child.mass_kg, ToBullet(child.inertia_diag),
+                                 BulletLinkIndex(j.parent_link), rot_parent_to_this, axis,
+                                 parent_com_to_pivot, pivot_to_com, true);
+    } else {
+      multibody_->setupRevolute(static_cast<int>(k), child.mass_kg, ToBullet(child.inertia_diag),
+                                BulletLinkIndex(j.parent_link), rot_parent_to_this, axis,
+                                parent_com_to_pivot, pivot_to_com, true);
+    }
   }
   multibody_->finalizeMultiDof();
   multibody_->setHasSelfCollision(false);
   multibody_->setCanSleep(false);
-  Eigen::Isometry3d X_WB = X_WH * Eigen::Translation3d(palm.p_LLcm);
+  Eigen::Isometry3d X_WB = X_WH * palm.X_LCm();
   multibody_->setBaseWorldTransform(ToBullet(X_WB));
   const Eigen::VectorXd q = description_.JointPositionsForActuator(actuator_rad);
   for (int k = 0; k < q.size(); ++k) multibody_->setJointPos(k, q[k]);
@@ -127,14 +141,14 @@ void Hand::BuildColliders() {
     for (const HandBox& box : link.boxes) {
       auto shape = std::make_unique<btBoxShape>(ToBullet(box.half_extents_m));
       shape->setMargin(kHandMargin);
-      const Eigen::Isometry3d X_CmG = Eigen::Translation3d(-link.p_LLcm) * box.X_LG;
+      const Eigen::Isometry3d X_CmG = link.X_LCm().inverse() * box.X_LG;
       compound->addChildShape(ToBullet(X_CmG), shape.get());
       impl_->shapes.push_back(std::move(shape));
     }
     for (std::size_t p = 0; p < link.parts.size(); ++p) {
       auto shape = MakePartShape(link.parts[p], kHandMargin,
                                  "hand link '" + link.name + "' part " + std::to_string(p));
-      const Eigen::Isometry3d X_CmP = Eigen::Translation3d(-link.p_LLcm) * link.parts[p].X_OP;
+      const Eigen::Isometry3d X_CmP = link.X_LCm().inverse() * link.parts[p].X_OP;
       compound->addChildShape(ToBullet(X_CmP), shape.get());
       impl_->shapes.push_back(std::move(shape));
     }
@@ -169,6 +183,7 @@ void Hand::BuildConstraints() {
   };
   for (size_t k = 0; k < description_.joints.size(); ++k) {
     const HandJoint& j = description_.joints[k];
+    if (!j.limit_enforced) continue;  // a <mimic> follower its leader bounds (HandJoint)
     add(std::make_unique<btMultiBodyJointLimitConstraint>(mb, static_cast<int>(k), j.lower_rad,
                                                           j.upper_rad));
   }
@@ -177,10 +192,10 @@ void Hand::BuildConstraints() {
   } else {
     BuildMimicConstraints(add);
   }
-  const Eigen::Vector3d p_BH = -description_.links[0].p_LLcm;
+  const Eigen::Isometry3d X_BH = description_.links[0].X_LCm().inverse();
   auto motion = std::make_unique<btMultiBodyFixedConstraint>(
-      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(p_BH), btVector3(0, 0, 0),
-      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      mb, -1, static_cast<btRigidBody*>(nullptr), ToBullet(Eigen::Vector3d(X_BH.translation())),
+      btVector3(0, 0, 0), ToBullet(Eigen::Matrix3d(X_BH.linear())), btMatrix3x3::getIdentity());
   impl_->motion = motion.get();
   add(std::move(motion));
   SetMotionForceLimit(2000.0);
@@ -210,7 +225,9 @@ void Hand::BuildMimicConstraints(const AddConstraint& add) {
     gear->setGearRatio(-multiplier);
     gear->setRelativePositionTarget(offset);
     gear->setErp(world_.config().mimic_erp);
-    gear->setMaxAppliedImpulse(j.effort_n_m * dt);
+    // The hand YAML's force model bounds the linkage, whatever the URDF's effort.
+    gear->setMaxAppliedImpulse(kLinkageTorqueFactor * description_.actuator.max_torque_n_m() /
+                               std::max(1.0, std::abs(multiplier)) * dt);
     add(std::move(gear));
   }
   auto motor = std::make_unique<btMultiBodyJointMotor>(mb, description_.actuator.joint, 0.0,
@@ -383,8 +400,7 @@ void Hand::SizeTorsionalFriction() {
 }
 
 Eigen::Isometry3d Hand::X_WH() const {
-  return ToEigen(multibody_->getBaseWorldTransform()) *
-         Eigen::Translation3d(-description_.links[0].p_LLcm);
+  return ToEigen(multibody_->getBaseWorldTransform()) * description_.links[0].X_LCm().inverse();
 }
 
 Eigen::VectorXd Hand::joint_positions() const {

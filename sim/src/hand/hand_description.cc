@@ -55,6 +55,26 @@ Eigen::Matrix3Xd HandLink::CollisionPoints_L() const {
   return out;
 }
 
+Eigen::Isometry3d HandLink::X_LCm() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = p_LLcm;
+  X.linear() = R_LI;
+  return X;
+}
+
+Eigen::Isometry3d HandJoint::Motion(double q) const {
+  if (prismatic()) return Eigen::Isometry3d(Eigen::Translation3d(q * axis_J));
+  return Eigen::Isometry3d(Eigen::AngleAxisd(q, axis_J));
+}
+
+LinkFrame HandDescription::FindLinkFrame(const std::string& link_name) const {
+  for (const auto& [merged, frame] : merged_links) {  // first: the palm may be re-framed
+    if (merged == link_name) return frame;
+  }
+  if (const int k = FindLink(link_name); k >= 0) return {k, Eigen::Isometry3d::Identity()};
+  return {};
+}
+
 int HandDescription::FindLink(const std::string& link_name) const {
   for (size_t i = 0; i < links.size(); ++i) {
     if (links[i].name == link_name) return static_cast<int>(i);
@@ -77,8 +97,8 @@ std::vector<Eigen::Isometry3d> HandDescription::LinkPosesInHand(const Eigen::Vec
   std::vector<Eigen::Isometry3d> X_HL(links.size(), Eigen::Isometry3d::Identity());
   for (size_t k = 0; k < joints.size(); ++k) {  // parents precede children
     const HandJoint& j = joints[k];
-    X_HL[static_cast<size_t>(j.child_link)] = X_HL[static_cast<size_t>(j.parent_link)] * j.X_PJ *
-                                              Eigen::AngleAxisd(q[static_cast<int>(k)], j.axis_J);
+    X_HL[static_cast<size_t>(j.child_link)] =
+        X_HL[static_cast<size_t>(j.parent_link)] * j.X_PJ * j.Motion(q[static_cast<int>(k)]);
   }
   return X_HL;
 }

@@ -10,6 +10,7 @@
 #include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
 #include "grasp_sim/objects/decomposition_cache.h"
+#include "grasp_sim/objects/mass_properties.h"
 #include "grasp_sim/objects/mesh_loading.h"
 
 namespace grasp::sim {
@@ -30,19 +31,23 @@ int JointByName(YamlMap& node, const std::string& key, const HandDescription& ha
 
 // `actuator:`. Its `joint` is the driven joint of a mimic hand; an adaptive hand (with
 // `fingers:`) drives its fingers' transmissions instead and takes no `joint` nor `lever_arm_m`
-// (the proximal length comes from the URDF).
+// (the proximal length comes from the URDF). A prismatic driven joint's positions and speeds are
+// in metres (`open_position_m`, `closing_speed_m_s`, ...) and its force is the joint's own: it
+// takes no `lever_arm_m`.
 ActuatorSpec ReadActuator(YamlMap node, const HandDescription& hand) {
   ActuatorSpec a;
   if (node.Has("joint")) a.joint = JointByName(node, "joint", hand);
-  a.closing_speed_rad_s = node.GetPositive("closing_speed_rad_s");
-  a.opening_speed_rad_s = node.GetPositive("opening_speed_rad_s");
+  const bool prismatic = a.joint >= 0 && hand.joints[static_cast<size_t>(a.joint)].prismatic();
+  const std::string position = prismatic ? "_m" : "_rad", speed = prismatic ? "_m_s" : "_rad_s";
+  a.closing_speed_rad_s = node.GetPositive("closing_speed" + speed);
+  a.opening_speed_rad_s = node.GetPositive("opening_speed" + speed);
   a.force_limit_n = node.GetPositive("force_limit_n");
-  if (a.joint >= 0) a.lever_arm_m = node.GetPositive("lever_arm_m");
-  a.stall_speed_rad_s = node.GetPositive("stall_speed_rad_s");
+  if (a.joint >= 0) a.lever_arm_m = prismatic ? 1.0 : node.GetPositive("lever_arm_m");
+  a.stall_speed_rad_s = node.GetPositive("stall_speed" + speed);
   a.stall_time_s = node.GetPositive("stall_time_s");
   a.position_gain = node.GetPositive("position_gain");
-  a.open_position_rad = node.Get<double>("open_position_rad");
-  a.closed_position_rad = node.Get<double>("closed_position_rad");
+  a.open_position_rad = node.Get<double>("open_position" + position);
+  a.closed_position_rad = node.Get<double>("closed_position" + position);
   node.RejectUnknownKeys();
   return a;
 }
@@ -66,8 +71,9 @@ void CheckActuatorRange(const HandDescription& hand, const std::filesystem::path
     const double torque = hand.adaptive() ? a.force_limit_n * a.lever_arm_m : a.max_torque_n_m();
     if (torque > j.effort_n_m) {
       std::ostringstream os;
-      os << file.string() << ": actuator torque " << torque
-         << " N m (from force_limit_n) exceeds the URDF effort limit " << j.effort_n_m << " of '"
+      os << file.string() << ": actuator " << (j.prismatic() ? "force " : "torque ") << torque
+         << (j.prismatic() ? " N" : " N m")
+         << " (from force_limit_n) exceeds the URDF effort limit " << j.effort_n_m << " of '"
          << j.name << "'";
       throw InputError(os.str());
     }
@@ -86,6 +92,8 @@ std::vector<AdaptiveFinger> ReadFingers(YamlMap& root, const HandDescription& ha
     node.RejectUnknownKeys();
     const HandJoint& p = hand.joints[static_cast<size_t>(f.proximal_joint)];
     const HandJoint& d = hand.joints[static_cast<size_t>(f.distal_joint)];
+    if (p.prismatic() || d.prismatic())
+      node.Fail("proximal_joint", "an adaptive finger's joints must be revolute");
     if (p.parent_link != 0 || d.parent_link != p.child_link) {
       node.Fail("distal_joint", "'" + d.name + "' must join the child link of '" + p.name +
                                     "', which joins the palm");
@@ -158,21 +166,86 @@ void CheckEveryJointIsMoved(const HandDescription& hand, const std::filesystem::
   }
 }
 
+// `origin_xyz` and `origin_rpy` (URDF's convention: fixed-axis roll, pitch, yaw) of `node`.
+Eigen::Isometry3d ReadOrigin(YamlMap& node) {
+  const Eigen::Vector3d rpy = node.GetVector3("origin_rpy");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = node.GetVector3("origin_xyz");
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return X;
+}
+
 // The pad's mount; its other keys (the taxel layout, ...) are the tactile pad config's
 // (LoadTactilePadConfigs), which also rejects unknown ones.
 PadMount ReadPad(YamlMap node, const HandDescription& hand) {
   PadMount pad;
   pad.name = node.Get<std::string>("name");
   const auto link = node.Get<std::string>("link");
-  pad.link = hand.FindLink(link);
-  if (pad.link < 0) node.Fail("link", "'" + link + "' is not a link of the URDF");
-  const Eigen::Vector3d rpy = node.GetVector3("origin_rpy");
-  pad.X_LP.translation() = node.GetVector3("origin_xyz");
-  pad.X_LP.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
+  const LinkFrame frame = hand.FindLinkFrame(link);
+  if (frame.link < 0) node.Fail("link", "'" + link + "' is not a link of the URDF");
+  pad.link = frame.link;
+  pad.X_LP = frame.X_LF * ReadOrigin(node);
   return pad;
+}
+
+// `palm_frame:` (optional): the hand frame H in the URDF root link's frame R, for a gripper whose
+// root frame does not have z along the approach and x along the closing axis. Re-expresses the
+// root link and everything posed in it in H.
+void MovePalmFrame(YamlMap node, HandDescription& hand) {
+  const Eigen::Isometry3d X_HR = ReadOrigin(node).inverse();
+  node.RejectUnknownKeys();
+  HandLink& palm = hand.links[0];
+  for (HandBox& box : palm.boxes) box.X_LG = X_HR * box.X_LG;
+  for (ConvexPart& part : palm.parts) part.X_OP = X_HR * part.X_OP;
+  palm.p_LLcm = X_HR * palm.p_LLcm;
+  palm.R_LI = X_HR.linear() * palm.R_LI;
+  for (HandJoint& joint : hand.joints) {
+    if (joint.parent_link == 0) joint.X_PJ = X_HR * joint.X_PJ;
+  }
+  for (auto& [name, frame] : hand.merged_links) {
+    if (frame.link == 0) frame.X_LF = X_HR * frame.X_LF;
+  }
+  hand.merged_links.insert(hand.merged_links.begin(), {palm.name, LinkFrame{0, X_HR}});
+}
+
+// `couplings:` (optional): <mimic> relations the URDF does not write, e.g. two finger joints the
+// gripper's one motor moves together, each {joint, leader, multiplier, offset}.
+void ReadCouplings(YamlMap& root, HandDescription& hand, const std::filesystem::path& file) {
+  if (!root.Has("couplings")) return;
+  for (YamlMap node : root.MapList("couplings")) {
+    const int follower = JointByName(node, "joint", hand);
+    const int leader = JointByName(node, "leader", hand);
+    if (follower == leader) node.Fail("leader", "a joint cannot follow itself");
+    HandJoint& joint = hand.joints[static_cast<size_t>(follower)];
+    joint.mimic_leader = leader;
+    joint.mimic_multiplier = node.Get<double>("multiplier");
+    joint.mimic_offset_rad = node.GetOr<double>("offset", 0.0);
+    node.RejectUnknownKeys();
+  }
+  CheckMimicCouplings(hand, file.string());
+}
+
+// The plausible size of a hand link's mesh after its scale [m]: a finger is millimetres to
+// decimetres; a mesh in millimetres read as metres is 1000x that.
+constexpr double kMinHandMeshExtentM = 0.001, kMaxHandMeshExtentM = 0.5;
+
+// Refuses a mesh whose longest bounding-box edge after `scale` is outside the plausible range.
+void CheckHandMeshSize(const Eigen::Matrix3Xd& vertices, const Eigen::Vector3d& scale,
+                       const std::filesystem::path& file) {
+  const Eigen::Vector3d size =
+      scale.cwiseProduct(vertices.rowwise().maxCoeff() - vertices.rowwise().minCoeff());
+  const double extent = size.maxCoeff();
+  if (extent >= kMinHandMeshExtentM && extent <= kMaxHandMeshExtentM) return;
+  std::ostringstream os;
+  os << file.string() << " is " << extent << " m across (" << size.x() << " x " << size.y() << " x "
+     << size.z() << " m after scale " << scale.x() << " " << scale.y() << " " << scale.z()
+     << "), outside the plausible [" << kMinHandMeshExtentM << ", " << kMaxHandMeshExtentM
+     << "] m for a hand link; check the mesh's unit and the <mesh> scale (scale=\"0.001 0.001 "
+        "0.001\" for a mesh in millimetres)";
+  throw InputError(os.str());
 }
 
 }  // namespace
@@ -200,13 +273,23 @@ std::filesystem::path ResolveMeshFilename(const std::string& filename,
     }
     const std::string package = rest.substr(0, slash), inside = rest.substr(slash + 1);
     std::string searched;
+    std::vector<fs::path> found;  // the package's folders on the path
     for (const fs::path& root : package_path) {
-      for (const fs::path& candidate :
-           {root / package / inside, root.filename() == package ? root / inside : fs::path()}) {
-        if (!candidate.empty() && fs::is_regular_file(candidate)) return candidate;
+      for (const fs::path& folder :
+           {root / package, root.filename() == package ? root : fs::path()}) {
+        if (folder.empty() || !fs::is_directory(folder)) continue;
+        if (fs::is_regular_file(folder / inside)) return folder / inside;
+        found.push_back(folder);
       }
       if (!searched.empty()) searched += ':';
       searched += root.string();
+    }
+    if (!found.empty()) {
+      std::string folders;
+      for (const fs::path& folder : found)
+        folders += (folders.empty() ? "" : ", ") + folder.string();
+      throw InputError("mesh '" + filename + "': package '" + package + "' is found (" + folders +
+                       ") but has no file '" + inside + "'");
     }
     throw InputError("mesh '" + filename + "': package '" + package + "' not found on the " +
                      "package path (" + (searched.empty() ? "empty" : searched) +
@@ -229,26 +312,30 @@ HandDescription LoadHandDescription(const std::filesystem::path& yaml_file,
   std::optional<DecompositionCache> cache;  // made on the first mesh
   const HandMeshLoader load_mesh = [&](const std::string& filename, const Eigen::Vector3d& scale,
                                        const std::string& where) {
-    std::filesystem::path file;
-    try {
-      file = ResolveMeshFilename(filename, urdf.parent_path(), roots);
-    } catch (const InputError& e) {
-      throw InputError(where + ": " + e.what());
-    }
-    const TriangleMesh mesh = LoadVisualMesh(file);
-    if (!cache) cache.emplace(DecompositionParams{});
-    // The cache is keyed by the file's bytes: decompose in the file's units, then scale.
     std::vector<ConvexPart> parts;
-    for (const Eigen::Matrix3Xd& points : cache->Parts(file, mesh.vertices_O, mesh.triangles)) {
-      ConvexPart part;
-      part.kind = ConvexPart::Kind::kHull;
-      part.points_P = scale.asDiagonal() * points;
-      parts.push_back(std::move(part));
+    try {
+      const std::filesystem::path file = ResolveMeshFilename(filename, urdf.parent_path(), roots);
+      const HullMesh mesh = LoadPlacedMesh(file);
+      CheckHandMeshSize(mesh.vertices, scale, file);
+      if (!cache) cache.emplace(DecompositionParams{});
+      // The cache is keyed by the file's bytes: decompose in the file's units, then scale.
+      for (const Eigen::Matrix3Xd& points : cache->Parts(file, mesh.vertices, mesh.triangles)) {
+        ConvexPart part;
+        part.kind = ConvexPart::Kind::kHull;
+        part.points_P = scale.asDiagonal() * points;
+        parts.push_back(std::move(part));
+      }
+    } catch (const InputError& e) {
+      const std::string what = e.what();  // name the link, and the URI unless it does already
+      throw InputError(where + ": " +
+                       (what.rfind("mesh '", 0) == 0 ? what : "mesh '" + filename + "': " + what));
     }
     return parts;
   };
   HandDescription hand = ParseHandUrdf(ReadWholeFile(urdf), urdf.string(), load_mesh);
   hand.urdf_file = urdf;
+  if (std::optional<YamlMap> frame = root.OptionalMap("palm_frame")) MovePalmFrame(*frame, hand);
+  ReadCouplings(root, hand, yaml_file);
   hand.actuator = ReadActuator(root.Map("actuator"), hand);
   hand.fingers = ReadFingers(root, hand);
   if (hand.adaptive()) {

@@ -1,8 +1,10 @@
 #include "grasp_sim/objects/mesh_loading.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -125,6 +127,42 @@ HullMesh LoadClosedMesh(const fs::path& file) {
   HullMesh mesh;
   MergeMeshes(*scene, file, &mesh.vertices, &mesh.triangles, nullptr);
   return mesh;
+}
+
+}  // namespace grasp::sim
+
+namespace grasp::sim {
+
+HullMesh LoadPlacedMesh(const fs::path& file) {
+  Assimp::Importer importer;
+  // A URDF mesh's axes are its link's: keep a COLLADA file's axes as written (assimp would turn a
+  // Z_UP file to Y_UP), but honour its <unit>, which assimp puts on the root node.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = Import(importer, file);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  const std::function<void(const aiNode&, const aiMatrix4x4&)> visit =
+      [&](const aiNode& node, const aiMatrix4x4& X_parent) {
+        const aiMatrix4x4 X = X_parent * node.mTransformation;
+        for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+          const aiMesh& mesh = *scene->mMeshes[node.mMeshes[k]];
+          const int offset = static_cast<int>(vertices.size());
+          for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+            const aiVector3D p = X * mesh.mVertices[v];
+            vertices.emplace_back(p.x, p.y, p.z);
+          }
+          AppendTriangles(mesh, offset, &triangles);
+        }
+        for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], X);
+      };
+  visit(*scene->mRootNode, aiMatrix4x4());
+  if (triangles.empty()) throw InputError(file.string() + ": mesh has no triangles");
+  HullMesh out;
+  out.vertices.resize(3, static_cast<Eigen::Index>(vertices.size()));
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    out.vertices.col(static_cast<Eigen::Index>(i)) = vertices[i];
+  out.triangles = ToMatrix(triangles);
+  return out;
 }
 
 }  // namespace grasp::sim

@@ -129,8 +129,8 @@ struct GraspScene::Impl {
     executor = std::make_unique<GraspExecutor>(world, *hand, object, assets.sim.executor);
     for (std::size_t k = 0; k < assets.pads.size(); ++k) {
       const int link = assets.hand.pads[k].link;
-      // The collider frame sits at the link's centre of mass: X_CL = translation(-p_LLcm).
-      const Eigen::Isometry3d X_CL(Eigen::Translation3d(-assets.hand.links[link].p_LLcm));
+      // The collider frame is the link's principal frame Cm (HandLink::X_LCm).
+      const Eigen::Isometry3d X_CL = assets.hand.links[link].X_LCm().inverse();
       sensors.push_back(std::make_unique<TactileSensor>(
           assets.pads[k], world.bullet_world(), hand->collider(link), world.time_step_s(), X_CL));
       sensors.back()->SetObject(world.object_body(object));

@@ -51,8 +51,9 @@ CalibrationErrorConfig ReadCalibration(YamlMap n) {
   return c;
 }
 
-// Pad configs must describe the hand's pads, in the same order and on the same links.
-void CheckPadsMatchHand(const SceneAssets& a, const std::filesystem::path& hand_yaml) {
+// Pad configs must describe the hand's pads, in the same order and on the same links. A pad on a
+// link merged into another (a fixed joint) is posed in the hand link that carries it.
+void CheckPadsMatchHand(SceneAssets& a, const std::filesystem::path& hand_yaml) {
   if (a.pads.size() != a.hand.pads.size() || a.pads.empty()) {
     throw InputError(hand_yaml.string() + ": " + std::to_string(a.pads.size()) +
                      " pad configs for a hand with " + std::to_string(a.hand.pads.size()) +
@@ -60,10 +61,11 @@ void CheckPadsMatchHand(const SceneAssets& a, const std::filesystem::path& hand_
   }
   for (std::size_t k = 0; k < a.pads.size(); ++k) {
     const PadMount& mount = a.hand.pads[k];
-    if (a.pads[k].name != mount.name || a.hand.FindLink(a.pads[k].link) != mount.link) {
+    if (a.pads[k].name != mount.name || a.hand.FindLinkFrame(a.pads[k].link).link != mount.link) {
       throw InputError(hand_yaml.string() + ": pad " + std::to_string(k) + " ('" + a.pads[k].name +
                        "') does not match the hand's pad '" + mount.name + "'");
     }
+    a.pads[k].X_LP = mount.X_LP;
     if (a.pads[k].rows != a.pads[0].rows || a.pads[k].cols != a.pads[0].cols ||
         a.pads[k].pitch_m != a.pads[0].pitch_m) {
       throw InputError(hand_yaml.string() + ": pad '" + a.pads[k].name +

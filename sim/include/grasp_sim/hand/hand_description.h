@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A hand as the rest of the simulator sees it, without Bullet: links, revolute joints, how the
+/// A hand as the rest of the simulator sees it, without Bullet: links, joints, how the
 /// one actuator moves them, the tactile pads' mounts and the fingers' skin. Read from the hand's
 /// URDF and hand YAML by `urdf_hand_loader.h`.
 ///
@@ -34,12 +34,16 @@ struct HandBox {
   Eigen::Vector3d half_extents_m{0, 0, 0};
 };
 
-/// One rigid link. Link 0 is the root (the palm); its frame is the hand frame H.
+/// One rigid link. Link 0 is the root (the palm); its frame is the hand frame H. A link joined to
+/// its parent by a URDF fixed joint is merged into it (its mass, inertia and geometry combined).
 struct HandLink {
   std::string name;
   double mass_kg = 0.0;
-  Eigen::Vector3d p_LLcm{0, 0, 0};        ///< centre of mass in the link frame [m]
-  Eigen::Vector3d inertia_diag{0, 0, 0};  ///< principal inertia about the COM, axes of L [kg m^2]
+  Eigen::Vector3d p_LLcm{0, 0, 0};  ///< centre of mass in the link frame [m]
+  /// Principal axes of inertia (columns) in L: the identity when the URDF's tensor is diagonal in
+  /// L, else the diagonalised tensor's eigenvectors (a right-handed frame).
+  Eigen::Matrix3d R_LI = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d inertia_diag{0, 0, 0};  ///< principal inertia about the COM, axes R_LI [kg m^2]
   std::vector<HandBox> boxes;
   /// The other collision geometry, each part posed in L by its X_OP: the convex parts of a mesh
   /// (kHull, from the objects' decomposition and its cache), spheres and cylinders (along z_P, as
@@ -49,11 +53,18 @@ struct HandLink {
   /// Points whose convex hull is the link's collision geometry, in L: the boxes' corners, the
   /// hulls' points, 6 points per sphere and 32 per cylinder (its rims; within 0.5% of its radius).
   Eigen::Matrix3Xd CollisionPoints_L() const;
+  /// The link's principal frame Cm in L: origin at the centre of mass, axes R_LI. Bullet's link
+  /// frame is this frame.
+  Eigen::Isometry3d X_LCm() const;
 };
 
-/// A revolute joint; joint k moves link k + 1 (so it is also Bullet multibody link k).
+/// A joint: revolute (its position is an angle [rad]) or prismatic (a travel along the axis [m];
+/// every field named `_rad` below is then in metres). Joint k moves link k + 1 (so it is also
+/// Bullet multibody link k).
 struct HandJoint {
+  enum class Type { kRevolute, kPrismatic };
   std::string name;
+  Type type = Type::kRevolute;
   int parent_link = -1;  ///< index into HandDescription::links
   int child_link = -1;   ///< index into HandDescription::links (always joint index + 1)
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent link frame
@@ -65,6 +76,21 @@ struct HandJoint {
   int mimic_leader = -1;        ///< index of the leader joint, -1 if actuated/independent
   double mimic_multiplier = 1.0;
   double mimic_offset_rad = 0.0;
+  /// False for a <mimic> follower whose own <limit> excludes where its leader's range puts it
+  /// (the ROS convention: joint_state_publisher and MoveIt place a follower at multiplier q +
+  /// offset and never clamp it); the follower is then bounded by its leader's limit only.
+  bool limit_enforced = true;
+
+  bool prismatic() const { return type == Type::kPrismatic; }
+  /// The joint's own motion at position q: a rotation about, or a translation along, axis_J.
+  Eigen::Isometry3d Motion(double q) const;
+};
+
+/// A frame of the URDF in the frame of the hand link that carries it: the link itself, or a link
+/// merged into it through fixed joints.
+struct LinkFrame {
+  int link = -1;  ///< index into HandDescription::links
+  Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();
 };
 
 /// A tactile pad: its frame P in the frame of the link it is mounted on.
@@ -134,6 +160,11 @@ struct HandDescription {
   std::filesystem::path urdf_file;  ///< where it came from (for messages)
   std::vector<HandLink> links;      ///< links[0] is the root (palm, frame H)
   std::vector<HandJoint> joints;    ///< joints[k].child_link == k + 1
+  /// Links merged into another through fixed joints, by name, with their frame in it.
+  std::vector<std::pair<std::string, LinkFrame>> merged_links;
+  /// What the loader did that a user should know (a merged link, an unenforced follower limit),
+  /// one sentence each; the CLI prints them when it loads the hand.
+  std::vector<std::string> notes;
   std::vector<PadMount> pads;
   ActuatorSpec actuator;
   std::vector<AdaptiveFinger> fingers;  ///< empty: the joints follow the actuator by <mimic>
@@ -158,6 +189,8 @@ struct HandDescription {
 
   /// Index of the link or joint with this name, or -1.
   int FindLink(const std::string& link_name) const;
+  /// The frame of the URDF link `link_name` (a hand link or one merged into it), or link -1.
+  LinkFrame FindLinkFrame(const std::string& link_name) const;
   int FindJoint(const std::string& joint_name) const;
 
   /// Forward kinematics: pose of every link frame in H for joint positions `q` (one per joint).

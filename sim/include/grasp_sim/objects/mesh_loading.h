@@ -25,4 +25,10 @@ TriangleMesh LoadVisualMesh(const std::filesystem::path& file);
 /// @throws InputError naming the file when it is missing, unreadable or has no triangles.
 HullMesh LoadClosedMesh(const std::filesystem::path& file);
 
+/// A mesh as a URDF's <mesh> means it (a hand link's collision mesh): every mesh of the file placed
+/// by the transforms of the file's nodes, so that a COLLADA <unit> (which assimp puts on the root
+/// node) is honoured; a COLLADA <up_axis> is not applied (the link's axes are the file's).
+/// @throws InputError naming the file when it is missing, unreadable or has no triangles.
+HullMesh LoadPlacedMesh(const std::filesystem::path& file);
+
 }  // namespace grasp::sim
