@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "batch/integer_text.h"
 #include "batch/trial_log.h"
 #include "grasp/common/error.h"
 #include "grasp/common/parallel_for.h"
@@ -125,20 +126,14 @@ std::vector<TrialKey> MakeTrialKeys(const std::vector<std::string>& objects, int
 }
 
 ShardSpec ParseShard(const std::string& text) {
-  const std::string message = "--shard: expected i/N with 0 <= i < N, got '" + text + "'";
   const std::size_t slash = text.find('/');
-  if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size())
-    throw InputError(message);
-  const std::string index_text = text.substr(0, slash);
-  const std::string count_text = text.substr(slash + 1);
-  auto all_digits = [](const std::string& s) {
-    return s.size() <= 9 &&
-           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  };
-  if (!all_digits(index_text) || !all_digits(count_text)) throw InputError(message);
-  const ShardSpec shard{std::stoi(index_text), std::stoi(count_text)};
-  if (shard.count < 1 || shard.index >= shard.count) throw InputError(message);
-  return shard;
+  if (slash == std::string::npos) {
+    throw InputError("--shard: expected i/N with 0 <= i < N, got '" + text + "'");
+  }
+  const std::string what = "--shard '" + text + "'";
+  const int count = ParseIntegerText<int>(what + ": N", text.substr(slash + 1), 1);
+  const int index = ParseIntegerText<int>(what + ": i", text.substr(0, slash), 0, count - 1);
+  return {index, count};
 }
 
 bool InShard(const std::string& key, const ShardSpec& shard) {

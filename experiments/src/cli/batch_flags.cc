@@ -3,14 +3,24 @@
 #include <string>
 
 #include "batch/progress.h"
+#include "cli/integer_option.h"
+#include "grasp/common/error.h"
 
 namespace grasp::cli {
 
 void AddBatchOptions(CLI::App& command, BatchOptions& options) {
-  command.add_option("--jobs,-j", options.jobs, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  AddIntegerOption(command, "--jobs,-j", options.jobs, "Worker threads (0 = all cores)", 0);
+  const std::string prefix = "grasp " + command.get_name() + ": ";
   command.add_option_function<std::string>(
-      "--shard", [&options](const std::string& text) { options.shard = ParseShard(text); },
+      "--shard",
+      [&options, prefix](const std::string& text) {
+        try {
+          options.shard = ParseShard(text);  // its i and N: ParseIntegerText
+        } catch (const InputError& e) {
+          // "grasp reproduce: --shard '1/0': N: '0' is out of range (at least 1)"
+          throw InputError(prefix + e.what());
+        }
+      },
       "Run only shard i of N (0-based), e.g. --shard 3/8");
   command.add_option_function<std::string>(
       "--progress",

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "batch/integer_text.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
 #include "grasp/common/atomic_file.h"
@@ -24,21 +25,12 @@ struct ReproduceOptions : PipelineOptions {
   std::string snapshots;  // reproduce only: "", a count of test trials, or "all"
 };
 
-// --snapshots: -1 for "all", else a count >= 1; 0 when the flag is absent.
-int SnapshotCount(const std::string& text) {
-  if (text.empty()) return 0;
+// --snapshots: -1 for "all", else a count >= 1 (ParseIntegerText); 0 when the flag is absent.
+int SnapshotCount(bool given, const std::string& text) {
+  if (!given) return 0;
   if (text == "all") return -1;
-  std::size_t used = 0;
-  int n = 0;
-  try {
-    n = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || n < 1) {
-    throw InputError("--snapshots '" + text + "': expected a number of test trials >= 1 or 'all'");
-  }
-  return n;
+  return ParseIntegerText<int>("grasp reproduce: --snapshots (a number of test trials or 'all')",
+                               text, 1);
 }
 
 void WriteSummaryAndReport(const PipelineContext& ctx) {
@@ -80,8 +72,9 @@ void RegisterReproduceCommands(CLI::App& app) {
                         "snapshot sheets of the first N test trials (or 'all') in "
                         "<out>/snapshots/<object>_<seed index>/sheet.png; replayed after the "
                         "test stage, the trials' results are unchanged");
-  reproduce->callback([options] {
-    const int snapshots = SnapshotCount(options->snapshots);  // bad flag: fail before any work
+  reproduce->callback([options, reproduce] {
+    const int snapshots = SnapshotCount(reproduce->count("--snapshots") > 0,
+                                        options->snapshots);  // bad flag: fail before any work
     const PipelineContext ctx = MakeCommandContext(*options);
     MethodModels models = TrainStage(ctx, LearnPrototypesStage(ctx));
     TestStage(ctx, models);

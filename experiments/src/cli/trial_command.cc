@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/integer_option.h"
 #include "cli/mesh_object_flags.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
@@ -289,10 +290,9 @@ void RegisterTrialCommand(CLI::App& app) {
                       "(proc_box_0003) or a built-in test shape (" +
                           names + ")")
           ->capture_default_str();
-  cmd->add_option("--seed", options->seed,
-                  "Trial seed: draws the placement, depth noise, calibration error and tactile "
-                  "noise (docs/protocol.md)")
-      ->capture_default_str();
+  AddIntegerOption(*cmd, "--seed", options->seed,
+                   "Trial seed: draws the placement, depth noise, calibration error and tactile "
+                   "noise (docs/protocol.md)");
   cmd->add_option("--ycb-dir", options->ycb_dir,
                   "YCB mirror (manifest.tsv + meshes); default $GRASP_YCB_DIR, else built-in "
                   "stand-ins (announced on stderr and as \"objects\": \"stand-ins\")");
