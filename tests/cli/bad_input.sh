@@ -6,7 +6,9 @@
 # result on stdout. `grasp --help` and `grasp trial --help` must exit 0. A key that a config file
 # does not know (issue 15: every YAML file the program reads, the reproduce config's quick block
 # included) is an error of the same kind, naming the file and the key, and so is an object class
-# that is not one of the five, naming the file and the object.
+# that is not one of the five, naming the file and the object. A malformed integer option (issue
+# 31: a negative seed, one that overflows its type, an empty one, trailing junk; --jobs and --shard
+# of the stage commands) is one error line naming the command, the option and the text.
 #
 # Usage: bash tests/cli/bad_input.sh path/to/grasp   (from the source tree; ctest does this)
 # The missing-mesh case copies an object of the mirror in GRASP_YCB_DIR when it is set; without
@@ -206,6 +208,29 @@ configs/reproduce.yaml|  stable_threshold:|  treshold: 0.6|adaption.treshold|rep
 configs/reproduce.yaml|    seeds: 1|    sedes: 1|quick.test.sedes|reproduce
 configs/reproduce.yaml|quick:|report: true|report|reproduce-quick
 CASES
+
+# --- a malformed integer option (issue 31): every one goes through one parser ---------------
+# A negative, an overflowing and an empty seed ran as seed 18446744073709551615 (or 0) before.
+begin seed_negative
+run_trial "" --object box --seed -1
+expect_one_error "grasp trial: --seed: '-1' is not a non-negative integer"
+begin seed_overflow
+run_trial "" --object box --seed 99999999999999999999
+expect_one_error "grasp trial: --seed: '99999999999999999999' is out of range (at most 18446744073709551615)"
+begin seed_empty
+run_trial "" --object box --seed ""
+expect_one_error "grasp trial: --seed: '' is not a non-negative integer"
+begin seed_trailing_junk
+run_trial "" --object box --seed 12abc
+expect_one_error "grasp trial: --seed: '12abc' is not a non-negative integer"
+# Other commands' integer options: nothing is run or written.
+begin reproduce_jobs_junk
+run_grasp "$GRASP" reproduce --jobs 2x --out "$TMP/jobs_out"
+expect_one_error "grasp reproduce: --jobs: '2x' is not a non-negative integer"
+[[ ! -e $TMP/jobs_out ]] || fail "grasp reproduce --jobs 2x made its --out folder"
+begin explore_shard_overflow
+run_grasp "$GRASP" explore --shard 0/99999999999 --out "$TMP/shard_out"
+expect_one_error "grasp explore: --shard '0/99999999999': N: '99999999999' is out of range (at most 2147483647)"
 
 # --- an object class that is not one of the five (object_set.h) -------------------------------
 begin unknown_object_class
