@@ -10,6 +10,7 @@
 #include <set>
 
 #include "batch/integer_text.h"
+#include "batch/run_lock.h"
 #include "batch/trial_log.h"
 #include "grasp/common/error.h"
 #include "grasp/common/parallel_for.h"
@@ -146,6 +147,11 @@ BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& tri
   if (options.log_path.empty()) throw InputError("batch: no output log path given");
   CheckUniqueKeys(keys);
   ResolveJobs(options.jobs);
+  // The log's own lock, as a writer of options.shard (docs/batch.md, "Locks"): two processes of
+  // one folder that may share it (shards of one count) still may not run one unsharded stage.
+  const RunFolderLock lock = RunFolderLock::Acquire(
+      options.log_path.parent_path().empty() ? "." : options.log_path.parent_path(),
+      options.log_path.filename().string(), options.shard, CurrentCommandLine("grasp"));
   TrialLogContents log = ReadTrialLog(options.log_path);
   if (log.dropped_partial_line) {
     std::fprintf(

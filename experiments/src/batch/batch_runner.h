@@ -80,8 +80,11 @@ struct BatchReport {
 /// by key. If the trial function throws, no new trials are started, the running ones finish and
 /// are logged, and the exception of the first throwing trial in the order of `keys` is rethrown
 /// (rerun to resume).
+/// While it runs it holds the log's RunFolderLock (resource: the log's file name, as a writer of
+/// `options.shard`), so that no other process appends the same keys to the log at once.
 /// @throws InputError for duplicate keys, a malformed log, a log line of another config hash,
-///         or a trial result that is not an object or carries a different key.
+///         a trial result that is not an object or carries a different key, or a log that another
+///         live process holds (a second writer, not a shard of the same count: run_lock.h).
 BatchReport RunBatch(const std::vector<TrialKey>& keys, const TrialFunction& trial,
                      const BatchOptions& options);
 

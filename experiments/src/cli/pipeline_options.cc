@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "batch/run_lock.h"
 #include "cli/batch_flags.h"
 
 namespace grasp::cli {
@@ -29,6 +31,7 @@ std::optional<std::string> FindPython() {
 }  // namespace
 
 void AddPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
+  o.command = cmd->get_name();
   cmd->add_flag("--quick", o.quick, "a small but real run (the config's quick: block)");
   cmd->add_option("--config", o.config, "reproduce config (default assets/configs/reproduce.yaml)");
   cmd->add_option("--ycb-dir", o.ycb_dir, "YCB mirror (default $GRASP_YCB_DIR, else stand-ins)");
@@ -44,7 +47,11 @@ PipelineContext MakeCommandContext(const PipelineOptions& o) {
   std::optional<fs::path> ycb;
   if (!o.ycb_dir.empty()) ycb = o.ycb_dir;
   fs::create_directories(o.out);
+  // Before anything is written: a second writer of the folder stops here (docs/batch.md, "Locks").
+  auto lock = std::make_shared<const RunFolderLock>(RunFolderLock::Acquire(
+      o.out, "folder", o.batch.shard, CurrentCommandLine("grasp " + o.command)));
   PipelineContext ctx = MakePipelineContext(assets, config, o.quick, ycb, o.out, o.batch);
+  ctx.folder_lock = std::move(lock);
   WriteRunSettings(ctx.out_dir, ctx.run);  // for grasp replay and grasp summarize
   std::fprintf(stderr, "grasp: objects: %s\n", ctx.library->SourceDescription().c_str());
   std::fprintf(stderr, "grasp: config %s (hash %s), %zu training objects, %zu test objects\n",

@@ -21,14 +21,16 @@ struct PipelineOptions {
   std::string ycb_dir;  ///< empty: GRASP_YCB_DIR, else stand-ins
   std::string out = "results/reproduce";
   BatchOptions batch;
+  std::string command;  ///< the subcommand's name (AddPipelineOptions), for the folder lock
 };
 
 /// Adds --quick, --config, --ycb-dir, --out (its default shown) and the batch flags to `command`,
 /// writing into `options` (which must outlive the parse).
 void AddPipelineOptions(CLI::App* command, PipelineOptions& options);
 
-/// The context of `options`: creates --out, writes its run.json (refused when the folder holds
-/// another config hash's) and says on stderr what the run uses.
+/// The context of `options`: creates --out and locks it for this process (RunFolderLock, as a
+/// writer of --shard's shard; a second writer is refused, InputError), writes its run.json (refused
+/// when the folder holds another config hash's) and says on stderr what the run uses.
 /// @throws InputError as MakePipelineContext and WriteRunSettings.
 PipelineContext MakeCommandContext(const PipelineOptions& options);
 

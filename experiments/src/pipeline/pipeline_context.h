@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_runner.h"
+#include "batch/run_lock.h"
 #include "grasp/adaption/action_set.h"
 #include "grasp/common/error.h"
 #include "grasp/planner/grasp_planner.h"
@@ -49,6 +50,9 @@ struct PipelineContext {
   /// How the context was made (written into <out>/run.json by the commands that run stages).
   RunSettings run;
   BatchOptions batch;  ///< jobs, shard and progress from the command line
+  /// The lock on out_dir of the command that writes it (MakeCommandContext), held while the
+  /// context lives; empty for a context that writes no run folder.
+  std::shared_ptr<const RunFolderLock> folder_lock;
 
   std::vector<std::string> training_objects;
   std::vector<std::string> test_objects;
