@@ -7,7 +7,7 @@
 # 1. While `grasp explore --out D` runs, a second writer of D (`grasp reproduce`, a shard of
 #    `grasp explore`) exits 2 at once with one error line naming D and the first's pid and command.
 # 2. After the first is killed with SIGKILL, D is free again: `grasp experience --out D` passes the
-#    lock (and stops, as it should, at the missing prototypes.json).
+#    lock (and stops, as it should, at the missing prototypes.json); so it is after that one exits.
 # 3. Shards 0/2 and 1/2 of `grasp explore` on one folder run side by side (both hold their locks
 #    and keep running), while a second shard 1/2, a shard of another count and an unsharded writer
 #    of that folder are refused naming the shard that holds it.
@@ -100,7 +100,10 @@ begin free_after_sigkill
 kill -9 "$FIRST"; wait "$FIRST" 2>/dev/null
 run experience --config "$CONFIG" --out "$D"
 expect_refused "$D/prototypes.json: missing"
-passed "after kill -9 of pid $FIRST the next writer passes the lock: $LAST"
+# That writer took the lock and exited (status 2, after the lock): free again too.
+run experience --config "$CONFIG" --out "$D"
+expect_refused "$D/prototypes.json: missing"
+passed "after kill -9 of pid $FIRST, and after a writer that exited, the next passes the lock: $LAST"
 
 # --- 3. shards of one run share a folder -----------------------------------------------------
 begin shards
