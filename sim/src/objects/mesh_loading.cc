@@ -1,6 +1,11 @@
 #include "grasp_sim/objects/mesh_loading.h"
 
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <assimp/material.h>
@@ -108,6 +113,16 @@ void ReadAppearance(const aiScene& scene, const fs::path& file, TriangleMesh* me
   }
 }
 
+// Union-find over vertex indices (path halving).
+int FindRoot(std::vector<int>& parent, int v) {
+  while (parent[static_cast<std::size_t>(v)] != v) {
+    parent[static_cast<std::size_t>(v)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    v = parent[static_cast<std::size_t>(v)];
+  }
+  return v;
+}
+
 }  // namespace
 
 TriangleMesh LoadVisualMesh(const fs::path& file) {
@@ -125,6 +140,82 @@ HullMesh LoadClosedMesh(const fs::path& file) {
   HullMesh mesh;
   MergeMeshes(*scene, file, &mesh.vertices, &mesh.triangles, nullptr);
   return mesh;
+}
+
+std::vector<HullMesh> SplitShells(const HullMesh& mesh) {
+  // Weld: one index per distinct position.
+  std::map<std::array<double, 3>, int> index_of;
+  std::vector<int> welded(static_cast<std::size_t>(mesh.vertices.cols()));
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) {
+    const std::array<double, 3> key{mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v)};
+    welded[static_cast<std::size_t>(v)] =
+        index_of.emplace(key, static_cast<int>(index_of.size())).first->second;
+  }
+  std::vector<int> parent(index_of.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto welded_of = [&](Eigen::Index t, int k) {
+    return welded[static_cast<std::size_t>(mesh.triangles(k, t))];
+  };
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const int a = FindRoot(parent, welded_of(t, 0));
+    for (int k = 1; k < 3; ++k) {
+      const int b = FindRoot(parent, welded_of(t, k));
+      if (a != b) parent[static_cast<std::size_t>(b)] = a;
+    }
+  }
+  // The shell of each triangle, numbered in the order of first appearance.
+  std::map<int, int> shell_of_root;
+  std::vector<int> shell_of_triangle(static_cast<std::size_t>(mesh.triangles.cols()));
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const int root = FindRoot(parent, welded_of(t, 0));
+    shell_of_triangle[static_cast<std::size_t>(t)] =
+        shell_of_root.emplace(root, static_cast<int>(shell_of_root.size())).first->second;
+  }
+  if (shell_of_root.size() <= 1) return {mesh};
+  // Positions by welded index (the first vertex that had each position).
+  Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(index_of.size()));
+  for (const auto& [key, i] : index_of) positions.col(i) << key[0], key[1], key[2];
+  std::vector<std::vector<Eigen::Vector3i>> triangles(shell_of_root.size());
+  std::vector<std::vector<int>> vertices(shell_of_root.size());  // welded indices per shell
+  std::vector<int> local(index_of.size(), -1);  // index in its shell, by welded index
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const auto s = static_cast<std::size_t>(shell_of_triangle[static_cast<std::size_t>(t)]);
+    Eigen::Vector3i tri;
+    for (int k = 0; k < 3; ++k) {
+      const int w = welded_of(t, k);
+      int& l = local[static_cast<std::size_t>(w)];
+      if (l < 0) {
+        l = static_cast<int>(vertices[s].size());
+        vertices[s].push_back(w);
+      }
+      tri[k] = l;
+    }
+    triangles[s].push_back(tri);
+  }
+  std::vector<HullMesh> shells(shell_of_root.size());
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    shells[s].vertices.resize(3, static_cast<Eigen::Index>(vertices[s].size()));
+    for (std::size_t i = 0; i < vertices[s].size(); ++i) {
+      shells[s].vertices.col(static_cast<Eigen::Index>(i)) = positions.col(vertices[s][i]);
+    }
+    shells[s].triangles = ToMatrix(triangles[s]);
+  }
+  return shells;
+}
+
+int CountUnpairedEdges(const HullMesh& mesh) {
+  std::map<std::pair<int, int>, int> directed;  // (from, to) -> how many triangles have it
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      ++directed[{mesh.triangles(k, t), mesh.triangles((k + 1) % 3, t)}];
+    }
+  }
+  int unpaired = 0;
+  for (const auto& [edge, count] : directed) {
+    const auto twin = directed.find({edge.second, edge.first});
+    if (count != 1 || twin == directed.end() || twin->second != 1) ++unpaired;
+  }
+  return unpaired;
 }
 
 }  // namespace grasp::sim

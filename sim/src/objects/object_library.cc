@@ -28,30 +28,54 @@ std::optional<fs::path> FindAssetsUpwards(fs::path start) {
   return std::nullopt;
 }
 
-// One convex part read from `file`: its hull, with the mass properties of the hull and of the
-// file's own mesh.
+// One convex part: a closed shell's hull, with the mass properties of the hull and of the
+// shell's own mesh.
 struct LoadedPart {
   HullMesh hull;
   MassProperties hull_props;
   double mesh_volume_m3 = 0.0;
 };
 
-LoadedPart LoadPart(const fs::path& file) {
-  const HullMesh mesh = LoadClosedMesh(file);
+// The part of the closed shell `mesh`; `source` names it in errors ("<file>" for a file of one
+// shell, "<file>: shell k of n" for a file of several).
+LoadedPart ShellPart(const HullMesh& mesh, const std::string& source) {
   LoadedPart part;
   part.mesh_volume_m3 = MeshMassProperties(mesh.vertices, mesh.triangles).volume_m3;
   if (!(part.mesh_volume_m3 > 0.0)) {
-    throw InputError(file.string() +
+    throw InputError(source +
                      ": collision part is not a closed outward-oriented mesh "
                      "(signed volume " +
                      std::to_string(part.mesh_volume_m3) + " m^3)");
   }
   part.hull = ConvexHullMesh(mesh.vertices);
   if (part.hull.triangles.cols() == 0) {
-    throw InputError(file.string() + ": collision part spans no volume");
+    throw InputError(source + ": collision part spans no volume");
   }
   part.hull_props = MeshMassProperties(part.hull.vertices, part.hull.triangles);
   return part;
+}
+
+// The convex parts of a collision file: one per closed shell (SplitShells), never the hull of
+// several shells. A file of one shell is read exactly as before shells were split (one part, the
+// hull of all its vertices); in a file of several, each shell must be closed and consistently
+// oriented.
+std::vector<LoadedPart> LoadParts(const fs::path& file) {
+  const std::vector<HullMesh> shells = SplitShells(LoadClosedMesh(file));
+  if (shells.size() == 1) return {ShellPart(shells[0], file.string())};
+  std::vector<LoadedPart> parts;
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    const std::string source = file.string() + ": shell " + std::to_string(s + 1) + " of " +
+                               std::to_string(shells.size()) + " (" +
+                               std::to_string(shells[s].triangles.cols()) + " triangles)";
+    if (const int open = CountUnpairedEdges(shells[s]); open > 0) {
+      throw InputError(source + ": not a closed, consistently oriented shell (" +
+                       std::to_string(open) +
+                       " edges without exactly one opposite twin): a file of several shells is "
+                       "split into one convex part per closed shell");
+    }
+    parts.push_back(ShellPart(shells[s], source));
+  }
+  return parts;
 }
 
 // A part from a point set of a decomposition: its hull and the hull's mass properties.
@@ -201,7 +225,9 @@ ObjectLoadReport ObjectLibrary::LoadYcb(const YcbManifestEntry& entry) const {
     }
     report.decomposed = true;
   }
-  for (const fs::path& file : entry.collision_files) parts.push_back(LoadPart(file));
+  for (const fs::path& file : entry.collision_files) {
+    for (LoadedPart& part : LoadParts(file)) parts.push_back(std::move(part));
+  }
   MassProperties solid;
   for (const LoadedPart& part : parts) {
     solid = CombineMassProperties(solid, part.hull_props);

@@ -5,6 +5,7 @@
 /// and units (metres for YCB).
 
 #include <filesystem>
+#include <vector>
 
 #include "grasp_sim/objects/mass_properties.h"
 #include "grasp_sim/objects/object_model.h"
@@ -24,5 +25,17 @@ TriangleMesh LoadVisualMesh(const std::filesystem::path& file);
 /// A closed triangle mesh from a file (e.g. one binary STL convex part), identical vertices joined.
 /// @throws InputError naming the file when it is missing, unreadable or has no triangles.
 HullMesh LoadClosedMesh(const std::filesystem::path& file);
+
+/// The shells of a mesh: its connected components, two triangles being connected when they share
+/// a vertex. Vertices at exactly the same position are welded first (an STL repeats every vertex
+/// for each triangle; assimp joins them only when their normals agree too). A mesh of one shell is
+/// returned unchanged, vertex for vertex; with several, each shell has only its own (welded)
+/// vertices, and the shells come in the order of their first triangle in `mesh`.
+std::vector<HullMesh> SplitShells(const HullMesh& mesh);
+
+/// How many directed edges of `mesh` lack their single opposite twin: 0 for a closed,
+/// consistently oriented (2-manifold) mesh whose coincident vertices are welded, as the shells
+/// of SplitShells are.
+int CountUnpairedEdges(const HullMesh& mesh);
 
 }  // namespace grasp::sim
