@@ -1,7 +1,9 @@
-# grasp::sim: the world. Bullet (double precision), urdfdom, assimp, OSMesa, libpng.
+# grasp::sim: the world. Bullet (double precision), urdfdom, assimp, OSMesa, libpng, libjpeg.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# JPEG textures (libjpeg62-turbo-dev: libjpeg-turbo with the libjpeg 6.2 API).
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PNG REQUIRED)
@@ -21,7 +23,8 @@ function(grasp_sim_library name)
   target_include_directories(${name} SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(${name}
     PUBLIC grasp::grasp PkgConfig::BULLET yaml-cpp
-    PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG Threads::Threads
+    PRIVATE PkgConfig::OSMESA assimp::assimp ${urdfdom_LIBRARIES} PNG::PNG PkgConfig::JPEG
+            Threads::Threads
             ${GRASP_HACD_LIBRARY})
   grasp_set_warnings(${name})
 endfunction()
@@ -45,7 +48,7 @@ if(GRASP_BUILD_FUZZERS)
     objects/ycb_manifest.cc
     render/camera_config.cc render/camera_pose.cc render/depth_camera.cc render/gl_context.cc
     render/gl_draw.cc render/png_io.cc render/primitive_meshes.cc render/renderer.cc
-    render/rgb_image.cc
+    render/rgb_image.cc render/texture_io.cc
     scene/failure_anatomy.cc
     scene/grasp_executor.cc
     world/world.cc)

@@ -14,6 +14,7 @@
 #include <assimp/Importer.hpp>
 
 #include "grasp/common/error.h"
+#include "grasp_sim/render/texture_io.h"
 
 namespace grasp::sim {
 namespace {
@@ -99,6 +100,13 @@ void ReadAppearance(const aiScene& scene, const fs::path& file, TriangleMesh* me
       if (!fs::is_regular_file(texture)) {
         throw InputError(file.string() + ": texture file '" + relative + "' not found (" +
                          texture.string() + ")");
+      }
+      // Its header now, so that a texture the renderer could not read fails the load, not the
+      // first snapshot.
+      try {
+        CheckTexture(texture);
+      } catch (const InputError& e) {
+        throw InputError(file.string() + ": texture '" + relative + "': " + e.what());
       }
       mesh->texture_file = texture.lexically_normal().string();
       return;

@@ -8,7 +8,7 @@
 
 #include "grasp/common/error.h"
 #include "grasp_sim/render/depth_camera.h"
-#include "grasp_sim/render/png_io.h"
+#include "grasp_sim/render/texture_io.h"
 #include "render/gl_context.h"
 #include "render/gl_draw.h"
 
@@ -131,11 +131,11 @@ GLuint Renderer::Impl::Texture(const RenderItem& item) {
   if (auto it = textures.find(file); it != textures.end()) return it->second;
   RgbImage image;
   try {
-    image = ReadPng(file);
+    image = ReadTexture(file);
   } catch (const InputError& e) {
     throw InputError("render item '" + item.name + "': texture: " + e.what());
   }
-  // PNG rows run top-down; GL texture row 0 is t = 0, and mesh uv put v = 0 at the image bottom.
+  // Image rows run top-down; GL texture row 0 is t = 0, and mesh uv put v = 0 at the image bottom.
   std::vector<std::uint8_t> bottom_up(image.data.size());
   const auto row_bytes = 3 * static_cast<std::size_t>(image.width);
   for (int v = 0; v < image.height; ++v) {

@@ -18,8 +18,9 @@ namespace grasp::sim {
 /// relative to the file's folder, surrounding whitespace trimmed), otherwise the diffuse colour.
 /// Vertices are in the file's frame (the field name `vertices_O` notwithstanding: the caller
 /// shifts them into O).
+/// The texture's header is read (CheckTexture, render/texture_io.h): it must be a PNG or a JPEG.
 /// @throws InputError naming the file when it is missing, unreadable, has no triangles, or names a
-///   texture file that does not exist.
+///   texture file that does not exist or whose header is not a readable PNG or JPEG header.
 TriangleMesh LoadVisualMesh(const std::filesystem::path& file);
 
 /// A closed triangle mesh from a file (e.g. one binary STL convex part), identical vertices joined.
