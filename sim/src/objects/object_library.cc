@@ -1,7 +1,10 @@
 #include "grasp_sim/objects/object_library.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -148,13 +151,59 @@ MassCheck CheckMass(double manifest_mass_kg, double volume_m3, const Material& m
   return check;
 }
 
+void WriteNoteToStderr(const std::string& line) {
+  const std::string text = "grasp: note: " + line + "\n";
+  std::fputs(text.c_str(), stderr);
+}
+
+namespace {
+
+// `value` to 3 significant digits, but whole numbers of 4 or more digits in full ("2000").
+std::string ThreeDigits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), std::abs(value) >= 1000.0 ? "%.0f" : "%.3g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string MassCorrectionNote(std::string_view id, const MassCheck& check) {
+  return "object '" + std::string(id) + "': manifest mass " +
+         ThreeDigits(check.manifest_mass_kg * 1000.0) + " g over the collision parts' " +
+         ThreeDigits(check.volume_m3 * 1e6) + " cm^3 is " +
+         ThreeDigits(check.implied_density_kg_m3) + " kg/m^3, outside the plausible " +
+         ThreeDigits(check.min_density_kg_m3) + "-" + ThreeDigits(check.max_density_kg_m3) +
+         " kg/m^3 of material '" + check.material + "': its mass is " +
+         ThreeDigits(check.mass_kg * 1000.0) + " g (volume x " +
+         ThreeDigits(check.mass_kg / check.volume_m3) +
+         " kg/m^3) instead (docs/objects.md, the mass rule)";
+}
+
+struct ObjectLibrary::Notes {
+  std::mutex mutex;
+  ObjectNoteSink sink = WriteNoteToStderr;
+  std::set<std::string> noted;  // ids whose note was sent
+};
+
+void ObjectLibrary::SetNoteSink(ObjectNoteSink sink) {
+  const std::lock_guard<std::mutex> lock(notes_->mutex);
+  notes_->sink = std::move(sink);
+}
+
+void ObjectLibrary::NoteOnce(const std::string& id, const std::string& line) const {
+  const std::lock_guard<std::mutex> lock(notes_->mutex);
+  if (!notes_->noted.insert(id).second) return;
+  if (notes_->sink) notes_->sink(line);
+}
+
 ObjectLibrary::ObjectLibrary(std::optional<fs::path> ycb_dir, const fs::path& assets_dir,
                              ProceduralParams procedural,
                              std::optional<DecompositionParams> decomposition)
     : materials_(MaterialTable::Load(assets_dir / "materials.yaml")),
       stand_ins_(StandInTable::Load(assets_dir / "stand_ins.tsv")),
       procedural_(procedural),
-      decomposition_config_(assets_dir.parent_path() / "configs" / "decomposition.yaml") {
+      decomposition_config_(assets_dir.parent_path() / "configs" / "decomposition.yaml"),
+      notes_(std::make_shared<Notes>()) {
   config_files_ = {assets_dir / "materials.yaml", assets_dir / "stand_ins.tsv"};
   if (ycb_dir) manifest_ = YcbManifest::Load(*ycb_dir);
   if (!decomposition && fs::is_regular_file(decomposition_config_)) {
@@ -240,6 +289,7 @@ ObjectLoadReport ObjectLibrary::LoadYcb(const YcbManifestEntry& entry) const {
     mass_kg = check.mass_kg;
     report.mass_source = check.corrected ? "manifest corrected" : "manifest";
     report.mass_check = check;
+    if (check.corrected) NoteOnce(entry.id, MassCorrectionNote(entry.id, check));
   } else {
     report.mass_volume_m3 = EnclosedVolume(visual, solid.volume_m3);
     mass_kg = report.mass_volume_m3 * material.density_kg_m3;

@@ -19,6 +19,7 @@
 /// published mass, the mass is the visual mesh's enclosed volume x the material's density.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +58,16 @@ struct ObjectLoadReport {
   double mass_volume_m3 = 0.0;  ///< for "volume x density": the volume used [m^3]
 };
 
+/// Where a library's notes go: one complete line each, without the newline.
+using ObjectNoteSink = std::function<void(const std::string& line)>;
+
+/// The default note sink: writes "grasp: note: <line>\n" to stderr in one call.
+void WriteNoteToStderr(const std::string& line);
+
+/// The note that says that and why the manifest mass of `id` was replaced (`check.corrected`):
+/// the manifest mass, the implied density, the material's plausible range and the mass used.
+std::string MassCorrectionNote(std::string_view id, const MassCheck& check);
+
 /// An object from a mesh file that is in no manifest (LoadMeshObject).
 struct MeshObjectSpec {
   std::filesystem::path mesh_file;      ///< anything assimp reads (OBJ, STL, PLY, ...)
@@ -91,7 +102,16 @@ class ObjectLibrary {
   ///   mirror that has no stand-in (stand-ins exist only for the test set), or for a broken mesh.
   ObjectModel Load(std::string_view id) const { return LoadWithReport(id).model; }
   /// As Load, with the mass check of YCB objects.
+  ///
+  /// A YCB object whose manifest mass is corrected (CheckMass) makes the library send its
+  /// MassCorrectionNote to the note sink (stderr unless SetNoteSink), once per object id for the
+  /// life of the library and its copies, however many times and from however many threads it is
+  /// loaded: every command that loads objects through a library prints it, with no code of its own.
   ObjectLoadReport LoadWithReport(std::string_view id) const;
+
+  /// Sends the library's notes (and those of its copies) to `sink` instead of stderr. Call it
+  /// before loading from several threads.
+  void SetNoteSink(ObjectNoteSink sink);
 
   /// An object from a mesh file in no manifest: validated (triangles, finite vertices, size after
   /// scaling within decomposition.min/max_extent_m), decomposed into convex parts (cached), mass
@@ -134,6 +154,10 @@ class ObjectLibrary {
   std::shared_ptr<const DecompositionCache> decomposition_;  // null without a config
   std::filesystem::path decomposition_config_;               // for the error without one
   std::vector<std::filesystem::path> config_files_;          // config_files()
+  struct Notes;                                              // the sink, the ids noted so far
+  std::shared_ptr<Notes> notes_;                             // shared by copies
+  // Sends `line` to the sink unless a note about `id` was sent already.
+  void NoteOnce(const std::string& id, const std::string& line) const;
 };
 
 /// The mass check rule on its own: `manifest_mass_kg` over `volume_m3` against `material`.
