@@ -24,10 +24,15 @@ namespace fs = std::filesystem;
 // No aiProcess_FindDegenerates: the visual mesh keeps every triangle of the file.
 constexpr unsigned kImportFlags =
     aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+// Without aiProcess_JoinIdenticalVertices, which joins vertices closer than 1e-4 of the mesh's
+// bounding-box diagonal whose normals agree: for splitting a file into shells only exactly
+// coincident vertices are welded (SplitShells), so that no two shells are joined by rounding.
+constexpr unsigned kUnjoinedImportFlags = aiProcess_Triangulate | aiProcess_SortByPType;
 
-const aiScene* Import(Assimp::Importer& importer, const fs::path& file) {
+const aiScene* Import(Assimp::Importer& importer, const fs::path& file,
+                      unsigned flags = kImportFlags) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": mesh file not found");
-  const aiScene* scene = importer.ReadFile(file.string(), kImportFlags);
+  const aiScene* scene = importer.ReadFile(file.string(), flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(file.string() + ": cannot read mesh: " + importer.GetErrorString());
   }
@@ -121,7 +126,7 @@ void ReadAppearance(const aiScene& scene, const fs::path& file, TriangleMesh* me
   }
 }
 
-// Union-find over vertex indices (path halving).
+// The root of `v` in a union-find forest (path halving).
 int FindRoot(std::vector<int>& parent, int v) {
   while (parent[static_cast<std::size_t>(v)] != v) {
     parent[static_cast<std::size_t>(v)] =
@@ -159,23 +164,33 @@ std::vector<HullMesh> SplitShells(const HullMesh& mesh) {
     welded[static_cast<std::size_t>(v)] =
         index_of.emplace(key, static_cast<int>(index_of.size())).first->second;
   }
-  std::vector<int> parent(index_of.size());
-  std::iota(parent.begin(), parent.end(), 0);
   auto welded_of = [&](Eigen::Index t, int k) {
     return welded[static_cast<std::size_t>(mesh.triangles(k, t))];
   };
+  // The triangles on each undirected edge, with the edge's direction in each (+1: low -> high).
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> on_edge;
   for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
-    const int a = FindRoot(parent, welded_of(t, 0));
-    for (int k = 1; k < 3; ++k) {
-      const int b = FindRoot(parent, welded_of(t, k));
-      if (a != b) parent[static_cast<std::size_t>(b)] = a;
+    for (int k = 0; k < 3; ++k) {
+      const int a = welded_of(t, k), b = welded_of(t, (k + 1) % 3);
+      if (a == b) continue;
+      on_edge[{std::min(a, b), std::max(a, b)}].emplace_back(static_cast<int>(t), a < b ? 1 : -1);
     }
+  }
+  // Union-find over triangles: joined across every manifold edge (exactly two triangles, opposite
+  // directions). Shells that merely touch (a shared vertex, or an edge of four triangles) stay
+  // apart.
+  std::vector<int> parent(static_cast<std::size_t>(mesh.triangles.cols()));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& [edge, sides] : on_edge) {
+    if (sides.size() != 2 || sides[0].second == sides[1].second) continue;
+    const int a = FindRoot(parent, sides[0].first), b = FindRoot(parent, sides[1].first);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
   }
   // The shell of each triangle, numbered in the order of first appearance.
   std::map<int, int> shell_of_root;
   std::vector<int> shell_of_triangle(static_cast<std::size_t>(mesh.triangles.cols()));
   for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
-    const int root = FindRoot(parent, welded_of(t, 0));
+    const int root = FindRoot(parent, static_cast<int>(t));
     shell_of_triangle[static_cast<std::size_t>(t)] =
         shell_of_root.emplace(root, static_cast<int>(shell_of_root.size())).first->second;
   }
@@ -185,18 +200,16 @@ std::vector<HullMesh> SplitShells(const HullMesh& mesh) {
   for (const auto& [key, i] : index_of) positions.col(i) << key[0], key[1], key[2];
   std::vector<std::vector<Eigen::Vector3i>> triangles(shell_of_root.size());
   std::vector<std::vector<int>> vertices(shell_of_root.size());  // welded indices per shell
-  std::vector<int> local(index_of.size(), -1);  // index in its shell, by welded index
+  // Index in shell s of each welded vertex (a vertex two shells touch at is in both).
+  std::vector<std::map<int, int>> local(shell_of_root.size());
   for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
     const auto s = static_cast<std::size_t>(shell_of_triangle[static_cast<std::size_t>(t)]);
     Eigen::Vector3i tri;
     for (int k = 0; k < 3; ++k) {
       const int w = welded_of(t, k);
-      int& l = local[static_cast<std::size_t>(w)];
-      if (l < 0) {
-        l = static_cast<int>(vertices[s].size());
-        vertices[s].push_back(w);
-      }
-      tri[k] = l;
+      const auto [it, inserted] = local[s].emplace(w, static_cast<int>(vertices[s].size()));
+      if (inserted) vertices[s].push_back(w);
+      tri[k] = it->second;
     }
     triangles[s].push_back(tri);
   }
@@ -208,6 +221,16 @@ std::vector<HullMesh> SplitShells(const HullMesh& mesh) {
     }
     shells[s].triangles = ToMatrix(triangles[s]);
   }
+  return shells;
+}
+
+std::vector<HullMesh> LoadClosedShells(const fs::path& file) {
+  Assimp::Importer importer;
+  const aiScene* scene = Import(importer, file, kUnjoinedImportFlags);
+  HullMesh raw;
+  MergeMeshes(*scene, file, &raw.vertices, &raw.triangles, nullptr);
+  std::vector<HullMesh> shells = SplitShells(raw);
+  if (shells.size() == 1) return {LoadClosedMesh(file)};  // as read before shells were split
   return shells;
 }
 

@@ -58,12 +58,12 @@ LoadedPart ShellPart(const HullMesh& mesh, const std::string& source) {
   return part;
 }
 
-// The convex parts of a collision file: one per closed shell (SplitShells), never the hull of
+// The convex parts of a collision file: one per closed shell (LoadClosedShells), never the hull of
 // several shells. A file of one shell is read exactly as before shells were split (one part, the
 // hull of all its vertices); in a file of several, each shell must be closed and consistently
 // oriented.
 std::vector<LoadedPart> LoadParts(const fs::path& file) {
-  const std::vector<HullMesh> shells = SplitShells(LoadClosedMesh(file));
+  const std::vector<HullMesh> shells = LoadClosedShells(file);
   if (shells.size() == 1) return {ShellPart(shells[0], file.string())};
   std::vector<LoadedPart> parts;
   for (std::size_t s = 0; s < shells.size(); ++s) {

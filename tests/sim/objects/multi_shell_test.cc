@@ -215,18 +215,21 @@ TEST(MultiShellCollision, OneClosedShellIsStillHulledWhole) {
   EXPECT_NEAR(hull.volume_m3, 3.5 * cell3, kRelTol * cell3);
   EXPECT_LT((report.model.p_MOcm - hull.p_Mcm).norm(), 1e-12);
   // The same as the part read straight from the file (LoadClosedMesh, then the hull).
-  const HullMesh mesh = LoadClosedMesh(tmp.path() / id / "collision.stl");
-  const std::vector<HullMesh> shells = SplitShells(mesh);
+  const fs::path file = tmp.path() / id / "collision.stl";
+  const HullMesh mesh = LoadClosedMesh(file);
+  const std::vector<HullMesh> shells = LoadClosedShells(file);
   ASSERT_EQ(shells.size(), 1u);
   EXPECT_TRUE(shells[0].vertices == mesh.vertices);  // unchanged, vertex for vertex
   EXPECT_TRUE(shells[0].triangles == mesh.triangles);
+  ASSERT_EQ(SplitShells(mesh).size(), 1u);
+  EXPECT_TRUE(SplitShells(mesh)[0].vertices == mesh.vertices);
 }
 
-TEST(MultiShellCollision, SplitShellsWeldsRepeatedVerticesAndKeepsFileOrder) {
+TEST(MultiShellCollision, ShellsAreWeldedAndInFileOrder) {
   ScopedTempDir tmp;
   WriteBinaryStl(tmp.path() / "two.stl",
                  {BoxShell(kSmallCentre, kSmallHalf), BoxShell(kBigCentre, kBigHalf)});
-  const std::vector<HullMesh> shells = SplitShells(LoadClosedMesh(tmp.path() / "two.stl"));
+  const std::vector<HullMesh> shells = LoadClosedShells(tmp.path() / "two.stl");
   ASSERT_EQ(shells.size(), 2u);
   for (const HullMesh& s : shells) {
     EXPECT_EQ(s.vertices.cols(), 8);  // welded: 36 repeated corners -> 8
@@ -235,11 +238,34 @@ TEST(MultiShellCollision, SplitShellsWeldsRepeatedVerticesAndKeepsFileOrder) {
   }
   EXPECT_LT((shells[0].vertices.rowwise().mean() - kSmallCentre).norm(), 1e-12);
   EXPECT_LT((shells[1].vertices.rowwise().mean() - kBigCentre).norm(), 1e-12);
-  // Two cubes sharing a corner are one shell (connected through the vertex).
-  const Eigen::Vector3d touching = kBigCentre + 2.0 * kBigHalf;
-  WriteBinaryStl(tmp.path() / "touching.stl",
-                 {BoxShell(kBigCentre, kBigHalf), BoxShell(touching, kBigHalf)});
-  EXPECT_EQ(SplitShells(LoadClosedMesh(tmp.path() / "touching.stl")).size(), 1u);
+}
+
+TEST(MultiShellCollision, ShellsThatTouchAtAVertexOrAnEdgeStayApart) {
+  // Convex parts of one merged file may share a vertex (the current mirror's 002_master_chef_can
+  // parts 2 and 3 do) or an edge: only manifold edges join triangles into a shell.
+  ScopedTempDir tmp;
+  const Eigen::Vector3d at_corner = kBigCentre + 2.0 * kBigHalf;
+  const Eigen::Vector3d at_edge = kBigCentre + Eigen::Vector3d(2.0 * kBigHalf.x(), 0.0, 0.0) +
+                                  Eigen::Vector3d(0.0, 2.0 * kBigHalf.y(), 0.0);
+  for (const Eigen::Vector3d& centre : {at_corner, at_edge}) {
+    WriteBinaryStl(tmp.path() / "touching.stl",
+                   {BoxShell(kBigCentre, kBigHalf), BoxShell(centre, kBigHalf)});
+    const std::vector<HullMesh> shells = LoadClosedShells(tmp.path() / "touching.stl");
+    ASSERT_EQ(shells.size(), 2u);
+    for (const HullMesh& s : shells) {
+      EXPECT_EQ(s.vertices.cols(), 8);
+      EXPECT_EQ(CountUnpairedEdges(s), 0);
+    }
+  }
+  // Loaded as an object: two cubes' volume, not the hull of both.
+  const std::string id = "905_touching_cubes";
+  WriteMirror(tmp.path() / "mirror", id,
+              {BoxShell(kBigCentre, kBigHalf), BoxShell(at_corner, kBigHalf)}, "-");
+  const ObjectLoadReport report =
+      ObjectLibrary(tmp.path() / "mirror", AssetsDir()).LoadWithReport(id);
+  EXPECT_EQ(report.model.parts.size(), 2u);
+  const double volume = 2.0 * BoxMassProperties(kBigHalf).volume_m3;
+  EXPECT_NEAR(report.mesh_volume_m3, volume, kRelTol * volume);
 }
 
 TEST(MultiShellCollision, AnOpenOrInsideOutShellIsAnErrorNamingTheFileAndShell) {

@@ -27,12 +27,21 @@ TriangleMesh LoadVisualMesh(const std::filesystem::path& file);
 /// @throws InputError naming the file when it is missing, unreadable or has no triangles.
 HullMesh LoadClosedMesh(const std::filesystem::path& file);
 
-/// The shells of a mesh: its connected components, two triangles being connected when they share
-/// a vertex. Vertices at exactly the same position are welded first (an STL repeats every vertex
-/// for each triangle; assimp joins them only when their normals agree too). A mesh of one shell is
-/// returned unchanged, vertex for vertex; with several, each shell has only its own (welded)
-/// vertices, and the shells come in the order of their first triangle in `mesh`.
+/// The closed shells of a mesh: vertices at exactly the same position are welded (an STL repeats
+/// every vertex for each triangle), then two triangles are in one shell when they are joined
+/// through manifold edges (an edge of exactly two triangles that run along it in opposite
+/// directions). Shells that only touch, at a vertex or along an edge of four triangles, stay
+/// apart (two convex parts of one merged file may share a vertex: the current mirror's
+/// 002_master_chef_can parts 2 and 3 do). A mesh of one shell is returned unchanged, vertex for
+/// vertex; with several, each shell has only its own (welded) vertices, and the shells come in
+/// the order of their first triangle in `mesh`.
 std::vector<HullMesh> SplitShells(const HullMesh& mesh);
+
+/// The shells of the mesh file `file` (SplitShells of the file read without assimp's
+/// approximate vertex join, which could join shells): a file of one shell gives exactly
+/// LoadClosedMesh(file).
+/// @throws InputError as LoadClosedMesh.
+std::vector<HullMesh> LoadClosedShells(const std::filesystem::path& file);
 
 /// How many directed edges of `mesh` lack their single opposite twin: 0 for a closed,
 /// consistently oriented (2-manifold) mesh whose coincident vertices are welded, as the shells

@@ -4,13 +4,15 @@
 /// there is none, and procedural shapes ("proc_box_0003") in either case.
 ///
 /// YCB objects: the visual mesh (textured.obj) and the convex parts (textured_coacd_*.stl) are read
-/// in the scan frame M. The solid is the union of the convex hulls of the parts (what the simulator
-/// collides with); its volume, centroid and unit-density inertia are exact polyhedral integrals
-/// (mass_properties.h). The centroid becomes p_MOcm and all geometry is shifted into O. The mass
-/// is the manifest's unless its implied density (mass / volume) lies outside the plausible range
-/// of the object's material (materials.yaml); then it is volume x the material's density, and the
-/// load report says so (docs/objects.md lists the corrections). Inertia = mass / volume x the
-/// unit-density inertia. Friction and material name come from materials.yaml.
+/// in the scan frame M; a collision file of several closed shells gives one part per shell
+/// (SplitShells, mesh_loading.h), never the hull of the whole file. The solid is the union of the
+/// convex hulls of the parts (what the simulator collides with); its volume, centroid and
+/// unit-density inertia are exact polyhedral integrals (mass_properties.h). The centroid becomes
+/// p_MOcm and all geometry is shifted into O. The mass is the manifest's unless its implied density
+/// (mass / volume) lies outside the plausible range of the object's material (materials.yaml); then
+/// it is volume x the material's density, and the load report says so (docs/objects.md lists the
+/// corrections). Inertia = mass / volume x the unit-density inertia. Friction and material name
+/// come from materials.yaml.
 ///
 /// Objects without convex parts (a manifest line with no collision_file, or a mesh given by path,
 /// LoadMeshObject) are decomposed into parts (convex_decomposition.h, parameters in
