@@ -1,7 +1,12 @@
 #include "grasp_sim/objects/mesh_loading.h"
 
+#include <algorithm>
+#include <array>
 #include <functional>
+#include <map>
+#include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <assimp/config.h>
@@ -11,6 +16,7 @@
 #include <assimp/Importer.hpp>
 
 #include "grasp/common/error.h"
+#include "grasp_sim/render/texture_io.h"
 
 namespace grasp::sim {
 namespace {
@@ -20,10 +26,15 @@ namespace fs = std::filesystem;
 // No aiProcess_FindDegenerates: the visual mesh keeps every triangle of the file.
 constexpr unsigned kImportFlags =
     aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+// Without aiProcess_JoinIdenticalVertices, which joins vertices closer than 1e-4 of the mesh's
+// bounding-box diagonal whose normals agree: for splitting a file into shells only exactly
+// coincident vertices are welded (SplitShells), so that no two shells are joined by rounding.
+constexpr unsigned kUnjoinedImportFlags = aiProcess_Triangulate | aiProcess_SortByPType;
 
-const aiScene* Import(Assimp::Importer& importer, const fs::path& file) {
+const aiScene* Import(Assimp::Importer& importer, const fs::path& file,
+                      unsigned flags = kImportFlags) {
   if (!fs::is_regular_file(file)) throw InputError(file.string() + ": mesh file not found");
-  const aiScene* scene = importer.ReadFile(file.string(), kImportFlags);
+  const aiScene* scene = importer.ReadFile(file.string(), flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(file.string() + ": cannot read mesh: " + importer.GetErrorString());
   }
@@ -97,6 +108,13 @@ void ReadAppearance(const aiScene& scene, const fs::path& file, TriangleMesh* me
         throw InputError(file.string() + ": texture file '" + relative + "' not found (" +
                          texture.string() + ")");
       }
+      // Its header now, so that a texture the renderer could not read fails the load, not the
+      // first snapshot.
+      try {
+        CheckTexture(texture);
+      } catch (const InputError& e) {
+        throw InputError(file.string() + ": texture '" + relative + "': " + e.what());
+      }
       mesh->texture_file = texture.lexically_normal().string();
       return;
     }
@@ -108,6 +126,16 @@ void ReadAppearance(const aiScene& scene, const fs::path& file, TriangleMesh* me
       return;
     }
   }
+}
+
+// The root of `v` in a union-find forest (path halving).
+int FindRoot(std::vector<int>& parent, int v) {
+  while (parent[static_cast<std::size_t>(v)] != v) {
+    parent[static_cast<std::size_t>(v)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    v = parent[static_cast<std::size_t>(v)];
+  }
+  return v;
 }
 
 }  // namespace
@@ -127,6 +155,100 @@ HullMesh LoadClosedMesh(const fs::path& file) {
   HullMesh mesh;
   MergeMeshes(*scene, file, &mesh.vertices, &mesh.triangles, nullptr);
   return mesh;
+}
+
+std::vector<HullMesh> SplitShells(const HullMesh& mesh) {
+  // Weld: one index per distinct position.
+  std::map<std::array<double, 3>, int> index_of;
+  std::vector<int> welded(static_cast<std::size_t>(mesh.vertices.cols()));
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) {
+    const std::array<double, 3> key{mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v)};
+    welded[static_cast<std::size_t>(v)] =
+        index_of.emplace(key, static_cast<int>(index_of.size())).first->second;
+  }
+  auto welded_of = [&](Eigen::Index t, int k) {
+    return welded[static_cast<std::size_t>(mesh.triangles(k, t))];
+  };
+  // The triangles on each undirected edge, with the edge's direction in each (+1: low -> high).
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> on_edge;
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = welded_of(t, k), b = welded_of(t, (k + 1) % 3);
+      if (a == b) continue;
+      on_edge[{std::min(a, b), std::max(a, b)}].emplace_back(static_cast<int>(t), a < b ? 1 : -1);
+    }
+  }
+  // Union-find over triangles: joined across every manifold edge (exactly two triangles, opposite
+  // directions). Shells that merely touch (a shared vertex, or an edge of four triangles) stay
+  // apart.
+  std::vector<int> parent(static_cast<std::size_t>(mesh.triangles.cols()));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& [edge, sides] : on_edge) {
+    if (sides.size() != 2 || sides[0].second == sides[1].second) continue;
+    const int a = FindRoot(parent, sides[0].first), b = FindRoot(parent, sides[1].first);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  }
+  // The shell of each triangle, numbered in the order of first appearance.
+  std::map<int, int> shell_of_root;
+  std::vector<int> shell_of_triangle(static_cast<std::size_t>(mesh.triangles.cols()));
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const int root = FindRoot(parent, static_cast<int>(t));
+    shell_of_triangle[static_cast<std::size_t>(t)] =
+        shell_of_root.emplace(root, static_cast<int>(shell_of_root.size())).first->second;
+  }
+  if (shell_of_root.size() <= 1) return {mesh};
+  // Positions by welded index (the first vertex that had each position).
+  Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(index_of.size()));
+  for (const auto& [key, i] : index_of) positions.col(i) << key[0], key[1], key[2];
+  std::vector<std::vector<Eigen::Vector3i>> triangles(shell_of_root.size());
+  std::vector<std::vector<int>> vertices(shell_of_root.size());  // welded indices per shell
+  // Index in shell s of each welded vertex (a vertex two shells touch at is in both).
+  std::vector<std::map<int, int>> local(shell_of_root.size());
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const auto s = static_cast<std::size_t>(shell_of_triangle[static_cast<std::size_t>(t)]);
+    Eigen::Vector3i tri;
+    for (int k = 0; k < 3; ++k) {
+      const int w = welded_of(t, k);
+      const auto [it, inserted] = local[s].emplace(w, static_cast<int>(vertices[s].size()));
+      if (inserted) vertices[s].push_back(w);
+      tri[k] = it->second;
+    }
+    triangles[s].push_back(tri);
+  }
+  std::vector<HullMesh> shells(shell_of_root.size());
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    shells[s].vertices.resize(3, static_cast<Eigen::Index>(vertices[s].size()));
+    for (std::size_t i = 0; i < vertices[s].size(); ++i) {
+      shells[s].vertices.col(static_cast<Eigen::Index>(i)) = positions.col(vertices[s][i]);
+    }
+    shells[s].triangles = ToMatrix(triangles[s]);
+  }
+  return shells;
+}
+
+std::vector<HullMesh> LoadClosedShells(const fs::path& file) {
+  Assimp::Importer importer;
+  const aiScene* scene = Import(importer, file, kUnjoinedImportFlags);
+  HullMesh raw;
+  MergeMeshes(*scene, file, &raw.vertices, &raw.triangles, nullptr);
+  std::vector<HullMesh> shells = SplitShells(raw);
+  if (shells.size() == 1) return {LoadClosedMesh(file)};  // as read before shells were split
+  return shells;
+}
+
+int CountUnpairedEdges(const HullMesh& mesh) {
+  std::map<std::pair<int, int>, int> directed;  // (from, to) -> how many triangles have it
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      ++directed[{mesh.triangles(k, t), mesh.triangles((k + 1) % 3, t)}];
+    }
+  }
+  int unpaired = 0;
+  for (const auto& [edge, count] : directed) {
+    const auto twin = directed.find({edge.second, edge.first});
+    if (count != 1 || twin == directed.end() || twin->second != 1) ++unpaired;
+  }
+  return unpaired;
 }
 
 }  // namespace grasp::sim

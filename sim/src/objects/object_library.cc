@@ -1,7 +1,10 @@
 #include "grasp_sim/objects/object_library.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -28,30 +31,54 @@ std::optional<fs::path> FindAssetsUpwards(fs::path start) {
   return std::nullopt;
 }
 
-// One convex part read from `file`: its hull, with the mass properties of the hull and of the
-// file's own mesh.
+// One convex part: a closed shell's hull, with the mass properties of the hull and of the
+// shell's own mesh.
 struct LoadedPart {
   HullMesh hull;
   MassProperties hull_props;
   double mesh_volume_m3 = 0.0;
 };
 
-LoadedPart LoadPart(const fs::path& file) {
-  const HullMesh mesh = LoadClosedMesh(file);
+// The part of the closed shell `mesh`; `source` names it in errors ("<file>" for a file of one
+// shell, "<file>: shell k of n" for a file of several).
+LoadedPart ShellPart(const HullMesh& mesh, const std::string& source) {
   LoadedPart part;
   part.mesh_volume_m3 = MeshMassProperties(mesh.vertices, mesh.triangles).volume_m3;
   if (!(part.mesh_volume_m3 > 0.0)) {
-    throw InputError(file.string() +
+    throw InputError(source +
                      ": collision part is not a closed outward-oriented mesh "
                      "(signed volume " +
                      std::to_string(part.mesh_volume_m3) + " m^3)");
   }
   part.hull = ConvexHullMesh(mesh.vertices);
   if (part.hull.triangles.cols() == 0) {
-    throw InputError(file.string() + ": collision part spans no volume");
+    throw InputError(source + ": collision part spans no volume");
   }
   part.hull_props = MeshMassProperties(part.hull.vertices, part.hull.triangles);
   return part;
+}
+
+// The convex parts of a collision file: one per closed shell (LoadClosedShells), never the hull of
+// several shells. A file of one shell is read exactly as before shells were split (one part, the
+// hull of all its vertices); in a file of several, each shell must be closed and consistently
+// oriented.
+std::vector<LoadedPart> LoadParts(const fs::path& file) {
+  const std::vector<HullMesh> shells = LoadClosedShells(file);
+  if (shells.size() == 1) return {ShellPart(shells[0], file.string())};
+  std::vector<LoadedPart> parts;
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    const std::string source = file.string() + ": shell " + std::to_string(s + 1) + " of " +
+                               std::to_string(shells.size()) + " (" +
+                               std::to_string(shells[s].triangles.cols()) + " triangles)";
+    if (const int open = CountUnpairedEdges(shells[s]); open > 0) {
+      throw InputError(source + ": not a closed, consistently oriented shell (" +
+                       std::to_string(open) +
+                       " edges without exactly one opposite twin): a file of several shells is "
+                       "split into one convex part per closed shell");
+    }
+    parts.push_back(ShellPart(shells[s], source));
+  }
+  return parts;
 }
 
 // A part from a point set of a decomposition: its hull and the hull's mass properties.
@@ -124,13 +151,59 @@ MassCheck CheckMass(double manifest_mass_kg, double volume_m3, const Material& m
   return check;
 }
 
+void WriteNoteToStderr(const std::string& line) {
+  const std::string text = "grasp: note: " + line + "\n";
+  std::fputs(text.c_str(), stderr);
+}
+
+namespace {
+
+// `value` to 3 significant digits, but whole numbers of 4 or more digits in full ("2000").
+std::string ThreeDigits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), std::abs(value) >= 1000.0 ? "%.0f" : "%.3g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string MassCorrectionNote(std::string_view id, const MassCheck& check) {
+  return "object '" + std::string(id) + "': manifest mass " +
+         ThreeDigits(check.manifest_mass_kg * 1000.0) + " g over the collision parts' " +
+         ThreeDigits(check.volume_m3 * 1e6) + " cm^3 is " +
+         ThreeDigits(check.implied_density_kg_m3) + " kg/m^3, outside the plausible " +
+         ThreeDigits(check.min_density_kg_m3) + "-" + ThreeDigits(check.max_density_kg_m3) +
+         " kg/m^3 of material '" + check.material + "': its mass is " +
+         ThreeDigits(check.mass_kg * 1000.0) + " g (volume x " +
+         ThreeDigits(check.mass_kg / check.volume_m3) +
+         " kg/m^3) instead (docs/objects.md, the mass rule)";
+}
+
+struct ObjectLibrary::Notes {
+  std::mutex mutex;
+  ObjectNoteSink sink = WriteNoteToStderr;
+  std::set<std::string> noted;  // ids whose note was sent
+};
+
+void ObjectLibrary::SetNoteSink(ObjectNoteSink sink) {
+  const std::lock_guard<std::mutex> lock(notes_->mutex);
+  notes_->sink = std::move(sink);
+}
+
+void ObjectLibrary::NoteOnce(const std::string& id, const std::string& line) const {
+  const std::lock_guard<std::mutex> lock(notes_->mutex);
+  if (!notes_->noted.insert(id).second) return;
+  if (notes_->sink) notes_->sink(line);
+}
+
 ObjectLibrary::ObjectLibrary(std::optional<fs::path> ycb_dir, const fs::path& assets_dir,
                              ProceduralParams procedural,
                              std::optional<DecompositionParams> decomposition)
     : materials_(MaterialTable::Load(assets_dir / "materials.yaml")),
       stand_ins_(StandInTable::Load(assets_dir / "stand_ins.tsv")),
       procedural_(procedural),
-      decomposition_config_(assets_dir.parent_path() / "configs" / "decomposition.yaml") {
+      decomposition_config_(assets_dir.parent_path() / "configs" / "decomposition.yaml"),
+      notes_(std::make_shared<Notes>()) {
   config_files_ = {assets_dir / "materials.yaml", assets_dir / "stand_ins.tsv"};
   if (ycb_dir) manifest_ = YcbManifest::Load(*ycb_dir);
   if (!decomposition && fs::is_regular_file(decomposition_config_)) {
@@ -201,7 +274,9 @@ ObjectLoadReport ObjectLibrary::LoadYcb(const YcbManifestEntry& entry) const {
     }
     report.decomposed = true;
   }
-  for (const fs::path& file : entry.collision_files) parts.push_back(LoadPart(file));
+  for (const fs::path& file : entry.collision_files) {
+    for (LoadedPart& part : LoadParts(file)) parts.push_back(std::move(part));
+  }
   MassProperties solid;
   for (const LoadedPart& part : parts) {
     solid = CombineMassProperties(solid, part.hull_props);
@@ -214,6 +289,7 @@ ObjectLoadReport ObjectLibrary::LoadYcb(const YcbManifestEntry& entry) const {
     mass_kg = check.mass_kg;
     report.mass_source = check.corrected ? "manifest corrected" : "manifest";
     report.mass_check = check;
+    if (check.corrected) NoteOnce(entry.id, MassCorrectionNote(entry.id, check));
   } else {
     report.mass_volume_m3 = EnclosedVolume(visual, solid.volume_m3);
     mass_kg = report.mass_volume_m3 * material.density_kg_m3;
