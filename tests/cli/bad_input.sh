@@ -8,7 +8,9 @@
 # included) is an error of the same kind, naming the file and the key, and so is an object class
 # that is not one of the five, naming the file and the object. A malformed integer option (issue
 # 31: a negative seed, one that overflows its type, an empty one, trailing junk; --jobs and --shard
-# of the stage commands) is one error line naming the command, the option and the text.
+# of the stage commands) is one error line naming the command, the option and the text; so is a
+# hand mesh that a found package lacks, and one in millimetres without its scale, naming the link
+# and the file.
 #
 # Usage: bash tests/cli/bad_input.sh path/to/grasp   (from the source tree; ctest does this)
 # The missing-mesh case copies an object of the mirror in GRASP_YCB_DIR when it is set; without
@@ -105,6 +107,32 @@ sed '0,/<box size="[^"]*"\/>/s//<mesh filename="package:\/\/userhand\/meshes\/pa
   "$SOURCE_DIR/assets/hands/two_finger_adaptive.urdf" >"$TMP/hand/mesh_palm.urdf"
 run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/mesh.yaml" --package-path "$TMP/hand"
 expect_one_error "package://userhand/meshes/palm.stl"
+
+# --- a hand mesh in a package that is found, but without the file (issue 31) -------------------
+begin missing_file_in_found_package
+mkdir -p "$TMP/hand/userhand/meshes"
+run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/mesh.yaml" --package-path "$TMP/hand"
+expect_one_error "package 'userhand' is found"
+[[ $ERR == *"has no file 'meshes/palm.stl'"* && $ERR == *"link 'palm'"* ]] ||
+  fail "expected the link and the missing path: $ERR"
+
+# --- a hand mesh in millimetres without its scale (issue 31) ------------------------------------
+begin unscaled_millimetre_hand_mesh
+# The palm's 200 x 60 x 50 mm box as an STL in millimetres, named without scale="0.001 ...".
+{
+  echo "solid palm"
+  for f in "0 0 0|200 0 0|200 60 0" "0 0 0|200 60 0|0 60 0" "0 0 50|200 60 50|200 0 50" \
+    "0 0 50|0 60 50|200 60 50" "0 0 0|0 0 50|200 0 50" "0 0 0|200 0 50|200 0 0" \
+    "0 60 0|200 60 0|200 60 50" "0 60 0|200 60 50|0 60 50" "0 0 0|0 60 0|0 60 50" \
+    "0 0 0|0 60 50|0 0 50" "200 0 0|200 0 50|200 60 50" "200 0 0|200 60 50|200 60 0"; do
+    IFS='|' read -r a b c <<<"$f"
+    printf 'facet normal 0 0 0\nouter loop\nvertex %s\nvertex %s\nvertex %s\nendloop\nendfacet\n' "$a" "$b" "$c"
+  done
+  echo "endsolid palm"
+} >"$TMP/hand/userhand/meshes/palm.stl"
+run_trial "" --object 006_mustard_bottle --seed 1 --hand "$TMP/hand/mesh.yaml" --package-path "$TMP/hand"
+expect_one_error "palm.stl is 200 m across"
+[[ $ERR == *"link 'palm'"* && $ERR == *"scale"* ]] || fail "expected the link and the scale: $ERR"
 
 # --- an unknown object id ---------------------------------------------------------------------
 begin unknown_object_stand_ins

@@ -245,6 +245,9 @@ void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
                              OrDefault(o.camera, assets_dir / "configs/camera.yaml"),
                              OrDefault(o.scene, assets_dir / "configs/scene.yaml"),
                              {o.package_path.begin(), o.package_path.end()});
+  for (const std::string& note : assets.hand.notes) {  // what the loader made of the URDF
+    sim::WriteNoteToStderr("hand '" + assets.hand.name + "': " + note);
+  }
   const LoadedObject object = LoadObject(o, mesh, assets_dir);
   const std::string object_id = mesh.given() ? object.model.id : o.object;
   std::optional<GraspPlanner> planner;

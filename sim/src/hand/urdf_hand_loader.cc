@@ -321,7 +321,7 @@ void CheckMimicCouplings(HandDescription& hand, const std::string& source) {
           Number(multiplier) + ", offset " + Number(offset) + ") into [" + Number(lo) + ", " +
           Number(hi) + "], outside its own <limit> [" + Number(joint.lower_rad) + ", " +
           Number(joint.upper_rad) +
-          "]: as ROS tools do, that limit is not enforced; its leader's bounds it");
+          "]: as ROS tools do, that limit is not enforced; its leader's limit bounds it");
     }
   }
 }
