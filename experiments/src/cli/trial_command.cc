@@ -44,6 +44,7 @@ struct TrialOptions {
   std::string ycb_dir;       // YCB mirror, or empty for GRASP_YCB_DIR / stand-ins
   std::string grasp_pose;    // "x,y,z,roll,pitch,yaw" of H in W, or empty
   std::string plan;          // prototype dictionary JSON, or empty
+  double scripted_clearance_m = 0.015;  // the scripted grasp's palm face above the object's top
   std::string dump_tactile;  // directory for the reading's PNG + text, or empty
   std::string snapshots;     // directory for the snapshot PNGs, or empty
   std::string config;        // sim config, or empty for <assets>/configs/sim.yaml
@@ -153,7 +154,8 @@ ChosenGrasp ChooseGrasp(const TrialOptions& o, const std::optional<GraspPlanner>
   if (!planner.has_value()) {
     // A scripted test grasp on the TRUE pose: not the method, which only sees the image.
     line["grasp_source"] = "scripted_top_down";
-    chosen.X_WH = sim::TopDownGraspPose(model, scene.X_WO_true(), assets.hand);
+    chosen.X_WH =
+        sim::TopDownGraspPose(model, scene.X_WO_true(), assets.hand, o.scripted_clearance_m);
     return chosen;
   }
   line["grasp_source"] = "planner";
@@ -304,6 +306,11 @@ void RegisterTrialCommand(CLI::App& app) {
                   "error is still applied), opened fully");
   cmd->add_option("--plan", options->plan,
                   "Prototype dictionary JSON (grasp learn-prototypes): plan on the depth image");
+  cmd->add_option("--scripted-clearance", options->scripted_clearance_m,
+                  "The scripted top-down grasp's clearance between the palm's face and the "
+                  "object's top [m] (a hand with short fingers reaches deeper with less)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   cmd->add_option("--dump-tactile", options->dump_tactile,
                   "Directory to write the grasp's reading to (tactile.png heatmap, tactile.txt)");
   cmd->add_option("--snapshots", options->snapshots,
