@@ -41,14 +41,14 @@ namespace fs = std::filesystem;
 struct TrialOptions {
   std::string object = "006_mustard_bottle";
   std::uint64_t seed = 0;
-  std::string ycb_dir;       // YCB mirror, or empty for GRASP_YCB_DIR / stand-ins
-  std::string grasp_pose;    // "x,y,z,roll,pitch,yaw" of H in W, or empty
-  std::string plan;          // prototype dictionary JSON, or empty
+  std::string ycb_dir;                  // YCB mirror, or empty for GRASP_YCB_DIR / stand-ins
+  std::string grasp_pose;               // "x,y,z,roll,pitch,yaw" of H in W, or empty
+  std::string plan;                     // prototype dictionary JSON, or empty
   double scripted_clearance_m = 0.015;  // the scripted grasp's palm face above the object's top
-  std::string dump_tactile;  // directory for the reading's PNG + text, or empty
-  std::string snapshots;     // directory for the snapshot PNGs, or empty
-  std::string config;        // sim config, or empty for <assets>/configs/sim.yaml
-  std::string hand;          // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
+  std::string dump_tactile;             // directory for the reading's PNG + text, or empty
+  std::string snapshots;                // directory for the snapshot PNGs, or empty
+  std::string config;                   // sim config, or empty for <assets>/configs/sim.yaml
+  std::string hand;  // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
   std::vector<std::string> package_path;  // roots for the hand URDF's package:// meshes
   std::string camera;  // camera config, or empty for <assets>/configs/camera.yaml
   std::string scene;   // scene config, or empty for <assets>/configs/scene.yaml
