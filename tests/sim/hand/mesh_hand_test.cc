@@ -173,17 +173,8 @@ TEST(MeshHand, SpheresAndCylindersAreKeptAsPrimitives) {
 
 TEST(MeshHand, GraspsAndLiftsABox) {
   const MeshHandFiles files;
-  const HandDescription description = LoadHandDescription(files.yaml, {files.root / "packages"});
-  const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
-  World world(config.physics);
-  const ObjectModel model = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
-  const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  const Eigen::Isometry3d X_WH = TopDownGraspPose(model, world.object_pose(object), description);
-  Hand hand(world, description,
-            X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m),
-            description.actuator.open_position_rad);
-  GraspExecutor executor(world, hand, object, config.executor);
-  const GraspTrialResult out = executor.Run(X_WH, description.actuator.open_position_rad);
+  const GraspTrialResult out =
+      grasp::testing::GraspAndLiftABox(LoadHandDescription(files.yaml, {files.root / "packages"}));
   EXPECT_EQ(ToString(out.status()), "stable");
   // Both fingers hold it. Bullet keeps a box's collision margin inside the box but puts a hull's
   // outside its points, so these phalanges are 1 mm thicker all round and the proximal ones touch

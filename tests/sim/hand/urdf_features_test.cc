@@ -249,22 +249,17 @@ TEST(UrdfFeatures, AParallelJawWithPrismaticFingersGraspsAndLiftsABox) {
   const fs::path dir = TempFolder("jaw");
   const HandDescription description = LoadHandDescription(WriteParallelJaw(dir));
   EXPECT_DOUBLE_EQ(description.actuator.max_torque_n_m(), 40.0);  // 2 x 20 N, no lever arm
-  const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
-  World world(config.physics);
-  const ObjectModel model = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
-  const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  const Eigen::Isometry3d X_WH = TopDownGraspPose(model, world.object_pose(object), description);
-  Hand hand(world, description,
-            X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m),
-            description.actuator.open_position_rad);
-  GraspExecutor executor(world, hand, object, config.executor);
-  const GraspTrialResult out = executor.Run(X_WH, description.actuator.open_position_rad);
+  Eigen::VectorXd q;
+  double opening_m = 0.0;
+  const GraspTrialResult out = grasp::testing::GraspAndLiftABox(description, [&](const Hand& hand) {
+    q = hand.joint_positions();
+    opening_m = hand.opening_m();
+  });
   EXPECT_EQ(ToString(out.status()), "stable");
   // The fingers stopped on the 50 mm box: each 20 mm in from 45 mm (and its skin's sinking).
-  const Eigen::VectorXd q = hand.joint_positions();
   EXPECT_NEAR(q[0], 0.02, 0.005);
   EXPECT_NEAR(q[1], -q[0], 0.001);  // the follower, outside its own <limit>
-  EXPECT_NEAR(hand.opening_m(), 0.05, 0.01);
+  EXPECT_NEAR(opening_m, 0.05, 0.01);
 }
 
 TEST(UrdfFeatures, TheLinkageIsBoundedByTheForceModelNotTheUrdfEffort) {
@@ -390,18 +385,11 @@ TEST(PublicGrippers, TheRobotiq2F85DescriptionLoadsAsPublishedAndLiftsABox) {
   int unclamped = 0;
   for (const HandJoint& j : description.joints) unclamped += j.limit_enforced ? 0 : 1;
   EXPECT_EQ(unclamped, 3);  // the three followers with multiplier -1
-  const SimConfig config = LoadSimConfig(grasp::testing::SimYaml());
-  World world(config.physics);
-  const ObjectModel model = MakeBoxModel("box", {0.05, 0.05, 0.10}, 0.3, 0.8);
-  const ObjectHandle object = world.AddObject(model, grasp::testing::RestingPose(model, 0, 0));
-  const Eigen::Isometry3d X_WH = TopDownGraspPose(model, world.object_pose(object), description);
-  Hand hand(world, description,
-            X_WH * Eigen::Translation3d(0, 0, -config.executor.pregrasp_distance_m),
-            description.actuator.open_position_rad);
-  GraspExecutor executor(world, hand, object, config.executor);
-  const GraspTrialResult out = executor.Run(X_WH, description.actuator.open_position_rad);
+  double mimic_error_rad = 1.0;
+  const GraspTrialResult out = grasp::testing::GraspAndLiftABox(
+      description, [&](const Hand& hand) { mimic_error_rad = hand.MaxMimicErrorRad(); });
   EXPECT_EQ(ToString(out.status()), "stable");
-  EXPECT_LT(hand.MaxMimicErrorRad(), 0.02);  // the linkage holds together
+  EXPECT_LT(mimic_error_rad, 0.02);  // the linkage holds together
 }
 
 TEST(PublicGrippers, TheFrankaHandLoadsWithPrismaticFingersAlongX) {
