@@ -314,8 +314,9 @@ void CheckMimicCouplings(HandDescription& hand, const std::string& source) {
     const double b = multiplier * leader.upper_rad + offset;
     const double lo = std::min(a, b), hi = std::max(a, b);
     const double slack = 1e-9 * (1.0 + std::abs(lo) + std::abs(hi));
+    const bool noted = !joint.limit_enforced;  // by an earlier check of the same couplings
     joint.limit_enforced = lo >= joint.lower_rad - slack && hi <= joint.upper_rad + slack;
-    if (!joint.limit_enforced) {
+    if (!joint.limit_enforced && !noted) {
       hand.notes.push_back(
           "joint '" + joint.name + "' follows '" + leader.name + "' (<mimic>, multiplier " +
           Number(multiplier) + ", offset " + Number(offset) + ") into [" + Number(lo) + ", " +
