@@ -319,7 +319,8 @@ HandDescription LoadHandDescription(const std::filesystem::path& yaml_file,
       CheckHandMeshSize(mesh.vertices, scale, file);
       if (!cache) cache.emplace(DecompositionParams{});
       // The cache is keyed by the file's bytes: decompose in the file's units, then scale.
-      for (const Eigen::Matrix3Xd& points : cache->Parts(file, mesh.vertices, mesh.triangles)) {
+      for (const Eigen::Matrix3Xd& points :
+           cache->Parts(file, mesh.vertices, mesh.triangles, "placed")) {
         ConvexPart part;
         part.kind = ConvexPart::Kind::kHull;
         part.points_P = scale.asDiagonal() * points;

@@ -31,9 +31,13 @@ DecompositionCache::DecompositionCache(DecompositionParams params)
   params_.Validate("decomposition parameters");
 }
 
-fs::path DecompositionCache::CacheFileFor(const fs::path& mesh_file) const {
-  const std::uint64_t hash =
-      HashString(params_.CanonicalText(), HashString(ReadWholeFile(mesh_file)));
+fs::path DecompositionCache::CacheFileFor(const fs::path& mesh_file,
+                                          std::string_view reading) const {
+  // The plain reading keeps the key it always had (no cache file of a mirror changes name).
+  const std::string text = reading.empty()
+                               ? params_.CanonicalText()
+                               : params_.CanonicalText() + "reading=" + std::string(reading) + ";";
+  const std::uint64_t hash = HashString(text, HashString(ReadWholeFile(mesh_file)));
   char name[32];
   std::snprintf(name, sizeof(name), "%016llx.parts", static_cast<unsigned long long>(hash));
   return dir_ / name;
@@ -41,8 +45,9 @@ fs::path DecompositionCache::CacheFileFor(const fs::path& mesh_file) const {
 
 std::vector<Eigen::Matrix3Xd> DecompositionCache::Parts(const fs::path& mesh_file,
                                                         const Eigen::Matrix3Xd& vertices,
-                                                        const Eigen::Matrix3Xi& triangles) const {
-  const fs::path cache_file = CacheFileFor(mesh_file);
+                                                        const Eigen::Matrix3Xi& triangles,
+                                                        std::string_view reading) const {
+  const fs::path cache_file = CacheFileFor(mesh_file, reading);
   std::error_code ec;
   if (fs::is_regular_file(cache_file, ec)) {
     try {

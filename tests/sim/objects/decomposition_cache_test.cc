@@ -33,6 +33,8 @@ TEST(DecompositionCache, SecondRequestIsAHitAndParametersChangeTheKey) {
   EXPECT_TRUE(fs::is_regular_file(cache.CacheFileFor(mesh)));
   params.grid_cells = 12;
   EXPECT_NE(DecompositionCache(params).CacheFileFor(mesh), cache.CacheFileFor(mesh));
+  // Another reading of the same file (a hand mesh placed by its nodes) has its own entry.
+  EXPECT_NE(cache.CacheFileFor(mesh, "placed"), cache.CacheFileFor(mesh));
   // A corrupt cache file is recomputed, not trusted.
   grasp::testing::WriteTextFile(cache.CacheFileFor(mesh), "garbage\n");
   cache.Parts(mesh, vertices, triangles);

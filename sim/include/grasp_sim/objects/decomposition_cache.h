@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,15 +27,19 @@ class DecompositionCache {
   explicit DecompositionCache(DecompositionParams params);
 
   /// The parts of the mesh read from `mesh_file` (whose vertices and triangles the caller has
-  /// loaded): from the cache if present, else decomposed and stored.
+  /// loaded): from the cache if present, else decomposed and stored. `reading` names how the
+  /// caller read the file when that is not the plain reading (a hand mesh placed by its nodes'
+  /// transforms, LoadPlacedMesh), so that two readings of one file never share a cache entry.
   /// @throws InputError for a bad mesh (DecomposeConvex) or an unreadable mesh file.
   std::vector<Eigen::Matrix3Xd> Parts(const std::filesystem::path& mesh_file,
                                       const Eigen::Matrix3Xd& vertices,
-                                      const Eigen::Matrix3Xi& triangles) const;
+                                      const Eigen::Matrix3Xi& triangles,
+                                      std::string_view reading = {}) const;
 
-  /// The cache file that holds (or will hold) the parts of `mesh_file`.
+  /// The cache file that holds (or will hold) the parts of `mesh_file` read as `reading`.
   /// @throws InputError if the file cannot be read.
-  std::filesystem::path CacheFileFor(const std::filesystem::path& mesh_file) const;
+  std::filesystem::path CacheFileFor(const std::filesystem::path& mesh_file,
+                                     std::string_view reading = {}) const;
 
   /// How many meshes this cache has decomposed (cache misses) since construction.
   int decompositions() const { return decompositions_.load(); }
