@@ -9,6 +9,8 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the graspbench module is for")
 endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+# For tests/CMakeLists.txt's python_graspbench (Python_EXECUTABLE is this folder's only).
+set(GRASP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The Python of graspbench")
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 

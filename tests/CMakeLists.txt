@@ -80,6 +80,16 @@ if(GRASP_BUILD_SIM)
   set_tests_properties(cli_replay PROPERTIES COST 30)
   set_tests_properties(cli_kill_resume PROPERTIES COST 40)
   set_tests_properties(cli_sweep PROPERTIES COST 40)
+  # tests/python (label sim): graspbench's pytest suite against the module in <build>/python and
+  # the grasp program (GRASP_CLI); GRASP_YCB_DIR is the caller's, as for every test.
+  if(TARGET graspbench)
+    add_test(NAME python_graspbench
+             COMMAND ${GRASP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_graspbench PROPERTIES LABELS sim TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=$<TARGET_FILE_DIR:graspbench>;GRASP_CLI=$<TARGET_FILE:grasp_cli>;PYTHONDONTWRITEBYTECODE=1")
+  endif()
   # tests/browser/report_browser.sh: the report of a real small run in headless Chromium
   # (label browser); skipped without Chromium.
   add_test(NAME ReportBrowser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser.sh
