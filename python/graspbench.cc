@@ -2,6 +2,8 @@
 // code `grasp trial` runs (experiments/src/cli/trial_command.cc): the same asset loading, object
 // library, GraspScene, scripted top-down grasp and lift, so a scene of (object, seed) here is the
 // CLI's trial of (object, seed), bit for bit. Nothing here simulates on its own.
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +41,30 @@ namespace grasp::python {
 
 namespace fs = std::filesystem;
 
+// The assets folder: as the CLI finds it (cli::FindAssetsDir: GRASP_ASSETS_DIR, else above the
+// working directory or the program, here the Python interpreter), else above this module's own
+// file, so that the build tree's module finds the source tree's assets from any directory.
+fs::path FindModuleAssetsDir() {
+  try {
+    return cli::FindAssetsDir();
+  } catch (const InputError&) {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&FindModuleAssetsDir), &info) != 0 &&
+        info.dli_fname != nullptr) {
+      std::error_code ec;
+      for (fs::path dir = fs::absolute(info.dli_fname, ec).parent_path(); !dir.empty();
+           dir = dir.parent_path()) {
+        if (fs::exists(dir / "assets" / "configs" / "reproduce.yaml", ec)) return dir / "assets";
+        if (dir == dir.parent_path()) break;
+      }
+    }
+    throw InputError(
+        "cannot find the assets folder (assets/configs/reproduce.yaml) above the working "
+        "directory, the program or the graspbench module; set GRASP_ASSETS_DIR or pass "
+        "assets_dir");
+  }
+}
+
 // --- Assets -------------------------------------------------------------------------------------
 
 // What every scene shares: the scene assets (hand, sim, camera, scene configs), the assets
@@ -50,7 +76,7 @@ class Assets {
          const std::optional<fs::path>& camera, const std::optional<fs::path>& scene,
          const std::optional<std::string>& ycb_dir, const std::vector<fs::path>& package_path,
          const std::optional<fs::path>& assets_dir)
-      : assets_dir_(assets_dir.value_or(cli::FindAssetsDir())),
+      : assets_dir_(assets_dir ? *assets_dir : FindModuleAssetsDir()),
         ycb_flag_(ycb_dir),
         scene_(sim::SceneAssets::Load(hand.value_or(assets_dir_ / "hands/two_finger_adaptive.yaml"),
                                       sim.value_or(assets_dir_ / "configs/sim.yaml"),

@@ -5,7 +5,10 @@
     and the status of `grasp trial --object X --seed N`;
 (c) bad input is a ValueError with the CLI's text, never a crash.
 """
+import os
 import pathlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -141,3 +144,13 @@ def test_calls_out_of_order_are_runtime_errors(assets):
     scene.lift()
     with pytest.raises(RuntimeError, match="lifted already"):
         scene.lift()
+
+
+def test_assets_found_from_any_directory(tmp_path):
+    # Outside the source tree the build's module finds the assets above its own file.
+    env = {k: v for k, v in os.environ.items() if k != "GRASP_ASSETS_DIR"}
+    done = subprocess.run(
+        [sys.executable, "-c", "import graspbench; print(graspbench.Assets().assets_dir)"],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert (pathlib.Path(done.stdout.strip()) / "configs" / "reproduce.yaml").is_file()
