@@ -29,6 +29,7 @@
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/objects/ycb_manifest.h"
+#include "grasp_sim/scene/failure_anatomy.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/grasp_scene.h"
 #include "grasp_sim/scene/scene_assets.h"
@@ -268,13 +269,27 @@ class Scene {
   std::string Lift() {
     if (!attempt_) throw std::logic_error("graspbench: lift() before a grasp");
     if (outcome_) throw std::logic_error("graspbench: this scene has lifted already");
+    py::gil_scoped_release release;
     if (attempt_->closing.touching()) {
-      py::gil_scoped_release release;
-      outcome_ = sim::ToString(scene_->Lift().status);
+      const sim::LiftResult lift = scene_->Lift();
+      outcome_ = sim::ToString(lift.status);
+      anatomy_ = sim::AnalyseGrasp(attempt_->closing, attempt_->reading, &lift);
     } else {
       outcome_ = sim::ToString(attempt_->closing.UnliftedOutcome());
+      anatomy_ = sim::AnalyseGrasp(attempt_->closing, attempt_->reading, nullptr);
     }
     return *outcome_;
+  }
+
+  // Why the grasp failed (failure_anatomy.h, from the simulator's truth: never for a method),
+  // as the CLI line's "failure" and "lever_arm_m"; None before the lift.
+  std::optional<std::string> Failure() const {
+    if (!anatomy_) return std::nullopt;
+    return sim::ToString(anatomy_->category);
+  }
+  std::optional<double> LeverArm() const {
+    if (!anatomy_) return std::nullopt;
+    return anatomy_->lever_arm_m;
   }
 
  private:
@@ -297,6 +312,7 @@ class Scene {
   std::optional<DepthImage> view_;
   std::optional<sim::GraspAttempt> attempt_;
   std::optional<std::string> outcome_;
+  std::optional<sim::FailureAnatomy> anatomy_;
 };
 
 }  // namespace grasp::python
@@ -402,6 +418,12 @@ PYBIND11_MODULE(graspbench, m) {
       .def("grasp_scripted", &Scene::GraspScripted, py::arg("clearance_m") = 0.015,
            "The CLI's scripted top-down grasp on the object's TRUE pose (a test grasp, not a "
            "method); returns the Reading")
+      .def_property_readonly("failure", &Scene::Failure,
+                             "After lift(): why the grasp failed, from the simulator's truth "
+                             "(held, missed, ...: the CLI line's failure); not for a method")
+      .def_property_readonly("lever_arm_m", &Scene::LeverArm,
+                             "After lift(): gravity's lever arm about the closing axis at the "
+                             "reading [m] (the CLI line's lever_arm_m)")
       .def("lift", &Scene::Lift,
            "Lift, hold, shake: the outcome, as the CLI line's status (stable, slipped, dropped, "
            "no_contact, sim_fault)");

@@ -17,7 +17,7 @@ import graspbench
 
 # A built-in shape (no mirror needed) and a YCB object (its mesh with GRASP_YCB_DIR, else the
 # stand-in the CLI uses as well).
-TRIALS = [("box", 0), ("box", 5), ("006_mustard_bottle", 1)]
+TRIALS = [("box", 0), ("box", 5), ("006_mustard_bottle", 1), ("006_mustard_bottle", 0)]
 
 
 def run_python_trial(assets, object_id, seed, observe=True):
@@ -89,6 +89,8 @@ def test_reading_equals_cli_trial(assets, cli, tmp_path, object_id, seed, observ
     assert reading.stalled == line["stalled"]
     assert reading.contact_links == line["contact_links"]
     assert outcome == line["status"]
+    assert scene.failure == line["failure"]
+    assert scene.lever_arm_m == line["lever_arm_m"]
 
 
 def cli_error(cli, *args):
@@ -134,6 +136,7 @@ def test_bad_config_file_is_a_value_error():
 
 def test_calls_out_of_order_are_runtime_errors(assets):
     scene = graspbench.Scene(assets, "box", 0)
+    assert scene.failure is None
     with pytest.raises(RuntimeError, match="before a grasp"):
         scene.lift()
     scene.grasp_scripted()
