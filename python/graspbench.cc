@@ -29,6 +29,9 @@
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
 #include "grasp_sim/objects/ycb_manifest.h"
+#include "grasp_sim/render/png_io.h"
+#include "grasp_sim/render/rgb_image.h"
+#include "grasp_sim/render/snapshot.h"
 #include "grasp_sim/scene/failure_anatomy.h"
 #include "grasp_sim/scene/grasp_executor.h"
 #include "grasp_sim/scene/grasp_scene.h"
@@ -272,6 +275,7 @@ class Scene {
     py::gil_scoped_release release;
     if (attempt_->closing.touching()) {
       const sim::LiftResult lift = scene_->Lift();
+      lifted_ = true;
       outcome_ = sim::ToString(lift.status);
       anatomy_ = sim::AnalyseGrasp(attempt_->closing, attempt_->reading, &lift);
     } else {
@@ -279,6 +283,31 @@ class Scene {
       anatomy_ = sim::AnalyseGrasp(attempt_->closing, attempt_->reading, nullptr);
     }
     return *outcome_;
+  }
+
+  // The panel `grasp trial --snapshots` writes of the scene's current state (TrialSnapshots::Take:
+  // the colour camera's view, the object id and phase, the reading's pads after a grasp), as
+  // rows x cols x 3 bytes, and as a PNG at `path` if given. Rendering draws no random numbers and
+  // only reads the scene: a snapshot never changes the trial.
+  py::array_t<std::uint8_t> Snapshot(const std::optional<fs::path>& path) {
+    sim::RgbImage image;
+    {
+      py::gil_scoped_release release;
+      std::string phase = "placed";
+      const TactileReading* reading = nullptr;
+      if (lifted_) {
+        phase = "lift: " + *outcome_;
+      } else if (attempt_) {
+        phase = "grasp: " + sim::ToString(attempt_->closing.status);
+        reading = &attempt_->reading;
+      }
+      image =
+          sim::ComposeSnapshot(scene_->RenderColour(), {object_id_, phase, std::nullopt}, reading);
+      if (path) sim::WritePng(*path, image);
+    }
+    py::array_t<std::uint8_t> out({image.height, image.width, 3});
+    std::copy(image.data.begin(), image.data.end(), out.mutable_data());
+    return out;
   }
 
   // Why the grasp failed (failure_anatomy.h, from the simulator's truth: never for a method),
@@ -313,6 +342,7 @@ class Scene {
   std::optional<sim::GraspAttempt> attempt_;
   std::optional<std::string> outcome_;
   std::optional<sim::FailureAnatomy> anatomy_;
+  bool lifted_ = false;  // Lift() ran (not after a closing that touched nothing)
 };
 
 }  // namespace grasp::python
@@ -424,6 +454,10 @@ PYBIND11_MODULE(graspbench, m) {
       .def_property_readonly("lever_arm_m", &Scene::LeverArm,
                              "After lift(): gravity's lever arm about the closing axis at the "
                              "reading [m] (the CLI line's lever_arm_m)")
+      .def("snapshot", &Scene::Snapshot, py::arg("path") = py::none(),
+           "The panel of the scene's current state that `grasp trial --snapshots` writes "
+           "(placed, after the grasp with the pads, after the lift): uint8 rows x cols x 3, and "
+           "a PNG at path if given")
       .def("lift", &Scene::Lift,
            "Lift, hold, shake: the outcome, as the CLI line's status (stable, slipped, dropped, "
            "no_contact, sim_fault)");

@@ -157,3 +157,20 @@ def test_assets_found_from_any_directory(tmp_path):
         cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert (pathlib.Path(done.stdout.strip()) / "configs" / "reproduce.yaml").is_file()
+
+
+def test_snapshots_equal_cli_panels(assets, cli, tmp_path):
+    status, line, stderr = cli("trial", "--object", "box", "--seed", "0",
+                               "--snapshots", str(tmp_path / "cli"))
+    assert status == 0, stderr
+    scene = graspbench.Scene(assets, "box", 0)
+    placed = scene.snapshot(tmp_path / "placed.png")
+    assert placed.dtype == np.uint8 and placed.ndim == 3 and placed.shape[2] == 3
+    scene.grasp_scripted()
+    scene.snapshot(str(tmp_path / "grasp.png"))
+    # Taking snapshots does not change the trial.
+    assert scene.lift() == line["status"]
+    scene.snapshot(tmp_path / "lift.png")
+    for mine, theirs in [("placed", "0_placed"), ("grasp", "1_grasp"), ("lift", "2_lift")]:
+        assert (tmp_path / f"{mine}.png").read_bytes() == \
+            (tmp_path / "cli" / f"{theirs}.png").read_bytes(), mine
