@@ -48,7 +48,7 @@ if [[ "${step}" != "run" ]]; then
   cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DGRASP_BUILD_FUZZERS=ON \
-    -DGRASP_BUILD_SIM="${sim}" \
+    -DGRASP_BUILD_SIM="${sim}" -DGRASP_BUILD_PYTHON=OFF \
     -DGRASP_BUILD_TESTS=OFF -DGRASP_BUILD_BENCHMARKS=OFF -DGRASP_WERROR=ON "${launcher[@]}" >/dev/null
   targets=()
   for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done

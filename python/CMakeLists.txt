@@ -8,11 +8,16 @@
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the graspbench module is for")
 endif()
-find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python 3 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(FATAL_ERROR "graspbench (python/) needs Python 3 with its headers and pybind11: "
+          "`./dev setup` installs python3-dev, python3-numpy and pybind11-dev; "
+          "-DGRASP_BUILD_PYTHON=OFF builds without the module")
+endif()
 # For tests/CMakeLists.txt's python_graspbench (Python_EXECUTABLE is this folder's only).
 set(GRASP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The Python of graspbench")
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # NO_EXTRAS: no -flto or stripping (the module links the project's static libraries as they are);
 # symbols hidden by hand instead.
