@@ -431,7 +431,7 @@ PYBIND11_MODULE(graspbench, m) {
                        const py::object& seed) {
              return std::make_unique<Scene>(std::move(assets), object_id, seed);
            }),
-           py::arg("assets"), py::arg("object_id"), py::arg("seed"))
+           py::arg("assets").none(false), py::arg("object_id"), py::arg("seed"))
       .def_property_readonly("object_id", &Scene::object_id)
       .def_property_readonly("seed", &Scene::seed)
       .def_property_readonly("objects", &Scene::source,

@@ -174,3 +174,20 @@ def test_snapshots_equal_cli_panels(assets, cli, tmp_path):
     for mine, theirs in [("placed", "0_placed"), ("grasp", "1_grasp"), ("lift", "2_lift")]:
         assert (tmp_path / f"{mine}.png").read_bytes() == \
             (tmp_path / "cli" / f"{theirs}.png").read_bytes(), mine
+
+
+@pytest.mark.parametrize("args", [(None, "box", 0), ("not assets", "box", 0)])
+def test_wrong_argument_types_are_type_errors(assets, args):
+    # Not a crash: pybind11's TypeError (Assets may not be None).
+    with pytest.raises(TypeError):
+        graspbench.Scene(*args)
+    with pytest.raises(TypeError):
+        graspbench.Scene(assets, None, 0)
+
+
+def test_bad_clearance_and_snapshot_path_are_value_errors(assets):
+    scene = graspbench.Scene(assets, "box", 0)
+    with pytest.raises(ValueError, match="clearance nan is not in"):
+        scene.grasp_scripted(float("nan"))
+    with pytest.raises(ValueError, match="cannot write PNG"):
+        scene.snapshot("/nonexistent/folder/panel.png")
