@@ -36,7 +36,10 @@ constexpr double kLinkageTorqueFactor = 3.0;
 std::vector<std::string> HandProprioceptionNames(const HandDescription& hand) {
   std::vector<std::string> names;
   for (const HandJoint& j : hand.joints) names.push_back(j.name + (j.prismatic() ? "_m" : "_rad"));
-  names.push_back("actuator_rad");
+  const int driven = hand.actuator.joint;
+  names.push_back(driven >= 0 && hand.joints[static_cast<size_t>(driven)].prismatic()
+                      ? "actuator_m"
+                      : "actuator_rad");
   names.push_back("opening_m");
   return names;
 }
