@@ -5,11 +5,13 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +22,8 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "batch/integer_text.h"
+#include "grasp/adaption/action_set.h"
+#include "grasp/adaption/grasp_adapter.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
 #include "grasp/perception/depth_image.h"
@@ -193,6 +197,110 @@ py::array_t<double> PoseMatrix(const Eigen::Isometry3d& X) {
   return out;
 }
 
+// --- Actions ------------------------------------------------------------------------------------
+
+// The action set's names, for error texts: "approach+11mm, approach-11mm, ...".
+std::string ActionNames(const ActionSet& actions) {
+  std::string out;
+  for (const Action& a : actions.actions()) out += (out.empty() ? "" : ", ") + a.name;
+  return out;
+}
+
+std::string Repr(const py::handle& value) { return py::repr(value).cast<std::string>(); }
+
+std::string TypeName(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
+// One number of a p_H: a Python or numpy real number (not a bool, not a string), finite.
+std::optional<double> RealNumber(const py::handle& x) {
+  if (py::isinstance<py::bool_>(x) || py::isinstance<py::str>(x) || PyNumber_Check(x.ptr()) == 0)
+    return std::nullopt;
+  if (PyComplex_Check(x.ptr()) != 0) return std::nullopt;
+  const double v = PyFloat_AsDouble(x.ptr());
+  if (v == -1.0 && PyErr_Occurred() != nullptr) {
+    PyErr_Clear();
+    return std::nullopt;
+  }
+  return v;
+}
+
+// An action as Python gives it: an index into `actions`, an action's name, or a 3-vector p_H
+// [m] in the hand frame (a list, tuple or numpy array of 3 finite numbers, |p_H| at most
+// ActionSetSettings::kMaxStepM, as for a custom action). Returns p_H and the action's name
+// ("" for a free translation); throws InputError whose text starts with `who`.
+std::pair<Eigen::Vector3d, std::string> ResolveAction(const std::string& who,
+                                                      const py::handle& action,
+                                                      const ActionSet& actions,
+                                                      const std::string& also = "") {
+  const std::string set = " (the action set: " + ActionNames(actions) + ")";
+  if (py::isinstance<py::str>(action)) {
+    const std::string name = action.cast<std::string>();
+    const int i = actions.IndexOf(name);
+    if (i < 0) throw InputError(who + ": unknown action '" + name + "'" + set);
+    return {actions[i].p_H, actions[i].name};
+  }
+  if (!py::isinstance<py::bool_>(action) && !py::isinstance<py::array>(action) &&
+      PyIndex_Check(action.ptr()) != 0) {
+    const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(action.ptr()));
+    if (!value) throw py::error_already_set();
+    int overflow = 0;
+    const long long i = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+    if (overflow != 0 || i < 0 || i >= actions.size()) {
+      throw InputError(who + ": action index " + py::str(py::handle(value)).cast<std::string>() +
+                       " is not in [0, " + std::to_string(actions.size()) + ")" + set);
+    }
+    const Action& a = actions[static_cast<int>(i)];
+    return {a.p_H, a.name};
+  }
+  const std::string what =
+      who + ": " + Repr(action) + " (" + TypeName(action) +
+      ") is not an action: an index into the action set, an action's name or a 3-vector p_H [m]" +
+      also;
+  if (!py::isinstance<py::array>(action) && !py::isinstance<py::list>(action) &&
+      !py::isinstance<py::tuple>(action)) {
+    throw InputError(what);
+  }
+  const py::sequence items = py::isinstance<py::array>(action)
+                                 ? py::sequence(action.attr("ravel")().attr("tolist")())
+                                 : py::reinterpret_borrow<py::sequence>(action);
+  const bool shaped =
+      !py::isinstance<py::array>(action) || py::reinterpret_borrow<py::array>(action).ndim() == 1;
+  if (!shaped || items.size() != 3) {
+    throw InputError(who + ": p_H " + Repr(action) + " is not a 3-vector [m]");
+  }
+  Eigen::Vector3d p_H;
+  for (int k = 0; k < 3; ++k) {
+    const std::optional<double> v = RealNumber(items[static_cast<size_t>(k)]);
+    if (!v || !std::isfinite(*v)) {
+      throw InputError(who + ": p_H " + Repr(action) + " is not 3 finite numbers [m]");
+    }
+    p_H[k] = *v;
+  }
+  if (p_H.norm() > ActionSetSettings::kMaxStepM) {
+    std::ostringstream text;
+    text << who << ": p_H " << Repr(action) << " is " << p_H.norm() << " m long, more than "
+         << ActionSetSettings::kMaxStepM << " m (the longest action an action set accepts)";
+    throw InputError(text.str());
+  }
+  return {p_H, ""};
+}
+
+// The default action set: the paper's (ActionSetSettings' defaults, reproduce.yaml's `actions`).
+const ActionSet& DefaultActions() {
+  static const ActionSet actions;
+  return actions;
+}
+
+py::array_t<double> ActionsP_H(const ActionSet& actions) {
+  py::array_t<double> out({static_cast<py::ssize_t>(actions.size()), py::ssize_t{3}});
+  auto view = out.mutable_unchecked<2>();
+  for (int i = 0; i < actions.size(); ++i) {
+    for (int a = 0; a < 3; ++a) view(i, a) = actions[i].p_H[a];
+  }
+  return out;
+}
+
 class Scene {
  public:
   Scene(std::shared_ptr<Assets> assets, const std::string& object_id, const py::handle& seed)
@@ -267,6 +375,43 @@ class Scene {
     return MakeReading(*attempt_);
   }
 
+  // The adaption action p_H, as a trial's row executes it (GraspScene::ExecuteAction, as
+  // paired_trial.cc's RowHand::Execute): open to the grasp's opening, translate the hand by p_H
+  // in the hand frame, close, settle, read. `action` is an index into `actions`, an action's
+  // name, or a 3-vector p_H [m]. Any number of times between the grasp and the lift; the lift
+  // then lifts the last grasp.
+  Reading Act(const py::handle& action, const ActionSet* actions_or_null) {
+    const ActionSet& actions = actions_or_null != nullptr ? *actions_or_null : DefaultActions();
+    const std::string who = "graspbench.Scene.act";
+    if (!attempt_) throw std::logic_error(who + ": act() before a grasp");
+    if (outcome_) throw std::logic_error(who + ": act() after the lift");
+    if (attempt_->closing.status == sim::ClosingStatus::kSimFault) {
+      throw std::logic_error(who + ": the last closing was a sim_fault (" +
+                             sim::ToString(attempt_->closing.sim_status) +
+                             "): the world is not to be used again; lift() to end the trial");
+    }
+    return ActP_H(ResolveAction(who, action, actions).first);
+  }
+  Reading ActP_H(const Eigen::Vector3d& p_H) {
+    {
+      py::gil_scoped_release release;
+      attempt_ = scene_->ExecuteAction(p_H);
+    }
+    ++num_actions_;
+    return MakeReading(*attempt_);
+  }
+  bool last_faulted() const {
+    return attempt_ && attempt_->closing.status == sim::ClosingStatus::kSimFault;
+  }
+  int num_actions() const { return num_actions_; }
+  // The measured hand pose, and the pose the hand is driven to (with the calibration error of
+  // its placement): for logs and tests, never for a method.
+  py::array_t<double> HandPose() const { return PoseMatrix(scene_->X_WH()); }
+  std::optional<py::array_t<double>> HandTarget() const {
+    if (!attempt_) return std::nullopt;
+    return PoseMatrix(attempt_->X_WH_commanded);
+  }
+
   // Lift, hold, shake and decide: the CLI line's "status" ("stable", "slipped", "dropped"), or,
   // when the closing touched nothing, the unlifted outcome ("no_contact", "sim_fault").
   std::string Lift() {
@@ -298,7 +443,9 @@ class Scene {
       if (lifted_) {
         phase = "lift: " + *outcome_;
       } else if (attempt_) {
-        phase = "grasp: " + sim::ToString(attempt_->closing.status);
+        phase =
+            (num_actions_ == 0 ? std::string("grasp") : "action " + std::to_string(num_actions_)) +
+            ": " + sim::ToString(attempt_->closing.status);
         reading = &attempt_->reading;
       }
       image =
@@ -343,7 +490,83 @@ class Scene {
   std::optional<std::string> outcome_;
   std::optional<sim::FailureAnatomy> anatomy_;
   bool lifted_ = false;  // Lift() ran (not after a closing that touched nothing)
+  int num_actions_ = 0;  // Act() calls since the grasp
 };
+
+// --- A policy's loop ----------------------------------------------------------------------------
+
+// graspbench.PolicyError (a RuntimeError), made by the module.
+PyObject* policy_error = nullptr;
+
+// What run_policy gives back: the lift's outcome, why the loop stopped, every reading (the
+// grasp's first, then each action's) and the actions executed.
+struct PolicyRun {
+  std::string status;
+  std::string stop;  // "lift", "max_actions" or "sim_fault"
+  std::vector<Reading> readings;
+  std::vector<std::string> action_names;  // "" for a free translation
+  std::vector<Eigen::Vector3d> p_H;
+  std::optional<std::string> failure;
+  std::optional<double> lever_arm_m;
+
+  py::array_t<double> P_H() const {
+    py::array_t<double> out({static_cast<py::ssize_t>(p_H.size()), py::ssize_t{3}});
+    auto view = out.mutable_unchecked<2>();
+    for (size_t i = 0; i < p_H.size(); ++i) {
+      for (int a = 0; a < 3; ++a) view(static_cast<py::ssize_t>(i), a) = p_H[i][a];
+    }
+    return out;
+  }
+};
+
+// The paper's loop with a user's policy: the scripted grasp, then policy(reading) -> an action
+// (as Scene.act takes it) or "lift", acted on, until "lift" or `max_actions` actions, then the
+// lift. A closing that faulted ends the loop (the world is not to be used again).
+PolicyRun RunPolicy(Scene& scene, const py::object& policy, int max_actions, double clearance_m,
+                    const ActionSet* actions_or_null) {
+  const ActionSet& actions = actions_or_null != nullptr ? *actions_or_null : DefaultActions();
+  const std::string trial = "graspbench.run_policy: trial (object '" + scene.object_id() +
+                            "', seed " + std::to_string(scene.seed()) + ")";
+  if (max_actions < 0) {
+    throw InputError(trial + ": max_actions " + std::to_string(max_actions) + " is negative");
+  }
+  PolicyRun run;
+  run.readings.push_back(scene.GraspScripted(clearance_m));
+  for (;;) {
+    if (scene.last_faulted()) {
+      run.stop = "sim_fault";
+      break;
+    }
+    if (scene.num_actions() >= max_actions) {
+      run.stop = "max_actions";
+      break;
+    }
+    const std::string at = trial + ", reading " + std::to_string(run.readings.size() - 1);
+    py::object answer;
+    try {
+      answer = policy(run.readings.back());
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_Exception)) throw;  // KeyboardInterrupt, SystemExit: as they are
+      const std::string text = at + ": the policy raised " + TypeName(e.value()) + ": " +
+                               py::str(e.value()).cast<std::string>();
+      py::raise_from(e, policy_error, text.c_str());
+      throw py::error_already_set();
+    }
+    if (py::isinstance<py::str>(answer) && answer.cast<std::string>() == "lift") {
+      run.stop = "lift";
+      break;
+    }
+    const auto [p_H, name] =
+        ResolveAction(at + ": the policy's answer", answer, actions, ", or \"lift\"");
+    run.readings.push_back(scene.ActP_H(p_H));
+    run.action_names.push_back(name);
+    run.p_H.push_back(p_H);
+  }
+  run.status = scene.Lift();
+  run.failure = scene.Failure();
+  run.lever_arm_m = scene.LeverArm();
+  return run;
+}
 
 }  // namespace grasp::python
 
@@ -424,6 +647,40 @@ PYBIND11_MODULE(graspbench, m) {
       .def_readonly("contact_links", &Reading::contact_links,
                     "Hand links touching the object at the reading (the CLI's contact_links)");
 
+  py::class_<grasp::ActionSet>(
+      m, "ActionSet",
+      "The discrete set of corrective actions (the paper's section III-C): whole-hand "
+      "translations p_H in the hand frame, approach+, approach-, lateral+, lateral- (an axis "
+      "with step 0 left out)")
+      .def(py::init([](double approach_step_m, double lateral_step_m) {
+             grasp::ActionSetSettings settings;
+             settings.approach_step_m = approach_step_m;
+             settings.lateral_step_m = lateral_step_m;
+             return grasp::ActionSet(settings);
+           }),
+           py::arg("approach_step_m") = grasp::ActionSetSettings{}.approach_step_m,
+           py::arg("lateral_step_m") = grasp::ActionSetSettings{}.lateral_step_m)
+      .def("__len__", &grasp::ActionSet::size)
+      .def_property_readonly(
+          "names",
+          [](const grasp::ActionSet& a) {
+            std::vector<std::string> names;
+            for (const grasp::Action& action : a.actions()) names.push_back(action.name);
+            return names;
+          },
+          "The actions' names, in index order (approach+11mm, ...)")
+      .def_property_readonly("p_H", &grasp::python::ActionsP_H,
+                             "The actions' translations, float64 N x 3 [m], hand frame")
+      .def("index_of", &grasp::ActionSet::IndexOf, py::arg("name"),
+           "The index of the action called name, or -1")
+      .def("__repr__", [](const grasp::ActionSet& a) {
+        return "graspbench.ActionSet(" + grasp::python::ActionNames(a) + ")";
+      });
+  m.def(
+      "default_action_set", [] { return grasp::python::DefaultActions(); },
+      "The default action set: the paper's four actions, +/-11 mm along z_H and +/-8 mm along "
+      "y_H (ActionSetSettings' defaults, reproduce.yaml's `actions`)");
+
   py::class_<Scene>(m, "Scene",
                     "One trial's scene: the object placed from the seed exactly as "
                     "`grasp trial --object ID --seed N` places it")
@@ -458,7 +715,49 @@ PYBIND11_MODULE(graspbench, m) {
            "The panel of the scene's current state that `grasp trial --snapshots` writes "
            "(placed, after the grasp with the pads, after the lift): uint8 rows x cols x 3, and "
            "a PNG at path if given")
+      .def("act", &Scene::Act, py::arg("action"), py::arg("actions") = nullptr,
+           "After the grasp, one adaption action as a trial's row executes it "
+           "(GraspScene::ExecuteAction): open, translate the hand by p_H in the hand frame, "
+           "close, settle, read. action: an index into actions (default_action_set() unless "
+           "given), an action's name, or a 3-vector p_H [m]. Returns the new Reading")
+      .def_property_readonly("num_actions", &Scene::num_actions, "Actions executed since the grasp")
+      .def_property_readonly("hand_pose", &Scene::HandPose,
+                             "The measured hand pose X_WH, 4 x 4; for logs and tests, not for a "
+                             "method")
+      .def_property_readonly("hand_target", &Scene::HandTarget,
+                             "The pose the hand was last driven to (with its placement's "
+                             "calibration error), 4 x 4; None before the grasp; not for a method")
       .def("lift", &Scene::Lift,
            "Lift, hold, shake: the outcome, as the CLI line's status (stable, slipped, dropped, "
            "no_contact, sim_fault)");
+
+  grasp::python::policy_error =
+      PyErr_NewExceptionWithDoc("graspbench.PolicyError",
+                                "A policy given to run_policy raised; the message names the trial "
+                                "and the reading, __cause__ is the policy's exception",
+                                PyExc_RuntimeError, nullptr);
+  if (grasp::python::policy_error == nullptr) throw py::error_already_set();
+  m.add_object("PolicyError", py::handle(grasp::python::policy_error));
+
+  using grasp::python::PolicyRun;
+  py::class_<PolicyRun>(m, "PolicyRun", "What run_policy did: the outcome and the readings")
+      .def_readonly("status", &PolicyRun::status, "The lift's outcome (as Scene.lift())")
+      .def_readonly("stop", &PolicyRun::stop,
+                    "Why the loop ended: lift (the policy said so), max_actions, or sim_fault "
+                    "(a closing faulted)")
+      .def_readonly("readings", &PolicyRun::readings, "The grasp's Reading, then each action's")
+      .def_readonly("actions", &PolicyRun::action_names,
+                    "The executed actions' names ('' for a free translation)")
+      .def_property_readonly("p_H", &PolicyRun::P_H,
+                             "The executed actions' translations, N x 3 [m], hand frame")
+      .def_readonly("failure", &PolicyRun::failure, "As Scene.failure after the lift")
+      .def_readonly("lever_arm_m", &PolicyRun::lever_arm_m, "As Scene.lever_arm_m");
+  m.def("run_policy", &grasp::python::RunPolicy, py::arg("scene"), py::arg("policy"),
+        py::arg("max_actions") = grasp::GraspAdapterSettings{}.max_iterations,
+        py::arg("clearance_m") = 0.015, py::arg("actions") = nullptr,
+        "The paper's loop with a Python policy on a fresh scene: the scripted grasp, then "
+        "policy(reading) -> an action (as Scene.act takes it) or \"lift\", acted on, until "
+        "\"lift\" or max_actions actions, then the lift. Returns a PolicyRun. A policy that "
+        "raises: PolicyError naming the trial, the policy's exception as __cause__; an answer "
+        "that is not an action: ValueError naming the trial and the answer");
 }

@@ -191,3 +191,173 @@ def test_bad_clearance_and_snapshot_path_are_value_errors(assets):
         scene.grasp_scripted(float("nan"))
     with pytest.raises(ValueError, match="cannot write PNG"):
         scene.snapshot("/nonexistent/folder/panel.png")
+
+
+# --- Acting (Scene.act) and a policy's loop (run_policy) ------------------------------------------
+
+def translation(p_H):
+    T = np.eye(4)
+    T[:3, 3] = p_H
+    return T
+
+
+def test_default_action_set_is_the_papers():
+    actions = graspbench.default_action_set()
+    assert len(actions) == 4
+    assert actions.names == ["approach+11mm", "approach-11mm", "lateral+8mm", "lateral-8mm"]
+    assert np.array_equal(actions.p_H, [[0, 0, 0.011], [0, 0, -0.011], [0, 0.008, 0],
+                                        [0, -0.008, 0]])
+    assert actions.index_of("lateral+8mm") == 2 and actions.index_of("nope") == -1
+    assert len(graspbench.ActionSet(lateral_step_m=0)) == 2
+    with pytest.raises(ValueError):
+        graspbench.ActionSet(approach_step_m=-1)
+
+
+def act_once(assets, action, seed=0):
+    scene = graspbench.Scene(assets, "box", seed)
+    scene.grasp_scripted()
+    before = scene.hand_target
+    reading = scene.act(action)
+    return scene, before, reading
+
+
+@pytest.mark.parametrize("index", [0, 3])
+def test_action_round_trip(assets, index):
+    # No CLI command executes one given action: the same action by index, by name and as its
+    # p_H gives the same reading (one code path, GraspScene::ExecuteAction), twice the same, and
+    # the hand was driven by exactly p_H in its own frame.
+    actions = graspbench.default_action_set()
+    p_H = actions.p_H[index]
+    scene, before, by_index = act_once(assets, index)
+    _, _, by_name = act_once(assets, actions.names[index])
+    _, _, by_vector = act_once(assets, p_H)
+    _, _, as_list = act_once(assets, [float(v) for v in p_H])
+    for other in (by_name, by_vector, as_list):
+        assert np.array_equal(by_index.taxels, other.taxels)
+        assert np.array_equal(by_index.proprioception, other.proprioception)
+        assert by_index.contact_links == other.contact_links
+    assert scene.num_actions == 1
+    assert np.allclose(scene.hand_target, before @ translation(p_H), rtol=0, atol=1e-12)
+    # The measured hand follows its target (the hand is position controlled).
+    moved = scene.hand_pose[:3, 3] - before[:3, 3]
+    assert np.linalg.norm(moved - before[:3, :3] @ p_H) < 1e-5
+    status = scene.lift()
+    assert status in {"stable", "slipped", "dropped", "no_contact", "sim_fault"}
+    assert scene.failure is not None
+
+
+def test_an_action_changes_the_reading(assets):
+    plain = graspbench.Scene(assets, "box", 0)
+    grasped = plain.grasp_scripted()
+    moved = plain.act([0.0, 0.0, 0.011])
+    assert not np.array_equal(grasped.taxels, moved.taxels) or \
+        not np.array_equal(grasped.proprioception, moved.proprioception)
+
+
+def test_act_errors(assets):
+    scene = graspbench.Scene(assets, "box", 0)
+    with pytest.raises(RuntimeError, match="act\\(\\) before a grasp"):
+        scene.act(0)
+    scene.grasp_scripted()
+    with pytest.raises(ValueError, match="action index 4 is not in \\[0, 4\\) \\(the action set: "
+                                         "approach\\+11mm, approach-11mm, lateral\\+8mm"):
+        scene.act(4)
+    with pytest.raises(ValueError, match="action index -1 is not in"):
+        scene.act(-1)
+    with pytest.raises(ValueError, match="action index 99999999999999999999999 is not in"):
+        scene.act(99999999999999999999999)
+    with pytest.raises(ValueError, match="unknown action 'jump'"):
+        scene.act("jump")
+    with pytest.raises(ValueError, match="is not a 3-vector"):
+        scene.act([0.0, 0.01])
+    with pytest.raises(ValueError, match="is not a 3-vector"):
+        scene.act(np.zeros((3, 1)))
+    for bad in ([float("nan"), 0, 0], (0, float("inf"), 0), ["0", 0, 0], [True, 0, 0]):
+        with pytest.raises(ValueError, match="is not 3 finite numbers"):
+            scene.act(bad)
+    with pytest.raises(ValueError, match="0.1 m long, more than 0.05 m"):
+        scene.act([0.1, 0, 0])
+    for bad in (True, 1.5, None, {"p_H": 0}):
+        with pytest.raises(ValueError, match="is not an action"):
+            scene.act(bad)
+    assert scene.num_actions == 0  # nothing was executed
+    scene.act(np.int64(1), actions=graspbench.default_action_set())
+    scene.lift()
+    with pytest.raises(RuntimeError, match="act\\(\\) after the lift"):
+        scene.act(0)
+
+
+def test_run_policy_lift_at_once_is_grasp_and_lift(assets):
+    calls = []
+
+    def lift_at_once(reading):
+        calls.append(reading)
+        return "lift"
+
+    run = graspbench.run_policy(graspbench.Scene(assets, "box", 0), lift_at_once)
+    scene = graspbench.Scene(assets, "box", 0)
+    reading = scene.grasp_scripted()
+    status = scene.lift()
+    assert len(calls) == 1 and run.stop == "lift"
+    assert len(run.readings) == 1 and run.actions == [] and run.p_H.shape == (0, 3)
+    assert np.array_equal(run.readings[0].taxels, reading.taxels)
+    assert np.array_equal(calls[0].taxels, reading.taxels)
+    assert run.status == status
+    assert run.failure == scene.failure and run.lever_arm_m == scene.lever_arm_m
+
+
+def test_run_policy_acts_as_act(assets):
+    answers = iter([2, [0.0, 0.0, -0.005], "lift"])
+    run = graspbench.run_policy(graspbench.Scene(assets, "box", 5), lambda r: next(answers))
+    scene = graspbench.Scene(assets, "box", 5)
+    readings = [scene.grasp_scripted(), scene.act(2), scene.act([0.0, 0.0, -0.005])]
+    status = scene.lift()
+    assert run.stop == "lift" and run.actions == ["lateral+8mm", ""]
+    assert np.array_equal(run.p_H, [[0, 0.008, 0], [0, 0, -0.005]])
+    assert len(run.readings) == 3
+    for mine, theirs in zip(run.readings, readings):
+        assert np.array_equal(mine.taxels, theirs.taxels)
+        assert np.array_equal(mine.proprioception, theirs.proprioception)
+    assert run.status == status and run.failure == scene.failure
+
+
+def test_run_policy_stops_at_max_actions(assets):
+    calls = []
+
+    def always_approach(reading):
+        calls.append(reading)
+        return 0
+
+    run = graspbench.run_policy(graspbench.Scene(assets, "box", 0), always_approach,
+                                max_actions=2)
+    assert run.stop == "max_actions" and len(calls) == 2 and len(run.readings) == 3
+    run = graspbench.run_policy(graspbench.Scene(assets, "box", 0), always_approach,
+                                max_actions=0)
+    assert run.stop == "max_actions" and len(run.readings) == 1 and len(calls) == 2
+    with pytest.raises(ValueError, match="max_actions -1 is negative"):
+        graspbench.run_policy(graspbench.Scene(assets, "box", 0), always_approach, max_actions=-1)
+
+
+def test_failing_policy_names_the_trial(assets):
+    def broken(reading):
+        return 1 / 0
+
+    with pytest.raises(graspbench.PolicyError) as error:
+        graspbench.run_policy(graspbench.Scene(assets, "box", 3), broken)
+    assert isinstance(error.value, RuntimeError)
+    assert str(error.value) == ("graspbench.run_policy: trial (object 'box', seed 3), reading 0: "
+                                "the policy raised ZeroDivisionError: division by zero")
+    assert isinstance(error.value.__cause__, ZeroDivisionError)
+
+
+@pytest.mark.parametrize("answer,text", [
+    ("jump", "unknown action 'jump'"),
+    (1.5, "1.5 \\(float\\) is not an action: .*, or \"lift\""),
+    (None, "None \\(NoneType\\) is not an action"),
+    (7, "action index 7 is not in \\[0, 4\\)"),
+    ([0.0, float("nan"), 0.0], "p_H \\[0.0, nan, 0.0\\] is not 3 finite numbers"),
+])
+def test_policy_answer_not_an_action(assets, answer, text):
+    with pytest.raises(ValueError, match="graspbench.run_policy: trial \\(object 'box', seed 0\\), "
+                                         "reading 0: the policy's answer: " + text):
+        graspbench.run_policy(graspbench.Scene(assets, "box", 0), lambda r: answer)
