@@ -223,9 +223,8 @@ def act_once(assets, action, seed=0):
 
 @pytest.mark.parametrize("index", [0, 3])
 def test_action_round_trip(assets, index):
-    # No CLI command executes one given action: the same action by index, by name and as its
-    # p_H gives the same reading (one code path, GraspScene::ExecuteAction), twice the same, and
-    # the hand was driven by exactly p_H in its own frame.
+    # The same action by index, by name and as its p_H gives the same reading (one code path,
+    # GraspScene::ExecuteAction), and the hand was driven by exactly p_H in its own frame.
     actions = graspbench.default_action_set()
     p_H = actions.p_H[index]
     scene, before, by_index = act_once(assets, index)
@@ -244,6 +243,45 @@ def test_action_round_trip(assets, index):
     status = scene.lift()
     assert status in {"stable", "slipped", "dropped", "no_contact", "sim_fault"}
     assert scene.failure is not None
+
+
+@pytest.mark.parametrize("object_id,seed,names", [
+    ("box", 0, ["lateral+8mm", "approach-11mm"]),
+    ("box", 5, ["approach+11mm"]),
+    ("006_mustard_bottle", 1, ["lateral-8mm", "approach+11mm"]),
+])
+def test_actions_equal_cli_trial(assets, cli, tmp_path, object_id, seed, names):
+    # `grasp trial --action NAME ...` executes the same actions after the same grasp: every
+    # action's reading (each taxel's count, pad sums, opening), the hand's target, and the lift
+    # of the last grasp are the program's.
+    args = ["trial", "--object", object_id, "--seed", str(seed), "--dump-tactile", str(tmp_path)]
+    for name in names:
+        args += ["--action", name]
+    status, line, stderr = cli(*args)
+    assert status == 0, stderr
+    actions = graspbench.default_action_set()
+    scene = graspbench.Scene(assets, object_id, seed)
+    scene.grasp_scripted()
+    assert len(line["actions"]) == len(names)
+    for k, (name, theirs) in enumerate(zip(names, line["actions"]), start=1):
+        reading = scene.act(actions.index_of(name))
+        assert theirs["action"] == name
+        counts = read_tactile_counts(tmp_path / f"action{k}_tactile.txt")
+        assert np.array_equal(np.rint(reading.taxels * 4095).astype(int), counts)
+        assert reading.pad_sums == theirs["reading"]["pad_sums"]
+        assert reading.opening_m == theirs["reading"]["opening_m"]
+        assert reading.stalled == theirs["stalled"]
+        assert reading.contact_links == theirs["contact_links"]
+        assert scene.hand_target[:3, 3].tolist() == theirs["X_WH_commanded"]["p"]
+    assert scene.lift() == line["status"]
+    assert scene.failure == line["failure"]
+    assert scene.lever_arm_m == line["lever_arm_m"]
+
+
+def test_unknown_cli_action_is_an_error(cli):
+    expected = cli_error(cli, "trial", "--object", "box", "--action", "jump")
+    assert expected == ("grasp trial: --action: unknown action 'jump' (the action set: "
+                        "approach+11mm, approach-11mm, lateral+8mm, lateral-8mm)")
 
 
 def test_an_action_changes_the_reading(assets):

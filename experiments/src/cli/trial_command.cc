@@ -19,6 +19,7 @@
 #include "cli/commands.h"
 #include "cli/integer_option.h"
 #include "cli/mesh_object_flags.h"
+#include "grasp/adaption/action_set.h"
 #include "grasp/common/error.h"
 #include "grasp/common/random.h"
 #include "grasp/planner/grasp_planner.h"
@@ -50,9 +51,27 @@ struct TrialOptions {
   std::string config;                   // sim config, or empty for <assets>/configs/sim.yaml
   std::string hand;  // hand YAML, or empty for <assets>/hands/two_finger_adaptive.yaml
   std::vector<std::string> package_path;  // roots for the hand URDF's package:// meshes
-  std::string camera;  // camera config, or empty for <assets>/configs/camera.yaml
-  std::string scene;   // scene config, or empty for <assets>/configs/scene.yaml
+  std::string camera;                // camera config, or empty for <assets>/configs/camera.yaml
+  std::string scene;                 // scene config, or empty for <assets>/configs/scene.yaml
+  std::vector<std::string> actions;  // names of the default action set, executed after the grasp
 };
+
+// The indices of `names` in the default action set (ActionSet(): the paper's, reproduce.yaml's
+// `actions`); throws InputError naming an unknown one and the set.
+std::vector<int> ActionIndices(const ActionSet& set, const std::vector<std::string>& names) {
+  std::vector<int> out;
+  for (const std::string& name : names) {
+    const int i = set.IndexOf(name);
+    if (i < 0) {
+      std::string known;
+      for (const Action& a : set.actions()) known += (known.empty() ? "" : ", ") + a.name;
+      throw InputError("grasp trial: --action: unknown action '" + name +
+                       "' (the action set: " + known + ")");
+    }
+    out.push_back(i);
+  }
+  return out;
+}
 
 Eigen::Isometry3d ParsePose(const std::string& text) {
   std::vector<double> v;
@@ -218,6 +237,30 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
   snapshots.Take(scene, "grasp", "grasp: " + sim::ToString(attempt.closing.status),
                  &attempt.reading);
   nlohmann::json phases = PhasesJson(attempt.closing.phases);
+  // --action: each action in turn on the grasp the hand holds, as a trial's row executes it
+  // (GraspScene::ExecuteAction); a closing that faulted ends them. The lift lifts the last.
+  if (!o.actions.empty()) {
+    const ActionSet set;
+    const std::vector<int> indices = ActionIndices(set, o.actions);
+    nlohmann::json acted = nlohmann::json::array();
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      if (attempt.closing.status == sim::ClosingStatus::kSimFault) break;
+      const Action& action = set[indices[k]];
+      attempt = scene.ExecuteAction(action.p_H);
+      acted.push_back({{"action", action.name},
+                       {"closing", sim::ToString(attempt.closing.status)},
+                       {"X_WH_commanded", PoseToJson(attempt.X_WH_commanded)},
+                       {"reading", ReadingSummary(attempt.reading)},
+                       {"stalled", attempt.closing.stalled},
+                       {"contact_links", attempt.closing.contact_links_at_reading}});
+      if (!o.dump_tactile.empty()) {
+        WriteReadingFiles(attempt.reading, fs::path(o.dump_tactile) /
+                                               ("action" + std::to_string(k + 1) + "_tactile"));
+      }
+      for (const auto& p : PhasesJson(attempt.closing.phases)) phases.push_back(p);
+    }
+    line["actions"] = acted;
+  }
   if (attempt.closing.touching()) {
     sim::LiftResult lift;
     line["timing"]["lift_s"] = Seconds([&] { lift = scene.Lift(); });
@@ -240,6 +283,7 @@ void RunGraspAndLift(sim::GraspScene& scene, const ChosenGrasp& grasp, const Tri
 
 void RunTrial(const TrialOptions& o, const MeshObjectFlags& mesh) {
   const auto t0 = std::chrono::steady_clock::now();
+  ActionIndices(ActionSet(), o.actions);  // an unknown --action before any simulation
   const fs::path assets_dir = FindAssetsDir();
   const sim::SceneAssets assets =
       sim::SceneAssets::Load(OrDefault(o.hand, assets_dir / "hands/two_finger_adaptive.yaml"),
@@ -313,6 +357,12 @@ void RegisterTrialCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--dump-tactile", options->dump_tactile,
                   "Directory to write the grasp's reading to (tactile.png heatmap, tactile.txt)");
+  cmd->add_option("--action", options->actions,
+                  "After the grasp, execute this action of the default action set (approach+11mm, "
+                  "approach-11mm, lateral+8mm, lateral-8mm: open, translate the hand, close, read) "
+                  "before the lift; repeatable, in order. The line's \"actions\" has each one's "
+                  "reading, --dump-tactile writes them as actionK_tactile.*, and the lift lifts "
+                  "the last");
   cmd->add_option("--snapshots", options->snapshots,
                   "Directory to write PNG snapshots of the phases and sheet.png to");
   cmd->add_option("--config", options->config,
