@@ -544,7 +544,8 @@ PolicyRun RunPolicy(Scene& scene, const py::object& policy, int max_actions, dou
     const std::string at = trial + ", reading " + std::to_string(run.readings.size() - 1);
     py::object answer;
     try {
-      answer = policy(run.readings.back());
+      // A copy: the policy may keep it, and run.readings grows.
+      answer = policy(Reading(run.readings.back()));
     } catch (py::error_already_set& e) {
       if (!e.matches(PyExc_Exception)) throw;  // KeyboardInterrupt, SystemExit: as they are
       const std::string text = at + ": the policy raised " + TypeName(e.value()) + ": " +

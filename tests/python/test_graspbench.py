@@ -278,10 +278,16 @@ def test_actions_equal_cli_trial(assets, cli, tmp_path, object_id, seed, names):
     assert scene.lever_arm_m == line["lever_arm_m"]
 
 
-def test_unknown_cli_action_is_an_error(cli):
+def test_unknown_action_is_the_cli_error(assets, cli):
     expected = cli_error(cli, "trial", "--object", "box", "--action", "jump")
     assert expected == ("grasp trial: --action: unknown action 'jump' (the action set: "
                         "approach+11mm, approach-11mm, lateral+8mm, lateral-8mm)")
+    scene = graspbench.Scene(assets, "box", 0)
+    scene.grasp_scripted()
+    with pytest.raises(ValueError) as error:
+        scene.act("jump")
+    # The same text; the CLI names its option, Python the call.
+    assert str(error.value) == "graspbench.Scene.act: " + expected[len("grasp trial: --action: "):]
 
 
 def test_an_action_changes_the_reading(assets):
@@ -369,6 +375,10 @@ def test_run_policy_stops_at_max_actions(assets):
     run = graspbench.run_policy(graspbench.Scene(assets, "box", 0), always_approach,
                                 max_actions=2)
     assert run.stop == "max_actions" and len(calls) == 2 and len(run.readings) == 3
+    # The readings the policy kept are its own copies, valid after the loop.
+    for kept, reading in zip(calls, run.readings):
+        assert np.array_equal(kept.taxels, reading.taxels)
+        assert kept.contact_links == reading.contact_links
     run = graspbench.run_policy(graspbench.Scene(assets, "box", 0), always_approach,
                                 max_actions=0)
     assert run.stop == "max_actions" and len(run.readings) == 1 and len(calls) == 2
