@@ -103,9 +103,7 @@ class Assets {
   // The object `id` and where it came from ("built-in", "ycb" or "stand-ins"), as
   // trial_command.cc's LoadObject does for --object.
   std::pair<sim::ObjectModel, std::string> LoadObject(const std::string& id) {
-    for (const std::string& name : sim::BuiltInObjectNames()) {
-      if (name == id) return {sim::BuiltInObject(id), "built-in"};
-    }
+    if (sim::IsBuiltInObject(id)) return {sim::BuiltInObject(id), "built-in"};
     if (!library_)
       library_ = std::make_unique<sim::ObjectLibrary>(ycb_dir(), assets_dir_ / "objects");
     sim::ObjectModel model = library_->Load(id);
@@ -199,13 +197,6 @@ py::array_t<double> PoseMatrix(const Eigen::Isometry3d& X) {
 
 // --- Actions ------------------------------------------------------------------------------------
 
-// The action set's names, for error texts: "approach+11mm, approach-11mm, ...".
-std::string ActionNames(const ActionSet& actions) {
-  std::string out;
-  for (const Action& a : actions.actions()) out += (out.empty() ? "" : ", ") + a.name;
-  return out;
-}
-
 std::string Repr(const py::handle& value) { return py::repr(value).cast<std::string>(); }
 
 std::string TypeName(const py::handle& value) {
@@ -233,12 +224,10 @@ std::pair<Eigen::Vector3d, std::string> ResolveAction(const std::string& who,
                                                       const py::handle& action,
                                                       const ActionSet& actions,
                                                       const std::string& also = "") {
-  const std::string set = " (the action set: " + ActionNames(actions) + ")";
+  const std::string set = " (the action set: " + actions.Names() + ")";
   if (py::isinstance<py::str>(action)) {
-    const std::string name = action.cast<std::string>();
-    const int i = actions.IndexOf(name);
-    if (i < 0) throw InputError(who + ": unknown action '" + name + "'" + set);
-    return {actions[i].p_H, actions[i].name};
+    const Action& a = actions[actions.Find(action.cast<std::string>(), who)];
+    return {a.p_H, a.name};
   }
   if (!py::isinstance<py::bool_>(action) && !py::isinstance<py::array>(action) &&
       PyIndex_Check(action.ptr()) != 0) {
@@ -674,9 +663,8 @@ PYBIND11_MODULE(graspbench, m) {
                              "The actions' translations, float64 N x 3 [m], hand frame")
       .def("index_of", &grasp::ActionSet::IndexOf, py::arg("name"),
            "The index of the action called name, or -1")
-      .def("__repr__", [](const grasp::ActionSet& a) {
-        return "graspbench.ActionSet(" + grasp::python::ActionNames(a) + ")";
-      });
+      .def("__repr__",
+           [](const grasp::ActionSet& a) { return "graspbench.ActionSet(" + a.Names() + ")"; });
   m.def(
       "default_action_set", [] { return grasp::python::DefaultActions(); },
       "The default action set: the paper's four actions, +/-11 mm along z_H and +/-8 mm along "

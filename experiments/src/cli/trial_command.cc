@@ -24,6 +24,7 @@
 #include "grasp/common/random.h"
 #include "grasp/planner/grasp_planner.h"
 #include "grasp/planner/prototype_dictionary.h"
+#include "grasp_sim/common/rpy.h"
 #include "grasp_sim/hand/palm_face_frame.h"
 #include "grasp_sim/objects/builtin_shapes.h"
 #include "grasp_sim/objects/object_library.h"
@@ -60,16 +61,7 @@ struct TrialOptions {
 // `actions`); throws InputError naming an unknown one and the set.
 std::vector<int> ActionIndices(const ActionSet& set, const std::vector<std::string>& names) {
   std::vector<int> out;
-  for (const std::string& name : names) {
-    const int i = set.IndexOf(name);
-    if (i < 0) {
-      std::string known;
-      for (const Action& a : set.actions()) known += (known.empty() ? "" : ", ") + a.name;
-      throw InputError("grasp trial: --action: unknown action '" + name +
-                       "' (the action set: " + known + ")");
-    }
-    out.push_back(i);
-  }
+  for (const std::string& name : names) out.push_back(set.Find(name, "grasp trial: --action"));
   return out;
 }
 
@@ -90,18 +82,8 @@ Eigen::Isometry3d ParsePose(const std::string& text) {
   }
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  X.linear() = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  X.linear() = sim::RotationFromRpy({v[3], v[4], v[5]});
   return X;
-}
-
-bool IsBuiltIn(const std::string& id) {
-  for (const std::string& name : sim::BuiltInObjectNames()) {
-    if (name == id) return true;
-  }
-  return false;
 }
 
 // The object and where it came from: "ycb", "stand-ins", "built-in" or "mesh".
@@ -123,7 +105,7 @@ LoadedObject LoadObject(const TrialOptions& o, const MeshObjectFlags& mesh,
               << "), mass " << report.model.mass_kg << " kg (" << report.mass_source << ")\n";
     return {report.model, "mesh"};
   }
-  if (IsBuiltIn(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
+  if (sim::IsBuiltInObject(o.object)) return {sim::BuiltInObject(o.object), "built-in"};
   const auto ycb =
       sim::ResolveYcbDir(o.ycb_dir.empty() ? std::nullopt : std::optional<std::string>(o.ycb_dir));
   const sim::ObjectLibrary library(ycb, assets / "objects");

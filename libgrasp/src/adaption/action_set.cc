@@ -78,6 +78,20 @@ int ActionSet::IndexOf(const std::string& name) const {
   return -1;
 }
 
+int ActionSet::Find(const std::string& name, const std::string& what) const {
+  const int i = IndexOf(name);
+  if (i < 0) {
+    throw InputError(what + ": unknown action '" + name + "' (the action set: " + Names() + ")");
+  }
+  return i;
+}
+
+std::string ActionSet::Names() const {
+  std::string out;
+  for (const Action& a : actions_) out += (out.empty() ? "" : ", ") + a.name;
+  return out;
+}
+
 void to_json(nlohmann::json& j, const Action& a) {
   j = {{"name", a.name}, {"p_H", {a.p_H.x(), a.p_H.y(), a.p_H.z()}}};
 }

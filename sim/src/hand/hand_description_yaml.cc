@@ -7,6 +7,7 @@
 
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
+#include "grasp_sim/common/rpy.h"
 #include "grasp_sim/common/yaml_map.h"
 #include "grasp_sim/hand/urdf_hand_loader.h"
 #include "grasp_sim/objects/decomposition_cache.h"
@@ -166,15 +167,11 @@ void CheckEveryJointIsMoved(const HandDescription& hand, const std::filesystem::
   }
 }
 
-// `origin_xyz` and `origin_rpy` (URDF's convention: fixed-axis roll, pitch, yaw) of `node`.
+// `origin_xyz` and `origin_rpy` (URDF's convention, rpy.h) of `node`.
 Eigen::Isometry3d ReadOrigin(YamlMap& node) {
-  const Eigen::Vector3d rpy = node.GetVector3("origin_rpy");
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = RotationFromRpy(node.GetVector3("origin_rpy"));
   X.translation() = node.GetVector3("origin_xyz");
-  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
   return X;
 }
 

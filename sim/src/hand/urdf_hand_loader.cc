@@ -166,8 +166,7 @@ void SetMassProperties(const std::vector<MassContribution>& parts, const std::st
   out->mass_kg = total.mass_kg;
   out->p_LLcm = total.p_Lcm;
   const Eigen::Matrix3d& I = total.I_cm_L;
-  if (I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0 && I(1, 0) == 0 && I(2, 0) == 0 &&
-      I(2, 1) == 0) {
+  if (I.isDiagonal(0.0)) {  // exactly: every off-diagonal term zero
     out->R_LI.setIdentity();
     out->inertia_diag = I.diagonal();
   } else {

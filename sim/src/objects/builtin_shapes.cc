@@ -63,6 +63,11 @@ ObjectModel BuiltInObject(const std::string& name) {
   throw InputError("unknown object '" + name + "' (built-in objects: " + known + ")");
 }
 
+bool IsBuiltInObject(const std::string& name) {
+  const std::vector<std::string> names = BuiltInObjectNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 double ExtentAlongAxis(const ObjectModel& model, const Eigen::Vector3d& u_O) {
   double extent = -std::numeric_limits<double>::infinity();
   for (const ConvexPart& part : model.parts) {

@@ -6,18 +6,11 @@
 
 #include "grasp/common/atomic_file.h"
 #include "grasp/common/error.h"
+#include "grasp_sim/common/rpy.h"
 #include "grasp_sim/common/yaml_map.h"
 
 namespace grasp::sim {
 namespace {
-
-// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 
 TactilePadConfig ParsePad(YamlMap node, int index) {
   TactilePadConfig pad;

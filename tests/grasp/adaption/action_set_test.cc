@@ -21,6 +21,12 @@ TEST(ActionSet, DefaultIsThePapersFourTranslations) {
   EXPECT_EQ(set[3].p_H, Eigen::Vector3d(0, -0.008, 0));
   EXPECT_EQ(set.IndexOf("lateral-8mm"), 3);
   EXPECT_EQ(set.IndexOf("sideways"), -1);
+  EXPECT_EQ(set.Find("lateral-8mm", "here"), 3);
+  EXPECT_EQ(set.Names(), "approach+11mm, approach-11mm, lateral+8mm, lateral-8mm");
+  GRASP_EXPECT_THROW_MESSAGE(
+      set.Find("sideways", "grasp trial: --action"), InputError,
+      "grasp trial: --action: unknown action 'sideways' (the action set: approach+11mm, "
+      "approach-11mm, lateral+8mm, lateral-8mm)");
 }
 
 TEST(ActionSet, CustomStepsAndActions) {

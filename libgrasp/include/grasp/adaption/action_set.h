@@ -55,6 +55,11 @@ class ActionSet {
   const Action& operator[](int i) const { return actions_.at(static_cast<std::size_t>(i)); }
   /// Index of the action called `name`, or -1.
   int IndexOf(const std::string& name) const;
+  /// Index of the action called `name`; throws InputError "<what>: unknown action 'x' (the action
+  /// set: approach+11mm, ...)" when there is none.
+  int Find(const std::string& name, const std::string& what) const;
+  /// The actions' names in order, comma separated ("approach+11mm, approach-11mm, ...").
+  std::string Names() const;
 
  private:
   std::vector<Action> actions_;

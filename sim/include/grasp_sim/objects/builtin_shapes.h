@@ -27,6 +27,8 @@ std::vector<std::string> BuiltInObjectNames();
 
 /// The built-in object `name`; throws InputError listing the known names when it is unknown.
 ObjectModel BuiltInObject(const std::string& name);
+/// True for a name of BuiltInObjectNames().
+bool IsBuiltInObject(const std::string& name);
 
 /// Support of the collision parts along the unit direction `u_O`: max over points of p_O . u_O [m].
 double ExtentAlongAxis(const ObjectModel& model, const Eigen::Vector3d& u_O);
