@@ -325,7 +325,8 @@ TEST(UrdfFeatures, ColladaUnitsAreHonouredAndItsAxesKept) {
       WriteJawWithMeshFinger(dir, "<mesh filename='package://pkg/meshes/finger.dae'/>"), {dir});
   const Eigen::Matrix3Xd p = hand.links[1].CollisionPoints_L();
   const Eigen::Vector3d size = p.rowwise().maxCoeff() - p.rowwise().minCoeff();
-  GRASP_EXPECT_MATRIX_NEAR(size, Eigen::Vector3d(0.02, 0.03, 0.04), 1e-6);
+  GRASP_EXPECT_MATRIX_NEAR(size, Eigen::Vector3d(0.02, 0.03, 0.04),
+                           1e-9);  // assimp applies the <unit> in float
 }
 
 TEST(UrdfFeatures, AMillimetreMeshWithoutItsScaleOrAMissingFileNamesTheLinkAndTheFile) {
@@ -364,7 +365,7 @@ TEST(UrdfFeatures, AMillimetreMeshWithoutItsScaleOrAMissingFileNamesTheLinkAndTh
       {dir});
   const Eigen::Matrix3Xd p = scaled.links[1].CollisionPoints_L();
   GRASP_EXPECT_MATRIX_NEAR(Eigen::Vector3d(p.rowwise().maxCoeff() - p.rowwise().minCoeff()),
-                           Eigen::Vector3d(0.01, 0.02, 0.06), 1e-6);
+                           Eigen::Vector3d(0.01, 0.02, 0.06), 1e-12);
   // A file the found package lacks.
   GRASP_EXPECT_THROW_MESSAGE(
       LoadHandDescription(
