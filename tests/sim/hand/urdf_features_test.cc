@@ -325,8 +325,8 @@ TEST(UrdfFeatures, ColladaUnitsAreHonouredAndItsAxesKept) {
       WriteJawWithMeshFinger(dir, "<mesh filename='package://pkg/meshes/finger.dae'/>"), {dir});
   const Eigen::Matrix3Xd p = hand.links[1].CollisionPoints_L();
   const Eigen::Vector3d size = p.rowwise().maxCoeff() - p.rowwise().minCoeff();
-  GRASP_EXPECT_MATRIX_NEAR(size, Eigen::Vector3d(0.02, 0.03, 0.04),
-                           1e-9);  // assimp applies the <unit> in float
+  // assimp applies the <unit> in float: 40 mm to within a few 1e-9 m.
+  GRASP_EXPECT_MATRIX_NEAR(size, Eigen::Vector3d(0.02, 0.03, 0.04), 1e-8);
 }
 
 TEST(UrdfFeatures, AMillimetreMeshWithoutItsScaleOrAMissingFileNamesTheLinkAndTheFile) {
